@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.20)
+project(RedundancyLab VERSION 0.1.0 LANGUAGES CXX)
+
+# The core, the CLI and the core tests need only Eigen (and later Box2D); the desktop app and
+# its widget tests need Qt. REDLAB_BUILD_GUI=OFF builds everything that works without Qt.
+option(REDLAB_BUILD_GUI "Build the Qt desktop app and its widget tests" ON)
+option(REDLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(REDLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(REDLAB_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(REDLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(REDLAB_BUILD_GUI)
+  # Qt must be found before QCustomPlot, whose package config expects its targets.
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets PrintSupport Test)
+  find_package(QCustomPlot REQUIRED)
+  add_subdirectory(widgets)
+endif()
+
+if(REDLAB_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

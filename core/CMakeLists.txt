@@ -1,0 +1,23 @@
+# The Qt-free core: arm model, kinematics, velocity solvers, additional tasks, costs.
+add_library(redlab_core STATIC
+  src/arm_model.cpp
+  src/kinematics.cpp
+  src/jacobian_analysis.cpp
+  src/costs.cpp
+  src/velocity_resolver.cpp
+  src/solvers/solver_support.cpp
+  src/solvers/pseudo_inverse.cpp
+  src/solvers/row_rank_pseudo_inverse.cpp
+  src/solvers/null_space_projection.cpp
+  src/solvers/augmented_jacobian.cpp
+  src/solvers/damped_least_squares.cpp
+  src/solvers/configuration_control.cpp
+  src/tasks/task_block.cpp
+  src/tasks/additional_task.cpp
+)
+add_library(redlab::core ALIAS redlab_core)
+target_include_directories(redlab_core
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(redlab_core PUBLIC Eigen3::Eigen)
+set_target_properties(redlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

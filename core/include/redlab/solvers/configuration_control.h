@@ -1,0 +1,72 @@
+#pragma once
+/// \file
+/// Configuration control: weighted damped least squares over the main task and any number of
+/// additional tasks (Eq. 2.55-2.59).
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/SVD>
+
+#include "redlab/solvers/velocity_solution.h"
+#include "redlab/tasks/task_block.h"
+
+namespace redlab {
+
+/// Options of ConfigurationControlSolver. Weight matrices are diagonal and given by their
+/// diagonals; empty vectors select the defaults.
+struct ConfigurationControlOptions {
+  Eigen::VectorXd mainWeights{};     ///< diag(W_e), m entries > 0; default all ones.
+  Eigen::VectorXd dampingWeights{};  ///< diag(W_v), n entries >= 0; default all 0.1.
+  bool computeSingularValues{false};  ///< Also compute the singular values and rank of J_e.
+  bool keepMatrices{false};           ///< Store the n x n matrix of Eq. 2.59 and its inverse.
+  /// Which linear system is factored. Both give the same q-dot (Woodbury identity); the task
+  /// form is smaller when m + active rows < n and needs every diag(W_v) > 0.
+  enum class Form { Automatic, JointSpace, TaskSpace } form{Form::Automatic};
+};
+
+/// Result of ConfigurationControlSolver.
+struct ConfigurationControlResult : VelocitySolution {
+  Eigen::VectorXd extraError{};  ///< J_c q-dot - z-dot^d over all stacked task rows (Eq. 2.63).
+  int activeTaskRows{0};         ///< Rows with positive weight (k in Sec. 2.2.2.2).
+  bool usedTaskSpaceForm{false};
+  Eigen::MatrixXd normalMatrix{};   ///< J_e^T W_e J_e + J_c^T W_c J_c + W_v, with keepMatrices.
+  Eigen::MatrixXd normalInverse{};  ///< Its inverse, with keepMatrices.
+};
+
+/// q-dot = (J_e^T W_e J_e + J_c^T W_c J_c + W_v)^-1 (J_e^T W_e x-dot + J_c^T W_c z-dot^d)
+/// (Eq. 2.59). The additional task may have any number of rows; rows of weight zero are
+/// inactive. With every diag(W_v) > 0 the matrix is positive definite and the solve never
+/// fails; with zero damping a singular matrix is reported as SolveStatus::SingularMatrix.
+class ConfigurationControlSolver {
+ public:
+  explicit ConfigurationControlSolver(ConfigurationControlOptions options = {});
+
+  const ConfigurationControlOptions& options() const { return options_; }
+  /// Throws std::invalid_argument for negative, non-finite or (W_e) non-positive weights.
+  void setOptions(const ConfigurationControlOptions& options);
+
+  /// `extra` may have zero rows (then this is weighted damped least squares). Throws
+  /// std::invalid_argument when sizes disagree.
+  void solve(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+             const TaskBlock& extra, ConfigurationControlResult& result);
+  ConfigurationControlResult solve(const Eigen::MatrixXd& jacobian,
+                                   const Eigen::VectorXd& taskRate, const TaskBlock& extra);
+
+ private:
+  double damping(int joint) const;
+  bool solveJointSpace(ConfigurationControlResult& result, int n);
+  bool solveTaskSpace(ConfigurationControlResult& result);
+
+  ConfigurationControlOptions options_;
+  Eigen::MatrixXd stacked_;      // sqrt(W) [J_e; active rows of J_c]
+  Eigen::VectorXd stackedRate_;  // sqrt(W) [x-dot; z-dot^d]
+  Eigen::MatrixXd scaled_;       // stacked_ W_v^-1, for the task-space form
+  Eigen::MatrixXd normal_;
+  Eigen::VectorXd rhs_;
+  Eigen::MatrixXd taskGram_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::VectorXd multiplier_;
+  Eigen::JacobiSVD<Eigen::MatrixXd> probe_;  // only for computeSingularValues
+};
+
+}  // namespace redlab

@@ -1,0 +1,36 @@
+#pragma once
+/// \file
+/// The rows an additional task contributes: z-dot = J_c q-dot (Eq. 2.33, 2.56).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace redlab {
+
+/// One additional task evaluated at a posture: its Jacobian J_c (k x n), the desired rate
+/// z-dot^d (k) and the diagonal of its weight W_c (k). A zero weight marks an inactive row
+/// (a part-time task, Sec. 2.2.2.2); configuration control ignores such rows.
+struct TaskBlock {
+  std::string name{};
+  Eigen::MatrixXd jacobian{};
+  Eigen::VectorXd desiredRate{};
+  Eigen::VectorXd weights{};
+
+  int rows() const { return static_cast<int>(jacobian.rows()); }
+  /// Number of rows with a positive weight.
+  int activeRows() const;
+  /// Sets the block to k x n zeros (weights zero), reusing storage when the size matches.
+  void resize(int rows, int cols);
+};
+
+/// Stacks the blocks' rows in order into one block (J_c, z-dot^d and W_c of Eq. 2.36 / 2.59).
+/// Every block must have `cols` columns; throws std::invalid_argument otherwise.
+TaskBlock stackTaskBlocks(const std::vector<TaskBlock>& blocks, int cols);
+
+/// Throws std::invalid_argument unless the block's parts have consistent sizes, `cols`
+/// columns, finite entries and non-negative weights.
+void checkTaskBlock(const TaskBlock& block, int cols);
+
+}  // namespace redlab

@@ -1,0 +1,207 @@
+#include "redlab/kinematics.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace redlab {
+
+namespace {
+
+void checkLink(const ArmModel& model, int link) {
+  if (link < 0 || link >= model.dof())
+    throw std::invalid_argument("link index " + std::to_string(link) + " is outside 0.." +
+                                std::to_string(model.dof() - 1));
+}
+
+// One pass over the chain: the position of every frame point and the direction angle of every
+// link. Both Jacobians and the forward kinematics are built from these two arrays.
+template <typename Visit>
+void walkChain(const ArmModel& model, const Eigen::VectorXd& q, Visit&& visit) {
+  double angle = 0.0;
+  double c = 1.0;
+  double s = 0.0;
+  double x = 0.0;
+  double y = 0.0;
+  for (int i = 0; i < model.dof(); ++i) {
+    const Joint& joint = model.joints[i];
+    double advance = joint.length;
+    if (joint.type == JointType::Revolute) {
+      angle += q[i];
+      c = std::cos(angle);
+      s = std::sin(angle);
+    } else {
+      advance += q[i];
+    }
+    visit(i, x, y, angle, c, s);
+    x += advance * c;
+    y += advance * s;
+  }
+  visit(model.dof(), x, y, angle, c, s);
+}
+
+}  // namespace
+
+void checkPosture(const ArmModel& model, const Eigen::VectorXd& q) {
+  if (q.size() != model.dof())
+    throw std::invalid_argument("posture has " + std::to_string(q.size()) +
+                                " entries, the arm has " + std::to_string(model.dof()) +
+                                " joints");
+  if (!q.allFinite()) throw std::invalid_argument("posture contains NaN or infinite values");
+}
+
+void framePoints(const ArmModel& model, const Eigen::VectorXd& q, Eigen::Matrix2Xd& points) {
+  checkPosture(model, q);
+  points.resize(2, model.dof() + 1);
+  walkChain(model, q, [&](int i, double x, double y, double, double, double) {
+    points(0, i) = x;
+    points(1, i) = y;
+  });
+}
+
+Eigen::Matrix2Xd framePoints(const ArmModel& model, const Eigen::VectorXd& q) {
+  Eigen::Matrix2Xd points;
+  framePoints(model, q, points);
+  return points;
+}
+
+double linkAngle(const ArmModel& model, const Eigen::VectorXd& q, int link) {
+  checkPosture(model, q);
+  checkLink(model, link);
+  double angle = 0.0;
+  for (int i = 0; i <= link; ++i)
+    if (model.joints[i].type == JointType::Revolute) angle += q[i];
+  return angle;
+}
+
+double linkLength(const ArmModel& model, const Eigen::VectorXd& q, int link) {
+  checkPosture(model, q);
+  checkLink(model, link);
+  const Joint& joint = model.joints[link];
+  return joint.type == JointType::Prismatic ? joint.length + q[link] : joint.length;
+}
+
+double endEffectorOrientation(const ArmModel& model, const Eigen::VectorXd& q) {
+  checkPosture(model, q);
+  double angle = 0.0;
+  for (int i = 0; i < model.dof(); ++i)
+    if (model.joints[i].type == JointType::Revolute) angle += q[i];
+  return angle;
+}
+
+Eigen::VectorXd forwardKinematics(const ArmModel& model, const Eigen::VectorXd& q,
+                                  TaskSpace space) {
+  checkPosture(model, q);
+  Eigen::VectorXd x(taskDimension(space));
+  walkChain(model, q, [&](int i, double px, double py, double angle, double, double) {
+    if (i == model.dof()) {
+      x[0] = px;
+      x[1] = py;
+      if (space == TaskSpace::PositionOrientation) x[2] = angle;
+    }
+  });
+  return x;
+}
+
+void endEffectorJacobian(const ArmModel& model, const Eigen::VectorXd& q, TaskSpace space,
+                         Eigen::MatrixXd& jacobian) {
+  checkPosture(model, q);
+  const int n = model.dof();
+  jacobian.resize(taskDimension(space), n);
+  // First pass stores each joint's position (revolute) or axis (prismatic) in the column;
+  // the tip position is only known at the end, so revolute columns are finished afterwards:
+  // column j of a revolute joint is z x (p_tip - p_j) = [-(y_tip - y_j), x_tip - x_j].
+  double tipX = 0.0;
+  double tipY = 0.0;
+  walkChain(model, q, [&](int i, double px, double py, double, double c, double s) {
+    if (i == n) {
+      tipX = px;
+      tipY = py;
+      return;
+    }
+    if (model.joints[i].type == JointType::Revolute) {
+      jacobian(0, i) = px;
+      jacobian(1, i) = py;
+    } else {
+      jacobian(0, i) = c;
+      jacobian(1, i) = s;
+    }
+  });
+  for (int j = 0; j < n; ++j) {
+    const bool revolute = model.joints[j].type == JointType::Revolute;
+    if (revolute) {
+      const double px = jacobian(0, j);
+      const double py = jacobian(1, j);
+      jacobian(0, j) = -(tipY - py);
+      jacobian(1, j) = tipX - px;
+    }
+    if (space == TaskSpace::PositionOrientation) jacobian(2, j) = revolute ? 1.0 : 0.0;
+  }
+}
+
+Eigen::MatrixXd endEffectorJacobian(const ArmModel& model, const Eigen::VectorXd& q,
+                                    TaskSpace space) {
+  Eigen::MatrixXd jacobian;
+  endEffectorJacobian(model, q, space, jacobian);
+  return jacobian;
+}
+
+Eigen::MatrixXd framePointJacobian(const ArmModel& model, const Eigen::VectorXd& q, int k) {
+  checkPosture(model, q);
+  if (k < 0 || k > model.dof())
+    throw std::invalid_argument("frame point index " + std::to_string(k) + " is outside 0.." +
+                                std::to_string(model.dof()));
+  if (k == model.dof()) return endEffectorJacobian(model, q, TaskSpace::Position);
+  // x_{k+1} is the start of link k: joints 0..k-1 move it, later joints do not.
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(2, model.dof());
+  if (k == 0) return jacobian;
+  const double s = linkLength(model, q, k - 1);
+  linkPointJacobian(model, q, k - 1, s, jacobian);
+  if (model.joints[k - 1].type == JointType::Prismatic) {
+    const double angle = linkAngle(model, q, k - 1);
+    jacobian(0, k - 1) = std::cos(angle);
+    jacobian(1, k - 1) = std::sin(angle);
+  }
+  return jacobian;
+}
+
+void linkPointJacobian(const ArmModel& model, const Eigen::VectorXd& q, int link, double s,
+                       Eigen::MatrixXd& jacobian) {
+  checkPosture(model, q);
+  checkLink(model, link);
+  if (!std::isfinite(s)) throw std::invalid_argument("point distance is not finite");
+  const int n = model.dof();
+  jacobian.setZero(2, n);
+  double pointX = 0.0;
+  double pointY = 0.0;
+  walkChain(model, q, [&](int i, double px, double py, double, double c, double sn) {
+    if (i > link) return;
+    if (model.joints[i].type == JointType::Revolute) {
+      jacobian(0, i) = px;
+      jacobian(1, i) = py;
+    } else if (i < link) {
+      jacobian(0, i) = c;
+      jacobian(1, i) = sn;
+    }
+    if (i == link) {
+      pointX = px + s * c;
+      pointY = py + s * sn;
+    }
+  });
+  for (int j = 0; j <= link; ++j) {
+    if (model.joints[j].type != JointType::Revolute) continue;
+    const double px = jacobian(0, j);
+    const double py = jacobian(1, j);
+    jacobian(0, j) = -(pointY - py);
+    jacobian(1, j) = pointX - px;
+  }
+}
+
+Eigen::MatrixXd linkPointJacobian(const ArmModel& model, const Eigen::VectorXd& q, int link,
+                                  double s) {
+  Eigen::MatrixXd jacobian;
+  linkPointJacobian(model, q, link, s, jacobian);
+  return jacobian;
+}
+
+}  // namespace redlab

@@ -1,0 +1,158 @@
+#include "redlab/velocity_resolver.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace redlab {
+
+const std::vector<MethodInfo>& methodCatalogue() {
+  static const std::vector<MethodInfo> catalogue = {
+      {Method::PseudoInverse, "pinv", "Pseudo-inverse (SVD)", "Eq. 2.15-2.17"},
+      {Method::RowRank, "rowrank", "Full-row-rank pseudo-inverse", "Eq. 2.18"},
+      {Method::NullSpace, "nullspace", "Null-space projection", "Eq. 2.19-2.21, 2.94-2.97"},
+      {Method::Augmented, "augmented", "Augmented Jacobian", "Eq. 2.33-2.36"},
+      {Method::DampedLeastSquares, "dls", "Damped least squares", "Eq. 2.43-2.48"},
+      {Method::ConfigurationControl, "config", "Configuration control", "Eq. 2.55-2.59"},
+  };
+  return catalogue;
+}
+
+const MethodInfo& methodInfo(Method method) {
+  for (const MethodInfo& info : methodCatalogue())
+    if (info.method == method) return info;
+  throw std::invalid_argument("unknown method");
+}
+
+std::optional<Method> methodFromKey(const std::string& key) {
+  for (const MethodInfo& info : methodCatalogue())
+    if (key == info.key) return info.method;
+  return std::nullopt;
+}
+
+VelocityResolver::VelocityResolver(ResolverSettings settings) { setSettings(settings); }
+
+void VelocityResolver::setSettings(const ResolverSettings& settings) {
+  DampedLeastSquaresOptions dls;
+  dls.lambda = settings.lambda;
+  dls.computeSingularValues = settings.computeSingularValues;
+  dls.keepMatrices = settings.keepMatrices;
+  NullSpaceProjectionOptions nullSpace;
+  nullSpace.lambda = settings.nullSpaceLambda;
+  nullSpace.rankTolerance = settings.rankTolerance;
+  nullSpace.keepMatrices = settings.keepMatrices;
+  ConfigurationControlOptions config;
+  config.mainWeights = settings.mainWeights;
+  config.dampingWeights = settings.dampingWeights;
+  config.computeSingularValues = settings.computeSingularValues;
+  config.keepMatrices = settings.keepMatrices;
+  PseudoInverseOptions pinv;
+  pinv.rankTolerance = settings.rankTolerance;
+  pinv.keepMatrices = settings.keepMatrices;
+  RowRankOptions rowRank;
+  rowRank.computeSingularValues = settings.computeSingularValues;
+  rowRank.keepMatrices = settings.keepMatrices;
+  AugmentedJacobianOptions augmented;
+  augmented.computeSingularValues = settings.computeSingularValues;
+  augmented.keepMatrices = settings.keepMatrices;
+
+  // Validate everything before changing anything, so a bad value leaves the old settings.
+  dls_.setOptions(dls);
+  nullSpace_.setOptions(nullSpace);
+  config_.setOptions(config);
+  pinv_.setOptions(pinv);
+  rowRank_.setOptions(rowRank);
+  augmented_.setOptions(augmented);
+  settings_ = settings;
+}
+
+namespace {
+
+void copyCommon(const VelocitySolution& from, Resolution& to) {
+  static_cast<VelocitySolution&>(to) = from;
+}
+
+}  // namespace
+
+void VelocityResolver::resolve(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                               const TaskBlock& extra, const Eigen::VectorXd& secondary,
+                               Resolution& out) {
+  out.method = settings_.method;
+  out.determinant = 0.0;
+  out.activeTaskRows = 0;
+  out.particularRate.resize(0);
+  out.homogeneousRate.resize(0);
+  switch (settings_.method) {
+    case Method::PseudoInverse:
+      pinv_.solve(jacobian, taskRate, pinvResult_);
+      copyCommon(pinvResult_, out);
+      if (settings_.keepMatrices) {
+        out.inverse = pinvResult_.pseudoInverse;
+        out.u = pinvResult_.u;
+        out.v = pinvResult_.v;
+      }
+      break;
+    case Method::RowRank:
+      rowRank_.solve(jacobian, taskRate, rowRankResult_);
+      copyCommon(rowRankResult_, out);
+      if (settings_.keepMatrices) out.inverse = rowRankResult_.pseudoInverse;
+      break;
+    case Method::NullSpace: {
+      const Eigen::VectorXd* v = &secondary;
+      if (secondary.size() == 0) {
+        zeroSecondary_.setZero(jacobian.cols());
+        v = &zeroSecondary_;
+      }
+      nullSpace_.solve(jacobian, taskRate, *v, nullSpaceResult_);
+      copyCommon(nullSpaceResult_, out);
+      out.particularRate = nullSpaceResult_.particularRate;
+      out.homogeneousRate = nullSpaceResult_.homogeneousRate;
+      if (settings_.keepMatrices) {
+        out.inverse = nullSpaceResult_.pseudoInverse;
+        out.projector = nullSpaceResult_.projector;
+      }
+      break;
+    }
+    case Method::Augmented:
+      augmented_.solve(jacobian, taskRate, extra, augmentedResult_);
+      copyCommon(augmentedResult_, out);
+      out.determinant = augmentedResult_.determinant;
+      if (settings_.keepMatrices) {
+        out.inverse = augmentedResult_.inverse;
+        out.augmented = augmentedResult_.augmentedJacobian;
+      }
+      break;
+    case Method::DampedLeastSquares:
+      dls_.solve(jacobian, taskRate, dlsResult_);
+      copyCommon(dlsResult_, out);
+      if (settings_.keepMatrices) out.inverse = dlsResult_.dampedInverse;
+      break;
+    case Method::ConfigurationControl:
+      config_.solve(jacobian, taskRate, extra, configResult_);
+      copyCommon(configResult_, out);
+      out.activeTaskRows = configResult_.activeTaskRows;
+      if (settings_.keepMatrices) {
+        out.normalMatrix = configResult_.normalMatrix;
+        out.inverse = configResult_.normalInverse;
+      }
+      break;
+  }
+  // Every method is judged on the additional task too, so methods can be compared.
+  if (extra.rows() > 0) {
+    checkTaskBlock(extra, static_cast<int>(jacobian.cols()));
+    out.extraError.resize(extra.rows());
+    out.extraError.noalias() = extra.jacobian * out.jointRates;
+    out.extraError -= extra.desiredRate;
+  } else {
+    out.extraError.resize(0);
+  }
+}
+
+Resolution VelocityResolver::resolve(const Eigen::MatrixXd& jacobian,
+                                     const Eigen::VectorXd& taskRate, const TaskBlock& extra,
+                                     const Eigen::VectorXd& secondary) {
+  Resolution out;
+  resolve(jacobian, taskRate, extra, secondary, out);
+  return out;
+}
+
+}  // namespace redlab
