@@ -5,6 +5,8 @@ add_library(redlab_core STATIC
   src/jacobian_analysis.cpp
   src/costs.cpp
   src/velocity_resolver.cpp
+  src/redundancy_problem.cpp
+  src/trajectory.cpp
   src/solvers/solver_support.cpp
   src/solvers/pseudo_inverse.cpp
   src/solvers/row_rank_pseudo_inverse.cpp
@@ -14,6 +16,8 @@ add_library(redlab_core STATIC
   src/solvers/configuration_control.cpp
   src/tasks/task_block.cpp
   src/tasks/additional_task.cpp
+  src/tasks/joint_limit_task.cpp
+  src/tasks/obstacle_task.cpp
 )
 add_library(redlab::core ALIAS redlab_core)
 target_include_directories(redlab_core

@@ -7,6 +7,7 @@ target_link_libraries(redlab_test_support INTERFACE redlab::core GTest::gtest)
 
 add_executable(core_tests
   core/book_examples_test.cpp
+  core/position_examples_test.cpp
   core/kinematics_test.cpp
   core/jacobian_analysis_test.cpp
   core/solver_properties_test.cpp

@@ -12,10 +12,18 @@ namespace redlab {
 /// The two joint kinds of a planar chain.
 enum class JointType { Revolute, Prismatic };
 
-/// Closed range [lower, upper] of a joint variable (rad for revolute, m for prismatic).
+/// Closed range [lower, upper] of a joint variable (rad for revolute, m for prismatic) and the
+/// width of the activation buffer inside each limit (tau_i of Eq. 2.74). A one-sided limit uses
+/// -infinity or +infinity for the missing side (Example 2.7 gives only q2max).
 struct JointLimits {
   double lower{0.0};
   double upper{0.0};
+  double buffer{0.0};
+
+  /// Centre q_c and width Delta q of the range (Eq. 2.85); meaningful for two-sided limits.
+  double centre() const { return 0.5 * (lower + upper); }
+  double range() const { return upper - lower; }
+  bool twoSided() const;
 };
 
 /// One joint of the chain and the link that follows it.
@@ -41,12 +49,14 @@ struct ArmModel {
   double totalLength() const;
 };
 
-/// Checks lengths (finite, non-negative) and limits (finite, lower <= upper).
+/// Checks lengths (finite, non-negative) and limits (not NaN, lower <= upper, lower below
+/// +infinity, upper above -infinity, finite buffer >= 0).
 /// Returns an empty string when the model is valid, else a sentence naming the joint and the fault.
 std::string validateArmModel(const ArmModel& model);
 
 /// The Prismatic-Revolute-Revolute arm of Example 2.1: P with l1 = 0, then R 0.5 m, R 0.5 m.
-/// Its tip is x1 = q1 + l2 cos q2 + l3 cos(q2 + q3), x2 = l2 sin q2 + l3 sin(q2 + q3) (Eq. 2.8-2.9).
+/// Its tip is x1 = q1 + l2 cos q2 + l3 cos(q2 + q3), x2 = l2 sin q2 + l3 sin(q2 + q3)
+/// (Eq. 2.8-2.9).
 ArmModel prrArm(double l2 = 0.5, double l3 = 0.5);
 
 /// The Revolute-Revolute-Prismatic arm of Problem 2.1 (l1 = 1.0, l2 = 0.5, l3 = 0.5 by default).

@@ -28,6 +28,8 @@ struct TaskBlock {
 /// Stacks the blocks' rows in order into one block (J_c, z-dot^d and W_c of Eq. 2.36 / 2.59).
 /// Every block must have `cols` columns; throws std::invalid_argument otherwise.
 TaskBlock stackTaskBlocks(const std::vector<TaskBlock>& blocks, int cols);
+/// As above, into `stacked`, reusing its storage when the total size is unchanged.
+void stackTaskBlocks(const std::vector<TaskBlock>& blocks, int cols, TaskBlock& stacked);
 
 /// Throws std::invalid_argument unless the block's parts have consistent sizes, `cols`
 /// columns, finite entries and non-negative weights.

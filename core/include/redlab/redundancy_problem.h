@@ -1,0 +1,49 @@
+#pragma once
+/// \file
+/// Everything step 4 of the position-level algorithm needs to turn a planned end-effector
+/// velocity into joint rates: the arm, the method, its additional tasks and a null-space cost.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "redlab/arm_model.h"
+#include "redlab/costs.h"
+#include "redlab/kinematics.h"
+#include "redlab/tasks/additional_task.h"
+#include "redlab/velocity_resolver.h"
+
+namespace redlab {
+
+/// A redundancy-resolution problem: model plus method. It holds no per-step state.
+struct RedundancyProblem {
+  ArmModel model{};
+  TaskSpace space{TaskSpace::Position};
+  ResolverSettings settings{};
+  /// Additional tasks, stacked in this order (augmented Jacobian, configuration control).
+  std::vector<std::shared_ptr<const AdditionalTask>> tasks{};
+  /// Cost Phi of the null-space method: v = -costGain * grad Phi (Eq. 2.21). Optional.
+  std::shared_ptr<const CostFunction> cost{};
+  double costGain{1.0};
+};
+
+/// Per-step workspace and answer of resolveRates(). Reusing one keeps steps allocation-light.
+struct RateStep {
+  Eigen::MatrixXd jacobian{};
+  TaskBlock extra{};
+  std::vector<TaskBlock> blocks{};
+  Eigen::VectorXd secondary{};
+  Resolution resolution{};
+};
+
+/// Evaluates J_e(q), the additional tasks and the cost gradient at q and resolves
+/// J_e q-dot = x-dot with the problem's method. The answer is step.resolution.
+void resolveRates(const RedundancyProblem& problem, VelocityResolver& resolver,
+                  const Eigen::VectorXd& q, const Eigen::VectorXd& taskRate, RateStep& step);
+
+/// Names of the additional tasks with at least one active row in step.blocks.
+std::vector<std::string> activeTaskNames(const RateStep& step);
+
+}  // namespace redlab

@@ -1,0 +1,36 @@
+#pragma once
+/// \file
+/// Joint limit avoidance by inequality constraints (Sec. 2.4.1.1, Eq. 2.74-2.77).
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "redlab/arm_model.h"
+#include "redlab/tasks/additional_task.h"
+
+namespace redlab {
+
+/// The weight W_c,ii of Eq. 2.74 for one joint: W0 beyond a limit, a cosine blend from 0 to W0
+/// across the buffer of width tau inside each limit, 0 in the free middle of the range.
+/// `lower` may be -infinity and `upper` +infinity for a one-sided limit (Example 2.7 gives only
+/// q2max). tau must be > 0; with tau = 0 the weight jumps from 0 to W0 at the limit.
+double jointLimitWeight(double q, const JointLimits& limits, double w0);
+
+/// z = q, J_c = I, z-dot^d = 0 (Eq. 2.75-2.77) with the weights of Eq. 2.74 taken from each
+/// joint's limits and buffer in the model. Joints without limits get weight 0 (inactive), so
+/// the task is part-time and meant for configuration control.
+class JointLimitTask final : public AdditionalTask {
+ public:
+  /// `w0` is the weight coefficient W_0 (> 0), e.g. 50 in Example 2.7.
+  explicit JointLimitTask(double w0);
+  std::string name() const override { return "joint limits"; }
+  int rowCount(const ArmModel& model) const override { return model.dof(); }
+  void evaluate(const ArmModel& model, const Eigen::VectorXd& q, TaskBlock& block) const override;
+  double w0() const { return w0_; }
+
+ private:
+  double w0_;
+};
+
+}  // namespace redlab

@@ -1,0 +1,45 @@
+#include "redlab/tasks/joint_limit_task.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace redlab {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+double jointLimitWeight(double q, const JointLimits& limits, double w0) {
+  const double tau = limits.buffer;
+  if (q < limits.lower || q > limits.upper)
+    return w0;
+  // Inside the range: distance to the nearer limit decides, so overlapping buffers (a range
+  // narrower than 2 tau) still give a continuous weight.
+  const double gap = std::min(q - limits.lower, limits.upper - q);
+  if (!(gap <= tau))
+    return 0.0;
+  if (tau == 0.0)
+    return w0;
+  return 0.5 * w0 * (1.0 + std::cos(kPi * gap / tau));
+}
+
+JointLimitTask::JointLimitTask(double w0) : w0_(w0) {
+  if (!std::isfinite(w0) || w0 <= 0.0)
+    throw std::invalid_argument("W_0 must be a number > 0");
+}
+
+void JointLimitTask::evaluate(const ArmModel& model, const Eigen::VectorXd& q,
+                              TaskBlock& block) const {
+  const int n = model.dof();
+  if (block.rows() != n || block.jacobian.cols() != n)
+    block.resize(n, n);
+  block.name = name();
+  block.jacobian.setIdentity();
+  block.desiredRate.setZero();
+  for (int i = 0; i < n; ++i) {
+    const auto& limits = model.joints[i].limits;
+    block.weights[i] = limits ? jointLimitWeight(q[i], *limits, w0_) : 0.0;
+  }
+}
+
+}  // namespace redlab
