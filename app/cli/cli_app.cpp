@@ -1,1 +1,133 @@
+#include "cli/cli_app.h"
 
+#include <exception>
+#include <optional>
+#include <stdexcept>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/exit_codes.h"
+#include "cli/input_error.h"
+#include "cli/methods_command.h"
+#include "cli/rates_command.h"
+#include "cli/rates_options.h"
+#include "redlab/velocity_resolver.h"
+
+namespace redlab::cli {
+namespace {
+
+constexpr const char* kProgram = "redundancy-cli";
+
+// Lists stay text for buildRatesRequest(); recording presence separately lets it tell an
+// absent flag from an empty value.
+void addTextOption(CLI::App& command, const std::string& name, const std::string& typeName,
+                   std::optional<std::string>& target, const std::string& description) {
+  command
+      .add_option_function<std::string>(
+          name, [&target](const std::string& value) { target = value; }, description)
+      ->type_name(typeName);
+}
+
+std::string methodKeys() {
+  std::string keys;
+  for (const MethodInfo& info : methodCatalogue())
+    keys += (keys.empty() ? "" : "|") + std::string(info.key);
+  return keys;
+}
+
+CLI::App* addRatesCommand(CLI::App& app, RatesOptions& options) {
+  CLI::App* rates = app.add_subcommand(
+      "rates", "Joint rates q-dot that produce the end-effector rate x-dot (Sec. 2.2)");
+  rates->add_option("--arm", options.arm, "Preset arm: PRR (Example 2.1) or RRP")
+      ->capture_default_str();
+  rates->add_option("--task", options.task, "Task space: position (m = 2) or pose (m = 3)")
+      ->capture_default_str();
+  rates->add_option("--method", options.method, "Method: " + methodKeys())->capture_default_str();
+  addTextOption(*rates, "--q", "LIST", options.q,
+                "Joint positions, one per joint (m or rad), e.g. 0.25,pi/12,pi/3 [required]");
+  addTextOption(*rates, "--xdot", "LIST", options.xdot,
+                "Desired task rate x-dot, e.g. 0.5,0 [required]");
+  addTextOption(*rates, "--lambda", "NUMBER", options.lambda,
+                "Damping factor >= 0 (dls: default 0.1; nullspace: default 0, >0 selects "
+                "Eq. 2.96)");
+  addTextOption(*rates, "--we", "LIST", options.we,
+                "config: diag(W_e), m entries > 0 (default ones)");
+  addTextOption(*rates, "--wc", "LIST", options.wc,
+                "config: diag(W_c), one per additional-task row, >= 0 (default ones)");
+  addTextOption(*rates, "--wv", "LIST", options.wv,
+                "config: diag(W_v), n entries >= 0 (default 0.1)");
+  addTextOption(*rates, "--extra", "TASK", options.extra,
+                "Additional task: orientation (Example 2.3) or joints (z = q)");
+  addTextOption(*rates, "--zdot", "LIST", options.zdot,
+                "Desired rate of the additional task (default zeros), e.g. pi/12");
+  addTextOption(*rates, "--v", "LIST", options.v,
+                "nullspace: secondary vector v, n entries (default zeros)");
+  rates->add_flag("--verbose", options.verbose, "Also print the method's matrices (4 decimals)");
+  rates->add_flag("--json", options.json, "Print one JSON object instead of text");
+  rates->footer(
+      "Numbers may be written as 0.25, -1e-3, pi, pi/12, -pi/2 or 2*pi/3.\n"
+      "Exit codes: 0 ok, 2 bad input, 3 the method failed at this posture.");
+  return rates;
+}
+
+// A one-line message: CLI11 texts are single lines, but nothing may break the promise.
+std::string singleLine(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r')
+      c = ' ';
+  return text;
+}
+
+int reportBadInput(std::ostream& err, const std::string& problem) {
+  err << kProgram << ": " << singleLine(problem) << '\n';
+  return kExitBadInput;
+}
+
+}  // namespace
+
+int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  try {
+    CLI::App app{"Redundancy Lab: velocity-level redundancy resolution of planar arms", kProgram};
+    app.footer("Run '" + std::string(kProgram) +
+               " rates --help' for the options of rates.\n"
+               "Exit codes: 0 ok, 2 bad input, 3 the method failed at this posture.");
+    RatesOptions ratesOptions;
+    CLI::App* rates = addRatesCommand(app, ratesOptions);
+    bool methodsJson = false;
+    CLI::App* methods =
+        app.add_subcommand("methods", "List the method keys, titles and equation numbers");
+    methods->add_flag("--json", methodsJson, "Print a JSON array");
+    app.require_subcommand(0, 1);
+
+    try {
+      // CLI11 consumes its argument vector from the back.
+      app.parse(std::vector<std::string>(args.rbegin(), args.rend()));
+    } catch (const CLI::CallForHelp& help) {
+      return app.exit(help, out, err);
+    } catch (const CLI::CallForAllHelp& help) {
+      return app.exit(help, out, err);
+    } catch (const CLI::ParseError& error) {
+      return reportBadInput(err, std::string(error.what()) + " (see --help)");
+    }
+
+    if (rates->parsed())
+      return runRatesCommand(ratesOptions, out, err);
+    if (methods->parsed())
+      return runMethodsCommand(methodsJson, out);
+    return reportBadInput(err, "a command is required: rates or methods (see --help)");
+  } catch (const InputError& error) {
+    return reportBadInput(err, error.what());
+  } catch (const std::invalid_argument& error) {
+    // The core rejects sizes and values the checks above should have caught; it is still the
+    // input that is wrong, so it is reported as such.
+    return reportBadInput(err, error.what());
+  } catch (const std::exception& error) {
+    err << kProgram << ": internal error: " << singleLine(error.what()) << '\n';
+    return kExitInternalError;
+  } catch (...) {
+    err << kProgram << ": internal error\n";
+    return kExitInternalError;
+  }
+}
+
+}  // namespace redlab::cli

@@ -1,1 +1,24 @@
-# Filled in by the CLI work.
+# Tests of redundancy-cli: the commands through runCli(), and a few runs of the real binary.
+add_executable(cli_tests
+  cli_commands_test.cpp
+  number_parsing_test.cpp
+  rates_bad_input_test.cpp
+  rates_book_examples_test.cpp
+)
+target_link_libraries(cli_tests PRIVATE redlab_cli redlab_test_support nlohmann_json::nlohmann_json
+  GTest::gtest_main)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+
+function(add_cli_binary_test name expected_exit expected_output arguments)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} "-DCLI=$<TARGET_FILE:redundancy-cli>" "-DARGS=${arguments}"
+            "-DEXPECTED_EXIT=${expected_exit}" "-DEXPECTED_OUTPUT=${expected_output}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
+endfunction()
+
+add_cli_binary_test(cli_binary.example_2_2_pinv 0 "q1-dot =  0\\.4466 m/s"
+  "rates --arm PRR --q 0.25,0.2618,1.0472 --xdot 0.5,0 --method pinv")
+add_cli_binary_test(cli_binary.bad_input_exits_2 2 "--q: expected 3 values"
+  "rates --arm PRR --q 0.25,0.2 --xdot 0.5,0")
+add_cli_binary_test(cli_binary.rowrank_at_singular_posture_exits_3 3 "rowrank failed at this posture"
+  "rates --q 0.25,pi/2,0 --xdot 0.5,0 --method rowrank")

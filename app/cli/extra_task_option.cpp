@@ -1,0 +1,69 @@
+#include "cli/extra_task_option.h"
+
+#include <memory>
+
+#include "cli/input_error.h"
+#include "cli/list_parsing.h"
+#include "redlab/tasks/additional_task.h"
+
+namespace redlab::cli {
+namespace {
+
+constexpr const char* kOrientation = "orientation";
+constexpr const char* kJoints = "joints";
+
+int extraTaskRows(const std::string& name, const ArmModel& arm) {
+  return name == kOrientation ? 1 : arm.dof();
+}
+
+std::string perRow(const std::string& name, const ArmModel& arm) {
+  return name == kOrientation ? "one for the orientation task"
+                              : "one per joint of the " + arm.name + " arm";
+}
+
+// An absent list means `fallback` for every row.
+Eigen::VectorXd rowValues(const std::optional<std::string>& text, const std::string& flag,
+                          const std::string& name, const ArmModel& arm, double fallback) {
+  const int rows = extraTaskRows(name, arm);
+  if (!text)
+    return Eigen::VectorXd::Constant(rows, fallback);
+  const Eigen::VectorXd values = parseNumberList(flag, *text);
+  requireCount(flag, values, rows, perRow(name, arm));
+  return values;
+}
+
+}  // namespace
+
+std::vector<std::string> extraTaskNames() {
+  return {kOrientation, kJoints};
+}
+
+TaskBlock buildExtraTask(const RatesOptions& options, const ArmModel& arm,
+                         const Eigen::VectorXd& q) {
+  if (!options.extra) {
+    const char* hint = "; add --extra orientation or --extra joints";
+    if (options.zdot)
+      throw InputError("--zdot", std::string("there is no additional task") + hint);
+    if (options.wc)
+      throw InputError("--wc", std::string("there is no additional task") + hint);
+    return TaskBlock{};
+  }
+  const std::string& name = *options.extra;
+  if (name != kOrientation && name != kJoints)
+    throw InputError("--extra", "unknown additional task '" + name + "' (choose " + kOrientation +
+                                    " or " + kJoints + ")");
+  const Eigen::VectorXd desiredRate = rowValues(options.zdot, "--zdot", name, arm, 0.0);
+  const Eigen::VectorXd weights = rowValues(options.wc, "--wc", name, arm, 1.0);
+  requireNonNegative("--wc", weights);
+
+  std::unique_ptr<AdditionalTask> task;
+  if (name == kOrientation)
+    task = std::make_unique<OrientationTask>(desiredRate[0], weights[0]);
+  else
+    task = std::make_unique<JointPositionTask>(desiredRate, weights);
+  TaskBlock block;
+  task->evaluate(arm, q, block);
+  return block;
+}
+
+}  // namespace redlab::cli

@@ -1,0 +1,180 @@
+#include "cli/rates_request.h"
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cli/extra_task_option.h"
+#include "cli/input_error.h"
+#include "cli/list_parsing.h"
+
+namespace redlab::cli {
+namespace {
+
+ArmModel armFromOption(const std::string& name) {
+  if (std::optional<ArmModel> arm = presetArm(name))
+    return *arm;
+  std::string known;
+  for (const std::string& preset : presetArmNames())
+    known += (known.empty() ? "" : " or ") + preset;
+  throw InputError("--arm", "unknown arm '" + name + "' (choose " + known + ")");
+}
+
+TaskSpace taskSpaceFromOption(const std::string& name) {
+  if (name == "position")
+    return TaskSpace::Position;
+  if (name == "pose")
+    return TaskSpace::PositionOrientation;
+  throw InputError("--task", "unknown task space '" + name + "' (choose position or pose)");
+}
+
+Method methodFromOption(const std::string& key) {
+  if (std::optional<Method> method = methodFromKey(key))
+    return *method;
+  std::string known;
+  for (const MethodInfo& info : methodCatalogue())
+    known += (known.empty() ? "" : ", ") + std::string(info.key);
+  throw InputError("--method", "unknown method '" + key + "' (choose " + known + ")");
+}
+
+// A parameter only some methods read is an error for the others: silently ignoring it would
+// let a student believe it changed the answer.
+void rejectUnusedFlag(const std::optional<std::string>& value, const std::string& flag,
+                      Method method, const std::vector<Method>& users, const std::string& what) {
+  if (!value)
+    return;
+  for (Method user : users)
+    if (user == method)
+      return;
+  std::string userKeys;
+  for (std::size_t i = 0; i < users.size(); ++i)
+    userKeys += (i == 0 ? "" : " and ") + std::string(methodInfo(users[i]).key);
+  throw InputError(flag, std::string("--method ") + methodInfo(method).key + " does not use " +
+                             what + " (only " + userKeys + (users.size() == 1 ? " does)" : " do)"));
+}
+
+void rejectUnusedFlags(const RatesOptions& options, Method method) {
+  rejectUnusedFlag(options.lambda, "--lambda", method,
+                   {Method::DampedLeastSquares, Method::NullSpace}, "a damping factor");
+  rejectUnusedFlag(options.we, "--we", method, {Method::ConfigurationControl}, "W_e");
+  rejectUnusedFlag(options.wv, "--wv", method, {Method::ConfigurationControl}, "W_v");
+  rejectUnusedFlag(options.wc, "--wc", method, {Method::ConfigurationControl}, "W_c");
+  rejectUnusedFlag(options.v, "--v", method, {Method::NullSpace}, "a secondary vector v");
+}
+
+const std::string& requiredOption(const std::optional<std::string>& value, const std::string& flag,
+                                  const std::string& example) {
+  if (!value)
+    throw InputError(flag, "missing; it is required (e.g. " + flag + " " + example + ")");
+  return *value;
+}
+
+std::string perJoint(const ArmModel& arm) {
+  return "one per joint of the " + arm.name + " arm";
+}
+
+std::string perTaskCoordinate(TaskSpace space) {
+  return space == TaskSpace::Position ? "one per task coordinate x1, x2"
+                                      : "one per task coordinate x1, x2, phi";
+}
+
+Eigen::VectorXd jointList(const std::string& flag, const std::string& text, const ArmModel& arm) {
+  const Eigen::VectorXd values = parseNumberList(flag, text);
+  requireCount(flag, values, arm.dof(), perJoint(arm));
+  return values;
+}
+
+Eigen::VectorXd taskList(const std::string& flag, const std::string& text, TaskSpace space) {
+  const Eigen::VectorXd values = parseNumberList(flag, text);
+  requireCount(flag, values, taskDimension(space), perTaskCoordinate(space));
+  return values;
+}
+
+void applyLambda(const RatesOptions& options, ResolverSettings& settings) {
+  if (!options.lambda)
+    return;
+  const double lambda = parseNumber("--lambda", *options.lambda);
+  if (lambda < 0.0)
+    throw InputError("--lambda", "must be >= 0, got " + *options.lambda);
+  if (settings.method == Method::NullSpace)
+    settings.nullSpaceLambda = lambda;
+  else
+    settings.lambda = lambda;
+}
+
+// The augmented Jacobian J_a = [J_e; J_c] must be square (Eq. 2.36).
+void requireSquareAugmentedJacobian(const RatesRequest& request, const RatesOptions& options) {
+  const int redundancy = degreeOfRedundancy(request.arm, request.taskSpace);
+  if (request.extra.rows() == redundancy)
+    return;
+  const std::string needed =
+      "--method augmented needs an additional task with exactly r = n - m = " +
+      std::to_string(redundancy) + (redundancy == 1 ? " row" : " rows");
+  if (!options.extra)
+    throw InputError("--extra", needed + " (e.g. --extra orientation)");
+  throw InputError("--extra", needed + "; the " + *options.extra + " task has " +
+                                  std::to_string(request.extra.rows()) + " rows");
+}
+
+void applyConfigurationWeights(const RatesOptions& options, RatesRequest& request) {
+  const int m = taskDimension(request.taskSpace);
+  const int n = request.arm.dof();
+  ResolverSettings& settings = request.settings;
+  settings.mainWeights = Eigen::VectorXd::Ones(m);
+  if (options.we) {
+    settings.mainWeights = taskList("--we", *options.we, request.taskSpace);
+    requirePositive("--we", settings.mainWeights);
+  }
+  settings.dampingWeights = Eigen::VectorXd::Constant(n, kDefaultDampingWeight);
+  if (options.wv) {
+    settings.dampingWeights = jointList("--wv", *options.wv, request.arm);
+    requireNonNegative("--wv", settings.dampingWeights);
+  }
+}
+
+// CLI11 hands an option the next argument even when that is another flag ("--lambda --json"),
+// so that negative numbers get through; a value that is a flag means the value was forgotten.
+void rejectFlagsAsValues(const RatesOptions& options) {
+  const std::pair<const char*, const std::optional<std::string>*> valued[] = {
+      {"--q", &options.q},         {"--xdot", &options.xdot}, {"--lambda", &options.lambda},
+      {"--we", &options.we},       {"--wc", &options.wc},     {"--wv", &options.wv},
+      {"--extra", &options.extra}, {"--zdot", &options.zdot}, {"--v", &options.v}};
+  for (const auto& [flag, value] : valued)
+    if (*value && value->value().rfind("--", 0) == 0)
+      throw InputError(flag,
+                       "missing value (the next argument is the flag " + value->value() + ")");
+}
+
+}  // namespace
+
+RatesRequest buildRatesRequest(const RatesOptions& options) {
+  rejectFlagsAsValues(options);
+  RatesRequest request;
+  request.arm = armFromOption(options.arm);
+  request.taskSpace = taskSpaceFromOption(options.task);
+  request.settings.method = methodFromOption(options.method);
+  rejectUnusedFlags(options, request.settings.method);
+
+  const std::string example = request.taskSpace == TaskSpace::Position ? "0.5,0" : "0.5,0,0";
+  request.q = jointList("--q", requiredOption(options.q, "--q", "0.25,pi/12,pi/3"), request.arm);
+  request.taskRate =
+      taskList("--xdot", requiredOption(options.xdot, "--xdot", example), request.taskSpace);
+  applyLambda(options, request.settings);
+  request.extra = buildExtraTask(options, request.arm, request.q);
+  if (request.settings.method == Method::Augmented)
+    requireSquareAugmentedJacobian(request, options);
+  if (request.settings.method == Method::ConfigurationControl)
+    applyConfigurationWeights(options, request);
+  if (options.v)
+    request.secondary = jointList("--v", *options.v, request.arm);
+
+  // Singular values explain most failures, so every report shows them.
+  request.settings.computeSingularValues = true;
+  request.settings.keepMatrices = options.verbose;
+  request.verbose = options.verbose;
+  request.json = options.json;
+  return request;
+}
+
+}  // namespace redlab::cli

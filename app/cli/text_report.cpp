@@ -1,0 +1,96 @@
+#include "cli/text_report.h"
+
+#include <string>
+#include <vector>
+
+#include "cli/matrix_format.h"
+#include "cli/method_matrices.h"
+#include "cli/rate_units.h"
+
+namespace redlab::cli {
+namespace {
+
+std::string diagonalText(const Eigen::VectorXd& entries) {
+  std::string text = "diag(";
+  for (Eigen::Index i = 0; i < entries.size(); ++i)
+    text += (i == 0 ? "" : ", ") + formatNumber(entries[i]);
+  return text + ")";
+}
+
+void writeProblem(const RatesRequest& request, std::ostream& out) {
+  const int m = taskDimension(request.taskSpace);
+  const int n = request.arm.dof();
+  const MethodInfo& info = methodInfo(request.settings.method);
+  out << "Arm " << request.arm.name << ", task "
+      << (request.taskSpace == TaskSpace::Position ? "position" : "pose") << " (m = " << m
+      << ", n = " << n << ", r = " << n - m << ")\n";
+  out << "Method " << info.key << ": " << info.title << ", " << info.equations << '\n';
+  const ResolverSettings& settings = request.settings;
+  if (settings.method == Method::DampedLeastSquares)
+    out << "lambda = " << formatNumber(settings.lambda) << '\n';
+  if (settings.method == Method::NullSpace)
+    out << "lambda = " << formatNumber(settings.nullSpaceLambda)
+        << (settings.nullSpaceLambda > 0.0 ? " (damped inverse, Eq. 2.96)" : " (exact J_e^+)")
+        << '\n';
+  if (settings.method == Method::ConfigurationControl) {
+    out << "W_e = " << diagonalText(settings.mainWeights);
+    if (request.extra.rows() > 0)
+      out << ", W_c = " << diagonalText(request.extra.weights);
+    out << ", W_v = " << diagonalText(settings.dampingWeights) << '\n';
+  }
+  if (request.extra.rows() > 0)
+    out << "Additional task: " << request.extra.name
+        << ", z-dot^d = " << formatList(request.extra.desiredRate) << '\n';
+}
+
+std::vector<std::string> extraTaskUnits(const RatesRequest& request) {
+  if (request.extra.name == "orientation")
+    return {"rad/s"};
+  return jointRateUnits(request.arm);
+}
+
+void writeRates(const RatesRequest& request, const Resolution& resolution, std::ostream& out) {
+  const std::vector<std::string> jointUnits = jointRateUnits(request.arm);
+  out << "q-dot:\n";
+  writeNumberedVector(out, "q", "-dot", resolution.jointRates, jointUnits);
+  out << "Task error e = J_e q-dot - x-dot:\n";
+  writeNumberedVector(out, "e", "", resolution.taskError, taskRateUnits(request.taskSpace));
+  if (resolution.extraError.size() > 0) {
+    out << "Additional task error e_c = J_c q-dot - z-dot (" << request.extra.name << "):\n";
+    writeNumberedVector(out, "ec", "", resolution.extraError, extraTaskUnits(request));
+  }
+  if (resolution.method == Method::NullSpace) {
+    out << "Particular rate q-dot_p = J_e^+ x-dot:\n";
+    writeNumberedVector(out, "qp", "-dot", resolution.particularRate, jointUnits);
+    out << "Homogeneous rate q-dot_N = (I - J_e^+ J_e) v:\n";
+    writeNumberedVector(out, "qN", "-dot", resolution.homogeneousRate, jointUnits);
+  }
+}
+
+void writeJacobianDiagnosis(const RatesOutcome& outcome, std::ostream& out) {
+  const Resolution& resolution = outcome.resolution;
+  if (resolution.method == Method::Augmented)
+    out << "det(J_a) = " << formatFixed(resolution.determinant) << '\n';
+  out << "J_e: rank " << resolution.rank << ", singular values "
+      << formatList(resolution.singularValues) << ", condition number "
+      << formatFixed(outcome.analysis.conditionNumber) << '\n';
+}
+
+}  // namespace
+
+void writeTextReport(const RatesRequest& request, const RatesOutcome& outcome, std::ostream& out,
+                     std::ostream& err) {
+  writeProblem(request, out);
+  if (request.verbose)
+    for (const NamedMatrix& named : methodMatrices(request, outcome))
+      writeMatrix(out, named.title, named.matrix);
+  const Resolution& resolution = outcome.resolution;
+  if (resolution.ok())
+    writeRates(request, resolution, out);
+  writeJacobianDiagnosis(outcome, out);
+  if (!resolution.ok())
+    err << "redundancy-cli: " << methodInfo(resolution.method).key << " failed at this posture ("
+        << toString(resolution.status) << "): " << resolution.message << '\n';
+}
+
+}  // namespace redlab::cli
