@@ -55,7 +55,11 @@ void VelocityResolver::setSettings(const ResolverSettings& settings) {
   augmented.computeSingularValues = settings.computeSingularValues;
   augmented.keepMatrices = settings.keepMatrices;
 
-  // Validate everything before changing anything, so a bad value leaves the old settings.
+  // Validate everything before changing anything, so a bad value leaves the old settings:
+  // the constructors throw exactly where setOptions() would.
+  DampedLeastSquaresSolver{dls};
+  NullSpaceProjectionSolver{nullSpace};
+  ConfigurationControlSolver{config};
   dls_.setOptions(dls);
   nullSpace_.setOptions(nullSpace);
   config_.setOptions(config);
@@ -79,8 +83,12 @@ void VelocityResolver::resolve(const Eigen::MatrixXd& jacobian, const Eigen::Vec
   out.method = settings_.method;
   out.determinant = 0.0;
   out.activeTaskRows = 0;
-  out.particularRate.resize(0);
-  out.homogeneousRate.resize(0);
+  // The split of q-dot is only the null-space method's; other methods clear it (a no-op once
+  // it is empty, so warmed-up solves do not allocate).
+  if (settings_.method != Method::NullSpace) {
+    out.particularRate.resize(0);
+    out.homogeneousRate.resize(0);
+  }
   switch (settings_.method) {
     case Method::PseudoInverse:
       pinv_.solve(jacobian, taskRate, pinvResult_);
