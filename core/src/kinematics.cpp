@@ -89,10 +89,10 @@ double endEffectorOrientation(const ArmModel& model, const Eigen::VectorXd& q) {
   return angle;
 }
 
-Eigen::VectorXd forwardKinematics(const ArmModel& model, const Eigen::VectorXd& q,
-                                  TaskSpace space) {
+void forwardKinematics(const ArmModel& model, const Eigen::VectorXd& q, TaskSpace space,
+                       Eigen::VectorXd& x) {
   checkPosture(model, q);
-  Eigen::VectorXd x(taskDimension(space));
+  x.resize(taskDimension(space));
   walkChain(model, q, [&](int i, double px, double py, double angle, double, double) {
     if (i == model.dof()) {
       x[0] = px;
@@ -100,6 +100,12 @@ Eigen::VectorXd forwardKinematics(const ArmModel& model, const Eigen::VectorXd& 
       if (space == TaskSpace::PositionOrientation) x[2] = angle;
     }
   });
+}
+
+Eigen::VectorXd forwardKinematics(const ArmModel& model, const Eigen::VectorXd& q,
+                                  TaskSpace space) {
+  Eigen::VectorXd x;
+  forwardKinematics(model, q, space, x);
   return x;
 }
 

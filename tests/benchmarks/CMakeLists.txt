@@ -1,1 +1,21 @@
-# Filled in by the benchmark work.
+# Google Benchmark timings of the kinematics and the velocity solvers (see the README's
+# performance section). Timings are only meaningful in an optimised build.
+find_package(benchmark REQUIRED)
+
+if(NOT CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+  message(WARNING "redlab_benchmarks is built with CMAKE_BUILD_TYPE='${CMAKE_BUILD_TYPE}'; "
+                  "its timings only mean something in Release")
+endif()
+
+add_executable(redlab_benchmarks
+  kinematics_benchmarks.cpp
+  solver_benchmarks.cpp
+  control_cycle_benchmarks.cpp
+)
+target_link_libraries(redlab_benchmarks PRIVATE redlab::core benchmark::benchmark
+                                                benchmark::benchmark_main)
+
+# Only proves the program runs; a timed test on a shared machine would be flaky.
+add_test(NAME redlab_benchmarks_smoke
+         COMMAND redlab_benchmarks --benchmark_min_time=0.001)
+set_tests_properties(redlab_benchmarks_smoke PROPERTIES LABELS benchmark TIMEOUT 120)

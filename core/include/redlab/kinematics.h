@@ -43,6 +43,9 @@ double endEffectorOrientation(const ArmModel& model, const Eigen::VectorXd& q);
 /// Forward kinematics x = f(q) (Eq. 2.1) of the end-effector in the chosen task space.
 Eigen::VectorXd forwardKinematics(const ArmModel& model, const Eigen::VectorXd& q,
                                   TaskSpace space = TaskSpace::Position);
+/// As above, into `x`, reusing its storage when it has the size already.
+void forwardKinematics(const ArmModel& model, const Eigen::VectorXd& q, TaskSpace space,
+                       Eigen::VectorXd& x);
 
 /// Analytic end-effector Jacobian J_e (m x n) of Eq. 2.2, written into `jacobian`.
 /// For the PRR arm this is Eq. 2.14. Reuses `jacobian`'s storage when it already has the size.

@@ -6,6 +6,7 @@
 
 #include <Eigen/LU>
 
+#include "solvers/small_systems.h"
 #include "solvers/solver_support.h"
 
 namespace redlab {
@@ -16,13 +17,20 @@ void checkWeights(const Eigen::VectorXd& weights, const char* name, bool strictl
   for (int i = 0; i < weights.size(); ++i) {
     const double w = weights[i];
     if (!std::isfinite(w) || w < 0.0 || (strictlyPositive && w == 0.0))
-      throw std::invalid_argument(std::string(name) + " entry " + std::to_string(i + 1) +
-                                  (strictlyPositive ? " must be a finite number > 0"
-                                                    : " must be a finite number >= 0"));
+      throw std::invalid_argument(
+          std::string(name) + " entry " + std::to_string(i + 1) +
+          (strictlyPositive ? " must be a finite number > 0" : " must be a finite number >= 0"));
   }
 }
 
 constexpr double kDefaultDamping = 0.1;
+// The joint-space matrix counts as singular below this reciprocal condition number.
+constexpr double kConditionLimit = 1e-12;
+// Margin between the guaranteed bound on the condition number and the limit above, which
+// covers the rounding of the bound and of Eigen's estimate.
+constexpr double kConditionBoundMargin = 10.0;
+constexpr const char* kSingularMessage =
+    "J_e^T W_e J_e + J_c^T W_c J_c + W_v is singular; give W_v positive entries to damp it";
 
 }  // namespace
 
@@ -34,6 +42,11 @@ void ConfigurationControlSolver::setOptions(const ConfigurationControlOptions& o
   checkWeights(options.mainWeights, "W_e", true);
   checkWeights(options.dampingWeights, "W_v", false);
   options_ = options;
+  // Derived once here instead of on every solve.
+  sqrtMainWeights_ = options.mainWeights.cwiseSqrt();
+  const bool defaultDamping = options.dampingWeights.size() == 0;
+  minDamping_ = defaultDamping ? kDefaultDamping : options.dampingWeights.minCoeff();
+  maxDamping_ = defaultDamping ? kDefaultDamping : options.dampingWeights.maxCoeff();
 }
 
 void ConfigurationControlSolver::solve(const Eigen::MatrixXd& jacobian,
@@ -57,51 +70,52 @@ void ConfigurationControlSolver::solve(const Eigen::MatrixXd& jacobian,
     result.extraError.setZero(extra.rows());
     return;
   }
-  if (options_.computeSingularValues) detail::computeSingularValues(probe_, jacobian, result);
+  if (options_.computeSingularValues)
+    detail::computeSingularValues(probe_, jacobian, result);
 
   // Rows of [J_e; J_c] scaled by sqrt(weight), inactive rows dropped: then
   // J_e^T W_e J_e + J_c^T W_c J_c = S^T S and J_e^T W_e x-dot + J_c^T W_c z-dot = S^T y~.
   const int rows = m + result.activeTaskRows;
   stacked_.resize(rows, n);
   stackedRate_.resize(rows);
-  for (int i = 0; i < m; ++i) {
-    const double w = options_.mainWeights.size() ? std::sqrt(options_.mainWeights[i]) : 1.0;
-    stacked_.row(i) = w * jacobian.row(i);
-    stackedRate_[i] = w * taskRate[i];
+  if (sqrtMainWeights_.size() == 0) {
+    stacked_.topRows(m) = jacobian;
+    stackedRate_.head(m) = taskRate;
+  } else {
+    stacked_.topRows(m) = sqrtMainWeights_.asDiagonal() * jacobian;
+    stackedRate_.head(m) = sqrtMainWeights_.cwiseProduct(taskRate);
   }
   int row = m;
   for (int i = 0; i < extra.rows(); ++i) {
-    if (!(extra.weights[i] > 0.0)) continue;
+    if (!(extra.weights[i] > 0.0))
+      continue;
     const double w = std::sqrt(extra.weights[i]);
     stacked_.row(row) = w * extra.jacobian.row(i);
     stackedRate_[row] = w * extra.desiredRate[i];
     ++row;
   }
 
-  const bool positiveDamping =
-      options_.dampingWeights.size() == 0 || (options_.dampingWeights.array() > 0.0).all();
+  const bool positiveDamping = minDamping_ > 0.0;
   using Form = ConfigurationControlOptions::Form;
-  bool useTaskSpace = options_.form == Form::TaskSpace ||
-                      (options_.form == Form::Automatic && rows < n);
-  if (useTaskSpace && !positiveDamping) useTaskSpace = false;
+  bool useTaskSpace =
+      options_.form == Form::TaskSpace || (options_.form == Form::Automatic && rows < n);
+  if (useTaskSpace && !positiveDamping)
+    useTaskSpace = false;
   const bool solved = useTaskSpace ? solveTaskSpace(result) : solveJointSpace(result, n);
   if (!solved) {
-    detail::markFailed(result, SolveStatus::SingularMatrix,
-                       "J_e^T W_e J_e + J_c^T W_c J_c + W_v is singular; give W_v positive "
-                       "entries to damp it",
-                       n, m);
+    detail::markFailed(result, SolveStatus::SingularMatrix, kSingularMessage, n, m);
     result.extraError.setZero(extra.rows());
     return;
   }
   result.usedTaskSpaceForm = useTaskSpace;
   detail::computeTaskError(jacobian, taskRate, result);
-  result.extraError.resize(extra.rows());
-  result.extraError.noalias() = extra.jacobian * result.jointRates;
-  result.extraError -= extra.desiredRate;
+  detail::computeExtraError(extra, result.jointRates, result.extraError);
 
   if (options_.keepMatrices) {
-    result.normalMatrix = stacked_.transpose() * stacked_;
-    for (int j = 0; j < n; ++j) result.normalMatrix(j, j) += damping(j);
+    result.normalMatrix.resize(n, n);
+    result.normalMatrix.noalias() = stacked_.transpose() * stacked_;
+    for (int j = 0; j < n; ++j)
+      result.normalMatrix(j, j) += damping(j);
     result.normalInverse = result.normalMatrix.inverse();
   }
 }
@@ -110,14 +124,96 @@ double ConfigurationControlSolver::damping(int joint) const {
   return options_.dampingWeights.size() ? options_.dampingWeights[joint] : kDefaultDamping;
 }
 
+bool ConfigurationControlSolver::conditionCheckNeeded(int n) const {
+  // With every W_v entry > 0, S^T S + W_v is positive definite with
+  // cond_2 <= (||S||_F^2 + max W_v) / min W_v, and cond_1 <= n cond_2. When that bound is far
+  // below 1 / kConditionLimit, the rcond() test cannot fail and is skipped.
+  if (!(minDamping_ > 0.0))
+    return true;
+  const double conditionBound = n * (stacked_.squaredNorm() + maxDamping_) / minDamping_;
+  return !(conditionBound * kConditionBoundMargin < 1.0 / kConditionLimit);
+}
+
+namespace {
+
+// The joint-space system for n <= 4 joints in fixed-size types, unrolled.
+template <int N, typename Damping>
+bool solveSmallJointSpace(const Eigen::MatrixXd& stacked, const Eigen::VectorXd& stackedRate,
+                          Damping&& damping, bool checkCondition,
+                          Eigen::MatrixXd& conditionWorkspace, Eigen::VectorXd& jointRates) {
+  Eigen::Matrix<double, N, N> normal;
+  Eigen::Matrix<double, N, 1> rhs;
+  for (int i = 0; i < N; ++i) {
+    for (int j = 0; j <= i; ++j)
+      normal(i, j) = normal(j, i) = stacked.col(i).dot(stacked.col(j));
+    normal(i, i) += damping(i);
+    rhs[i] = stacked.col(i).dot(stackedRate);
+  }
+  detail::SmallCholesky<N> cholesky;
+  if (!cholesky.compute(normal))
+    return false;
+  if (checkCondition &&
+      detail::reciprocalCondition(conditionWorkspace, normal, cholesky) < kConditionLimit)
+    return false;
+  jointRates = cholesky.solve(rhs);
+  return true;
+}
+
+// The task-space system for at most 4 stacked rows in fixed-size types, unrolled.
+template <int R, typename Damping>
+bool solveSmallTaskSpace(const Eigen::MatrixXd& stacked, const Eigen::VectorXd& stackedRate,
+                         Damping&& damping, Eigen::VectorXd& jointRates) {
+  const detail::FixedRowsMap<R> rows(stacked.data(), R, stacked.cols());
+  Eigen::Matrix<double, R, R> gram = Eigen::Matrix<double, R, R>::Identity();
+  for (Eigen::Index k = 0; k < rows.cols(); ++k)
+    gram.noalias() += (rows.col(k) / damping(static_cast<int>(k))) * rows.col(k).transpose();
+  detail::SmallCholesky<R> cholesky;
+  if (!cholesky.compute(gram))
+    return false;
+  const Eigen::Matrix<double, R, 1> multiplier = cholesky.solve(stackedRate);
+  jointRates.resize(rows.cols());
+  for (Eigen::Index k = 0; k < rows.cols(); ++k)
+    jointRates[k] = (rows.col(k) / damping(static_cast<int>(k))).dot(multiplier);
+  return true;
+}
+
+}  // namespace
+
 bool ConfigurationControlSolver::solveJointSpace(ConfigurationControlResult& result, int n) {
+  const bool checkCondition = conditionCheckNeeded(n);
+  const auto damping = [this](int joint) { return this->damping(joint); };
+  switch (n) {
+    case 2:
+      return solveSmallJointSpace<2>(stacked_, stackedRate_, damping, checkCondition,
+                                     conditionWorkspace_, result.jointRates);
+    case 3:
+      return solveSmallJointSpace<3>(stacked_, stackedRate_, damping, checkCondition,
+                                     conditionWorkspace_, result.jointRates);
+    case 4:
+      return solveSmallJointSpace<4>(stacked_, stackedRate_, damping, checkCondition,
+                                     conditionWorkspace_, result.jointRates);
+    default:
+      break;
+  }
   normal_.resize(n, n);
   normal_.noalias() = stacked_.transpose() * stacked_;
-  for (int j = 0; j < n; ++j) normal_(j, j) += damping(j);
+  for (int j = 0; j < n; ++j)
+    normal_(j, j) += damping(j);
   rhs_.resize(n);
   rhs_.noalias() = stacked_.transpose() * stackedRate_;
+  const double normalNorm = checkCondition ? detail::lowerSymmetricL1Norm(normal_) : 0.0;
   llt_.compute(normal_);
-  if (llt_.info() != Eigen::Success || llt_.rcond() < 1e-12) return false;
+  if (llt_.info() != Eigen::Success)
+    return false;
+  if (checkCondition) {
+    const auto solve = [this](const auto& b, auto& x) {
+      x = b;
+      llt_.solveInPlace(x);
+    };
+    if (detail::reciprocalCondition(conditionWorkspace_, normalNorm, n, solve, solve) <
+        kConditionLimit)
+      return false;
+  }
   result.jointRates = llt_.solve(rhs_);
   return true;
 }
@@ -126,13 +222,28 @@ bool ConfigurationControlSolver::solveTaskSpace(ConfigurationControlResult& resu
   // (S^T S + D)^-1 S^T y = D^-1 S^T (S D^-1 S^T + I)^-1 y  (Woodbury), D = W_v > 0.
   const int rows = static_cast<int>(stacked_.rows());
   const int n = static_cast<int>(stacked_.cols());
+  const auto damping = [this](int joint) { return this->damping(joint); };
+  switch (rows) {
+    case 1:
+      return solveSmallTaskSpace<1>(stacked_, stackedRate_, damping, result.jointRates);
+    case 2:
+      return solveSmallTaskSpace<2>(stacked_, stackedRate_, damping, result.jointRates);
+    case 3:
+      return solveSmallTaskSpace<3>(stacked_, stackedRate_, damping, result.jointRates);
+    case 4:
+      return solveSmallTaskSpace<4>(stacked_, stackedRate_, damping, result.jointRates);
+    default:
+      break;
+  }
   scaled_.resize(rows, n);
-  for (int j = 0; j < n; ++j) scaled_.col(j) = stacked_.col(j) / damping(j);
+  for (int j = 0; j < n; ++j)
+    scaled_.col(j) = stacked_.col(j) / damping(j);
   taskGram_.resize(rows, rows);
   taskGram_.noalias() = scaled_ * stacked_.transpose();
   taskGram_.diagonal().array() += 1.0;
   llt_.compute(taskGram_);
-  if (llt_.info() != Eigen::Success) return false;
+  if (llt_.info() != Eigen::Success)
+    return false;
   multiplier_ = llt_.solve(stackedRate_);
   result.jointRates.resize(n);
   result.jointRates.noalias() = scaled_.transpose() * multiplier_;

@@ -3,9 +3,66 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "solvers/small_systems.h"
 #include "solvers/solver_support.h"
 
 namespace redlab {
+
+namespace {
+
+// Below this reciprocal condition number J J^T counts as singular when lambda = 0.
+constexpr double kUndampedConditionLimit = 1e-12;
+constexpr const char* kSingularMessage =
+    "J J^T + lambda^2 I is singular: lambda = 0 at a singular posture";
+
+// q-dot = J^T multiplier and, with keepMatrices, J^T (J J^T + l^2 I)^-1 for a J of M rows.
+template <int M>
+void finishSmall(const Eigen::MatrixXd& jacobian, const Eigen::Matrix<double, M, 1>& multiplier,
+                 const Eigen::Matrix<double, M, M>* gramInverse, DampedLeastSquaresResult& result) {
+  const detail::FixedRowsMap<M> rows(jacobian.data(), M, jacobian.cols());
+  result.jointRates.resize(jacobian.cols());
+  result.jointRates.noalias() = rows.transpose() * multiplier;
+  if (gramInverse) {
+    result.dampedInverse.resize(jacobian.cols(), M);
+    result.dampedInverse.noalias() = rows.transpose() * *gramInverse;
+  }
+}
+
+// The m x m system for m = 2 or 3 (every planar task) in fixed-size types, unrolled; only the
+// n-long products remain dynamic. False when the matrix is singular.
+template <int M>
+bool solveSmall(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate, double lambda,
+                bool keepMatrices, Eigen::MatrixXd& conditionWorkspace,
+                DampedLeastSquaresResult& result) {
+  using Square = Eigen::Matrix<double, M, M>;
+  using Vector = Eigen::Matrix<double, M, 1>;
+  const Square gram = detail::shiftedRowGram<M>(jacobian, lambda * lambda);
+  Square gramInverse;
+  if constexpr (M == 2) {
+    // With lambda > 0 the eigenvalues are at least lambda^2, so the matrix is positive
+    // definite, and for 2 x 2 the adjugate inverse is as accurate as a Cholesky solve while it
+    // needs one division instead of two square roots and two divisions.
+    if (lambda > 0.0) {
+      if (!detail::invertSpd2x2(gram, gramInverse))
+        return false;
+      const Vector multiplier = gramInverse * Eigen::Map<const Vector>(taskRate.data());
+      finishSmall<M>(jacobian, multiplier, keepMatrices ? &gramInverse : nullptr, result);
+      return true;
+    }
+  }
+  detail::SmallCholesky<M> cholesky;
+  if (!cholesky.compute(gram))
+    return false;
+  if (lambda == 0.0 &&
+      detail::reciprocalCondition(conditionWorkspace, gram, cholesky) < kUndampedConditionLimit)
+    return false;
+  if (keepMatrices)
+    gramInverse = cholesky.inverse();
+  finishSmall<M>(jacobian, cholesky.solve(taskRate), keepMatrices ? &gramInverse : nullptr, result);
+  return true;
+}
+
+}  // namespace
 
 DampedLeastSquaresSolver::DampedLeastSquaresSolver(DampedLeastSquaresOptions options) {
   setOptions(options);
@@ -17,33 +74,71 @@ void DampedLeastSquaresSolver::setOptions(const DampedLeastSquaresOptions& optio
   options_ = options;
 }
 
+bool DampedLeastSquaresSolver::solveGeneral(const Eigen::MatrixXd& jacobian,
+                                            const Eigen::VectorXd& taskRate,
+                                            DampedLeastSquaresResult& result) {
+  const Eigen::Index m = jacobian.rows();
+  const double lambda = options_.lambda;
+  gram_.resize(m, m);
+  gram_.noalias() = jacobian * jacobian.transpose();
+  gram_.diagonal().array() += lambda * lambda;
+  const double gramNorm = detail::lowerSymmetricL1Norm(gram_);
+  llt_.compute(gram_);
+  if (llt_.info() != Eigen::Success)
+    return false;
+  if (lambda == 0.0) {
+    const auto solve = [this](const auto& b, auto& x) {
+      x = b;
+      llt_.solveInPlace(x);
+    };
+    if (detail::reciprocalCondition(conditionWorkspace_, gramNorm, m, solve, solve) <
+        kUndampedConditionLimit)
+      return false;
+  }
+  multiplier_ = llt_.solve(taskRate);
+  result.jointRates.resize(jacobian.cols());
+  result.jointRates.noalias() = jacobian.transpose() * multiplier_;
+  if (options_.keepMatrices) {
+    gramInverse_.setIdentity(m, m);
+    llt_.solveInPlace(gramInverse_);
+    result.dampedInverse.resize(jacobian.cols(), m);
+    result.dampedInverse.noalias() = jacobian.transpose() * gramInverse_;
+  }
+  return true;
+}
+
 void DampedLeastSquaresSolver::solve(const Eigen::MatrixXd& jacobian,
                                      const Eigen::VectorXd& taskRate,
                                      DampedLeastSquaresResult& result) {
   detail::checkMainTask(jacobian, taskRate);
   detail::beginSolve(result, options_.computeSingularValues);
-  if (detail::rejectNonFinite(jacobian, taskRate, result)) return;
+  if (detail::rejectNonFinite(jacobian, taskRate, result))
+    return;
   const int m = static_cast<int>(jacobian.rows());
   const int n = static_cast<int>(jacobian.cols());
-  if (options_.computeSingularValues) detail::computeSingularValues(probe_, jacobian, result);
+  if (options_.computeSingularValues)
+    detail::computeSingularValues(probe_, jacobian, result);
 
   // (J^T J + l^2 I)^-1 J^T = J^T (J J^T + l^2 I)^-1: factor the m x m side.
-  gram_.resize(m, m);
-  gram_.noalias() = jacobian * jacobian.transpose();
-  gram_.diagonal().array() += options_.lambda * options_.lambda;
-  llt_.compute(gram_);
-  if (llt_.info() != Eigen::Success || (options_.lambda == 0.0 && llt_.rcond() < 1e-12)) {
-    detail::markFailed(result, SolveStatus::SingularMatrix,
-                       "J J^T + lambda^2 I is singular: lambda = 0 at a singular posture", n, m);
+  const double lambda = options_.lambda;
+  const bool keep = options_.keepMatrices;
+  bool solved = false;
+  switch (m) {
+    case 2:
+      solved = solveSmall<2>(jacobian, taskRate, lambda, keep, conditionWorkspace_, result);
+      break;
+    case 3:
+      solved = solveSmall<3>(jacobian, taskRate, lambda, keep, conditionWorkspace_, result);
+      break;
+    default:
+      solved = solveGeneral(jacobian, taskRate, result);
+  }
+  if (!solved) {
+    detail::markFailed(result, SolveStatus::SingularMatrix, kSingularMessage, n, m);
     result.metSingularity = true;
     return;
   }
-  multiplier_ = llt_.solve(taskRate);
-  result.jointRates.resize(n);
-  result.jointRates.noalias() = jacobian.transpose() * multiplier_;
   detail::computeTaskError(jacobian, taskRate, result);
-  if (options_.keepMatrices)
-    result.dampedInverse = jacobian.transpose() * llt_.solve(Eigen::MatrixXd::Identity(m, m));
 }
 
 DampedLeastSquaresResult DampedLeastSquaresSolver::solve(const Eigen::MatrixXd& jacobian,

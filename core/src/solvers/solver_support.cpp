@@ -1,8 +1,10 @@
 #include "solvers/solver_support.h"
 
 #include <stdexcept>
+#include <string>
 
 #include "redlab/jacobian_analysis.h"
+#include "solvers/small_systems.h"
 
 namespace redlab {
 
@@ -33,27 +35,70 @@ void checkMainTask(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskR
                                 " rows");
 }
 
-void markFailed(VelocitySolution& result, SolveStatus status, std::string message, int n,
-                int m) {
+void markFailed(VelocitySolution& result, SolveStatus status, const char* message, int n, int m) {
   result.status = status;
-  result.message = std::move(message);
+  result.message.assign(message);
   result.jointRates.setZero(n);
   result.taskError.setZero(m);
 }
 
 bool rejectNonFinite(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
                      VelocitySolution& result) {
-  if (jacobian.allFinite() && taskRate.allFinite()) return false;
+  if (jacobian.allFinite() && taskRate.allFinite())
+    return false;
   markFailed(result, SolveStatus::InvalidInput, "the Jacobian or task rate is not finite",
              static_cast<int>(jacobian.cols()), static_cast<int>(jacobian.rows()));
   return true;
 }
 
+namespace {
+
+template <int M>
+void computeSmallTaskError(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                           VelocitySolution& result) {
+  const FixedRowsMap<M> rows(jacobian.data(), M, jacobian.cols());
+  const Eigen::Matrix<double, M, 1> rate = rows * result.jointRates;
+  result.taskError = rate - taskRate;
+}
+
+template <int K>
+void computeSmallExtraError(const TaskBlock& extra, const Eigen::VectorXd& jointRates,
+                            Eigen::VectorXd& extraError) {
+  const FixedRowsMap<K> rows(extra.jacobian.data(), K, extra.jacobian.cols());
+  const Eigen::Matrix<double, K, 1> rate = rows * jointRates;
+  extraError = rate - extra.desiredRate;
+}
+
+}  // namespace
+
+void computeExtraError(const TaskBlock& extra, const Eigen::VectorXd& jointRates,
+                       Eigen::VectorXd& extraError) {
+  switch (extra.rows()) {
+    case 1:
+      return computeSmallExtraError<1>(extra, jointRates, extraError);
+    case 2:
+      return computeSmallExtraError<2>(extra, jointRates, extraError);
+    case 3:
+      return computeSmallExtraError<3>(extra, jointRates, extraError);
+    default:
+      extraError.resize(extra.rows());
+      extraError.noalias() = extra.jacobian * jointRates;
+      extraError -= extra.desiredRate;
+  }
+}
+
 void computeTaskError(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
                       VelocitySolution& result) {
-  result.taskError.resize(jacobian.rows());
-  result.taskError.noalias() = jacobian * result.jointRates;
-  result.taskError -= taskRate;
+  switch (jacobian.rows()) {
+    case 2:
+      return computeSmallTaskError<2>(jacobian, taskRate, result);
+    case 3:
+      return computeSmallTaskError<3>(jacobian, taskRate, result);
+    default:
+      result.taskError.resize(jacobian.rows());
+      result.taskError.noalias() = jacobian * result.jointRates;
+      result.taskError -= taskRate;
+  }
 }
 
 void setRankFromSingularValues(VelocitySolution& result, int rows, int cols, double tolerance,
@@ -62,14 +107,16 @@ void setRankFromSingularValues(VelocitySolution& result, int rows, int cols, dou
       tolerance < 0.0 ? defaultRankTolerance(result.singularValues, rows, cols) : tolerance;
   int rank = 0;
   for (int i = 0; i < result.singularValues.size(); ++i)
-    if (result.singularValues[i] > tol) ++rank;
+    if (result.singularValues[i] > tol)
+      ++rank;
   result.rank = rank;
   result.metSingularity = rank < std::min(rows, cols);
-  if (usedTolerance) *usedTolerance = tol;
+  if (usedTolerance)
+    *usedTolerance = tol;
 }
 
-void computeSingularValues(Eigen::JacobiSVD<Eigen::MatrixXd>& svd,
-                           const Eigen::MatrixXd& jacobian, VelocitySolution& result) {
+void computeSingularValues(Eigen::JacobiSVD<Eigen::MatrixXd>& svd, const Eigen::MatrixXd& jacobian,
+                           VelocitySolution& result) {
   svd.compute(jacobian, 0);
   result.singularValues = svd.singularValues();
   setRankFromSingularValues(result, static_cast<int>(jacobian.rows()),

@@ -1,12 +1,13 @@
 #pragma once
 // Helpers the velocity solvers share; internal to the core library.
 
-#include <string>
+#include <cstddef>
 
 #include <Eigen/Core>
 #include <Eigen/SVD>
 
 #include "redlab/solvers/velocity_solution.h"
+#include "redlab/tasks/task_block.h"
 
 namespace redlab::detail {
 
@@ -14,7 +15,8 @@ namespace redlab::detail {
 void checkMainTask(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate);
 
 /// Marks `result` as failed: zero rates of size n, zero task error of size m, the message.
-void markFailed(VelocitySolution& result, SolveStatus status, std::string message, int n, int m);
+/// The message is copied into the storage beginSolve() reserved, so failing does not allocate.
+void markFailed(VelocitySolution& result, SolveStatus status, const char* message, int n, int m);
 
 /// True (and marks the result InvalidInput) when J or x-dot holds NaN or infinity.
 bool rejectNonFinite(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
@@ -24,6 +26,10 @@ bool rejectNonFinite(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& tas
 void computeTaskError(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
                       VelocitySolution& result);
 
+/// J_c q-dot - z-dot^d of an additional task into `extraError`.
+void computeExtraError(const TaskBlock& extra, const Eigen::VectorXd& jointRates,
+                       Eigen::VectorXd& extraError);
+
 /// Counts singular values above `tolerance` (negative: the default tolerance) into
 /// result.rank and sets result.metSingularity.
 void setRankFromSingularValues(VelocitySolution& result, int rows, int cols, double tolerance,
@@ -31,20 +37,24 @@ void setRankFromSingularValues(VelocitySolution& result, int rows, int cols, dou
 
 /// Fills singular values, rank and metSingularity with `svd` as workspace (values only, no
 /// factors), for the optional diagnostics of the solvers that do not need an SVD themselves.
-void computeSingularValues(Eigen::JacobiSVD<Eigen::MatrixXd>& svd,
-                           const Eigen::MatrixXd& jacobian, VelocitySolution& result);
+void computeSingularValues(Eigen::JacobiSVD<Eigen::MatrixXd>& svd, const Eigen::MatrixXd& jacobian,
+                           VelocitySolution& result);
 
-}  // namespace redlab::detail
-
-namespace redlab::detail {
+/// Every failure message of the solvers fits in this many characters.
+constexpr std::size_t kMessageCapacity = 256;
 
 /// Resets the shared fields before a solve; keeps storage so warmed-up solves do not allocate.
+/// The message storage is reserved on a result's first solve, so that the first singular
+/// posture met later in a control loop can be reported without touching the heap.
 inline void beginSolve(VelocitySolution& result, bool keepSingularValues) {
   result.status = SolveStatus::Ok;
   result.message.clear();
+  if (result.message.capacity() < kMessageCapacity)
+    result.message.reserve(kMessageCapacity);
   result.rank = -1;
   result.metSingularity = false;
-  if (!keepSingularValues) result.singularValues.resize(0);
+  if (!keepSingularValues)
+    result.singularValues.resize(0);
 }
 
 }  // namespace redlab::detail

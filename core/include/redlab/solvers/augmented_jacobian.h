@@ -23,11 +23,11 @@ struct AugmentedJacobianOptions {
 
 /// Result of AugmentedJacobianSolver.
 struct AugmentedJacobianResult : VelocitySolution {
-  Eigen::VectorXd extraError{};          ///< J_c q-dot - z-dot^d (r entries).
-  double determinant{0.0};               ///< det(J_a); zero at every singularity of J_a.
-  double reciprocalCondition{0.0};       ///< Estimate of 1/cond(J_a).
-  Eigen::MatrixXd augmentedJacobian{};   ///< J_a, with keepMatrices.
-  Eigen::MatrixXd inverse{};             ///< J_a^-1, with keepMatrices and status Ok.
+  Eigen::VectorXd extraError{};         ///< J_c q-dot - z-dot^d (r entries).
+  double determinant{0.0};              ///< det(J_a); zero at every singularity of J_a.
+  double reciprocalCondition{0.0};      ///< Estimate of 1/cond(J_a).
+  Eigen::MatrixXd augmentedJacobian{};  ///< J_a, with keepMatrices.
+  Eigen::MatrixXd inverse{};            ///< J_a^-1, with keepMatrices and status Ok.
 };
 
 /// q-dot = J_a^-1 [x-dot; z-dot] with J_a = [J_e; J_c] square (Eq. 2.35-2.36). The additional
@@ -50,11 +50,18 @@ class AugmentedJacobianSolver {
                                 const TaskBlock& extra);
 
  private:
+  // Estimate of 1/cond_1(J_a) from lu_, without the allocations of Eigen's rcond().
+  double reciprocalCondition(double augmentedNorm);
+  // Rank of J_e, to tell a kinematic from an algorithmic singularity.
+  int mainTaskRank(const Eigen::MatrixXd& jacobian, const AugmentedJacobianResult& result);
+
   AugmentedJacobianOptions options_;
   Eigen::MatrixXd augmented_;
   Eigen::VectorXd rate_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
-  Eigen::JacobiSVD<Eigen::MatrixXd> probe_;  // only for computeSingularValues
+  Eigen::MatrixXd conditionWorkspace_;
+  Eigen::VectorXd transposedScratch_;
+  Eigen::JacobiSVD<Eigen::MatrixXd> probe_;  // for computeSingularValues and singular J_a
 };
 
 }  // namespace redlab

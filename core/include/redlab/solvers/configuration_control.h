@@ -15,8 +15,8 @@ namespace redlab {
 /// Options of ConfigurationControlSolver. Weight matrices are diagonal and given by their
 /// diagonals; empty vectors select the defaults.
 struct ConfigurationControlOptions {
-  Eigen::VectorXd mainWeights{};     ///< diag(W_e), m entries > 0; default all ones.
-  Eigen::VectorXd dampingWeights{};  ///< diag(W_v), n entries >= 0; default all 0.1.
+  Eigen::VectorXd mainWeights{};      ///< diag(W_e), m entries > 0; default all ones.
+  Eigen::VectorXd dampingWeights{};   ///< diag(W_v), n entries >= 0; default all 0.1.
   bool computeSingularValues{false};  ///< Also compute the singular values and rank of J_e.
   bool keepMatrices{false};           ///< Store the n x n matrix of Eq. 2.59 and its inverse.
   /// Which linear system is factored. Both give the same q-dot (Woodbury identity); the task
@@ -49,15 +49,20 @@ class ConfigurationControlSolver {
   /// std::invalid_argument when sizes disagree.
   void solve(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
              const TaskBlock& extra, ConfigurationControlResult& result);
-  ConfigurationControlResult solve(const Eigen::MatrixXd& jacobian,
-                                   const Eigen::VectorXd& taskRate, const TaskBlock& extra);
+  ConfigurationControlResult solve(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                                   const TaskBlock& extra);
 
  private:
   double damping(int joint) const;
+  // False when W_v > 0 already guarantees the joint-space matrix is far from singular.
+  bool conditionCheckNeeded(int n) const;
   bool solveJointSpace(ConfigurationControlResult& result, int n);
   bool solveTaskSpace(ConfigurationControlResult& result);
 
   ConfigurationControlOptions options_;
+  Eigen::VectorXd sqrtMainWeights_;  // sqrt(diag(W_e)); empty for the default ones
+  double minDamping_{0.0};           // smallest and largest diag(W_v)
+  double maxDamping_{0.0};
   Eigen::MatrixXd stacked_;      // sqrt(W) [J_e; active rows of J_c]
   Eigen::VectorXd stackedRate_;  // sqrt(W) [x-dot; z-dot^d]
   Eigen::MatrixXd scaled_;       // stacked_ W_v^-1, for the task-space form
@@ -66,6 +71,7 @@ class ConfigurationControlSolver {
   Eigen::MatrixXd taskGram_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
   Eigen::VectorXd multiplier_;
+  Eigen::MatrixXd conditionWorkspace_;
   Eigen::JacobiSVD<Eigen::MatrixXd> probe_;  // only for computeSingularValues
 };
 

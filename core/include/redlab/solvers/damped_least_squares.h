@@ -12,9 +12,9 @@ namespace redlab {
 
 /// Options of DampedLeastSquaresSolver.
 struct DampedLeastSquaresOptions {
-  double lambda{0.1};                  ///< Damping factor lambda >= 0 of Eq. 2.44.
-  bool computeSingularValues{false};   ///< Also compute the singular values and rank of J_e.
-  bool keepMatrices{false};            ///< Also store the damped inverse (Eq. 2.96) in the result.
+  double lambda{0.1};                 ///< Damping factor lambda >= 0 of Eq. 2.44.
+  bool computeSingularValues{false};  ///< Also compute the singular values and rank of J_e.
+  bool keepMatrices{false};           ///< Also store the damped inverse (Eq. 2.96) in the result.
 };
 
 /// Result of DampedLeastSquaresSolver.
@@ -41,10 +41,16 @@ class DampedLeastSquaresSolver {
   DampedLeastSquaresResult solve(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate);
 
  private:
+  // m other than 2 or 3, with dynamic-size workspace; false when the matrix is singular.
+  bool solveGeneral(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                    DampedLeastSquaresResult& result);
+
   DampedLeastSquaresOptions options_;
   Eigen::MatrixXd gram_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
   Eigen::VectorXd multiplier_;
+  Eigen::MatrixXd gramInverse_;              // only for keepMatrices
+  Eigen::MatrixXd conditionWorkspace_;       // only for lambda = 0
   Eigen::JacobiSVD<Eigen::MatrixXd> probe_;  // only for computeSingularValues
 };
 

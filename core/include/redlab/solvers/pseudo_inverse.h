@@ -46,7 +46,6 @@ class PseudoInverseSolver {
  private:
   PseudoInverseOptions options_;
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
-  Eigen::VectorXd projected_;
 };
 
 }  // namespace redlab

@@ -22,8 +22,8 @@ struct RowRankOptions {
 
 /// Result of RowRankPseudoInverseSolver.
 struct RowRankResult : VelocitySolution {
-  Eigen::MatrixXd pseudoInverse{};       ///< J^T (J J^T)^-1, with keepMatrices and status Ok.
-  double reciprocalCondition{0.0};       ///< Estimate for J J^T; 0 when the factorisation failed.
+  Eigen::MatrixXd pseudoInverse{};  ///< J^T (J J^T)^-1, with keepMatrices and status Ok.
+  double reciprocalCondition{0.0};  ///< Estimate for J J^T; 0 when the factorisation failed.
 };
 
 /// q-dot = J^T (J J^T)^-1 x-dot. Only valid while J has full row rank; at a singular posture
@@ -41,10 +41,16 @@ class RowRankPseudoInverseSolver {
   RowRankResult solve(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate);
 
  private:
+  // m other than 2 or 3, with dynamic-size workspace; false when J J^T is singular.
+  bool solveGeneral(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                    RowRankResult& result);
+
   RowRankOptions options_;
   Eigen::MatrixXd gram_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
   Eigen::VectorXd multiplier_;
+  Eigen::MatrixXd gramInverse_;  // only for keepMatrices
+  Eigen::MatrixXd conditionWorkspace_;
   Eigen::JacobiSVD<Eigen::MatrixXd> probe_;  // only for computeSingularValues
 };
 

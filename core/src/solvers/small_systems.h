@@ -1,0 +1,116 @@
+#pragma once
+// Fixed-size kernels for the m x m systems of a planar task (m = 2 or 3) and the few-row
+// systems of configuration control; internal to the core library. For these sizes Eigen's
+// dynamic-size products and factorisations spend most of their time dispatching.
+
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "solvers/condition_estimate.h"
+
+namespace redlab::detail {
+
+/// Fixed-size view of a J whose row count M is known: Eigen then unrolls the small dimension
+/// instead of dispatching to its general matrix kernels, which dominate for m = 2 or 3.
+template <int M>
+using FixedRowsMap = Eigen::Map<const Eigen::Matrix<double, M, Eigen::Dynamic>>;
+
+/// J J^T + shift I for a J of M rows, built in one pass over the columns.
+template <int M>
+Eigen::Matrix<double, M, M> shiftedRowGram(const Eigen::MatrixXd& jacobian, double shift) {
+  Eigen::Matrix<double, M, M> gram = Eigen::Matrix<double, M, M>::Zero();
+  const FixedRowsMap<M> rows(jacobian.data(), M, jacobian.cols());
+  for (Eigen::Index k = 0; k < rows.cols(); ++k)
+    gram.noalias() += rows.col(k) * rows.col(k).transpose();
+  gram.diagonal().array() += shift;
+  return gram;
+}
+
+/// Cholesky factorisation G = L L^T of a small symmetric positive definite M x M matrix,
+/// fully unrolled. It keeps the reciprocal of every pivot, so a solve multiplies where Eigen's
+/// LLT divides: for m = 2 or 3 the chain of dependent divisions was most of a solve's time.
+/// Reads the lower triangle of G only, like Eigen's LLT.
+template <int M>
+class SmallCholesky {
+ public:
+  using Vector = Eigen::Matrix<double, M, 1>;
+  using Square = Eigen::Matrix<double, M, M>;
+
+  /// False when a pivot is not positive (or is NaN): G is not positive definite.
+  bool compute(const Square& gram) {
+    for (int j = 0; j < M; ++j) {
+      double pivot = gram(j, j);
+      for (int k = 0; k < j; ++k)
+        pivot -= factor_(j, k) * factor_(j, k);
+      if (!(pivot > 0.0))
+        return false;
+      const double diagonal = std::sqrt(pivot);
+      factor_(j, j) = diagonal;
+      reciprocal_[j] = 1.0 / diagonal;
+      for (int i = j + 1; i < M; ++i) {
+        double sum = gram(i, j);
+        for (int k = 0; k < j; ++k)
+          sum -= factor_(i, k) * factor_(j, k);
+        factor_(i, j) = sum * reciprocal_[j];
+      }
+    }
+    return true;
+  }
+
+  /// G^-1 b for any M-entry vector expression b.
+  template <typename Rhs>
+  Vector solve(const Rhs& b) const {
+    Vector y;
+    for (int i = 0; i < M; ++i) {
+      double sum = b[i];
+      for (int k = 0; k < i; ++k)
+        sum -= factor_(i, k) * y[k];
+      y[i] = sum * reciprocal_[i];
+    }
+    for (int i = M - 1; i >= 0; --i) {
+      double sum = y[i];
+      for (int k = i + 1; k < M; ++k)
+        sum -= factor_(k, i) * y[k];
+      y[i] = sum * reciprocal_[i];
+    }
+    return y;
+  }
+
+  Square inverse() const {
+    Square result;
+    for (int j = 0; j < M; ++j)
+      result.col(j) = solve(Vector::Unit(j));
+    return result;
+  }
+
+ private:
+  Square factor_;
+  Vector reciprocal_;
+};
+
+/// Inverse of a symmetric positive definite 2 x 2 matrix (lower triangle read) from its
+/// adjugate: one division where a Cholesky solve takes two square roots and two divisions in
+/// a row. For 2 x 2 systems this (Cramer's rule) is forward stable, so it is as accurate as the
+/// matrix's conditioning allows. False unless the matrix is positive definite.
+inline bool invertSpd2x2(const Eigen::Matrix2d& gram, Eigen::Matrix2d& inverse) {
+  const double offDiagonal = gram(1, 0);
+  const double determinant = gram(0, 0) * gram(1, 1) - offDiagonal * offDiagonal;
+  if (!(gram(0, 0) > 0.0) || !(determinant > 0.0))
+    return false;
+  const double scale = 1.0 / determinant;
+  inverse(0, 0) = gram(1, 1) * scale;
+  inverse(1, 1) = gram(0, 0) * scale;
+  inverse(0, 1) = inverse(1, 0) = -offDiagonal * scale;
+  return true;
+}
+
+/// Estimated 1 / cond_1(G) of a small matrix factored by `cholesky`.
+template <int M>
+double reciprocalCondition(Eigen::MatrixXd& workspace, const Eigen::Matrix<double, M, M>& gram,
+                           const SmallCholesky<M>& cholesky) {
+  const auto solve = [&cholesky](const auto& b, auto& x) { x = cholesky.solve(b); };
+  return reciprocalCondition(workspace, lowerSymmetricL1Norm(gram), M, solve, solve);
+}
+
+}  // namespace redlab::detail
