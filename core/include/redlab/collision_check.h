@@ -1,0 +1,145 @@
+#pragma once
+/// \file
+/// An independent physical collision check of the links against circular obstacles.
+///
+/// The avoidance task (tasks/obstacle_task.h) computes its distances analytically from the link
+/// lines (Eq. 2.99-2.104). This check answers "did a link touch an obstacle?" with different
+/// code, Box2D's world-free geometry queries (GJK distance and overlap), so the two can verify
+/// each other. Box2D stays inside the .cpp; its float arithmetic limits the agreement to about
+/// 1e-6 m.
+///
+/// Geometry and radii. Each link is a capsule (the segment swept by a disc of diameter
+/// `linkThickness`) or a thin box of that thickness; each obstacle is a disc of its *body* radius
+/// r_body = obstacleRadiusScale * r_o - obstacleRadiusMargin, where r_o = Obstacle::radius is
+/// the radius of the Surface of Influence (SOI). The book's r_o already contains the link
+/// thickness and a safety allowance (Sec. 2.4.2: the circle encloses the obstacle with a larger
+/// diameter, "the thickness of the manipulator links should also be added"). Hence:
+///  - thickness 0, scale 1, margin 0 (linkLineVersusSoi()) asks "did the link line enter the
+///    SOI?", exactly the event the avoidance task reacts to;
+///  - capsules of thickness t against r_body = r_o - t/2 give the same overlap verdict (the
+///    capsule touches the disc when the line comes within r_body + t/2 = r_o), but
+///    clearances and contact points are on the physical surfaces;
+///  - capsules of thickness t against r_body = r_o - t read the book literally (the whole
+///    thickness added to the radius) and leave t/2 of the SOI as a margin. The avoidance task
+///    switches on only inside the SOI and then holds the distance, so the links of Example 2.9
+///    settle about 1 mm inside the SOI: the reading above reports that grazing as contact,
+///    this one does not (tests/core/collision_check_test.cpp).
+///
+/// The check covers every link against every obstacle; Obstacle::links (which links the
+/// avoidance task guards) is ignored on purpose, since an unguarded link can hit an obstacle
+/// just as well.
+
+#include <limits>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "redlab/arm_model.h"
+#include "redlab/tasks/obstacle_task.h"
+#include "redlab/trajectory.h"
+
+namespace redlab {
+
+/// How a link's body is modelled around the segment from x_i to x_{i+1}.
+enum class LinkShape {
+  /// The segment with rounded ends of radius thickness / 2 (a stadium). The default.
+  Capsule,
+  /// A rectangle of the link's length by `thickness`, square ends flush with the joints.
+  ThinBox,
+};
+
+/// What bodies the check builds. A link of zero current length (a prismatic link retracted to
+/// length 0) is a disc of radius thickness / 2 whatever the shape.
+struct CollisionCheckOptions {
+  double linkThickness{0.02};  ///< Full link thickness t (m), >= 0.
+  LinkShape shape{LinkShape::Capsule};
+  double obstacleRadiusScale{1.0};   ///< r_body = scale * r_o - margin, scale >= 0
+  double obstacleRadiusMargin{0.0};  ///< (m); the resulting r_body must be >= 0.
+
+  /// Line links against the SOI itself: overlap means the link line entered the SOI.
+  static CollisionCheckOptions linkLineVersusSoi() { return {0.0, LinkShape::Capsule, 1.0, 0.0}; }
+};
+
+/// The Box2D answer for one (link, obstacle) pair.
+struct LinkObstacleContact {
+  int link{0};      ///< 0-based link index
+  int obstacle{0};  ///< index into the obstacle list
+  /// Distance between the link body and the obstacle body (m); 0 when they touch or overlap
+  /// (Box2D reports no penetration depth).
+  double clearance{0.0};
+  bool overlapping{false};  ///< The bodies touch or overlap.
+  /// Closest points on the two bodies' surfaces. When overlapping, Box2D puts both at the
+  /// midpoint between the closest points of the link's core (segment or box) and the centre.
+  Eigen::Vector2d pointOnLink{Eigen::Vector2d::Zero()};
+  Eigen::Vector2d pointOnObstacle{Eigen::Vector2d::Zero()};
+  double obstacleBodyRadius{0.0};       ///< r_body used for the disc (m)
+  double obstacleInfluenceRadius{0.0};  ///< r_o, the SOI radius it came from (m)
+};
+
+/// The answer for one posture.
+struct CollisionReport {
+  std::vector<LinkObstacleContact> pairs{};  ///< Every checked pair, obstacle-major order.
+  bool anyOverlap{false};
+  /// Smallest clearance over all pairs (+infinity without pairs); the first pair attaining it
+  /// gives closestLink / closestObstacle (-1 without pairs).
+  double minClearance{std::numeric_limits<double>::infinity()};
+  int closestLink{-1};
+  int closestObstacle{-1};
+};
+
+/// The answer for a recorded run. Step indices are 0-based columns of the run's history
+/// (TrajectoryResult::sample(step)).
+struct RunCollisionSummary {
+  /// One pair entering contact: the first step of an overlap episode.
+  struct Touch {
+    int step{0};
+    int link{0};
+    int obstacle{0};
+    double time{0.0};  ///< history.time[step] (s)
+  };
+  std::vector<int> collidingSteps{};  ///< Samples with at least one overlapping pair.
+  std::vector<Touch> touches{};       ///< In step order; a pair that separates and re-enters
+                                      ///< contact appears once per episode.
+  double minClearance{std::numeric_limits<double>::infinity()};
+  int minClearanceStep{-1};  ///< First sample attaining minClearance (-1 for no samples/pairs).
+
+  bool collided() const { return !collidingSteps.empty(); }
+};
+
+/// Throws std::invalid_argument unless the options are finite, thickness >= 0 and scale >= 0.
+void checkCollisionOptions(const CollisionCheckOptions& options);
+
+/// Reusable checker for a live loop: it keeps its frame-point buffer and fills a caller-owned
+/// report in place, so repeated checks of the same arm and obstacle count do not allocate.
+class CollisionChecker {
+ public:
+  /// Validates the options (see checkCollisionOptions()).
+  explicit CollisionChecker(CollisionCheckOptions options = {});
+
+  /// Checks every link of `model` at posture q against every obstacle at its current centre,
+  /// writing the answer into `report`. Throws std::invalid_argument for a bad posture, a
+  /// non-finite obstacle or a negative body radius.
+  void check(const ArmModel& model, const Eigen::VectorXd& q,
+             const std::vector<Obstacle>& obstacles, CollisionReport& report);
+
+  /// The options the checker builds its bodies with.
+  const CollisionCheckOptions& options() const { return options_; }
+
+ private:
+  CollisionCheckOptions options_;
+  Eigen::Matrix2Xd points_;
+};
+
+/// One-shot form of CollisionChecker::check(): all links against all obstacles at posture q.
+CollisionReport checkCollisions(const ArmModel& model, const Eigen::VectorXd& q,
+                                const std::vector<Obstacle>& obstacles,
+                                const CollisionCheckOptions& options = {});
+
+/// Checks every sample of a run. A moving obstacle is placed at centre + velocity * t for the
+/// sample's time t (the run starts at t = 0, as runTrajectory() records it), the same
+/// constant-velocity motion the avoidance task's x-dot_o assumes.
+RunCollisionSummary checkTrajectory(const ArmModel& model, const TrajectoryResult& run,
+                                    const std::vector<Obstacle>& obstacles,
+                                    const CollisionCheckOptions& options = {});
+
+}  // namespace redlab

@@ -1,0 +1,200 @@
+#include "redlab/collision_check.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <box2d/b2_circle_shape.h>
+#include <box2d/b2_collision.h>
+#include <box2d/b2_distance.h>
+#include <box2d/b2_polygon_shape.h>
+
+#include "redlab/kinematics.h"
+
+namespace redlab {
+namespace {
+
+// Below this current length (m) a link has no usable direction and Box2D's box would be
+// degenerate, so the link is a disc. Far below float resolution at arm scale (~1e-7 m).
+constexpr double kZeroLength = 1e-9;
+
+b2Vec2 toBox2d(const Eigen::Vector2d& v) {
+  return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y()));
+}
+
+Eigen::Vector2d fromBox2d(const b2Vec2& v) {
+  return Eigen::Vector2d(v.x, v.y);
+}
+
+double obstacleBodyRadius(const Obstacle& obstacle, int index,
+                          const CollisionCheckOptions& options) {
+  if (!obstacle.centre.allFinite() || !obstacle.velocity.allFinite() ||
+      !std::isfinite(obstacle.radius))
+    throw std::invalid_argument("obstacle " + std::to_string(index + 1) +
+                                ": centre, velocity and radius must be finite");
+  const double radius =
+      options.obstacleRadiusScale * obstacle.radius - options.obstacleRadiusMargin;
+  if (radius < 0.0)
+    throw std::invalid_argument("obstacle " + std::to_string(index + 1) +
+                                ": body radius (scale * radius - margin) is negative");
+  return radius;
+}
+
+// Measures one link body, from `start` to `end`, against a disc of `bodyRadius` at `centre`.
+//
+// Both bodies are given to Box2D in local coordinates with a b2Transform each: the link is
+// centred on its midpoint and turned to its direction, the disc sits at its centre.
+//
+// Box2D 2.4.1 semantics relied on: b2Distance runs GJK on the cores (segment, box, point) and,
+// with useRadii, subtracts the two proxy radii when the core distance exceeds their sum;
+// otherwise (touching or overlapping) it returns distance 0 and both points at the midpoint of
+// the core closest points. So for the capsule, which Box2D 2.4 lacks as a shape and which is
+// modelled as a two-vertex proxy with radius t/2, "distance <= 0" is the overlap test.
+// b2TestOverlap is the same query with a tiny tolerance; it is used for the box because that
+// is a real shape.
+LinkObstacleContact measurePair(const Eigen::Vector2d& start, const Eigen::Vector2d& end,
+                                const Eigen::Vector2d& centre, double bodyRadius,
+                                const CollisionCheckOptions& options) {
+  const Eigen::Vector2d axis = end - start;
+  const double length = axis.norm();
+  const bool hasLength = length > kZeroLength;
+  const float halfLength = static_cast<float>(0.5 * length);
+  const float halfThickness = static_cast<float>(0.5 * options.linkThickness);
+
+  b2Transform linkPose;
+  linkPose.Set(toBox2d(0.5 * (start + end)),
+               hasLength ? static_cast<float>(std::atan2(axis.y(), axis.x())) : 0.0f);
+  b2Transform obstaclePose;
+  obstaclePose.Set(toBox2d(centre), 0.0f);
+
+  b2CircleShape disc;  // centred on its local origin
+  disc.m_radius = static_cast<float>(bodyRadius);
+
+  b2DistanceInput input;
+  input.transformA = linkPose;
+  input.transformB = obstaclePose;
+  input.useRadii = true;
+  input.proxyB.Set(&disc, 0);
+
+  // The proxies point into these, so they live as long as the query.
+  const b2Vec2 core[2] = {b2Vec2(-halfLength, 0.0f), b2Vec2(halfLength, 0.0f)};
+  b2PolygonShape box;
+  // A box of thickness 0 would be a degenerate polygon; it is the bare segment anyway.
+  const bool asBox = options.shape == LinkShape::ThinBox && hasLength && halfThickness > 0.0f;
+  if (asBox) {
+    box.SetAsBox(halfLength, halfThickness);
+    // SetAsBox gives every polygon a skin of b2_polygonRadius (1 cm), which is there for
+    // contact stability in a simulation; here it would make the link 2 cm thicker than asked.
+    box.m_radius = 0.0f;
+    input.proxyA.Set(&box, 0);
+  } else {
+    // A capsule is its core segment plus a radius; a zero-length link is a single point
+    // plus the radius, i.e. a disc.
+    input.proxyA.Set(core, hasLength ? 2 : 1, halfThickness);
+  }
+
+  b2SimplexCache cache;
+  cache.count = 0;  // no warm start
+  b2DistanceOutput output;
+  b2Distance(&output, &cache, &input);
+
+  LinkObstacleContact contact;
+  contact.overlapping =
+      asBox ? b2TestOverlap(&box, 0, &disc, 0, linkPose, obstaclePose) : output.distance <= 0.0f;
+  contact.clearance = contact.overlapping ? 0.0 : static_cast<double>(output.distance);
+  contact.pointOnLink = fromBox2d(output.pointA);
+  contact.pointOnObstacle = fromBox2d(output.pointB);
+  contact.obstacleBodyRadius = bodyRadius;
+  return contact;
+}
+
+}  // namespace
+
+void checkCollisionOptions(const CollisionCheckOptions& options) {
+  if (!std::isfinite(options.linkThickness) || options.linkThickness < 0.0)
+    throw std::invalid_argument("link thickness must be a finite number >= 0");
+  if (!std::isfinite(options.obstacleRadiusScale) || options.obstacleRadiusScale < 0.0)
+    throw std::invalid_argument("obstacle radius scale must be a finite number >= 0");
+  if (!std::isfinite(options.obstacleRadiusMargin))
+    throw std::invalid_argument("obstacle radius margin must be finite");
+}
+
+CollisionChecker::CollisionChecker(CollisionCheckOptions options) : options_(options) {
+  checkCollisionOptions(options_);
+}
+
+void CollisionChecker::check(const ArmModel& model, const Eigen::VectorXd& q,
+                             const std::vector<Obstacle>& obstacles, CollisionReport& report) {
+  framePoints(model, q, points_);  // validates q
+  const int links = model.dof();
+  report.pairs.resize(obstacles.size() * static_cast<std::size_t>(links));
+  report.anyOverlap = false;
+  report.minClearance = std::numeric_limits<double>::infinity();
+  report.closestLink = -1;
+  report.closestObstacle = -1;
+
+  std::size_t next = 0;
+  for (int o = 0; o < static_cast<int>(obstacles.size()); ++o) {
+    const Obstacle& obstacle = obstacles[o];
+    const double bodyRadius = obstacleBodyRadius(obstacle, o, options_);
+    for (int link = 0; link < links; ++link) {
+      LinkObstacleContact& contact = report.pairs[next++];
+      contact = measurePair(points_.col(link), points_.col(link + 1), obstacle.centre, bodyRadius,
+                            options_);
+      contact.link = link;
+      contact.obstacle = o;
+      contact.obstacleInfluenceRadius = obstacle.radius;
+      report.anyOverlap = report.anyOverlap || contact.overlapping;
+      if (contact.clearance < report.minClearance) {
+        report.minClearance = contact.clearance;
+        report.closestLink = link;
+        report.closestObstacle = o;
+      }
+    }
+  }
+}
+
+CollisionReport checkCollisions(const ArmModel& model, const Eigen::VectorXd& q,
+                                const std::vector<Obstacle>& obstacles,
+                                const CollisionCheckOptions& options) {
+  CollisionChecker checker(options);
+  CollisionReport report;
+  checker.check(model, q, obstacles, report);
+  return report;
+}
+
+RunCollisionSummary checkTrajectory(const ArmModel& model, const TrajectoryResult& run,
+                                    const std::vector<Obstacle>& obstacles,
+                                    const CollisionCheckOptions& options) {
+  CollisionChecker checker(options);
+  std::vector<Obstacle> placed = obstacles;  // the obstacles where they are at the sample time
+  CollisionReport report;
+  // Whether each pair (in report order) overlapped at the previous sample.
+  std::vector<bool> wasOverlapping(obstacles.size() * static_cast<std::size_t>(model.dof()), false);
+  RunCollisionSummary summary;
+
+  Eigen::VectorXd q;
+  for (int step = 0; step < run.size(); ++step) {
+    const double time = run.history.time[step];
+    for (std::size_t o = 0; o < obstacles.size(); ++o)
+      placed[o].centre = obstacles[o].centre + obstacles[o].velocity * time;
+    q = run.history.q.col(step);
+    checker.check(model, q, placed, report);
+
+    if (report.anyOverlap)
+      summary.collidingSteps.push_back(step);
+    for (std::size_t p = 0; p < report.pairs.size(); ++p) {
+      const LinkObstacleContact& contact = report.pairs[p];
+      if (contact.overlapping && !wasOverlapping[p])
+        summary.touches.push_back({step, contact.link, contact.obstacle, time});
+      wasOverlapping[p] = contact.overlapping;
+    }
+    if (report.minClearance < summary.minClearance) {
+      summary.minClearance = report.minClearance;
+      summary.minClearanceStep = step;
+    }
+  }
+  return summary;
+}
+
+}  // namespace redlab

@@ -1,0 +1,386 @@
+// The Box2D collision check: hand-made postures with known answers, agreement with the
+// analytic critical-point distance of the avoidance task, and recorded runs of Example 2.9
+// with and without avoidance.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <random>
+#include <stdexcept>
+
+#include "redlab/collision_check.h"
+#include "redlab/kinematics.h"
+#include "redlab/tasks/obstacle_task.h"
+#include "redlab/trajectory.h"
+#include "sample_arms.h"
+
+namespace redlab {
+namespace {
+
+// Box2D works in float; at arm scale (~1 m) its distances are good to about 1e-7 m.
+constexpr double kFloat = 1e-5;
+constexpr double kThickness = 0.02;
+
+// Two revolute links of 0.5 m; at q = 0 they lie along x from (0, 0) to (1, 0).
+ArmModel straightArm() {
+  ArmModel arm;
+  arm.name = "RR";
+  arm.joints = {{JointType::Revolute, 0.5}, {JointType::Revolute, 0.5}};
+  return arm;
+}
+
+Obstacle disc(double x, double y, double radius) {
+  Obstacle obstacle;
+  obstacle.centre = Eigen::Vector2d(x, y);
+  obstacle.radius = radius;
+  return obstacle;
+}
+
+// Options whose obstacle body is the full given radius (scale 1, no margin).
+CollisionCheckOptions links(LinkShape shape, double thickness = kThickness) {
+  CollisionCheckOptions options;
+  options.linkThickness = thickness;
+  options.shape = shape;
+  return options;
+}
+
+TEST(CollisionCheck, ClearanceAboveAStraightLinkIsDistanceMinusRadii) {
+  const ArmModel arm = straightArm();
+  for (LinkShape shape : {LinkShape::Capsule, LinkShape::ThinBox}) {
+    SCOPED_TRACE(shape == LinkShape::Capsule ? "capsule" : "thin box");
+    const CollisionReport report =
+        checkCollisions(arm, Eigen::Vector2d::Zero(), {disc(0.25, 0.3, 0.1)}, links(shape));
+    ASSERT_EQ(report.pairs.size(), 2u);
+    const LinkObstacleContact& above = report.pairs[0];
+    EXPECT_EQ(above.link, 0);
+    EXPECT_EQ(above.obstacle, 0);
+    EXPECT_FALSE(above.overlapping);
+    EXPECT_NEAR(above.clearance, 0.3 - 0.1 - kThickness / 2, kFloat);
+    EXPECT_NEAR(above.pointOnLink.x(), 0.25, kFloat);
+    EXPECT_NEAR(above.pointOnLink.y(), kThickness / 2, kFloat);
+    EXPECT_NEAR(above.pointOnObstacle.x(), 0.25, kFloat);
+    EXPECT_NEAR(above.pointOnObstacle.y(), 0.2, kFloat);
+    EXPECT_DOUBLE_EQ(above.obstacleBodyRadius, 0.1);
+    EXPECT_DOUBLE_EQ(above.obstacleInfluenceRadius, 0.1);
+    EXPECT_FALSE(report.anyOverlap);
+    EXPECT_NEAR(report.minClearance, above.clearance, 1e-12);
+    EXPECT_EQ(report.closestLink, 0);
+    EXPECT_EQ(report.closestObstacle, 0);
+  }
+  // Link 2 starts at (0.5, 0): the circle is nearest to its rounded start (capsule) or to the
+  // upper corner of its square start (box).
+  const Eigen::Vector2d centre(0.25, 0.3);
+  const double capsule = (centre - Eigen::Vector2d(0.5, 0.0)).norm() - 0.1 - kThickness / 2;
+  const double box = (centre - Eigen::Vector2d(0.5, kThickness / 2)).norm() - 0.1;
+  EXPECT_NEAR(
+      checkCollisions(arm, Eigen::Vector2d::Zero(), {disc(0.25, 0.3, 0.1)}).pairs[1].clearance,
+      capsule, kFloat);
+  EXPECT_NEAR(checkCollisions(arm, Eigen::Vector2d::Zero(), {disc(0.25, 0.3, 0.1)},
+                              links(LinkShape::ThinBox))
+                  .pairs[1]
+                  .clearance,
+              box, kFloat);
+}
+
+TEST(CollisionCheck, ACircleOnTheLinkOverlaps) {
+  const ArmModel arm = straightArm();
+  for (LinkShape shape : {LinkShape::Capsule, LinkShape::ThinBox}) {
+    SCOPED_TRACE(shape == LinkShape::Capsule ? "capsule" : "thin box");
+    const CollisionReport on =
+        checkCollisions(arm, Eigen::Vector2d::Zero(), {disc(0.75, 0.0, 0.1)}, links(shape));
+    EXPECT_TRUE(on.anyOverlap);
+    EXPECT_FALSE(on.pairs[0].overlapping);  // link 1 ends at x = 0.5, the disc starts at 0.65
+    EXPECT_TRUE(on.pairs[1].overlapping);
+    EXPECT_EQ(on.pairs[1].clearance, 0.0);
+    EXPECT_EQ(on.minClearance, 0.0);
+    EXPECT_EQ(on.closestLink, 1);
+    // Bodies touch when the centre is r + t/2 = 0.11 above the link: 5 mm inside and outside.
+    EXPECT_TRUE(
+        checkCollisions(arm, Eigen::Vector2d::Zero(), {disc(0.75, 0.105, 0.1)}, links(shape))
+            .anyOverlap);
+    EXPECT_FALSE(
+        checkCollisions(arm, Eigen::Vector2d::Zero(), {disc(0.75, 0.115, 0.1)}, links(shape))
+            .anyOverlap);
+  }
+}
+
+TEST(CollisionCheck, LineVersusSoiFlagsEntryIntoTheSurfaceOfInfluence) {
+  const ArmModel arm = straightArm();
+  const CollisionCheckOptions line = CollisionCheckOptions::linkLineVersusSoi();
+  EXPECT_TRUE(
+      checkCollisions(arm, Eigen::Vector2d::Zero(), {disc(0.3, 0.1499, 0.15)}, line).anyOverlap);
+  const CollisionReport outside =
+      checkCollisions(arm, Eigen::Vector2d::Zero(), {disc(0.3, 0.1501, 0.15)}, line);
+  EXPECT_FALSE(outside.anyOverlap);
+  EXPECT_NEAR(outside.minClearance, 1e-4, kFloat);
+}
+
+TEST(CollisionCheck, BodyRadiusComesFromScaleAndMargin) {
+  CollisionCheckOptions options;
+  options.obstacleRadiusScale = 0.5;
+  options.obstacleRadiusMargin = 0.01;
+  const CollisionReport report =
+      checkCollisions(straightArm(), Eigen::Vector2d::Zero(), {disc(0.25, 0.3, 0.2)}, options);
+  EXPECT_DOUBLE_EQ(report.pairs[0].obstacleBodyRadius, 0.09);
+  EXPECT_DOUBLE_EQ(report.pairs[0].obstacleInfluenceRadius, 0.2);
+  EXPECT_NEAR(report.pairs[0].clearance, 0.3 - 0.09 - kThickness / 2, kFloat);
+}
+
+TEST(CollisionCheck, ZeroLengthLinkIsADisc) {
+  // The PRR arm's first link has l1 = 0, so at q1 = 0 it is a point at the base.
+  const ArmModel arm = prrArm();
+  const Eigen::Vector3d q(0.0, 0.5 * samples::kPi, 0.0);  // links 2-3 point up, away from y < 0
+  for (LinkShape shape : {LinkShape::Capsule, LinkShape::ThinBox}) {
+    SCOPED_TRACE(shape == LinkShape::Capsule ? "capsule" : "thin box");
+    const CollisionReport below = checkCollisions(arm, q, {disc(0.0, -0.3, 0.1)}, links(shape));
+    EXPECT_NEAR(below.pairs[0].clearance, 0.3 - 0.1 - kThickness / 2, kFloat);
+    const CollisionReport onBase = checkCollisions(arm, q, {disc(0.0, -0.05, 0.1)}, links(shape));
+    EXPECT_TRUE(onBase.pairs[0].overlapping);
+    // A zero-thickness point link still gets a distance.
+    EXPECT_NEAR(
+        checkCollisions(arm, q, {disc(0.0, -0.3, 0.1)}, links(shape, 0.0)).pairs[0].clearance, 0.2,
+        kFloat);
+  }
+}
+
+TEST(CollisionCheck, EveryLinkIsCheckedWhateverTheObstacleGuards) {
+  Obstacle obstacle = disc(0.25, 0.0, 0.1);
+  obstacle.links = {1};  // the avoidance task would watch link 2 only
+  const CollisionReport report =
+      checkCollisions(straightArm(), Eigen::Vector2d::Zero(), {obstacle});
+  ASSERT_EQ(report.pairs.size(), 2u);
+  EXPECT_TRUE(report.pairs[0].overlapping);
+  EXPECT_TRUE(report.anyOverlap);
+}
+
+TEST(CollisionCheck, PairsAreObstacleMajorAndTheCheckerReusesItsReport) {
+  const ArmModel arm = straightArm();
+  const std::vector<Obstacle> obstacles = {disc(0.25, 0.5, 0.1), disc(0.75, 0.2, 0.1)};
+  CollisionChecker checker;
+  CollisionReport report;
+  checker.check(arm, Eigen::Vector2d::Zero(), obstacles, report);
+  ASSERT_EQ(report.pairs.size(), 4u);
+  for (int p = 0; p < 4; ++p) {
+    EXPECT_EQ(report.pairs[p].obstacle, p / 2);
+    EXPECT_EQ(report.pairs[p].link, p % 2);
+  }
+  EXPECT_EQ(report.closestObstacle, 1);
+  EXPECT_EQ(report.closestLink, 1);
+  EXPECT_NEAR(report.minClearance, 0.2 - 0.1 - kThickness / 2, kFloat);
+  // A second check overwrites the first completely.
+  checker.check(arm, Eigen::Vector2d::Zero(), {disc(0.25, 0.0, 0.1)}, report);
+  EXPECT_EQ(report.pairs.size(), 2u);
+  EXPECT_TRUE(report.anyOverlap);
+  EXPECT_EQ(report.closestObstacle, 0);
+  checker.check(arm, Eigen::Vector2d::Zero(), {}, report);
+  EXPECT_TRUE(report.pairs.empty());
+  EXPECT_FALSE(report.anyOverlap);
+  EXPECT_EQ(report.closestLink, -1);
+  EXPECT_TRUE(std::isinf(report.minClearance));
+}
+
+TEST(CollisionCheck, RejectsBadInput) {
+  const ArmModel arm = straightArm();
+  CollisionCheckOptions thin;
+  thin.linkThickness = -0.01;
+  EXPECT_THROW(CollisionChecker{thin}, std::invalid_argument);
+  CollisionCheckOptions tooMuchMargin;
+  tooMuchMargin.obstacleRadiusMargin = 0.2;
+  EXPECT_THROW(checkCollisions(arm, Eigen::Vector2d::Zero(), {disc(0.5, 0.5, 0.1)}, tooMuchMargin),
+               std::invalid_argument);
+  EXPECT_THROW(checkCollisions(arm, Eigen::Vector3d::Zero(), {disc(0.5, 0.5, 0.1)}),
+               std::invalid_argument);
+  EXPECT_THROW(checkCollisions(arm, Eigen::Vector2d::Zero(),
+                               {disc(std::numeric_limits<double>::quiet_NaN(), 0.5, 0.1)}),
+               std::invalid_argument);
+}
+
+// The avoidance task's clamped critical point is the analytic distance from the centre to the
+// link segment; Box2D must find the same, less the radii.
+TEST(CollisionCheck, AgreesWithTheAnalyticCriticalPointOnRandomArms) {
+  for (std::uint32_t seed = 1; seed <= 40; ++seed) {
+    const int n = 2 + static_cast<int>(seed % 5);
+    const ArmModel arm = samples::randomArm(seed, n);
+    std::mt19937 rng(seed);
+    const Eigen::VectorXd q = samples::randomPosture(arm, rng);
+    std::vector<Obstacle> obstacles;
+    for (int o = 0; o < 4; ++o)
+      obstacles.push_back(disc(samples::uniform(rng, -2.0, 2.0), samples::uniform(rng, -2.0, 2.0),
+                               samples::uniform(rng, 0.05, 0.5)));
+    SCOPED_TRACE(::testing::Message() << "seed " << seed << ", n = " << n);
+
+    const CollisionReport line = checkCollisions(arm, q, obstacles, links(LinkShape::Capsule, 0));
+    const CollisionReport capsule = checkCollisions(arm, q, obstacles, links(LinkShape::Capsule));
+    const CollisionReport box = checkCollisions(arm, q, obstacles, links(LinkShape::ThinBox));
+    for (std::size_t p = 0; p < line.pairs.size(); ++p) {
+      const Obstacle& obstacle = obstacles[line.pairs[p].obstacle];
+      const double gap =
+          criticalPoint(arm, q, line.pairs[p].link, obstacle).distance - obstacle.radius;
+      // Thickness 0: the same number, to float precision.
+      EXPECT_NEAR(line.pairs[p].clearance, std::max(gap, 0.0), kFloat);
+      EXPECT_EQ(line.pairs[p].overlapping, gap <= 0.0) << "gap " << gap;
+      // A capsule's surface is exactly t/2 closer; a box's lies between the line and that.
+      EXPECT_NEAR(capsule.pairs[p].clearance, std::max(gap - kThickness / 2, 0.0), kFloat);
+      EXPECT_GE(box.pairs[p].clearance, capsule.pairs[p].clearance - kFloat);
+      EXPECT_LE(box.pairs[p].clearance, line.pairs[p].clearance + kFloat);
+    }
+  }
+}
+
+TEST(CollisionTrajectory, ReportsEpisodesOfAMovingObstacle) {
+  // The arm holds still along x; a disc of radius 0.1 starts 0.3 below link 1 and rises at
+  // 0.1 m/s, so the capsule (t/2 = 0.01) is touched from t = 1.9 s until the disc has passed
+  // (centre 0.11 above the link) at t = 4.1 s.
+  const ArmModel arm = straightArm();
+  TrajectoryResult run;
+  const int steps = 61;  // t = 0, 0.1, ... 6 s
+  run.history.time = Eigen::VectorXd::LinSpaced(steps, 0.0, 6.0);
+  run.history.q = Eigen::MatrixXd::Zero(2, steps);
+  Obstacle rising = disc(0.25, -0.3, 0.1);
+  rising.velocity = Eigen::Vector2d(0.0, 0.1);
+  const RunCollisionSummary summary = checkTrajectory(arm, run, {rising});
+  ASSERT_TRUE(summary.collided());
+  // 1.9 s and 4.1 s are exact contact instants; keep away from them in float.
+  EXPECT_GE(summary.collidingSteps.front(), 19);
+  EXPECT_LE(summary.collidingSteps.front(), 20);
+  EXPECT_GE(summary.collidingSteps.back(), 40);
+  EXPECT_LE(summary.collidingSteps.back(), 41);
+  ASSERT_EQ(summary.touches.size(), 1u);  // one episode, one pair
+  EXPECT_EQ(summary.touches[0].link, 0);
+  EXPECT_EQ(summary.touches[0].step, summary.collidingSteps.front());
+  EXPECT_DOUBLE_EQ(summary.touches[0].time, run.history.time[summary.touches[0].step]);
+  EXPECT_EQ(summary.minClearance, 0.0);
+  EXPECT_EQ(summary.minClearanceStep, summary.collidingSteps.front());
+}
+
+// --- Example 2.9 with and without avoidance -----------------------------------------------
+
+constexpr double kSoiRadius = 0.15;
+
+Obstacle example2_9Obstacle() {
+  Obstacle obstacle = disc(0.6, 0.0, kSoiRadius);
+  obstacle.links = {1};  // the book guards link 2 only
+  return obstacle;
+}
+
+TrajectoryResult runExample2_9(Method method, std::shared_ptr<const AdditionalTask> avoidance) {
+  RedundancyProblem problem;
+  problem.model = prrArm();
+  problem.settings.method = method;
+  problem.settings.lambda = 0.1;                           // DLS
+  problem.settings.mainWeights = Eigen::Vector2d::Ones();  // configuration control, Eq. 2.121
+  problem.settings.dampingWeights = Eigen::Vector3d::Constant(0.1);
+  if (avoidance)
+    problem.tasks.push_back(std::move(avoidance));
+  TrajectoryPlan plan;
+  plan.initialPosture = Eigen::Vector3d(0.0, 0.5, 0.5);
+  plan.target = Eigen::Vector2d(1.15, 0.15);
+  plan.period = 10.0;
+  plan.intervals = 1000;
+  plan.deceleration = 3.0;
+  TrajectoryResult run = runTrajectory(problem, plan);
+  EXPECT_FALSE(run.failed) << run.message;
+  EXPECT_TRUE(run.reachedTarget);
+  return run;
+}
+
+TrajectoryResult runWithAvoidance(CriticalPointRule rule) {
+  return runExample2_9(Method::ConfigurationControl,
+                       std::make_shared<ObstacleAvoidanceTask>(
+                           std::vector<Obstacle>{example2_9Obstacle()}, 1000.0, rule));
+}
+
+// The two readings of "the thickness of the manipulator links should also be added to the
+// radii" (Sec. 2.4.2), for capsules of thickness t around the links:
+// the tight one adds t/2, so r_body = r_o - t/2 and the capsule touches the body exactly when
+// the link line enters the SOI; the literal one adds the whole t, r_body = r_o - t.
+CollisionCheckOptions soiAddsHalfThickness() {
+  CollisionCheckOptions options;
+  options.obstacleRadiusMargin = options.linkThickness / 2;
+  return options;
+}
+
+CollisionCheckOptions soiAddsThickness() {
+  CollisionCheckOptions options;
+  options.obstacleRadiusMargin = options.linkThickness;
+  return options;
+}
+
+// Box2D's distance from the obstacle centre to the nearest link line over the run: line links
+// against a point obstacle.
+double closestApproach(const TrajectoryResult& run) {
+  CollisionCheckOptions point = CollisionCheckOptions::linkLineVersusSoi();
+  point.obstacleRadiusScale = 0.0;
+  return checkTrajectory(prrArm(), run, {example2_9Obstacle()}, point).minClearance;
+}
+
+int firstActiveStep(const TrajectoryResult& run) {
+  for (int k = 0; k < run.size(); ++k)
+    if (run.history.activeTasks[k] != 0)
+      return k;
+  return -1;
+}
+
+TEST(CollisionTrajectory, WithoutAvoidanceLinkTwoSweepsThroughTheObstacle) {
+  // DLS alone drives the elbow x_3 from (0.44, 0.24) to (0.67, 0.01), so link 2 passes within
+  // 7 mm of the centre (0.6, 0): the obstacle of Example 2.9 lies on the swept path as it is.
+  const TrajectoryResult run = runExample2_9(Method::DampedLeastSquares, nullptr);
+  const RunCollisionSummary summary =
+      checkTrajectory(prrArm(), run, {example2_9Obstacle()}, soiAddsThickness());
+  ASSERT_TRUE(summary.collided());
+  EXPECT_EQ(summary.collidingSteps.back(), run.size() - 1);  // it ends inside, too
+  EXPECT_EQ(summary.minClearance, 0.0);
+  const bool linkTwoTouches =
+      std::any_of(summary.touches.begin(), summary.touches.end(),
+                  [](const RunCollisionSummary::Touch& touch) { return touch.link == 1; });
+  EXPECT_TRUE(linkTwoTouches);
+  // The depth, which Box2D's overlap test cannot give, from the point-obstacle distance; the
+  // analytic critical point of link 2 at the same step agrees.
+  EXPECT_LT(closestApproach(run), 0.01);
+  EXPECT_NEAR(closestApproach(run),
+              criticalPoint(prrArm(), run.finalPosture(), 1, example2_9Obstacle()).distance, 1e-3);
+}
+
+TEST(CollisionTrajectory, AvoidanceLetsTheLinksGrazeTheSoiButNotMore) {
+  for (CriticalPointRule rule : {CriticalPointRule::ClampToLink, CriticalPointRule::InfiniteLine}) {
+    const bool clamped = rule == CriticalPointRule::ClampToLink;
+    SCOPED_TRACE(clamped ? "ClampToLink" : "InfiniteLine");
+    const TrajectoryResult run = runWithAvoidance(rule);
+
+    // The task switches on only once d_c < r_o and then holds d_c (Eq. 2.106), so the links
+    // settle a fraction of a millimetre inside the SOI: against r_body = r_o - t/2 Box2D
+    // reports contact from then to the end. Link 3, which the example does not guard, dips
+    // in as well.
+    const RunCollisionSummary tight =
+        checkTrajectory(prrArm(), run, {example2_9Obstacle()}, soiAddsHalfThickness());
+    ASSERT_TRUE(tight.collided());
+    EXPECT_EQ(tight.collidingSteps.back(), run.size() - 1);
+    if (clamped) {
+      // The true segment distance is the task's own, so contact starts when the task does.
+      EXPECT_EQ(tight.collidingSteps.front(), firstActiveStep(run));
+    } else {
+      // The infinite line comes closer than the segment: the task starts well before contact.
+      EXPECT_GT(tight.collidingSteps.front(), firstActiveStep(run) + 100);
+    }
+
+    // How deep: under 2 mm (1.5 mm clamped, 0.9 mm infinite line), against 143 mm without
+    // avoidance.
+    EXPECT_GT(closestApproach(run), kSoiRadius - 0.002);
+    EXPECT_LT(closestApproach(run), kSoiRadius);
+
+    // With the literal reading (r_body = r_o - t) that leaves t/2 = 1 cm of the SOI as a
+    // margin, no link touches the obstacle: about 8.5 mm (clamped) or 9.1 mm of clearance.
+    const RunCollisionSummary literal =
+        checkTrajectory(prrArm(), run, {example2_9Obstacle()}, soiAddsThickness());
+    EXPECT_FALSE(literal.collided());
+    EXPECT_GT(literal.minClearance, 0.008);
+    EXPECT_NEAR(literal.minClearance,
+                closestApproach(run) - (kSoiRadius - kThickness) - kThickness / 2, kFloat);
+  }
+}
+
+}  // namespace
+}  // namespace redlab
