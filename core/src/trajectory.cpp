@@ -24,7 +24,73 @@ void requireFinite(bool ok, const char* field) {
     throw std::invalid_argument(std::string(field) + " must be finite numbers");
 }
 
+void allocateHistory(TrajectoryHistory& h, int n, int m, int taskRows, int steps) {
+  h.time.setZero(steps);
+  h.q.setZero(n, steps);
+  h.jointRates.setZero(n, steps);
+  h.x.setZero(m, steps);
+  h.plannedVelocity.setZero(m, steps);
+  h.achievedVelocity.setZero(m, steps);
+  h.pathDeviation.setZero(steps);
+  h.taskWeights.setZero(taskRows, steps);
+  h.singularValues.setZero(std::min(m, n), steps);
+  h.activeTasks.assign(static_cast<std::size_t>(steps), 0u);
+  h.status.assign(static_cast<std::size_t>(steps), SolveStatus::Ok);
+}
+
+// Keeps the first `steps` columns of every record (after a failure stopped the run).
+void truncateHistory(TrajectoryHistory& h, int steps) {
+  h.time.conservativeResize(steps);
+  h.q.conservativeResize(Eigen::NoChange, steps);
+  h.jointRates.conservativeResize(Eigen::NoChange, steps);
+  h.x.conservativeResize(Eigen::NoChange, steps);
+  h.plannedVelocity.conservativeResize(Eigen::NoChange, steps);
+  h.achievedVelocity.conservativeResize(Eigen::NoChange, steps);
+  h.pathDeviation.conservativeResize(steps);
+  h.taskWeights.conservativeResize(Eigen::NoChange, steps);
+  h.singularValues.conservativeResize(Eigen::NoChange, steps);
+  h.activeTasks.resize(static_cast<std::size_t>(steps));
+  h.status.resize(static_cast<std::size_t>(steps));
+}
+
+std::uint32_t activeTaskBits(const RateStep& step) {
+  std::uint32_t bits = 0;
+  for (std::size_t i = 0; i < step.blocks.size() && i < 32; ++i)
+    if (step.blocks[i].activeRows() > 0)
+      bits |= 1u << i;
+  return bits;
+}
+
 }  // namespace
+
+std::vector<std::string> TrajectoryHistory::activeTaskNames(int k) const {
+  std::vector<std::string> names;
+  const std::uint32_t bits = activeTasks.at(static_cast<std::size_t>(k));
+  for (std::size_t i = 0; i < taskNames.size() && i < 32; ++i)
+    if (bits & (1u << i))
+      names.push_back(taskNames[i]);
+  return names;
+}
+
+TrajectorySample TrajectoryResult::sample(int k) const {
+  if (k < 0 || k >= size())
+    throw std::out_of_range("trajectory sample " + std::to_string(k) + " is outside 0.." +
+                            std::to_string(size() - 1));
+  const TrajectoryHistory& h = history;
+  TrajectorySample s;
+  s.time = h.time[k];
+  s.q = h.q.col(k);
+  s.jointRates = h.jointRates.col(k);
+  s.x = h.x.col(k);
+  s.plannedVelocity = h.plannedVelocity.col(k);
+  s.achievedVelocity = h.achievedVelocity.col(k);
+  s.pathDeviation = h.pathDeviation[k];
+  s.activeTasks = h.activeTaskNames(k);
+  s.taskWeights = h.taskWeights.col(k);
+  s.singularValues = h.singularValues.col(k);
+  s.status = h.status[static_cast<std::size_t>(k)];
+  return s;
+}
 
 void checkPlan(const RedundancyProblem& problem, const TrajectoryPlan& plan) {
   const int n = problem.model.dof();
@@ -59,80 +125,100 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
   RateStep step;
   RateStep stage;  // workspace of the intermediate RK4 evaluations
 
-  const int n = problem.model.dof();
+  const ArmModel& model = problem.model;
+  const int n = model.dof();
+  const int m = taskDimension(problem.space);
   const int N = plan.intervals;
   const double dt = plan.period / N;
-  Eigen::VectorXd q = plan.initialPosture;
-  const Eigen::Vector2d start = forwardKinematics(problem.model, q, problem.space).head<2>();
-  const Eigen::Vector2d goal = plan.target.head<2>();
+  int taskRows = 0;
+  for (const auto& task : problem.tasks)
+    taskRows += task->rowCount(model);
 
   TrajectoryResult result;
-  result.samples.reserve(static_cast<std::size_t>(N) + 1);
+  TrajectoryHistory& h = result.history;
+  allocateHistory(h, n, m, taskRows, N + 1);
+  for (const auto& task : problem.tasks)
+    h.taskNames.push_back(task->name());
+
+  Eigen::VectorXd q = plan.initialPosture;
+  Eigen::VectorXd x(m);
+  Eigen::VectorXd planned(m);
+  Eigen::VectorXd k1(n), k2(n), k3(n), k4(n), probe(n);
+  forwardKinematics(model, q, problem.space, x);
+  const Eigen::Vector2d start = x.head<2>();
+  const Eigen::Vector2d goal = plan.target.head<2>();
+
+  int recorded = 0;
   for (int k = 1; k <= N; ++k) {
-    TrajectorySample sample;
-    sample.time = (k - 1) * dt;
-    sample.q = q;
-    sample.x = forwardKinematics(problem.model, q, problem.space);
-    sample.pathDeviation = distanceToSegment(sample.x.head<2>(), start, goal);
-    // Step 3, Eq. 2.69.
-    sample.plannedVelocity = plan.deceleration * (plan.target - sample.x) / ((N + 1 - k) * dt);
-    // Step 4.
-    resolveRates(problem, resolver, q, sample.plannedVelocity, step);
+    const int c = k - 1;
+    forwardKinematics(model, q, problem.space, x);  // step 6 of the previous interval
+    planned = plan.deceleration * (plan.target - x) / ((N + 1 - k) * dt);  // step 3, Eq. 2.69
+    resolveRates(problem, resolver, q, planned, step);                     // step 4
     const Resolution& r = step.resolution;
-    sample.status = r.status;
-    sample.singularValues = r.singularValues;
-    sample.activeTasks = activeTaskNames(step);
-    sample.taskWeights = step.extra.weights;
+    h.time[c] = c * dt;
+    h.q.col(c) = q;
+    h.x.col(c) = x;
+    h.plannedVelocity.col(c) = planned;
+    h.pathDeviation[c] = distanceToSegment(x.head<2>(), start, goal);
+    h.singularValues.col(c) = r.singularValues;
+    if (taskRows > 0)
+      h.taskWeights.col(c) = step.extra.weights;
+    h.activeTasks[static_cast<std::size_t>(c)] = activeTaskBits(step);
+    h.status[static_cast<std::size_t>(c)] = r.status;
+    recorded = k;
     if (!r.ok()) {
-      sample.jointRates = Eigen::VectorXd::Zero(n);
-      sample.achievedVelocity = Eigen::VectorXd::Zero(sample.x.size());
-      result.samples.push_back(std::move(sample));
       result.failed = true;
       std::ostringstream message;
-      message << "step " << k << " (t = " << (k - 1) * dt << " s): " << r.message;
+      message << "step " << k << " (t = " << c * dt << " s): " << r.message;
       result.message = message.str();
       break;
     }
-    sample.jointRates = r.jointRates;
-    sample.achievedVelocity = step.jacobian * r.jointRates;
+    h.jointRates.col(c) = r.jointRates;
+    h.achievedVelocity.col(c).noalias() = step.jacobian * r.jointRates;
     // Step 5.
     if (plan.integrator == Integrator::Euler) {
       q += r.jointRates * dt;  // Eq. 2.71
-    } else {
-      // RK4 of q-dot = g(q) with the planned x-dot_k fixed over the interval. A failure in an
-      // intermediate stage falls back to the Euler step, which is already known to be good.
-      auto rate = [&](const Eigen::VectorXd& at, Eigen::VectorXd& out) {
-        resolveRates(problem, resolver, at, sample.plannedVelocity, stage);
-        if (!stage.resolution.ok())
-          return false;
-        out = stage.resolution.jointRates;
-        return true;
-      };
-      const Eigen::VectorXd k1 = r.jointRates;
-      Eigen::VectorXd k2, k3, k4;
-      if (rate(q + 0.5 * dt * k1, k2) && rate(q + 0.5 * dt * k2, k3) && rate(q + dt * k3, k4))
-        q += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-      else
-        q += dt * k1;
+      continue;
     }
-    result.samples.push_back(std::move(sample));
+    // RK4 of q-dot = g(q) with the planned x-dot_k fixed over the interval. A failure in an
+    // intermediate stage falls back to the Euler step, which is already known to be good.
+    auto rate = [&](const Eigen::VectorXd& at, Eigen::VectorXd& out) {
+      resolveRates(problem, resolver, at, planned, stage);
+      if (!stage.resolution.ok())
+        return false;
+      out = stage.resolution.jointRates;
+      return true;
+    };
+    k1 = r.jointRates;
+    bool good = true;
+    probe = q + 0.5 * dt * k1;
+    good = good && rate(probe, k2);
+    if (good)
+      probe = q + 0.5 * dt * k2;
+    good = good && rate(probe, k3);
+    if (good)
+      probe = q + dt * k3;
+    good = good && rate(probe, k4);
+    if (good)
+      q += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    else
+      q += dt * k1;
   }
 
   if (!result.failed) {
     // Step 6 for k = N: the posture q_{N+1} the run ends in.
-    TrajectorySample final;
-    final.time = plan.period;
-    final.q = q;
-    final.x = forwardKinematics(problem.model, q, problem.space);
-    final.pathDeviation = distanceToSegment(final.x.head<2>(), start, goal);
-    final.jointRates = Eigen::VectorXd::Zero(n);
-    final.plannedVelocity = Eigen::VectorXd::Zero(final.x.size());
-    final.achievedVelocity = Eigen::VectorXd::Zero(final.x.size());
-    endEffectorJacobian(problem.model, q, problem.space, step.jacobian);
-    final.singularValues = step.jacobian.jacobiSvd().singularValues();
-    result.samples.push_back(std::move(final));
+    forwardKinematics(model, q, problem.space, x);
+    h.time[N] = plan.period;
+    h.q.col(N) = q;
+    h.x.col(N) = x;
+    h.pathDeviation[N] = distanceToSegment(x.head<2>(), start, goal);
+    endEffectorJacobian(model, q, problem.space, step.jacobian);
+    h.singularValues.col(N) = step.jacobian.jacobiSvd().singularValues();
+    recorded = N + 1;
+  } else {
+    truncateHistory(h, recorded);
   }
-  result.residual = (result.last().x.head<2>() - goal).norm();
+  result.residual = (h.x.col(recorded - 1).head<2>() - goal).norm();
   result.reachedTarget = !result.failed && result.residual <= plan.reachTolerance;
   if (!result.failed && !result.reachedTarget) {
     std::ostringstream message;

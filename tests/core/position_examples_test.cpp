@@ -44,17 +44,14 @@ TEST(Example2_6, DampedLeastSquaresTrajectory) {
   const TrajectoryResult result =
       runTrajectory(problem, bookPlan(Eigen::Vector3d::Zero(), Eigen::Vector2d(1.25, 0.25), 2.0));
   ASSERT_FALSE(result.failed) << result.message;
-  ASSERT_EQ(result.samples.size(), 1001u);
-  expectPrinted(result.samples.front().x, {1.0, 0.0});  // x_1
+  ASSERT_EQ(result.size(), 1001);
+  expectPrinted(result.sample(0).x, {1.0, 0.0});  // x_1
   expectPrinted(result.last().q, {0.2830, 0.2040, 0.0979});
   expectPrinted(result.last().x, {1.2500, 0.2500});
   EXPECT_TRUE(result.reachedTarget);
   EXPECT_DOUBLE_EQ(result.last().time, 10.0);
   // "The path of the end-effector is very close to the planned linear path."
-  double worst = 0.0;
-  for (const TrajectorySample& s : result.samples)
-    worst = std::max(worst, s.pathDeviation);
-  EXPECT_LT(worst, 5e-3);
+  EXPECT_LT(result.history.pathDeviation.maxCoeff(), 5e-3);
 }
 
 TEST(Example2_7, JointLimitsByInequalityConstraints) {
@@ -74,9 +71,9 @@ TEST(Example2_7, JointLimitsByInequalityConstraints) {
   // "The second joint stops close to its limit at q2 ~ 0.0887": it never passes the limit.
   double highest = -1.0;
   bool wasActive = false;
-  for (const TrajectorySample& s : result.samples) {
-    highest = std::max(highest, s.q[1]);
-    wasActive = wasActive || !s.activeTasks.empty();
+  for (int k = 0; k < result.size(); ++k) {
+    highest = std::max(highest, result.history.q(1, k));
+    wasActive = wasActive || result.history.activeTasks[k] != 0;
   }
   EXPECT_LT(highest, 0.1);
   EXPECT_GT(highest, 0.08);  // it did enter the buffer
@@ -101,10 +98,8 @@ TEST(Example2_8, JointLimitsByKinematicOptimization) {
   expectPrinted(result.last().q, {0.3116, 0.0193, 0.4821});  // Eq. 2.98
   expectPrinted(result.last().x, {1.2500, 0.2500});
   // "The second joint operates well within its limits."
-  for (const TrajectorySample& s : result.samples) {
-    EXPECT_LE(s.q[1], 0.1);
-    EXPECT_GE(s.q[1], -0.1);
-  }
+  EXPECT_LE(result.history.q.row(1).maxCoeff(), 0.1);
+  EXPECT_GE(result.history.q.row(1).minCoeff(), -0.1);
 }
 
 TEST(Example2_8, TheLiteralRangeBreaksTheLimit) {
@@ -165,8 +160,8 @@ TEST(Example2_9, ClampedCriticalPointKeepsLinkTwoOutsideTheObstacle) {
   obstacle.centre = Eigen::Vector2d(0.6, 0.0);
   obstacle.radius = 0.15;
   double closest = 1e9;
-  for (const TrajectorySample& s : result.samples)
-    closest = std::min(closest, criticalPoint(arm, s.q, 1, obstacle).distance);
+  for (int k = 0; k < result.size(); ++k)
+    closest = std::min(closest, criticalPoint(arm, result.history.q.col(k), 1, obstacle).distance);
   EXPECT_GT(closest, 0.1);
 }
 

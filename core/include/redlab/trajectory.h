@@ -3,6 +3,7 @@
 /// Redundancy resolution at the position level by integrating joint rates along a planned
 /// straight-line path (Sec. 2.3, steps 1-7, Eq. 2.67-2.72).
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -30,11 +31,11 @@ struct TrajectoryPlan {
   double reachTolerance{1e-4};
 };
 
-/// One recorded instant k (k = 1 ... N + 1). The last sample has no rates (the run ends there).
+/// One recorded instant k (k = 1 ... N + 1), assembled from the history on request.
 struct TrajectorySample {
   double time{0.0};
   Eigen::VectorXd q{};
-  Eigen::VectorXd jointRates{};        ///< q-dot_k from step 4
+  Eigen::VectorXd jointRates{};        ///< q-dot_k from step 4; zero in the last sample
   Eigen::VectorXd x{};                 ///< x_k = f(q_k)
   Eigen::VectorXd plannedVelocity{};   ///< x-dot_k of Eq. 2.69
   Eigen::VectorXd achievedVelocity{};  ///< J_e(q_k) q-dot_k
@@ -45,14 +46,42 @@ struct TrajectorySample {
   SolveStatus status{SolveStatus::Ok};
 };
 
+/// The whole run, one column per recorded instant k = 1 ... N + 1 (column k - 1). Stored as
+/// matrices so that recording a step costs no allocation.
+struct TrajectoryHistory {
+  Eigen::VectorXd time{};
+  Eigen::MatrixXd q{};                 ///< n x steps
+  Eigen::MatrixXd jointRates{};        ///< n x steps; the last column is zero
+  Eigen::MatrixXd x{};                 ///< m x steps
+  Eigen::MatrixXd plannedVelocity{};   ///< m x steps
+  Eigen::MatrixXd achievedVelocity{};  ///< m x steps
+  Eigen::VectorXd pathDeviation{};     ///< steps
+  Eigen::MatrixXd taskWeights{};       ///< (stacked task rows) x steps
+  Eigen::MatrixXd singularValues{};    ///< min(m, n) x steps
+  /// Bit i set: problem.tasks[i] had an active row (at most 32 tasks are tracked).
+  std::vector<std::uint32_t> activeTasks{};
+  std::vector<SolveStatus> status{};
+  std::vector<std::string> taskNames{};  ///< Names of problem.tasks, for the bits above
+
+  int steps() const { return static_cast<int>(time.size()); }
+  /// Names of the tasks active at column k.
+  std::vector<std::string> activeTaskNames(int k) const;
+};
+
 /// The history of a run and its verdict.
 struct TrajectoryResult {
-  std::vector<TrajectorySample> samples{};
+  TrajectoryHistory history{};
   bool reachedTarget{false};
   double residual{0.0};  ///< |x_{N+1} - x^d| over the position components (m)
   bool failed{false};    ///< The method failed at some step; the run stopped there.
   std::string message{};
-  const TrajectorySample& last() const { return samples.back(); }
+
+  /// Number of recorded instants (N + 1 for a complete run).
+  int size() const { return history.steps(); }
+  /// Column k (0-based) as a sample; throws std::out_of_range outside 0 ... size() - 1.
+  TrajectorySample sample(int k) const;
+  TrajectorySample last() const { return sample(size() - 1); }
+  Eigen::VectorXd finalPosture() const { return history.q.col(size() - 1); }
 };
 
 /// Throws std::invalid_argument naming the field when the plan does not fit the problem
