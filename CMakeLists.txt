@@ -8,6 +8,8 @@ option(REDLAB_BUILD_GUI "Build the Qt desktop app and its widget tests" OFF)
 option(REDLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(REDLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(REDLAB_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# libFuzzer targets (tests/fuzz); clang only. scripts/lab fuzz sets this with REDLAB_SANITIZE.
+option(REDLAB_BUILD_FUZZERS "Build the libFuzzer targets (needs clang++)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -22,9 +24,14 @@ if(REDLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(REDLAB_BUILD_FUZZERS)
+  # Coverage instrumentation everywhere, so the fuzzer is steered by the core's branches too.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(box2d 2.4 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(core)
@@ -44,4 +51,8 @@ if(REDLAB_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(REDLAB_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -7,6 +7,11 @@ add_library(redlab_core STATIC
   src/velocity_resolver.cpp
   src/redundancy_problem.cpp
   src/trajectory.cpp
+  src/scenario.cpp
+  src/scenario_json.cpp
+  src/scenario_reader.cpp
+  src/scenario_writer.cpp
+  src/collision_check.cpp
   src/solvers/solver_support.cpp
   src/solvers/pseudo_inverse.cpp
   src/solvers/row_rank_pseudo_inverse.cpp
@@ -23,5 +28,9 @@ add_library(redlab::core ALIAS redlab_core)
 target_include_directories(redlab_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(redlab_core PUBLIC Eigen3::Eigen)
+# Box2D and the JSON parser stay behind the core's headers (collision_check.h, scenario.h).
+target_link_libraries(redlab_core PUBLIC Eigen3::Eigen PRIVATE box2d::box2d nlohmann_json::nlohmann_json)
 set_target_properties(redlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Scenario files are found by name in the source tree's resources/ (REDLAB_SCENARIOS overrides).
+target_compile_definitions(redlab_core PRIVATE
+  REDLAB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")

@@ -12,6 +12,8 @@ add_executable(core_tests
   core/jacobian_analysis_test.cpp
   core/solver_properties_test.cpp
   core/costs_test.cpp
+  core/scenario_test.cpp
+  core/collision_check_test.cpp
 )
 target_link_libraries(core_tests PRIVATE redlab_test_support GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

@@ -61,6 +61,30 @@ std::uint32_t activeTaskBits(const RateStep& step) {
   return bits;
 }
 
+// One classical RK4 step of q-dot = g(q) with the planned x-dot_k held over the interval; g is
+// the problem's method. A failure in an intermediate stage falls back to the Euler step, which
+// is already known to be good.
+void integrateRungeKutta4(const RedundancyProblem& problem, VelocityResolver& resolver,
+                          RateStep& stage, const Eigen::VectorXd& planned, double dt,
+                          const Eigen::VectorXd& k1, Eigen::VectorXd& q) {
+  auto rate = [&](const Eigen::VectorXd& at, Eigen::VectorXd& out) {
+    if (!at.allFinite())
+      return false;
+    resolveRates(problem, resolver, at, planned, stage);
+    if (!stage.resolution.ok())
+      return false;
+    out = stage.resolution.jointRates;
+    return true;
+  };
+  Eigen::VectorXd k2, k3, k4;
+  const bool good =
+      rate(q + 0.5 * dt * k1, k2) && rate(q + 0.5 * dt * k2, k3) && rate(q + dt * k3, k4);
+  if (good)
+    q += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  else
+    q += dt * k1;
+}
+
 }  // namespace
 
 std::vector<std::string> TrajectoryHistory::activeTaskNames(int k) const {
@@ -143,7 +167,6 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
   Eigen::VectorXd q = plan.initialPosture;
   Eigen::VectorXd x(m);
   Eigen::VectorXd planned(m);
-  Eigen::VectorXd k1(n), k2(n), k3(n), k4(n), probe(n);
   forwardKinematics(model, q, problem.space, x);
   const Eigen::Vector2d start = x.head<2>();
   const Eigen::Vector2d goal = plan.target.head<2>();
@@ -160,7 +183,9 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
     h.x.col(c) = x;
     h.plannedVelocity.col(c) = planned;
     h.pathDeviation[c] = distanceToSegment(x.head<2>(), start, goal);
-    h.singularValues.col(c) = r.singularValues;
+    // A solver that rejected its input reports no singular values; the column stays zero.
+    if (r.singularValues.size() == h.singularValues.rows())
+      h.singularValues.col(c) = r.singularValues;
     if (taskRows > 0)
       h.taskWeights.col(c) = step.extra.weights;
     h.activeTasks[static_cast<std::size_t>(c)] = activeTaskBits(step);
@@ -178,31 +203,18 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
     // Step 5.
     if (plan.integrator == Integrator::Euler) {
       q += r.jointRates * dt;  // Eq. 2.71
-      continue;
+    } else {
+      integrateRungeKutta4(problem, resolver, stage, planned, dt, r.jointRates, q);
     }
-    // RK4 of q-dot = g(q) with the planned x-dot_k fixed over the interval. A failure in an
-    // intermediate stage falls back to the Euler step, which is already known to be good.
-    auto rate = [&](const Eigen::VectorXd& at, Eigen::VectorXd& out) {
-      resolveRates(problem, resolver, at, planned, stage);
-      if (!stage.resolution.ok())
-        return false;
-      out = stage.resolution.jointRates;
-      return true;
-    };
-    k1 = r.jointRates;
-    bool good = true;
-    probe = q + 0.5 * dt * k1;
-    good = good && rate(probe, k2);
-    if (good)
-      probe = q + 0.5 * dt * k2;
-    good = good && rate(probe, k3);
-    if (good)
-      probe = q + dt * k3;
-    good = good && rate(probe, k4);
-    if (good)
-      q += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-    else
-      q += dt * k1;
+    if (!q.allFinite()) {
+      // Legal but extreme parameters (huge gains) can make the rates blow up; stop with the
+      // history up to the last finite posture instead of throwing from the kinematics.
+      result.failed = true;
+      std::ostringstream message;
+      message << "step " << k << " (t = " << c * dt << " s): the integration diverged";
+      result.message = message.str();
+      break;
+    }
   }
 
   if (!result.failed) {

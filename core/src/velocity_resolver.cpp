@@ -19,17 +19,21 @@ const std::vector<MethodInfo>& methodCatalogue() {
 
 const MethodInfo& methodInfo(Method method) {
   for (const MethodInfo& info : methodCatalogue())
-    if (info.method == method) return info;
+    if (info.method == method)
+      return info;
   throw std::invalid_argument("unknown method");
 }
 
 std::optional<Method> methodFromKey(const std::string& key) {
   for (const MethodInfo& info : methodCatalogue())
-    if (key == info.key) return info.method;
+    if (key == info.key)
+      return info.method;
   return std::nullopt;
 }
 
-VelocityResolver::VelocityResolver(ResolverSettings settings) { setSettings(settings); }
+VelocityResolver::VelocityResolver(ResolverSettings settings) {
+  setSettings(settings);
+}
 
 void VelocityResolver::setSettings(const ResolverSettings& settings) {
   DampedLeastSquaresOptions dls;
@@ -102,7 +106,8 @@ void VelocityResolver::resolve(const Eigen::MatrixXd& jacobian, const Eigen::Vec
     case Method::RowRank:
       rowRank_.solve(jacobian, taskRate, rowRankResult_);
       copyCommon(rowRankResult_, out);
-      if (settings_.keepMatrices) out.inverse = rowRankResult_.pseudoInverse;
+      if (settings_.keepMatrices)
+        out.inverse = rowRankResult_.pseudoInverse;
       break;
     case Method::NullSpace: {
       const Eigen::VectorXd* v = &secondary;
@@ -132,7 +137,8 @@ void VelocityResolver::resolve(const Eigen::MatrixXd& jacobian, const Eigen::Vec
     case Method::DampedLeastSquares:
       dls_.solve(jacobian, taskRate, dlsResult_);
       copyCommon(dlsResult_, out);
-      if (settings_.keepMatrices) out.inverse = dlsResult_.dampedInverse;
+      if (settings_.keepMatrices)
+        out.inverse = dlsResult_.dampedInverse;
       break;
     case Method::ConfigurationControl:
       config_.solve(jacobian, taskRate, extra, configResult_);

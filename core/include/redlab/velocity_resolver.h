@@ -47,9 +47,9 @@ std::optional<Method> methodFromKey(const std::string& key);
 /// Parameters of every method in one place; each method reads the fields it needs.
 struct ResolverSettings {
   Method method{Method::DampedLeastSquares};
-  /// lambda of damped least squares; for the null-space method lambda > 0 selects the damped
-  /// inverse of Eq. 2.96 and 0 the exact one.
-  double lambda{0.1};
+  double lambda{0.1};  ///< lambda of damped least squares (Eq. 2.47)
+  /// The null-space method's lambda: > 0 selects the damped inverse of Eq. 2.96 (Example 2.8),
+  /// 0 the exact SVD pseudo-inverse.
   double nullSpaceLambda{0.0};
   double rankTolerance{-1.0};        ///< Of the SVD pseudo-inverse; negative is the default.
   Eigen::VectorXd mainWeights{};     ///< diag(W_e) for configuration control; empty: ones.

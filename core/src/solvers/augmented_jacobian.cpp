@@ -48,7 +48,8 @@ void AugmentedJacobianSolver::solve(const Eigen::MatrixXd& jacobian,
 
   augmented_.resize(n, n);
   augmented_.topRows(m) = jacobian;
-  augmented_.bottomRows(r) = extra.jacobian;
+  if (r > 0)
+    augmented_.bottomRows(r) = extra.jacobian;  // an empty block may be 0 x 0
   rate_.resize(n);
   rate_.head(m) = taskRate;
   rate_.tail(r) = extra.desiredRate;

@@ -74,6 +74,10 @@ void computeSmallExtraError(const TaskBlock& extra, const Eigen::VectorXd& joint
 void computeExtraError(const TaskBlock& extra, const Eigen::VectorXd& jointRates,
                        Eigen::VectorXd& extraError) {
   switch (extra.rows()) {
+    case 0:
+      // An empty block may be 0 x 0 rather than 0 x n; no product is formed for it.
+      extraError.resize(0);
+      return;
     case 1:
       return computeSmallExtraError<1>(extra, jointRates, extraError);
     case 2:

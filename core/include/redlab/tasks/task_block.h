@@ -32,7 +32,8 @@ TaskBlock stackTaskBlocks(const std::vector<TaskBlock>& blocks, int cols);
 void stackTaskBlocks(const std::vector<TaskBlock>& blocks, int cols, TaskBlock& stacked);
 
 /// Throws std::invalid_argument unless the block's parts have consistent sizes, `cols`
-/// columns, finite entries and non-negative weights.
+/// columns, a finite J_c and finite non-negative weights. A non-finite z-dot^d is left to the
+/// solvers, which report it as SolveStatus::InvalidInput.
 void checkTaskBlock(const TaskBlock& block, int cols);
 
 }  // namespace redlab

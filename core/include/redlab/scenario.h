@@ -1,0 +1,121 @@
+#pragma once
+/// \file
+/// Scenario files: one JSON document describes a whole planar redundant-arm exercise (the arm,
+/// the method of step 4, its additional tasks and cost, obstacles and the trajectory plan of
+/// Sec. 2.3). The format is documented field by field in docs/scenario-format.md.
+///
+/// The JSON parser stays inside the core; this header only speaks in core types.
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "redlab/redundancy_problem.h"
+#include "redlab/tasks/obstacle_task.h"
+#include "redlab/trajectory.h"
+
+namespace redlab {
+
+/// The newest format version this build reads and the one toJson() writes.
+inline constexpr int kScenarioFormatVersion = 1;
+
+/// A scenario file that cannot be used. what() reads like a compiler diagnostic:
+/// "<source>:<line>:<column>: <field>: <problem>", with the line and column only where the
+/// parser knows them (syntax errors) and the field path (e.g. `arm.joints[2].limits.lower`,
+/// indices 0-based as in the JSON) only where one field is at fault.
+class ScenarioError : public std::runtime_error {
+ public:
+  ScenarioError(std::string source, std::string field, std::string problem, int line = 0,
+                int column = 0);
+
+  const std::string& source() const { return source_; }
+  const std::string& field() const { return field_; }
+  const std::string& problem() const { return problem_; }
+  int line() const { return line_; }  ///< 1-based; 0 when unknown.
+  int column() const { return column_; }
+
+ private:
+  std::string source_;
+  std::string field_;
+  std::string problem_;
+  int line_;
+  int column_;
+};
+
+/// One entry of the file's "tasks" list as plain data. The AdditionalTask objects in
+/// RedundancyProblem::tasks do not expose their parameters, so the scenario keeps these to
+/// write the file back (toJson) and to rebuild the problem after an edit.
+struct ScenarioTask {
+  enum class Type { Orientation, JointPositions, JointLimits, Obstacles };
+  Type type{Type::Orientation};
+  double rate{0.0};           ///< Orientation: desired rate of phi (rad/s).
+  double weight{1.0};         ///< Orientation and obstacles: the row weight W_c.
+  Eigen::VectorXd rates{};    ///< Joint positions: z-dot^d (n entries; empty: zeros).
+  Eigen::VectorXd weights{};  ///< Joint positions: diag(W_c) (n entries; empty: ones).
+  double w0{50.0};            ///< Joint limits: W_0 of Eq. 2.74.
+  CriticalPointRule criticalPoint{CriticalPointRule::ClampToLink};  ///< Obstacles.
+};
+
+/// The file's "cost" object: a joint-range cost for the null-space method (Eq. 2.85-2.89).
+struct ScenarioCost {
+  enum class Type { Quadratic, PNorm };
+  Type type{Type::PNorm};
+  double p{6.0};             ///< Only for PNorm.
+  Eigen::VectorXd centre{};  ///< q_c (n)
+  Eigen::VectorXd range{};   ///< Delta q (n, every entry > 0)
+  Eigen::VectorXd gain{};    ///< diag(K) (n; empty: ones)
+  double stepGain{1.0};      ///< k of v = -k grad Phi (RedundancyProblem::costGain)
+};
+
+/// A loaded exercise. `problem` and `plan` are ready for runTrajectory(). `problem.tasks` and
+/// `problem.cost` are built from `tasks`, `cost` and `obstacles`; after editing those, call
+/// rebuildScenarioProblem().
+struct Scenario {
+  std::string name{};         ///< Short identifier, also the file's stem (example-2.6).
+  std::string title{};        ///< One line for menus.
+  std::string description{};  ///< What to watch for, for the example browser.
+  RedundancyProblem problem{};
+  TrajectoryPlan plan{};
+  std::vector<Obstacle> obstacles{};  ///< Links 0-based here, 1-based in the file.
+  std::vector<ScenarioTask> tasks{};
+  std::optional<ScenarioCost> cost{};
+  /// Things that were accepted but deserve a look (a negative buffer taken as its magnitude,
+  /// a cost the method ignores, ...). Each names the field.
+  std::vector<std::string> warnings{};
+  std::string source{};  ///< Where it was read from (not written by toJson()).
+};
+
+/// Parses and validates a scenario document. `sourceName` (a file name or a label such as
+/// "<editor>") heads every error message. Throws ScenarioError.
+Scenario parseScenario(const std::string& text, const std::string& sourceName);
+
+/// Reads and parses a file. Throws ScenarioError (also when the file cannot be read).
+Scenario loadScenarioFile(const std::string& path);
+
+/// Writes the scenario as a version-1 document (2-space indented, fields in the documented
+/// order). For every scenario parseScenario() accepts, parseScenario(toJson(s)) reproduces s
+/// (warnings aside: a negative buffer is written as the magnitude that was used).
+std::string toJson(const Scenario& scenario);
+
+/// Rebuilds scenario.problem.tasks and scenario.problem.cost from scenario.tasks, .cost and
+/// .obstacles (as parseScenario() does). Throws std::invalid_argument for parameters the
+/// task or cost classes reject.
+void rebuildScenarioProblem(Scenario& scenario);
+
+/// Directories searched for scenarios by name, in order. If the environment variable
+/// REDLAB_SCENARIOS is set, its colon-separated directories replace the built-in list, which
+/// is the source tree's resources/scenarios.
+std::vector<std::string> scenarioSearchPaths();
+
+/// Every *.json file in the search directories, sorted by name within each directory; a name
+/// found in an earlier directory hides the same name in later ones.
+std::vector<std::string> listScenarioFiles();
+
+/// Resolves "example-2.6" (or "example-2.6.json") to a file in the search directories; a path
+/// to an existing file is returned unchanged. Throws ScenarioError listing where it looked.
+std::string findScenario(const std::string& nameOrPath);
+
+}  // namespace redlab

@@ -1,0 +1,175 @@
+// ScenarioError, building the problem from a scenario's plain data, and finding and reading
+// scenario files. The JSON side lives in scenario_reader.cpp and scenario_writer.cpp.
+
+#include "redlab/scenario.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include "redlab/costs.h"
+#include "redlab/tasks/additional_task.h"
+#include "redlab/tasks/joint_limit_task.h"
+
+#ifndef REDLAB_SCENARIO_DIR
+#define REDLAB_SCENARIO_DIR "resources/scenarios"
+#endif
+
+namespace redlab {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Larger files are not scenarios; refusing them early avoids reading a wrong path's gigabytes.
+constexpr std::uintmax_t kMaxFileSize = 16u << 20;
+
+std::string diagnostic(const std::string& source, const std::string& field,
+                       const std::string& problem, int line, int column) {
+  std::ostringstream out;
+  out << (source.empty() ? "<scenario>" : source);
+  if (line > 0) {
+    out << ':' << line;
+    if (column > 0)
+      out << ':' << column;
+  }
+  out << ": ";
+  if (!field.empty())
+    out << field << ": ";
+  out << problem;
+  return out.str();
+}
+
+std::shared_ptr<const AdditionalTask> makeTask(const ScenarioTask& task,
+                                               const std::vector<Obstacle>& obstacles) {
+  switch (task.type) {
+    case ScenarioTask::Type::Orientation:
+      return std::make_shared<OrientationTask>(task.rate, task.weight);
+    case ScenarioTask::Type::JointPositions:
+      return std::make_shared<JointPositionTask>(task.rates, task.weights);
+    case ScenarioTask::Type::JointLimits:
+      return std::make_shared<JointLimitTask>(task.w0);
+    case ScenarioTask::Type::Obstacles:
+      return std::make_shared<ObstacleAvoidanceTask>(obstacles, task.weight, task.criticalPoint);
+  }
+  throw std::invalid_argument("unknown scenario task type");
+}
+
+std::shared_ptr<const CostFunction> makeCost(const ScenarioCost& cost) {
+  JointRangeWeights weights{cost.centre, cost.range, cost.gain};
+  if (cost.type == ScenarioCost::Type::Quadratic)
+    return std::make_shared<QuadraticJointRangeCost>(std::move(weights));
+  return std::make_shared<PNormJointRangeCost>(std::move(weights), cost.p);
+}
+
+bool isRegularFile(const fs::path& path) {
+  std::error_code error;
+  return fs::is_regular_file(path, error);
+}
+
+}  // namespace
+
+ScenarioError::ScenarioError(std::string source, std::string field, std::string problem, int line,
+                             int column)
+    : std::runtime_error(diagnostic(source, field, problem, line, column)),
+      source_(std::move(source)),
+      field_(std::move(field)),
+      problem_(std::move(problem)),
+      line_(line),
+      column_(column) {}
+
+void rebuildScenarioProblem(Scenario& scenario) {
+  RedundancyProblem& problem = scenario.problem;
+  problem.tasks.clear();
+  for (const ScenarioTask& task : scenario.tasks)
+    problem.tasks.push_back(makeTask(task, scenario.obstacles));
+  problem.cost = scenario.cost ? makeCost(*scenario.cost) : nullptr;
+  problem.costGain = scenario.cost ? scenario.cost->stepGain : 1.0;
+}
+
+Scenario loadScenarioFile(const std::string& path) {
+  std::error_code error;
+  const std::uintmax_t size = fs::file_size(path, error);
+  if (error)
+    throw ScenarioError(path, "", "cannot read the file: " + error.message());
+  if (size > kMaxFileSize)
+    throw ScenarioError(
+        path, "", "the file is " + std::to_string(size >> 20) + " MB, too large for a scenario");
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw ScenarioError(path, "", std::string("cannot open the file: ") + std::strerror(errno));
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad())
+    throw ScenarioError(path, "", "reading the file failed");
+
+  Scenario scenario = parseScenario(text, path);
+  const std::string stem = fs::path(path).stem().string();
+  if (stem != scenario.name)
+    scenario.warnings.push_back("name: \"" + scenario.name + "\" differs from the file name \"" +
+                                fs::path(path).filename().string() +
+                                "\"; scenarios are looked up by file name");
+  return scenario;
+}
+
+std::vector<std::string> scenarioSearchPaths() {
+  std::vector<std::string> paths;
+  if (const char* variable = std::getenv("REDLAB_SCENARIOS")) {
+    std::stringstream list(variable);
+    std::string directory;
+    while (std::getline(list, directory, ':'))
+      if (!directory.empty())
+        paths.push_back(directory);
+    return paths;
+  }
+  paths.push_back(REDLAB_SCENARIO_DIR);
+  return paths;
+}
+
+std::vector<std::string> listScenarioFiles() {
+  std::vector<std::string> files;
+  std::set<std::string> seen;
+  for (const std::string& directory : scenarioSearchPaths()) {
+    std::error_code error;
+    std::vector<fs::path> found;
+    for (fs::directory_iterator it(directory, error), end; !error && it != end; it.increment(error))
+      if (it->path().extension() == ".json" && isRegularFile(it->path()))
+        found.push_back(it->path());
+    std::sort(found.begin(), found.end());
+    for (const fs::path& file : found)
+      if (seen.insert(file.filename().string()).second)
+        files.push_back(file.string());
+  }
+  return files;
+}
+
+std::string findScenario(const std::string& nameOrPath) {
+  if (isRegularFile(nameOrPath))
+    return nameOrPath;
+  const std::vector<std::string> directories = scenarioSearchPaths();
+  const bool bareName = nameOrPath.find('/') == std::string::npos && !nameOrPath.empty();
+  if (bareName) {
+    const std::string file =
+        fs::path(nameOrPath).extension() == ".json" ? nameOrPath : nameOrPath + ".json";
+    for (const std::string& directory : directories) {
+      const fs::path candidate = fs::path(directory) / file;
+      if (isRegularFile(candidate))
+        return candidate.string();
+    }
+  }
+  std::string looked;
+  for (const std::string& directory : directories)
+    looked += (looked.empty() ? "" : ", ") + directory;
+  throw ScenarioError(nameOrPath, "",
+                      bareName ? "no such scenario; looked in " + looked +
+                                     " (set REDLAB_SCENARIOS to search other directories)"
+                               : "no such file");
+}
+
+}  // namespace redlab

@@ -1,0 +1,224 @@
+// toJson(): Scenario -> version-1 document, in the field order of docs/scenario-format.md.
+// Numbers are written in the shortest form that reads back to the same double, so
+// parseScenario(toJson(s)) reproduces s exactly.
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "redlab/scenario.h"
+#include "scenario_names.h"
+
+#include <nlohmann/json.hpp>
+
+namespace redlab {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+using scenario_detail::keyOf;
+
+Json vectorJson(const Eigen::VectorXd& values) {
+  Json array = Json::array();
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    array.push_back(values[i]);
+  return array;
+}
+
+// An infinite side of a one-sided limit is written as null ("no limit").
+Json limitJson(double value) {
+  return std::isinf(value) ? Json(nullptr) : Json(value);
+}
+
+bool equalModels(const ArmModel& a, const ArmModel& b) {
+  if (a.name != b.name || a.dof() != b.dof())
+    return false;
+  for (int i = 0; i < a.dof(); ++i) {
+    const Joint& x = a.joints[static_cast<std::size_t>(i)];
+    const Joint& y = b.joints[static_cast<std::size_t>(i)];
+    if (x.type != y.type || x.length != y.length || x.limits.has_value() || y.limits.has_value())
+      return false;
+  }
+  return true;
+}
+
+Json armJson(const ArmModel& arm) {
+  // An unchanged preset is written by name, as a person would.
+  if (const auto preset = presetArm(arm.name); preset && equalModels(*preset, arm))
+    return arm.name;
+  Json joints = Json::array();
+  for (const Joint& joint : arm.joints) {
+    Json entry = {{"type", keyOf(scenario_detail::jointTypeNames(), joint.type)},
+                  {"length", joint.length}};
+    if (joint.limits)
+      entry["limits"] = {{"lower", limitJson(joint.limits->lower)},
+                         {"upper", limitJson(joint.limits->upper)},
+                         {"buffer", joint.limits->buffer}};
+    joints.push_back(std::move(entry));
+  }
+  Json object = Json::object();
+  if (!arm.name.empty())
+    object["name"] = arm.name;
+  object["joints"] = std::move(joints);
+  return object;
+}
+
+Json trajectoryJson(const TrajectoryPlan& plan) {
+  return {{"period", plan.period},
+          {"intervals", plan.intervals},
+          {"deceleration", plan.deceleration},
+          {"integrator", keyOf(scenario_detail::integratorNames(), plan.integrator)},
+          {"reach_tolerance", plan.reachTolerance}};
+}
+
+Json methodJson(const ResolverSettings& settings) {
+  Json method = {{"name", methodInfo(settings.method).key},
+                 {"lambda", settings.lambda},
+                 {"null_space_lambda", settings.nullSpaceLambda}};
+  if (settings.rankTolerance >= 0.0)
+    method["rank_tolerance"] = settings.rankTolerance;
+  if (settings.mainWeights.size() > 0)
+    method["main_weights"] = vectorJson(settings.mainWeights);
+  if (settings.dampingWeights.size() > 0)
+    method["damping_weights"] = vectorJson(settings.dampingWeights);
+  return method;
+}
+
+Json taskJson(const ScenarioTask& task) {
+  Json entry = {{"type", keyOf(scenario_detail::taskTypeNames(), task.type)}};
+  switch (task.type) {
+    case ScenarioTask::Type::Orientation:
+      entry["rate"] = task.rate;
+      entry["weight"] = task.weight;
+      break;
+    case ScenarioTask::Type::JointPositions:
+      if (task.rates.size() > 0)
+        entry["rates"] = vectorJson(task.rates);
+      if (task.weights.size() > 0)
+        entry["weights"] = vectorJson(task.weights);
+      break;
+    case ScenarioTask::Type::JointLimits:
+      entry["w0"] = task.w0;
+      break;
+    case ScenarioTask::Type::Obstacles:
+      entry["weight"] = task.weight;
+      entry["critical_point"] = keyOf(scenario_detail::criticalPointNames(), task.criticalPoint);
+      break;
+  }
+  return entry;
+}
+
+Json costJson(const ScenarioCost& cost) {
+  Json entry = {{"type", keyOf(scenario_detail::costTypeNames(), cost.type)}};
+  if (cost.type == ScenarioCost::Type::PNorm)
+    entry["p"] = cost.p;
+  entry["centre"] = vectorJson(cost.centre);
+  entry["range"] = vectorJson(cost.range);
+  if (cost.gain.size() > 0)
+    entry["gain"] = vectorJson(cost.gain);
+  entry["step_gain"] = cost.stepGain;
+  return entry;
+}
+
+Json obstacleJson(const Obstacle& obstacle) {
+  Json entry = {{"centre", vectorJson(obstacle.centre)}, {"radius", obstacle.radius}};
+  if (!obstacle.velocity.isZero(0.0))
+    entry["velocity"] = vectorJson(obstacle.velocity);
+  if (!obstacle.links.empty()) {
+    Json links = Json::array();
+    for (int link : obstacle.links)
+      links.push_back(link + 1);  // 1-based in the file
+    entry["links"] = std::move(links);
+  }
+  return entry;
+}
+
+Json scenarioJson(const Scenario& scenario) {
+  Json document = {{"version", kScenarioFormatVersion},
+                   {"name", scenario.name},
+                   {"title", scenario.title},
+                   {"description", scenario.description},
+                   {"arm", armJson(scenario.problem.model)},
+                   {"task_space", keyOf(scenario_detail::taskSpaceNames(), scenario.problem.space)},
+                   {"initial_posture", vectorJson(scenario.plan.initialPosture)},
+                   {"target", vectorJson(scenario.plan.target)},
+                   {"trajectory", trajectoryJson(scenario.plan)},
+                   {"method", methodJson(scenario.problem.settings)}};
+  if (!scenario.tasks.empty()) {
+    Json tasks = Json::array();
+    for (const ScenarioTask& task : scenario.tasks)
+      tasks.push_back(taskJson(task));
+    document["tasks"] = std::move(tasks);
+  }
+  if (scenario.cost)
+    document["cost"] = costJson(*scenario.cost);
+  if (!scenario.obstacles.empty()) {
+    Json obstacles = Json::array();
+    for (const Obstacle& obstacle : scenario.obstacles)
+      obstacles.push_back(obstacleJson(obstacle));
+    document["obstacles"] = std::move(obstacles);
+  }
+  return document;
+}
+
+std::string scalarText(const Json& value) {
+  return value.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+// The value on one line with ", " and ": " separators, as a person writes short objects.
+std::string oneLine(const Json& value) {
+  if (value.is_object()) {
+    std::string out = "{";
+    for (const auto& item : value.items())
+      out += (out.size() > 1 ? ", " : "") + scalarText(Json(item.key())) + ": " +
+             oneLine(item.value());
+    return out + "}";
+  }
+  if (value.is_array()) {
+    std::string out = "[";
+    for (const Json& element : value)
+      out += (out.size() > 1 ? ", " : "") + oneLine(element);
+    return out + "]";
+  }
+  return scalarText(value);
+}
+
+// nlohmann's indented dump puts every number of a vector on its own line. Like the shipped
+// files, this writes a container on one line when it fits the 100 columns of the project's
+// style (`used` columns are taken by the indent and the key), and expands it otherwise.
+void writePretty(const Json& value, int indent, std::size_t used, std::string& out) {
+  constexpr std::size_t kColumns = 100;
+  const bool container = value.is_object() || value.is_array();
+  if (!container || value.empty() || indent > 0) {
+    const std::string line = oneLine(value);
+    if (!container || value.empty() || used + line.size() + 1 <= kColumns) {
+      out += line;
+      return;
+    }
+  }
+  const std::string inner(static_cast<std::size_t>(indent + 2), ' ');
+  const bool isObject = value.is_object();
+  out += isObject ? "{\n" : "[\n";
+  bool first = true;
+  for (const auto& item : value.items()) {
+    out += first ? "" : ",\n";
+    first = false;
+    std::string lead = inner;
+    if (isObject)
+      lead += scalarText(Json(item.key())) + ": ";
+    out += lead;
+    writePretty(item.value(), indent + 2, lead.size(), out);
+  }
+  out += "\n" + std::string(static_cast<std::size_t>(indent), ' ') + (isObject ? "}" : "]");
+}
+
+}  // namespace
+
+std::string toJson(const Scenario& scenario) {
+  std::string out;
+  writePretty(scenarioJson(scenario), 0, 0, out);
+  out += '\n';
+  return out;
+}
+
+}  // namespace redlab

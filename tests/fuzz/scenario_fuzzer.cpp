@@ -1,0 +1,48 @@
+// libFuzzer target for the scenario reader. parseScenario() must turn every input into either
+// a Scenario or a ScenarioError; any other exception, a crash, a hang or undefined behaviour
+// (the build adds ASan and UBSan) is a bug in the reader.
+//
+// An accepted scenario must also be usable: its plan passes checkPlan(), its settings are
+// accepted by the resolver, toJson() reads back to the same document, and the first step of
+// the position-level run (every task, the cost and the method evaluated at q_1) goes through
+// without an exception. Later steps are not run: whether an integration with absurd but
+// finite gains diverges is a property of the numbers, not of the reader.
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include "redlab/scenario.h"
+#include "redlab/trajectory.h"
+#include "redlab/velocity_resolver.h"
+
+namespace {
+
+void checkUsable(const redlab::Scenario& scenario) {
+  redlab::checkPlan(scenario.problem, scenario.plan);
+  redlab::VelocityResolver resolver(scenario.problem.settings);
+
+  const std::string written = redlab::toJson(scenario);
+  const redlab::Scenario reread = redlab::parseScenario(written, "<round trip>");
+  if (redlab::toJson(reread) != written)
+    std::abort();  // the writer and the reader disagree
+
+  redlab::TrajectoryPlan shortPlan = scenario.plan;
+  shortPlan.intervals = 1;
+  redlab::runTrajectory(scenario.problem, shortPlan);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  redlab::Scenario scenario;
+  try {
+    scenario = redlab::parseScenario(text, "<fuzz>");
+  } catch (const redlab::ScenarioError&) {
+    return 0;  // a rejected input is the expected outcome for almost every mutation
+  }
+  checkUsable(scenario);
+  return 0;
+}
