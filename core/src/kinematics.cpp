@@ -45,9 +45,9 @@ void walkChain(const ArmModel& model, const Eigen::VectorXd& q, Visit&& visit) {
 void checkPosture(const ArmModel& model, const Eigen::VectorXd& q) {
   if (q.size() != model.dof())
     throw std::invalid_argument("posture has " + std::to_string(q.size()) +
-                                " entries, the arm has " + std::to_string(model.dof()) +
-                                " joints");
-  if (!q.allFinite()) throw std::invalid_argument("posture contains NaN or infinite values");
+                                " entries, the arm has " + std::to_string(model.dof()) + " joints");
+  if (!q.allFinite())
+    throw std::invalid_argument("posture contains NaN or infinite values");
 }
 
 void framePoints(const ArmModel& model, const Eigen::VectorXd& q, Eigen::Matrix2Xd& points) {
@@ -70,7 +70,8 @@ double linkAngle(const ArmModel& model, const Eigen::VectorXd& q, int link) {
   checkLink(model, link);
   double angle = 0.0;
   for (int i = 0; i <= link; ++i)
-    if (model.joints[i].type == JointType::Revolute) angle += q[i];
+    if (model.joints[i].type == JointType::Revolute)
+      angle += q[i];
   return angle;
 }
 
@@ -85,7 +86,8 @@ double endEffectorOrientation(const ArmModel& model, const Eigen::VectorXd& q) {
   checkPosture(model, q);
   double angle = 0.0;
   for (int i = 0; i < model.dof(); ++i)
-    if (model.joints[i].type == JointType::Revolute) angle += q[i];
+    if (model.joints[i].type == JointType::Revolute)
+      angle += q[i];
   return angle;
 }
 
@@ -97,7 +99,8 @@ void forwardKinematics(const ArmModel& model, const Eigen::VectorXd& q, TaskSpac
     if (i == model.dof()) {
       x[0] = px;
       x[1] = py;
-      if (space == TaskSpace::PositionOrientation) x[2] = angle;
+      if (space == TaskSpace::PositionOrientation)
+        x[2] = angle;
     }
   });
 }
@@ -141,7 +144,8 @@ void endEffectorJacobian(const ArmModel& model, const Eigen::VectorXd& q, TaskSp
       jacobian(0, j) = -(tipY - py);
       jacobian(1, j) = tipX - px;
     }
-    if (space == TaskSpace::PositionOrientation) jacobian(2, j) = revolute ? 1.0 : 0.0;
+    if (space == TaskSpace::PositionOrientation)
+      jacobian(2, j) = revolute ? 1.0 : 0.0;
   }
 }
 
@@ -157,10 +161,12 @@ Eigen::MatrixXd framePointJacobian(const ArmModel& model, const Eigen::VectorXd&
   if (k < 0 || k > model.dof())
     throw std::invalid_argument("frame point index " + std::to_string(k) + " is outside 0.." +
                                 std::to_string(model.dof()));
-  if (k == model.dof()) return endEffectorJacobian(model, q, TaskSpace::Position);
+  if (k == model.dof())
+    return endEffectorJacobian(model, q, TaskSpace::Position);
   // x_{k+1} is the start of link k: joints 0..k-1 move it, later joints do not.
   Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(2, model.dof());
-  if (k == 0) return jacobian;
+  if (k == 0)
+    return jacobian;
   const double s = linkLength(model, q, k - 1);
   linkPointJacobian(model, q, k - 1, s, jacobian);
   if (model.joints[k - 1].type == JointType::Prismatic) {
@@ -175,13 +181,15 @@ void linkPointJacobian(const ArmModel& model, const Eigen::VectorXd& q, int link
                        Eigen::MatrixXd& jacobian) {
   checkPosture(model, q);
   checkLink(model, link);
-  if (!std::isfinite(s)) throw std::invalid_argument("point distance is not finite");
+  if (!std::isfinite(s))
+    throw std::invalid_argument("point distance is not finite");
   const int n = model.dof();
   jacobian.setZero(2, n);
   double pointX = 0.0;
   double pointY = 0.0;
   walkChain(model, q, [&](int i, double px, double py, double, double c, double sn) {
-    if (i > link) return;
+    if (i > link)
+      return;
     if (model.joints[i].type == JointType::Revolute) {
       jacobian(0, i) = px;
       jacobian(1, i) = py;
@@ -195,7 +203,8 @@ void linkPointJacobian(const ArmModel& model, const Eigen::VectorXd& q, int link
     }
   });
   for (int j = 0; j <= link; ++j) {
-    if (model.joints[j].type != JointType::Revolute) continue;
+    if (model.joints[j].type != JointType::Revolute)
+      continue;
     const double px = jacobian(0, j);
     const double py = jacobian(1, j);
     jacobian(0, j) = -(pointY - py);

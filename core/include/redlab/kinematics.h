@@ -19,7 +19,9 @@ namespace redlab {
 enum class TaskSpace { Position, PositionOrientation };
 
 /// Task dimension m of a task space.
-inline int taskDimension(TaskSpace space) { return space == TaskSpace::Position ? 2 : 3; }
+inline int taskDimension(TaskSpace space) {
+  return space == TaskSpace::Position ? 2 : 3;
+}
 
 /// Degree of redundancy r = n - m (may be zero or negative for arms that are not redundant).
 inline int degreeOfRedundancy(const ArmModel& model, TaskSpace space) {

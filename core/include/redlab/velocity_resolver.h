@@ -51,9 +51,9 @@ struct ResolverSettings {
   /// The null-space method's lambda: > 0 selects the damped inverse of Eq. 2.96 (Example 2.8),
   /// 0 the exact SVD pseudo-inverse.
   double nullSpaceLambda{0.0};
-  double rankTolerance{-1.0};        ///< Of the SVD pseudo-inverse; negative is the default.
-  Eigen::VectorXd mainWeights{};     ///< diag(W_e) for configuration control; empty: ones.
-  Eigen::VectorXd dampingWeights{};  ///< diag(W_v) for configuration control; empty: 0.1.
+  double rankTolerance{-1.0};         ///< Of the SVD pseudo-inverse; negative is the default.
+  Eigen::VectorXd mainWeights{};      ///< diag(W_e) for configuration control; empty: ones.
+  Eigen::VectorXd dampingWeights{};   ///< diag(W_v) for configuration control; empty: 0.1.
   bool computeSingularValues{false};  ///< Ask every method for the singular values of J_e.
   bool keepMatrices{false};           ///< Keep the method's matrices for display.
 };
@@ -67,10 +67,10 @@ struct Resolution : VelocitySolution {
   double determinant{0.0};            ///< Augmented Jacobian: det(J_a).
   int activeTaskRows{0};              ///< Configuration control: rows with weight > 0.
   // With keepMatrices:
-  Eigen::MatrixXd inverse{};       ///< J^+ (pinv, rowrank, nullspace), damped inverse, J_a^-1.
-  Eigen::MatrixXd augmented{};     ///< J_a.
-  Eigen::MatrixXd projector{};     ///< I - J^+ J (null-space method).
-  Eigen::MatrixXd u{};             ///< SVD factors (pinv).
+  Eigen::MatrixXd inverse{};    ///< J^+ (pinv, rowrank, nullspace), damped inverse, J_a^-1.
+  Eigen::MatrixXd augmented{};  ///< J_a.
+  Eigen::MatrixXd projector{};  ///< I - J^+ J (null-space method).
+  Eigen::MatrixXd u{};          ///< SVD factors (pinv).
   Eigen::MatrixXd v{};
   Eigen::MatrixXd normalMatrix{};  ///< Configuration control: the matrix of Eq. 2.59.
 };
