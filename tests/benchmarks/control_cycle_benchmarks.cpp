@@ -3,6 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "benchmark_helpers.h"
 #include "redlab/kinematics.h"
 #include "redlab/solvers/configuration_control.h"
 #include "redlab/solvers/damped_least_squares.h"
@@ -13,11 +14,6 @@
 namespace redlab::bench {
 namespace {
 
-void keep(const VelocitySolution& result) {
-  benchmark::DoNotOptimize(result.jointRates.data());
-  benchmark::ClobberMemory();
-}
-
 void jacobianAndDampedLeastSquares(benchmark::State& state, const SampleProblem& problem) {
   Eigen::MatrixXd jacobian;
   DampedLeastSquaresSolver solver;
@@ -27,6 +23,7 @@ void jacobianAndDampedLeastSquares(benchmark::State& state, const SampleProblem&
     solver.solve(jacobian, problem.taskRate, result);
     keep(result);
   }
+  skipUnlessSolved(state, result);
 }
 
 void BM_JacobianAndDampedLeastSquares_PRR(benchmark::State& state) {
@@ -53,6 +50,7 @@ void BM_JacobianAndConfigurationControl_PRR(benchmark::State& state) {
     solver.solve(jacobian, problem.taskRate, orientation, result);
     keep(result);
   }
+  skipUnlessSolved(state, result);
 }
 BENCHMARK(BM_JacobianAndConfigurationControl_PRR);
 
@@ -67,6 +65,7 @@ void BM_PseudoInverseFullDiagnostics_PRR(benchmark::State& state) {
     keep(result);
     benchmark::DoNotOptimize(result.pseudoInverse.data());
   }
+  skipUnlessSolved(state, result);
 }
 BENCHMARK(BM_PseudoInverseFullDiagnostics_PRR);
 

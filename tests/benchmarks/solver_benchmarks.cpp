@@ -5,6 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "benchmark_helpers.h"
 #include "redlab/solvers/augmented_jacobian.h"
 #include "redlab/solvers/configuration_control.h"
 #include "redlab/solvers/damped_least_squares.h"
@@ -21,12 +22,6 @@ int jointCount(const benchmark::State& state) {
   return static_cast<int>(state.range(0));
 }
 
-// Stops the compiler from dropping a solve whose answer nobody reads.
-void keep(const VelocitySolution& result) {
-  benchmark::DoNotOptimize(result.jointRates.data());
-  benchmark::ClobberMemory();
-}
-
 void BM_PseudoInverse(benchmark::State& state) {
   const SampleProblem problem = sampleProblem(jointCount(state));
   PseudoInverseSolver solver;
@@ -35,6 +30,7 @@ void BM_PseudoInverse(benchmark::State& state) {
     solver.solve(problem.jacobian, problem.taskRate, result);
     keep(result);
   }
+  skipUnlessSolved(state, result);
 }
 
 void BM_RowRank(benchmark::State& state) {
@@ -45,6 +41,7 @@ void BM_RowRank(benchmark::State& state) {
     solver.solve(problem.jacobian, problem.taskRate, result);
     keep(result);
   }
+  skipUnlessSolved(state, result);
 }
 
 void BM_NullSpace(benchmark::State& state) {
@@ -59,6 +56,7 @@ void BM_NullSpace(benchmark::State& state) {
     solver.solve(problem.jacobian, problem.taskRate, secondary, result);
     keep(result);
   }
+  skipUnlessSolved(state, result);
 }
 
 void BM_Augmented(benchmark::State& state) {
@@ -71,8 +69,7 @@ void BM_Augmented(benchmark::State& state) {
     solver.solve(problem.jacobian, problem.taskRate, extra, result);
     keep(result);
   }
-  if (!result.ok())
-    state.SkipWithError(result.message.c_str());
+  skipUnlessSolved(state, result);
 }
 
 void BM_DampedLeastSquares(benchmark::State& state) {
@@ -83,6 +80,7 @@ void BM_DampedLeastSquares(benchmark::State& state) {
     solver.solve(problem.jacobian, problem.taskRate, result);
     keep(result);
   }
+  skipUnlessSolved(state, result);
 }
 
 void BM_ConfigurationControl(benchmark::State& state) {
@@ -95,6 +93,7 @@ void BM_ConfigurationControl(benchmark::State& state) {
     solver.solve(problem.jacobian, problem.taskRate, orientation, result);
     keep(result);
   }
+  skipUnlessSolved(state, result);
 }
 
 void jointCounts(benchmark::internal::Benchmark* benchmark) {
