@@ -1,0 +1,158 @@
+// The live loop of the desktop app: it reaches reachable targets with every method, stays calm
+// in front of unreachable ones, and keeps the posture when a step cannot be taken.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "redlab/kinematics.h"
+#include "redlab/live_step.h"
+#include "redlab/tasks/obstacle_task.h"
+
+namespace redlab {
+namespace {
+
+RedundancyProblem prrProblem(Method method) {
+  RedundancyProblem problem;
+  problem.model = prrArm();
+  problem.settings.method = method;
+  problem.settings.lambda = 0.1;
+  return problem;
+}
+
+// Runs `steps` live steps and returns the largest joint move of the last step.
+double runLive(const RedundancyProblem& problem, const Eigen::VectorXd& target, int steps,
+               Eigen::VectorXd& q, LiveStepResult& result) {
+  VelocityResolver resolver(problem.settings);
+  const LiveStepOptions options;
+  Eigen::VectorXd before = q;
+  for (int k = 0; k < steps; ++k) {
+    before = q;
+    liveStep(problem, resolver, options, target, q, result);
+  }
+  return (q - before).cwiseAbs().maxCoeff();
+}
+
+class LiveStepEveryMethod : public ::testing::TestWithParam<Method> {};
+
+TEST_P(LiveStepEveryMethod, ReachesAReachableTarget) {
+  const RedundancyProblem problem = prrProblem(GetParam());
+  Eigen::VectorXd q(3);
+  q << 0.0, 0.5, 0.5;
+  const Eigen::Vector2d target(1.15, 0.15);
+  LiveStepResult result;
+  runLive(problem, target, 600, q, result);  // ten seconds at 60 Hz
+  ASSERT_TRUE(result.ok()) << result.message;
+  const Eigen::VectorXd x = forwardKinematics(problem.model, q, problem.space);
+  // Damped least squares has no steady-state error under feedback: only lambda slows it down.
+  EXPECT_LT((x - target).norm(), 1e-4);
+  EXPECT_TRUE(q.allFinite());
+}
+
+TEST_P(LiveStepEveryMethod, StaysCalmBeforeAnUnreachableTarget) {
+  const RedundancyProblem problem = prrProblem(GetParam());
+  Eigen::VectorXd q(3);
+  q << 0.0, 0.5, 0.5;
+  // l2 + l3 = 1 m, so y = 1.6 m is out of reach whatever the prismatic joint does.
+  const Eigen::Vector2d target(0.4, 1.6);
+  LiveStepResult result;
+  const double lastMove = runLive(problem, target, 900, q, result);
+  ASSERT_TRUE(q.allFinite());
+  const Eigen::VectorXd x = forwardKinematics(problem.model, q, problem.space);
+  EXPECT_GT(x[1], 0.99) << "stretched toward the target";
+  // The damped methods slide the base under the target. The undamped ones may stop short:
+  // near the boundary their rates point almost along the singular direction, and the live
+  // loop holds the posture rather than let such a step overshoot (the lesson of Sec. 2.2.3).
+  const bool damped =
+      GetParam() == Method::DampedLeastSquares || GetParam() == Method::ConfigurationControl;
+  if (damped)
+    EXPECT_NEAR(x[0], 0.4, 1e-2) << "below the target";
+  // Calm: after 15 s the arm moves less than 0.1 mrad (or 0.1 mm) per frame.
+  EXPECT_LT(lastMove, 1e-4);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, LiveStepEveryMethod,
+                         ::testing::Values(Method::PseudoInverse, Method::NullSpace,
+                                           Method::DampedLeastSquares,
+                                           Method::ConfigurationControl),
+                         [](const ::testing::TestParamInfo<Method>& info) {
+                           return std::string(methodInfo(info.param).key);
+                         });
+
+TEST(LiveStep, LimitsTheCommandedSpeedAndJointRates) {
+  const RedundancyProblem problem = prrProblem(Method::PseudoInverse);
+  VelocityResolver resolver(problem.settings);
+  LiveStepOptions options;
+  options.maxSpeed = 0.2;
+  options.maxJointRate = 0.05;
+  Eigen::VectorXd q(3);
+  q << 0.0, 0.5, 0.5;
+  LiveStepResult result;
+  liveStep(problem, resolver, options, Eigen::Vector2d(2.0, 0.0), q, result);
+  ASSERT_TRUE(result.ok());
+  EXPECT_NEAR(result.plannedVelocity.norm(), 0.2, 1e-12);
+  EXPECT_NEAR(result.jointRates.cwiseAbs().maxCoeff(), 0.05, 1e-12);
+  EXPECT_LT(result.rateScale, 1.0);
+  // The scaled rates point the same way as the method's answer.
+  EXPECT_NEAR(result.jointRates.normalized().dot(result.rates.resolution.jointRates.normalized()),
+              1.0, 1e-12);
+}
+
+TEST(LiveStep, KeepsThePostureWhenTheStepFails) {
+  const RedundancyProblem problem = prrProblem(Method::DampedLeastSquares);
+  VelocityResolver resolver(problem.settings);
+  Eigen::VectorXd q(3);
+  q << 0.1, 0.5, 0.5;
+  const Eigen::VectorXd before = q;
+  LiveStepResult result;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  liveStep(problem, resolver, {}, Eigen::Vector2d(nan, 0.0), q, result);
+  EXPECT_FALSE(result.ok());
+  EXPECT_FALSE(result.message.empty());
+  EXPECT_EQ(q, before);
+  EXPECT_TRUE(result.jointRates.allFinite());
+}
+
+TEST(LiveStep, GuardedLinkStaysOutOfTheObstacle) {
+  RedundancyProblem problem = prrProblem(Method::ConfigurationControl);
+  problem.settings.mainWeights = Eigen::Vector2d::Ones();
+  problem.settings.dampingWeights = Eigen::Vector3d::Constant(0.1);
+  Obstacle obstacle;
+  obstacle.centre = Eigen::Vector2d(0.6, 0.0);
+  obstacle.radius = 0.15;
+  obstacle.links = {1};
+  problem.tasks.push_back(std::make_shared<ObstacleAvoidanceTask>(
+      std::vector<Obstacle>{obstacle}, 1000.0, CriticalPointRule::ClampToLink));
+  VelocityResolver resolver(problem.settings);
+  Eigen::VectorXd q(3);
+  q << 0.0, 0.5, 0.5;
+  LiveStepResult result;
+  double closest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 600; ++k) {
+    liveStep(problem, resolver, {}, Eigen::Vector2d(1.15, 0.15), q, result);
+    ASSERT_TRUE(result.ok()) << result.message;
+    closest = std::min(
+        closest,
+        criticalPoint(problem.model, q, 1, obstacle, CriticalPointRule::ClampToLink).distance);
+  }
+  // The task holds the link near the surface of influence once it has entered it.
+  EXPECT_GT(closest, 0.13);
+  const Eigen::VectorXd x = forwardKinematics(problem.model, q, problem.space);
+  EXPECT_LT((x - Eigen::Vector2d(1.15, 0.15)).norm(), 1e-3);
+}
+
+TEST(LiveStep, RefusesBadOptionsAndSizes) {
+  const RedundancyProblem problem = prrProblem(Method::DampedLeastSquares);
+  VelocityResolver resolver(problem.settings);
+  Eigen::VectorXd q = Eigen::Vector3d(0.0, 0.5, 0.5);
+  LiveStepResult result;
+  LiveStepOptions options;
+  options.gain = 0.0;
+  EXPECT_THROW(checkLiveStepOptions(options), std::invalid_argument);
+  EXPECT_THROW(liveStep(problem, resolver, {}, Eigen::Vector3d::Zero(), q, result),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace redlab
