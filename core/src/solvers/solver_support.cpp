@@ -1,5 +1,6 @@
 #include "solvers/solver_support.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -119,10 +120,42 @@ void setRankFromSingularValues(VelocitySolution& result, int rows, int cols, dou
     *usedTolerance = tol;
 }
 
+namespace {
+
+// Singular values of a J with two rows and at least two columns, descending, in closed form:
+// they are the square roots of the eigenvalues of G = J J^T = [a b; b c]. The larger,
+// sigma_max^2 = (a + c) / 2 + |((a - c) / 2, b)|, adds two non-negative terms; the smaller is
+// taken as sqrt(det G) / sigma_max with det G = a |r2 - (b / a) r1|^2 (r1, r2 the rows), not
+// ac - b^2, which would cancel near a singularity: so both keep the accuracy of an SVD. At
+// these sizes JacobiSVD spends most of its time in its QR preconditioner, and a trajectory
+// asks for the values at every step.
+void twoRowSingularValues(const Eigen::MatrixXd& jacobian, Eigen::VectorXd& values) {
+  const FixedRowsMap<2> rows(jacobian.data(), 2, jacobian.cols());
+  const double a = rows.row(0).squaredNorm();
+  const double b = rows.row(0).dot(rows.row(1));
+  const double c = rows.row(1).squaredNorm();
+  values.resize(2);
+  if (!(a > 0.0)) {
+    values << std::sqrt(c), 0.0;
+    return;
+  }
+  const double determinant = a * (rows.row(1) - (b / a) * rows.row(0)).squaredNorm();
+  const double half = 0.5 * (a - c);
+  // No hypot: glibc's is slow here, and |J| stays far below the overflow of its squares.
+  const double largest = std::sqrt(0.5 * (a + c) + std::sqrt(half * half + b * b));
+  values << largest, std::sqrt(determinant) / largest;
+}
+
+}  // namespace
+
 void computeSingularValues(Eigen::JacobiSVD<Eigen::MatrixXd>& svd, const Eigen::MatrixXd& jacobian,
                            VelocitySolution& result) {
-  svd.compute(jacobian, 0);
-  result.singularValues = svd.singularValues();
+  if (jacobian.rows() == 2 && jacobian.cols() >= 2) {
+    twoRowSingularValues(jacobian, result.singularValues);
+  } else {
+    svd.compute(jacobian, 0);
+    result.singularValues = svd.singularValues();
+  }
   setRankFromSingularValues(result, static_cast<int>(jacobian.rows()),
                             static_cast<int>(jacobian.cols()), -1.0);
 }

@@ -37,6 +37,7 @@ void setRankFromSingularValues(VelocitySolution& result, int rows, int cols, dou
 
 /// Fills singular values, rank and metSingularity with `svd` as workspace (values only, no
 /// factors), for the optional diagnostics of the solvers that do not need an SVD themselves.
+/// A J of two rows (the planar position task) takes a closed form and leaves `svd` unused.
 void computeSingularValues(Eigen::JacobiSVD<Eigen::MatrixXd>& svd, const Eigen::MatrixXd& jacobian,
                            VelocitySolution& result);
 
