@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "kinematics_detail.h"
+
 namespace redlab {
 
 namespace {
@@ -12,32 +14,6 @@ void checkLink(const ArmModel& model, int link) {
   if (link < 0 || link >= model.dof())
     throw std::invalid_argument("link index " + std::to_string(link) + " is outside 0.." +
                                 std::to_string(model.dof() - 1));
-}
-
-// One pass over the chain: the position of every frame point and the direction angle of every
-// link. Both Jacobians and the forward kinematics are built from these two arrays.
-template <typename Visit>
-void walkChain(const ArmModel& model, const Eigen::VectorXd& q, Visit&& visit) {
-  double angle = 0.0;
-  double c = 1.0;
-  double s = 0.0;
-  double x = 0.0;
-  double y = 0.0;
-  for (int i = 0; i < model.dof(); ++i) {
-    const Joint& joint = model.joints[i];
-    double advance = joint.length;
-    if (joint.type == JointType::Revolute) {
-      angle += q[i];
-      c = std::cos(angle);
-      s = std::sin(angle);
-    } else {
-      advance += q[i];
-    }
-    visit(i, x, y, angle, c, s);
-    x += advance * c;
-    y += advance * s;
-  }
-  visit(model.dof(), x, y, angle, c, s);
 }
 
 }  // namespace
@@ -53,7 +29,7 @@ void checkPosture(const ArmModel& model, const Eigen::VectorXd& q) {
 void framePoints(const ArmModel& model, const Eigen::VectorXd& q, Eigen::Matrix2Xd& points) {
   checkPosture(model, q);
   points.resize(2, model.dof() + 1);
-  walkChain(model, q, [&](int i, double x, double y, double, double, double) {
+  detail::walkChain(model, q, [&](int i, double x, double y, double, double, double) {
     points(0, i) = x;
     points(1, i) = y;
   });
@@ -95,7 +71,7 @@ void forwardKinematics(const ArmModel& model, const Eigen::VectorXd& q, TaskSpac
                        Eigen::VectorXd& x) {
   checkPosture(model, q);
   x.resize(taskDimension(space));
-  walkChain(model, q, [&](int i, double px, double py, double angle, double, double) {
+  detail::walkChain(model, q, [&](int i, double px, double py, double angle, double, double) {
     if (i == model.dof()) {
       x[0] = px;
       x[1] = py;
@@ -112,20 +88,20 @@ Eigen::VectorXd forwardKinematics(const ArmModel& model, const Eigen::VectorXd& 
   return x;
 }
 
-void endEffectorJacobian(const ArmModel& model, const Eigen::VectorXd& q, TaskSpace space,
-                         Eigen::MatrixXd& jacobian) {
+namespace {
+
+// J_e at q; the walk that builds it also ends at the tip, so the pose comes for free.
+void jacobianAndTip(const ArmModel& model, const Eigen::VectorXd& q, TaskSpace space,
+                    Eigen::MatrixXd& jacobian, Eigen::Vector3d& tip) {
   checkPosture(model, q);
   const int n = model.dof();
   jacobian.resize(taskDimension(space), n);
   // First pass stores each joint's position (revolute) or axis (prismatic) in the column;
   // the tip position is only known at the end, so revolute columns are finished afterwards:
   // column j of a revolute joint is z x (p_tip - p_j) = [-(y_tip - y_j), x_tip - x_j].
-  double tipX = 0.0;
-  double tipY = 0.0;
-  walkChain(model, q, [&](int i, double px, double py, double, double c, double s) {
+  detail::walkChain(model, q, [&](int i, double px, double py, double angle, double c, double s) {
     if (i == n) {
-      tipX = px;
-      tipY = py;
+      tip << px, py, angle;
       return;
     }
     if (model.joints[i].type == JointType::Revolute) {
@@ -141,13 +117,33 @@ void endEffectorJacobian(const ArmModel& model, const Eigen::VectorXd& q, TaskSp
     if (revolute) {
       const double px = jacobian(0, j);
       const double py = jacobian(1, j);
-      jacobian(0, j) = -(tipY - py);
-      jacobian(1, j) = tipX - px;
+      jacobian(0, j) = -(tip.y() - py);
+      jacobian(1, j) = tip.x() - px;
     }
     if (space == TaskSpace::PositionOrientation)
       jacobian(2, j) = revolute ? 1.0 : 0.0;
   }
 }
+
+}  // namespace
+
+void endEffectorJacobian(const ArmModel& model, const Eigen::VectorXd& q, TaskSpace space,
+                         Eigen::MatrixXd& jacobian) {
+  Eigen::Vector3d tip;
+  jacobianAndTip(model, q, space, jacobian, tip);
+}
+
+namespace detail {
+
+void endEffectorJacobianAndPose(const ArmModel& model, const Eigen::VectorXd& q, TaskSpace space,
+                                Eigen::MatrixXd& jacobian, Eigen::VectorXd& x) {
+  Eigen::Vector3d tip;
+  jacobianAndTip(model, q, space, jacobian, tip);
+  x.resize(taskDimension(space));
+  x = tip.head(x.size());
+}
+
+}  // namespace detail
 
 Eigen::MatrixXd endEffectorJacobian(const ArmModel& model, const Eigen::VectorXd& q,
                                     TaskSpace space) {
@@ -187,7 +183,7 @@ void linkPointJacobian(const ArmModel& model, const Eigen::VectorXd& q, int link
   jacobian.setZero(2, n);
   double pointX = 0.0;
   double pointY = 0.0;
-  walkChain(model, q, [&](int i, double px, double py, double, double c, double sn) {
+  detail::walkChain(model, q, [&](int i, double px, double py, double, double c, double sn) {
     if (i > link)
       return;
     if (model.joints[i].type == JointType::Revolute) {

@@ -5,6 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "kinematics_detail.h"
+#include "redundancy_problem_detail.h"
+
 namespace redlab {
 
 namespace {
@@ -51,6 +54,19 @@ void truncateHistory(TrajectoryHistory& h, int steps) {
   h.singularValues.conservativeResize(Eigen::NoChange, steps);
   h.activeTasks.resize(static_cast<std::size_t>(steps));
   h.status.resize(static_cast<std::size_t>(steps));
+}
+
+// J_e q-dot into a history column. For the planar position task (m = 2) a fixed row count
+// lets Eigen unroll the product; its general kernel costs more than the product itself.
+void achievedVelocity(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& jointRates,
+                      Eigen::Ref<Eigen::VectorXd> column) {
+  if (jacobian.rows() == 2) {
+    const Eigen::Map<const Eigen::Matrix<double, 2, Eigen::Dynamic>> rows(jacobian.data(), 2,
+                                                                          jacobian.cols());
+    column.noalias() = rows * jointRates;
+  } else {
+    column.noalias() = jacobian * jointRates;
+  }
 }
 
 std::uint32_t activeTaskBits(const RateStep& step) {
@@ -174,9 +190,10 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
   int recorded = 0;
   for (int k = 1; k <= N; ++k) {
     const int c = k - 1;
-    forwardKinematics(model, q, problem.space, x);  // step 6 of the previous interval
-    planned = plan.deceleration * (plan.target - x) / ((N + 1 - k) * dt);  // step 3, Eq. 2.69
-    resolveRates(problem, resolver, q, planned, step);                     // step 4
+    // Step 6 of the previous interval, and J_e for step 4 from the same walk along the chain.
+    detail::endEffectorJacobianAndPose(model, q, problem.space, step.jacobian, x);
+    planned = plan.deceleration * (plan.target - x) / ((N + 1 - k) * dt);   // step 3, Eq. 2.69
+    detail::resolveRatesWithJacobian(problem, resolver, q, planned, step);  // step 4
     const Resolution& r = step.resolution;
     h.time[c] = c * dt;
     h.q.col(c) = q;
@@ -199,7 +216,7 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
       break;
     }
     h.jointRates.col(c) = r.jointRates;
-    h.achievedVelocity.col(c).noalias() = step.jacobian * r.jointRates;
+    achievedVelocity(step.jacobian, r.jointRates, h.achievedVelocity.col(c));
     // Step 5.
     if (plan.integrator == Integrator::Euler) {
       q += r.jointRates * dt;  // Eq. 2.71

@@ -1,0 +1,17 @@
+#pragma once
+// Step 4 of the position-level algorithm for callers that already hold J_e; internal to the
+// core library.
+
+#include <Eigen/Core>
+
+#include "redlab/redundancy_problem.h"
+
+namespace redlab::detail {
+
+/// resolveRates() with step.jacobian already set to J_e(q): runTrajectory() builds it in the
+/// same walk as x = f(q) (see kinematics_detail.h).
+void resolveRatesWithJacobian(const RedundancyProblem& problem, VelocityResolver& resolver,
+                              const Eigen::VectorXd& q, const Eigen::VectorXd& taskRate,
+                              RateStep& step);
+
+}  // namespace redlab::detail
