@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "kinematics_detail.h"
 #include "redlab/kinematics.h"
 
 namespace redlab {
@@ -12,15 +13,51 @@ bool Obstacle::guards(int link) const {
   return links.empty() || std::find(links.begin(), links.end(), link) != links.end();
 }
 
-CriticalPoint criticalPoint(const ArmModel& model, const Eigen::VectorXd& q, int link,
-                            const Obstacle& obstacle, CriticalPointRule rule) {
-  const Eigen::Matrix2Xd points = framePoints(model, q);
-  const double angle = linkAngle(model, q, link);
-  const double length = linkLength(model, q, link);
+namespace {
+
+// Frame points and link directions of the whole chain: column i holds x_i, y_i and the cosine
+// and sine of link i's angle (column n: the tip). The task needs them for every guarded link
+// at every step; up to kStackFrames columns live on the stack, so that costs no allocation.
+constexpr int kStackFrames = 65;
+using StackFrames = Eigen::Matrix<double, 4, Eigen::Dynamic, Eigen::ColMajor, 4, kStackFrames>;
+using FramesRef = Eigen::Ref<const Eigen::Matrix4Xd>;
+
+template <typename Frames>
+void fillFrames(const ArmModel& model, const Eigen::VectorXd& q, Frames& frames) {
+  frames.resize(4, model.dof() + 1);
+  detail::walkChain(model, q, [&](int i, double x, double y, double, double c, double s) {
+    frames.col(i) << x, y, c, s;
+  });
+}
+
+// Calls use(frames) with the frames of posture q, on the stack when they fit.
+template <typename Use>
+void withFrames(const ArmModel& model, const Eigen::VectorXd& q, Use&& use) {
+  checkPosture(model, q);
+  if (model.dof() < kStackFrames) {
+    StackFrames frames;
+    fillFrames(model, q, frames);
+    use(FramesRef(frames));
+  } else {
+    Eigen::Matrix4Xd frames;
+    fillFrames(model, q, frames);
+    use(FramesRef(frames));
+  }
+}
+
+double currentLength(const ArmModel& model, const Eigen::VectorXd& q, int link) {
+  const Joint& joint = model.joints[link];
+  return joint.type == JointType::Prismatic ? joint.length + q[link] : joint.length;
+}
+
+CriticalPoint criticalPointFromFrames(const ArmModel& model, const Eigen::VectorXd& q,
+                                      const FramesRef& frames, int link, const Obstacle& obstacle,
+                                      CriticalPointRule rule) {
   // The link direction comes from the frame angle, not from (x_{i+1} - x_i) / l_i (Eq. 2.99),
   // so a link of zero length (a retracted prismatic joint) still has a direction.
-  const Eigen::Vector2d e(std::cos(angle), std::sin(angle));
-  const Eigen::Vector2d start = points.col(link);
+  const Eigen::Vector2d start = frames.col(link).head<2>();
+  const Eigen::Vector2d e = frames.col(link).tail<2>();
+  const double length = currentLength(model, q, link);
 
   CriticalPoint cp;
   cp.link = link;
@@ -34,6 +71,38 @@ CriticalPoint criticalPoint(const ArmModel& model, const Eigen::VectorXd& q, int
   cp.direction = cp.distance > 0.0 ? Eigen::Vector2d(offset / cp.distance)
                                    : Eigen::Vector2d(-e.y(), e.x());  // Eq. 2.103
   cp.active = cp.distance < obstacle.radius;
+  return cp;
+}
+
+// Row `row` of J_c: -u^T J_xc (Eq. 2.109), with the critical point's Jacobian J_xc
+// (Eq. 2.110) written out column by column instead of formed: a revolute joint j <= link moves
+// the point by z x (x_c - x_j), a prismatic joint before the link along its own link, and the
+// link's own prismatic joint only when the point is clamped to the far end, which then
+// travels with the extension. Later joints do not move it.
+void writeAvoidanceRow(const ArmModel& model, const FramesRef& frames, const CriticalPoint& cp,
+                       bool atFarEnd, Eigen::MatrixXd& jacobian, int row) {
+  const Eigen::Vector2d& u = cp.direction;
+  for (int j = 0; j <= cp.link; ++j) {
+    if (model.joints[j].type == JointType::Revolute) {
+      const Eigen::Vector2d lever = cp.point - frames.col(j).head<2>();
+      jacobian(row, j) = u.x() * lever.y() - u.y() * lever.x();  // -u . (-lever_y, lever_x)
+    } else if (j < cp.link || atFarEnd) {
+      jacobian(row, j) = -u.dot(frames.col(j).tail<2>());
+    }
+  }
+}
+
+}  // namespace
+
+CriticalPoint criticalPoint(const ArmModel& model, const Eigen::VectorXd& q, int link,
+                            const Obstacle& obstacle, CriticalPointRule rule) {
+  if (link < 0 || link >= model.dof())
+    throw std::invalid_argument("link index " + std::to_string(link) + " is outside 0.." +
+                                std::to_string(model.dof() - 1));
+  CriticalPoint cp;
+  withFrames(model, q, [&](const FramesRef& frames) {
+    cp = criticalPointFromFrames(model, q, frames, link, obstacle, rule);
+  });
   return cp;
 }
 
@@ -58,10 +127,12 @@ int ObstacleAvoidanceTask::rowCount(const ArmModel& model) const {
 std::vector<CriticalPoint> ObstacleAvoidanceTask::criticalPoints(const ArmModel& model,
                                                                  const Eigen::VectorXd& q) const {
   std::vector<CriticalPoint> result;
-  for (const Obstacle& obstacle : obstacles_)
-    for (int link = 0; link < model.dof(); ++link)
-      if (obstacle.guards(link))
-        result.push_back(criticalPoint(model, q, link, obstacle, rule_));
+  withFrames(model, q, [&](const FramesRef& frames) {
+    for (const Obstacle& obstacle : obstacles_)
+      for (int link = 0; link < model.dof(); ++link)
+        if (obstacle.guards(link))
+          result.push_back(criticalPointFromFrames(model, q, frames, link, obstacle, rule_));
+  });
   return result;
 }
 
@@ -75,28 +146,25 @@ void ObstacleAvoidanceTask::evaluate(const ArmModel& model, const Eigen::VectorX
   block.jacobian.setZero();
   block.desiredRate.setZero();
   block.weights.setZero();
-  Eigen::MatrixXd pointJacobian;
-  for (std::size_t o = 0; o < obstacles_.size(); ++o) {
-    const Obstacle& obstacle = obstacles_[o];
-    for (int link = 0; link < n; ++link) {
-      if (!obstacle.guards(link))
-        continue;
-      const CriticalPoint cp = criticalPoint(model, q, link, obstacle, rule_);
-      if (!cp.active)
-        continue;
-      const int row = static_cast<int>(o) * n + link;
-      // A point clamped to the link's far end moves with the link's extension too.
-      const bool atFarEnd = rule_ == CriticalPointRule::ClampToLink && cp.alongLink > 0.0 &&
-                            cp.alongLink >= linkLength(model, q, link);
-      if (atFarEnd)
-        pointJacobian = framePointJacobian(model, q, link + 1);
-      else
-        linkPointJacobian(model, q, link, cp.alongLink, pointJacobian);     // Eq. 2.110
-      block.jacobian.row(row) = -cp.direction.transpose() * pointJacobian;  // Eq. 2.109
-      block.desiredRate[row] = -cp.direction.dot(obstacle.velocity);        // Eq. 2.106
-      block.weights[row] = weight_;
+  withFrames(model, q, [&](const FramesRef& frames) {
+    for (std::size_t o = 0; o < obstacles_.size(); ++o) {
+      const Obstacle& obstacle = obstacles_[o];
+      for (int link = 0; link < n; ++link) {
+        if (!obstacle.guards(link))
+          continue;
+        const CriticalPoint cp = criticalPointFromFrames(model, q, frames, link, obstacle, rule_);
+        if (!cp.active)
+          continue;
+        const int row = static_cast<int>(o) * n + link;
+        // A point clamped to the link's far end moves with the link's extension too.
+        const bool atFarEnd = rule_ == CriticalPointRule::ClampToLink && cp.alongLink > 0.0 &&
+                              cp.alongLink >= currentLength(model, q, link);
+        writeAvoidanceRow(model, frames, cp, atFarEnd, block.jacobian, row);  // Eq. 2.109-2.110
+        block.desiredRate[row] = -cp.direction.dot(obstacle.velocity);        // Eq. 2.106
+        block.weights[row] = weight_;
+      }
     }
-  }
+  });
 }
 
 }  // namespace redlab

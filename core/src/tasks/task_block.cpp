@@ -15,16 +15,21 @@ void TaskBlock::resize(int rows, int cols) {
 }
 
 void checkTaskBlock(const TaskBlock& block, int cols) {
-  const std::string label = block.name.empty() ? "additional task" : block.name;
+  // Built only for a message: every solve checks its blocks, and copying a stacked name such
+  // as "obstacles + joint limits" would allocate on every step.
+  const auto label = [&block] {
+    return block.name.empty() ? std::string("additional task") : block.name;
+  };
   if (block.rows() > 0 && block.jacobian.cols() != cols)
-    throw std::invalid_argument(label + ": J_c has " + std::to_string(block.jacobian.cols()) +
+    throw std::invalid_argument(label() + ": J_c has " + std::to_string(block.jacobian.cols()) +
                                 " columns, the arm has " + std::to_string(cols) + " joints");
   if (block.desiredRate.size() != block.rows() || block.weights.size() != block.rows())
-    throw std::invalid_argument(label + ": J_c, z-dot^d and W_c must have the same number of rows");
+    throw std::invalid_argument(label() +
+                                ": J_c, z-dot^d and W_c must have the same number of rows");
   if (!block.jacobian.allFinite())
-    throw std::invalid_argument(label + ": J_c is not finite");
+    throw std::invalid_argument(label() + ": J_c is not finite");
   if (!block.weights.allFinite() || (block.weights.array() < 0.0).any())
-    throw std::invalid_argument(label + ": W_c entries must be finite numbers >= 0");
+    throw std::invalid_argument(label() + ": W_c entries must be finite numbers >= 0");
 }
 
 void stackTaskBlocks(const std::vector<TaskBlock>& blocks, int cols, TaskBlock& stacked) {
