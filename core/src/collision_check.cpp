@@ -52,20 +52,33 @@ double obstacleBodyRadius(const Obstacle& obstacle, int index,
 // modelled as a two-vertex proxy with radius t/2, "distance <= 0" is the overlap test.
 // b2TestOverlap is the same query with a tiny tolerance; it is used for the box because that
 // is a real shape.
+//
+// `cache` carries GJK's final simplex from the previous posture of the same pair: consecutive
+// samples of a run differ little, so starting from it saves iterations (b2Distance flushes a
+// cache that no longer fits). A fresh cache has count 0.
 LinkObstacleContact measurePair(const Eigen::Vector2d& start, const Eigen::Vector2d& end,
                                 const Eigen::Vector2d& centre, double bodyRadius,
-                                const CollisionCheckOptions& options) {
+                                const CollisionCheckOptions& options, b2SimplexCache& cache) {
   const Eigen::Vector2d axis = end - start;
   const double length = axis.norm();
   const bool hasLength = length > kZeroLength;
   const float halfLength = static_cast<float>(0.5 * length);
   const float halfThickness = static_cast<float>(0.5 * options.linkThickness);
 
+  // The rotation straight from the link direction: going through atan2 and then Box2D's
+  // sinf/cosf cost more than the distance query itself.
   b2Transform linkPose;
-  linkPose.Set(toBox2d(0.5 * (start + end)),
-               hasLength ? static_cast<float>(std::atan2(axis.y(), axis.x())) : 0.0f);
+  linkPose.p = toBox2d(0.5 * (start + end));
+  if (hasLength) {
+    linkPose.q.c = static_cast<float>(axis.x() / length);
+    linkPose.q.s = static_cast<float>(axis.y() / length);
+  } else {
+    linkPose.q.SetIdentity();
+    cache.count = 0;  // the proxy below has one vertex; the cache may name a second
+  }
   b2Transform obstaclePose;
-  obstaclePose.Set(toBox2d(centre), 0.0f);
+  obstaclePose.p = toBox2d(centre);
+  obstaclePose.q.SetIdentity();
 
   b2CircleShape disc;  // centred on its local origin
   disc.m_radius = static_cast<float>(bodyRadius);
@@ -93,8 +106,6 @@ LinkObstacleContact measurePair(const Eigen::Vector2d& start, const Eigen::Vecto
     input.proxyA.Set(core, hasLength ? 2 : 1, halfThickness);
   }
 
-  b2SimplexCache cache;
-  cache.count = 0;  // no warm start
   b2DistanceOutput output;
   b2Distance(&output, &cache, &input);
 
@@ -123,10 +134,14 @@ CollisionChecker::CollisionChecker(CollisionCheckOptions options) : options_(opt
   checkCollisionOptions(options_);
 }
 
-void CollisionChecker::check(const ArmModel& model, const Eigen::VectorXd& q,
-                             const std::vector<Obstacle>& obstacles, CollisionReport& report) {
-  framePoints(model, q, points_);  // validates q
-  const int links = model.dof();
+namespace {
+
+// Every link (segments between the columns of `points`) against every obstacle at its current
+// centre. `caches`, when given, holds one GJK warm start per pair in report order.
+void checkPairs(const Eigen::Matrix2Xd& points, const std::vector<Obstacle>& obstacles,
+                const CollisionCheckOptions& options, CollisionReport& report,
+                b2SimplexCache* caches) {
+  const int links = static_cast<int>(points.cols()) - 1;
   report.pairs.resize(obstacles.size() * static_cast<std::size_t>(links));
   report.anyOverlap = false;
   report.minClearance = std::numeric_limits<double>::infinity();
@@ -136,11 +151,14 @@ void CollisionChecker::check(const ArmModel& model, const Eigen::VectorXd& q,
   std::size_t next = 0;
   for (int o = 0; o < static_cast<int>(obstacles.size()); ++o) {
     const Obstacle& obstacle = obstacles[o];
-    const double bodyRadius = obstacleBodyRadius(obstacle, o, options_);
+    const double bodyRadius = obstacleBodyRadius(obstacle, o, options);
     for (int link = 0; link < links; ++link) {
+      b2SimplexCache fresh;
+      fresh.count = 0;
+      b2SimplexCache& cache = caches ? caches[next] : fresh;
       LinkObstacleContact& contact = report.pairs[next++];
-      contact = measurePair(points_.col(link), points_.col(link + 1), obstacle.centre, bodyRadius,
-                            options_);
+      contact = measurePair(points.col(link), points.col(link + 1), obstacle.centre, bodyRadius,
+                            options, cache);
       contact.link = link;
       contact.obstacle = o;
       contact.obstacleInfluenceRadius = obstacle.radius;
@@ -152,6 +170,14 @@ void CollisionChecker::check(const ArmModel& model, const Eigen::VectorXd& q,
       }
     }
   }
+}
+
+}  // namespace
+
+void CollisionChecker::check(const ArmModel& model, const Eigen::VectorXd& q,
+                             const std::vector<Obstacle>& obstacles, CollisionReport& report) {
+  framePoints(model, q, points_);  // validates q
+  checkPairs(points_, obstacles, options_, report, nullptr);
 }
 
 CollisionReport checkCollisions(const ArmModel& model, const Eigen::VectorXd& q,
@@ -166,9 +192,13 @@ CollisionReport checkCollisions(const ArmModel& model, const Eigen::VectorXd& q,
 RunCollisionSummary checkTrajectory(const ArmModel& model, const TrajectoryResult& run,
                                     const std::vector<Obstacle>& obstacles,
                                     const CollisionCheckOptions& options) {
-  CollisionChecker checker(options);
+  checkCollisionOptions(options);
   std::vector<Obstacle> placed = obstacles;  // the obstacles where they are at the sample time
   CollisionReport report;
+  Eigen::Matrix2Xd points;
+  std::vector<b2SimplexCache> caches(obstacles.size() * static_cast<std::size_t>(model.dof()));
+  for (b2SimplexCache& cache : caches)
+    cache.count = 0;
   // Whether each pair (in report order) overlapped at the previous sample.
   std::vector<bool> wasOverlapping(obstacles.size() * static_cast<std::size_t>(model.dof()), false);
   RunCollisionSummary summary;
@@ -179,7 +209,8 @@ RunCollisionSummary checkTrajectory(const ArmModel& model, const TrajectoryResul
     for (std::size_t o = 0; o < obstacles.size(); ++o)
       placed[o].centre = obstacles[o].centre + obstacles[o].velocity * time;
     q = run.history.q.col(step);
-    checker.check(model, q, placed, report);
+    framePoints(model, q, points);  // validates q
+    checkPairs(points, placed, options, report, caches.data());
 
     if (report.anyOverlap)
       summary.collidingSteps.push_back(step);
