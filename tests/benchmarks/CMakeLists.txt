@@ -11,6 +11,7 @@ add_executable(redlab_benchmarks
   kinematics_benchmarks.cpp
   solver_benchmarks.cpp
   control_cycle_benchmarks.cpp
+  trajectory_benchmarks.cpp
 )
 target_link_libraries(redlab_benchmarks PRIVATE redlab::core benchmark::benchmark
                                                 benchmark::benchmark_main)
