@@ -3,8 +3,7 @@ project(RedundancyLab VERSION 0.1.0 LANGUAGES CXX)
 
 # The core, the CLI and the core tests need only Eigen (and later Box2D); the desktop app and
 # its widget tests need Qt. REDLAB_BUILD_GUI=OFF builds everything that works without Qt.
-# Off until the desktop app lands (widgets/ and the app window are the next stage).
-option(REDLAB_BUILD_GUI "Build the Qt desktop app and its widget tests" OFF)
+option(REDLAB_BUILD_GUI "Build the Qt desktop app and its widget tests" ON)
 option(REDLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(REDLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(REDLAB_SANITIZE "Build with -fsanitize=address,undefined" OFF)
@@ -34,18 +33,17 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(box2d 2.4 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-add_subdirectory(core)
-add_subdirectory(app)
-
 if(REDLAB_BUILD_GUI)
-  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/widgets/CMakeLists.txt)
-    message(FATAL_ERROR "REDLAB_BUILD_GUI: the desktop app is not part of this version yet")
-  endif()
   # Qt must be found before QCustomPlot, whose package config expects its targets.
   find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets PrintSupport Test)
   find_package(QCustomPlot REQUIRED)
+endif()
+
+add_subdirectory(core)
+if(REDLAB_BUILD_GUI)
   add_subdirectory(widgets)
 endif()
+add_subdirectory(app)
 
 if(REDLAB_BUILD_TESTS)
   enable_testing()

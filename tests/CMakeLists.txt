@@ -26,6 +26,10 @@ gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(cli)
 
+if(REDLAB_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
+
 if(REDLAB_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()

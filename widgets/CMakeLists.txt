@@ -1,0 +1,22 @@
+# The Qt widgets of the desktop app: the scene document (the one owner of the scene), the arm
+# canvas, the panels, the plots and the example browser. app/ composes them into a window.
+set(CMAKE_AUTOMOC ON)
+set(CMAKE_AUTORCC ON)
+
+add_library(redlab_widgets STATIC
+  scenario_library.cpp
+  scene_document.cpp
+  plot_panel.cpp
+  example_browser.cpp
+  arm_canvas.cpp
+  canvas_painter.cpp
+  joint_gauge.cpp
+  number_list.cpp
+  solver_panel.cpp
+  run_controls.cpp
+  status_readout.cpp
+  ${PROJECT_SOURCE_DIR}/resources/scenarios.qrc
+)
+target_include_directories(redlab_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(redlab_widgets PUBLIC redlab::core Qt5::Widgets Qt5::PrintSupport
+  QCustomPlot::QCustomPlot)

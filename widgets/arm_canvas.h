@@ -1,0 +1,121 @@
+#pragma once
+/// \file
+/// The canvas: draws the scene of a SceneDocument in metres (grid, scale bar, arm, target,
+/// paths, obstacles with their surfaces of influence, critical points, joint-limit zones,
+/// joint rates) and turns mouse gestures into requests. It computes nothing of the scene
+/// itself: every drag is emitted as a request, and the canvas redraws from the document.
+///
+/// Mouse: drag the target, an obstacle (its body) or its surface-of-influence ring (radius);
+/// the wheel over an obstacle changes its radius, elsewhere it zooms; drag the limit and buffer
+/// handles of a joint; in pose mode drag a link to set the posture; drag empty space to pan;
+/// right-click for a menu (add or remove an obstacle, fit). Keys: F fits the scene.
+
+#include <QElapsedTimer>
+#include <QWidget>
+
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "redlab/arm_model.h"
+#include "view_transform.h"
+
+namespace redlab::gui {
+
+class SceneDocument;
+
+/// Something under the mouse that a drag can move.
+struct CanvasHandle {
+  enum class Kind {
+    None,
+    Target,
+    ObstacleBody,
+    ObstacleRadius,
+    LimitLower,
+    LimitUpper,
+    BufferLower,
+    BufferUpper,
+    Link,  ///< Pose mode: the link after joint `index`
+  };
+  Kind kind{Kind::None};
+  int index{-1};  ///< Obstacle or joint index (0-based)
+  bool operator==(const CanvasHandle& other) const {
+    return kind == other.kind && index == other.index;
+  }
+};
+
+class ArmCanvas : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ArmCanvas(const SceneDocument& document, QWidget* parent = nullptr);
+
+  /// Pose mode: dragging a link sets the posture instead of panning.
+  void setPoseMode(bool on);
+  bool poseMode() const { return poseMode_; }
+  /// Draw the joint rates as arrows with their values (on by default).
+  void setShowRates(bool on);
+  /// Larger lines and labels for a projector.
+  void setPresentation(bool on);
+  /// Shows the whole scene: the arm's reach, the target and the obstacles.
+  void fitToScene();
+  const ViewTransform& view() const { return view_; }
+  /// The handle under a pixel (what a press there would drag).
+  CanvasHandle handleAt(const QPointF& pixel) const;
+  /// Pixel positions of things tests and tools point at.
+  QPointF targetPixel() const;
+  QPointF obstaclePixel(int index) const;
+  QPointF jointPixel(int joint) const;
+  /// Time the last paint took (ms).
+  double lastPaintMillis() const { return lastPaintMillis_; }
+  QSize sizeHint() const override { return {900, 700}; }
+
+ signals:
+  void targetDragRequested(const Eigen::Vector2d& position);
+  void obstacleMoveRequested(int index, const Eigen::Vector2d& centre);
+  void obstacleRadiusRequested(int index, double radius);
+  void addObstacleRequested(const Eigen::Vector2d& centre);
+  void removeObstacleRequested(int index);
+  void jointLimitsRequested(int joint, const redlab::JointLimits& limits);
+  void postureRequested(const Eigen::VectorXd& q);
+  /// A drag began or ended: lets an undo stack merge one drag into one edit.
+  void dragStarted();
+  void dragFinished();
+  /// Text for the status line while hovering ("obstacle 1: r = 0.150 m, clearance 12 mm").
+  void hoverTextChanged(const QString& text);
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+  void contextMenuEvent(QContextMenuEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+
+ private:
+  void dragTo(const QPointF& pixel);
+  QString describe(const CanvasHandle& handle, const Eigen::Vector2d& world) const;
+  /// World position of a limit handle of joint `joint` (revolute: on its arc; prismatic: on
+  /// its slide bar).
+  std::optional<Eigen::Vector2d> limitHandlePosition(int joint, CanvasHandle::Kind kind) const;
+  /// The joint value a limit handle dragged to `world` stands for.
+  double limitValueAt(int joint, const Eigen::Vector2d& world) const;
+
+  const SceneDocument& document_;
+  ViewTransform view_;
+  bool fitted_{false};
+  bool poseMode_{false};
+  bool showRates_{true};
+  bool presentation_{false};
+  CanvasHandle hovered_{};
+  CanvasHandle dragged_{};
+  bool panning_{false};
+  QPointF lastMouse_{};
+  Eigen::Vector2d grabOffset_{Eigen::Vector2d::Zero()};
+  double lastPaintMillis_{0.0};
+};
+
+}  // namespace redlab::gui

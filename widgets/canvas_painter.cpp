@@ -1,0 +1,486 @@
+#include "canvas_painter.h"
+
+#include <QPainterPath>
+
+#include <algorithm>
+#include <cmath>
+
+#include "joint_gauge.h"
+#include "redlab/kinematics.h"
+#include "redlab/tasks/obstacle_task.h"
+#include "scene_document.h"
+
+namespace redlab::gui {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A "nice" grid spacing (1, 2 or 5 times a power of ten metres) near `approx`.
+double niceStep(double approx) {
+  const double power = std::pow(10.0, std::floor(std::log10(approx)));
+  for (double factor : {1.0, 2.0, 5.0, 10.0})
+    if (factor * power >= approx)
+      return factor * power;
+  return 10.0 * power;
+}
+
+QString formatLength(double metres) {
+  if (metres < 0.01)
+    return QString("%1 mm").arg(metres * 1e3, 0, 'g', 3);
+  if (metres < 1.0)
+    return QString("%1 cm").arg(metres * 1e2, 0, 'g', 3);
+  return QString("%1 m").arg(metres, 0, 'g', 3);
+}
+
+QColor blend(const QColor& a, const QColor& b, double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  return QColor::fromRgbF(a.redF() + t * (b.redF() - a.redF()),
+                          a.greenF() + t * (b.greenF() - a.greenF()),
+                          a.blueF() + t * (b.blueF() - a.blueF()));
+}
+
+bool finitePoint(const QPointF& p) {
+  return std::isfinite(p.x()) && std::isfinite(p.y());
+}
+
+}  // namespace
+
+CanvasPainter::CanvasPainter(QPainter& painter, const ViewTransform& view,
+                             const SceneDocument& document, const style::Sizes& sizes,
+                             QSize viewport)
+    : p_(painter), view_(view), document_(document), sizes_(sizes), viewport_(viewport) {}
+
+void CanvasPainter::drawAll(const CanvasHandle& hovered, bool showRates) {
+  p_.setRenderHint(QPainter::Antialiasing, true);
+  p_.fillRect(QRect(QPoint(0, 0), viewport_), style::kBackground);
+  QFont font = p_.font();
+  font.setPixelSize(static_cast<int>(sizes_.font));
+  p_.setFont(font);
+  drawGrid();
+  drawObstacles();
+  drawPaths();
+  drawLimitGauges(hovered);
+  drawArm();
+  drawCriticalPoints();
+  if (showRates)
+    drawJointRates();
+  drawTarget(hovered.kind == CanvasHandle::Kind::Target);
+  drawScaleBar();
+  drawLegend();
+}
+
+void CanvasPainter::drawGrid() {
+  const double step = niceStep(view_.toWorld(60.0));
+  const Eigen::Vector2d low = view_.toWorld(QPointF(0, viewport_.height()));
+  const Eigen::Vector2d high = view_.toWorld(QPointF(viewport_.width(), 0));
+  const QPen minor(style::kGrid, 1.0);
+  const QPen major(style::kGridMajor, 1.0);
+  for (double x = std::floor(low.x() / step) * step; x <= high.x(); x += step) {
+    const bool isMajor = std::abs(std::remainder(x, 5.0 * step)) < 1e-9 * step;
+    p_.setPen(isMajor ? major : minor);
+    const double px = view_.toPixels(Eigen::Vector2d(x, 0.0)).x();
+    p_.drawLine(QPointF(px, 0), QPointF(px, viewport_.height()));
+  }
+  for (double y = std::floor(low.y() / step) * step; y <= high.y(); y += step) {
+    const bool isMajor = std::abs(std::remainder(y, 5.0 * step)) < 1e-9 * step;
+    p_.setPen(isMajor ? major : minor);
+    const double py = view_.toPixels(Eigen::Vector2d(0.0, y)).y();
+    p_.drawLine(QPointF(0, py), QPointF(viewport_.width(), py));
+  }
+  // The world axes through the base.
+  p_.setPen(QPen(QColor(150, 150, 150), 1.5));
+  const QPointF o = view_.toPixels(Eigen::Vector2d::Zero());
+  p_.drawLine(QPointF(0, o.y()), QPointF(viewport_.width(), o.y()));
+  p_.drawLine(QPointF(o.x(), 0), QPointF(o.x(), viewport_.height()));
+}
+
+void CanvasPainter::drawScaleBar() {
+  const double length = niceStep(view_.toWorld(120.0));
+  const double px = view_.toPixels(length);
+  const QPointF start(20, viewport_.height() - 24);
+  p_.setPen(QPen(style::kBlack, 3.0, Qt::SolidLine, Qt::FlatCap));
+  p_.drawLine(start, start + QPointF(px, 0));
+  p_.drawLine(start + QPointF(0, -6), start + QPointF(0, 6));
+  p_.drawLine(start + QPointF(px, -6), start + QPointF(px, 6));
+  p_.drawText(QRectF(start.x(), start.y() - 28, px, 20), Qt::AlignCenter, formatLength(length));
+}
+
+void CanvasPainter::drawObstacles() {
+  const CollisionReport& report = document_.collisions();
+  const double margin = SceneDocument::collisionOptions().obstacleRadiusMargin;
+  const auto& obstacles = document_.obstacles();
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const Obstacle& obstacle = obstacles[i];
+    bool touched = false;
+    for (const LinkObstacleContact& pair : report.pairs)
+      touched = touched || (pair.obstacle == static_cast<int>(i) && pair.overlapping);
+    const QPointF centre = view_.toPixels(obstacle.centre);
+    const double influence = view_.toPixels(obstacle.radius);
+    const double body = view_.toPixels(std::max(0.0, obstacle.radius - margin));
+    // Surface of influence: where avoidance switches on (Eq. 2.105).
+    QColor fill = style::kSkyBlue;
+    fill.setAlpha(40);
+    p_.setBrush(fill);
+    p_.setPen(QPen(style::kSkyBlue, 2.0, Qt::DashLine));
+    p_.drawEllipse(centre, influence, influence);
+    // The body Box2D checks.
+    p_.setBrush(touched ? style::kPurple : style::kObstacleBody);
+    p_.setPen(QPen(touched ? style::kVermillion : QColor(90, 90, 90), touched ? 3.0 : 1.5));
+    p_.drawEllipse(centre, body, body);
+    p_.setPen(style::kBlack);
+    p_.drawText(QRectF(centre.x() - 30, centre.y() - 10, 60, 20), Qt::AlignCenter,
+                QString("O%1").arg(i + 1));
+    if (obstacle.velocity.norm() > 0.0) {
+      const Eigen::Vector2d ahead = obstacle.centre + obstacle.velocity;  // one second ahead
+      drawArrow(centre, view_.toPixels(ahead), style::kSkyBlue.darker(150), 2.5);
+    }
+  }
+}
+
+void CanvasPainter::drawPaths() {
+  const double width = sizes_.path;
+  if (document_.mode() == RunMode::Trajectory && document_.trajectory()) {
+    const TrajectoryResult& run = *document_.trajectory();
+    // The planned straight line x_1 -> x^d (Eq. 2.67).
+    p_.setPen(QPen(style::kBlack, 1.5, Qt::DashLine));
+    p_.drawLine(view_.toPixels(document_.plannedStart().head<2>()),
+                view_.toPixels(document_.plannedTarget().head<2>()));
+    QPainterPath travelled;
+    QPainterPath ahead;
+    const int cursor = document_.cursor();
+    for (int k = 0; k < run.size(); ++k) {
+      const QPointF point = view_.toPixels(run.history.x.col(k).head<2>());
+      if (!finitePoint(point))
+        continue;
+      QPainterPath& path = k <= cursor ? travelled : ahead;
+      if (path.elementCount() == 0)
+        path.moveTo(k == cursor + 1 && travelled.elementCount() > 0 ? travelled.currentPosition()
+                                                                    : point);
+      path.lineTo(point);
+    }
+    p_.setBrush(Qt::NoBrush);
+    QColor faint = style::kGreen;
+    faint.setAlpha(90);
+    p_.setPen(QPen(faint, width, Qt::DotLine, Qt::RoundCap));
+    p_.drawPath(ahead);
+    p_.setPen(QPen(style::kGreen, width, Qt::SolidLine, Qt::RoundCap));
+    p_.drawPath(travelled);
+    return;
+  }
+  // Live: the path actually travelled over the trace window, and the line to the target.
+  QPainterPath travelled;
+  for (const TraceSample& sample : document_.trace()) {
+    if (sample.x.size() < 2)
+      continue;
+    const QPointF point = view_.toPixels(sample.x.head<2>());
+    if (!finitePoint(point))
+      continue;
+    if (travelled.elementCount() == 0)
+      travelled.moveTo(point);
+    else
+      travelled.lineTo(point);
+  }
+  p_.setBrush(Qt::NoBrush);
+  p_.setPen(QPen(style::kGreen, width, Qt::SolidLine, Qt::RoundCap));
+  p_.drawPath(travelled);
+  p_.setPen(QPen(style::kBlack, 1.5, Qt::DashLine));
+  p_.drawLine(view_.toPixels(document_.endEffector().head<2>()),
+              view_.toPixels(document_.target().head<2>()));
+}
+
+void CanvasPainter::drawLimitGauges(const CanvasHandle& hovered) {
+  const ArmModel& model = document_.model();
+  const Eigen::VectorXd& q = document_.posture();
+  const Eigen::VectorXd weights = document_.jointLimitWeights();
+  const double w0 = std::max(1e-12, document_.taskWeight(SceneTask::JointLimits));
+  for (int i = 0; i < model.dof(); ++i) {
+    const auto& limits = model.joints[i].limits;
+    if (!limits)
+      continue;
+    const JointGauge gauge(model, q, i, view_);
+    // Infinite sides are drawn a little way out, so a one-sided range still shows.
+    const double span = model.joints[i].type == JointType::Revolute ? kPi : 0.5;
+    const double lower = std::isfinite(limits->lower) ? limits->lower : q[i] - span;
+    const double upper = std::isfinite(limits->upper) ? limits->upper : q[i] + span;
+    const double tau = limits->buffer;
+    const auto polyline = [&](double from, double to) {
+      QPainterPath path;
+      const int segments = 48;
+      for (int s = 0; s <= segments; ++s) {
+        const QPointF point = gauge.point(from + (to - from) * s / segments);
+        if (s == 0)
+          path.moveTo(point);
+        else
+          path.lineTo(point);
+      }
+      return path;
+    };
+    p_.setBrush(Qt::NoBrush);
+    p_.setPen(QPen(style::kGreen, 3.0, Qt::SolidLine, Qt::FlatCap));
+    p_.drawPath(polyline(lower, upper));
+    // Buffer zones (Eq. 2.74), coloured by the joint's current weight w_i / W_0.
+    const QColor zone = blend(style::kBuffer, style::kVermillion, weights[i] / w0);
+    p_.setPen(QPen(zone, 9.0, Qt::SolidLine, Qt::FlatCap));
+    if (std::isfinite(limits->lower))
+      p_.drawPath(polyline(lower, std::min(upper, lower + tau)));
+    if (std::isfinite(limits->upper))
+      p_.drawPath(polyline(std::max(lower, upper - tau), upper));
+    // Current value.
+    p_.setPen(QPen(style::kBlack, 2.0));
+    p_.setBrush(style::kBlack);
+    p_.drawEllipse(gauge.point(q[i]), 3.5, 3.5);
+    // Handles: limits as squares, buffer edges as circles.
+    const auto handle = [&](CanvasHandle::Kind kind, double value, bool square) {
+      const bool isHovered = hovered.kind == kind && hovered.index == i;
+      const double r = sizes_.handle * (isHovered ? 1.4 : 1.0);
+      const QPointF c = gauge.point(value);
+      p_.setPen(QPen(style::kBlack, 1.5));
+      p_.setBrush(isHovered ? style::kOrange : QColor(255, 255, 255));
+      if (square)
+        p_.drawRect(QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r));
+      else
+        p_.drawEllipse(c, r, r);
+    };
+    if (std::isfinite(limits->lower)) {
+      handle(CanvasHandle::Kind::LimitLower, lower, true);
+      handle(CanvasHandle::Kind::BufferLower, lower + tau, false);
+    }
+    if (std::isfinite(limits->upper)) {
+      handle(CanvasHandle::Kind::LimitUpper, upper, true);
+      handle(CanvasHandle::Kind::BufferUpper, upper - tau, false);
+    }
+  }
+}
+
+void CanvasPainter::drawArm() {
+  const ArmModel& model = document_.model();
+  const Eigen::VectorXd& q = document_.posture();
+  const Eigen::Matrix2Xd points = framePoints(model, q);
+  const CollisionReport& report = document_.collisions();
+  std::vector<bool> touching(model.dof(), false);
+  for (const LinkObstacleContact& pair : report.pairs)
+    if (pair.overlapping && pair.link >= 0 && pair.link < model.dof())
+      touching[pair.link] = true;
+
+  // Base: a hatched ground block under the origin.
+  const QPointF base = view_.toPixels(points.col(0));
+  p_.setPen(QPen(style::kBlack, 2.0));
+  p_.setBrush(QBrush(QColor(120, 120, 120), Qt::BDiagPattern));
+  p_.drawRect(QRectF(base.x() - 22, base.y() + 6, 44, 14));
+  p_.drawLine(QPointF(base.x() - 26, base.y() + 6), QPointF(base.x() + 26, base.y() + 6));
+
+  // Links: at least `link` pixels wide, or their true 2 cm thickness when zoomed in.
+  const double width = std::max(sizes_.link, view_.toPixels(SceneDocument::kLinkThickness));
+  for (int i = 0; i < model.dof(); ++i) {
+    const QPointF a = view_.toPixels(points.col(i));
+    const QPointF b = view_.toPixels(points.col(i + 1));
+    const QColor colour = touching[i] ? style::kVermillion : style::kBlue;
+    if (model.joints[i].type == JointType::Prismatic) {
+      // A prismatic link: a hollow rail (the sleeve) with the sliding rod inside.
+      p_.setPen(QPen(colour, width + 6, Qt::SolidLine, Qt::FlatCap));
+      p_.drawLine(a, b);
+      p_.setPen(QPen(QColor(255, 255, 255), width, Qt::SolidLine, Qt::FlatCap));
+      p_.drawLine(a, b);
+      p_.setPen(QPen(colour, 3.0, Qt::SolidLine, Qt::FlatCap));
+      p_.drawLine(a, b);
+    } else {
+      p_.setPen(QPen(colour, width, Qt::SolidLine, Qt::RoundCap));
+      p_.drawLine(a, b);
+    }
+  }
+  // Joints: circles for revolute, squares (slider blocks) for prismatic.
+  const double r = sizes_.joint;
+  for (int i = 0; i < model.dof(); ++i) {
+    const QPointF c = view_.toPixels(points.col(i));
+    p_.setPen(QPen(style::kBlack, 2.5));
+    p_.setBrush(QColor(255, 255, 255));
+    if (model.joints[i].type == JointType::Prismatic) {
+      p_.drawRect(QRectF(c.x() - 1.2 * r, c.y() - 1.2 * r, 2.4 * r, 2.4 * r));
+      p_.drawLine(c + QPointF(-0.6 * r, 0), c + QPointF(0.6 * r, 0));
+    } else {
+      p_.drawEllipse(c, r, r);
+    }
+  }
+  // End-effector: a filled dot with a ring.
+  const QPointF tip = view_.toPixels(points.col(model.dof()));
+  p_.setPen(QPen(style::kBlack, 2.5));
+  p_.setBrush(style::kBlack);
+  p_.drawEllipse(tip, 0.6 * r, 0.6 * r);
+  p_.setBrush(Qt::NoBrush);
+  p_.drawEllipse(tip, 1.3 * r, 1.3 * r);
+}
+
+void CanvasPainter::drawCriticalPoints() {
+  if (!document_.taskEnabled(SceneTask::Obstacles))
+    return;
+  const ArmModel& model = document_.model();
+  const Eigen::VectorXd& q = document_.posture();
+  for (const Obstacle& obstacle : document_.obstacles()) {
+    for (int link = 0; link < model.dof(); ++link) {
+      if (!obstacle.guards(link) || linkLength(model, q, link) <= 0.0)
+        continue;
+      const CriticalPoint cp =
+          criticalPoint(model, q, link, obstacle, document_.criticalPointRule());
+      const bool active = cp.distance < obstacle.radius;
+      const QPointF point = view_.toPixels(cp.point);
+      if (!finitePoint(point))
+        continue;
+      if (active) {
+        // The avoidance direction u_i (Eq. 2.103): the task keeps the point from moving
+        // against it.
+        drawArrow(point, view_.toPixels(cp.point + 0.12 * cp.direction), style::kOrange, 3.5);
+      } else {
+        QColor faint = style::kOrange;
+        faint.setAlpha(110);
+        p_.setPen(QPen(faint, 1.2, Qt::DotLine));
+        p_.drawLine(point, view_.toPixels(obstacle.centre));
+      }
+      p_.setPen(QPen(style::kBlack, 1.5));
+      p_.setBrush(active ? style::kOrange : QColor(255, 255, 255));
+      p_.drawEllipse(point, 5.0, 5.0);
+    }
+  }
+}
+
+void CanvasPainter::drawJointRates() {
+  const LiveStepResult& step = document_.lastStep();
+  Eigen::VectorXd rates;
+  if (document_.mode() == RunMode::Trajectory && document_.trajectory())
+    rates = document_.trajectory()->history.jointRates.col(document_.cursor());
+  else
+    rates = step.jointRates;
+  const ArmModel& model = document_.model();
+  if (rates.size() != model.dof() || !rates.allFinite())
+    return;
+  const Eigen::VectorXd& q = document_.posture();
+  const Eigen::Matrix2Xd points = framePoints(model, q);
+  for (int i = 0; i < model.dof(); ++i) {
+    const double rate = rates[i];
+    if (std::abs(rate) < 1e-4)
+      continue;
+    const QPointF joint = view_.toPixels(points.col(i));
+    const double base = i == 0 ? 0.0 : linkAngle(model, q, i - 1);
+    const QString unit = model.joints[i].type == JointType::Revolute ? "rad/s" : "m/s";
+    if (model.joints[i].type == JointType::Revolute) {
+      // An arc around the joint, from the link's direction, sweeping 0.5 rad per rad/s.
+      const double start = linkAngle(model, q, i);
+      const double sweep = std::clamp(0.5 * rate, -2.5, 2.5);
+      const double radius = 30.0;
+      QPainterPath arc;
+      const int segments = 24;
+      QPointF last, beforeLast;
+      for (int s = 0; s <= segments; ++s) {
+        const double a = start + sweep * s / segments;
+        const QPointF point = joint + QPointF(radius * std::cos(a), -radius * std::sin(a));
+        if (s == 0)
+          arc.moveTo(point);
+        else
+          arc.lineTo(point);
+        beforeLast = last;
+        last = point;
+      }
+      p_.setBrush(Qt::NoBrush);
+      p_.setPen(QPen(style::kPurple, 3.0, Qt::SolidLine, Qt::RoundCap));
+      p_.drawPath(arc);
+      drawArrow(beforeLast, last, style::kPurple, 3.0);
+      drawLabel(joint + QPointF(radius + 6, -radius - 4),
+                QString("dq%1/dt = %2 %3").arg(i + 1).arg(rate, 0, 'f', 4).arg(unit),
+                style::kPurple.darker(160));
+    } else {
+      const Eigen::Vector2d along(std::cos(base), std::sin(base));
+      const Eigen::Vector2d tip = points.col(i + 1);
+      const QPointF from = view_.toPixels(tip);
+      const QPointF to =
+          from + QPointF(along.x(), -along.y()) * std::clamp(40.0 * rate, -80.0, 80.0);
+      drawArrow(from, to, style::kPurple, 3.0);
+      drawLabel(joint + QPointF(8, 28),
+                QString("dq%1/dt = %2 %3").arg(i + 1).arg(rate, 0, 'f', 4).arg(unit),
+                style::kPurple.darker(160));
+    }
+  }
+}
+
+void CanvasPainter::drawTarget(bool hovered) {
+  const QPointF c = view_.toPixels(document_.target().head<2>());
+  if (!finitePoint(c))
+    return;
+  const double r = hovered ? 15.0 : 12.0;
+  p_.setPen(QPen(style::kVermillion, 3.0));
+  p_.setBrush(Qt::NoBrush);
+  p_.drawEllipse(c, r, r);
+  p_.drawLine(c + QPointF(-r - 6, 0), c + QPointF(-r + 5, 0));
+  p_.drawLine(c + QPointF(r - 5, 0), c + QPointF(r + 6, 0));
+  p_.drawLine(c + QPointF(0, -r - 6), c + QPointF(0, -r + 5));
+  p_.drawLine(c + QPointF(0, r - 5), c + QPointF(0, r + 6));
+  QColor fill = style::kVermillion;
+  fill.setAlpha(70);
+  p_.setBrush(fill);
+  p_.setPen(Qt::NoPen);
+  p_.drawEllipse(c, 4.0, 4.0);
+}
+
+void CanvasPainter::drawLegend() {
+  struct Entry {
+    QColor colour;
+    Qt::PenStyle style;
+    const char* text;
+  };
+  const Entry entries[] = {
+      {style::kVermillion, Qt::SolidLine, "target x^d"},
+      {style::kGreen, Qt::SolidLine, "path travelled"},
+      {style::kBlack, Qt::DashLine, "planned straight line"},
+      {style::kSkyBlue, Qt::DashLine, "surface of influence"},
+      {style::kOrange, Qt::SolidLine, "critical point, avoidance direction"},
+      {style::kBuffer, Qt::SolidLine, "limit buffer (red: weight W_0)"},
+      {style::kPurple, Qt::SolidLine, "joint rates dq/dt"},
+  };
+  const QFontMetricsF metrics(p_.font());
+  const double lineHeight = metrics.height() + 4;
+  double widest = 0;
+  for (const Entry& entry : entries)
+    widest = std::max(widest, metrics.horizontalAdvance(entry.text));
+  const QRectF box(viewport_.width() - widest - 56, 10, widest + 46,
+                   lineHeight * std::size(entries) + 10);
+  p_.setPen(QPen(QColor(200, 200, 200), 1.0));
+  p_.setBrush(QColor(255, 255, 255, 225));
+  p_.drawRoundedRect(box, 6, 6);
+  double y = box.top() + 5 + lineHeight / 2;
+  for (const Entry& entry : entries) {
+    p_.setPen(QPen(entry.colour, 4.0, entry.style, Qt::FlatCap));
+    p_.drawLine(QPointF(box.left() + 8, y), QPointF(box.left() + 32, y));
+    p_.setPen(style::kBlack);
+    p_.drawText(QPointF(box.left() + 38, y + metrics.ascent() / 2 - 2), entry.text);
+    y += lineHeight;
+  }
+}
+
+void CanvasPainter::drawArrow(const QPointF& from, const QPointF& to, const QColor& colour,
+                              double width) {
+  const QPointF d = to - from;
+  const double length = std::hypot(d.x(), d.y());
+  if (length < 1e-6 || !finitePoint(from) || !finitePoint(to))
+    return;
+  p_.setPen(QPen(colour, width, Qt::SolidLine, Qt::RoundCap));
+  p_.drawLine(from, to);
+  const QPointF u = d / length;
+  const QPointF n(-u.y(), u.x());
+  const double head = 4.0 + 2.5 * width;
+  QPolygonF tip;
+  tip << to << to - head * u + 0.5 * head * n << to - head * u - 0.5 * head * n;
+  p_.setBrush(colour);
+  p_.setPen(Qt::NoPen);
+  p_.drawPolygon(tip);
+}
+
+void CanvasPainter::drawLabel(const QPointF& at, const QString& text, const QColor& colour) {
+  const QFontMetricsF metrics(p_.font());
+  const QRectF box(at.x() - 3, at.y() - metrics.ascent() - 2, metrics.horizontalAdvance(text) + 6,
+                   metrics.height() + 4);
+  p_.setPen(Qt::NoPen);
+  p_.setBrush(QColor(255, 255, 255, 210));
+  p_.drawRoundedRect(box, 3, 3);
+  p_.setPen(colour);
+  p_.drawText(at, text);
+}
+
+}  // namespace redlab::gui

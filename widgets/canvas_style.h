@@ -1,0 +1,46 @@
+#pragma once
+/// \file
+/// Colours and sizes of the canvas: the Okabe-Ito palette (safe for the common colour-vision
+/// deficiencies) and line widths readable on a projector.
+
+#include <QColor>
+
+namespace redlab::gui::style {
+
+inline const QColor kBlack{0, 0, 0};
+inline const QColor kOrange{230, 159, 0};
+inline const QColor kSkyBlue{86, 180, 233};
+inline const QColor kGreen{0, 158, 115};
+inline const QColor kYellow{240, 228, 66};
+inline const QColor kBlue{0, 114, 178};
+inline const QColor kVermillion{213, 94, 0};
+inline const QColor kPurple{204, 121, 167};
+/// A darker yellow for limit buffers at zero weight: plain yellow vanishes on white.
+inline const QColor kBuffer{204, 170, 0};
+inline const QColor kGrid{228, 228, 228};
+inline const QColor kGridMajor{200, 200, 200};
+inline const QColor kBackground{252, 252, 250};
+inline const QColor kObstacleBody{150, 150, 150};
+
+/// Sizes in pixels; presentation mode multiplies them.
+struct Sizes {
+  double link{9.0};
+  double joint{8.0};
+  double path{2.5};
+  double font{13.0};
+  double handle{7.0};
+};
+
+inline Sizes sizes(bool presentation) {
+  Sizes s;
+  if (presentation) {
+    s.link *= 1.5;
+    s.joint *= 1.4;
+    s.path *= 1.6;
+    s.font *= 1.5;
+    s.handle *= 1.4;
+  }
+  return s;
+}
+
+}  // namespace redlab::gui::style

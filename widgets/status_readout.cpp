@@ -1,0 +1,91 @@
+#include "status_readout.h"
+
+#include <QHBoxLayout>
+#include <QLabel>
+
+#include <cmath>
+
+#include "arm_canvas.h"
+#include "scene_document.h"
+
+namespace redlab::gui {
+namespace {
+
+QString formatNumber(double value, int decimals) {
+  return std::isfinite(value) ? QString::number(value, 'f', decimals) : QString("–");
+}
+
+}  // namespace
+
+StatusReadout::StatusReadout(const SceneDocument& document, const ArmCanvas& canvas,
+                             QWidget* parent)
+    : QWidget(parent), document_(document), canvas_(canvas) {
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(4, 0, 4, 0);
+  label_ = new QLabel;
+  label_->setTextFormat(Qt::RichText);
+  layout->addWidget(label_);
+  connect(&document_, &SceneDocument::frameChanged, this, [this] { ++frames_; });
+  timer_.setInterval(250);
+  connect(&timer_, &QTimer::timeout, this, &StatusReadout::refresh);
+  timer_.start();
+  clock_.start();
+  refresh();
+}
+
+QString StatusReadout::text() const {
+  return label_->text();
+}
+
+void StatusReadout::refresh() {
+  const double seconds = 1e-3 * static_cast<double>(clock_.restart());
+  framesPerSecond_ = seconds > 0.0 ? frames_ / seconds : 0.0;
+  frames_ = 0;
+
+  QStringList parts;
+  parts << QString("<b>%1</b>").arg(methodInfo(document_.settings().method).key);
+  const bool trajectory = document_.mode() == RunMode::Trajectory && document_.trajectory();
+  double error = 0.0;
+  double smallest = std::numeric_limits<double>::quiet_NaN();
+  QStringList active;
+  if (trajectory) {
+    const TrajectoryResult& run = *document_.trajectory();
+    const int k = document_.cursor();
+    error = (document_.plannedTarget().head<2>() - run.history.x.col(k).head<2>()).norm();
+    if (run.history.singularValues.rows() > 0)
+      smallest = run.history.singularValues.col(k).minCoeff();
+    for (const std::string& name : run.history.activeTaskNames(k))
+      active << QString::fromStdString(name);
+  } else {
+    const LiveStepResult& step = document_.lastStep();
+    error = (document_.target().head<2>() - document_.endEffector().head<2>()).norm();
+    if (step.rates.resolution.singularValues.size() > 0)
+      smallest = step.rates.resolution.singularValues.minCoeff();
+    for (const std::string& name : activeTaskNames(step.rates))
+      active << QString::fromStdString(name);
+  }
+  parts << QString("error %1 mm").arg(formatNumber(1e3 * error, 2));
+  parts << QString("σ<sub>min</sub> %1").arg(formatNumber(smallest, 4));
+  parts << QString("active: %1").arg(active.isEmpty() ? QString("none") : active.join(", "));
+  const CollisionReport& report = document_.collisions();
+  int touching = 0;
+  for (const LinkObstacleContact& pair : report.pairs)
+    touching += pair.overlapping ? 1 : 0;
+  if (report.pairs.empty())
+    parts << "no obstacles";
+  else if (touching > 0)
+    parts << QString("<span style='color:#b03000'><b>%1 contact%2</b></span>")
+                 .arg(touching)
+                 .arg(touching == 1 ? "" : "s");
+  else
+    parts << QString("clearance %1 mm").arg(formatNumber(1e3 * report.minClearance, 1));
+  const FrameTiming& timing = document_.timing();
+  parts << QString("solver %1 µs, Box2D %2 µs, paint %3 ms")
+               .arg(formatNumber(timing.solverMicros, 0))
+               .arg(formatNumber(timing.collisionMicros, 0))
+               .arg(formatNumber(canvas_.lastPaintMillis(), 1));
+  parts << QString("%1 fps").arg(formatNumber(framesPerSecond_, 0));
+  label_->setText(parts.join("  ·  "));
+}
+
+}  // namespace redlab::gui
