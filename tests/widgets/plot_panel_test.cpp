@@ -1,0 +1,238 @@
+// The plot panel against the scene document: the graphs must hold exactly the document's
+// numbers (live trace or planned run), follow the arm's structure, coalesce their replots and
+// export to files.
+#include <gtest/gtest.h>
+
+#include <QFileInfo>
+#include <QImage>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <qcustomplot.h>
+
+#include "plot_panel.h"
+#include "redlab/kinematics.h"
+#include "scenario_library.h"
+#include "scene_document.h"
+
+namespace redlab::gui {
+namespace {
+
+constexpr PlotKind kAllKinds[] = {PlotKind::JointPositions, PlotKind::JointRates,
+                                  PlotKind::Position, PlotKind::Velocity, PlotKind::TrackingError};
+
+void runFrames(SceneDocument& document, int frames) {
+  for (int k = 0; k < frames; ++k)
+    document.step();
+}
+
+// A four-revolute arm with orientation in the task space: one more joint than the book's
+// arms and a third task coordinate, so that the panel has to grow both kinds of graphs.
+Scenario fourJointScenario() {
+  Scenario scenario;
+  scenario.name = "four-r";
+  scenario.title = "RRRR arm with orientation";
+  for (int i = 0; i < 4; ++i)
+    scenario.problem.model.joints.push_back(Joint{JointType::Revolute, 0.3, std::nullopt});
+  scenario.problem.model.name = "RRRR";
+  scenario.problem.space = TaskSpace::PositionOrientation;
+  scenario.problem.settings.method = Method::DampedLeastSquares;
+  scenario.plan.initialPosture = Eigen::Vector4d(0.2, 0.4, 0.3, -0.2);
+  scenario.plan.target = forwardKinematics(scenario.problem.model, scenario.plan.initialPosture,
+                                           TaskSpace::PositionOrientation);
+  rebuildScenarioProblem(scenario);
+  return scenario;
+}
+
+QStringList graphNames(const QCustomPlot* plot) {
+  QStringList names;
+  for (int g = 0; g < plot->graphCount(); ++g)
+    names << plot->graph(g)->name();
+  return names;
+}
+
+TEST(PlotPanel, LivePlotsHoldTheDocumentsTrace) {
+  SceneDocument document;
+  PlotPanel panel(document);
+  ASSERT_TRUE(document.setTaskEnabled(SceneTask::Obstacles, false).isEmpty());
+  ASSERT_TRUE(document.setTarget(Eigen::Vector2d(0.7, 0.6)).isEmpty());
+  constexpr int kFrames = 25;
+  runFrames(document, kFrames);
+  panel.refreshNow();
+
+  const std::deque<TraceSample>& trace = document.trace();
+  ASSERT_EQ(static_cast<int>(trace.size()), kFrames);
+  const QCustomPlot* q = panel.plot(PlotKind::JointPositions);
+  ASSERT_EQ(q->graphCount(), document.model().dof());
+  EXPECT_EQ(graphNames(q), QStringList({"q1 (m)", "q2 (rad)", "q3 (rad)"}));
+  for (int g = 0; g < q->graphCount(); ++g) {
+    const QSharedPointer<QCPGraphDataContainer> data = q->graph(g)->data();
+    ASSERT_EQ(data->size(), kFrames) << "graph " << g;
+    for (int k = 0; k < kFrames; ++k) {
+      EXPECT_EQ(data->at(k)->key, trace[k].time);
+      EXPECT_EQ(data->at(k)->value, trace[k].q[g]) << "graph " << g << " sample " << k;
+    }
+  }
+  // The arm moved: the plot shows changing joint values, not a flat line.
+  EXPECT_NE(q->graph(0)->data()->at(0)->value, q->graph(0)->data()->at(kFrames - 1)->value);
+
+  const QCustomPlot* error = panel.plot(PlotKind::TrackingError);
+  ASSERT_EQ(error->graphCount(), 1);
+  ASSERT_EQ(error->graph(0)->data()->size(), kFrames);
+  EXPECT_DOUBLE_EQ(error->graph(0)->data()->at(0)->value, 1e3 * trace[0].trackingError);
+  EXPECT_TRUE(error->yAxis->label().contains("mm"));
+
+  const QCustomPlot* velocity = panel.plot(PlotKind::Velocity);
+  EXPECT_EQ(velocity->graphCount(), 2) << "achieved x-dot and y-dot, no planned one live";
+  EXPECT_EQ(velocity->graph(1)->data()->at(kFrames - 1)->value, trace.back().velocity[1]);
+  EXPECT_FALSE(panel.cursorLine(PlotKind::JointPositions)->visible());
+
+  // The newest samples are at the right edge of the time axis.
+  EXPECT_LE(q->xAxis->range().lower, trace.front().time);
+  EXPECT_GE(q->xAxis->range().upper, trace.back().time);
+}
+
+TEST(PlotPanel, ReplotsAreCoalescedAndOnlyTheVisibleTabIsDrawn) {
+  SceneDocument document;
+  PlotPanel panel(document);
+  panel.resize(900, 500);
+  panel.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&panel));
+  panel.showPlot(PlotKind::JointPositions);
+  QTest::qWait(100);
+
+  QSignalSpy shown(panel.plot(PlotKind::JointPositions), &QCustomPlot::afterReplot);
+  QSignalSpy hidden(panel.plot(PlotKind::JointRates), &QCustomPlot::afterReplot);
+  ASSERT_TRUE(document.setTarget(Eigen::Vector2d(0.7, 0.6)).isEmpty());
+  runFrames(document, 100);
+  EXPECT_EQ(shown.count(), 0) << "no synchronous replot per frame";
+  QTest::qWait(4 * PlotPanel::kReplotIntervalMs);
+  EXPECT_GE(shown.count(), 1);
+  EXPECT_LE(shown.count(), 2) << "100 frames, one coalesced replot";
+  EXPECT_EQ(hidden.count(), 0);
+  EXPECT_EQ(panel.plot(PlotKind::JointPositions)->graph(0)->data()->size(),
+            static_cast<int>(document.trace().size()));
+
+  // Switching tabs draws the newly visible plot with the current data.
+  panel.showPlot(PlotKind::JointRates);
+  QTest::qWait(4 * PlotPanel::kReplotIntervalMs);
+  EXPECT_GE(hidden.count(), 1);
+  EXPECT_EQ(panel.plot(PlotKind::JointRates)->graph(0)->data()->size(),
+            static_cast<int>(document.trace().size()));
+}
+
+TEST(PlotPanel, TrajectoryPlotsShowTheWholeRunWithTheCursor) {
+  SceneDocument document;
+  PlotPanel panel(document);
+  ASSERT_TRUE(document.setTarget(Eigen::Vector2d(0.7, 0.6)).isEmpty());
+  ASSERT_TRUE(document.planTrajectory().isEmpty());
+  ASSERT_TRUE(document.trajectory().has_value());
+  panel.refreshNow();
+
+  const TrajectoryResult& run = *document.trajectory();
+  const TrajectoryHistory& history = run.history;
+  for (PlotKind kind : kAllKinds) {
+    const QCustomPlot* plot = panel.plot(kind);
+    ASSERT_GT(plot->graphCount(), 0);
+    for (int g = 0; g < plot->graphCount(); ++g)
+      EXPECT_EQ(plot->graph(g)->data()->size(), run.size())
+          << "plot " << static_cast<int>(kind) << " graph " << g;
+    EXPECT_DOUBLE_EQ(plot->xAxis->range().upper, history.time[run.size() - 1]);
+  }
+  const int middle = run.size() / 2;
+  const QCustomPlot* q = panel.plot(PlotKind::JointPositions);
+  EXPECT_EQ(q->graph(2)->data()->at(middle)->value, history.q(2, middle));
+
+  const QCustomPlot* velocity = panel.plot(PlotKind::Velocity);
+  ASSERT_EQ(velocity->graphCount(), 4) << "achieved and planned x-dot, y-dot";
+  EXPECT_EQ(velocity->graph(0)->data()->at(middle)->value, history.achievedVelocity(0, middle));
+  EXPECT_EQ(velocity->graph(2)->data()->at(middle)->value, history.plannedVelocity(0, middle));
+  EXPECT_EQ(velocity->graph(2)->pen().style(), Qt::DashLine);
+
+  const QCustomPlot* error = panel.plot(PlotKind::TrackingError);
+  ASSERT_EQ(error->graphCount(), 2) << "path deviation and velocity error";
+  EXPECT_DOUBLE_EQ(error->graph(0)->data()->at(middle)->value, 1e3 * history.pathDeviation[middle]);
+  const Eigen::Vector2d velocityError = history.achievedVelocity.col(middle).head<2>() -
+                                        history.plannedVelocity.col(middle).head<2>();
+  EXPECT_NEAR(error->graph(1)->data()->at(middle)->value, 1e3 * velocityError.norm(), 1e-9);
+
+  // The cursor line follows the document's cursor at once (no replot needed to move it).
+  const int k = run.size() / 4;
+  document.setCursor(k);
+  for (PlotKind kind : kAllKinds) {
+    const QCPItemStraightLine* line = panel.cursorLine(kind);
+    EXPECT_TRUE(line->visible());
+    EXPECT_DOUBLE_EQ(line->point1->coords().x(), history.time[k]);
+    EXPECT_DOUBLE_EQ(line->point2->coords().x(), history.time[k]);
+    EXPECT_NE(line->point1->coords().y(), line->point2->coords().y()) << "vertical";
+  }
+
+  // Back to live: the planned graphs and the cursor line go.
+  ASSERT_TRUE(document.setMode(RunMode::Live).isEmpty());
+  panel.refreshNow();
+  EXPECT_EQ(velocity->graphCount(), 2);
+  EXPECT_EQ(error->graphCount(), 1);
+  EXPECT_FALSE(panel.cursorLine(PlotKind::Velocity)->visible());
+}
+
+TEST(PlotPanel, GraphsFollowTheArmWhenAnotherScenarioIsLoaded) {
+  SceneDocument document;
+  PlotPanel panel(document);
+  ASSERT_TRUE(document.loadScenario(readScenario(":/scenarios/problem-2.7.json")).isEmpty());
+  const QCustomPlot* q = panel.plot(PlotKind::JointPositions);
+  const QCustomPlot* rates = panel.plot(PlotKind::JointRates);
+  const QCustomPlot* position = panel.plot(PlotKind::Position);
+  EXPECT_EQ(graphNames(q), QStringList({"q1 (rad)", "q2 (rad)", "q3 (m)"})) << "RRP";
+  EXPECT_EQ(rates->graphCount(), 3);
+  EXPECT_TRUE(rates->graph(2)->name().endsWith("(m/s)"));
+  EXPECT_EQ(position->graphCount(), 2);
+
+  ASSERT_TRUE(document.loadScenario(fourJointScenario()).isEmpty());
+  EXPECT_EQ(q->graphCount(), 4);
+  EXPECT_EQ(rates->graphCount(), 4);
+  EXPECT_EQ(graphNames(position), QStringList({"x (m)", "y (m)", "\u03c6 (rad)"}));
+  EXPECT_TRUE(position->yAxis->label().contains("rad"));
+  runFrames(document, 5);
+  panel.refreshNow();
+  for (int g = 0; g < q->graphCount(); ++g)
+    EXPECT_EQ(q->graph(g)->data()->size(), 5);
+  EXPECT_EQ(position->graph(2)->data()->at(4)->value, document.trace()[4].x[2]);
+
+  ASSERT_TRUE(document.loadScenario(readScenario(":/scenarios/example-2.9.json")).isEmpty());
+  EXPECT_EQ(q->graphCount(), 3);
+  EXPECT_EQ(position->graphCount(), 2);
+  panel.refreshNow();
+  EXPECT_EQ(q->graph(0)->data()->size(), 0) << "the new scene starts with an empty trace";
+}
+
+TEST(PlotPanel, ExportsPngAndPdfAndRefusesAPathItCannotWrite) {
+  SceneDocument document;
+  PlotPanel panel(document);
+  ASSERT_TRUE(document.setTarget(Eigen::Vector2d(0.7, 0.6)).isEmpty());
+  runFrames(document, 30);
+  QTemporaryDir directory;
+  ASSERT_TRUE(directory.isValid());
+
+  const QString png = directory.filePath("joint-positions.png");
+  EXPECT_EQ(panel.exportPlot(PlotKind::JointPositions, png), QString());
+  EXPECT_GT(QFileInfo(png).size(), 0);
+  const QImage image(png);
+  ASSERT_FALSE(image.isNull());
+  EXPECT_GT(image.width(), 100);
+
+  const QString pdf = directory.filePath("tracking-error.pdf");
+  EXPECT_EQ(panel.exportPlot(PlotKind::TrackingError, pdf), QString());
+  EXPECT_GT(QFileInfo(pdf).size(), 0);
+
+  const QString unwritable = directory.filePath("no-such-folder/q.png");
+  const QString problem = panel.exportPlot(PlotKind::JointPositions, unwritable);
+  EXPECT_TRUE(problem.contains(unwritable)) << problem.toStdString();
+  EXPECT_FALSE(QFileInfo::exists(unwritable));
+
+  const QString wrongSuffix = directory.filePath("q.txt");
+  EXPECT_TRUE(panel.exportPlot(PlotKind::JointPositions, wrongSuffix).contains(wrongSuffix));
+}
+
+}  // namespace
+}  // namespace redlab::gui

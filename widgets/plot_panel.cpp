@@ -1,0 +1,451 @@
+#include "plot_panel.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QShowEvent>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+#include <qcustomplot.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace redlab::gui {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kMillimetres = 1000.0;
+constexpr double kPenWidth = 2.5;
+// Point sizes chosen so that a plot stays legible on a projector at the back of a classroom.
+constexpr int kTickFontPoints = 13;
+constexpr int kLabelFontPoints = 14;
+constexpr int kLegendFontPoints = 13;
+// Used for an export of a plot that was never laid out on screen (e.g. from a test).
+constexpr int kExportWidth = 1280;
+constexpr int kExportHeight = 800;
+
+// The Okabe-Ito palette, which stays distinguishable with every common colour-vision
+// deficiency. Its yellow comes last: on white it is the hardest to see.
+const QColor& paletteColour(int index) {
+  static const QColor colours[] = {
+      QColor(0x00, 0x72, 0xB2),  // blue
+      QColor(0xD5, 0x5E, 0x00),  // vermillion
+      QColor(0x00, 0x9E, 0x73),  // bluish green
+      QColor(0xCC, 0x79, 0xA7),  // reddish purple
+      QColor(0xE6, 0x9F, 0x00),  // orange
+      QColor(0x56, 0xB4, 0xE9),  // sky blue
+      QColor(0x00, 0x00, 0x00),  // black
+      QColor(0xF0, 0xE4, 0x42),  // yellow
+  };
+  constexpr int count = static_cast<int>(sizeof(colours) / sizeof(colours[0]));
+  return colours[index % count];
+}
+
+double entry(const Eigen::VectorXd& v, int row) {
+  return row < v.size() ? v[row] : kNaN;
+}
+
+double entry(const Eigen::MatrixXd& m, int row, int column) {
+  return row < m.rows() && column < m.cols() ? m(row, column) : kNaN;
+}
+
+const char* jointUnit(JointType type) {
+  return type == JointType::Prismatic ? "m" : "rad";
+}
+
+// "m", "rad" or "m, rad": the units that occur among the joints, for an axis label.
+QString jointUnits(const std::vector<JointType>& joints, const QString& perTime) {
+  bool prismatic = false;
+  bool revolute = false;
+  for (JointType type : joints) {
+    if (type == JointType::Prismatic)
+      prismatic = true;
+    else
+      revolute = true;
+  }
+  QStringList units;
+  if (prismatic)
+    units << "m" + perTime;
+  if (revolute)
+    units << "rad" + perTime;
+  return units.join(", ");
+}
+
+void styleAxis(QCPAxis* axis, const QString& label) {
+  QFont tickFont = axis->tickLabelFont();
+  tickFont.setPointSize(kTickFontPoints);
+  axis->setTickLabelFont(tickFont);
+  QFont labelFont = axis->labelFont();
+  labelFont.setPointSize(kLabelFontPoints);
+  axis->setLabelFont(labelFont);
+  axis->setLabel(label);
+}
+
+}  // namespace
+
+bool PlotPanel::Layout::operator==(const Layout& other) const {
+  return joints == other.joints && taskDimension == other.taskDimension &&
+         trajectory == other.trajectory;
+}
+
+PlotPanel::PlotPanel(const SceneDocument& document, QWidget* parent)
+    : QWidget(parent), document_(document) {
+  tabs_ = new QTabWidget(this);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(tabs_);
+
+  const QString titles[kPlotCount] = {tr("Joint positions"), tr("Joint rates"), tr("Position"),
+                                      tr("Velocity"), tr("Tracking error")};
+  for (int i = 0; i < kPlotCount; ++i) {
+    auto* plot = new QCustomPlot(tabs_);
+    plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    // Panning a dense trajectory stays fluid; the still picture is antialiased again.
+    plot->setNoAntialiasingOnDrag(true);
+    styleAxis(plot->xAxis, tr("Time t (s)"));
+    styleAxis(plot->yAxis, QString());
+    // The legend sits right of the axes so that it never hides a curve, at the top of a
+    // column whose empty element below takes the spare height (else the entries spread out).
+    plot->legend->setVisible(true);
+    QFont legendFont = plot->legend->font();
+    legendFont.setPointSize(kLegendFontPoints);
+    plot->legend->setFont(legendFont);
+    auto* legendColumn = new QCPLayoutGrid;
+    plot->plotLayout()->addElement(0, 1, legendColumn);
+    plot->plotLayout()->setColumnStretchFactor(1, 0.001);
+    legendColumn->addElement(0, 0, plot->legend);
+    legendColumn->addElement(1, 0, new QCPLayoutElement(plot));
+    legendColumn->setRowStretchFactor(0, 0.001);
+    legendColumn->setMargins(QMargins(0, 8, 8, 0));
+
+    auto* line = new QCPItemStraightLine(plot);
+    line->setPen(QPen(Qt::black, 2.0, Qt::DashDotLine));
+    line->point1->setCoords(0.0, 0.0);
+    line->point2->setCoords(0.0, 1.0);
+    line->setVisible(false);
+
+    plots_[i] = plot;
+    cursorLines_[i] = line;
+    tabs_->addTab(plot, titles[i]);
+  }
+
+  // One single-shot timer coalesces every change (frames, cursor moves, edits) into at most
+  // one replot per interval, whatever the rate of the document's signals.
+  replotTimer_.setSingleShot(true);
+  replotTimer_.setInterval(kReplotIntervalMs);
+  connect(&replotTimer_, &QTimer::timeout, this, &PlotPanel::replotVisible);
+  connect(tabs_, &QTabWidget::currentChanged, this, [this](int) { scheduleReplot(); });
+
+  connect(&document_, &SceneDocument::frameChanged, this, [this] {
+    // In trajectory mode a frame only moves the cursor, which cursorChanged handles.
+    if (!showsTrajectory())
+      markAllStale();
+    scheduleReplot();
+  });
+  connect(&document_, &SceneDocument::cursorChanged, this, [this](int) {
+    updateCursorLines();
+    scheduleReplot();
+  });
+  connect(&document_, &SceneDocument::trajectoryChanged, this, &PlotPanel::sceneOrModeChanged);
+  connect(&document_, &SceneDocument::sceneChanged, this, &PlotPanel::sceneOrModeChanged);
+  connect(&document_, &SceneDocument::modeChanged, this, [this](RunMode) { sceneOrModeChanged(); });
+
+  rebuildGraphs(currentLayout());
+  refreshNow();
+}
+
+QCustomPlot* PlotPanel::plot(PlotKind kind) const {
+  return plots_[static_cast<int>(kind)];
+}
+
+QCPItemStraightLine* PlotPanel::cursorLine(PlotKind kind) const {
+  return cursorLines_[static_cast<int>(kind)];
+}
+
+void PlotPanel::showPlot(PlotKind kind) {
+  tabs_->setCurrentIndex(static_cast<int>(kind));
+}
+
+QString PlotPanel::exportPlot(PlotKind kind, const QString& path) {
+  const int index = static_cast<int>(kind);
+  const QString shownPath = QDir::toNativeSeparators(path);
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  if (suffix != "png" && suffix != "pdf")
+    return tr("Cannot export the plot to %1: the file name must end in .png or .pdf")
+        .arg(shownPath);
+  if (stale_[index])
+    updateData(index);
+  updateCursorLines();
+  QCustomPlot* plot = plots_[index];
+  // A plot that is on screen is exported as the user sees it; otherwise at a slide size.
+  const bool laidOut = plot->isVisible();
+  const int width = laidOut ? plot->width() : kExportWidth;
+  const int height = laidOut ? plot->height() : kExportHeight;
+  const bool written =
+      suffix == "png" ? plot->savePng(path, width, height) : plot->savePdf(path, width, height);
+  if (!written)
+    return tr("Could not write the plot to %1: check that the folder exists and is writable")
+        .arg(shownPath);
+  return {};
+}
+
+void PlotPanel::refreshNow() {
+  const Layout layout = currentLayout();
+  if (!(layout == layout_))
+    rebuildGraphs(layout);
+  for (int i = 0; i < kPlotCount; ++i)
+    updateData(i);
+  updateCursorLines();
+  replotTimer_.stop();
+  plots_[tabs_->currentIndex()]->replot();
+}
+
+void PlotPanel::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  // Changes that came while the panel was hidden were not drawn.
+  scheduleReplot();
+}
+
+PlotPanel::Layout PlotPanel::currentLayout() const {
+  Layout layout;
+  for (const Joint& joint : document_.model().joints)
+    layout.joints.push_back(joint.type);
+  layout.taskDimension = taskDimension(document_.scenario().problem.space);
+  layout.trajectory = showsTrajectory();
+  return layout;
+}
+
+void PlotPanel::rebuildGraphs(const Layout& layout) {
+  layout_ = layout;
+  const bool orientation = layout.taskDimension >= 3;
+  const int joints = static_cast<int>(layout.joints.size());
+
+  auto addGraph = [this](PlotKind kind, Series series, const QString& name, int colour,
+                         Qt::PenStyle style = Qt::SolidLine) {
+    const int index = static_cast<int>(kind);
+    QCPGraph* graph = plots_[index]->addGraph();
+    graph->setName(name);
+    graph->setPen(QPen(paletteColour(colour), kPenWidth, style));
+    series_[index].push_back(series);
+  };
+
+  for (int i = 0; i < kPlotCount; ++i) {
+    plots_[i]->clearGraphs();
+    series_[i].clear();
+  }
+
+  for (int j = 0; j < joints; ++j) {
+    const QString unit = jointUnit(layout.joints[j]);
+    addGraph(PlotKind::JointPositions, {Quantity::JointPosition, j},
+             QString("q%1 (%2)").arg(j + 1).arg(unit), j);
+    // dq/dt rather than a combining dot above q, which many fonts drop.
+    addGraph(PlotKind::JointRates, {Quantity::JointRate, j},
+             QString("dq%1/dt (%2/s)").arg(j + 1).arg(unit), j);
+  }
+  plot(PlotKind::JointPositions)
+      ->yAxis->setLabel(tr("Joint position (%1)").arg(jointUnits(layout.joints, "")));
+  plot(PlotKind::JointRates)
+      ->yAxis->setLabel(tr("Joint rate (%1)").arg(jointUnits(layout.joints, "/s")));
+
+  const QString coordinates[3] = {"x", "y", "\u03c6"};
+  // x-dot and y-dot exist precomposed; phi-dot would need the combining dot (see above).
+  const QString rates[3] = {"\u1e8b", "\u1e8f", "d\u03c6/dt"};
+  for (int r = 0; r < layout.taskDimension && r < 3; ++r) {
+    const bool angle = r == 2;
+    addGraph(PlotKind::Position, {Quantity::Position, r},
+             QString("%1 (%2)").arg(coordinates[r], angle ? "rad" : "m"), r);
+    addGraph(PlotKind::Velocity, {Quantity::AchievedVelocity, r},
+             QString("%1 (%2)").arg(rates[r], angle ? "rad/s" : "m/s"), r);
+  }
+  if (layout.trajectory) {
+    // Planned beside achieved in the same colour, dashed: a gap between them is the method's
+    // error (or a clamped rate), visible at a glance.
+    for (int r = 0; r < layout.taskDimension && r < 3; ++r)
+      addGraph(PlotKind::Velocity, {Quantity::PlannedVelocity, r},
+               QString("%1 planned (%2)").arg(rates[r], r == 2 ? "rad/s" : "m/s"), r, Qt::DashLine);
+  }
+  plot(PlotKind::Position)
+      ->yAxis->setLabel(orientation ? tr("Position (m), orientation (rad)") : tr("Position (m)"));
+  plot(PlotKind::Velocity)
+      ->yAxis->setLabel(orientation ? tr("Velocity (m/s), angular (rad/s)") : tr("Velocity (m/s)"));
+
+  if (layout.trajectory) {
+    addGraph(PlotKind::TrackingError, {Quantity::PathDeviation, 0, kMillimetres},
+             tr("path deviation (mm)"), 0);
+    addGraph(PlotKind::TrackingError, {Quantity::VelocityError, 0, kMillimetres},
+             tr("|\u1e8b \u2212 \u1e8b planned| (mm/s)"), 1);
+    plot(PlotKind::TrackingError)->yAxis->setLabel(tr("Deviation (mm), velocity error (mm/s)"));
+  } else {
+    addGraph(PlotKind::TrackingError, {Quantity::DistanceToTarget, 0, kMillimetres},
+             tr("|x\u1d48 \u2212 x| to the target (mm)"), 0);
+    plot(PlotKind::TrackingError)->yAxis->setLabel(tr("Distance to the target (mm)"));
+  }
+  markAllStale();
+}
+
+void PlotPanel::sceneOrModeChanged() {
+  const Layout layout = currentLayout();
+  if (!(layout == layout_))
+    rebuildGraphs(layout);
+  markAllStale();
+  updateCursorLines();
+  scheduleReplot();
+}
+
+void PlotPanel::markAllStale() {
+  stale_.fill(true);
+}
+
+void PlotPanel::scheduleReplot() {
+  if (!replotTimer_.isActive())
+    replotTimer_.start();
+}
+
+void PlotPanel::replotVisible() {
+  // A hidden panel (a closed dock) draws nothing; showEvent catches up.
+  if (!isVisible())
+    return;
+  const int index = tabs_->currentIndex();
+  if (stale_[index])
+    updateData(index);
+  plots_[index]->replot();
+}
+
+bool PlotPanel::showsTrajectory() const {
+  return document_.mode() == RunMode::Trajectory && document_.trajectory().has_value();
+}
+
+void PlotPanel::updateData(int index) {
+  if (showsTrajectory())
+    updateTrajectoryData(index);
+  else
+    updateLiveData(index);
+  stale_[index] = false;
+}
+
+namespace {
+
+// Fills `graph` with the finite points (time(k), value(k)) for k = 0 ... count - 1: a NaN
+// from a failed step or a missing entry would otherwise break the line or the axis range.
+template <typename Time, typename Value>
+void fillGraph(QCPGraph* graph, int count, Time time, Value value) {
+  QVector<double> keys;
+  QVector<double> values;
+  keys.reserve(count);
+  values.reserve(count);
+  for (int k = 0; k < count; ++k) {
+    const double t = time(k);
+    const double v = value(k);
+    if (std::isfinite(t) && std::isfinite(v)) {
+      keys.push_back(t);
+      values.push_back(v);
+    }
+  }
+  graph->setData(keys, values, true);
+}
+
+// Fits the value axis to the curves with a margin, so that no curve runs along the frame.
+void fitValueAxis(QCustomPlot* plot) {
+  plot->yAxis->rescale(true);
+  QCPRange range = plot->yAxis->range();
+  const double margin = std::max(0.05 * range.size(), 1e-6);
+  plot->yAxis->setRange(range.lower - margin, range.upper + margin);
+}
+
+}  // namespace
+
+void PlotPanel::updateLiveData(int index) {
+  const std::deque<TraceSample>& trace = document_.trace();
+  const int count = static_cast<int>(trace.size());
+  QCustomPlot* plot = plots_[index];
+  const std::vector<Series>& series = series_[index];
+  for (int g = 0; g < static_cast<int>(series.size()); ++g) {
+    const Series s = series[g];
+    fillGraph(
+        plot->graph(g), count, [&](int k) { return trace[k].time; },
+        [&](int k) {
+          const TraceSample& sample = trace[k];
+          switch (s.quantity) {
+            case Quantity::JointPosition:
+              return s.scale * entry(sample.q, s.row);
+            case Quantity::JointRate:
+              return s.scale * entry(sample.jointRates, s.row);
+            case Quantity::Position:
+              return s.scale * entry(sample.x, s.row);
+            case Quantity::AchievedVelocity:
+              return s.scale * entry(sample.velocity, s.row);
+            case Quantity::DistanceToTarget:
+              return s.scale * sample.trackingError;
+            default:
+              return kNaN;  // A quantity of planned runs only.
+          }
+        });
+  }
+  // The live view scrolls: the newest kTraceSeconds, starting at 0 until that much has run.
+  // While the loop runs this overrides a zoom; paused, the user can zoom and pan freely.
+  const double newest = count > 0 ? trace.back().time : 0.0;
+  const double upper = std::max(newest, SceneDocument::kTraceSeconds);
+  plot->xAxis->setRange(upper - SceneDocument::kTraceSeconds, upper);
+  if (count > 0)
+    fitValueAxis(plot);
+}
+
+void PlotPanel::updateTrajectoryData(int index) {
+  const TrajectoryHistory& history = document_.trajectory()->history;
+  const int count = history.steps();
+  QCustomPlot* plot = plots_[index];
+  const std::vector<Series>& series = series_[index];
+  for (int g = 0; g < static_cast<int>(series.size()); ++g) {
+    const Series s = series[g];
+    fillGraph(
+        plot->graph(g), count, [&](int k) { return history.time[k]; },
+        [&](int k) {
+          switch (s.quantity) {
+            case Quantity::JointPosition:
+              return s.scale * entry(history.q, s.row, k);
+            case Quantity::JointRate:
+              return s.scale * entry(history.jointRates, s.row, k);
+            case Quantity::Position:
+              return s.scale * entry(history.x, s.row, k);
+            case Quantity::AchievedVelocity:
+              return s.scale * entry(history.achievedVelocity, s.row, k);
+            case Quantity::PlannedVelocity:
+              return s.scale * entry(history.plannedVelocity, s.row, k);
+            case Quantity::PathDeviation:
+              return s.scale * entry(history.pathDeviation, k);
+            case Quantity::VelocityError: {
+              // Over the position rows only, so that the value is a speed in one unit.
+              const double dx =
+                  entry(history.achievedVelocity, 0, k) - entry(history.plannedVelocity, 0, k);
+              const double dy =
+                  entry(history.achievedVelocity, 1, k) - entry(history.plannedVelocity, 1, k);
+              return s.scale * std::hypot(dx, dy);
+            }
+            default:
+              return kNaN;  // A quantity of the live loop only.
+          }
+        });
+  }
+  if (count > 0)
+    plot->xAxis->setRange(history.time[0], history.time[count - 1]);
+  fitValueAxis(plot);
+}
+
+void PlotPanel::updateCursorLines() {
+  const bool visible = showsTrajectory();
+  double time = 0.0;
+  if (visible) {
+    const TrajectoryHistory& history = document_.trajectory()->history;
+    const int cursor = std::clamp(document_.cursor(), 0, history.steps() - 1);
+    time = history.time[cursor];
+  }
+  for (QCPItemStraightLine* line : cursorLines_) {
+    line->setVisible(visible);
+    line->point1->setCoords(time, 0.0);
+    line->point2->setCoords(time, 1.0);
+  }
+}
+
+}  // namespace redlab::gui

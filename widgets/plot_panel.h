@@ -1,0 +1,113 @@
+#pragma once
+/// \file
+/// The plots under the arm: joint positions, joint rates, end-effector position and velocity
+/// and the tracking error against time, one QCustomPlot per tab. Live mode shows the last
+/// SceneDocument::kTraceSeconds of the live trace; trajectory mode shows the whole planned run
+/// with a vertical line at the timeline cursor.
+///
+/// The panel only reads the document. Its replots are coalesced by one timer (at most 30 Hz)
+/// and only the visible tab is redrawn, so a running live loop never replots per frame.
+
+#include <QString>
+#include <QTimer>
+#include <QWidget>
+
+#include <array>
+#include <vector>
+
+#include "redlab/arm_model.h"
+#include "scene_document.h"
+
+class QCustomPlot;
+class QCPItemStraightLine;
+class QTabWidget;
+
+namespace redlab::gui {
+
+/// The quantities the panel plots, in the order of its tabs.
+enum class PlotKind { JointPositions, JointRates, Position, Velocity, TrackingError };
+
+class PlotPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  /// Number of PlotKind values (and tabs).
+  static constexpr int kPlotCount = 5;
+  /// Shortest time between two replots (ms): 30 Hz is smooth enough for plots and leaves the
+  /// frame time to the solver and the canvas.
+  static constexpr int kReplotIntervalMs = 33;
+
+  /// Plots `document`, which must outlive the panel.
+  explicit PlotPanel(const SceneDocument& document, QWidget* parent = nullptr);
+
+  /// The plot of one quantity (owned by the panel).
+  QCustomPlot* plot(PlotKind kind) const;
+  /// The vertical timeline-cursor line of one plot (shown in trajectory mode only).
+  QCPItemStraightLine* cursorLine(PlotKind kind) const;
+  /// Brings the tab of `kind` to the front.
+  void showPlot(PlotKind kind);
+  /// Writes one plot to `path` as PNG or PDF, chosen by the suffix. Returns an empty string
+  /// on success, else a sentence that names the path and the problem.
+  QString exportPlot(PlotKind kind, const QString& path);
+  /// Updates the data of every plot from the document at once and replots the visible one,
+  /// without waiting for the replot timer (for tests and before an export).
+  void refreshNow();
+
+ protected:
+  void showEvent(QShowEvent* event) override;
+
+ private:
+  /// What one graph shows: a quantity, its row (joint or task coordinate) and a unit factor.
+  enum class Quantity {
+    JointPosition,
+    JointRate,
+    Position,
+    AchievedVelocity,
+    PlannedVelocity,
+    DistanceToTarget,
+    PathDeviation,
+    VelocityError,
+  };
+  struct Series {
+    Quantity quantity{Quantity::JointPosition};
+    int row{0};
+    double scale{1.0};  ///< 1000 for the errors, plotted in mm and mm/s.
+  };
+
+  /// What decides the set of graphs: joint types, task dimension and run mode.
+  struct Layout {
+    std::vector<JointType> joints{};
+    int taskDimension{0};
+    bool trajectory{false};
+    bool operator==(const Layout& other) const;
+  };
+
+  Layout currentLayout() const;
+  /// Recreates the graphs of every plot for `layout` (names, units, pens).
+  void rebuildGraphs(const Layout& layout);
+  /// Rebuilds the graphs if the layout changed, then marks every plot stale.
+  void sceneOrModeChanged();
+  void markAllStale();
+  /// Starts the replot timer unless a replot is already pending.
+  void scheduleReplot();
+  /// The timer's work: the visible plot's data if stale, its cursor line, one replot.
+  void replotVisible();
+  void updateData(int index);
+  void updateLiveData(int index);
+  void updateTrajectoryData(int index);
+  void updateCursorLines();
+  bool showsTrajectory() const;
+
+  const SceneDocument& document_;
+  QTabWidget* tabs_{nullptr};
+  std::array<QCustomPlot*, kPlotCount> plots_{};
+  std::array<QCPItemStraightLine*, kPlotCount> cursorLines_{};
+  /// What each graph of each plot shows, in the order of the plot's graphs.
+  std::array<std::vector<Series>, kPlotCount> series_{};
+  /// A plot whose data no longer matches the document; refreshed when it is next shown.
+  std::array<bool, kPlotCount> stale_{};
+  Layout layout_{};
+  QTimer replotTimer_;
+};
+
+}  // namespace redlab::gui
