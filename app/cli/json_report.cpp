@@ -1,9 +1,6 @@
 #include "cli/json_report.h"
 
-#include <cmath>
-
-#include <nlohmann/json.hpp>
-
+#include "cli/json_numbers.h"
 #include "cli/method_matrices.h"
 #include "cli/rate_units.h"
 
@@ -11,25 +8,14 @@ namespace redlab::cli {
 namespace {
 
 // Keys keep the order written here, so the answer comes first and the diagnosis after it.
-using json = nlohmann::ordered_json;
-
-json number(double value) {
-  return std::isfinite(value) ? json(value) : json(nullptr);
-}
-
-json vectorJson(const Eigen::VectorXd& values) {
-  json list = json::array();
-  for (Eigen::Index i = 0; i < values.size(); ++i)
-    list.push_back(number(values[i]));
-  return list;
-}
+using json = OrderedJson;
 
 json matrixJson(const Eigen::MatrixXd& matrix) {
   json rows = json::array();
   for (Eigen::Index i = 0; i < matrix.rows(); ++i) {
     json row = json::array();
     for (Eigen::Index j = 0; j < matrix.cols(); ++j)
-      row.push_back(number(matrix(i, j)));
+      row.push_back(jsonNumber(matrix(i, j)));
     rows.push_back(std::move(row));
   }
   return rows;
@@ -37,32 +23,32 @@ json matrixJson(const Eigen::MatrixXd& matrix) {
 
 // Rates exist only when the method succeeded.
 json ratesOrNull(const Resolution& resolution, const Eigen::VectorXd& values) {
-  return resolution.ok() ? vectorJson(values) : json(nullptr);
+  return resolution.ok() ? jsonVector(values) : json(nullptr);
 }
 
 json problemJson(const RatesRequest& request) {
   json problem;
   problem["arm"] = request.arm.name;
   problem["task_space"] = request.taskSpace == TaskSpace::Position ? "position" : "pose";
-  problem["q"] = vectorJson(request.q);
-  problem["xdot"] = vectorJson(request.taskRate);
+  problem["q"] = jsonVector(request.q);
+  problem["xdot"] = jsonVector(request.taskRate);
   const ResolverSettings& settings = request.settings;
   if (settings.method == Method::DampedLeastSquares)
-    problem["lambda"] = number(settings.lambda);
+    problem["lambda"] = jsonNumber(settings.lambda);
   if (settings.method == Method::NullSpace) {
-    problem["lambda"] = number(settings.nullSpaceLambda);
+    problem["lambda"] = jsonNumber(settings.nullSpaceLambda);
     const int n = request.arm.dof();
     problem["v"] =
-        vectorJson(request.secondary.size() ? request.secondary : Eigen::VectorXd::Zero(n).eval());
+        jsonVector(request.secondary.size() ? request.secondary : Eigen::VectorXd::Zero(n).eval());
   }
   if (settings.method == Method::ConfigurationControl) {
-    problem["W_e"] = vectorJson(settings.mainWeights);
-    problem["W_v"] = vectorJson(settings.dampingWeights);
+    problem["W_e"] = jsonVector(settings.mainWeights);
+    problem["W_v"] = jsonVector(settings.dampingWeights);
   }
   if (request.extra.rows() > 0)
     problem["extra"] = {{"name", request.extra.name},
-                        {"zdot", vectorJson(request.extra.desiredRate)},
-                        {"W_c", vectorJson(request.extra.weights)}};
+                        {"zdot", jsonVector(request.extra.desiredRate)},
+                        {"W_c", jsonVector(request.extra.weights)}};
   return problem;
 }
 
@@ -88,10 +74,10 @@ void writeJsonReport(const RatesRequest& request, const RatesOutcome& outcome, s
     report["homogeneous_rate"] = ratesOrNull(resolution, resolution.homogeneousRate);
   }
   if (resolution.method == Method::Augmented)
-    report["determinant"] = number(resolution.determinant);
-  report["singular_values"] = vectorJson(resolution.singularValues);
+    report["determinant"] = jsonNumber(resolution.determinant);
+  report["singular_values"] = jsonVector(resolution.singularValues);
   report["rank"] = resolution.rank;
-  report["condition_number"] = number(outcome.analysis.conditionNumber);
+  report["condition_number"] = jsonNumber(outcome.analysis.conditionNumber);
   if (request.verbose) {
     json matrices = json::object();
     for (const NamedMatrix& named : methodMatrices(request, outcome))
