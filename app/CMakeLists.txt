@@ -1,7 +1,9 @@
 # Command-line front end: a library with the commands (tested directly) and a thin main.
 add_library(redlab_cli STATIC
   cli/cli_app.cpp
+  cli/examples_command.cpp
   cli/extra_task_option.cpp
+  cli/json_numbers.cpp
   cli/json_report.cpp
   cli/list_parsing.cpp
   cli/matrix_format.cpp
@@ -12,10 +14,27 @@ add_library(redlab_cli STATIC
   cli/rates_command.cpp
   cli/rates_outcome.cpp
   cli/rates_request.cpp
+  cli/run_command.cpp
+  cli/run_json_report.cpp
+  cli/run_outcome.cpp
+  cli/run_text_report.cpp
+  cli/scenario_argument.cpp
   cli/text_report.cpp
+  cli/trajectory_csv.cpp
 )
 target_include_directories(redlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(redlab_cli PUBLIC redlab::core PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11)
 
 add_executable(redundancy-cli cli_main.cpp)
 target_link_libraries(redundancy-cli PRIVATE redlab_cli)
+
+if(REDLAB_BUILD_GUI)
+  # The desktop app: the main window in a library (the widget tests open it too) and main().
+  set(CMAKE_AUTOMOC ON)
+  add_library(redlab_app_gui STATIC gui/main_window.cpp)
+  target_include_directories(redlab_app_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
+  target_link_libraries(redlab_app_gui PUBLIC redlab_widgets)
+
+  add_executable(redundancy-lab gui/main.cpp)
+  target_link_libraries(redundancy-lab PRIVATE redlab_app_gui)
+endif()

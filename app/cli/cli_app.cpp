@@ -6,11 +6,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/examples_command.h"
 #include "cli/exit_codes.h"
 #include "cli/input_error.h"
 #include "cli/methods_command.h"
 #include "cli/rates_command.h"
 #include "cli/rates_options.h"
+#include "cli/run_command.h"
+#include "cli/run_options.h"
+#include "redlab/scenario.h"
 #include "redlab/velocity_resolver.h"
 
 namespace redlab::cli {
@@ -38,7 +42,10 @@ std::string methodKeys() {
 CLI::App* addRatesCommand(CLI::App& app, RatesOptions& options) {
   CLI::App* rates = app.add_subcommand(
       "rates", "Joint rates q-dot that produce the end-effector rate x-dot (Sec. 2.2)");
-  rates->add_option("--arm", options.arm, "Preset arm: PRR (Example 2.1) or RRP")
+  rates
+      ->add_option("--arm", options.arm,
+                   "Preset arm PRR (Example 2.1) or RRP, or a scenario (name or file) whose arm "
+                   "and initial posture (the default --q) are used")
       ->capture_default_str();
   rates->add_option("--task", options.task, "Task space: position (m = 2) or pose (m = 3)")
       ->capture_default_str();
@@ -70,6 +77,30 @@ CLI::App* addRatesCommand(CLI::App& app, RatesOptions& options) {
   return rates;
 }
 
+CLI::App* addRunCommand(CLI::App& app, RunOptions& options) {
+  CLI::App* run = app.add_subcommand(
+      "run", "Run a scenario's whole trajectory (Sec. 2.3) and check every step with Box2D");
+  run->add_option("scenario", options.scenario,
+                  "Scenario name (see 'examples', e.g. example-2.6) or path to a .json file")
+      ->required();
+  run->add_flag("--json", options.json, "Print one JSON object instead of the summary");
+  addTextOption(*run, "--csv", "FILE", options.csv,
+                "Write one row per recorded step (t, q, q-dot, x, x-dot, planned x-dot, path "
+                "deviation, active tasks) to FILE");
+  addTextOption(*run, "--integrator", "euler|rk4", options.integrator,
+                "Replace the scenario's integrator");
+  run->add_option_function<int>(
+         "--steps", [&options](int steps) { options.steps = steps; },
+         "Replace the scenario's number of intervals N")
+      ->type_name("N");
+  run->footer(
+      "The collision check uses Box2D with the default options: capsule links 0.02 m thick "
+      "against discs of each obstacle's radius r_o.\n"
+      "Exit codes: 0 ok (also when the target is not reached; the report says so), 2 bad "
+      "input, 3 the method failed during the run.");
+  return run;
+}
+
 // A one-line message: CLI11 texts are single lines, but nothing may break the promise.
 std::string singleLine(std::string text) {
   for (char& c : text)
@@ -89,10 +120,16 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   try {
     CLI::App app{"Redundancy Lab: velocity-level redundancy resolution of planar arms", kProgram};
     app.footer("Run '" + std::string(kProgram) +
-               " rates --help' for the options of rates.\n"
-               "Exit codes: 0 ok, 2 bad input, 3 the method failed at this posture.");
+               " COMMAND --help' for the options of a command.\n"
+               "Exit codes: 0 ok, 2 bad input, 3 the method failed.");
     RatesOptions ratesOptions;
     CLI::App* rates = addRatesCommand(app, ratesOptions);
+    RunOptions runOptions;
+    CLI::App* run = addRunCommand(app, runOptions);
+    bool examplesJson = false;
+    CLI::App* examples = app.add_subcommand(
+        "examples", "List the shipped scenarios, by the name 'run' accepts, with their titles");
+    examples->add_flag("--json", examplesJson, "Print a JSON array");
     bool methodsJson = false;
     CLI::App* methods =
         app.add_subcommand("methods", "List the method keys, titles and equation numbers");
@@ -112,10 +149,18 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
 
     if (rates->parsed())
       return runRatesCommand(ratesOptions, out, err);
+    if (run->parsed())
+      return runRunCommand(runOptions, out, err);
+    if (examples->parsed())
+      return runExamplesCommand(examplesJson, out);
     if (methods->parsed())
       return runMethodsCommand(methodsJson, out);
-    return reportBadInput(err, "a command is required: rates or methods (see --help)");
+    return reportBadInput(err,
+                          "a command is required: run, examples, rates or methods (see --help)");
   } catch (const InputError& error) {
+    return reportBadInput(err, error.what());
+  } catch (const ScenarioError& error) {
+    // Already "file:line:column: field: problem", like a compiler's diagnostic.
     return reportBadInput(err, error.what());
   } catch (const std::invalid_argument& error) {
     // The core rejects sizes and values the checks above should have caught; it is still the

@@ -8,17 +8,39 @@
 #include "cli/extra_task_option.h"
 #include "cli/input_error.h"
 #include "cli/list_parsing.h"
+#include "redlab/scenario.h"
 
 namespace redlab::cli {
 namespace {
 
-ArmModel armFromOption(const std::string& name) {
+// The arm of --arm and, for a scenario, its initial posture (the default --q).
+struct ArmChoice {
+  ArmModel arm;
+  std::optional<Eigen::VectorXd> posture;
+};
+
+// A preset name wins over a scenario of the same name, so the book's arms stay one word.
+ArmChoice armFromOption(const std::string& name) {
   if (std::optional<ArmModel> arm = presetArm(name))
-    return *arm;
-  std::string known;
-  for (const std::string& preset : presetArmNames())
-    known += (known.empty() ? "" : " or ") + preset;
-  throw InputError("--arm", "unknown arm '" + name + "' (choose " + known + ")");
+    return {*arm, std::nullopt};
+  std::string file;
+  try {
+    file = findScenario(name);
+  } catch (const ScenarioError& error) {
+    std::string known;
+    for (const std::string& preset : presetArmNames())
+      known += (known.empty() ? "" : " or ") + preset;
+    throw InputError("--arm", "unknown arm '" + name + "' (choose " + known +
+                                  " or a scenario): " + error.what());
+  }
+  try {
+    Scenario scenario = loadScenarioFile(file);
+    if (scenario.problem.model.name.empty())
+      scenario.problem.model.name = scenario.name;
+    return {scenario.problem.model, scenario.plan.initialPosture};
+  } catch (const ScenarioError& error) {
+    throw InputError("--arm", error.what());
+  }
 }
 
 TaskSpace taskSpaceFromOption(const std::string& name) {
@@ -151,13 +173,17 @@ void rejectFlagsAsValues(const RatesOptions& options) {
 RatesRequest buildRatesRequest(const RatesOptions& options) {
   rejectFlagsAsValues(options);
   RatesRequest request;
-  request.arm = armFromOption(options.arm);
+  const ArmChoice choice = armFromOption(options.arm);
+  request.arm = choice.arm;
   request.taskSpace = taskSpaceFromOption(options.task);
   request.settings.method = methodFromOption(options.method);
   rejectUnusedFlags(options, request.settings.method);
 
   const std::string example = request.taskSpace == TaskSpace::Position ? "0.5,0" : "0.5,0,0";
-  request.q = jointList("--q", requiredOption(options.q, "--q", "0.25,pi/12,pi/3"), request.arm);
+  if (!options.q && choice.posture)
+    request.q = *choice.posture;
+  else
+    request.q = jointList("--q", requiredOption(options.q, "--q", "0.25,pi/12,pi/3"), request.arm);
   request.taskRate =
       taskList("--xdot", requiredOption(options.xdot, "--xdot", example), request.taskSpace);
   applyLambda(options, request.settings);

@@ -1,9 +1,12 @@
 # Tests of redundancy-cli: the commands through runCli(), and a few runs of the real binary.
 add_executable(cli_tests
   cli_commands_test.cpp
+  examples_command_test.cpp
   number_parsing_test.cpp
   rates_bad_input_test.cpp
   rates_book_examples_test.cpp
+  run_bad_input_test.cpp
+  run_command_test.cpp
 )
 target_link_libraries(cli_tests PRIVATE redlab_cli redlab_test_support nlohmann_json::nlohmann_json
   GTest::gtest_main)
@@ -22,3 +25,7 @@ add_cli_binary_test(cli_binary.bad_input_exits_2 2 "--q: expected 3 values"
   "rates --arm PRR --q 0.25,0.2 --xdot 0.5,0")
 add_cli_binary_test(cli_binary.rowrank_at_singular_posture_exits_3 3 "rowrank failed at this posture"
   "rates --q 0.25,pi/2,0 --xdot 0.5,0 --method rowrank")
+add_cli_binary_test(cli_binary.run_example_2_6 0 "q1 = 0\\.2830 m, q2 = 0\\.2040 rad, q3 = 0\\.0979 rad"
+  "run example-2.6")
+add_cli_binary_test(cli_binary.run_unknown_scenario_exits_2 2 "no such scenario; looked in"
+  "run no-such-scenario")

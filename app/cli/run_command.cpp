@@ -1,0 +1,80 @@
+#include "cli/run_command.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <optional>
+#include <string>
+
+#include "cli/exit_codes.h"
+#include "cli/input_error.h"
+#include "cli/run_json_report.h"
+#include "cli/run_outcome.h"
+#include "cli/run_text_report.h"
+#include "cli/scenario_argument.h"
+#include "cli/trajectory_csv.h"
+
+namespace redlab::cli {
+namespace {
+
+// The scenario format's own bound on N, so --steps cannot start a run of hours either.
+constexpr int kMaxIntervals = 10'000'000;
+
+void applyOverrides(const RunOptions& options, Scenario& scenario) {
+  if (options.integrator) {
+    if (*options.integrator == "euler")
+      scenario.plan.integrator = Integrator::Euler;
+    else if (*options.integrator == "rk4")
+      scenario.plan.integrator = Integrator::RungeKutta4;
+    else
+      throw InputError("--integrator",
+                       "unknown integrator '" + *options.integrator + "' (choose euler or rk4)");
+  }
+  if (options.steps) {
+    if (*options.steps < 1 || *options.steps > kMaxIntervals)
+      throw InputError("--steps", "must be a whole number from 1 to " +
+                                      std::to_string(kMaxIntervals) + ", got " +
+                                      std::to_string(*options.steps));
+    scenario.plan.intervals = *options.steps;
+  }
+}
+
+// Opened before the run, so that a path that cannot be written is reported at once rather
+// than after the work.
+std::optional<std::ofstream> openCsv(const RunOptions& options) {
+  if (!options.csv)
+    return std::nullopt;
+  std::optional<std::ofstream> file(std::in_place, *options.csv);
+  if (!*file)
+    throw InputError("--csv", "cannot write '" + *options.csv + "': " + std::strerror(errno));
+  return file;
+}
+
+}  // namespace
+
+int runRunCommand(const RunOptions& options, std::ostream& out, std::ostream& err) {
+  Scenario scenario = loadScenarioArgument(options.scenario);
+  applyOverrides(options, scenario);
+  std::optional<std::ofstream> csv = openCsv(options);
+
+  const RunOutcome outcome = runScenario(std::move(scenario));
+  if (csv) {
+    writeTrajectoryCsv(outcome.scenario.problem.model, outcome.scenario.problem.space,
+                       outcome.result, *csv);
+    csv->close();
+    if (!*csv)
+      throw InputError("--csv", "writing '" + *options.csv + "' failed");
+  }
+  if (options.json)
+    writeRunJsonReport(outcome, out);
+  else
+    writeRunTextReport(outcome, out);
+  if (outcome.result.failed) {
+    err << "redundancy-cli: the method failed; the run stopped at " << outcome.result.message
+        << '\n';
+    return kExitMethodFailed;
+  }
+  return kExitOk;
+}
+
+}  // namespace redlab::cli

@@ -1,0 +1,18 @@
+#pragma once
+/// \file
+/// The `run` command: a whole position-level trajectory (Sec. 2.3) from a scenario file, with
+/// the Box2D check of every recorded step.
+
+#include <ostream>
+
+#include "cli/run_options.h"
+
+namespace redlab::cli {
+
+/// Loads the scenario, applies --steps and --integrator, runs it, checks it, writes --csv and
+/// reports (text or JSON). Returns kExitOk, also for a run that ends short of the target (the
+/// report says so), or kExitMethodFailed when the method failed and the run stopped early.
+/// Throws ScenarioError or InputError for bad input, before anything is printed or run.
+int runRunCommand(const RunOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace redlab::cli

@@ -1,0 +1,77 @@
+#include "cli/run_json_report.h"
+
+#include <string>
+
+#include "cli/json_numbers.h"
+#include "redlab/velocity_resolver.h"
+
+namespace redlab::cli {
+namespace {
+
+std::string outcomeMessage(const TrajectoryResult& result) {
+  if (!result.message.empty())
+    return result.message;
+  return result.reachedTarget ? "reached the target" : "";
+}
+
+OrderedJson checkOptionsJson(const CollisionCheckOptions& options) {
+  OrderedJson json;
+  json["engine"] = "box2d";
+  json["link_shape"] = options.shape == LinkShape::Capsule ? "capsule" : "thin_box";
+  json["link_thickness"] = jsonNumber(options.linkThickness);
+  json["obstacle_radius_scale"] = jsonNumber(options.obstacleRadiusScale);
+  json["obstacle_radius_margin"] = jsonNumber(options.obstacleRadiusMargin);
+  return json;
+}
+
+void addCollisions(const RunOutcome& outcome, OrderedJson& report) {
+  const RunCollisionSummary& c = outcome.collisions;
+  report["collision_check"] = checkOptionsJson(outcome.checkOptions);
+  report["collisions"] = c.collidingSteps.size();
+  OrderedJson touches = OrderedJson::array();
+  for (const RunCollisionSummary::Touch& touch : c.touches)
+    touches.push_back({{"step", bookStep(touch.step)},
+                       {"time", jsonNumber(touch.time)},
+                       {"link", touch.link + 1},
+                       {"obstacle", touch.obstacle + 1}});
+  report["touches"] = std::move(touches);
+  const bool measured = c.minClearanceStep >= 0;
+  report["min_clearance"] = measured ? jsonNumber(c.minClearance) : OrderedJson(nullptr);
+  report["min_clearance_step"] =
+      measured ? OrderedJson(bookStep(c.minClearanceStep)) : OrderedJson(nullptr);
+  report["min_clearance_time"] =
+      measured ? jsonNumber(outcome.result.history.time[c.minClearanceStep]) : OrderedJson(nullptr);
+}
+
+}  // namespace
+
+void writeRunJsonReport(const RunOutcome& outcome, std::ostream& out) {
+  const Scenario& s = outcome.scenario;
+  const TrajectoryResult& result = outcome.result;
+  OrderedJson report;
+  report["scenario"] = s.name;
+  report["title"] = s.title;
+  report["source"] = s.source;
+  report["method"] = methodInfo(s.problem.settings.method).key;
+  report["integrator"] = integratorKey(s.plan.integrator);
+  report["intervals"] = s.plan.intervals;
+  report["period"] = jsonNumber(s.plan.period);
+  report["steps"] = result.size();
+  report["q_final"] = jsonVector(result.finalPosture());
+  report["x_final"] = jsonVector(result.history.x.col(result.size() - 1));
+  report["target"] = jsonVector(s.plan.target);
+  report["residual"] = jsonNumber(result.residual);
+  report["reach_tolerance"] = jsonNumber(s.plan.reachTolerance);
+  report["reached"] = result.reachedTarget;
+  report["failed"] = result.failed;
+  report["message"] = outcomeMessage(result);
+  addCollisions(outcome, report);
+  OrderedJson active = OrderedJson::object();
+  for (const auto& [name, steps] : outcome.activeTaskSteps)
+    active[name] = steps;
+  report["active_task_steps"] = std::move(active);
+  report["warnings"] = s.warnings;
+  out << report.dump(2) << '\n';
+}
+
+}  // namespace redlab::cli

@@ -1,0 +1,35 @@
+#pragma once
+/// \file
+/// A finished `run`: the scenario as run, the trajectory and the Box2D verdict on it.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "redlab/collision_check.h"
+#include "redlab/scenario.h"
+#include "redlab/trajectory.h"
+
+namespace redlab::cli {
+
+struct RunOutcome {
+  Scenario scenario{};  ///< With the command line's overrides (--steps, --integrator) applied.
+  TrajectoryResult result{};
+  CollisionCheckOptions checkOptions{};
+  RunCollisionSummary collisions{};
+  /// Every additional task with the number of recorded steps in which it had an active row.
+  std::vector<std::pair<std::string, int>> activeTaskSteps{};
+};
+
+/// Runs the scenario and checks every recorded step with Box2D (default options).
+RunOutcome runScenario(Scenario scenario);
+
+/// "euler" or "rk4", the words the scenario format and --integrator use.
+const char* integratorKey(Integrator integrator);
+
+/// Steps are reported as the book counts them: k = 1 at t = 0, up to N + 1.
+inline int bookStep(int column) {
+  return column + 1;
+}
+
+}  // namespace redlab::cli

@@ -1,0 +1,152 @@
+#include "cli/run_text_report.h"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "cli/matrix_format.h"
+#include "cli/rate_units.h"
+#include "redlab/velocity_resolver.h"
+
+namespace redlab::cli {
+namespace {
+
+// First touches listed one per line; a grazing run can have many episodes.
+constexpr std::size_t kTouchesShown = 5;
+
+// Labels are padded to one width so the values line up; an empty label continues the list
+// of the line above.
+void writeLabel(std::ostream& out, const std::string& label) {
+  constexpr std::size_t kWidth = 17;
+  const std::string text = label.empty() ? "" : label + ":";
+  out << text << std::string(kWidth > text.size() ? kWidth - text.size() : 1, ' ');
+}
+
+// "q1 = 0.2830 m, q2 = 0.2040 rad"
+std::string namedValues(const std::string& prefix, const Eigen::VectorXd& values,
+                        const std::vector<std::string>& units) {
+  std::string text;
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    text += (i == 0 ? "" : ", ") + prefix + std::to_string(i + 1) + " = " + formatFixed(values[i]) +
+            " " + units[static_cast<std::size_t>(i)];
+  return text;
+}
+
+std::string atStep(int column, double time) {
+  return "step " + std::to_string(bookStep(column)) + " (t = " + formatNumber(time) + " s)";
+}
+
+void writeSetup(const RunOutcome& outcome, std::ostream& out) {
+  const Scenario& s = outcome.scenario;
+  const RedundancyProblem& problem = s.problem;
+  const int m = taskDimension(problem.space);
+  out << s.title << '\n';
+  writeLabel(out, "Scenario");
+  out << s.name << " (" << s.source << ")\n";
+  writeLabel(out, "Arm");
+  out << (problem.model.name.empty() ? "custom" : problem.model.name)
+      << " (n = " << problem.model.dof() << "), task "
+      << (problem.space == TaskSpace::Position ? "position" : "pose") << " (m = " << m << ")\n";
+  const MethodInfo& info = methodInfo(problem.settings.method);
+  writeLabel(out, "Method");
+  out << info.key << ": " << info.title << ", " << info.equations << '\n';
+  writeLabel(out, "Plan");
+  out << "T = " << formatNumber(s.plan.period) << " s, N = " << s.plan.intervals
+      << ", alpha = " << formatNumber(s.plan.deceleration) << ", "
+      << integratorKey(s.plan.integrator) << " integration\n";
+}
+
+void writeEndPoint(const RunOutcome& outcome, std::ostream& out) {
+  const Scenario& s = outcome.scenario;
+  const TrajectoryResult& result = outcome.result;
+  const std::vector<std::string> taskUnits = taskPositionUnits(s.problem.space);
+  writeLabel(out, "Steps");
+  out << result.size() << " recorded (N + 1 = " << s.plan.intervals + 1 << ")\n";
+  writeLabel(out, "Final q");
+  out << namedValues("q", result.finalPosture(), jointPositionUnits(s.problem.model)) << '\n';
+  writeLabel(out, "Final x");
+  out << namedValues("x", result.history.x.col(result.size() - 1), taskUnits) << '\n';
+  writeLabel(out, "Target");
+  out << namedValues("x", s.plan.target, taskUnits) << '\n';
+  writeLabel(out, "Residual");
+  out << formatNumber(result.residual) << " m (|x - x^d| over x1, x2; tolerance "
+      << formatNumber(s.plan.reachTolerance) << " m)\n";
+  writeLabel(out, "Reached");
+  if (result.failed)
+    out << "no: the method failed and the run stopped at " << result.message << '\n';
+  else if (result.reachedTarget)
+    out << "yes\n";
+  else
+    out << "NO: the end-effector stopped " << formatNumber(result.residual)
+        << " m from the target after " << s.plan.intervals << " steps\n";
+}
+
+void writeCollisions(const RunOutcome& outcome, std::ostream& out) {
+  const RunCollisionSummary& c = outcome.collisions;
+  const TrajectoryResult& result = outcome.result;
+  writeLabel(out, "Collision check");
+  if (outcome.scenario.obstacles.empty()) {
+    out << "none (the scenario has no obstacles)\n";
+    return;
+  }
+  out << "Box2D, " << describeCheckOptions(outcome.checkOptions) << '\n';
+  writeLabel(out, "Collisions");
+  out << c.collidingSteps.size() << " of " << result.size() << " steps with an overlap\n";
+  for (std::size_t i = 0; i < c.touches.size() && i < kTouchesShown; ++i) {
+    const RunCollisionSummary::Touch& touch = c.touches[i];
+    writeLabel(out, i == 0 ? "First touches" : "");
+    out << "link " << touch.link + 1 << " / obstacle " << touch.obstacle + 1 << " at "
+        << atStep(touch.step, touch.time) << '\n';
+  }
+  if (c.touches.size() > kTouchesShown) {
+    writeLabel(out, "");
+    out << "... and " << c.touches.size() - kTouchesShown << " more\n";
+  }
+  writeLabel(out, "Min clearance");
+  if (c.minClearanceStep < 0)
+    out << "none (nothing was checked)\n";
+  else
+    out << formatFixed(c.minClearance) << " m at "
+        << atStep(c.minClearanceStep, result.history.time[c.minClearanceStep]) << '\n';
+}
+
+void writeTasksAndWarnings(const RunOutcome& outcome, std::ostream& out) {
+  writeLabel(out, "Active tasks");
+  if (outcome.activeTaskSteps.empty())
+    out << "none (no additional tasks)\n";
+  for (std::size_t i = 0; i < outcome.activeTaskSteps.size(); ++i) {
+    if (i > 0)
+      writeLabel(out, "");
+    const auto& [name, steps] = outcome.activeTaskSteps[i];
+    out << name << " in " << steps << " of " << outcome.result.size() << " steps\n";
+  }
+  const std::vector<std::string>& warnings = outcome.scenario.warnings;
+  writeLabel(out, "Warnings");
+  if (warnings.empty())
+    out << "none\n";
+  for (std::size_t i = 0; i < warnings.size(); ++i) {
+    if (i > 0)
+      writeLabel(out, "");
+    out << warnings[i] << '\n';
+  }
+}
+
+}  // namespace
+
+std::string describeCheckOptions(const CollisionCheckOptions& options) {
+  std::string text = options.shape == LinkShape::Capsule ? "capsule" : "thin-box";
+  text += " links " + formatNumber(options.linkThickness) + " m thick against discs of radius ";
+  if (options.obstacleRadiusScale == 1.0 && options.obstacleRadiusMargin == 0.0)
+    return text + "r_o (each obstacle's surface of influence)";
+  return text + formatNumber(options.obstacleRadiusScale) + " r_o - " +
+         formatNumber(options.obstacleRadiusMargin) + " m";
+}
+
+void writeRunTextReport(const RunOutcome& outcome, std::ostream& out) {
+  writeSetup(outcome, out);
+  writeEndPoint(outcome, out);
+  writeCollisions(outcome, out);
+  writeTasksAndWarnings(outcome, out);
+}
+
+}  // namespace redlab::cli

@@ -1,0 +1,18 @@
+#pragma once
+/// \file
+/// The text summary of `run`: what was run, where the arm ended, whether it reached the
+/// target, what the Box2D check found, which tasks acted, and the scenario's warnings.
+
+#include <ostream>
+
+#include "cli/run_outcome.h"
+
+namespace redlab::cli {
+
+void writeRunTextReport(const RunOutcome& outcome, std::ostream& out);
+
+/// One line saying what the collision check builds, e.g. "capsule links 0.02 m thick against
+/// discs of radius r_o (each obstacle's surface of influence)".
+std::string describeCheckOptions(const CollisionCheckOptions& options);
+
+}  // namespace redlab::cli

@@ -1,0 +1,27 @@
+#pragma once
+/// \file
+/// `run --csv`: the recorded trajectory, one row per step k = 1 ... N + 1 after a header line.
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "redlab/arm_model.h"
+#include "redlab/kinematics.h"
+#include "redlab/trajectory.h"
+
+namespace redlab::cli {
+
+/// The column names, units in their suffix: t_s, q<i>_rad|m, qdot<i>_rad_s|m_s, x_m, y_m
+/// [, phi_rad], xdot_m_s, ydot_m_s [, phidot_rad_s] (achieved, J_e q-dot),
+/// planned_xdot_m_s, planned_ydot_m_s [, planned_phidot_rad_s] (Eq. 2.69),
+/// path_deviation_m, active_tasks.
+std::vector<std::string> trajectoryCsvHeader(const ArmModel& arm, TaskSpace space);
+
+/// Writes the header and one row per recorded step. active_tasks joins the names of the tasks
+/// with an active row by '+' and is empty when none is. The last row has no interval after
+/// it, so its rates are 0. A value that is not finite is left empty (never "nan").
+void writeTrajectoryCsv(const ArmModel& arm, TaskSpace space, const TrajectoryResult& result,
+                        std::ostream& out);
+
+}  // namespace redlab::cli
