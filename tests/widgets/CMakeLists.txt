@@ -1,0 +1,12 @@
+# Widget tests: real widgets on Qt's offscreen platform, driven with QTest mouse events and
+# checked through the scene document.
+add_executable(widget_tests
+  widget_test_main.cpp
+  scene_document_test.cpp
+  plot_panel_test.cpp
+  example_browser_test.cpp
+  main_window_test.cpp
+)
+target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets Qt5::Test GTest::gtest)
+gtest_discover_tests(widget_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -1,0 +1,182 @@
+// The whole window, driven like a user: mouse drags on the canvas, clicks and typing in the
+// panels, checked through the scene document and against the core.
+#include <gtest/gtest.h>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSlider>
+#include <QTest>
+
+#include "arm_canvas.h"
+#include "main_window.h"
+#include "redlab/kinematics.h"
+#include "run_controls.h"
+#include "scenario_library.h"
+#include "scene_document.h"
+#include "solver_panel.h"
+#include "status_readout.h"
+
+namespace redlab::gui {
+namespace {
+
+class MainWindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    window_.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window_));
+    // The tests advance the loop themselves, frame by frame, as the timer would.
+    document().setRunning(false);
+  }
+  SceneDocument& document() { return window_.document(); }
+  ArmCanvas& canvas() { return *window_.canvas(); }
+  void runFrames(int frames) {
+    for (int k = 0; k < frames; ++k)
+      document().step();
+  }
+  // Presses at `from`, moves in steps to `to` and releases, as a hand would.
+  void drag(const QPointF& from, const QPointF& to) {
+    const QPoint start = from.toPoint();
+    const QPoint end = to.toPoint();
+    QTest::mousePress(&canvas(), Qt::LeftButton, Qt::NoModifier, start);
+    constexpr int kSteps = 8;
+    for (int s = 1; s <= kSteps; ++s) {
+      const QPoint at = start + (end - start) * s / kSteps;
+      QMouseEvent move(QEvent::MouseMove, at, canvas().mapToGlobal(at), Qt::NoButton,
+                       Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(&canvas(), &move);
+    }
+    QTest::mouseRelease(&canvas(), Qt::LeftButton, Qt::NoModifier, end);
+  }
+
+  MainWindow window_;
+};
+
+TEST_F(MainWindowTest, DraggingTheTargetMakesTheEndEffectorFollow) {
+  ASSERT_TRUE(document().setTaskEnabled(SceneTask::Obstacles, false).isEmpty());
+  const Eigen::Vector2d before = document().target().head<2>();
+  const QPointF grab = canvas().targetPixel();
+  ASSERT_EQ(canvas().handleAt(grab).kind, CanvasHandle::Kind::Target);
+  drag(grab, grab + QPointF(-70, 50));
+  const Eigen::Vector2d after = document().target().head<2>();
+  const Eigen::Vector2d expected =
+      before + Eigen::Vector2d(-70, -50) / canvas().view().scale();  // pixels have y down
+  EXPECT_LT((after - expected).norm(), 2.0 / canvas().view().scale());
+  runFrames(300);
+  EXPECT_LT((document().endEffector().head<2>() - after).norm(), 1e-3);
+}
+
+TEST_F(MainWindowTest, ObstacleDraggedOntoALinkIsReportedAsContact) {
+  QCheckBox* avoidance = window_.solverPanel()->taskBox(SceneTask::Obstacles);
+  ASSERT_TRUE(avoidance->isChecked());
+  QTest::mouseClick(avoidance, Qt::LeftButton, Qt::NoModifier, QPoint(8, avoidance->height() / 2));
+  ASSERT_FALSE(document().taskEnabled(SceneTask::Obstacles));
+  const QPointF middle = 0.5 * (canvas().jointPixel(1) + canvas().jointPixel(2));
+  drag(canvas().obstaclePixel(0), middle);
+  EXPECT_TRUE(document().collisions().anyOverlap);
+  window_.readout()->refresh();
+  EXPECT_TRUE(window_.readout()->text().contains("contact"));
+}
+
+TEST_F(MainWindowTest, ChoosingAMethodInThePanelChangesTheDocument) {
+  QComboBox* methods = window_.solverPanel()->methodBox();
+  const int dls = methods->findData(static_cast<int>(Method::DampedLeastSquares));
+  methods->setFocus();
+  // Walk the list with the keyboard, as a user would, until damped least squares is chosen.
+  while (methods->currentIndex() != dls)
+    QTest::keyClick(methods, methods->currentIndex() < dls ? Qt::Key_Down : Qt::Key_Up);
+  EXPECT_EQ(document().settings().method, Method::DampedLeastSquares);
+  EXPECT_TRUE(window_.solverPanel()->lambdaField()->isVisible());
+  EXPECT_FALSE(window_.solverPanel()->mainWeightsField()->isVisible());
+}
+
+TEST_F(MainWindowTest, InvalidTypedParametersAreRefusedInTheField) {
+  SolverPanel& panel = *window_.solverPanel();
+  // W_e of configuration control: letters are refused with a message; the document keeps 1, 1.
+  QLineEdit* weights = panel.mainWeightsField();
+  weights->setFocus();
+  weights->selectAll();
+  QTest::keyClicks(weights, "1, abc");
+  QTest::keyClick(weights, Qt::Key_Return);
+  EXPECT_TRUE(panel.message().contains("W_e")) << panel.message().toStdString();
+  EXPECT_EQ(document().settings().mainWeights, Eigen::Vector2d::Ones().eval());
+  // A negative entry too.
+  weights->selectAll();
+  QTest::keyClicks(weights, "1, -2");
+  QTest::keyClick(weights, Qt::Key_Return);
+  EXPECT_TRUE(panel.message().contains("> 0")) << panel.message().toStdString();
+  // A valid list is taken and clears the message.
+  weights->selectAll();
+  QTest::keyClicks(weights, "3, 3");
+  QTest::keyClick(weights, Qt::Key_Return);
+  EXPECT_TRUE(panel.message().isEmpty());
+  EXPECT_EQ(document().settings().mainWeights, Eigen::Vector2d(3, 3).eval());
+
+  // lambda: the spin box does not accept a minus sign, so a negative value never arrives.
+  ASSERT_TRUE(document().setMethod(Method::DampedLeastSquares).isEmpty());
+  QDoubleSpinBox* lambda = panel.lambdaField();
+  lambda->setFocus();
+  lambda->selectAll();
+  QTest::keyClicks(lambda, "-5");
+  QTest::keyClick(lambda, Qt::Key_Return);
+  EXPECT_GE(document().settings().lambda, 0.0);
+  EXPECT_GE(lambda->value(), 0.0);
+}
+
+TEST_F(MainWindowTest, Example29PlannedAndPlayedEndsAtTheCorePosture) {
+  window_.openScenario(":/scenarios/example-2.9.json");
+  ASSERT_FALSE(document().statusIsError()) << document().statusMessage().toStdString();
+  QTest::mouseClick(window_.runControls()->planButton(), Qt::LeftButton);
+  ASSERT_EQ(document().mode(), RunMode::Trajectory);
+  // Play to the end: the timer's calls, made directly.
+  int frames = 0;
+  while (document().cursor() < document().trajectory()->size() - 1 && frames++ < 10000)
+    document().step();
+  const Scenario scenario = readScenario(":/scenarios/example-2.9.json");
+  const Eigen::VectorXd core = runTrajectory(scenario.problem, scenario.plan).finalPosture();
+  EXPECT_LT((document().posture() - core).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(document().posture()[2], -0.4254, 5e-5);
+  // Scrubbing the timeline moves the cursor.
+  window_.runControls()->timeline()->setValue(250);
+  EXPECT_EQ(document().cursor(), 250);
+}
+
+TEST_F(MainWindowTest, PoseModeDragSetsThePostureByForwardKinematics) {
+  canvas().setPoseMode(true);
+  const QPointF from = 0.5 * (canvas().jointPixel(2) + canvas().jointPixel(3));
+  ASSERT_EQ(canvas().handleAt(from).kind, CanvasHandle::Kind::Link);
+  // Swing link 3 so that it points straight up from joint 3.
+  const QPointF joint = canvas().jointPixel(2);
+  drag(from, joint + QPointF(0, -80));
+  const Eigen::Matrix2Xd points = framePoints(document().model(), document().posture());
+  const Eigen::Vector2d link = points.col(3) - points.col(2);
+  EXPECT_NEAR(std::atan2(link.y(), link.x()), 1.5707963, 0.02);
+}
+
+TEST_F(MainWindowTest, DraggingABufferHandleChangesTheJointLimits) {
+  const JointLimits before = *document().model().joints[1].limits;
+  // Find the upper buffer handle of joint 2 by scanning the canvas for it.
+  QPointF handle;
+  bool found = false;
+  for (int y = 0; y < canvas().height() && !found; y += 2)
+    for (int x = 0; x < canvas().width() && !found; x += 2) {
+      const CanvasHandle h = canvas().handleAt(QPointF(x, y));
+      if (h.kind == CanvasHandle::Kind::BufferUpper && h.index == 1) {
+        handle = QPointF(x, y);
+        found = true;
+      }
+    }
+  ASSERT_TRUE(found);
+  // Drag it toward the middle of the range: the buffer grows, the limits stay.
+  const QPointF centre = canvas().jointPixel(1);
+  drag(handle, centre + 0.7 * (handle - centre) + QPointF(20, 20));
+  const JointLimits after = *document().model().joints[1].limits;
+  EXPECT_DOUBLE_EQ(after.upper, before.upper);
+  EXPECT_DOUBLE_EQ(after.lower, before.lower);
+  EXPECT_NE(after.buffer, before.buffer);
+}
+
+}  // namespace
+}  // namespace redlab::gui
