@@ -14,13 +14,16 @@
 #include <cerrno>
 #include <cstddef>
 #include <cstdlib>
+#include <memory>
 #include <new>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "redlab/kinematics.h"
+#include "redlab/redundancy_problem.h"
 #include "redlab/solvers/augmented_jacobian.h"
 #include "redlab/solvers/configuration_control.h"
 #include "redlab/solvers/damped_least_squares.h"
@@ -28,6 +31,7 @@
 #include "redlab/solvers/pseudo_inverse.h"
 #include "redlab/solvers/row_rank_pseudo_inverse.h"
 #include "redlab/tasks/additional_task.h"
+#include "redlab/tasks/obstacle_task.h"
 #include "redlab/velocity_resolver.h"
 #include "sample_arms.h"
 
@@ -407,6 +411,55 @@ const auto kCases =
     ::testing::Values(Case{3, false}, Case{3, true}, Case{20, false}, Case{20, true});
 INSTANTIATE_TEST_SUITE_P(Sizes, WarmSolve, kCases, caseName);
 INSTANTIATE_TEST_SUITE_P(Sizes, WarmResolve, kCases, caseName);
+// Step 4 of a run with obstacle avoidance, as runTrajectory() repeats it: the task's critical
+// points and rows, the stacking (whose name "orientation + obstacles" is too long for the
+// small-string buffer) and configuration control. n = 3 is Example 2.9's arm; n = 20 has ten
+// obstacles on its frame points, so every pair is active.
+class WarmObstacleStep : public ::testing::TestWithParam<int> {};
+
+TEST_P(WarmObstacleStep, ResolveRatesWithTheObstacleTask) {
+  const int n = GetParam();
+  RedundancyProblem problem;
+  Eigen::VectorXd q;
+  std::vector<Obstacle> obstacles;
+  if (n == 3) {
+    problem.model = prrArm();
+    q = Eigen::Vector3d(0.2, 0.2, 0.3);  // link 2 passes 0.08 m from the centre
+    Obstacle obstacle;
+    obstacle.centre = Eigen::Vector2d(0.6, 0.0);
+    obstacle.radius = 0.15;
+    obstacle.links = {1};
+    obstacles.push_back(obstacle);
+  } else {
+    problem.model = samples::randomArm(17, n);
+    q = Eigen::VectorXd::Constant(n, 0.1);
+    const Eigen::Matrix2Xd points = framePoints(problem.model, q);
+    for (int j = 0; j < 10; ++j) {
+      Obstacle obstacle;
+      obstacle.centre = points.col(1 + j);
+      obstacle.radius = 0.05;
+      obstacles.push_back(obstacle);
+    }
+  }
+  problem.settings.method = Method::ConfigurationControl;
+  problem.tasks.push_back(std::make_shared<OrientationTask>(0.0));
+  problem.tasks.push_back(std::make_shared<ObstacleAvoidanceTask>(obstacles, 1000.0));
+  ResolverSettings settings = problem.settings;
+  settings.computeSingularValues = true;
+  VelocityResolver resolver(settings);
+  const Eigen::VectorXd taskRate = Eigen::Vector2d(0.1, 0.0);
+  RateStep step;
+  expectNoAllocationsAfterWarmUp([&] { resolveRates(problem, resolver, q, taskRate, step); });
+  EXPECT_TRUE(step.resolution.ok()) << step.resolution.message;
+  EXPECT_GT(step.blocks[1].activeRows(), 0);
+  EXPECT_EQ(step.extra.name, "orientation + obstacles");
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, WarmObstacleStep, ::testing::Values(3, 20),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                           return "n" + std::to_string(info.param);
+                         });
+
 // Failure results carry a message; after the first failure its storage must be reused too.
 class WarmFailure : public ::testing::Test {
  protected:
