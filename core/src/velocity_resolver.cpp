@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "solvers/solver_support.h"
+
 namespace redlab {
 
 const std::vector<MethodInfo>& methodCatalogue() {
@@ -153,9 +155,9 @@ void VelocityResolver::resolve(const Eigen::MatrixXd& jacobian, const Eigen::Vec
   // Every method is judged on the additional task too, so methods can be compared.
   if (extra.rows() > 0) {
     checkTaskBlock(extra, static_cast<int>(jacobian.cols()));
-    out.extraError.resize(extra.rows());
-    out.extraError.noalias() = extra.jacobian * out.jointRates;
-    out.extraError -= extra.desiredRate;
+    // The solvers' fixed-size product: a run evaluates this at every step, and for one to
+    // three task rows Eigen's general kernel costs more than the product.
+    detail::computeExtraError(extra, out.jointRates, out.extraError);
   } else {
     out.extraError.resize(0);
   }
