@@ -18,6 +18,9 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDefaultOrientationWeight = 1.0;
 constexpr double kDefaultJointLimitW0 = 50.0;
 constexpr double kDefaultObstacleWeight = 1000.0;
+// The app's obstacle task pushes a link that is inside a surface of influence back out
+// (obstacle_task.h); the book's task (k_r = 0) would leave a link where a drag dropped it.
+constexpr double kDefaultRecoveryGain = 2.0;
 // The p-norm cost's range for a joint without two-sided limits: wide enough that its gradient
 // is negligible, so only limited joints are pushed toward the middle of their range.
 constexpr double kUnlimitedCostRange = 1e3;
@@ -146,6 +149,7 @@ Scenario SceneDocument::defaultScenario() {
   avoid.type = ScenarioTask::Type::Obstacles;
   avoid.weight = kDefaultObstacleWeight;
   avoid.criticalPoint = CriticalPointRule::ClampToLink;
+  avoid.recoveryGain = kDefaultRecoveryGain;
   scenario.tasks = {limits, avoid};
   rebuildScenarioProblem(scenario);
   return scenario;
@@ -214,8 +218,10 @@ QString SceneDocument::applyScenario(Scenario candidate) {
     return fromStd(error.what());
   }
   scenario_ = std::move(candidate);
-  if (const ScenarioTask* avoid = findTask(scenario_, ScenarioTask::Type::Obstacles))
+  if (const ScenarioTask* avoid = findTask(scenario_, ScenarioTask::Type::Obstacles)) {
     criticalPointRule_ = avoid->criticalPoint;
+    recoveryGain_ = avoid->recoveryGain;
+  }
   livePosture_ = scenario_.plan.initialPosture;
   target_ = scenario_.plan.target;
   mode_ = RunMode::Live;
@@ -432,6 +438,7 @@ QString SceneDocument::setTaskEnabled(SceneTask task, bool enabled) {
       added.weight = weight;
       added.w0 = weight;
       added.criticalPoint = criticalPointRule_;
+      added.recoveryGain = recoveryGain_;
       candidate.tasks.push_back(added);
     }
   }
@@ -449,27 +456,42 @@ QString SceneDocument::setTaskEnabled(SceneTask task, bool enabled) {
 }
 
 QString SceneDocument::setTaskWeight(SceneTask task, double weight) {
-  if (!std::isfinite(weight) || weight < 0.0)
-    return task == SceneTask::JointLimits ? "W_0: must be a number >= 0"
-                                          : "W_c: must be a number >= 0";
-  ScenarioTask* found = findTask(scenario_, taskType(task));
-  if (!found)
-    return {};
-  if (task == SceneTask::JointLimits)
-    found->w0 = weight;
-  else
-    found->weight = weight;
-  rebuildScenarioProblem(scenario_);
-  emit sceneChanged();
-  sceneEdited();
-  return {};
+  if (!std::isfinite(weight) || weight <= 0.0)
+    return task == SceneTask::JointLimits ? "W_0: must be a number > 0"
+                                          : "W_c: must be a number > 0";
+  return editObstacleTask(task, [&](ScenarioTask& found) {
+    if (task == SceneTask::JointLimits)
+      found.w0 = weight;
+    else
+      found.weight = weight;
+  });
 }
 
 QString SceneDocument::setCriticalPointRule(CriticalPointRule rule) {
   criticalPointRule_ = rule;
-  if (ScenarioTask* found = findTask(scenario_, ScenarioTask::Type::Obstacles)) {
-    found->criticalPoint = rule;
-    rebuildScenarioProblem(scenario_);
+  return editObstacleTask(SceneTask::Obstacles,
+                          [&](ScenarioTask& found) { found.criticalPoint = rule; });
+}
+
+QString SceneDocument::setRecoveryGain(double gain) {
+  if (!std::isfinite(gain) || gain < 0.0)
+    return "push-out gain k_r: must be a number >= 0";
+  recoveryGain_ = gain;
+  return editObstacleTask(SceneTask::Obstacles,
+                          [&](ScenarioTask& found) { found.recoveryGain = gain; });
+}
+
+QString SceneDocument::editObstacleTask(SceneTask task,
+                                        const std::function<void(ScenarioTask&)>& apply) {
+  Scenario candidate = scenario_;
+  if (ScenarioTask* found = findTask(candidate, taskType(task))) {
+    apply(*found);
+    try {
+      rebuildScenarioProblem(candidate);
+    } catch (const std::exception& error) {
+      return fromStd(error.what());
+    }
+    scenario_ = std::move(candidate);
   }
   emit sceneChanged();
   sceneEdited();

@@ -136,6 +136,10 @@ class SceneDocument : public QObject {
   QString setTaskEnabled(SceneTask task, bool enabled);
   QString setTaskWeight(SceneTask task, double weight);
   QString setCriticalPointRule(CriticalPointRule rule);
+  /// k_r of the obstacle task (obstacle_task.h): 0 is the book's task, which only stops the
+  /// approach; the app's default 2/s also pushes a link back out of a surface of influence.
+  QString setRecoveryGain(double gain);
+  double recoveryGain() const { return recoveryGain_; }
   /// The p of the p-norm joint-range cost (Eq. 2.88) and the step gain k of v = -k grad Phi.
   QString setCostParameters(double p, double stepGain);
   QString setLiveOptions(const LiveStepOptions& options);
@@ -183,6 +187,8 @@ class SceneDocument : public QObject {
   /// Applies `apply` to obstacle `index` unless the index is bad or `problem` is not empty.
   QString editObstacle(int index, const QString& problem,
                        const std::function<void(Obstacle&)>& apply);
+  /// Applies `apply` to the scenario's task of that kind, if it is on, and rebuilds.
+  QString editObstacleTask(SceneTask task, const std::function<void(ScenarioTask&)>& apply);
   /// Re-runs the shown trajectory after an edit; returns false when it could not be run.
   QString runPlan(bool keepCursor);
   void sceneEdited();
@@ -210,6 +216,7 @@ class SceneDocument : public QObject {
   bool costFollowsLimits_{false};
   double costP_{6.0};
   double costStepGain_{1.0};
+  double recoveryGain_{2.0};
   QString status_;
   bool statusIsError_{false};
   FrameTiming timing_;

@@ -70,7 +70,7 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
   jointLimits_->setToolTip(
       "Configuration control: the inequality task of Eq. 2.74-2.77.\n"
       "Null-space method: the p-norm cost of Eq. 2.88.");
-  w0_ = makeSpin(0.0, 1e6, 5.0, 2, "", "W_0 of Eq. 2.74: the weight inside a buffer's inner edge");
+  w0_ = makeSpin(0.01, 1e6, 5.0, 2, "", "W_0 of Eq. 2.74: the weight inside a buffer's inner edge");
   p_ = makeSpin(2.0, 20.0, 1.0, 1, "", "p of the p-norm cost, Eq. 2.88 (the book uses 6)");
   costGain_ = makeSpin(1e-4, 1e3, 0.1, 4, "", "Step gain k of v = -k grad Phi (Eq. 2.21)");
   tasks->addRow(jointLimits_);
@@ -78,7 +78,7 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
   tasks->addRow("   p", p_);
   tasks->addRow("   k", costGain_);
   obstacles_ = new QCheckBox("Obstacle avoidance (Sec. 2.4.2)");
-  obstacleWeight_ = makeSpin(0.0, 1e7, 100.0, 1, "", "Weight W_c of each active obstacle row");
+  obstacleWeight_ = makeSpin(0.001, 1e7, 100.0, 1, "", "Weight W_c of each active obstacle row");
   criticalPoint_ = new QComboBox;
   criticalPoint_->addItem("Clamp to the link", static_cast<int>(CriticalPointRule::ClampToLink));
   criticalPoint_->addItem("Infinite line (book, E7)",
@@ -86,8 +86,13 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
   criticalPoint_->setToolTip(
       "Where the critical point of Eq. 2.100 may lie: on the link "
       "segment, or anywhere on its line as the book computes it");
+  recoveryGain_ = makeSpin(0.0, 50.0, 0.5, 2, "1/s",
+                           "Push-out gain k_r: a link inside a surface of influence is pushed "
+                           "out at d-dot = k_r (r_o - d).\n0 is the book's task (Eq. 2.106), "
+                           "which only stops the approach.");
   tasks->addRow(obstacles_);
   tasks->addRow("   W_c", obstacleWeight_);
+  tasks->addRow("   Push-out k_r", recoveryGain_);
   tasks->addRow("   Critical point", criticalPoint_);
   layout->addWidget(taskGroup);
 
@@ -142,6 +147,10 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
       if (!refreshing_)
         emit costParametersRequested(p_->value(), costGain_->value());
     });
+  connect(recoveryGain_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double v) {
+    if (!refreshing_)
+      emit recoveryGainRequested(v);
+  });
   connect(criticalPoint_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
     emit criticalPointRuleRequested(
         static_cast<CriticalPointRule>(criticalPoint_->itemData(index).toInt()));
@@ -228,6 +237,7 @@ void SolverPanel::refresh() {
   }
   obstacles_->setChecked(document_.taskEnabled(SceneTask::Obstacles));
   obstacleWeight_->setValue(document_.taskWeight(SceneTask::Obstacles));
+  recoveryGain_->setValue(document_.recoveryGain());
   criticalPoint_->setCurrentIndex(
       criticalPoint_->findData(static_cast<int>(document_.criticalPointRule())));
   const bool usesTasks = method == Method::ConfigurationControl || method == Method::Augmented;

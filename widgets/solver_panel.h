@@ -43,6 +43,7 @@ class SolverPanel : public QWidget {
   void taskRequested(redlab::gui::SceneTask task, bool enabled);
   void taskWeightRequested(redlab::gui::SceneTask task, double weight);
   void criticalPointRuleRequested(redlab::CriticalPointRule rule);
+  void recoveryGainRequested(double gain);
   void costParametersRequested(double p, double stepGain);
   void liveOptionsRequested(const redlab::LiveStepOptions& options);
 
@@ -70,6 +71,7 @@ class SolverPanel : public QWidget {
   QCheckBox* obstacles_{nullptr};
   QDoubleSpinBox* obstacleWeight_{nullptr};
   QComboBox* criticalPoint_{nullptr};
+  QDoubleSpinBox* recoveryGain_{nullptr};
   QDoubleSpinBox* gain_{nullptr};
   QDoubleSpinBox* maxSpeed_{nullptr};
   QLabel* message_{nullptr};

@@ -180,6 +180,8 @@ void MainWindow::wirePanels() {
           [panel, &d](SceneTask task, double w) { panel->showResult(d.setTaskWeight(task, w)); });
   connect(panel, &SolverPanel::criticalPointRuleRequested, this,
           [panel, &d](CriticalPointRule rule) { panel->showResult(d.setCriticalPointRule(rule)); });
+  connect(panel, &SolverPanel::recoveryGainRequested, this,
+          [panel, &d](double gain) { panel->showResult(d.setRecoveryGain(gain)); });
   connect(panel, &SolverPanel::costParametersRequested, this,
           [panel, &d](double p, double k) { panel->showResult(d.setCostParameters(p, k)); });
   connect(panel, &SolverPanel::liveOptionsRequested, this,

@@ -57,7 +57,8 @@ std::shared_ptr<const AdditionalTask> makeTask(const ScenarioTask& task,
     case ScenarioTask::Type::JointLimits:
       return std::make_shared<JointLimitTask>(task.w0);
     case ScenarioTask::Type::Obstacles:
-      return std::make_shared<ObstacleAvoidanceTask>(obstacles, task.weight, task.criticalPoint);
+      return std::make_shared<ObstacleAvoidanceTask>(obstacles, task.weight, task.criticalPoint,
+                                                     task.recoveryGain);
   }
   throw std::invalid_argument("unknown scenario task type");
 }

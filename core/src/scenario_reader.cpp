@@ -294,8 +294,9 @@ ScenarioTask readTask(const Field& field, int n) {
       task.w0 = optionalNumberAbove(field, "w0", 0.0, kDefaultW0);
       break;
     case ScenarioTask::Type::Obstacles:
-      field.allowOnly({"type", "weight", "critical_point"});
+      field.allowOnly({"type", "weight", "critical_point", "recovery_gain"});
       task.weight = optionalNumberAbove(field, "weight", 0.0, kDefaultObstacleWeight);
+      task.recoveryGain = optionalNumberAtLeast(field, "recovery_gain", 0.0, 0.0);
       if (const auto rule = field.optionalMember("critical_point"))
         task.criticalPoint =
             readChoice(*rule, scenario_detail::criticalPointNames(), "critical point rule");

@@ -103,6 +103,8 @@ Json taskJson(const ScenarioTask& task) {
     case ScenarioTask::Type::Obstacles:
       entry["weight"] = task.weight;
       entry["critical_point"] = keyOf(scenario_detail::criticalPointNames(), task.criticalPoint);
+      if (task.recoveryGain > 0.0)
+        entry["recovery_gain"] = task.recoveryGain;
       break;
   }
   return entry;

@@ -142,6 +142,36 @@ TEST(LiveStep, GuardedLinkStaysOutOfTheObstacle) {
   EXPECT_LT((x - Eigen::Vector2d(1.15, 0.15)).norm(), 1e-3);
 }
 
+// The book's task only stops the approach (d-dot = 0 inside the surface of influence); the
+// recovery gain asks for d-dot = k_r (r_o - d), so a link dropped into the SOI is pushed out.
+TEST(LiveStep, RecoveryGainPushesALinkOutOfTheSurfaceOfInfluence) {
+  const auto distanceAfter = [](double recoveryGain) {
+    RedundancyProblem problem = prrProblem(Method::ConfigurationControl);
+    problem.settings.mainWeights = Eigen::Vector2d::Ones();
+    problem.settings.dampingWeights = Eigen::Vector3d::Constant(0.1);
+    Eigen::VectorXd q(3);
+    q << 0.0, 0.5, 0.5;
+    // An obstacle 5 cm from the middle of link 2, well inside its 0.15 m surface of influence.
+    const Eigen::Matrix2Xd points = framePoints(problem.model, q);
+    const Eigen::Vector2d along = (points.col(2) - points.col(1)).normalized();
+    Obstacle obstacle;
+    obstacle.centre = 0.5 * (points.col(1) + points.col(2)) +
+                      0.05 * Eigen::Vector2d(along.y(), -along.x());  // below the link
+    obstacle.radius = 0.15;
+    obstacle.links = {1};
+    problem.tasks.push_back(std::make_shared<ObstacleAvoidanceTask>(
+        std::vector<Obstacle>{obstacle}, 1000.0, CriticalPointRule::ClampToLink, recoveryGain));
+    VelocityResolver resolver(problem.settings);
+    const Eigen::VectorXd target = forwardKinematics(problem.model, q, problem.space);
+    LiveStepResult result;
+    for (int k = 0; k < 240; ++k)
+      liveStep(problem, resolver, {}, target, q, result);
+    return criticalPoint(problem.model, q, 1, obstacle, CriticalPointRule::ClampToLink).distance;
+  };
+  EXPECT_NEAR(distanceAfter(0.0), 0.05, 5e-3) << "the book's task holds the distance";
+  EXPECT_GT(distanceAfter(2.0), 0.145) << "four seconds at k_r = 2/s close the gap to 0.15 m";
+}
+
 TEST(LiveStep, RefusesBadOptionsAndSizes) {
   const RedundancyProblem problem = prrProblem(Method::DampedLeastSquares);
   VelocityResolver resolver(problem.settings);

@@ -303,6 +303,7 @@ void expectSameScenario(const Scenario& a, const Scenario& b) {
     expectSameVector(a.tasks[i].weights, b.tasks[i].weights, "task weights");
     EXPECT_EQ(a.tasks[i].w0, b.tasks[i].w0);
     EXPECT_EQ(a.tasks[i].criticalPoint, b.tasks[i].criticalPoint);
+    EXPECT_EQ(a.tasks[i].recoveryGain, b.tasks[i].recoveryGain);
   }
   ASSERT_EQ(a.cost.has_value(), b.cost.has_value());
   if (a.cost) {
@@ -363,7 +364,8 @@ TEST(ScenarioRoundTripOf, EveryFeatureAtOnce) {
               {"type": "joint_positions", "rates": [0, 0.1, 0, 0], "weights": [0, 1, 0, 0]},
               {"type": "joint_positions"},
               {"type": "joint_limits", "w0": 75},
-              {"type": "obstacles", "weight": 500, "critical_point": "line"}],
+              {"type": "obstacles", "weight": 500, "critical_point": "line",
+               "recovery_gain": 1.5}],
     "cost": {"type": "quadratic", "centre": [0, 0, 0, 0], "range": [1, 2, 3, 4], "step_gain": 0.5},
     "obstacles": [{"centre": [0.5, 0.5], "radius": 0.1, "velocity": [0.01, -0.02], "links": [3, 1]},
                   {"centre": [-0.5, 0.2], "radius": 0.05}]

@@ -48,6 +48,21 @@ TEST(SceneDocument, LiveStepsFollowTheTarget) {
             SceneDocument::kTraceSeconds + 1e-9);
 }
 
+TEST(SceneDocument, ObstacleOnALinkIsReportedAndAvoidancePushesTheLinkOut) {
+  SceneDocument document;
+  runFrames(document, 120);
+  // Put the obstacle on the middle of link 2 (0-based link 1).
+  const Eigen::Matrix2Xd points = framePoints(document.model(), document.posture());
+  const Eigen::Vector2d middle = 0.5 * (points.col(1) + points.col(2));
+  ASSERT_TRUE(document.moveObstacle(0, middle).isEmpty());
+  EXPECT_TRUE(document.collisions().anyOverlap);
+  runFrames(document, 240);
+  EXPECT_FALSE(document.collisions().anyOverlap)
+      << "clearance " << document.collisions().minClearance << " link "
+      << document.collisions().closestLink << " q " << document.posture().transpose()
+      << " obstacle " << middle.transpose() << " status " << document.statusMessage().toStdString();
+}
+
 TEST(SceneDocument, WithoutAvoidanceTheLinkStaysInTheObstacle) {
   SceneDocument document;
   ASSERT_TRUE(document.setTaskEnabled(SceneTask::Obstacles, false).isEmpty());

@@ -107,10 +107,12 @@ CriticalPoint criticalPoint(const ArmModel& model, const Eigen::VectorXd& q, int
 }
 
 ObstacleAvoidanceTask::ObstacleAvoidanceTask(std::vector<Obstacle> obstacles, double weight,
-                                             CriticalPointRule rule)
-    : obstacles_(std::move(obstacles)), weight_(weight), rule_(rule) {
+                                             CriticalPointRule rule, double recoveryGain)
+    : obstacles_(std::move(obstacles)), weight_(weight), rule_(rule), recoveryGain_(recoveryGain) {
   if (!std::isfinite(weight) || weight <= 0.0)
     throw std::invalid_argument("obstacle weight must be a number > 0");
+  if (!std::isfinite(recoveryGain) || recoveryGain < 0.0)
+    throw std::invalid_argument("obstacle recovery gain must be a number >= 0");
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
     const Obstacle& o = obstacles_[i];
     if (!o.centre.allFinite() || !o.velocity.allFinite() || !std::isfinite(o.radius) ||
@@ -160,7 +162,9 @@ void ObstacleAvoidanceTask::evaluate(const ArmModel& model, const Eigen::VectorX
         const bool atFarEnd = rule_ == CriticalPointRule::ClampToLink && cp.alongLink > 0.0 &&
                               cp.alongLink >= currentLength(model, q, link);
         writeAvoidanceRow(model, frames, cp, atFarEnd, block.jacobian, row);  // Eq. 2.109-2.110
-        block.desiredRate[row] = -cp.direction.dot(obstacle.velocity);        // Eq. 2.106
+        // z = -d, so a separating rate d-dot = k_r (r_o - d) enters with a minus sign.
+        block.desiredRate[row] = -cp.direction.dot(obstacle.velocity)  // Eq. 2.106
+                                 - recoveryGain_ * (obstacle.radius - cp.distance);
         block.weights[row] = weight_;
       }
     }

@@ -58,14 +58,20 @@ CriticalPoint criticalPoint(const ArmModel& model, const Eigen::VectorXd& q, int
 /// guarded) the rows of links 1 and 3 stay zero, as in Eq. 2.119.
 class ObstacleAvoidanceTask final : public AdditionalTask {
  public:
+  /// `recoveryGain` k_r >= 0 (1/s) adds k_r (r_o - d_i) to the desired rate of separation of
+  /// each active pair, so a link that is already inside the surface of influence (an obstacle
+  /// dropped onto it) is pushed back out instead of only held where it is. 0, the default, is
+  /// the book's task (Eq. 2.106-2.108), which only stops the approach.
   ObstacleAvoidanceTask(std::vector<Obstacle> obstacles, double weight,
-                        CriticalPointRule rule = CriticalPointRule::ClampToLink);
+                        CriticalPointRule rule = CriticalPointRule::ClampToLink,
+                        double recoveryGain = 0.0);
   std::string name() const override { return "obstacles"; }
   int rowCount(const ArmModel& model) const override;
   void evaluate(const ArmModel& model, const Eigen::VectorXd& q, TaskBlock& block) const override;
 
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
   CriticalPointRule rule() const { return rule_; }
+  double recoveryGain() const { return recoveryGain_; }
   /// Critical points of every guarded (obstacle, link) pair at q, in row order.
   std::vector<CriticalPoint> criticalPoints(const ArmModel& model, const Eigen::VectorXd& q) const;
 
@@ -73,6 +79,7 @@ class ObstacleAvoidanceTask final : public AdditionalTask {
   std::vector<Obstacle> obstacles_;
   double weight_;
   CriticalPointRule rule_;
+  double recoveryGain_;
 };
 
 }  // namespace redlab
