@@ -42,14 +42,16 @@ double obstacleBodyRadius(const Obstacle& obstacle, int index,
 
 // Measures one link body, from `start` to `end`, against a disc of `bodyRadius` at `centre`.
 //
-// Both bodies are given to Box2D in local coordinates with a b2Transform each: the link is
-// centred on its midpoint and turned to its direction, the disc sits at its centre.
+// A capsule, which Box2D 2.4 lacks as a shape, is given as a proxy of its core segment (world
+// coordinates, identity transform) with radius t/2; a link of zero length is a single point
+// with that radius, i.e. a disc. A box is a real b2PolygonShape in local coordinates, centred
+// on the link's midpoint and turned to its direction by its b2Transform. The disc sits at its
+// centre.
 //
 // Box2D 2.4.1 semantics relied on: b2Distance runs GJK on the cores (segment, box, point) and,
 // with useRadii, subtracts the two proxy radii when the core distance exceeds their sum;
 // otherwise (touching or overlapping) it returns distance 0 and both points at the midpoint of
-// the core closest points. So for the capsule, which Box2D 2.4 lacks as a shape and which is
-// modelled as a two-vertex proxy with radius t/2, "distance <= 0" is the overlap test.
+// the core closest points. So for the capsule "distance <= 0" is the overlap test.
 // b2TestOverlap is the same query with a tiny tolerance; it is used for the box because that
 // is a real shape.
 //
@@ -60,49 +62,38 @@ LinkObstacleContact measurePair(const Eigen::Vector2d& start, const Eigen::Vecto
                                 const Eigen::Vector2d& centre, double bodyRadius,
                                 const CollisionCheckOptions& options, b2SimplexCache& cache) {
   const Eigen::Vector2d axis = end - start;
-  const double length = axis.norm();
-  const bool hasLength = length > kZeroLength;
-  const float halfLength = static_cast<float>(0.5 * length);
+  const bool hasLength = axis.squaredNorm() > kZeroLength * kZeroLength;
   const float halfThickness = static_cast<float>(0.5 * options.linkThickness);
-
-  // The rotation straight from the link direction: going through atan2 and then Box2D's
-  // sinf/cosf cost more than the distance query itself.
-  b2Transform linkPose;
-  linkPose.p = toBox2d(0.5 * (start + end));
-  if (hasLength) {
-    linkPose.q.c = static_cast<float>(axis.x() / length);
-    linkPose.q.s = static_cast<float>(axis.y() / length);
-  } else {
-    linkPose.q.SetIdentity();
-    cache.count = 0;  // the proxy below has one vertex; the cache may name a second
-  }
-  b2Transform obstaclePose;
-  obstaclePose.p = toBox2d(centre);
-  obstaclePose.q.SetIdentity();
+  // A box of thickness 0 would be a degenerate polygon; it is the bare segment anyway.
+  const bool asBox = options.shape == LinkShape::ThinBox && hasLength && halfThickness > 0.0f;
 
   b2CircleShape disc;  // centred on its local origin
   disc.m_radius = static_cast<float>(bodyRadius);
-
   b2DistanceInput input;
-  input.transformA = linkPose;
-  input.transformB = obstaclePose;
+  input.transformA.SetIdentity();
+  input.transformB.p = toBox2d(centre);
+  input.transformB.q.SetIdentity();
   input.useRadii = true;
   input.proxyB.Set(&disc, 0);
 
   // The proxies point into these, so they live as long as the query.
-  const b2Vec2 core[2] = {b2Vec2(-halfLength, 0.0f), b2Vec2(halfLength, 0.0f)};
+  const b2Vec2 core[2] = {toBox2d(start), toBox2d(end)};
   b2PolygonShape box;
-  // A box of thickness 0 would be a degenerate polygon; it is the bare segment anyway.
-  const bool asBox = options.shape == LinkShape::ThinBox && hasLength && halfThickness > 0.0f;
   if (asBox) {
-    box.SetAsBox(halfLength, halfThickness);
+    const double length = std::sqrt(axis.squaredNorm());
+    // The rotation straight from the link direction; atan2 and then Box2D's sinf/cosf cost
+    // more than the distance query itself.
+    input.transformA.p = toBox2d(0.5 * (start + end));
+    input.transformA.q.c = static_cast<float>(axis.x() / length);
+    input.transformA.q.s = static_cast<float>(axis.y() / length);
+    box.SetAsBox(static_cast<float>(0.5 * length), halfThickness);
     // SetAsBox gives every polygon a skin of b2_polygonRadius (1 cm), which is there for
     // contact stability in a simulation; here it would make the link 2 cm thicker than asked.
     box.m_radius = 0.0f;
     input.proxyA.Set(&box, 0);
   } else {
-    // A capsule is its core segment plus a radius; a zero-length link is a single point
-    // plus the radius, i.e. a disc.
+    if (!hasLength)
+      cache.count = 0;  // the proxy has one vertex; the cache may name a second
     input.proxyA.Set(core, hasLength ? 2 : 1, halfThickness);
   }
 
@@ -110,8 +101,8 @@ LinkObstacleContact measurePair(const Eigen::Vector2d& start, const Eigen::Vecto
   b2Distance(&output, &cache, &input);
 
   LinkObstacleContact contact;
-  contact.overlapping =
-      asBox ? b2TestOverlap(&box, 0, &disc, 0, linkPose, obstaclePose) : output.distance <= 0.0f;
+  contact.overlapping = asBox ? b2TestOverlap(&box, 0, &disc, 0, input.transformA, input.transformB)
+                              : output.distance <= 0.0f;
   contact.clearance = contact.overlapping ? 0.0 : static_cast<double>(output.distance);
   contact.pointOnLink = fromBox2d(output.pointA);
   contact.pointOnObstacle = fromBox2d(output.pointB);

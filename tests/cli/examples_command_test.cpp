@@ -41,8 +41,11 @@ TEST(ExamplesCommand, JsonNamesRunAccepts) {
     EXPECT_EQ(list[i]["file"], findScenario(kShipped[i]));
     EXPECT_FALSE(list[i]["title"].get<std::string>().empty());
     EXPECT_FALSE(list[i].contains("error"));
-    // Every listed name runs.
-    EXPECT_EQ(runCliArgs({"run", list[i]["name"].get<std::string>(), "--json"}).exitCode, 0);
+    // Every listed name runs; a scenario may be built to show its method failing (exit 3),
+    // and then its report says so.
+    const CliRun ran = runCliArgs({"run", list[i]["name"].get<std::string>(), "--json"});
+    ASSERT_TRUE(ran.exitCode == 0 || ran.exitCode == 3) << list[i]["name"] << "\n" << ran.err;
+    EXPECT_EQ(nlohmann::json::parse(ran.out)["failed"].get<bool>(), ran.exitCode == 3);
   }
 }
 
