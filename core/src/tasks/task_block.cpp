@@ -14,6 +14,18 @@ void TaskBlock::resize(int rows, int cols) {
   weights.setZero(rows);
 }
 
+namespace {
+
+// x * 0 is 0 for every finite x and NaN for NaN and +-infinity, so the sum is 0 exactly when
+// all entries are finite. Unlike allFinite()'s early-exit loop it vectorises; every step of a
+// run checks its task blocks more than once.
+template <typename Derived>
+bool allEntriesFinite(const Eigen::DenseBase<Derived>& values) {
+  return (values.derived().array() * 0.0).sum() == 0.0;
+}
+
+}  // namespace
+
 void checkTaskBlock(const TaskBlock& block, int cols) {
   // Built only for a message: every solve checks its blocks, and copying a stacked name such
   // as "obstacles + joint limits" would allocate on every step.
@@ -26,9 +38,9 @@ void checkTaskBlock(const TaskBlock& block, int cols) {
   if (block.desiredRate.size() != block.rows() || block.weights.size() != block.rows())
     throw std::invalid_argument(label() +
                                 ": J_c, z-dot^d and W_c must have the same number of rows");
-  if (!block.jacobian.allFinite())
+  if (!allEntriesFinite(block.jacobian))
     throw std::invalid_argument(label() + ": J_c is not finite");
-  if (!block.weights.allFinite() || (block.weights.array() < 0.0).any())
+  if (!allEntriesFinite(block.weights) || (block.weights.array() < 0.0).any())
     throw std::invalid_argument(label() + ": W_c entries must be finite numbers >= 0");
 }
 
