@@ -154,7 +154,11 @@ void VelocityResolver::resolve(const Eigen::MatrixXd& jacobian, const Eigen::Vec
   }
   // Every method is judged on the additional task too, so methods can be compared.
   if (extra.rows() > 0) {
-    checkTaskBlock(extra, static_cast<int>(jacobian.cols()));
+    // Configuration control and the augmented Jacobian have checked the block already.
+    const bool checked =
+        settings_.method == Method::ConfigurationControl || settings_.method == Method::Augmented;
+    if (!checked)
+      checkTaskBlock(extra, static_cast<int>(jacobian.cols()));
     // The solvers' fixed-size product: a run evaluates this at every step, and for one to
     // three task rows Eigen's general kernel costs more than the product.
     detail::computeExtraError(extra, out.jointRates, out.extraError);
