@@ -1258,5 +1258,41 @@ TEST(MethodCatalogue, KeysRoundTrip) {
   EXPECT_FALSE(methodFromKey("PINV").has_value());
 }
 
+// The singular values a solver reports as diagnostics (two-row J: a closed form, not an SVD)
+// agree with Eigen's JacobiSVD: to rounding for the larger, and to rounding relative to the
+// larger for the smaller, also next to a singularity, where the rank must still come out
+// right.
+TEST(DiagnosticSingularValues, TwoRowClosedFormMatchesTheSvd) {
+  std::mt19937 rng(2026);
+  DampedLeastSquaresOptions options;
+  options.computeSingularValues = true;
+  DampedLeastSquaresSolver solver(options);
+  DampedLeastSquaresResult result;
+  const Eigen::Vector2d rate(0.3, -0.2);
+  for (int n : {1, 2, 3, 7, 30}) {
+    for (double separation : {1.0, 1e-4, 1e-9, 0.0}) {
+      Eigen::MatrixXd jacobian = randomMatrix(rng, 2, n);
+      // Row 2 close to a multiple of row 1: sigma_min shrinks with `separation`.
+      jacobian.row(1) = 2.0 * jacobian.row(0) + separation * randomVector(rng, n).transpose();
+      solver.solve(jacobian, rate, result);
+      const Eigen::VectorXd expected = jacobian.jacobiSvd().singularValues();
+      ASSERT_EQ(result.singularValues.size(), expected.size()) << "n = " << n;
+      const double tolerance = 1e-14 * expected[0];
+      for (Eigen::Index i = 0; i < expected.size(); ++i)
+        EXPECT_NEAR(result.singularValues[i], expected[i], tolerance)
+            << "n = " << n << ", separation " << separation << ", sigma_" << i + 1;
+      const int rank = n == 1 ? 1 : (separation == 0.0 ? 1 : 2);
+      EXPECT_EQ(result.rank, rank) << "n = " << n << ", separation " << separation;
+    }
+  }
+  // A zero row leaves the other row's length as the only singular value.
+  Eigen::MatrixXd zeroRow = Eigen::MatrixXd::Zero(2, 3);
+  zeroRow.row(1) << 3.0, 0.0, 4.0;
+  solver.solve(zeroRow, rate, result);
+  EXPECT_DOUBLE_EQ(result.singularValues[0], 5.0);
+  EXPECT_EQ(result.singularValues[1], 0.0);
+  EXPECT_EQ(result.rank, 1);
+}
+
 }  // namespace
 }  // namespace redlab
