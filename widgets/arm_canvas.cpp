@@ -103,6 +103,12 @@ QPointF ArmCanvas::targetPixel() const {
   return view_.toPixels(document_.target().head<2>());
 }
 
+QPointF ArmCanvas::taskRatePixel() const {
+  const Eigen::Vector2d tip =
+      document_.endEffector().head<2>() + kRateArrowScale * document_.taskRate().head<2>();
+  return view_.toPixels(tip);
+}
+
 QPointF ArmCanvas::obstaclePixel(int index) const {
   return view_.toPixels(document_.obstacles().at(index).centre);
 }
@@ -140,8 +146,12 @@ std::optional<Eigen::Vector2d> ArmCanvas::limitHandlePosition(int joint,
 }
 
 CanvasHandle ArmCanvas::handleAt(const QPointF& pixel) const {
-  if (distance(pixel, targetPixel()) <= kGrabRadius + 4)
+  if (document_.mode() == RunMode::Rates) {
+    if (distance(pixel, taskRatePixel()) <= kGrabRadius + 4)
+      return {CanvasHandle::Kind::TaskRate, -1};
+  } else if (distance(pixel, targetPixel()) <= kGrabRadius + 4) {
     return {CanvasHandle::Kind::Target, -1};
+  }
   const ArmModel& model = document_.model();
   // Limit handles sit on small gauges: test them before the larger obstacle areas.
   const CanvasHandle::Kind limitKinds[] = {
@@ -255,6 +265,9 @@ void ArmCanvas::dragTo(const QPointF& pixel) {
   switch (dragged_.kind) {
     case CanvasHandle::Kind::Target:
       emit targetDragRequested(world + grabOffset_);
+      break;
+    case CanvasHandle::Kind::TaskRate:
+      emit taskRateRequested((world - document_.endEffector().head<2>()) / kRateArrowScale);
       break;
     case CanvasHandle::Kind::ObstacleBody:
       emit obstacleMoveRequested(index, world + grabOffset_);
@@ -406,6 +419,11 @@ QString ArmCanvas::describe(const CanvasHandle& handle, const Eigen::Vector2d& w
                   .arg(document_.jointLimitWeights()[handle.index], 0, 'f', 2);
       break;
     }
+    case CanvasHandle::Kind::TaskRate:
+      text += QString("  |  desired end-effector velocity x-dot = (%1, %2) m/s: drag it")
+                  .arg(document_.taskRate()[0], 0, 'f', 3)
+                  .arg(document_.taskRate()[1], 0, 'f', 3);
+      break;
     case CanvasHandle::Kind::Link:
       text += QString("  |  link %1, q%1 = %2 %3: drag to set the posture")
                   .arg(handle.index + 1)

@@ -35,7 +35,8 @@ struct CanvasHandle {
     LimitUpper,
     BufferLower,
     BufferUpper,
-    Link,  ///< Pose mode: the link after joint `index`
+    Link,      ///< Pose mode: the link after joint `index`
+    TaskRate,  ///< Rates mode: the tip of the x-dot arrow at the end-effector
   };
   Kind kind{Kind::None};
   int index{-1};  ///< Obstacle or joint index (0-based)
@@ -48,6 +49,9 @@ class ArmCanvas : public QWidget {
   Q_OBJECT
 
  public:
+  /// Rates mode draws x-dot as an arrow this many metres long per m/s.
+  static constexpr double kRateArrowScale = 0.5;
+
   explicit ArmCanvas(const SceneDocument& document, QWidget* parent = nullptr);
 
   /// Pose mode: dragging a link sets the posture instead of panning.
@@ -64,6 +68,8 @@ class ArmCanvas : public QWidget {
   CanvasHandle handleAt(const QPointF& pixel) const;
   /// Pixel positions of things tests and tools point at.
   QPointF targetPixel() const;
+  /// Rates mode: the tip of the x-dot arrow (kRateArrowScale metres per m/s).
+  QPointF taskRatePixel() const;
   QPointF obstaclePixel(int index) const;
   QPointF jointPixel(int joint) const;
   /// Time the last paint took (ms).
@@ -72,6 +78,7 @@ class ArmCanvas : public QWidget {
 
  signals:
   void targetDragRequested(const Eigen::Vector2d& position);
+  void taskRateRequested(const Eigen::Vector2d& velocity);
   void obstacleMoveRequested(int index, const Eigen::Vector2d& centre);
   void obstacleRadiusRequested(int index, double radius);
   void addObstacleRequested(const Eigen::Vector2d& centre);

@@ -64,7 +64,10 @@ void CanvasPainter::drawAll(const CanvasHandle& hovered, bool showRates) {
   drawCriticalPoints();
   if (showRates)
     drawJointRates();
-  drawTarget(hovered.kind == CanvasHandle::Kind::Target);
+  if (document_.mode() == RunMode::Rates)
+    drawTaskRate(hovered.kind == CanvasHandle::Kind::TaskRate);
+  else
+    drawTarget(hovered.kind == CanvasHandle::Kind::Target);
   drawScaleBar();
   drawLegend();
 }
@@ -138,6 +141,8 @@ void CanvasPainter::drawObstacles() {
 }
 
 void CanvasPainter::drawPaths() {
+  if (document_.mode() == RunMode::Rates)
+    return;  // the arm stands still
   const double width = sizes_.path;
   if (document_.mode() == RunMode::Trajectory && document_.trajectory()) {
     const TrajectoryResult& run = *document_.trajectory();
@@ -419,13 +424,37 @@ void CanvasPainter::drawTarget(bool hovered) {
   p_.drawEllipse(c, 4.0, 4.0);
 }
 
+void CanvasPainter::drawTaskRate(bool hovered) {
+  const Eigen::Vector2d tip = document_.endEffector().head<2>();
+  const Eigen::Vector2d rate = document_.taskRate().head<2>();
+  const QPointF from = view_.toPixels(tip);
+  const QPointF to = view_.toPixels(tip + ArmCanvas::kRateArrowScale * rate);
+  drawArrow(from, to, style::kBlack, 4.0);
+  // What the method achieved, J_e q-dot, dashed over the demand: they differ when the method
+  // trades accuracy for bounded rates (damped least squares, configuration control).
+  const Resolution& resolution = document_.lastStep().rates.resolution;
+  if (document_.lastStep().ok() && resolution.taskError.size() >= 2) {
+    const Eigen::Vector2d achieved = rate + resolution.taskError.head<2>();
+    const QPointF reached = view_.toPixels(tip + ArmCanvas::kRateArrowScale * achieved);
+    p_.setPen(QPen(style::kGreen, 3.0, Qt::DashLine, Qt::RoundCap));
+    p_.drawLine(from, reached);
+  }
+  p_.setPen(QPen(style::kBlack, 2.0));
+  p_.setBrush(hovered ? style::kOrange : QColor(255, 255, 255));
+  p_.drawEllipse(to, hovered ? 9.0 : 7.0, hovered ? 9.0 : 7.0);
+  drawLabel(to + QPointF(12, -10),
+            QString("ẋ = (%1, %2) m/s").arg(rate.x(), 0, 'f', 3).arg(rate.y(), 0, 'f', 3),
+            style::kBlack);
+}
+
 void CanvasPainter::drawLegend() {
   struct Entry {
     QColor colour;
     Qt::PenStyle style;
     const char* text;
   };
-  const Entry entries[] = {
+  const bool rates = document_.mode() == RunMode::Rates;
+  const Entry live[] = {
       {style::kVermillion, Qt::SolidLine, "target x^d"},
       {style::kGreen, Qt::SolidLine, "path travelled"},
       {style::kBlack, Qt::DashLine, "planned straight line"},
@@ -434,18 +463,26 @@ void CanvasPainter::drawLegend() {
       {style::kBuffer, Qt::SolidLine, "limit buffer (red: weight W_0)"},
       {style::kPurple, Qt::SolidLine, "joint rates dq/dt"},
   };
+  const Entry velocity[] = {
+      {style::kBlack, Qt::SolidLine, "desired ẋ (drag its tip)"},
+      {style::kGreen, Qt::DashLine, "achieved J_e dq/dt = ẋ + e"},
+      {style::kPurple, Qt::SolidLine, "joint rates dq/dt"},
+      {style::kBuffer, Qt::SolidLine, "limit buffer (red: weight W_0)"},
+  };
+  const Entry* entries = rates ? velocity : live;
+  const std::size_t count = rates ? std::size(velocity) : std::size(live);
   const QFontMetricsF metrics(p_.font());
   const double lineHeight = metrics.height() + 4;
   double widest = 0;
-  for (const Entry& entry : entries)
-    widest = std::max(widest, metrics.horizontalAdvance(entry.text));
-  const QRectF box(viewport_.width() - widest - 56, 10, widest + 46,
-                   lineHeight * std::size(entries) + 10);
+  for (std::size_t i = 0; i < count; ++i)
+    widest = std::max(widest, metrics.horizontalAdvance(entries[i].text));
+  const QRectF box(viewport_.width() - widest - 56, 10, widest + 46, lineHeight * count + 10);
   p_.setPen(QPen(QColor(200, 200, 200), 1.0));
   p_.setBrush(QColor(255, 255, 255, 225));
   p_.drawRoundedRect(box, 6, 6);
   double y = box.top() + 5 + lineHeight / 2;
-  for (const Entry& entry : entries) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const Entry& entry = entries[i];
     p_.setPen(QPen(entry.colour, 4.0, entry.style, Qt::FlatCap));
     p_.drawLine(QPointF(box.left() + 8, y), QPointF(box.left() + 32, y));
     p_.setPen(style::kBlack);

@@ -31,6 +31,8 @@ class CanvasPainter {
   void drawCriticalPoints();
   void drawJointRates();
   void drawTarget(bool hovered);
+  /// Rates mode: x-dot as an arrow at the end-effector, and what the method achieved.
+  void drawTaskRate(bool hovered);
   void drawLegend();
 
  private:

@@ -38,12 +38,18 @@ RunControls::RunControls(const SceneDocument& document, QWidget* parent)
   trajectory_->setText("Trajectory");
   trajectory_->setCheckable(true);
   trajectory_->setToolTip("Trajectory mode: the planned run of Sec. 2.3 on a timeline");
+  rates_ = new QToolButton;
+  rates_->setText("Rates");
+  rates_->setCheckable(true);
+  rates_->setToolTip(
+      "Velocity level (Examples 2.2-2.5): the arm stands still; drag the x-dot "
+      "arrow and read the joint rates");
   auto* modes = new QButtonGroup(this);
   modes->setExclusive(true);
-  modes->addButton(live_);
-  modes->addButton(trajectory_);
-  layout->addWidget(live_);
-  layout->addWidget(trajectory_);
+  for (QToolButton* button : {live_, trajectory_, rates_}) {
+    modes->addButton(button);
+    layout->addWidget(button);
+  }
   layout->addSpacing(8);
 
   reset_ = makeButton(this, QStyle::SP_MediaSkipBackward, "Reset (Home)");
@@ -95,6 +101,7 @@ RunControls::RunControls(const SceneDocument& document, QWidget* parent)
   connect(live_, &QToolButton::clicked, this, [this] { emit modeRequested(RunMode::Live); });
   connect(trajectory_, &QToolButton::clicked, this,
           [this] { emit modeRequested(RunMode::Trajectory); });
+  connect(rates_, &QToolButton::clicked, this, [this] { emit modeRequested(RunMode::Rates); });
   connect(play_, &QToolButton::clicked, this,
           [this] { emit runningRequested(!document_.running()); });
   connect(reset_, &QToolButton::clicked, this, [this] { emit resetRequested(); });
@@ -126,8 +133,9 @@ RunControls::RunControls(const SceneDocument& document, QWidget* parent)
 void RunControls::refresh() {
   refreshing_ = true;
   const bool trajectory = document_.mode() == RunMode::Trajectory;
-  live_->setChecked(!trajectory);
+  live_->setChecked(document_.mode() == RunMode::Live);
   trajectory_->setChecked(trajectory);
+  rates_->setChecked(document_.mode() == RunMode::Rates);
   play_->setIcon(
       style()->standardIcon(document_.running() ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
   back_->setEnabled(trajectory && document_.trajectory());

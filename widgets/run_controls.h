@@ -48,6 +48,7 @@ class RunControls : public QWidget {
   bool refreshing_{false};
   QToolButton* live_{nullptr};
   QToolButton* trajectory_{nullptr};
+  QToolButton* rates_{nullptr};
   QToolButton* reset_{nullptr};
   QToolButton* back_{nullptr};
   QToolButton* play_{nullptr};

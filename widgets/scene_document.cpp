@@ -224,7 +224,11 @@ QString SceneDocument::applyScenario(Scenario candidate) {
   }
   livePosture_ = scenario_.plan.initialPosture;
   target_ = scenario_.plan.target;
-  mode_ = RunMode::Live;
+  const int m = taskDimension(scenario_.problem.space);
+  taskRate_ = scenario_.velocity ? scenario_.velocity->taskRate : Eigen::VectorXd::Zero(m);
+  if (!scenario_.velocity)
+    taskRate_[0] = 0.5;  // the book's x-dot, for a switch to rates mode
+  mode_ = scenario_.velocity ? RunMode::Rates : RunMode::Live;
   trace_.clear();
   liveTime_ = 0.0;
   lastStep_ = LiveStepResult{};
@@ -245,7 +249,13 @@ QString SceneDocument::loadScenario(const Scenario& scenario) {
   QString message = "Loaded " + fromStd(scenario_.title);
   for (const std::string& warning : scenario_.warnings)
     message += "\nNote: " + fromStd(warning);
-  setStatus(message, false);
+  // A velocity example may be built to fail at its posture (Example 2.2 b): say so at once.
+  const bool failed = mode_ == RunMode::Rates && !lastStep_.ok();
+  if (failed)
+    message += QString("\n%1: %2")
+                   .arg(methodInfo(settings().method).title)
+                   .arg(fromStd(lastStep_.message));
+  setStatus(message, failed);
   return {};
 }
 
@@ -265,6 +275,14 @@ QString SceneDocument::setTarget(const Eigen::Vector2d& position) {
   if (!finite2(position))
     return "target: the position must be finite";
   target_.head<2>() = position;
+  sceneEdited();
+  return {};
+}
+
+QString SceneDocument::setTaskRate(const Eigen::Vector2d& velocity) {
+  if (!finite2(velocity))
+    return "x-dot: the velocity must be finite";
+  taskRate_.head<2>() = velocity;
   sceneEdited();
   return {};
 }
@@ -541,6 +559,11 @@ QString SceneDocument::setMode(RunMode mode) {
     return {};
   if (mode == RunMode::Trajectory && !trajectory_)
     return planTrajectory();
+  if (mode_ == RunMode::Rates) {
+    // Leaving rates mode: the arm starts at rest on its current end-effector position.
+    target_ = forwardKinematics(model(), livePosture_, scenario_.problem.space);
+    lastStep_ = LiveStepResult{};
+  }
   mode_ = mode;
   refreshDerived();
   emit modeChanged(mode_);
@@ -562,6 +585,11 @@ void SceneDocument::setRunning(bool running) {
 }
 
 void SceneDocument::step() {
+  if (mode_ == RunMode::Rates) {
+    refreshDerived();
+    emit frameChanged();
+    return;
+  }
   if (mode_ != RunMode::Trajectory) {
     liveFrame();
     return;
@@ -727,6 +755,8 @@ void SceneDocument::refreshDerived() {
     shownPosture_ = trajectory_->history.q.col(cursor_);
   else
     shownPosture_ = livePosture_;
+  if (mode_ == RunMode::Rates)
+    resolveShownRates();
   const auto start = std::chrono::steady_clock::now();
   try {
     checker_.check(model(), shownPosture_, scenario_.obstacles, collisions_);
@@ -734,6 +764,31 @@ void SceneDocument::refreshDerived() {
     collisions_ = CollisionReport{};
   }
   timing_.collisionMicros = microsSince(start);
+}
+
+void SceneDocument::resolveShownRates() {
+  const auto start = std::chrono::steady_clock::now();
+  lastStep_.x = forwardKinematics(model(), shownPosture_, scenario_.problem.space);
+  lastStep_.error = Eigen::VectorXd::Zero(lastStep_.x.size());
+  lastStep_.plannedVelocity = taskRate_;
+  lastStep_.rateScale = 1.0;
+  try {
+    resolveRates(scenario_.problem, resolver_, shownPosture_, taskRate_, lastStep_.rates);
+    lastStep_.status = lastStep_.rates.resolution.status;
+    lastStep_.message = lastStep_.rates.resolution.message;
+  } catch (const std::exception& error) {
+    lastStep_.status = SolveStatus::InvalidInput;
+    lastStep_.message = error.what();
+  }
+  lastStep_.jointRates = lastStep_.ok() ? lastStep_.rates.resolution.jointRates
+                                        : Eigen::VectorXd::Zero(shownPosture_.size());
+  timing_.solverMicros = microsSince(start);
+  const QString message = lastStep_.ok() ? QString()
+                                         : QString("%1: %2")
+                                               .arg(methodInfo(settings().method).title)
+                                               .arg(fromStd(lastStep_.message));
+  if (message != status_ && (!message.isEmpty() || statusIsError_))
+    setStatus(message, !message.isEmpty());
 }
 
 void SceneDocument::recordTrace() {
@@ -763,7 +818,7 @@ void SceneDocument::dropTrajectory() {
 
 void SceneDocument::emitFrame() {
   // A scene edit while paused still shows its effect on the posture at once.
-  if (mode_ == RunMode::Live && !timer_.isActive())
+  if (mode_ == RunMode::Rates || (mode_ == RunMode::Live && !timer_.isActive()))
     refreshDerived();
   emit frameChanged();
 }

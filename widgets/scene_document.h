@@ -31,6 +31,9 @@ namespace redlab::gui {
 enum class RunMode {
   Live,        ///< Every frame, one live step toward the target (follows the mouse).
   Trajectory,  ///< A planned run of Sec. 2.3; frames advance the timeline cursor.
+  /// Velocity level (Examples 2.2-2.5): the arm stands still and the method resolves the
+  /// desired end-effector rate x-dot at the current posture; q-dot is shown, not integrated.
+  Rates,
 };
 
 /// One instant of the live trace, what the plots show in live mode.
@@ -84,6 +87,8 @@ class SceneDocument : public QObject {
   const Eigen::VectorXd& posture() const { return shownPosture_; }
   /// x^d (m entries of the task space).
   const Eigen::VectorXd& target() const { return target_; }
+  /// The desired end-effector rate x-dot of rates mode (m entries).
+  const Eigen::VectorXd& taskRate() const { return taskRate_; }
   /// End-effector position and orientation [x, y, phi] of the posture on screen.
   Eigen::Vector3d endEffector() const;
   RunMode mode() const { return mode_; }
@@ -118,6 +123,8 @@ class SceneDocument : public QObject {
   /// Moves the target (position part; an orientation entry, if any, is kept).
   QString setTarget(const Eigen::Vector2d& position);
   QString setTargetOrientation(double phi);
+  /// Rates mode: the desired end-effector velocity (position part; m/s).
+  QString setTaskRate(const Eigen::Vector2d& velocity);
   /// Sets the posture (pose mode, or typed values). Clears the trajectory.
   QString setPosture(const Eigen::VectorXd& q);
   QString moveObstacle(int index, const Eigen::Vector2d& centre);
@@ -181,6 +188,8 @@ class SceneDocument : public QObject {
   void recordTrace();
   void dropTrajectory();
   void liveFrame();
+  /// Rates mode: resolves x-dot at the shown posture into lastStep_.
+  void resolveShownRates();
   void emitFrame();
   /// Shows trajectory sample k without moving the playback clock.
   void showSample(int sample);
@@ -197,6 +206,7 @@ class SceneDocument : public QObject {
   Eigen::VectorXd livePosture_;
   Eigen::VectorXd shownPosture_;
   Eigen::VectorXd target_;
+  Eigen::VectorXd taskRate_;
   RunMode mode_{RunMode::Live};
   CriticalPointRule criticalPointRule_{CriticalPointRule::ClampToLink};
   LiveStepOptions liveOptions_;

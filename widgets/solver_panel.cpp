@@ -241,11 +241,13 @@ void SolverPanel::refresh() {
   criticalPoint_->setCurrentIndex(
       criticalPoint_->findData(static_cast<int>(document_.criticalPointRule())));
   const bool usesTasks = method == Method::ConfigurationControl || method == Method::Augmented;
-  const QString note = usesTasks || nullSpace ? QString()
-                                              : QString(
-                                                    "\n%1 does not use additional tasks: "
-                                                    "they are only evaluated.")
-                                                    .arg(methodInfo(method).title);
+  const bool anyTask = !document_.scenario().tasks.empty();
+  const QString note = usesTasks || nullSpace || !anyTask
+                           ? QString()
+                           : QString(
+                                 "\n%1 does not use additional tasks: "
+                                 "they are only evaluated.")
+                                 .arg(methodInfo(method).title);
   equations_->setText(QString("%1%2").arg(methodInfo(method).equations).arg(note));
   gain_->setValue(document_.liveOptions().gain);
   maxSpeed_->setValue(document_.liveOptions().maxSpeed);

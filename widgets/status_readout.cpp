@@ -58,13 +58,20 @@ void StatusReadout::refresh() {
       active << QString::fromStdString(name);
   } else {
     const LiveStepResult& step = document_.lastStep();
-    error = (document_.target().head<2>() - document_.endEffector().head<2>()).norm();
+    const Eigen::VectorXd& taskError = step.rates.resolution.taskError;
+    if (document_.mode() == RunMode::Rates)
+      error = step.ok() && taskError.size() >= 2 ? taskError.head<2>().norm() : 0.0;
+    else
+      error = (document_.target().head<2>() - document_.endEffector().head<2>()).norm();
     if (step.rates.resolution.singularValues.size() > 0)
       smallest = step.rates.resolution.singularValues.minCoeff();
     for (const std::string& name : activeTaskNames(step.rates))
       active << QString::fromStdString(name);
   }
-  parts << QString("error %1 mm").arg(formatNumber(1e3 * error, 2));
+  if (document_.mode() == RunMode::Rates)
+    parts << QString("|J dq/dt − ẋ| %1 mm/s").arg(formatNumber(1e3 * error, 2));
+  else
+    parts << QString("error %1 mm").arg(formatNumber(1e3 * error, 2));
   parts << QString("σ<sub>min</sub> %1").arg(formatNumber(smallest, 4));
   parts << QString("active: %1").arg(active.isEmpty() ? QString("none") : active.join(", "));
   const CollisionReport& report = document_.collisions();

@@ -49,6 +49,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   addDockWidget(Qt::RightDockWidgetArea, sideDock);
 
   plots_ = new PlotPanel(*document_);
+  plots_->setMinimumHeight(250);
   auto* plotDock = new QDockWidget("Plots");
   plotDock->setObjectName("plotDock");
   plotDock->setWidget(plots_);
@@ -150,6 +151,8 @@ void MainWindow::wireCanvas() {
   SceneDocument& d = *document_;
   connect(canvas_, &ArmCanvas::targetDragRequested, this,
           [this, &d](const Eigen::Vector2d& p) { showRequestResult(d.setTarget(p)); });
+  connect(canvas_, &ArmCanvas::taskRateRequested, this,
+          [this, &d](const Eigen::Vector2d& v) { showRequestResult(d.setTaskRate(v)); });
   connect(canvas_, &ArmCanvas::obstacleMoveRequested, this,
           [this, &d](int i, const Eigen::Vector2d& c) { showRequestResult(d.moveObstacle(i, c)); });
   connect(canvas_, &ArmCanvas::obstacleRadiusRequested, this,

@@ -442,7 +442,7 @@ Scenario parseScenario(const std::string& text, const std::string& sourceName) {
   if (!document.is_object())
     root.fail("a scenario is a JSON object, got " + scenario_detail::describeType(document));
   root.allowOnly({"version", "name", "title", "description", "arm", "task_space", "initial_posture",
-                  "target", "trajectory", "method", "tasks", "cost", "obstacles"});
+                  "target", "trajectory", "velocity", "method", "tasks", "cost", "obstacles"});
   readVersion(root.member("version"));
 
   Scenario scenario;
@@ -466,6 +466,15 @@ Scenario parseScenario(const std::string& text, const std::string& sourceName) {
   checkReachable(target, problem.model, plan.target);
   if (const auto trajectory = root.optionalMember("trajectory"))
     readTrajectory(*trajectory, plan, warnings);
+
+  if (const auto velocity = root.optionalMember("velocity")) {
+    velocity->allowOnly({"task_rate", "secondary"});
+    VelocityExercise exercise;
+    exercise.taskRate = velocity->member("task_rate").vector(m, "one per task coordinate");
+    if (const auto secondary = velocity->optionalMember("secondary"))
+      exercise.secondary = secondary->vector(n, "one per joint");
+    scenario.velocity = std::move(exercise);
+  }
 
   problem.settings = readMethod(root.member("method"), n, m);
   if (const auto obstacles = root.optionalMember("obstacles"))

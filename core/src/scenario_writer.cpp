@@ -146,6 +146,12 @@ Json scenarioJson(const Scenario& scenario) {
                    {"target", vectorJson(scenario.plan.target)},
                    {"trajectory", trajectoryJson(scenario.plan)},
                    {"method", methodJson(scenario.problem.settings)}};
+  if (scenario.velocity) {
+    Json velocity = {{"task_rate", vectorJson(scenario.velocity->taskRate)}};
+    if (scenario.velocity->secondary.size() > 0)
+      velocity["secondary"] = vectorJson(scenario.velocity->secondary);
+    document["velocity"] = std::move(velocity);
+  }
   if (!scenario.tasks.empty()) {
     Json tasks = Json::array();
     for (const ScenarioTask& task : scenario.tasks)

@@ -175,9 +175,10 @@ TEST(ScenarioProblems, Problem2_7WithALargerObstacleTheTaskActs) {
 
 // -- shipped files ----------------------------------------------------------------------------
 
-const std::vector<std::string> kShipped = {"example-2.6", "example-2.7",  "example-2.8",
-                                           "example-2.9", "problem-2.6a", "problem-2.6b",
-                                           "problem-2.7"};
+const std::vector<std::string> kShipped = {
+    "example-2.2a", "example-2.2b", "example-2.3",  "example-2.4a", "example-2.4b",
+    "example-2.5a", "example-2.5b", "example-2.6",  "example-2.7",  "example-2.8",
+    "example-2.9",  "problem-2.6a", "problem-2.6b", "problem-2.7"};
 
 TEST(ScenarioFiles, EveryShippedFileIsListedNamedAfterItselfAndDescribed) {
   const std::vector<std::string> files = listScenarioFiles();
@@ -192,6 +193,52 @@ TEST(ScenarioFiles, EveryShippedFileIsListedNamedAfterItselfAndDescribed) {
     for (const std::string& warning : scenario.warnings)
       EXPECT_NE(warning.find("buffer"), std::string::npos) << warning;
   }
+}
+
+// The velocity-level files resolve, through the same path the app uses (resolveRates with the
+// file's method and tasks), to the joint rates the book prints.
+TEST(ScenarioFiles, VelocityExercisesGiveTheBooksJointRates) {
+  struct Case {
+    const char* name;
+    std::vector<double> printed;
+    const char* equation;
+  };
+  const Case cases[] = {
+      {"example-2.2a", {0.4466, 0.0319, -0.1511}, "2.25"},
+      {"example-2.3", {0.6174, -0.0701, 0.3319}, "2.42 (erratum E4)"},
+      {"example-2.4a", {0.4379, 0.0239, -0.1498}, "2.50"},
+      {"example-2.4b", {0.2212, -0.2212, -0.1106}, "2.53"},
+      {"example-2.5a", {0.5764, -0.0283, 0.2338}, "2.61"},
+      {"example-2.5b", {0.5669, -0.0373, 0.2461}, "2.64"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(std::string(c.name) + ", Eq. " + c.equation);
+    const Scenario scenario = shipped(c.name);
+    ASSERT_TRUE(scenario.velocity.has_value());
+    VelocityResolver resolver(scenario.problem.settings);
+    RateStep step;
+    resolveRates(scenario.problem, resolver, scenario.plan.initialPosture,
+                 scenario.velocity->taskRate, step);
+    ASSERT_TRUE(step.resolution.ok()) << step.resolution.message;
+    for (int i = 0; i < 3; ++i)
+      EXPECT_NEAR(step.resolution.jointRates[i], c.printed[i], 5e-5 + 1e-12) << "entry " << i;
+  }
+  // Example 2.2 (b): the row-rank inverse fails at the singular posture; the SVD pseudo-inverse
+  // gives Eq. 2.32.
+  Scenario singular = shipped("example-2.2b");
+  VelocityResolver rowRank(singular.problem.settings);
+  RateStep step;
+  resolveRates(singular.problem, rowRank, singular.plan.initialPosture, singular.velocity->taskRate,
+               step);
+  EXPECT_FALSE(step.resolution.ok());
+  singular.problem.settings.method = Method::PseudoInverse;
+  VelocityResolver pinv(singular.problem.settings);
+  resolveRates(singular.problem, pinv, singular.plan.initialPosture, singular.velocity->taskRate,
+               step);
+  ASSERT_TRUE(step.resolution.ok());
+  const double printed[] = {0.2222, -0.2222, -0.1111};
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(step.resolution.jointRates[i], printed[i], 5e-5 + 1e-12);
 }
 
 TEST(ScenarioFiles, FindScenarioAcceptsNamesFileNamesAndPaths) {

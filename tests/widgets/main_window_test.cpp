@@ -178,5 +178,45 @@ TEST_F(MainWindowTest, DraggingABufferHandleChangesTheJointLimits) {
   EXPECT_NE(after.buffer, before.buffer);
 }
 
+TEST_F(MainWindowTest, VelocityExampleShowsTheBooksRatesAndFollowsTheDraggedArrow) {
+  window_.openScenario(":/scenarios/example-2.2a.json");
+  ASSERT_EQ(document().mode(), RunMode::Rates);
+  const Eigen::VectorXd posture = document().posture();
+  const Eigen::VectorXd rates = document().lastStep().jointRates;
+  ASSERT_EQ(rates.size(), 3);
+  // Eq. 2.25.
+  EXPECT_NEAR(rates[0], 0.4466, 5e-5);
+  EXPECT_NEAR(rates[1], 0.0319, 5e-5);
+  EXPECT_NEAR(rates[2], -0.1511, 5e-5);
+  // Halve the arrow by dragging its tip halfway back to the end-effector: the pseudo-inverse
+  // is linear in x-dot, so every rate halves, and the arm has not moved.
+  const QPointF tip = canvas().taskRatePixel();
+  ASSERT_EQ(canvas().handleAt(tip).kind, CanvasHandle::Kind::TaskRate);
+  const QPointF tool = canvas().view().toPixels(document().endEffector().head<2>());
+  drag(tip, 0.5 * (tip + tool));
+  const double ratio = document().taskRate()[0] / 0.5;
+  EXPECT_NEAR(ratio, 0.5, 0.02);
+  EXPECT_NEAR(document().taskRate()[1], 0.0, 0.01);
+  const Eigen::VectorXd expected = (ratio * rates).eval();
+  const Eigen::VectorXd now = document().lastStep().jointRates;
+  EXPECT_LT((now - expected).cwiseAbs().maxCoeff(),
+            2.0 * std::abs(document().taskRate()[1]) + 1e-9);
+  EXPECT_EQ(document().posture(), posture);
+  runFrames(10);
+  EXPECT_EQ(document().posture(), posture) << "rates mode never integrates";
+}
+
+TEST_F(MainWindowTest, SingularPostureRowRankFailureIsShownAndPinvRecovers) {
+  window_.openScenario(":/scenarios/example-2.2b.json");
+  ASSERT_EQ(document().mode(), RunMode::Rates);
+  EXPECT_TRUE(document().statusIsError());
+  EXPECT_TRUE(document().statusMessage().contains("singular"))
+      << document().statusMessage().toStdString();
+  EXPECT_TRUE(document().lastStep().jointRates.allFinite());
+  ASSERT_TRUE(document().setMethod(Method::PseudoInverse).isEmpty());
+  EXPECT_FALSE(document().statusIsError());
+  EXPECT_NEAR(document().lastStep().jointRates[0], 0.2222, 5e-5);  // Eq. 2.32
+}
+
 }  // namespace
 }  // namespace redlab::gui

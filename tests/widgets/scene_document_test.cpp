@@ -162,7 +162,7 @@ TEST(SceneDocument, JointLimitAvoidanceChangesFormWithTheMethod) {
 
 TEST(SceneDocument, EveryBuiltInExampleLoads) {
   const std::vector<ExampleEntry> examples = builtInExamples();
-  EXPECT_EQ(examples.size(), 7u);
+  EXPECT_EQ(examples.size(), 14u);
   SceneDocument document;
   for (const ExampleEntry& entry : examples) {
     SCOPED_TRACE(entry.name.toStdString());

@@ -71,6 +71,14 @@ struct ScenarioCost {
   double stepGain{1.0};      ///< k of v = -k grad Phi (RedundancyProblem::costGain)
 };
 
+/// The file's "velocity" object: a velocity-level exercise (Examples 2.2-2.5). At the initial
+/// posture, resolve J_e q-dot = x-dot with the scenario's method and tasks; the desktop app shows
+/// q-dot as arrows and the matrices, and lets the student drag x-dot.
+struct VelocityExercise {
+  Eigen::VectorXd taskRate{};   ///< x-dot (m entries of the task space)
+  Eigen::VectorXd secondary{};  ///< v of the null-space method (n; empty: zero)
+};
+
 /// A loaded exercise. `problem` and `plan` are ready for runTrajectory(). `problem.tasks` and
 /// `problem.cost` are built from `tasks`, `cost` and `obstacles`; after editing those, call
 /// rebuildScenarioProblem().
@@ -83,6 +91,7 @@ struct Scenario {
   std::vector<Obstacle> obstacles{};  ///< Links 0-based here, 1-based in the file.
   std::vector<ScenarioTask> tasks{};
   std::optional<ScenarioCost> cost{};
+  std::optional<VelocityExercise> velocity{};
   /// Things that were accepted but deserve a look (a negative buffer taken as its magnitude,
   /// a cost the method ignores, ...). Each names the field.
   std::vector<std::string> warnings{};
