@@ -50,6 +50,17 @@ std::vector<std::string> splitFields(const std::string& line) {
   return fields;
 }
 
+TEST(RunCommand, HelpListsTheOptionsAndExitCodes) {
+  const CliRun run = runCliLine("run --help");
+  EXPECT_EQ(run.exitCode, 0) << run.err;
+  for (const char* part : {"scenario", "--json", "--csv", "--integrator", "--steps",
+                           "capsule links 0.02 m thick", "Exit codes: 0 ok"})
+    EXPECT_NE(run.out.find(part), std::string::npos) << part << "\n" << run.out;
+  const CliRun examples = runCliLine("examples --help");
+  EXPECT_EQ(examples.exitCode, 0) << examples.err;
+  EXPECT_NE(examples.out.find("--json"), std::string::npos) << examples.out;
+}
+
 // Example 2.6 (Eq. 2.73) and Example 2.9 (Eq. 2.122) as the book prints them.
 TEST(RunCommand, JsonGivesTheBooksFinalPostures) {
   const nlohmann::json ex26 = runJson({"run", "example-2.6", "--json"});
