@@ -246,6 +246,7 @@ QString SceneDocument::loadScenario(const Scenario& scenario) {
     setStatus("The scene was not changed: " + problem, true);
     return problem;
   }
+  emit edited();
   QString message = "Loaded " + fromStd(scenario_.title);
   for (const std::string& warning : scenario_.warnings)
     message += "\nNote: " + fromStd(warning);
@@ -681,7 +682,50 @@ QString SceneDocument::runPlan(bool keepCursor) {
   return {};
 }
 
+SceneSnapshot SceneDocument::snapshot() const {
+  return {scenario_, livePosture_, target_, taskRate_, mode_};
+}
+
+Scenario SceneDocument::currentScenario() const {
+  Scenario scenario = scenario_;
+  scenario.plan.initialPosture = livePosture_;
+  scenario.plan.target = target_;
+  if (mode_ == RunMode::Rates) {
+    VelocityExercise exercise = scenario.velocity.value_or(VelocityExercise{});
+    exercise.taskRate = taskRate_;
+    scenario.velocity = exercise;
+  }
+  return scenario;
+}
+
+QString SceneDocument::restore(const SceneSnapshot& snapshot) {
+  Scenario candidate = snapshot.scenario;
+  try {
+    rebuildScenarioProblem(candidate);
+    checkPosture(candidate.problem.model, snapshot.posture);
+    resolver_.setSettings(candidate.problem.settings);
+  } catch (const std::exception& error) {
+    return fromStd(error.what());
+  }
+  scenario_ = std::move(candidate);
+  livePosture_ = snapshot.posture;
+  target_ = snapshot.target;
+  taskRate_ = snapshot.taskRate;
+  const bool wasTrajectory = mode_ == RunMode::Trajectory && trajectory_;
+  mode_ = snapshot.mode == RunMode::Trajectory ? RunMode::Live : snapshot.mode;
+  dropTrajectory();
+  refreshDerived();
+  emit sceneChanged();
+  emit modeChanged(mode_);
+  if (wasTrajectory && snapshot.mode == RunMode::Trajectory)
+    runPlan(true);  // re-run: the restored scene's trajectory
+  else
+    emit frameChanged();
+  return {};
+}
+
 void SceneDocument::sceneEdited() {
+  emit edited();
   if (mode_ == RunMode::Trajectory && trajectory_) {
     runPlan(true);
     return;
@@ -701,6 +745,7 @@ QString SceneDocument::setPlan(double period, int intervals, double deceleration
   scenario_.plan.intervals = intervals;
   scenario_.plan.deceleration = deceleration;
   scenario_.plan.integrator = integrator;
+  emit edited();
   emit sceneChanged();
   return {};
 }

@@ -57,6 +57,15 @@ struct FrameTiming {
 /// (Eq. 2.88, projected by Eq. 2.94-2.97) for the null-space method.
 enum class SceneTask { Orientation, JointLimits, Obstacles };
 
+/// Everything an undo step or a saved file needs to bring a scene back.
+struct SceneSnapshot {
+  Scenario scenario{};
+  Eigen::VectorXd posture{};
+  Eigen::VectorXd target{};
+  Eigen::VectorXd taskRate{};
+  RunMode mode{RunMode::Live};
+};
+
 class SceneDocument : public QObject {
   Q_OBJECT
 
@@ -114,7 +123,15 @@ class SceneDocument : public QObject {
   /// Weight of Eq. 2.74 of each joint at the posture on screen (0 where it has no limits).
   Eigen::VectorXd jointLimitWeights() const;
 
+  /// The scene as it stands, for undo.
+  SceneSnapshot snapshot() const;
+  /// The scene as a scenario to save: the current posture as initial_posture, the current
+  /// target, and in rates mode the current x-dot as its velocity section.
+  Scenario currentScenario() const;
+
   // ---- Requests: the scene -------------------------------------------------------------
+  /// Brings back a snapshot (undo and redo). Returns a message if it no longer applies.
+  QString restore(const SceneSnapshot& snapshot);
   /// Replaces the scene (a file or an example). The scene is untouched when it is not usable.
   QString loadScenario(const Scenario& scenario);
   /// Reads a scenario file (or a built-in one, ":/scenarios/..."); on failure the scene is
@@ -172,6 +189,9 @@ class SceneDocument : public QObject {
  signals:
   /// The structure changed: arm, limits, obstacles, tasks, method or parameters.
   void sceneChanged();
+  /// A request changed the scene (target, posture, obstacle, limit, method, parameter, load).
+  /// Not emitted by step() or restore(): an undo stack records an entry on this signal.
+  void edited();
   /// The posture, target, collision report or live trace changed (every frame while running).
   void frameChanged();
   /// A new trajectory was planned or the old one was dropped.

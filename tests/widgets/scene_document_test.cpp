@@ -160,6 +160,26 @@ TEST(SceneDocument, JointLimitAvoidanceChangesFormWithTheMethod) {
   EXPECT_TRUE(document.taskEnabled(SceneTask::JointLimits));
 }
 
+TEST(SceneDocument, SnapshotRestoresAnEditedSceneAndSavesTheCurrentPosture) {
+  SceneDocument document;
+  QSignalSpy edits(&document, &SceneDocument::edited);
+  const SceneSnapshot before = document.snapshot();
+  ASSERT_TRUE(document.moveObstacle(0, Eigen::Vector2d(0.3, 0.9)).isEmpty());
+  ASSERT_TRUE(document.setMethod(Method::DampedLeastSquares).isEmpty());
+  EXPECT_GE(edits.count(), 2);
+  const int editsBefore = edits.count();
+  ASSERT_TRUE(document.restore(before).isEmpty());
+  EXPECT_EQ(edits.count(), editsBefore) << "restoring is not itself an edit";
+  EXPECT_EQ(document.obstacles()[0].centre, before.scenario.obstacles[0].centre);
+  EXPECT_EQ(document.settings().method, Method::ConfigurationControl);
+  // The saved scenario starts where the arm is now.
+  document.step();
+  const Scenario saved = document.currentScenario();
+  EXPECT_EQ(saved.plan.initialPosture, document.posture());
+  const Scenario reread = parseScenario(toJson(saved), "<saved>");
+  EXPECT_EQ(toJson(reread), toJson(saved));
+}
+
 TEST(SceneDocument, EveryBuiltInExampleLoads) {
   const std::vector<ExampleEntry> examples = builtInExamples();
   EXPECT_EQ(examples.size(), 14u);
