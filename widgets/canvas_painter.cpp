@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "joint_gauge.h"
 #include "redlab/kinematics.h"
@@ -208,28 +209,31 @@ void CanvasPainter::drawLimitGauges(const CanvasHandle& hovered) {
     const double lower = std::isfinite(limits->lower) ? limits->lower : q[i] - span;
     const double upper = std::isfinite(limits->upper) ? limits->upper : q[i] + span;
     const double tau = limits->buffer;
-    const auto polyline = [&](double from, double to) {
-      QPainterPath path;
-      const int segments = 48;
-      for (int s = 0; s <= segments; ++s) {
-        const QPointF point = gauge.point(from + (to - from) * s / segments);
-        if (s == 0)
-          path.moveTo(point);
-        else
-          path.lineTo(point);
+    // A revolute gauge is a true arc (one stroke, not a polyline: 20 joints' gauges must stay
+    // well inside a frame), a prismatic one a straight bar.
+    const bool revolute = model.joints[i].type == JointType::Revolute;
+    const double radius = JointGauge::kArcRadius;
+    const QRectF circle(gauge.centre() - QPointF(radius, radius), QSizeF(2 * radius, 2 * radius));
+    const auto stroke = [&](double from, double to) {
+      if (!revolute) {
+        p_.drawLine(gauge.point(from), gauge.point(to));
+        return;
       }
-      return path;
+      constexpr double kSixteenthDegrees = 16.0 * 180.0 / kPi;
+      p_.drawArc(circle,
+                 static_cast<int>(std::lround((gauge.baseAngle() + from) * kSixteenthDegrees)),
+                 static_cast<int>(std::lround((to - from) * kSixteenthDegrees)));
     };
     p_.setBrush(Qt::NoBrush);
     p_.setPen(QPen(style::kGreen, 3.0, Qt::SolidLine, Qt::FlatCap));
-    p_.drawPath(polyline(lower, upper));
+    stroke(lower, upper);
     // Buffer zones (Eq. 2.74), coloured by the joint's current weight w_i / W_0.
     const QColor zone = blend(style::kBuffer, style::kVermillion, weights[i] / w0);
     p_.setPen(QPen(zone, 9.0, Qt::SolidLine, Qt::FlatCap));
     if (std::isfinite(limits->lower))
-      p_.drawPath(polyline(lower, std::min(upper, lower + tau)));
+      stroke(lower, std::min(upper, lower + tau));
     if (std::isfinite(limits->upper))
-      p_.drawPath(polyline(std::max(lower, upper - tau), upper));
+      stroke(std::max(lower, upper - tau), upper);
     // Current value.
     p_.setPen(QPen(style::kBlack, 2.0));
     p_.setBrush(style::kBlack);
@@ -321,29 +325,38 @@ void CanvasPainter::drawCriticalPoints() {
   const ArmModel& model = document_.model();
   const Eigen::VectorXd& q = document_.posture();
   for (const Obstacle& obstacle : document_.obstacles()) {
+    // Every active pair shows its point and avoidance direction; of the inactive ones only
+    // the nearest, so that many links and obstacles do not bury the arm in dotted lines.
+    std::optional<CriticalPoint> nearest;
     for (int link = 0; link < model.dof(); ++link) {
       if (!obstacle.guards(link) || linkLength(model, q, link) <= 0.0)
         continue;
       const CriticalPoint cp =
           criticalPoint(model, q, link, obstacle, document_.criticalPointRule());
-      const bool active = cp.distance < obstacle.radius;
-      const QPointF point = view_.toPixels(cp.point);
-      if (!finitePoint(point))
-        continue;
-      if (active) {
+      if (cp.distance < obstacle.radius) {
         // The avoidance direction u_i (Eq. 2.103): the task keeps the point from moving
         // against it.
+        const QPointF point = view_.toPixels(cp.point);
         drawArrow(point, view_.toPixels(cp.point + 0.12 * cp.direction), style::kOrange, 3.5);
-      } else {
-        QColor faint = style::kOrange;
-        faint.setAlpha(110);
-        p_.setPen(QPen(faint, 1.2, Qt::DotLine));
-        p_.drawLine(point, view_.toPixels(obstacle.centre));
+        p_.setPen(QPen(style::kBlack, 1.5));
+        p_.setBrush(style::kOrange);
+        p_.drawEllipse(point, 5.0, 5.0);
+      } else if (!nearest || cp.distance < nearest->distance) {
+        nearest = cp;
       }
-      p_.setPen(QPen(style::kBlack, 1.5));
-      p_.setBrush(active ? style::kOrange : QColor(255, 255, 255));
-      p_.drawEllipse(point, 5.0, 5.0);
     }
+    if (!nearest)
+      continue;
+    const QPointF point = view_.toPixels(nearest->point);
+    if (!finitePoint(point))
+      continue;
+    QColor faint = style::kOrange;
+    faint.setAlpha(110);
+    p_.setPen(QPen(faint, 1.2, Qt::DotLine));
+    p_.drawLine(point, view_.toPixels(obstacle.centre));
+    p_.setPen(QPen(style::kBlack, 1.5));
+    p_.setBrush(QColor(255, 255, 255));
+    p_.drawEllipse(point, 5.0, 5.0);
   }
 }
 

@@ -104,6 +104,9 @@ PlotPanel::PlotPanel(const SceneDocument& document, QWidget* parent)
     plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     // Panning a dense trajectory stays fluid; the still picture is antialiased again.
     plot->setNoAntialiasingOnDrag(true);
+    // One polyline per graph instead of a segment per sample: with 20 joints x 600 samples
+    // per live window this keeps a replot within a frame (tests/benchmarks/gui).
+    plot->setPlottingHint(QCP::phFastPolylines, true);
     styleAxis(plot->xAxis, tr("Time t (s)"));
     styleAxis(plot->yAxis, QString());
     // The legend sits right of the axes so that it never hides a curve, at the top of a

@@ -20,3 +20,7 @@ target_link_libraries(redlab_benchmarks PRIVATE redlab::core benchmark::benchmar
 add_test(NAME redlab_benchmarks_smoke
          COMMAND redlab_benchmarks --benchmark_min_time=0.001)
 set_tests_properties(redlab_benchmarks_smoke PROPERTIES LABELS benchmark TIMEOUT 120)
+
+if(REDLAB_BUILD_GUI)
+  add_subdirectory(gui)
+endif()

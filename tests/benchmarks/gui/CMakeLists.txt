@@ -1,0 +1,9 @@
+# Frame timings of the desktop app on Qt's offscreen platform (software raster, as under Xvfb):
+# the document's live step with the Box2D check, the canvas paint, the plot refresh and the
+# whole frame, for the issue's 20-link arm with 10 obstacles.
+add_executable(frame_benchmarks frame_benchmarks.cpp)
+target_link_libraries(frame_benchmarks PRIVATE redlab_widgets benchmark::benchmark)
+
+add_test(NAME frame_benchmarks_smoke COMMAND frame_benchmarks --benchmark_min_time=0.001)
+set_tests_properties(frame_benchmarks_smoke PROPERTIES LABELS benchmark TIMEOUT 120
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
