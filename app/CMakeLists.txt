@@ -20,7 +20,6 @@ add_library(redlab_cli STATIC
   cli/run_text_report.cpp
   cli/scenario_argument.cpp
   cli/text_report.cpp
-  cli/trajectory_csv.cpp
 )
 target_include_directories(redlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(redlab_cli PUBLIC redlab::core PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -7,6 +7,7 @@ add_library(redlab_core STATIC
   src/velocity_resolver.cpp
   src/redundancy_problem.cpp
   src/trajectory.cpp
+  src/trajectory_csv.cpp
   src/live_step.cpp
   src/scenario.cpp
   src/scenario_json.cpp

@@ -12,7 +12,7 @@
 #include "cli/run_outcome.h"
 #include "cli/run_text_report.h"
 #include "cli/scenario_argument.h"
-#include "cli/trajectory_csv.h"
+#include "redlab/trajectory_csv.h"
 
 namespace redlab::cli {
 namespace {

@@ -1,10 +1,10 @@
-#include "cli/trajectory_csv.h"
+#include "redlab/trajectory_csv.h"
 
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 
-namespace redlab::cli {
+namespace redlab {
 namespace {
 
 // Enough digits to compare a row with the JSON report; CSV readers parse them all.
@@ -80,4 +80,4 @@ void writeTrajectoryCsv(const ArmModel& arm, TaskSpace space, const TrajectoryRe
   out << rows.str();
 }
 
-}  // namespace redlab::cli
+}  // namespace redlab

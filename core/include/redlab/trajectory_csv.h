@@ -1,6 +1,8 @@
 #pragma once
 /// \file
-/// `run --csv`: the recorded trajectory, one row per step k = 1 ... N + 1 after a header line.
+/// A recorded trajectory as CSV, one row per step k = 1 ... N + 1 after a header line. The CLI's
+/// `run --csv` and the desktop app's File > Export trajectory write it, so both give the same
+/// columns.
 
 #include <ostream>
 #include <string>
@@ -10,7 +12,7 @@
 #include "redlab/kinematics.h"
 #include "redlab/trajectory.h"
 
-namespace redlab::cli {
+namespace redlab {
 
 /// The column names, units in their suffix: t_s, q<i>_rad|m, qdot<i>_rad_s|m_s, x_m, y_m
 /// [, phi_rad], xdot_m_s, ydot_m_s [, phidot_rad_s] (achieved, J_e q-dot),
@@ -24,4 +26,4 @@ std::vector<std::string> trajectoryCsvHeader(const ArmModel& arm, TaskSpace spac
 void writeTrajectoryCsv(const ArmModel& arm, TaskSpace space, const TrajectoryResult& result,
                         std::ostream& out);
 
-}  // namespace redlab::cli
+}  // namespace redlab
