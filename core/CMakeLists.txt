@@ -9,6 +9,7 @@ add_library(redlab_core STATIC
   src/trajectory.cpp
   src/trajectory_csv.cpp
   src/live_step.cpp
+  src/comparison.cpp
   src/scenario.cpp
   src/scenario_json.cpp
   src/scenario_reader.cpp

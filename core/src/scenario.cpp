@@ -95,6 +95,21 @@ void rebuildScenarioProblem(Scenario& scenario) {
   problem.costGain = scenario.cost ? scenario.cost->stepGain : 1.0;
 }
 
+RedundancyProblem variantProblem(const Scenario& scenario, const ScenarioVariant& variant) {
+  RedundancyProblem problem = scenario.problem;
+  problem.settings = variant.settings;
+  if (variant.tasks) {
+    problem.tasks.clear();
+    for (const ScenarioTask& task : *variant.tasks)
+      problem.tasks.push_back(makeTask(task, scenario.obstacles));
+  }
+  if (variant.replacesCost) {
+    problem.cost = variant.cost ? makeCost(*variant.cost) : nullptr;
+    problem.costGain = variant.cost ? variant.cost->stepGain : 1.0;
+  }
+  return problem;
+}
+
 Scenario loadScenarioFile(const std::string& path) {
   std::error_code error;
   const std::uintmax_t size = fs::file_size(path, error);

@@ -27,6 +27,7 @@ constexpr std::size_t kMaxJoints = 32;
 constexpr long long kMaxIntervals = 10'000'000;
 constexpr std::size_t kMaxObstacles = 64;
 constexpr std::size_t kMaxTasks = 16;
+constexpr std::size_t kMaxVariants = 8;
 constexpr std::size_t kMaxNameLength = 64;
 constexpr double kMaxNormOrder = 100.0;  // |y|^p overflows long before p = 1000
 // Lower bounds for the two quantities the algorithm divides by (dt = T / N in Eq. 2.69, Delta q
@@ -442,7 +443,8 @@ Scenario parseScenario(const std::string& text, const std::string& sourceName) {
   if (!document.is_object())
     root.fail("a scenario is a JSON object, got " + scenario_detail::describeType(document));
   root.allowOnly({"version", "name", "title", "description", "arm", "task_space", "initial_posture",
-                  "target", "trajectory", "velocity", "method", "tasks", "cost", "obstacles"});
+                  "target", "trajectory", "velocity", "method", "tasks", "cost", "obstacles",
+                  "compare"});
   readVersion(root.member("version"));
 
   Scenario scenario;
@@ -485,6 +487,30 @@ Scenario parseScenario(const std::string& text, const std::string& sourceName) {
       scenario.tasks.push_back(readTask(task, n));
   if (const auto cost = root.optionalMember("cost"))
     scenario.cost = readCost(*cost, n);
+
+  if (const auto compare = root.optionalMember("compare"))
+    for (const Field& entry : compare->elements(0, kMaxVariants)) {
+      entry.allowOnly({"label", "method", "tasks", "cost"});
+      ScenarioVariant variant;
+      variant.settings = readMethod(entry.member("method"), n, m);
+      variant.label = optionalString(entry, "label", methodInfo(variant.settings.method).key);
+      if (const auto tasks = entry.optionalMember("tasks")) {
+        variant.tasks.emplace();
+        for (const Field& task : tasks->elements(0, kMaxTasks))
+          variant.tasks->push_back(readTask(task, n));
+      }
+      if (const auto cost = entry.optionalMember("cost")) {
+        // "none" removes the scenario's cost for this variant; an object replaces it.
+        variant.replacesCost = true;
+        if (cost->json().is_string()) {
+          if (cost->string() != "none")
+            cost->fail("a variant's cost is an object or \"none\"");
+        } else {
+          variant.cost = readCost(*cost, n);
+        }
+      }
+      scenario.variants.push_back(std::move(variant));
+    }
 
   crossCheck(root, scenario, n, m, warnings);
   rebuildScenarioProblem(scenario);

@@ -160,6 +160,22 @@ Json scenarioJson(const Scenario& scenario) {
   }
   if (scenario.cost)
     document["cost"] = costJson(*scenario.cost);
+  if (!scenario.variants.empty()) {
+    Json compare = Json::array();
+    for (const ScenarioVariant& variant : scenario.variants) {
+      Json entry = {{"label", variant.label}, {"method", methodJson(variant.settings)}};
+      if (variant.tasks) {
+        Json tasks = Json::array();
+        for (const ScenarioTask& task : *variant.tasks)
+          tasks.push_back(taskJson(task));
+        entry["tasks"] = std::move(tasks);
+      }
+      if (variant.replacesCost)
+        entry["cost"] = variant.cost ? costJson(*variant.cost) : Json("none");
+      compare.push_back(std::move(entry));
+    }
+    document["compare"] = std::move(compare);
+  }
   if (!scenario.obstacles.empty()) {
     Json obstacles = Json::array();
     for (const Obstacle& obstacle : scenario.obstacles)

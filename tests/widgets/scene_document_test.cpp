@@ -182,7 +182,7 @@ TEST(SceneDocument, SnapshotRestoresAnEditedSceneAndSavesTheCurrentPosture) {
 
 TEST(SceneDocument, EveryBuiltInExampleLoads) {
   const std::vector<ExampleEntry> examples = builtInExamples();
-  EXPECT_EQ(examples.size(), 14u);
+  EXPECT_EQ(examples.size(), 17u);
   SceneDocument document;
   for (const ExampleEntry& entry : examples) {
     SCOPED_TRACE(entry.name.toStdString());

@@ -79,6 +79,18 @@ struct VelocityExercise {
   Eigen::VectorXd secondary{};  ///< v of the null-space method (n; empty: zero)
 };
 
+/// One entry of the file's "compare" list: another method (or the same one with other
+/// parameters) to run beside the scenario's own, on the same arm, plan and obstacles. Tasks and
+/// cost default to the scenario's; a variant may replace them (an empty list: no tasks).
+struct ScenarioVariant {
+  std::string label{};
+  ResolverSettings settings{};
+  std::optional<std::vector<ScenarioTask>> tasks{};
+  /// Replaces the scenario's cost when `replacesCost`; std::nullopt then means no cost.
+  std::optional<ScenarioCost> cost{};
+  bool replacesCost{false};
+};
+
 /// A loaded exercise. `problem` and `plan` are ready for runTrajectory(). `problem.tasks` and
 /// `problem.cost` are built from `tasks`, `cost` and `obstacles`; after editing those, call
 /// rebuildScenarioProblem().
@@ -92,6 +104,7 @@ struct Scenario {
   std::vector<ScenarioTask> tasks{};
   std::optional<ScenarioCost> cost{};
   std::optional<VelocityExercise> velocity{};
+  std::vector<ScenarioVariant> variants{};  ///< The "compare" list (compare mode).
   /// Things that were accepted but deserve a look (a negative buffer taken as its magnitude,
   /// a cost the method ignores, ...). Each names the field.
   std::vector<std::string> warnings{};
@@ -114,6 +127,11 @@ std::string toJson(const Scenario& scenario);
 /// .obstacles (as parseScenario() does). Throws std::invalid_argument for parameters the
 /// task or cost classes reject.
 void rebuildScenarioProblem(Scenario& scenario);
+
+/// The problem a variant runs: the scenario's arm and task space with the variant's method,
+/// and its tasks and cost where it gives them. Throws std::invalid_argument as
+/// rebuildScenarioProblem() does.
+RedundancyProblem variantProblem(const Scenario& scenario, const ScenarioVariant& variant);
 
 /// Directories searched for scenarios by name, in order. If the environment variable
 /// REDLAB_SCENARIOS is set, its colon-separated directories replace the built-in list, which

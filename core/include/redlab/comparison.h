@@ -1,0 +1,53 @@
+#pragma once
+/// \file
+/// Several methods (or one method with several parameter sets) on the same exercise, side by
+/// side: the figures a lecture compares them by (issue "compare mode"). Each variant is run by
+/// runTrajectory() exactly as it would be alone, then checked with Box2D.
+
+#include <string>
+#include <vector>
+
+#include "redlab/collision_check.h"
+#include "redlab/redundancy_problem.h"
+#include "redlab/trajectory.h"
+
+namespace redlab {
+
+/// One variant: a label and the problem (method, parameters, tasks, cost) it runs.
+struct ComparisonVariant {
+  std::string label{};
+  RedundancyProblem problem{};
+};
+
+/// The figures of one variant over a run.
+struct ComparisonFigures {
+  std::string label{};
+  double finalError{0.0};         ///< |x_{N+1} - x^d| over the position (m)
+  double largestDeviation{0.0};   ///< Largest distance from the planned straight line (m)
+  double largestJointRate{0.0};   ///< Largest |q-dot_i| over the run (rad/s or m/s)
+  double smallestClearance{0.0};  ///< Box2D, over every link and obstacle (m; +inf: none)
+  int limitViolations{0};         ///< Samples with some joint outside [q_min, q_max]
+  int collidingSteps{0};          ///< Samples with a Box2D overlap
+  double solveMillis{0.0};        ///< Wall time of runTrajectory (ms)
+  bool reachedTarget{false};
+  bool failed{false};
+  std::string message{};
+};
+
+/// Figures of one recorded run (the solve time is left 0).
+ComparisonFigures figuresOf(const std::string& label, const ArmModel& model,
+                            const TrajectoryResult& run, const std::vector<Obstacle>& obstacles,
+                            const CollisionCheckOptions& options = {});
+
+/// Runs every variant on the same plan and obstacles; one row per variant, in order, with the
+/// runs themselves in `runs` when given. Throws std::invalid_argument as runTrajectory() does.
+std::vector<ComparisonFigures> compareVariants(const std::vector<ComparisonVariant>& variants,
+                                               const TrajectoryPlan& plan,
+                                               const std::vector<Obstacle>& obstacles,
+                                               const CollisionCheckOptions& options = {},
+                                               std::vector<TrajectoryResult>* runs = nullptr);
+
+/// Joints outside their limits at posture q (ignores buffers; one-sided limits count one side).
+int jointsOutsideLimits(const ArmModel& model, const Eigen::VectorXd& q);
+
+}  // namespace redlab

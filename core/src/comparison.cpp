@@ -1,0 +1,61 @@
+#include "redlab/comparison.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace redlab {
+
+int jointsOutsideLimits(const ArmModel& model, const Eigen::VectorXd& q) {
+  int outside = 0;
+  for (int i = 0; i < model.dof() && i < q.size(); ++i)
+    if (const auto& limits = model.joints[i].limits)
+      outside += (q[i] < limits->lower || q[i] > limits->upper) ? 1 : 0;
+  return outside;
+}
+
+ComparisonFigures figuresOf(const std::string& label, const ArmModel& model,
+                            const TrajectoryResult& run, const std::vector<Obstacle>& obstacles,
+                            const CollisionCheckOptions& options) {
+  ComparisonFigures figures;
+  figures.label = label;
+  figures.finalError = run.residual;
+  figures.reachedTarget = run.reachedTarget;
+  figures.failed = run.failed;
+  figures.message = run.message;
+  const TrajectoryHistory& history = run.history;
+  if (history.steps() == 0)
+    return figures;
+  figures.largestDeviation = history.pathDeviation.maxCoeff();
+  figures.largestJointRate = history.jointRates.cwiseAbs().maxCoeff();
+  for (int k = 0; k < history.steps(); ++k)
+    figures.limitViolations += jointsOutsideLimits(model, history.q.col(k)) > 0 ? 1 : 0;
+  const RunCollisionSummary collisions = checkTrajectory(model, run, obstacles, options);
+  figures.smallestClearance = collisions.minClearance;
+  figures.collidingSteps = static_cast<int>(collisions.collidingSteps.size());
+  return figures;
+}
+
+std::vector<ComparisonFigures> compareVariants(const std::vector<ComparisonVariant>& variants,
+                                               const TrajectoryPlan& plan,
+                                               const std::vector<Obstacle>& obstacles,
+                                               const CollisionCheckOptions& options,
+                                               std::vector<TrajectoryResult>* runs) {
+  std::vector<ComparisonFigures> rows;
+  rows.reserve(variants.size());
+  if (runs)
+    runs->clear();
+  for (const ComparisonVariant& variant : variants) {
+    const auto start = std::chrono::steady_clock::now();
+    TrajectoryResult run = runTrajectory(variant.problem, plan);
+    const double millis =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    rows.push_back(figuresOf(variant.label, variant.problem.model, run, obstacles, options));
+    rows.back().solveMillis = millis;
+    if (runs)
+      runs->push_back(std::move(run));
+  }
+  return rows;
+}
+
+}  // namespace redlab
