@@ -12,6 +12,8 @@ add_library(redlab_widgets STATIC
   canvas_painter.cpp
   joint_gauge.cpp
   number_list.cpp
+  jacobian_insight.cpp
+  matrix_text.cpp
   solver_panel.cpp
   run_controls.cpp
   status_readout.cpp

@@ -1,0 +1,167 @@
+#include "matrix_text.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace redlab::gui {
+namespace {
+
+// Bracket pieces: the book's tall brackets need a top, middle and bottom piece.
+constexpr const char* kLeftTop = "\u23A1";
+constexpr const char* kLeftMiddle = "\u23A2";
+constexpr const char* kLeftBottom = "\u23A3";
+constexpr const char* kRightTop = "\u23A4";
+constexpr const char* kRightMiddle = "\u23A5";
+constexpr const char* kRightBottom = "\u23A6";
+
+// Display width of a UTF-8 string: one column per code point, except the combining marks
+// U+0300-U+036F (the dot of q-dot is one), which sit on the previous character.
+int displayWidth(const std::string& text) {
+  int width = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if ((c & 0xC0) == 0x80)
+      continue;  // a continuation byte
+    const auto next = i + 1 < text.size() ? static_cast<unsigned char>(text[i + 1]) : 0;
+    const bool combining = c == 0xCC || (c == 0xCD && next <= 0xAF);
+    if (!combining)
+      ++width;
+  }
+  return width;
+}
+
+std::string padLeft(const std::string& text, int width) {
+  const int missing = width - displayWidth(text);
+  return missing > 0 ? std::string(missing, ' ') + text : text;
+}
+
+std::string equationSuffix(const LabelledMatrix& matrix) {
+  std::string suffix;
+  if (!matrix.equation.empty())
+    suffix += "(Eq. " + matrix.equation + ")";
+  if (!matrix.note.empty())
+    suffix += (suffix.empty() ? "" : " ") + matrix.note;
+  return suffix;
+}
+
+}  // namespace
+
+std::string formatEntry(double value) {
+  if (std::isnan(value))
+    return "nan";
+  if (std::isinf(value))
+    return value > 0 ? "inf" : "-inf";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", kMatrixDecimals, value);
+  std::string text = buffer;
+  // -0.00004 rounds to "-0.0000", which reads as a sign error in a homework answer.
+  if (text.find_first_not_of("-0.") == std::string::npos && text[0] == '-')
+    text.erase(0, 1);
+  return text;
+}
+
+namespace {
+
+// The bracketed rows of a non-empty matrix: entries right-aligned per column.
+std::vector<std::string> bracketLines(const Eigen::MatrixXd& a) {
+  const int rows = static_cast<int>(a.rows());
+  const int cols = static_cast<int>(a.cols());
+  std::vector<int> widths(cols, 0);
+  for (int j = 0; j < cols; ++j)
+    for (int i = 0; i < rows; ++i)
+      widths[j] = std::max(widths[j], displayWidth(formatEntry(a(i, j))));
+  std::vector<std::string> lines;
+  for (int i = 0; i < rows; ++i) {
+    const bool top = i == 0;
+    const bool bottom = i == rows - 1;
+    std::string line = rows == 1 ? "[" : top ? kLeftTop : bottom ? kLeftBottom : kLeftMiddle;
+    for (int j = 0; j < cols; ++j)
+      line += "  " + padLeft(formatEntry(a(i, j)), widths[j]);
+    line += "  ";
+    line += rows == 1 ? "]" : top ? kRightTop : bottom ? kRightBottom : kRightMiddle;
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+}  // namespace
+
+std::string formatMatrixBody(const Eigen::MatrixXd& value) {
+  if (value.size() == 0)
+    return "(empty)";
+  std::string text;
+  for (const std::string& line : bracketLines(value))
+    text += (text.empty() ? "" : "\n") + line;
+  return text;
+}
+
+std::string formatMatrixText(const LabelledMatrix& matrix) {
+  const std::string lead = matrix.name + " = ";
+  const std::string suffix = equationSuffix(matrix);
+  if (matrix.value.size() == 0)
+    return lead + "(empty)" + (suffix.empty() ? "" : "   " + suffix);
+
+  const std::vector<std::string> lines = bracketLines(matrix.value);
+  // The name and the equation number sit on the middle row, as the book sets them.
+  const std::size_t middle = (lines.size() - 1) / 2;
+  const std::string blank(displayWidth(lead), ' ');
+  std::string text;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    text += (i == middle ? lead : blank) + lines[i];
+    if (i == middle && !suffix.empty())
+      text += "   " + suffix;
+    if (i + 1 < lines.size())
+      text += '\n';
+  }
+  return text;
+}
+
+std::string formatMatrixLatex(const LabelledMatrix& matrix) {
+  const Eigen::MatrixXd& a = matrix.value;
+  std::string text = "% " + matrix.name;
+  if (!matrix.note.empty())
+    text += " (" + matrix.note + ")";
+  text += "\n\\[\n" + matrix.latexName + " = ";
+  if (a.size() == 0) {
+    text += "\\text{(empty)}";
+  } else {
+    text += "\\begin{bmatrix}\n";
+    for (Eigen::Index i = 0; i < a.rows(); ++i) {
+      text += " ";
+      for (Eigen::Index j = 0; j < a.cols(); ++j)
+        text += (j > 0 ? " & " : "") + formatEntry(a(i, j));
+      text += i + 1 < a.rows() ? " \\\\\n" : "\n";
+    }
+    text += "\\end{bmatrix}";
+  }
+  if (!matrix.equation.empty())
+    text += " \\tag{" + matrix.equation + "}";
+  text += "\n\\]";
+  return text;
+}
+
+namespace {
+
+template <typename Format>
+std::string joinBlocks(const std::vector<LabelledMatrix>& matrices, Format format) {
+  std::string text;
+  for (std::size_t k = 0; k < matrices.size(); ++k) {
+    if (k > 0)
+      text += "\n\n";
+    text += format(matrices[k]);
+  }
+  return matrices.empty() ? text : text + "\n";
+}
+
+}  // namespace
+
+std::string formatMatricesText(const std::vector<LabelledMatrix>& matrices) {
+  return joinBlocks(matrices, formatMatrixText);
+}
+
+std::string formatMatricesLatex(const std::vector<LabelledMatrix>& matrices) {
+  return joinBlocks(matrices, formatMatrixLatex);
+}
+
+}  // namespace redlab::gui
