@@ -14,6 +14,8 @@ add_library(redlab_widgets STATIC
   number_list.cpp
   jacobian_insight.cpp
   matrix_text.cpp
+  svd_panel.cpp
+  matrix_inspector.cpp
   solver_panel.cpp
   run_controls.cpp
   status_readout.cpp

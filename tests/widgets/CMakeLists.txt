@@ -4,6 +4,7 @@ add_executable(widget_tests
   widget_test_main.cpp
   scene_document_test.cpp
   plot_panel_test.cpp
+  insight_test.cpp
   example_browser_test.cpp
   main_window_test.cpp
 )
