@@ -15,11 +15,13 @@
 
 #include "arm_canvas.h"
 #include "example_browser.h"
+#include "matrix_inspector.h"
 #include "plot_panel.h"
 #include "run_controls.h"
 #include "scene_document.h"
 #include "solver_panel.h"
 #include "status_readout.h"
+#include "svd_panel.h"
 
 namespace redlab::gui {
 
@@ -76,6 +78,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resize(1500, 950);
   resizeDocks({plotDock}, {300}, Qt::Vertical);
   resizeDocks({sideDock}, {330}, Qt::Horizontal);
+  wireInsightPanels();
 }
 
 void MainWindow::buildMenus() {
@@ -237,6 +240,21 @@ void MainWindow::showDocumentStatus() {
   const QString text = document_->statusMessage().toHtmlEscaped().replace("\n", "<br>");
   status_->setText(
       document_->statusIsError() ? "<span style='color:#b03000'><b>" + text + "</b></span>" : text);
+}
+
+void MainWindow::wireInsightPanels() {
+  // The side dock's tab widget is the one that holds the solver panel. The panels only read
+  // the document, so adding them is all the wiring they need.
+  QTabWidget* side = nullptr;
+  for (QTabWidget* tabs : findChildren<QTabWidget*>())
+    if (tabs->indexOf(solverPanel_) >= 0)
+      side = tabs;
+  if (side == nullptr)
+    return;
+  svdPanel_ = new SvdPanel(*document_);
+  matrixInspector_ = new MatrixInspector(*document_);
+  side->addTab(svdPanel_, "SVD");
+  side->addTab(matrixInspector_, "Matrices");
 }
 
 }  // namespace redlab::gui

@@ -11,11 +11,13 @@ namespace redlab::gui {
 
 class ArmCanvas;
 class ExampleBrowser;
+class MatrixInspector;
 class PlotPanel;
 class RunControls;
 class SceneDocument;
 class SolverPanel;
 class StatusReadout;
+class SvdPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -39,6 +41,8 @@ class MainWindow : public QMainWindow {
   void buildMenus();
   void wireCanvas();
   void wirePanels();
+  /// Adds the "SVD" and "Matrices" tabs (SvdPanel, MatrixInspector) to the side dock.
+  void wireInsightPanels();
   void showRequestResult(const QString& problem);
   void showDocumentStatus();
 
@@ -49,6 +53,8 @@ class MainWindow : public QMainWindow {
   PlotPanel* plots_{nullptr};
   ExampleBrowser* examples_{nullptr};
   StatusReadout* readout_{nullptr};
+  SvdPanel* svdPanel_{nullptr};
+  MatrixInspector* matrixInspector_{nullptr};
   QLabel* status_{nullptr};
   QLabel* hover_{nullptr};
   QAction* presentation_{nullptr};
