@@ -56,8 +56,13 @@ int runExamplesCommand(bool json, std::ostream& out) {
   for (const ExampleEntry& entry : entries)
     out << entry.name << std::string(width - entry.name.size() + 2, ' ')
         << (entry.error.empty() ? entry.title : "cannot load: " + entry.error) << '\n';
-  if (entries.empty())
-    out << "no scenario files found\n";
+  if (entries.empty()) {
+    std::string looked;
+    for (const std::string& directory : scenarioSearchPaths())
+      looked += (looked.empty() ? "" : ", ") + directory;
+    out << "no scenario files in " << (looked.empty() ? "any directory" : looked)
+        << " (set REDLAB_SCENARIOS to search other directories)\n";
+  }
   return kExitOk;
 }
 

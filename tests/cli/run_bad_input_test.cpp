@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,6 +66,38 @@ TEST(RunBadInput, UnknownNameListsWhereItLooked) {
   for (const std::string& directory : scenarioSearchPaths())
     parts.push_back(directory);
   expectBadInput({"run", "no-such-scenario"}, parts);
+}
+
+// REDLAB_SCENARIOS replaces the search path; the previous value is restored afterwards.
+class ScenarioPathFromEnvironment : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (const char* value = std::getenv("REDLAB_SCENARIOS"))
+      saved_ = value;
+    ::setenv("REDLAB_SCENARIOS", directory_.path().c_str(), 1);
+  }
+  void TearDown() override {
+    if (saved_)
+      ::setenv("REDLAB_SCENARIOS", saved_->c_str(), 1);
+    else
+      ::unsetenv("REDLAB_SCENARIOS");
+  }
+  TempDirectory directory_;
+  std::optional<std::string> saved_;
+};
+
+TEST_F(ScenarioPathFromEnvironment, NamesAreLookedUpThereOnly) {
+  expectBadInput({"run", "example-2.6"}, {"no such scenario; looked in " + directory_.path()});
+  const CliRun empty = runCliLine("examples");
+  EXPECT_EQ(empty.exitCode, 0);
+  EXPECT_EQ(empty.out, "no scenario files in " + directory_.path() +
+                           " (set REDLAB_SCENARIOS to search other directories)\n");
+
+  directory_.write("mine.json", R"({"version": 1, "name": "mine", "arm": "PRR",
+    "initial_posture": [0, 0.5, 0.5], "target": [1, 0.5], "method": {"name": "dls"}})");
+  const CliRun listed = runCliLine("examples");
+  EXPECT_EQ(listed.out, "mine  mine\n");  // no title: the name stands in
+  EXPECT_EQ(runCliLine("run mine").exitCode, 0);
 }
 
 TEST(RunBadInput, UnwritableCsvPathIsNamed) {
