@@ -61,6 +61,7 @@ void CanvasPainter::drawAll(const CanvasHandle& hovered, bool showRates) {
   drawObstacles();
   drawPaths();
   drawLimitGauges(hovered);
+  drawGhosts();
   drawArm();
   drawCriticalPoints();
   if (showRates)
@@ -317,6 +318,34 @@ void CanvasPainter::drawArm() {
   p_.drawEllipse(tip, 0.6 * r, 0.6 * r);
   p_.setBrush(Qt::NoBrush);
   p_.drawEllipse(tip, 1.3 * r, 1.3 * r);
+}
+
+void CanvasPainter::drawGhosts() {
+  const ArmModel& model = document_.model();
+  int index = 0;
+  for (const GhostArm& ghost : document_.ghosts()) {
+    const QColor colour = style::ghostColour(index);
+    const Qt::PenStyle line = style::ghostLine(index);
+    ++index;
+    if (ghost.posture.size() != model.dof() || !ghost.posture.allFinite())
+      continue;
+    const Eigen::Matrix2Xd points = framePoints(model, ghost.posture);
+    QPainterPath path;
+    path.moveTo(view_.toPixels(points.col(0)));
+    for (int k = 1; k < points.cols(); ++k)
+      path.lineTo(view_.toPixels(points.col(k)));
+    p_.setBrush(Qt::NoBrush);
+    p_.setPen(QPen(colour, 0.6 * sizes_.link, line, Qt::RoundCap, Qt::RoundJoin));
+    p_.drawPath(path);
+    p_.setPen(QPen(colour.darker(130), 2.0));
+    p_.setBrush(QColor(255, 255, 255));
+    for (int k = 1; k < points.cols() - 1; ++k)
+      p_.drawEllipse(view_.toPixels(points.col(k)), 4.0, 4.0);
+    const QPointF tip = view_.toPixels(points.col(points.cols() - 1));
+    p_.setBrush(colour);
+    p_.drawEllipse(tip, 5.0, 5.0);
+    drawLabel(tip + QPointF(10, 16 + 16 * index), ghost.label, colour.darker(150));
+  }
 }
 
 void CanvasPainter::drawCriticalPoints() {

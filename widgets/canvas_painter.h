@@ -28,6 +28,8 @@ class CanvasPainter {
   void drawPaths();
   void drawLimitGauges(const CanvasHandle& hovered);
   void drawArm();
+  /// Compare mode: the variants' arms, thinner, dashed, one colour each.
+  void drawGhosts();
   void drawCriticalPoints();
   void drawJointRates();
   void drawTarget(bool hovered);

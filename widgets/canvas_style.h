@@ -22,6 +22,17 @@ inline const QColor kGridMajor{200, 200, 200};
 inline const QColor kBackground{252, 252, 250};
 inline const QColor kObstacleBody{150, 150, 150};
 
+/// Compare mode: colour and line style of ghost arm `index` (distinct from the scene's blue).
+inline QColor ghostColour(int index) {
+  static const QColor colours[] = {kOrange, kPurple, kSkyBlue, kGreen};
+  return colours[index % 4];
+}
+inline Qt::PenStyle ghostLine(int index) {
+  static const Qt::PenStyle lines[] = {Qt::DashLine, Qt::DotLine, Qt::DashDotLine,
+                                       Qt::DashDotDotLine};
+  return lines[index % 4];
+}
+
 /// Sizes in pixels; presentation mode multiplies them.
 struct Sizes {
   double link{9.0};

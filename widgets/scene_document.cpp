@@ -233,6 +233,7 @@ QString SceneDocument::applyScenario(Scenario candidate) {
   liveTime_ = 0.0;
   lastStep_ = LiveStepResult{};
   dropTrajectory();
+  rebuildGhosts(false);
   refreshDerived();
   emit sceneChanged();
   emit modeChanged(mode_);
@@ -310,6 +311,7 @@ QString SceneDocument::setPosture(const Eigen::VectorXd& q) {
     emit modeChanged(mode_);
   }
   dropTrajectory();
+  rebuildGhosts(false);  // every arm starts again from the posture set
   sceneEdited();
   return {};
 }
@@ -406,15 +408,20 @@ QString SceneDocument::setMethod(Method method) {
       settings.dampingWeights = Eigen::VectorXd::Constant(n, 0.1);
   }
   const bool limitsWereOn = taskEnabled(SceneTask::JointLimits);
+  // One request, one edit: the steps below would each report one (an undo stack would need
+  // three undos for one change of method).
+  ++editBatch_;
   QString problem = setSettings(settings);
-  if (!problem.isEmpty())
-    return problem;
   // Joint-limit avoidance changes form with the method: a cost for the null-space method, the
   // inequality task for the others (Sec. 2.4.1).
-  if (limitsWereOn) {
+  if (problem.isEmpty() && limitsWereOn) {
     setTaskEnabled(SceneTask::JointLimits, false);
     setTaskEnabled(SceneTask::JointLimits, true);
   }
+  --editBatch_;
+  if (!problem.isEmpty())
+    return problem;
+  emit edited();
   return {};
 }
 
@@ -628,6 +635,11 @@ void SceneDocument::liveFrame() {
     setStatus(QString(), false);
   }
   refreshDerived();
+  ++liveFrames_;
+  if (!ghosts_.empty()) {
+    accumulateFigures(mainFigures_, livePosture_, lastStep_, collisions_, timing_.solverMicros);
+    stepGhosts();
+  }
   recordTrace();
   emit frameChanged();
 }
@@ -653,6 +665,26 @@ QString SceneDocument::runPlan(bool keepCursor) {
     return "the method failed at the first step";
   }
   const bool modeChanges = mode_ != RunMode::Trajectory;
+  if (!ghosts_.empty()) {
+    mainFigures_ = figuresOf(std::string("scene: ") + methodInfo(settings().method).key, model(),
+                             result, scenario_.obstacles, collisionOptions());
+    for (GhostArm& ghost : ghosts_) {
+      const auto start = std::chrono::steady_clock::now();
+      try {
+        ghost.run = runTrajectory(ghost.problem, plan);
+        ghost.figures = figuresOf(ghost.label.toStdString(), model(), *ghost.run,
+                                  scenario_.obstacles, collisionOptions());
+      } catch (const std::exception& error) {
+        ghost.run.reset();
+        ghost.figures = ComparisonFigures{};
+        ghost.figures.label = ghost.label.toStdString();
+        ghost.figures.failed = true;
+        ghost.figures.message = error.what();
+      }
+      ghost.figures.solveMillis = 1e-3 * microsSince(start);
+    }
+    emit comparisonChanged();
+  }
   trajectory_ = std::move(result);
   plannedStart_ = trajectory_->history.x.col(0);
   plannedTarget_ = plan.target;
@@ -714,6 +746,7 @@ QString SceneDocument::restore(const SceneSnapshot& snapshot) {
   const bool wasTrajectory = mode_ == RunMode::Trajectory && trajectory_;
   mode_ = snapshot.mode == RunMode::Trajectory ? RunMode::Live : snapshot.mode;
   dropTrajectory();
+  rebuildGhosts(false);
   refreshDerived();
   emit sceneChanged();
   emit modeChanged(mode_);
@@ -724,8 +757,140 @@ QString SceneDocument::restore(const SceneSnapshot& snapshot) {
   return {};
 }
 
-void SceneDocument::sceneEdited() {
+// ---- Compare mode ------------------------------------------------------------------------
+
+std::vector<ComparisonFigures> SceneDocument::comparison() const {
+  std::vector<ComparisonFigures> rows;
+  if (ghosts_.empty())
+    return rows;
+  rows.push_back(mainFigures_);
+  rows.front().label = std::string("scene: ") + methodInfo(settings().method).key;
+  for (const GhostArm& ghost : ghosts_)
+    rows.push_back(ghost.figures);
+  return rows;
+}
+
+QString SceneDocument::addVariant(const QString& label) {
+  constexpr std::size_t kMaxGhosts = 4;
+  if (scenario_.variants.size() >= kMaxGhosts)
+    return QString("compare: at most %1 variants beside the scene's method").arg(kMaxGhosts);
+  ScenarioVariant variant;
+  variant.label =
+      label.isEmpty() ? std::string(methodInfo(settings().method).key) : label.toStdString();
+  variant.settings = settings();
+  variant.tasks = scenario_.tasks;
+  variant.replacesCost = true;
+  variant.cost = scenario_.cost;
+  scenario_.variants.push_back(variant);
+  rebuildGhosts(false);
   emit edited();
+  if (mode_ == RunMode::Trajectory && trajectory_)
+    runPlan(true);
+  else
+    emitFrame();
+  return {};
+}
+
+QString SceneDocument::removeVariant(int index) {
+  if (index < 0 || index >= static_cast<int>(scenario_.variants.size()))
+    return QString("compare: no variant %1").arg(index + 1);
+  scenario_.variants.erase(scenario_.variants.begin() + index);
+  rebuildGhosts(false);
+  emit edited();
+  if (mode_ == RunMode::Trajectory && trajectory_)
+    runPlan(true);
+  else
+    emitFrame();
+  return {};
+}
+
+void SceneDocument::rebuildGhosts(bool keepPostures) {
+  std::vector<GhostArm> rebuilt;
+  for (std::size_t i = 0; i < scenario_.variants.size(); ++i) {
+    const ScenarioVariant& variant = scenario_.variants[i];
+    ResolverSettings settings = variant.settings;
+    settings.computeSingularValues = true;
+    GhostArm ghost{QString::fromStdString(variant.label),
+                   variantProblem(scenario_, variant),
+                   VelocityResolver(settings),
+                   livePosture_,
+                   {},
+                   {},
+                   {},
+                   std::nullopt};
+    ghost.problem.settings = settings;
+    ghost.figures.label = variant.label;
+    if (keepPostures && i < ghosts_.size() && ghosts_[i].posture.size() == livePosture_.size()) {
+      ghost.posture = ghosts_[i].posture;
+      ghost.figures = ghosts_[i].figures;
+    }
+    rebuilt.push_back(std::move(ghost));
+  }
+  ghosts_ = std::move(rebuilt);
+  if (!keepPostures) {
+    mainFigures_ = ComparisonFigures{};
+    liveFrames_ = 0;
+  }
+  emit comparisonChanged();
+}
+
+void SceneDocument::accumulateFigures(ComparisonFigures& figures, const Eigen::VectorXd& q,
+                                      const LiveStepResult& step, const CollisionReport& collisions,
+                                      double micros) {
+  if (step.x.size() >= 2)
+    figures.finalError =
+        (target_.head<2>() - forwardKinematics(model(), q, TaskSpace::Position)).norm();
+  if (step.jointRates.size() > 0)
+    figures.largestJointRate =
+        std::max(figures.largestJointRate, step.jointRates.cwiseAbs().maxCoeff());
+  if (liveFrames_ <= 1 || collisions.minClearance < figures.smallestClearance)
+    figures.smallestClearance = collisions.minClearance;
+  figures.limitViolations += jointsOutsideLimits(model(), q) > 0 ? 1 : 0;
+  figures.collidingSteps += collisions.anyOverlap ? 1 : 0;
+  // A running mean of the solve time per frame (reported in ms like a run's).
+  figures.solveMillis += (1e-3 * micros - figures.solveMillis) / std::max(1, liveFrames_);
+  figures.failed = !step.ok();
+  figures.message = step.message;
+}
+
+void SceneDocument::stepGhosts() {
+  for (GhostArm& ghost : ghosts_) {
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      liveStep(ghost.problem, ghost.resolver, liveOptions_, target_, ghost.posture, ghost.step);
+    } catch (const std::exception& error) {
+      ghost.step.status = SolveStatus::InvalidInput;
+      ghost.step.message = error.what();
+    }
+    const double micros = microsSince(start);
+    try {
+      checker_.check(model(), ghost.posture, scenario_.obstacles, ghost.collisions);
+    } catch (const std::exception&) {
+      ghost.collisions = CollisionReport{};
+    }
+    accumulateFigures(ghost.figures, ghost.posture, ghost.step, ghost.collisions, micros);
+  }
+}
+
+void SceneDocument::showGhostsAtCursor() {
+  for (GhostArm& ghost : ghosts_) {
+    if (!ghost.run || ghost.run->size() == 0)
+      continue;
+    ghost.posture = ghost.run->history.q.col(std::min(cursor_, ghost.run->size() - 1));
+    try {
+      checker_.check(model(), ghost.posture, scenario_.obstacles, ghost.collisions);
+    } catch (const std::exception&) {
+      ghost.collisions = CollisionReport{};
+    }
+  }
+}
+
+void SceneDocument::sceneEdited() {
+  if (editBatch_ == 0)
+    emit edited();
+  // The ghosts run the edited scene too (moved obstacles, new limits), from where they are.
+  if (!ghosts_.empty())
+    rebuildGhosts(true);
   if (mode_ == RunMode::Trajectory && trajectory_) {
     runPlan(true);
     return;
@@ -784,6 +949,7 @@ void SceneDocument::reset() {
   trace_.clear();
   liveTime_ = 0.0;
   lastStep_ = LiveStepResult{};
+  rebuildGhosts(false);
   sceneEdited();
 }
 
@@ -802,6 +968,8 @@ void SceneDocument::refreshDerived() {
     shownPosture_ = livePosture_;
   if (mode_ == RunMode::Rates)
     resolveShownRates();
+  if (mode_ == RunMode::Trajectory && trajectory_)
+    showGhostsAtCursor();
   const auto start = std::chrono::steady_clock::now();
   try {
     checker_.check(model(), shownPosture_, scenario_.obstacles, collisions_);

@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 
 #include "redlab/collision_check.h"
+#include "redlab/comparison.h"
 #include "redlab/live_step.h"
 #include "redlab/scenario.h"
 #include "redlab/trajectory.h"
@@ -56,6 +57,20 @@ struct FrameTiming {
 /// inequality-constraint task (Eq. 2.74-2.77) for configuration control and the p-norm cost
 /// (Eq. 2.88, projected by Eq. 2.94-2.97) for the null-space method.
 enum class SceneTask { Orientation, JointLimits, Obstacles };
+
+/// Compare mode: one more method (a scenario variant) running beside the scene's own on the same
+/// target, drawn as a ghost arm. Live, it has its own posture and running figures; in
+/// trajectory mode its own run.
+struct GhostArm {
+  QString label;
+  RedundancyProblem problem;
+  VelocityResolver resolver;
+  Eigen::VectorXd posture;
+  LiveStepResult step;
+  ComparisonFigures figures;  ///< Running (live) or of its run (trajectory).
+  CollisionReport collisions;
+  std::optional<TrajectoryResult> run;
+};
 
 /// Everything an undo step or a saved file needs to bring a scene back.
 struct SceneSnapshot {
@@ -120,6 +135,11 @@ class SceneDocument : public QObject {
   const QString& statusMessage() const { return status_; }
   bool statusIsError() const { return statusIsError_; }
   const FrameTiming& timing() const { return timing_; }
+  /// Compare mode: the ghost arms of the scenario's variants (empty: compare mode is off).
+  const std::vector<GhostArm>& ghosts() const { return ghosts_; }
+  /// One row per arm, the scene's own first: live, running figures since the last reset or
+  /// edit (final error = the current distance to the target); trajectory, those of the runs.
+  std::vector<ComparisonFigures> comparison() const;
   /// Weight of Eq. 2.74 of each joint at the posture on screen (0 where it has no limits).
   Eigen::VectorXd jointLimitWeights() const;
 
@@ -167,6 +187,9 @@ class SceneDocument : public QObject {
   /// The p of the p-norm joint-range cost (Eq. 2.88) and the step gain k of v = -k grad Phi.
   QString setCostParameters(double p, double stepGain);
   QString setLiveOptions(const LiveStepOptions& options);
+  /// Compare mode: adds the scene's current method and parameters as a variant (at most 4).
+  QString addVariant(const QString& label);
+  QString removeVariant(int index);
 
   // ---- Running -------------------------------------------------------------------------
   QString setMode(RunMode mode);
@@ -196,6 +219,8 @@ class SceneDocument : public QObject {
   void frameChanged();
   /// A new trajectory was planned or the old one was dropped.
   void trajectoryChanged();
+  /// Variants were added, removed or rebuilt.
+  void comparisonChanged();
   void cursorChanged(int sample);
   void modeChanged(RunMode mode);
   void runningChanged(bool running);
@@ -211,6 +236,13 @@ class SceneDocument : public QObject {
   /// Rates mode: resolves x-dot at the shown posture into lastStep_.
   void resolveShownRates();
   void emitFrame();
+  /// Rebuilds the ghosts from scenario_.variants (problems, postures, figures).
+  void rebuildGhosts(bool keepPostures);
+  void stepGhosts();
+  void showGhostsAtCursor();
+  void accumulateFigures(ComparisonFigures& figures, const Eigen::VectorXd& q,
+                         const LiveStepResult& step, const CollisionReport& collisions,
+                         double micros);
   /// Shows trajectory sample k without moving the playback clock.
   void showSample(int sample);
   /// Applies `apply` to obstacle `index` unless the index is bad or `problem` is not empty.
@@ -235,6 +267,10 @@ class SceneDocument : public QObject {
   CollisionChecker checker_;
   CollisionReport collisions_;
   std::deque<TraceSample> trace_;
+  std::vector<GhostArm> ghosts_;
+  ComparisonFigures mainFigures_;
+  int liveFrames_{0};
+  int editBatch_{0};  ///< > 0 while one request makes several edits; edited() is sent once.
   double liveTime_{0.0};
   std::optional<TrajectoryResult> trajectory_;
   Eigen::VectorXd plannedStart_;
