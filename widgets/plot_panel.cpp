@@ -247,10 +247,9 @@ void PlotPanel::rebuildGraphs(const Layout& layout) {
     addGraph(PlotKind::JointRates, {Quantity::JointRate, j},
              QString("dq%1/dt (%2/s)").arg(j + 1).arg(unit), j);
   }
-  plot(PlotKind::JointPositions)
-      ->yAxis->setLabel(tr("Joint position (%1)").arg(jointUnits(layout.joints, "")));
+  plot(PlotKind::JointPositions)->yAxis->setLabel(tr("q (%1)").arg(jointUnits(layout.joints, "")));
   plot(PlotKind::JointRates)
-      ->yAxis->setLabel(tr("Joint rate (%1)").arg(jointUnits(layout.joints, "/s")));
+      ->yAxis->setLabel(tr("dq/dt (%1)").arg(jointUnits(layout.joints, "/s")));
 
   const QString coordinates[3] = {"x", "y", "\u03c6"};
   // x-dot and y-dot exist precomposed; phi-dot would need the combining dot (see above).
@@ -269,21 +268,19 @@ void PlotPanel::rebuildGraphs(const Layout& layout) {
       addGraph(PlotKind::Velocity, {Quantity::PlannedVelocity, r},
                QString("%1 planned (%2)").arg(rates[r], r == 2 ? "rad/s" : "m/s"), r, Qt::DashLine);
   }
-  plot(PlotKind::Position)
-      ->yAxis->setLabel(orientation ? tr("Position (m), orientation (rad)") : tr("Position (m)"));
-  plot(PlotKind::Velocity)
-      ->yAxis->setLabel(orientation ? tr("Velocity (m/s), angular (rad/s)") : tr("Velocity (m/s)"));
+  plot(PlotKind::Position)->yAxis->setLabel(orientation ? tr("x (m), φ (rad)") : tr("x (m)"));
+  plot(PlotKind::Velocity)->yAxis->setLabel(orientation ? tr("ẋ (m/s, rad/s)") : tr("ẋ (m/s)"));
 
   if (layout.trajectory) {
     addGraph(PlotKind::TrackingError, {Quantity::PathDeviation, 0, kMillimetres},
              tr("path deviation (mm)"), 0);
     addGraph(PlotKind::TrackingError, {Quantity::VelocityError, 0, kMillimetres},
              tr("|\u1e8b \u2212 \u1e8b planned| (mm/s)"), 1);
-    plot(PlotKind::TrackingError)->yAxis->setLabel(tr("Deviation (mm), velocity error (mm/s)"));
+    plot(PlotKind::TrackingError)->yAxis->setLabel(tr("mm, mm/s"));
   } else {
     addGraph(PlotKind::TrackingError, {Quantity::DistanceToTarget, 0, kMillimetres},
              tr("|x\u1d48 \u2212 x| to the target (mm)"), 0);
-    plot(PlotKind::TrackingError)->yAxis->setLabel(tr("Distance to the target (mm)"));
+    plot(PlotKind::TrackingError)->yAxis->setLabel(tr("error (mm)"));
   }
   markAllStale();
 }
