@@ -64,7 +64,7 @@ RunControls::RunControls(const SceneDocument& document, QWidget* parent)
   timeline_->setToolTip("Timeline of the planned run: drag to scrub");
   layout->addWidget(timeline_, 1);
   time_ = new QLabel;
-  time_->setMinimumWidth(120);
+  time_->setMinimumWidth(170);
   layout->addWidget(time_);
   layout->addSpacing(8);
 

@@ -653,6 +653,7 @@ QString SceneDocument::runPlan(bool keepCursor) {
   plan.initialPosture = livePosture_;
   plan.target = target_;
   TrajectoryResult result;
+  const auto started = std::chrono::steady_clock::now();
   try {
     result = runTrajectory(scenario_.problem, plan);
   } catch (const std::exception& error) {
@@ -666,8 +667,10 @@ QString SceneDocument::runPlan(bool keepCursor) {
   }
   const bool modeChanges = mode_ != RunMode::Trajectory;
   if (!ghosts_.empty()) {
+    const double mainMillis = 1e-3 * microsSince(started);
     mainFigures_ = figuresOf(std::string("scene: ") + methodInfo(settings().method).key, model(),
                              result, scenario_.obstacles, collisionOptions());
+    mainFigures_.solveMillis = mainMillis;
     for (GhostArm& ghost : ghosts_) {
       const auto start = std::chrono::steady_clock::now();
       try {

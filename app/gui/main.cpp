@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
     // its ".9" is part of the name).
     if (!QFileInfo::exists(path))
       path = ":/scenarios/" + (path.endsWith(".json") ? path.chopped(5) : path) + ".json";
-    const QString problem = document.loadScenarioFile(path);
+    const QString problem = window.openScenario(path);
     if (!problem.isEmpty())
       return refuse(problem);
   }
