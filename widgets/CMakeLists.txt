@@ -19,6 +19,9 @@ add_library(redlab_widgets STATIC
   solver_panel.cpp
   run_controls.cpp
   status_readout.cpp
+  scene_undo.cpp
+  scene_files.cpp
+  recent_files.cpp
   ${PROJECT_SOURCE_DIR}/resources/scenarios.qrc
 )
 target_include_directories(redlab_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
