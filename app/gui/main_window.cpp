@@ -2,23 +2,33 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QKeySequence>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QToolBar>
+#include <QUndoStack>
 #include <QVBoxLayout>
+
+#include <qcustomplot.h>
 
 #include "arm_canvas.h"
 #include "example_browser.h"
 #include "matrix_inspector.h"
 #include "plot_panel.h"
+#include "recent_files.h"
 #include "run_controls.h"
 #include "scene_document.h"
+#include "scene_files.h"
+#include "scene_undo.h"
 #include "solver_panel.h"
 #include "status_readout.h"
 #include "svd_panel.h"
@@ -72,6 +82,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildMenus();
   wireCanvas();
   wirePanels();
+  wireUndo();
   connect(document_, &SceneDocument::statusChanged, this, &MainWindow::showDocumentStatus);
   connect(document_, &SceneDocument::sceneChanged, canvas_, [this] { canvas_->update(); });
   showDocumentStatus();
@@ -79,19 +90,24 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resizeDocks({plotDock}, {300}, Qt::Vertical);
   resizeDocks({sideDock}, {330}, Qt::Horizontal);
   wireInsightPanels();
+  // Last: the saved dock layout names docks that the lines above create.
+  restoreSettings();
 }
+
+MainWindow::~MainWindow() = default;
 
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction(
       "&Open scenario…", this,
       [this] {
-        const QString path =
-            QFileDialog::getOpenFileName(this, "Open scenario", {}, "Scenarios (*.json)");
+        const QString path = QFileDialog::getOpenFileName(this, "Open scenario", lastDirectory(),
+                                                          "Scenarios (*.json)");
         if (!path.isEmpty())
           openScenario(path);
       },
       QKeySequence::Open);
+  buildFileActions(file);
   file->addSeparator();
   file->addAction("&Quit", qApp, &QApplication::quit, QKeySequence::Quit);
 
@@ -215,15 +231,17 @@ void MainWindow::wirePanels() {
   connect(examples_, &ExampleBrowser::loadRequested, this, &MainWindow::openScenario);
   connect(examples_, &ExampleBrowser::openFileRequested, this, [this] {
     const QString path =
-        QFileDialog::getOpenFileName(this, "Open scenario", {}, "Scenarios (*.json)");
+        QFileDialog::getOpenFileName(this, "Open scenario", lastDirectory(), "Scenarios (*.json)");
     if (!path.isEmpty())
       openScenario(path);
   });
 }
 
 void MainWindow::openScenario(const QString& path) {
-  if (document_->loadScenarioFile(path).isEmpty())
+  if (document_->loadScenarioFile(path).isEmpty()) {
     canvas_->fitToScene();
+    adoptFile(path);
+  }
 }
 
 void MainWindow::setPresentation(bool on) {
@@ -240,6 +258,217 @@ void MainWindow::showDocumentStatus() {
   const QString text = document_->statusMessage().toHtmlEscaped().replace("\n", "<br>");
   status_->setText(
       document_->statusIsError() ? "<span style='color:#b03000'><b>" + text + "</b></span>" : text);
+}
+
+// ---- Files, undo and settings -----------------------------------------------------------
+
+namespace {
+
+// Settings keys; main.cpp names the organisation and application they are stored under.
+constexpr const char* kGeometryKey = "window/geometry";
+constexpr const char* kStateKey = "window/state";
+constexpr const char* kPresentationKey = "view/presentation";
+constexpr const char* kLastDirectoryKey = "files/lastDirectory";
+
+QString withSuffix(const QString& path, const QString& suffix) {
+  return QFileInfo(path).suffix().isEmpty() ? path + "." + suffix : path;
+}
+
+}  // namespace
+
+void MainWindow::buildFileActions(QMenu* file) {
+  recent_ = std::make_unique<RecentFiles>();
+  recentMenu_ = file->addMenu("Open &recent");
+  // Checked each time the menu opens, so a file deleted meanwhile is never offered.
+  connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+  rebuildRecentMenu();
+  file->addSeparator();
+  file->addAction("&Save", this, &MainWindow::saveOrSaveAs, QKeySequence::Save);
+  file->addAction("Save &as…", this, &MainWindow::chooseFileAndSave,
+                  QKeySequence(Qt::CTRL + Qt::SHIFT + Qt::Key_S));
+  file->addSeparator();
+  file->addAction("Export &trajectory as CSV…", this, [this] {
+    const QString path = QFileDialog::getSaveFileName(
+        this, "Export trajectory", lastDirectory() + "/trajectory.csv", "CSV (*.csv)");
+    if (!path.isEmpty())
+      exportTrajectory(withSuffix(path, "csv"));
+  });
+  file->addAction("Export &plot as PNG/PDF…", this, [this] {
+    QString filter = "PNG image (*.png)";
+    const QString path =
+        QFileDialog::getSaveFileName(this, "Export plot", lastDirectory() + "/plot.png",
+                                     "PNG image (*.png);;PDF document (*.pdf)", &filter);
+    if (!path.isEmpty())
+      exportCurrentPlot(withSuffix(path, filter.startsWith("PDF") ? "pdf" : "png"));
+  });
+}
+
+void MainWindow::rebuildRecentMenu() {
+  const QStringList missing = recent_->dropMissing();
+  if (!missing.isEmpty())
+    status_->setText("Taken off the recent files, no longer there: " +
+                     QDir::toNativeSeparators(missing.join(", ")).toHtmlEscaped());
+  recentMenu_->clear();
+  int number = 0;
+  for (const QString& path : recent_->paths()) {
+    const QFileInfo info(path);
+    const QString text = QString("&%1 %2  (%3)")
+                             .arg(++number)
+                             .arg(info.fileName(), QDir::toNativeSeparators(info.absolutePath()));
+    recentMenu_->addAction(text, this, [this, path] { openRecentFile(path); });
+  }
+  recentMenu_->setEnabled(!recent_->paths().isEmpty());
+}
+
+QStringList MainWindow::recentFiles() const {
+  return recent_->paths();
+}
+
+bool MainWindow::openRecentFile(const QString& path) {
+  if (!QFileInfo::exists(path)) {
+    recent_->remove(path);
+    rebuildRecentMenu();
+    showFileProblem("Open recent",
+                    QString("%1 no longer exists, so it was taken off the recent files.")
+                        .arg(QDir::toNativeSeparators(path)));
+    return false;
+  }
+  // The document reports a file it cannot read in the status line and keeps the scene.
+  if (!document_->loadScenarioFile(path).isEmpty())
+    return false;
+  canvas_->fitToScene();
+  adoptFile(path);
+  return true;
+}
+
+void MainWindow::adoptFile(const QString& path) {
+  // A built-in example (":/scenarios/...") cannot be written back: Save asks for a file.
+  if (path.startsWith(':')) {
+    currentFile_.clear();
+  } else {
+    currentFile_ = QFileInfo(path).absoluteFilePath();
+    recent_->add(currentFile_);
+    rebuildRecentMenu();
+    rememberDirectory(currentFile_);
+  }
+  undo_->stack().setClean();
+  updateTitle();
+}
+
+void MainWindow::saveOrSaveAs() {
+  if (currentFile_.isEmpty())
+    chooseFileAndSave();
+  else
+    saveScenarioAs(currentFile_);
+}
+
+void MainWindow::chooseFileAndSave() {
+  const QString suggested =
+      currentFile_.isEmpty()
+          ? lastDirectory() + "/" + QString::fromStdString(document_->scenario().name) + ".json"
+          : currentFile_;
+  const QString path =
+      QFileDialog::getSaveFileName(this, "Save scene", suggested, "Scenarios (*.json)");
+  if (!path.isEmpty())
+    saveScenarioAs(withSuffix(path, "json"));
+}
+
+bool MainWindow::saveScenarioAs(const QString& path) {
+  QString problem = writeScenarioFile(document_->currentScenario(), path);
+  if (!problem.isEmpty())
+    problem += "\nThe scene is still open; save it elsewhere.";
+  if (!reportWrite("Save scene", problem, "Saved", path))
+    return false;
+  adoptFile(path);
+  return true;
+}
+
+bool MainWindow::exportTrajectory(const QString& path) {
+  return reportWrite("Export trajectory", writeTrajectoryCsvFile(*document_, path),
+                     "Trajectory written to", path);
+}
+
+bool MainWindow::exportCurrentPlot(const QString& path) {
+  // PlotPanel keeps its tabs to itself; the front tab is the one whose page is a plot.
+  PlotKind kind = PlotKind::JointPositions;
+  for (const QTabWidget* tabs : plots_->findChildren<QTabWidget*>())
+    for (int i = 0; i < PlotPanel::kPlotCount; ++i)
+      if (tabs->currentWidget() == plots_->plot(static_cast<PlotKind>(i)))
+        kind = static_cast<PlotKind>(i);
+  return reportWrite("Export plot", plots_->exportPlot(kind, path), "Plot written to", path);
+}
+
+bool MainWindow::reportWrite(const QString& title, const QString& problem, const QString& done,
+                             const QString& path) {
+  if (!problem.isEmpty()) {
+    showFileProblem(title, problem);
+    return false;
+  }
+  rememberDirectory(path);
+  status_->setText(done + " " + QDir::toNativeSeparators(path).toHtmlEscaped());
+  return true;
+}
+
+void MainWindow::showFileProblem(const QString& title, const QString& problem) {
+  auto* box = new QMessageBox(QMessageBox::Warning, title, problem, QMessageBox::Ok, this);
+  box->setObjectName("fileProblem");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  // open(), not exec(): window-modal without a nested event loop, so the live loop keeps its
+  // timing and a test can read the box and close it.
+  box->open();
+}
+
+void MainWindow::wireUndo() {
+  undo_ = new SceneUndo(*document_, this);
+  connect(canvas_, &ArmCanvas::dragStarted, undo_, &SceneUndo::beginDrag);
+  connect(canvas_, &ArmCanvas::dragFinished, undo_, &SceneUndo::endDrag);
+  connect(undo_, &SceneUndo::restoreFailed, this, &MainWindow::showRequestResult);
+  connect(&undo_->stack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+
+  // Edit sits after File, as in every desktop app.
+  auto* edit = new QMenu("&Edit", this);
+  menuBar()->insertMenu(menuBar()->actions().value(1), edit);
+  QAction* undo = undo_->stack().createUndoAction(edit, "&Undo");
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = undo_->stack().createRedoAction(edit, "&Redo");
+  redo->setShortcuts(
+      {QKeySequence(Qt::CTRL + Qt::SHIFT + Qt::Key_Z), QKeySequence(Qt::CTRL + Qt::Key_Y)});
+  edit->addAction(undo);
+  edit->addAction(redo);
+  updateTitle();
+}
+
+void MainWindow::updateTitle() {
+  const QString name = currentFile_.isEmpty() ? QString() : QFileInfo(currentFile_).fileName();
+  setWindowTitle(name.isEmpty() ? "Redundancy Lab[*]" : name + "[*] — Redundancy Lab");
+  setWindowModified(undo_ != nullptr && !undo_->stack().isClean());
+}
+
+QString MainWindow::lastDirectory() const {
+  return QSettings().value(kLastDirectoryKey, QDir::homePath()).toString();
+}
+
+void MainWindow::rememberDirectory(const QString& path) {
+  QSettings().setValue(kLastDirectoryKey, QFileInfo(path).absolutePath());
+}
+
+void MainWindow::restoreSettings() {
+  const QSettings settings;
+  restoreGeometry(settings.value(kGeometryKey).toByteArray());
+  restoreState(settings.value(kStateKey).toByteArray());
+  presentation_->setChecked(settings.value(kPresentationKey, false).toBool());
+}
+
+void MainWindow::saveWindowSettings() const {
+  QSettings settings;
+  settings.setValue(kGeometryKey, saveGeometry());
+  settings.setValue(kStateKey, saveState());
+  settings.setValue(kPresentationKey, presentation_->isChecked());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  saveWindowSettings();
+  QMainWindow::closeEvent(event);
 }
 
 void MainWindow::wireInsightPanels() {

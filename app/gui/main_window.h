@@ -4,8 +4,13 @@
 /// around one SceneDocument and wires the widgets' requests to it. It holds no scene state.
 
 #include <QMainWindow>
+#include <QString>
+#include <QStringList>
+
+#include <memory>
 
 class QLabel;
+class QMenu;
 
 namespace redlab::gui {
 
@@ -13,8 +18,10 @@ class ArmCanvas;
 class ExampleBrowser;
 class MatrixInspector;
 class PlotPanel;
+class RecentFiles;
 class RunControls;
 class SceneDocument;
+class SceneUndo;
 class SolverPanel;
 class StatusReadout;
 class SvdPanel;
@@ -24,6 +31,7 @@ class MainWindow : public QMainWindow {
 
  public:
   explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
 
   SceneDocument& document() const { return *document_; }
   ArmCanvas* canvas() const { return canvas_; }
@@ -37,6 +45,25 @@ class MainWindow : public QMainWindow {
   /// Presentation mode: larger lines and labels on the canvas, larger fonts in the panels.
   void setPresentation(bool on);
 
+  // ---- Files, undo and settings (the File and Edit menus call these after their dialogs) --
+  SceneUndo& undo() const { return *undo_; }
+  /// The scene file that Save writes (empty until a file was opened or saved).
+  const QString& currentFile() const { return currentFile_; }
+  /// Writes the scene to `path` and makes it the current file. On failure a message box names
+  /// the path and the problem, and the scene stays as it is. Returns whether it was written.
+  bool saveScenarioAs(const QString& path);
+  /// Opens an entry of File > Open Recent; one whose file is gone is taken off the list with
+  /// a message. Returns whether the scene was loaded.
+  bool openRecentFile(const QString& path);
+  QStringList recentFiles() const;
+  /// Writes the planned trajectory with the CLI's CSV columns (message box on failure).
+  bool exportTrajectory(const QString& path);
+  /// Writes the plot of the front tab as PNG or PDF, by the suffix (message box on failure).
+  bool exportCurrentPlot(const QString& path);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
  private:
   void buildMenus();
   void wireCanvas();
@@ -45,6 +72,27 @@ class MainWindow : public QMainWindow {
   void wireInsightPanels();
   void showRequestResult(const QString& problem);
   void showDocumentStatus();
+  /// File > Open Recent, Save, Save As, the exports; inserted into `file` after Open.
+  void buildFileActions(QMenu* file);
+  void rebuildRecentMenu();
+  /// Edit > Undo / Redo and the canvas's drags merged into one undo step each.
+  void wireUndo();
+  /// The scene now matches the file at `path`, just opened or saved: Save writes there.
+  void adoptFile(const QString& path);
+  /// The end of a write: a message box naming the problem, or `done` in the status line.
+  bool reportWrite(const QString& title, const QString& problem, const QString& done,
+                   const QString& path);
+  /// File > Save: the current file, or Save As when there is none.
+  void saveOrSaveAs();
+  /// File > Save As: a file dialog, then saveScenarioAs().
+  void chooseFileAndSave();
+  void showFileProblem(const QString& title, const QString& problem);
+  void updateTitle();
+  /// The directory file dialogs start in: the last one used, remembered between runs.
+  QString lastDirectory() const;
+  void rememberDirectory(const QString& path);
+  void restoreSettings();
+  void saveWindowSettings() const;
 
   SceneDocument* document_{nullptr};
   ArmCanvas* canvas_{nullptr};
@@ -58,6 +106,10 @@ class MainWindow : public QMainWindow {
   QLabel* status_{nullptr};
   QLabel* hover_{nullptr};
   QAction* presentation_{nullptr};
+  SceneUndo* undo_{nullptr};
+  std::unique_ptr<RecentFiles> recent_;
+  QMenu* recentMenu_{nullptr};
+  QString currentFile_;
 };
 
 }  // namespace redlab::gui
