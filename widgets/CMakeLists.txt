@@ -19,6 +19,7 @@ add_library(redlab_widgets STATIC
   solver_panel.cpp
   run_controls.cpp
   status_readout.cpp
+  compare_panel.cpp
   scene_undo.cpp
   scene_files.cpp
   recent_files.cpp

@@ -64,7 +64,17 @@ void ArmCanvas::setPoseMode(bool on) {
 }
 
 void ArmCanvas::setShowRates(bool on) {
-  showRates_ = on;
+  overlays_.rates = on;
+  update();
+}
+
+void ArmCanvas::setShowManipulability(bool on) {
+  overlays_.manipulability = on;
+  update();
+}
+
+void ArmCanvas::setShowNullSpace(bool on) {
+  overlays_.nullSpace = on;
   update();
 }
 
@@ -188,7 +198,7 @@ void ArmCanvas::paintEvent(QPaintEvent*) {
     fitToScene();
   QPainter painter(this);
   CanvasPainter(painter, view_, document_, style::sizes(presentation_), size())
-      .drawAll(hovered_, showRates_);
+      .drawAll(hovered_, overlays_);
   lastPaintMillis_ = 1e-6 * static_cast<double>(clock.nsecsElapsed());
 }
 

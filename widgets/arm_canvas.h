@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 
+#include "canvas_style.h"
 #include "redlab/arm_model.h"
 #include "view_transform.h"
 
@@ -59,6 +60,10 @@ class ArmCanvas : public QWidget {
   bool poseMode() const { return poseMode_; }
   /// Draw the joint rates as arrows with their values (on by default).
   void setShowRates(bool on);
+  /// Draw the velocity ellipse at the end-effector (singular values of J_e).
+  void setShowManipulability(bool on);
+  /// Draw a unit null-space direction of J_e on the joints.
+  void setShowNullSpace(bool on);
   /// Larger lines and labels for a projector.
   void setPresentation(bool on);
   /// Shows the whole scene: the arm's reach, the target and the obstacles.
@@ -115,7 +120,7 @@ class ArmCanvas : public QWidget {
   ViewTransform view_;
   bool fitted_{false};
   bool poseMode_{false};
-  bool showRates_{true};
+  CanvasOverlays overlays_{};
   bool presentation_{false};
   CanvasHandle hovered_{};
   CanvasHandle dragged_{};

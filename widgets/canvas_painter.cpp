@@ -2,6 +2,8 @@
 
 #include <QPainterPath>
 
+#include <Eigen/SVD>
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -51,7 +53,7 @@ CanvasPainter::CanvasPainter(QPainter& painter, const ViewTransform& view,
                              QSize viewport)
     : p_(painter), view_(view), document_(document), sizes_(sizes), viewport_(viewport) {}
 
-void CanvasPainter::drawAll(const CanvasHandle& hovered, bool showRates) {
+void CanvasPainter::drawAll(const CanvasHandle& hovered, const CanvasOverlays& overlays) {
   p_.setRenderHint(QPainter::Antialiasing, true);
   p_.fillRect(QRect(QPoint(0, 0), viewport_), style::kBackground);
   QFont font = p_.font();
@@ -64,7 +66,11 @@ void CanvasPainter::drawAll(const CanvasHandle& hovered, bool showRates) {
   drawGhosts();
   drawArm();
   drawCriticalPoints();
-  if (showRates)
+  if (overlays.manipulability)
+    drawManipulability();
+  if (overlays.nullSpace)
+    drawNullSpace();
+  if (overlays.rates)
     drawJointRates();
   if (document_.mode() == RunMode::Rates)
     drawTaskRate(hovered.kind == CanvasHandle::Kind::TaskRate);
@@ -396,6 +402,11 @@ void CanvasPainter::drawJointRates() {
     rates = document_.trajectory()->history.jointRates.col(document_.cursor());
   else
     rates = step.jointRates;
+  drawJointArrows(rates, style::kPurple, "dq%1/dt = %2 %3", 30.0);
+}
+
+void CanvasPainter::drawJointArrows(const Eigen::VectorXd& rates, const QColor& colour,
+                                    const char* labelFormat, double radius) {
   const ArmModel& model = document_.model();
   if (rates.size() != model.dof() || !rates.allFinite())
     return;
@@ -408,11 +419,11 @@ void CanvasPainter::drawJointRates() {
     const QPointF joint = view_.toPixels(points.col(i));
     const double base = i == 0 ? 0.0 : linkAngle(model, q, i - 1);
     const QString unit = model.joints[i].type == JointType::Revolute ? "rad/s" : "m/s";
+    const QString label = QString(labelFormat).arg(i + 1).arg(rate, 0, 'f', 4).arg(unit);
     if (model.joints[i].type == JointType::Revolute) {
       // An arc around the joint, from the link's direction, sweeping 0.5 rad per rad/s.
       const double start = linkAngle(model, q, i);
       const double sweep = std::clamp(0.5 * rate, -2.5, 2.5);
-      const double radius = 30.0;
       QPainterPath arc;
       const int segments = 24;
       QPointF last, beforeLast;
@@ -427,24 +438,70 @@ void CanvasPainter::drawJointRates() {
         last = point;
       }
       p_.setBrush(Qt::NoBrush);
-      p_.setPen(QPen(style::kPurple, 3.0, Qt::SolidLine, Qt::RoundCap));
+      p_.setPen(QPen(colour, 3.0, Qt::SolidLine, Qt::RoundCap));
       p_.drawPath(arc);
-      drawArrow(beforeLast, last, style::kPurple, 3.0);
-      drawLabel(joint + QPointF(radius + 6, -radius - 4),
-                QString("dq%1/dt = %2 %3").arg(i + 1).arg(rate, 0, 'f', 4).arg(unit),
-                style::kPurple.darker(160));
+      drawArrow(beforeLast, last, colour, 3.0);
+      drawLabel(joint + QPointF(radius + 6, -radius - 4), label, colour.darker(160));
     } else {
       const Eigen::Vector2d along(std::cos(base), std::sin(base));
-      const Eigen::Vector2d tip = points.col(i + 1);
-      const QPointF from = view_.toPixels(tip);
+      const QPointF from = view_.toPixels(points.col(i + 1));
       const QPointF to =
           from + QPointF(along.x(), -along.y()) * std::clamp(40.0 * rate, -80.0, 80.0);
-      drawArrow(from, to, style::kPurple, 3.0);
-      drawLabel(joint + QPointF(8, 28),
-                QString("dq%1/dt = %2 %3").arg(i + 1).arg(rate, 0, 'f', 4).arg(unit),
-                style::kPurple.darker(160));
+      drawArrow(from, to, colour, 3.0);
+      drawLabel(joint + QPointF(8, radius - 2), label, colour.darker(160));
     }
   }
+}
+
+void CanvasPainter::drawManipulability() {
+  // The velocity ellipse {J_e q-dot : |q-dot| = 1}: semi-axes sigma_i along u_i (Eq. 2.16),
+  // drawn kRateArrowScale metres per m/s like the x-dot arrow. It flattens at a singularity.
+  const ArmModel& model = document_.model();
+  const Eigen::MatrixXd jacobian =
+      endEffectorJacobian(model, document_.posture(), TaskSpace::Position);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeFullU);
+  const Eigen::Vector2d sigma = svd.singularValues().head<2>();
+  const Eigen::Matrix2d u = svd.matrixU();
+  const Eigen::Vector2d centre = document_.endEffector().head<2>();
+  QPainterPath ellipse;
+  const int segments = 72;
+  for (int s = 0; s <= segments; ++s) {
+    const double a = 2.0 * kPi * s / segments;
+    const Eigen::Vector2d point =
+        centre + ArmCanvas::kRateArrowScale *
+                     (sigma[0] * std::cos(a) * u.col(0) + sigma[1] * std::sin(a) * u.col(1));
+    if (s == 0)
+      ellipse.moveTo(view_.toPixels(point));
+    else
+      ellipse.lineTo(view_.toPixels(point));
+  }
+  QColor fill = style::kGreen;
+  fill.setAlpha(35);
+  p_.setBrush(fill);
+  p_.setPen(QPen(style::kGreen.darker(120), 2.0, Qt::DashLine));
+  p_.drawPath(ellipse);
+  drawLabel(
+      view_.toPixels(centre + ArmCanvas::kRateArrowScale * sigma[0] * u.col(0)) + QPointF(6, -6),
+      QString("σ = %1, %2").arg(sigma[0], 0, 'f', 3).arg(sigma[1], 0, 'f', 3),
+      style::kGreen.darker(170));
+}
+
+void CanvasPainter::drawNullSpace() {
+  // One unit null-space direction of J_e (the last right singular vector): the joint motion
+  // that leaves the end-effector where it is, the self-motion of Sec. 2.2.1.
+  const ArmModel& model = document_.model();
+  const Eigen::MatrixXd jacobian =
+      endEffectorJacobian(model, document_.posture(), TaskSpace::Position);
+  if (jacobian.cols() <= jacobian.rows())
+    return;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeFullV);
+  Eigen::VectorXd direction = svd.matrixV().col(jacobian.cols() - 1);
+  // A consistent sign from frame to frame: the largest entry positive.
+  Eigen::Index largest = 0;
+  direction.cwiseAbs().maxCoeff(&largest);
+  if (direction[largest] < 0.0)
+    direction = -direction;
+  drawJointArrows(direction, style::kGreen, "n%1 = %2 %3", 44.0);
 }
 
 void CanvasPainter::drawTarget(bool hovered) {

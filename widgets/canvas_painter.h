@@ -20,7 +20,7 @@ class CanvasPainter {
                 const style::Sizes& sizes, QSize viewport);
 
   /// Everything, back to front.
-  void drawAll(const CanvasHandle& hovered, bool showRates);
+  void drawAll(const CanvasHandle& hovered, const CanvasOverlays& overlays);
 
   void drawGrid();
   void drawScaleBar();
@@ -32,6 +32,10 @@ class CanvasPainter {
   void drawGhosts();
   void drawCriticalPoints();
   void drawJointRates();
+  /// The velocity (manipulability) ellipse at the end-effector.
+  void drawManipulability();
+  /// A unit null-space direction of J_e as joint arrows (the self-motion).
+  void drawNullSpace();
   void drawTarget(bool hovered);
   /// Rates mode: x-dot as an arrow at the end-effector, and what the method achieved.
   void drawTaskRate(bool hovered);
@@ -39,6 +43,10 @@ class CanvasPainter {
 
  private:
   void drawArrow(const QPointF& from, const QPointF& to, const QColor& colour, double width);
+  /// One arrow per joint for a joint-space vector: arcs at revolute joints, straight arrows
+  /// along prismatic ones; `labelFormat` takes the joint number, the value and the unit.
+  void drawJointArrows(const Eigen::VectorXd& rates, const QColor& colour, const char* labelFormat,
+                       double radius);
   void drawLabel(const QPointF& at, const QString& text, const QColor& colour);
 
   QPainter& p_;

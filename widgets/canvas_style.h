@@ -55,3 +55,14 @@ inline Sizes sizes(bool presentation) {
 }
 
 }  // namespace redlab::gui::style
+
+namespace redlab::gui {
+
+/// What the canvas draws besides the scene itself (View menu).
+struct CanvasOverlays {
+  bool rates{true};            ///< q-dot as arrows with their values
+  bool manipulability{false};  ///< the velocity ellipse at the end-effector
+  bool nullSpace{false};       ///< a unit null-space direction on the joints
+};
+
+}  // namespace redlab::gui

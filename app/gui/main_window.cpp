@@ -11,6 +11,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -21,6 +22,7 @@
 #include <qcustomplot.h>
 
 #include "arm_canvas.h"
+#include "compare_panel.h"
 #include "example_browser.h"
 #include "matrix_inspector.h"
 #include "plot_panel.h"
@@ -52,8 +54,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   solverPanel_ = new SolverPanel(*document_);
   examples_ = new ExampleBrowser;
   auto* side = new QTabWidget;
-  side->addTab(solverPanel_, "Solver");
+  // The panel is taller than a projector's 768 lines once every task shows its fields: let it
+  // scroll rather than push the window past the screen.
+  auto* solverScroll = new QScrollArea;
+  solverScroll->setWidget(solverPanel_);
+  solverScroll->setWidgetResizable(true);
+  solverScroll->setFrameShape(QFrame::NoFrame);
+  side->addTab(solverScroll, "Solver");
   side->addTab(examples_, "Examples");
+  side->setMinimumWidth(360);  // the weight fields and their labels side by side
+
   auto* sideDock = new QDockWidget("Method and examples");
   sideDock->setObjectName("sideDock");
   sideDock->setWidget(side);
@@ -61,12 +71,22 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   addDockWidget(Qt::RightDockWidgetArea, sideDock);
 
   plots_ = new PlotPanel(*document_);
-  plots_->setMinimumHeight(250);
+  plots_->setMinimumHeight(200);
   auto* plotDock = new QDockWidget("Plots");
   plotDock->setObjectName("plotDock");
   plotDock->setWidget(plots_);
   plotDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::BottomDockWidgetArea, plotDock);
+  // The compare table is wide (nine figures per arm): it shares the bottom area with the plots.
+  compare_ = new ComparePanel(*document_);
+  auto* compareDock = new QDockWidget("Compare");
+  compareDock->setObjectName("compareDock");
+  compareDock->setWidget(compare_);
+  compareDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::BottomDockWidgetArea, compareDock);
+  tabifyDockWidget(plotDock, compareDock);
+  plotDock->raise();
+  compareDock_ = compareDock;
 
   status_ = new QLabel;
   status_->setWordWrap(true);
@@ -87,7 +107,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(document_, &SceneDocument::sceneChanged, canvas_, [this] { canvas_->update(); });
   showDocumentStatus();
   resize(1500, 950);
-  resizeDocks({plotDock}, {300}, Qt::Vertical);
+  resizeDocks({plotDock}, {240}, Qt::Vertical);
   resizeDocks({sideDock}, {330}, Qt::Horizontal);
   wireInsightPanels();
   // Last: the saved dock layout names docks that the lines above create.
@@ -142,6 +162,14 @@ void MainWindow::buildMenus() {
   rates->setCheckable(true);
   rates->setChecked(true);
   connect(rates, &QAction::toggled, canvas_, &ArmCanvas::setShowRates);
+  QAction* ellipse = view->addAction("&Manipulability ellipse");
+  ellipse->setCheckable(true);
+  ellipse->setShortcut(QKeySequence(Qt::Key_M));
+  connect(ellipse, &QAction::toggled, canvas_, &ArmCanvas::setShowManipulability);
+  QAction* nullSpace = view->addAction("&Null-space direction");
+  nullSpace->setCheckable(true);
+  nullSpace->setShortcut(QKeySequence(Qt::Key_N));
+  connect(nullSpace, &QAction::toggled, canvas_, &ArmCanvas::setShowNullSpace);
   presentation_ = view->addAction("P&resentation (large lines and text)");
   presentation_->setCheckable(true);
   presentation_->setShortcut(QKeySequence(Qt::Key_F5));
@@ -228,6 +256,10 @@ void MainWindow::wirePanels() {
           });
   connect(controls, &RunControls::cursorRequested, &d, &SceneDocument::setCursor);
 
+  connect(compare_, &ComparePanel::addVariantRequested, this,
+          [this, &d](const QString& label) { showRequestResult(d.addVariant(label)); });
+  connect(compare_, &ComparePanel::removeVariantRequested, this,
+          [this, &d](int index) { showRequestResult(d.removeVariant(index)); });
   connect(examples_, &ExampleBrowser::loadRequested, this, &MainWindow::openScenario);
   connect(examples_, &ExampleBrowser::openFileRequested, this, [this] {
     const QString path =
@@ -237,11 +269,15 @@ void MainWindow::wirePanels() {
   });
 }
 
-void MainWindow::openScenario(const QString& path) {
-  if (document_->loadScenarioFile(path).isEmpty()) {
+QString MainWindow::openScenario(const QString& path) {
+  const QString problem = document_->loadScenarioFile(path);
+  if (problem.isEmpty()) {
     canvas_->fitToScene();
     adoptFile(path);
+    if (!document_->ghosts().empty())
+      compareDock_->raise();  // a comparison scenario: show its table
   }
+  return problem;
 }
 
 void MainWindow::setPresentation(bool on) {
@@ -476,7 +512,7 @@ void MainWindow::wireInsightPanels() {
   // the document, so adding them is all the wiring they need.
   QTabWidget* side = nullptr;
   for (QTabWidget* tabs : findChildren<QTabWidget*>())
-    if (tabs->indexOf(solverPanel_) >= 0)
+    if (tabs->isAncestorOf(solverPanel_) && tabs->indexOf(examples_) >= 0)
       side = tabs;
   if (side == nullptr)
     return;

@@ -9,12 +9,14 @@
 
 #include <memory>
 
+class QDockWidget;
 class QLabel;
 class QMenu;
 
 namespace redlab::gui {
 
 class ArmCanvas;
+class ComparePanel;
 class ExampleBrowser;
 class MatrixInspector;
 class PlotPanel;
@@ -39,9 +41,10 @@ class MainWindow : public QMainWindow {
   RunControls* runControls() const { return runControls_; }
   PlotPanel* plotPanel() const { return plots_; }
   ExampleBrowser* exampleBrowser() const { return examples_; }
+  ComparePanel* comparePanel() const { return compare_; }
   StatusReadout* readout() const { return readout_; }
   /// Loads a scenario (resource or file) as the browser and File > Open do.
-  void openScenario(const QString& path);
+  QString openScenario(const QString& path);
   /// Presentation mode: larger lines and labels on the canvas, larger fonts in the panels.
   void setPresentation(bool on);
 
@@ -100,6 +103,8 @@ class MainWindow : public QMainWindow {
   RunControls* runControls_{nullptr};
   PlotPanel* plots_{nullptr};
   ExampleBrowser* examples_{nullptr};
+  ComparePanel* compare_{nullptr};
+  QDockWidget* compareDock_{nullptr};
   StatusReadout* readout_{nullptr};
   SvdPanel* svdPanel_{nullptr};
   MatrixInspector* matrixInspector_{nullptr};

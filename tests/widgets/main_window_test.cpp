@@ -218,5 +218,17 @@ TEST_F(MainWindowTest, SingularPostureRowRankFailureIsShownAndPinvRecovers) {
   EXPECT_NEAR(document().lastStep().jointRates[0], 0.2222, 5e-5);  // Eq. 2.32
 }
 
+TEST_F(MainWindowTest, ManipulabilityAndNullSpaceOverlaysAreDrawn) {
+  const QImage plain = canvas().grab().toImage();
+  canvas().setShowManipulability(true);
+  const QImage ellipse = canvas().grab().toImage();
+  canvas().setShowManipulability(false);
+  canvas().setShowNullSpace(true);
+  const QImage nullSpace = canvas().grab().toImage();
+  EXPECT_NE(plain, ellipse);
+  EXPECT_NE(plain, nullSpace);
+  EXPECT_NE(ellipse, nullSpace);
+}
+
 }  // namespace
 }  // namespace redlab::gui
