@@ -11,6 +11,7 @@
 #include <QTest>
 
 #include "arm_canvas.h"
+#include "canvas_drag.h"
 #include "main_window.h"
 #include "redlab/kinematics.h"
 #include "run_controls.h"
@@ -36,20 +37,7 @@ class MainWindowTest : public ::testing::Test {
     for (int k = 0; k < frames; ++k)
       document().step();
   }
-  // Presses at `from`, moves in steps to `to` and releases, as a hand would.
-  void drag(const QPointF& from, const QPointF& to) {
-    const QPoint start = from.toPoint();
-    const QPoint end = to.toPoint();
-    QTest::mousePress(&canvas(), Qt::LeftButton, Qt::NoModifier, start);
-    constexpr int kSteps = 8;
-    for (int s = 1; s <= kSteps; ++s) {
-      const QPoint at = start + (end - start) * s / kSteps;
-      QMouseEvent move(QEvent::MouseMove, at, canvas().mapToGlobal(at), Qt::NoButton,
-                       Qt::LeftButton, Qt::NoModifier);
-      QApplication::sendEvent(&canvas(), &move);
-    }
-    QTest::mouseRelease(&canvas(), Qt::LeftButton, Qt::NoModifier, end);
-  }
+  void drag(const QPointF& from, const QPointF& to) { test::dragOnWidget(canvas(), from, to); }
 
   MainWindow window_;
 };
