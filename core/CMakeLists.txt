@@ -10,6 +10,7 @@ add_library(redlab_core STATIC
   src/trajectory_csv.cpp
   src/live_step.cpp
   src/comparison.cpp
+  src/obstacle_motion.cpp
   src/scenario.cpp
   src/scenario_json.cpp
   src/scenario_reader.cpp

@@ -1,7 +1,9 @@
 #include "arm_canvas.h"
 
 #include <QContextMenuEvent>
+#include <QInputDialog>
 #include <QKeyEvent>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
@@ -12,6 +14,7 @@
 
 #include "canvas_painter.h"
 #include "joint_gauge.h"
+#include "number_list.h"
 #include "redlab/kinematics.h"
 #include "scene_document.h"
 
@@ -218,9 +221,15 @@ void ArmCanvas::mousePressEvent(QMouseEvent* event) {
     return;
   }
   // Keep the grab point under the mouse, so an obstacle does not jump to the cursor.
-  if (dragged_.kind == CanvasHandle::Kind::ObstacleBody)
-    grabOffset_ = document_.obstacles()[dragged_.index].centre - world;
-  else if (dragged_.kind == CanvasHandle::Kind::Target)
+  if (dragged_.kind == CanvasHandle::Kind::ObstacleBody) {
+    const Obstacle& obstacle = document_.obstacles()[dragged_.index];
+    grabOffset_ = obstacle.centre - world;
+    // A moving obstacle stops in the hand; a flick on release throws it again.
+    if (obstacle.velocity.squaredNorm() > 0.0)
+      emit obstacleVelocityRequested(dragged_.index, Eigen::Vector2d::Zero());
+    dragClock_.start();
+    dragTrail_.clear();
+  } else if (dragged_.kind == CanvasHandle::Kind::Target)
     grabOffset_ = document_.target().head<2>() - world;
   else
     grabOffset_.setZero();
@@ -259,9 +268,31 @@ void ArmCanvas::mouseReleaseEvent(QMouseEvent* event) {
   }
   if (dragged_.kind != CanvasHandle::Kind::None) {
     dragTo(event->localPos());
+    if (dragged_.kind == CanvasHandle::Kind::ObstacleBody)
+      throwObstacle(dragged_.index);
     dragged_ = {};
     emit dragFinished();
   }
+}
+
+void ArmCanvas::throwObstacle(int index) {
+  // The velocity over the last 100 ms of the drag; a hand that stopped before letting go
+  // (or moved too little) leaves the obstacle at rest.
+  constexpr qint64 kWindowMs = 100;
+  constexpr qint64 kShortestMs = 15;
+  constexpr double kSlowest = 0.05;  // m/s
+  if (dragTrail_.size() < 2)
+    return;
+  const auto& last = dragTrail_.back();
+  auto first = dragTrail_.begin();
+  while (first + 1 != dragTrail_.end() && last.first - first->first > kWindowMs)
+    ++first;
+  const qint64 span = last.first - first->first;
+  if (span < kShortestMs || dragClock_.elapsed() - last.first > kWindowMs)
+    return;
+  const Eigen::Vector2d velocity = (last.second - first->second) / (1e-3 * span);
+  if (velocity.norm() >= kSlowest && velocity.allFinite())
+    emit obstacleVelocityRequested(index, velocity);
 }
 
 void ArmCanvas::mouseDoubleClickEvent(QMouseEvent* event) {
@@ -281,6 +312,9 @@ void ArmCanvas::dragTo(const QPointF& pixel) {
       break;
     case CanvasHandle::Kind::ObstacleBody:
       emit obstacleMoveRequested(index, world + grabOffset_);
+      dragTrail_.emplace_back(dragClock_.elapsed(), world + grabOffset_);
+      if (dragTrail_.size() > 8)
+        dragTrail_.erase(dragTrail_.begin());
       break;
     case CanvasHandle::Kind::ObstacleRadius: {
       const double radius = (world - document_.obstacles()[index].centre).norm();
@@ -371,6 +405,26 @@ void ArmCanvas::contextMenuEvent(QContextMenuEvent* event) {
     const int index = handle.index;
     menu.addAction(QString("Remove obstacle O%1").arg(index + 1),
                    [this, index] { emit removeObstacleRequested(index); });
+    const Eigen::Vector2d velocity = document_.obstacles()[index].velocity;
+    menu.addAction(QString("Set velocity of O%1…").arg(index + 1), [this, index, velocity] {
+      bool ok = false;
+      const QString text = QInputDialog::getText(
+          this, "Obstacle velocity",
+          QString("Velocity of O%1, x-dot_o = (vx, vy) in m/s (it enters Eq. 2.106):")
+              .arg(index + 1),
+          QLineEdit::Normal, formatNumberList(velocity), &ok);
+      if (!ok)
+        return;
+      const NumberListParse parsed = parseNumberList(text, 2, false, /*anySign=*/true);
+      if (parsed.problem.isEmpty())
+        emit obstacleVelocityRequested(index, Eigen::Vector2d(parsed.values[0], parsed.values[1]));
+      else
+        emit hoverTextChanged("Obstacle velocity refused: " + parsed.problem);
+    });
+    if (velocity.squaredNorm() > 0.0)
+      menu.addAction(QString("Stop O%1").arg(index + 1), [this, index] {
+        emit obstacleVelocityRequested(index, Eigen::Vector2d::Zero());
+      });
   } else {
     menu.addAction("Add obstacle here", [this, world] { emit addObstacleRequested(world); });
   }

@@ -14,6 +14,8 @@
 #include <QWidget>
 
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -86,6 +88,8 @@ class ArmCanvas : public QWidget {
   void taskRateRequested(const Eigen::Vector2d& velocity);
   void obstacleMoveRequested(int index, const Eigen::Vector2d& centre);
   void obstacleRadiusRequested(int index, double radius);
+  /// A thrown obstacle (released while moving), a typed velocity, or 0 to stop it.
+  void obstacleVelocityRequested(int index, const Eigen::Vector2d& velocity);
   void addObstacleRequested(const Eigen::Vector2d& centre);
   void removeObstacleRequested(int index);
   void jointLimitsRequested(int joint, const redlab::JointLimits& limits);
@@ -109,6 +113,7 @@ class ArmCanvas : public QWidget {
 
  private:
   void dragTo(const QPointF& pixel);
+  void throwObstacle(int index);
   QString describe(const CanvasHandle& handle, const Eigen::Vector2d& world) const;
   /// World position of a limit handle of joint `joint` (revolute: on its arc; prismatic: on
   /// its slide bar).
@@ -128,6 +133,9 @@ class ArmCanvas : public QWidget {
   QPointF lastMouse_{};
   Eigen::Vector2d grabOffset_{Eigen::Vector2d::Zero()};
   double lastPaintMillis_{0.0};
+  // Recent (milliseconds, centre) samples of an obstacle drag, to throw it on release.
+  QElapsedTimer dragClock_;
+  std::vector<std::pair<qint64, Eigen::Vector2d>> dragTrail_;
 };
 
 }  // namespace redlab::gui

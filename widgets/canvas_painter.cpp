@@ -117,6 +117,16 @@ void CanvasPainter::drawScaleBar() {
 }
 
 void CanvasPainter::drawObstacles() {
+  if (document_.anyObstacleMoving()) {
+    // The walls the moving obstacles bounce off (Box2D, obstacle_motion.h).
+    const QRectF walls(view_.toPixels(Eigen::Vector2d(document_.obstacleMotion().lower().x(),
+                                                      document_.obstacleMotion().upper().y())),
+                       view_.toPixels(Eigen::Vector2d(document_.obstacleMotion().upper().x(),
+                                                      document_.obstacleMotion().lower().y())));
+    p_.setBrush(Qt::NoBrush);
+    p_.setPen(QPen(QColor(120, 120, 120), 3.0, Qt::DashDotLine));
+    p_.drawRect(walls);
+  }
   const CollisionReport& report = document_.collisions();
   const double margin = SceneDocument::collisionOptions().obstacleRadiusMargin;
   const auto& obstacles = document_.obstacles();

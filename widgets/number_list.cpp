@@ -7,10 +7,11 @@
 
 namespace redlab::gui {
 
-NumberListParse parseNumberList(const QString& text, int size, bool strictlyPositive) {
+NumberListParse parseNumberList(const QString& text, int size, bool strictlyPositive,
+                                bool anySign) {
   NumberListParse result;
   const QStringList parts = text.split(QRegularExpression("[,;\\s]+"), Qt::SkipEmptyParts);
-  const QString bound = strictlyPositive ? "> 0" : ">= 0";
+  const QString bound = anySign ? "" : (strictlyPositive ? "> 0" : ">= 0");
   if (parts.size() != size) {
     result.problem = QString("needs %1 numbers %2 separated by commas, got %3")
                          .arg(size)
@@ -26,7 +27,7 @@ NumberListParse parseNumberList(const QString& text, int size, bool strictlyPosi
       result.problem = QString("entry %1 (\"%2\") is not a number").arg(i + 1).arg(parts[i]);
       return result;
     }
-    if (strictlyPositive ? value <= 0.0 : value < 0.0) {
+    if (!anySign && (strictlyPositive ? value <= 0.0 : value < 0.0)) {
       result.problem = QString("entry %1 is %2, it must be %3").arg(i + 1).arg(value).arg(bound);
       return result;
     }

@@ -15,8 +15,9 @@ struct NumberListParse {
 };
 
 /// Parses `size` finite numbers separated by commas or spaces; each must be > 0
-/// (`strictlyPositive`) or >= 0.
-NumberListParse parseNumberList(const QString& text, int size, bool strictlyPositive);
+/// (`strictlyPositive`) or >= 0, or may have any sign (`anySign`).
+NumberListParse parseNumberList(const QString& text, int size, bool strictlyPositive,
+                                bool anySign = false);
 
 /// "1, 0.1, 0.1": shortest form of each number.
 QString formatNumberList(const Eigen::VectorXd& values);

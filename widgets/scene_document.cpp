@@ -218,6 +218,16 @@ QString SceneDocument::applyScenario(Scenario candidate) {
     return fromStd(error.what());
   }
   scenario_ = std::move(candidate);
+  {
+    // Walls for moving obstacles: a square half again as wide as the arm's reach.
+    double reach = std::max(0.5, model().totalLength());
+    for (const Joint& joint : model().joints)
+      if (joint.type == JointType::Prismatic && joint.limits && std::isfinite(joint.limits->upper))
+        reach += std::max(0.0, joint.limits->upper);
+    const double half = 1.5 * reach + 0.5;
+    motion_ = std::make_unique<ObstacleMotion>(Eigen::Vector2d::Constant(-half),
+                                               Eigen::Vector2d::Constant(half));
+  }
   if (const ScenarioTask* avoid = findTask(scenario_, ScenarioTask::Type::Obstacles)) {
     criticalPointRule_ = avoid->criticalPoint;
     recoveryGain_ = avoid->recoveryGain;
@@ -614,7 +624,22 @@ void SceneDocument::step() {
     setRunning(false);
 }
 
+bool SceneDocument::anyObstacleMoving() const {
+  for (const Obstacle& obstacle : scenario_.obstacles)
+    if (obstacle.velocity.squaredNorm() > 0.0)
+      return true;
+  return false;
+}
+
 void SceneDocument::liveFrame() {
+  if (anyObstacleMoving()) {
+    // Box2D moves the obstacles; the avoidance task sees where they are and how fast they go
+    // (Eq. 2.106), for the scene's arm and for every ghost.
+    motion_->step(scenario_.obstacles, liveOptions_.timeStep);
+    rebuildScenarioProblem(scenario_);
+    if (!ghosts_.empty())
+      rebuildGhosts(true);
+  }
   const auto start = std::chrono::steady_clock::now();
   try {
     liveStep(scenario_.problem, resolver_, liveOptions_, target_, livePosture_, lastStep_);

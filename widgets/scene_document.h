@@ -15,6 +15,7 @@
 
 #include <deque>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -23,6 +24,7 @@
 #include "redlab/collision_check.h"
 #include "redlab/comparison.h"
 #include "redlab/live_step.h"
+#include "redlab/obstacle_motion.h"
 #include "redlab/scenario.h"
 #include "redlab/trajectory.h"
 
@@ -140,6 +142,9 @@ class SceneDocument : public QObject {
   /// One row per arm, the scene's own first: live, running figures since the last reset or
   /// edit (final error = the current distance to the target); trajectory, those of the runs.
   std::vector<ComparisonFigures> comparison() const;
+  /// The walls moving obstacles bounce off in live mode (a square around the arm's reach).
+  const ObstacleMotion& obstacleMotion() const { return *motion_; }
+  bool anyObstacleMoving() const;
   /// Weight of Eq. 2.74 of each joint at the posture on screen (0 where it has no limits).
   Eigen::VectorXd jointLimitWeights() const;
 
@@ -268,6 +273,7 @@ class SceneDocument : public QObject {
   CollisionReport collisions_;
   std::deque<TraceSample> trace_;
   std::vector<GhostArm> ghosts_;
+  std::unique_ptr<ObstacleMotion> motion_;
   ComparisonFigures mainFigures_;
   int liveFrames_{0};
   int editBatch_{0};  ///< > 0 while one request makes several edits; edited() is sent once.

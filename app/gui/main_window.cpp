@@ -202,6 +202,10 @@ void MainWindow::wireCanvas() {
           [this, &d](const Eigen::Vector2d& v) { showRequestResult(d.setTaskRate(v)); });
   connect(canvas_, &ArmCanvas::obstacleMoveRequested, this,
           [this, &d](int i, const Eigen::Vector2d& c) { showRequestResult(d.moveObstacle(i, c)); });
+  connect(canvas_, &ArmCanvas::obstacleVelocityRequested, this,
+          [this, &d](int i, const Eigen::Vector2d& v) {
+            showRequestResult(d.setObstacleVelocity(i, v));
+          });
   connect(canvas_, &ArmCanvas::obstacleRadiusRequested, this,
           [this, &d](int i, double r) { showRequestResult(d.setObstacleRadius(i, r)); });
   connect(canvas_, &ArmCanvas::addObstacleRequested, this,
