@@ -11,6 +11,7 @@ add_library(redlab_core STATIC
   src/live_step.cpp
   src/comparison.cpp
   src/obstacle_motion.cpp
+  src/self_motion.cpp
   src/scenario.cpp
   src/scenario_json.cpp
   src/scenario_reader.cpp

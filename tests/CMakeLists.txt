@@ -17,6 +17,7 @@ add_executable(core_tests
   core/live_step_test.cpp
   core/comparison_test.cpp
   core/obstacle_motion_test.cpp
+  core/self_motion_test.cpp
 )
 target_link_libraries(core_tests PRIVATE redlab_test_support GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

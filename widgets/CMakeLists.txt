@@ -20,6 +20,7 @@ add_library(redlab_widgets STATIC
   run_controls.cpp
   status_readout.cpp
   compare_panel.cpp
+  self_motion_panel.cpp
   scene_undo.cpp
   scene_files.cpp
   recent_files.cpp

@@ -31,6 +31,7 @@
 #include "scene_document.h"
 #include "scene_files.h"
 #include "scene_undo.h"
+#include "self_motion_panel.h"
 #include "solver_panel.h"
 #include "status_readout.h"
 #include "svd_panel.h"
@@ -524,6 +525,10 @@ void MainWindow::wireInsightPanels() {
   matrixInspector_ = new MatrixInspector(*document_);
   side->addTab(svdPanel_, "SVD");
   side->addTab(matrixInspector_, "Matrices");
+  selfMotion_ = new SelfMotionPanel(*document_);
+  side->addTab(selfMotion_, "Self-motion");
+  connect(selfMotion_, &SelfMotionPanel::postureRequested, this,
+          [this](const Eigen::VectorXd& q) { showRequestResult(document_->setPosture(q)); });
 }
 
 }  // namespace redlab::gui

@@ -17,6 +17,7 @@ namespace redlab::gui {
 
 class ArmCanvas;
 class ComparePanel;
+class SelfMotionPanel;
 class ExampleBrowser;
 class MatrixInspector;
 class PlotPanel;
@@ -42,6 +43,7 @@ class MainWindow : public QMainWindow {
   PlotPanel* plotPanel() const { return plots_; }
   ExampleBrowser* exampleBrowser() const { return examples_; }
   ComparePanel* comparePanel() const { return compare_; }
+  SelfMotionPanel* selfMotionPanel() const { return selfMotion_; }
   StatusReadout* readout() const { return readout_; }
   /// Loads a scenario (resource or file) as the browser and File > Open do.
   QString openScenario(const QString& path);
@@ -104,6 +106,7 @@ class MainWindow : public QMainWindow {
   PlotPanel* plots_{nullptr};
   ExampleBrowser* examples_{nullptr};
   ComparePanel* compare_{nullptr};
+  SelfMotionPanel* selfMotion_{nullptr};
   QDockWidget* compareDock_{nullptr};
   StatusReadout* readout_{nullptr};
   SvdPanel* svdPanel_{nullptr};

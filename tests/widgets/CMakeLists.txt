@@ -9,6 +9,7 @@ add_executable(widget_tests
   main_window_test.cpp
   compare_test.cpp
   moving_obstacles_test.cpp
+  self_motion_test.cpp
   files_test.cpp
 )
 target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets Qt5::Test GTest::gtest)
