@@ -244,16 +244,17 @@ TEST(AllocationCounter, SeesOperatorNew) {
   EXPECT_GE(count.operatorNew, 1);
 }
 
+// Only where malloc itself is counted: under a sanitizer malloc belongs to the sanitizer's
+// runtime, and that build checks memory errors rather than allocation counts.
+#ifdef REDLAB_COUNT_MALLOC
 TEST(AllocationCounter, SeesEigenAllocations) {
-#ifndef REDLAB_COUNT_MALLOC
-  GTEST_SKIP() << "malloc is owned by the sanitizer or not glibc's; Eigen's heap use is unseen";
-#endif
   const AllocationCount count = countAllocations([] {
     Eigen::VectorXd v = Eigen::VectorXd::Zero(100);
     escapedPointer = v.data();
   });
   EXPECT_GE(count.malloc, 1);
 }
+#endif
 
 // A regular posture of a seeded mixed R/P arm with m = 2, so every method succeeds; the
 // augmented method gets r = n - 2 rows that hold the last joints (z = q_j, J_c = [0 I]).
