@@ -393,15 +393,7 @@ QString SceneDocument::setJointLimits(int joint, const std::optional<JointLimits
   if (candidate.cost && costFollowsLimits_)
     candidate.cost =
         costFromLimits(candidate.problem.model, candidate.cost->p, candidate.cost->stepGain);
-  try {
-    rebuildScenarioProblem(candidate);
-  } catch (const std::exception& error) {
-    return fromStd(error.what());
-  }
-  scenario_ = std::move(candidate);
-  emit sceneChanged();
-  sceneEdited();
-  return {};
+  return commitScenario(std::move(candidate));
 }
 
 // ---- Method ------------------------------------------------------------------------------
@@ -478,17 +470,10 @@ QString SceneDocument::setTaskEnabled(SceneTask task, bool enabled) {
       candidate.tasks.push_back(added);
     }
   }
-  try {
-    rebuildScenarioProblem(candidate);
-  } catch (const std::exception& error) {
-    return fromStd(error.what());
-  }
-  scenario_ = std::move(candidate);
-  if (task == SceneTask::JointLimits && !enabled)
+  const QString problem = commitScenario(std::move(candidate));
+  if (problem.isEmpty() && task == SceneTask::JointLimits && !enabled)
     costFollowsLimits_ = false;
-  emit sceneChanged();
-  sceneEdited();
-  return {};
+  return problem;
 }
 
 QString SceneDocument::setTaskWeight(SceneTask task, double weight) {
@@ -520,18 +505,9 @@ QString SceneDocument::setRecoveryGain(double gain) {
 QString SceneDocument::editObstacleTask(SceneTask task,
                                         const std::function<void(ScenarioTask&)>& apply) {
   Scenario candidate = scenario_;
-  if (ScenarioTask* found = findTask(candidate, taskType(task))) {
+  if (ScenarioTask* found = findTask(candidate, taskType(task)))
     apply(*found);
-    try {
-      rebuildScenarioProblem(candidate);
-    } catch (const std::exception& error) {
-      return fromStd(error.what());
-    }
-    scenario_ = std::move(candidate);
-  }
-  emit sceneChanged();
-  sceneEdited();
-  return {};
+  return commitScenario(std::move(candidate));
 }
 
 QString SceneDocument::setCostParameters(double p, double stepGain) {
@@ -541,18 +517,22 @@ QString SceneDocument::setCostParameters(double p, double stepGain) {
     return problem;
   costP_ = p;
   costStepGain_ = stepGain;
-  if (scenario_.cost) {
-    Scenario candidate = scenario_;
+  Scenario candidate = scenario_;
+  if (candidate.cost) {
     if (candidate.cost->type == ScenarioCost::Type::PNorm)
       candidate.cost->p = p;
     candidate.cost->stepGain = stepGain;
-    try {
-      rebuildScenarioProblem(candidate);
-    } catch (const std::exception& error) {
-      return fromStd(error.what());
-    }
-    scenario_ = std::move(candidate);
   }
+  return commitScenario(std::move(candidate));
+}
+
+QString SceneDocument::commitScenario(Scenario candidate) {
+  try {
+    rebuildScenarioProblem(candidate);
+  } catch (const std::exception& error) {
+    return fromStd(error.what());
+  }
+  scenario_ = std::move(candidate);
   emit sceneChanged();
   sceneEdited();
   return {};
@@ -810,12 +790,7 @@ QString SceneDocument::addVariant(const QString& label) {
   variant.replacesCost = true;
   variant.cost = scenario_.cost;
   scenario_.variants.push_back(variant);
-  rebuildGhosts(false);
-  emit edited();
-  if (mode_ == RunMode::Trajectory && trajectory_)
-    runPlan(true);
-  else
-    emitFrame();
+  variantsEdited();
   return {};
 }
 
@@ -823,13 +798,18 @@ QString SceneDocument::removeVariant(int index) {
   if (index < 0 || index >= static_cast<int>(scenario_.variants.size()))
     return QString("compare: no variant %1").arg(index + 1);
   scenario_.variants.erase(scenario_.variants.begin() + index);
+  variantsEdited();
+  return {};
+}
+
+void SceneDocument::variantsEdited() {
+  // Every arm starts again together, so the figures compare like with like.
   rebuildGhosts(false);
   emit edited();
   if (mode_ == RunMode::Trajectory && trajectory_)
     runPlan(true);
   else
     emitFrame();
-  return {};
 }
 
 void SceneDocument::rebuildGhosts(bool keepPostures) {

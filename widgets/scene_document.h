@@ -243,6 +243,8 @@ class SceneDocument : public QObject {
   void emitFrame();
   /// Rebuilds the ghosts from scenario_.variants (problems, postures, figures).
   void rebuildGhosts(bool keepPostures);
+  /// After a variant was added or removed: restart the ghosts, report the edit, re-run.
+  void variantsEdited();
   void stepGhosts();
   void showGhostsAtCursor();
   void accumulateFigures(ComparisonFigures& figures, const Eigen::VectorXd& q,
@@ -253,6 +255,9 @@ class SceneDocument : public QObject {
   /// Applies `apply` to obstacle `index` unless the index is bad or `problem` is not empty.
   QString editObstacle(int index, const QString& problem,
                        const std::function<void(Obstacle&)>& apply);
+  /// Rebuilds the candidate's tasks and cost; if they are valid, makes it the scene and reports
+  /// the edit, else returns why and leaves the scene as it was.
+  QString commitScenario(Scenario candidate);
   /// Applies `apply` to the scenario's task of that kind, if it is on, and rebuilds.
   QString editObstacleTask(SceneTask task, const std::function<void(ScenarioTask&)>& apply);
   /// Re-runs the shown trajectory after an edit; returns false when it could not be run.
