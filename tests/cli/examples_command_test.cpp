@@ -11,20 +11,13 @@
 
 #include "cli_runner.h"
 #include "redlab/scenario.h"
+#include "shipped_scenarios.h"
 #include "temp_directory.h"
 
 namespace redlab::cli::testing {
 namespace {
 
-const std::vector<std::string> kShipped = {"compare-joint-limits", "compare-obstacle-avoidance",
-                                           "compare-pinv-dls",     "example-2.2a",
-                                           "example-2.2b",         "example-2.3",
-                                           "example-2.4a",         "example-2.4b",
-                                           "example-2.5a",         "example-2.5b",
-                                           "example-2.6",          "example-2.7",
-                                           "example-2.8",          "example-2.9",
-                                           "problem-2.6a",         "problem-2.6b",
-                                           "problem-2.7"};
+const std::vector<std::string>& kShipped = samples::kShippedScenarios;
 
 TEST(ExamplesCommand, ListsEveryShippedScenarioWithItsTitle) {
   const CliRun run = runCliLine("examples");

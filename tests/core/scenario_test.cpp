@@ -17,6 +17,7 @@
 #include "redlab/scenario.h"
 #include "redlab/tasks/obstacle_task.h"
 #include "redlab/trajectory.h"
+#include "shipped_scenarios.h"
 
 namespace redlab {
 namespace {
@@ -175,15 +176,7 @@ TEST(ScenarioProblems, Problem2_7WithALargerObstacleTheTaskActs) {
 
 // -- shipped files ----------------------------------------------------------------------------
 
-const std::vector<std::string> kShipped = {"compare-joint-limits", "compare-obstacle-avoidance",
-                                           "compare-pinv-dls",     "example-2.2a",
-                                           "example-2.2b",         "example-2.3",
-                                           "example-2.4a",         "example-2.4b",
-                                           "example-2.5a",         "example-2.5b",
-                                           "example-2.6",          "example-2.7",
-                                           "example-2.8",          "example-2.9",
-                                           "problem-2.6a",         "problem-2.6b",
-                                           "problem-2.7"};
+const std::vector<std::string>& kShipped = samples::kShippedScenarios;
 
 TEST(ScenarioFiles, EveryShippedFileIsListedNamedAfterItselfAndDescribed) {
   const std::vector<std::string> files = listScenarioFiles();

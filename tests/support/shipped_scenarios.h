@@ -1,0 +1,22 @@
+#pragma once
+/// \file
+/// The scenario files shipped in resources/scenarios, in the order listScenarioFiles() gives
+/// them. The core and CLI tests both check the whole set; adding a file means adding it here.
+
+#include <string>
+#include <vector>
+
+namespace redlab::samples {
+
+inline const std::vector<std::string> kShippedScenarios = {
+    "compare-joint-limits", "compare-obstacle-avoidance",
+    "compare-pinv-dls",     "example-2.2a",
+    "example-2.2b",         "example-2.3",
+    "example-2.4a",         "example-2.4b",
+    "example-2.5a",         "example-2.5b",
+    "example-2.6",          "example-2.7",
+    "example-2.8",          "example-2.9",
+    "problem-2.6a",         "problem-2.6b",
+    "problem-2.7"};
+
+}  // namespace redlab::samples
