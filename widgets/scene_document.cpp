@@ -97,6 +97,38 @@ QString checkFinitePositive(double value, const char* field) {
   return {};
 }
 
+// Drops the samples of a live trace from before `oldest` (s).
+void dropSamplesBefore(std::deque<TraceSample>& trace, double oldest) {
+  while (!trace.empty() && trace.front().time < oldest)
+    trace.pop_front();
+}
+
+// Appends one arm's state after a live step to `trace` at `time` and drops the samples older
+// than kTraceSeconds. The oldest sample, once out of the window, is reused for the new one:
+// its vectors already have the right sizes, so a full trace allocates no vectors per frame.
+void appendTraceSample(std::deque<TraceSample>& trace, double time, const Eigen::VectorXd& q,
+                       const LiveStepResult& step) {
+  const double oldest = time - SceneDocument::kTraceSeconds;
+  TraceSample sample;
+  if (!trace.empty() && trace.front().time < oldest) {
+    sample = std::move(trace.front());
+    trace.pop_front();
+  }
+  sample.time = time;
+  sample.q = q;
+  sample.jointRates = step.jointRates;
+  sample.x = step.x;
+  if (step.rates.jacobian.cols() == sample.jointRates.size()) {
+    sample.velocity.resize(step.rates.jacobian.rows());
+    sample.velocity.noalias() = step.rates.jacobian * sample.jointRates;
+  } else {
+    sample.velocity.setZero(sample.x.size());
+  }
+  sample.trackingError = step.error.size() >= 2 ? step.error.head<2>().norm() : 0.0;
+  trace.push_back(std::move(sample));
+  dropSamplesBefore(trace, oldest);
+}
+
 }  // namespace
 
 SceneDocument::SceneDocument(QObject* parent) : QObject(parent), checker_(collisionOptions()) {
@@ -239,7 +271,7 @@ QString SceneDocument::applyScenario(Scenario candidate) {
   if (!scenario_.velocity)
     taskRate_[0] = 0.5;  // the book's x-dot, for a switch to rates mode
   mode_ = scenario_.velocity ? RunMode::Rates : RunMode::Live;
-  trace_.clear();
+  clearTraces();
   liveTime_ = 0.0;
   lastStep_ = LiveStepResult{};
   dropTrajectory();
@@ -798,6 +830,9 @@ QString SceneDocument::removeVariant(int index) {
   if (index < 0 || index >= static_cast<int>(scenario_.variants.size()))
     return QString("compare: no variant %1").arg(index + 1);
   scenario_.variants.erase(scenario_.variants.begin() + index);
+  // The ghosts behind it move up a place and keep their traces (rebuildGhosts matches by place).
+  if (index < static_cast<int>(ghosts_.size()))
+    ghosts_.erase(ghosts_.begin() + index);
   variantsEdited();
   return {};
 }
@@ -832,6 +867,10 @@ void SceneDocument::rebuildGhosts(bool keepPostures) {
       ghost.posture = ghosts_[i].posture;
       ghost.figures = ghosts_[i].figures;
     }
+    // The trace goes on through a restart, as the scene's own does; a different variant in
+    // this place (an undo, another scene) starts its own.
+    if (i < ghosts_.size() && ghosts_[i].label == ghost.label)
+      ghost.trace = std::move(ghosts_[i].trace);
     rebuilt.push_back(std::move(ghost));
   }
   ghosts_ = std::move(rebuilt);
@@ -877,6 +916,11 @@ void SceneDocument::stepGhosts() {
       ghost.collisions = CollisionReport{};
     }
     accumulateFigures(ghost.figures, ghost.posture, ghost.step, ghost.collisions, micros);
+    // A failed step records nothing (its rates are not the arm's), but the window still moves.
+    if (ghost.step.ok())
+      appendTraceSample(ghost.trace, liveTime_, ghost.posture, ghost.step);
+    else
+      dropSamplesBefore(ghost.trace, liveTime_ - kTraceSeconds);
   }
 }
 
@@ -954,7 +998,7 @@ void SceneDocument::reset() {
   }
   livePosture_ = scenario_.plan.initialPosture;
   target_ = scenario_.plan.target;
-  trace_.clear();
+  clearTraces();
   liveTime_ = 0.0;
   lastStep_ = LiveStepResult{};
   rebuildGhosts(false);
@@ -1013,19 +1057,13 @@ void SceneDocument::resolveShownRates() {
 }
 
 void SceneDocument::recordTrace() {
-  TraceSample sample;
-  sample.time = liveTime_;
-  sample.q = livePosture_;
-  sample.jointRates = lastStep_.jointRates;
-  sample.x = lastStep_.x;
-  if (lastStep_.rates.jacobian.cols() == sample.jointRates.size())
-    sample.velocity = lastStep_.rates.jacobian * sample.jointRates;
-  else
-    sample.velocity = Eigen::VectorXd::Zero(sample.x.size());
-  sample.trackingError = lastStep_.error.size() >= 2 ? lastStep_.error.head<2>().norm() : 0.0;
-  trace_.push_back(std::move(sample));
-  while (!trace_.empty() && trace_.front().time < liveTime_ - kTraceSeconds)
-    trace_.pop_front();
+  appendTraceSample(trace_, liveTime_, livePosture_, lastStep_);
+}
+
+void SceneDocument::clearTraces() {
+  trace_.clear();
+  for (GhostArm& ghost : ghosts_)
+    ghost.trace.clear();
 }
 
 void SceneDocument::dropTrajectory() {

@@ -72,6 +72,9 @@ struct GhostArm {
   ComparisonFigures figures;  ///< Running (live) or of its run (trajectory).
   CollisionReport collisions;
   std::optional<TrajectoryResult> run;
+  /// Live trace for the plots, like SceneDocument::trace() and on the same clock. A frame whose
+  /// step failed adds no sample, so the ghost's curves stop where its method failed.
+  std::deque<TraceSample> trace{};
 };
 
 /// Everything an undo step or a saved file needs to bring a scene back.
@@ -236,6 +239,8 @@ class SceneDocument : public QObject {
   void setStatus(const QString& message, bool error);
   void refreshDerived();
   void recordTrace();
+  /// Empties the live trace of the scene's arm and of every ghost.
+  void clearTraces();
   void dropTrajectory();
   void liveFrame();
   /// Rates mode: resolves x-dot at the shown posture into lastStep_.
