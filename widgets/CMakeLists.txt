@@ -6,6 +6,7 @@ set(CMAKE_AUTORCC ON)
 add_library(redlab_widgets STATIC
   scenario_library.cpp
   scene_document.cpp
+  plot_series.cpp
   plot_panel.cpp
   example_browser.cpp
   arm_canvas.cpp

@@ -10,12 +10,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+
+#include "canvas_style.h"
 
 namespace redlab::gui {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kMillimetres = 1000.0;
 constexpr double kPenWidth = 2.5;
 // Point sizes chosen so that a plot stays legible on a projector at the back of a classroom.
@@ -41,14 +41,6 @@ const QColor& paletteColour(int index) {
   };
   constexpr int count = static_cast<int>(sizeof(colours) / sizeof(colours[0]));
   return colours[index % count];
-}
-
-double entry(const Eigen::VectorXd& v, int row) {
-  return row < v.size() ? v[row] : kNaN;
-}
-
-double entry(const Eigen::MatrixXd& m, int row, int column) {
-  return row < m.rows() && column < m.cols() ? m(row, column) : kNaN;
 }
 
 const char* jointUnit(JointType type) {
@@ -87,7 +79,7 @@ void styleAxis(QCPAxis* axis, const QString& label) {
 
 bool PlotPanel::Layout::operator==(const Layout& other) const {
   return joints == other.joints && taskDimension == other.taskDimension &&
-         trajectory == other.trajectory;
+         trajectory == other.trajectory && ghosts == other.ghosts;
 }
 
 PlotPanel::PlotPanel(const SceneDocument& document, QWidget* parent)
@@ -154,6 +146,8 @@ PlotPanel::PlotPanel(const SceneDocument& document, QWidget* parent)
   connect(&document_, &SceneDocument::trajectoryChanged, this, &PlotPanel::sceneOrModeChanged);
   connect(&document_, &SceneDocument::sceneChanged, this, &PlotPanel::sceneOrModeChanged);
   connect(&document_, &SceneDocument::modeChanged, this, [this](RunMode) { sceneOrModeChanged(); });
+  // Variants added or removed change the set of graphs; rebuilt ghosts restart their curves.
+  connect(&document_, &SceneDocument::comparisonChanged, this, &PlotPanel::sceneOrModeChanged);
 
   rebuildGraphs(currentLayout());
   refreshNow();
@@ -217,6 +211,8 @@ PlotPanel::Layout PlotPanel::currentLayout() const {
     layout.joints.push_back(joint.type);
   layout.taskDimension = taskDimension(document_.scenario().problem.space);
   layout.trajectory = showsTrajectory();
+  for (const GhostArm& ghost : document_.ghosts())
+    layout.ghosts.push_back(ghost.label);
   return layout;
 }
 
@@ -225,7 +221,7 @@ void PlotPanel::rebuildGraphs(const Layout& layout) {
   const bool orientation = layout.taskDimension >= 3;
   const int joints = static_cast<int>(layout.joints.size());
 
-  auto addGraph = [this](PlotKind kind, Series series, const QString& name, int colour,
+  auto addGraph = [this](PlotKind kind, PlotSeries series, const QString& name, int colour,
                          Qt::PenStyle style = Qt::SolidLine) {
     const int index = static_cast<int>(kind);
     QCPGraph* graph = plots_[index]->addGraph();
@@ -241,10 +237,10 @@ void PlotPanel::rebuildGraphs(const Layout& layout) {
 
   for (int j = 0; j < joints; ++j) {
     const QString unit = jointUnit(layout.joints[j]);
-    addGraph(PlotKind::JointPositions, {Quantity::JointPosition, j},
+    addGraph(PlotKind::JointPositions, {PlotQuantity::JointPosition, j},
              QString("q%1 (%2)").arg(j + 1).arg(unit), j);
     // dq/dt rather than a combining dot above q, which many fonts drop.
-    addGraph(PlotKind::JointRates, {Quantity::JointRate, j},
+    addGraph(PlotKind::JointRates, {PlotQuantity::JointRate, j},
              QString("dq%1/dt (%2/s)").arg(j + 1).arg(unit), j);
   }
   plot(PlotKind::JointPositions)->yAxis->setLabel(tr("q (%1)").arg(jointUnits(layout.joints, "")));
@@ -256,33 +252,66 @@ void PlotPanel::rebuildGraphs(const Layout& layout) {
   const QString rates[3] = {"\u1e8b", "\u1e8f", "d\u03c6/dt"};
   for (int r = 0; r < layout.taskDimension && r < 3; ++r) {
     const bool angle = r == 2;
-    addGraph(PlotKind::Position, {Quantity::Position, r},
+    addGraph(PlotKind::Position, {PlotQuantity::Position, r},
              QString("%1 (%2)").arg(coordinates[r], angle ? "rad" : "m"), r);
-    addGraph(PlotKind::Velocity, {Quantity::AchievedVelocity, r},
+    addGraph(PlotKind::Velocity, {PlotQuantity::AchievedVelocity, r},
              QString("%1 (%2)").arg(rates[r], angle ? "rad/s" : "m/s"), r);
   }
   if (layout.trajectory) {
     // Planned beside achieved in the same colour, dashed: a gap between them is the method's
     // error (or a clamped rate), visible at a glance.
     for (int r = 0; r < layout.taskDimension && r < 3; ++r)
-      addGraph(PlotKind::Velocity, {Quantity::PlannedVelocity, r},
+      addGraph(PlotKind::Velocity, {PlotQuantity::PlannedVelocity, r},
                QString("%1 planned (%2)").arg(rates[r], r == 2 ? "rad/s" : "m/s"), r, Qt::DashLine);
   }
   plot(PlotKind::Position)->yAxis->setLabel(orientation ? tr("x (m), φ (rad)") : tr("x (m)"));
   plot(PlotKind::Velocity)->yAxis->setLabel(orientation ? tr("ẋ (m/s, rad/s)") : tr("ẋ (m/s)"));
 
   if (layout.trajectory) {
-    addGraph(PlotKind::TrackingError, {Quantity::PathDeviation, 0, kMillimetres},
+    addGraph(PlotKind::TrackingError, {PlotQuantity::PathDeviation, 0, kMillimetres},
              tr("path deviation (mm)"), 0);
-    addGraph(PlotKind::TrackingError, {Quantity::VelocityError, 0, kMillimetres},
+    addGraph(PlotKind::TrackingError, {PlotQuantity::VelocityError, 0, kMillimetres},
              tr("|\u1e8b \u2212 \u1e8b planned| (mm/s)"), 1);
     plot(PlotKind::TrackingError)->yAxis->setLabel(tr("mm, mm/s"));
   } else {
-    addGraph(PlotKind::TrackingError, {Quantity::DistanceToTarget, 0, kMillimetres},
+    addGraph(PlotKind::TrackingError, {PlotQuantity::DistanceToTarget, 0, kMillimetres},
              tr("|x\u1d48 \u2212 x| to the target (mm)"), 0);
     plot(PlotKind::TrackingError)->yAxis->setLabel(tr("error (mm)"));
   }
+  addGhostGraphs(layout.ghosts);
   markAllStale();
+}
+
+void PlotPanel::addGhostGraphs(const std::vector<QString>& labels) {
+  for (int i = 0; i < kPlotCount; ++i) {
+    QCustomPlot* plot = plots_[i];
+    const int ownGraphs = static_cast<int>(series_[i].size());
+    for (int ghost = 0; ghost < static_cast<int>(labels.size()); ++ghost) {
+      // The canvas's colour and dash of this ghost, so that arm and curves read as one.
+      const QPen pen(style::ghostColour(ghost), kPenWidth, style::ghostLine(ghost));
+      bool named = false;
+      for (int g = 0; g < ownGraphs; ++g) {
+        PlotSeries series = series_[i][g];
+        // A ghost's planned rate (Eq. 2.69, from its own x) is left out: in the ghost's dash it
+        // would look like its achieved rate, and the error plot shows the gap between the two.
+        if (series.quantity == PlotQuantity::PlannedVelocity)
+          continue;
+        series.ghost = ghost;
+        QCPGraph* graph = plot->addGraph();
+        graph->setPen(pen);
+        // One legend entry per ghost, whatever the number of joints: its curves sit beside
+        // the scene's own of the same quantity, which the scene's entries name.
+        if (!named) {
+          graph->setName(labels[ghost]);
+          named = true;
+        } else {
+          graph->setName(labels[ghost] + ": " + plot->graph(g)->name());
+          graph->removeFromLegend();
+        }
+        series_[i].push_back(series);
+      }
+    }
+  }
 }
 
 void PlotPanel::sceneOrModeChanged() {
@@ -358,31 +387,20 @@ void fitValueAxis(QCustomPlot* plot) {
 
 void PlotPanel::updateLiveData(int index) {
   const std::deque<TraceSample>& trace = document_.trace();
-  const int count = static_cast<int>(trace.size());
+  const std::vector<GhostArm>& ghosts = document_.ghosts();
   QCustomPlot* plot = plots_[index];
-  const std::vector<Series>& series = series_[index];
+  const std::vector<PlotSeries>& series = series_[index];
   for (int g = 0; g < static_cast<int>(series.size()); ++g) {
-    const Series s = series[g];
+    const PlotSeries& s = series[g];
+    const std::deque<TraceSample>* source = &trace;
+    if (s.ghost >= 0)
+      source = s.ghost < static_cast<int>(ghosts.size()) ? &ghosts[s.ghost].trace : nullptr;
+    const int samples = source ? static_cast<int>(source->size()) : 0;
     fillGraph(
-        plot->graph(g), count, [&](int k) { return trace[k].time; },
-        [&](int k) {
-          const TraceSample& sample = trace[k];
-          switch (s.quantity) {
-            case Quantity::JointPosition:
-              return s.scale * entry(sample.q, s.row);
-            case Quantity::JointRate:
-              return s.scale * entry(sample.jointRates, s.row);
-            case Quantity::Position:
-              return s.scale * entry(sample.x, s.row);
-            case Quantity::AchievedVelocity:
-              return s.scale * entry(sample.velocity, s.row);
-            case Quantity::DistanceToTarget:
-              return s.scale * sample.trackingError;
-            default:
-              return kNaN;  // A quantity of planned runs only.
-          }
-        });
+        plot->graph(g), samples, [&](int k) { return (*source)[k].time; },
+        [&](int k) { return seriesValue(s, (*source)[k]); });
   }
+  const int count = static_cast<int>(trace.size());
   // The live view scrolls: the newest kTraceSeconds, starting at 0 until that much has run.
   // While the loop runs this overrides a zoom; paused, the user can zoom and pan freely.
   const double newest = count > 0 ? trace.back().time : 0.0;
@@ -394,39 +412,22 @@ void PlotPanel::updateLiveData(int index) {
 
 void PlotPanel::updateTrajectoryData(int index) {
   const TrajectoryHistory& history = document_.trajectory()->history;
+  const std::vector<GhostArm>& ghosts = document_.ghosts();
   const int count = history.steps();
   QCustomPlot* plot = plots_[index];
-  const std::vector<Series>& series = series_[index];
+  const std::vector<PlotSeries>& series = series_[index];
   for (int g = 0; g < static_cast<int>(series.size()); ++g) {
-    const Series s = series[g];
+    const PlotSeries& s = series[g];
+    // A ghost whose method could not run at all has no run, and so no curve.
+    const TrajectoryHistory* source = &history;
+    if (s.ghost >= 0)
+      source = s.ghost < static_cast<int>(ghosts.size()) && ghosts[s.ghost].run
+                   ? &ghosts[s.ghost].run->history
+                   : nullptr;
+    const int samples = source ? source->steps() : 0;
     fillGraph(
-        plot->graph(g), count, [&](int k) { return history.time[k]; },
-        [&](int k) {
-          switch (s.quantity) {
-            case Quantity::JointPosition:
-              return s.scale * entry(history.q, s.row, k);
-            case Quantity::JointRate:
-              return s.scale * entry(history.jointRates, s.row, k);
-            case Quantity::Position:
-              return s.scale * entry(history.x, s.row, k);
-            case Quantity::AchievedVelocity:
-              return s.scale * entry(history.achievedVelocity, s.row, k);
-            case Quantity::PlannedVelocity:
-              return s.scale * entry(history.plannedVelocity, s.row, k);
-            case Quantity::PathDeviation:
-              return s.scale * entry(history.pathDeviation, k);
-            case Quantity::VelocityError: {
-              // Over the position rows only, so that the value is a speed in one unit.
-              const double dx =
-                  entry(history.achievedVelocity, 0, k) - entry(history.plannedVelocity, 0, k);
-              const double dy =
-                  entry(history.achievedVelocity, 1, k) - entry(history.plannedVelocity, 1, k);
-              return s.scale * std::hypot(dx, dy);
-            }
-            default:
-              return kNaN;  // A quantity of the live loop only.
-          }
-        });
+        plot->graph(g), samples, [&](int k) { return source->time[k]; },
+        [&](int k) { return seriesValue(s, *source, k); });
   }
   if (count > 0)
     plot->xAxis->setRange(history.time[0], history.time[count - 1]);

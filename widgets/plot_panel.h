@@ -3,7 +3,9 @@
 /// The plots under the arm: joint positions, joint rates, end-effector position and velocity
 /// and the tracking error against time, one QCustomPlot per tab. Live mode shows the last
 /// SceneDocument::kTraceSeconds of the live trace; trajectory mode shows the whole planned run
-/// with a vertical line at the timeline cursor.
+/// with a vertical line at the timeline cursor. In compare mode every plot also shows each
+/// ghost arm's curves (its live trace, or its own run) in the ghost's colour and line style as
+/// the canvas draws it, with one legend entry per ghost.
 ///
 /// The panel only reads the document. Its replots are coalesced by one timer (at most 30 Hz)
 /// and only the visible tab is redrawn, so a running live loop never replots per frame.
@@ -15,6 +17,7 @@
 #include <array>
 #include <vector>
 
+#include "plot_series.h"
 #include "redlab/arm_model.h"
 #include "scene_document.h"
 
@@ -57,34 +60,20 @@ class PlotPanel : public QWidget {
   void showEvent(QShowEvent* event) override;
 
  private:
-  /// What one graph shows: a quantity, its row (joint or task coordinate) and a unit factor.
-  enum class Quantity {
-    JointPosition,
-    JointRate,
-    Position,
-    AchievedVelocity,
-    PlannedVelocity,
-    DistanceToTarget,
-    PathDeviation,
-    VelocityError,
-  };
-  struct Series {
-    Quantity quantity{Quantity::JointPosition};
-    int row{0};
-    double scale{1.0};  ///< 1000 for the errors, plotted in mm and mm/s.
-  };
-
-  /// What decides the set of graphs: joint types, task dimension and run mode.
+  /// What decides the set of graphs: joint types, task dimension, run mode and the ghosts.
   struct Layout {
     std::vector<JointType> joints{};
     int taskDimension{0};
     bool trajectory{false};
+    std::vector<QString> ghosts{};  ///< Labels of the compare-mode ghosts, in their order.
     bool operator==(const Layout& other) const;
   };
 
   Layout currentLayout() const;
   /// Recreates the graphs of every plot for `layout` (names, units, pens).
   void rebuildGraphs(const Layout& layout);
+  /// Appends to every plot the ghosts' copies of the scene's graphs, in each ghost's style.
+  void addGhostGraphs(const std::vector<QString>& labels);
   /// Rebuilds the graphs if the layout changed, then marks every plot stale.
   void sceneOrModeChanged();
   void markAllStale();
@@ -103,7 +92,7 @@ class PlotPanel : public QWidget {
   std::array<QCustomPlot*, kPlotCount> plots_{};
   std::array<QCPItemStraightLine*, kPlotCount> cursorLines_{};
   /// What each graph of each plot shows, in the order of the plot's graphs.
-  std::array<std::vector<Series>, kPlotCount> series_{};
+  std::array<std::vector<PlotSeries>, kPlotCount> series_{};
   /// A plot whose data no longer matches the document; refreshed when it is next shown.
   std::array<bool, kPlotCount> stale_{};
   Layout layout_{};

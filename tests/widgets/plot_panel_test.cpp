@@ -11,6 +11,12 @@
 
 #include <qcustomplot.h>
 
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <vector>
+
+#include "canvas_style.h"
 #include "plot_panel.h"
 #include "redlab/kinematics.h"
 #include "scenario_library.h"
@@ -50,6 +56,103 @@ QStringList graphNames(const QCustomPlot* plot) {
   for (int g = 0; g < plot->graphCount(); ++g)
     names << plot->graph(g)->name();
   return names;
+}
+
+// The graphs drawn in ghost `index`'s style (the canvas's colour and dash), in plot order.
+std::vector<const QCPGraph*> ghostGraphs(const QCustomPlot* plot, int index) {
+  std::vector<const QCPGraph*> graphs;
+  for (int g = 0; g < plot->graphCount(); ++g) {
+    const QPen pen = plot->graph(g)->pen();
+    if (pen.color() == style::ghostColour(index) && pen.style() == style::ghostLine(index))
+      graphs.push_back(plot->graph(g));
+  }
+  return graphs;
+}
+
+// What the ghost graphs of `kind` hold at sample k of a run, in their order: the quantities of
+// the scene's own graphs, without the planned rates (the same plan for every arm).
+std::vector<double> runValues(PlotKind kind, const TrajectoryHistory& history, int k) {
+  auto column = [](const Eigen::MatrixXd& m, int k) {
+    return std::vector<double>(m.col(k).data(), m.col(k).data() + m.rows());
+  };
+  switch (kind) {
+    case PlotKind::JointPositions:
+      return column(history.q, k);
+    case PlotKind::JointRates:
+      return column(history.jointRates, k);
+    case PlotKind::Position:
+      return column(history.x, k);
+    case PlotKind::Velocity:
+      return column(history.achievedVelocity, k);
+    case PlotKind::TrackingError: {
+      const Eigen::Vector2d velocityError =
+          history.achievedVelocity.col(k).head<2>() - history.plannedVelocity.col(k).head<2>();
+      return {1e3 * history.pathDeviation[k], 1e3 * velocityError.norm()};
+    }
+  }
+  return {};
+}
+
+// The same for one sample of a live trace.
+std::vector<double> traceValues(PlotKind kind, const TraceSample& sample) {
+  auto entries = [](const Eigen::VectorXd& v) {
+    return std::vector<double>(v.data(), v.data() + v.size());
+  };
+  switch (kind) {
+    case PlotKind::JointPositions:
+      return entries(sample.q);
+    case PlotKind::JointRates:
+      return entries(sample.jointRates);
+    case PlotKind::Position:
+      return entries(sample.x);
+    case PlotKind::Velocity:
+      return entries(sample.velocity);
+    case PlotKind::TrackingError:
+      return {1e3 * sample.trackingError};
+  }
+  return {};
+}
+
+// Checks that the ghost graphs of every plot hold exactly `samples` points, at `time(k)` with
+// the values `values(kind, k)`.
+template <typename Time, typename Values>
+void expectGhostCurves(const PlotPanel& panel, int ghost, int samples, Time time, Values values) {
+  for (PlotKind kind : kAllKinds) {
+    SCOPED_TRACE(testing::Message() << "plot " << static_cast<int>(kind) << ", ghost " << ghost);
+    const std::vector<const QCPGraph*> graphs = ghostGraphs(panel.plot(kind), ghost);
+    ASSERT_EQ(graphs.size(), values(kind, 0).size()) << "one graph per quantity of the scene's";
+    for (std::size_t g = 0; g < graphs.size(); ++g) {
+      const QSharedPointer<QCPGraphDataContainer> data = graphs[g]->data();
+      ASSERT_EQ(data->size(), samples) << "graph " << g;
+      for (int k = 0; k < samples; ++k) {
+        ASSERT_NEAR(data->at(k)->key, time(k), 1e-12) << "graph " << g << " sample " << k;
+        ASSERT_NEAR(data->at(k)->value, values(kind, k)[g], 1e-12)
+            << "graph " << g << " sample " << k;
+      }
+    }
+  }
+}
+
+// The ghost graphs hold the whole of `history`, one point per step.
+void expectRunCurves(const PlotPanel& panel, int ghost, const TrajectoryHistory& history) {
+  expectGhostCurves(
+      panel, ghost, history.steps(), [&](int k) { return history.time[k]; },
+      [&](PlotKind kind, int k) { return runValues(kind, history, k); });
+}
+
+// The ghost graphs hold the whole of `trace`, one point per sample.
+void expectTraceCurves(const PlotPanel& panel, int ghost, const std::deque<TraceSample>& trace) {
+  expectGhostCurves(
+      panel, ghost, static_cast<int>(trace.size()), [&](int k) { return trace[k].time; },
+      [&](PlotKind kind, int k) { return traceValues(kind, trace[k]); });
+}
+
+// The number of graphs in a plot that are in its legend.
+int legendEntries(const QCustomPlot* plot) {
+  int entries = 0;
+  for (int g = 0; g < plot->graphCount(); ++g)
+    entries += plot->legend->hasItemWithPlottable(plot->graph(g)) ? 1 : 0;
+  return entries;
 }
 
 TEST(PlotPanel, LivePlotsHoldTheDocumentsTrace) {
@@ -204,6 +307,124 @@ TEST(PlotPanel, GraphsFollowTheArmWhenAnotherScenarioIsLoaded) {
   EXPECT_EQ(position->graphCount(), 2);
   panel.refreshNow();
   EXPECT_EQ(q->graph(0)->data()->size(), 0) << "the new scene starts with an empty trace";
+}
+
+// Compare mode, trajectory: every plot overlays each ghost's own run on the scene's curves,
+// in the ghost's canvas style, with one legend entry per ghost.
+TEST(PlotPanel, CompareTrajectoryOverlaysEveryGhostsRun) {
+  SceneDocument document;
+  PlotPanel panel(document);
+  ASSERT_TRUE(document.loadScenario(readScenario(":/scenarios/compare-pinv-dls.json")).isEmpty());
+  ASSERT_EQ(document.ghosts().size(), 2u);
+  ASSERT_TRUE(document.planTrajectory().isEmpty());
+  panel.refreshNow();
+
+  const TrajectoryHistory& own = document.trajectory()->history;
+  // The scene's graphs are those of a scene without ghosts: 3 q, 3 q-dot, 2 x, 2 + 2 x-dot, 2.
+  const int ownGraphs[] = {3, 3, 2, 4, 2};
+  for (int ghost = 0; ghost < 2; ++ghost) {
+    ASSERT_TRUE(document.ghosts()[ghost].run.has_value());
+    const TrajectoryHistory& history = document.ghosts()[ghost].run->history;
+    ASSERT_EQ(history.steps(), own.steps());
+    expectRunCurves(panel, ghost, history);
+  }
+  for (PlotKind kind : kAllKinds) {
+    const QCustomPlot* plot = panel.plot(kind);
+    const int own = ownGraphs[static_cast<int>(kind)];
+    const int perGhost = static_cast<int>(ghostGraphs(plot, 0).size());
+    EXPECT_EQ(plot->graphCount(), own + 2 * perGhost);
+    EXPECT_EQ(legendEntries(plot), own + 2) << "one legend entry per ghost";
+    EXPECT_EQ(ghostGraphs(plot, 0).front()->name(), "DLS lambda 0.1");
+    EXPECT_EQ(ghostGraphs(plot, 1).front()->name(), "DLS lambda 0.3");
+  }
+  // The overlaid curves are the ghosts' own: near the singularity pinv's q-dot spikes, DLS's not.
+  auto largest = [](const std::vector<const QCPGraph*>& graphs) {
+    double largest = 0.0;
+    for (const QCPGraph* graph : graphs)
+      for (const QCPGraphData& point : *graph->data())
+        largest = std::max(largest, std::abs(point.value));
+    return largest;
+  };
+  const QCustomPlot* rates = panel.plot(PlotKind::JointRates);
+  const std::vector<const QCPGraph*> ownRates = {rates->graph(0), rates->graph(1), rates->graph(2)};
+  EXPECT_GT(largest(ownRates), 2.0 * largest(ghostGraphs(rates, 0)));
+  // The scene's own graphs still hold the scene's run.
+  EXPECT_EQ(panel.plot(PlotKind::JointPositions)->graph(1)->data()->at(own.steps() / 2)->value,
+            own.q(1, own.steps() / 2));
+}
+
+// Compare mode, live: every ghost records a trace on the scene's clock, which its graphs show;
+// the window is kTraceSeconds for every arm, and a reset empties every trace.
+TEST(PlotPanel, CompareLiveOverlaysEveryGhostsTrace) {
+  SceneDocument document;
+  PlotPanel panel(document);
+  ASSERT_TRUE(document.loadScenario(readScenario(":/scenarios/compare-pinv-dls.json")).isEmpty());
+  ASSERT_EQ(document.mode(), RunMode::Live);
+  constexpr int kFrames = 40;
+  runFrames(document, kFrames);
+  panel.refreshNow();
+  for (int ghost = 0; ghost < 2; ++ghost) {
+    const std::deque<TraceSample>& trace = document.ghosts()[ghost].trace;
+    ASSERT_EQ(static_cast<int>(trace.size()), kFrames);
+    EXPECT_EQ(trace.back().time, document.trace().back().time);
+    expectTraceCurves(panel, ghost, trace);
+  }
+  // The ghost moved on its own: its q differs from the scene's arm, which is pinv.
+  EXPECT_NE(document.ghosts()[0].trace.back().q, document.trace().back().q);
+
+  // Past kTraceSeconds every arm keeps the same window.
+  const int frames = static_cast<int>(1.5 * SceneDocument::kTraceSeconds * 60.0);
+  runFrames(document, frames);
+  panel.refreshNow();
+  const std::deque<TraceSample>& trace = document.ghosts()[1].trace;
+  EXPECT_EQ(trace.size(), document.trace().size());
+  EXPECT_GE(trace.front().time, document.liveTime() - SceneDocument::kTraceSeconds);
+  EXPECT_LT(static_cast<int>(trace.size()), kFrames + frames);
+  expectTraceCurves(panel, 1, trace);
+
+  document.reset();
+  panel.refreshNow();
+  EXPECT_TRUE(document.ghosts()[0].trace.empty());
+  EXPECT_EQ(ghostGraphs(panel.plot(PlotKind::JointPositions), 0).front()->data()->size(), 0);
+}
+
+// Removing a variant removes its graphs; the ghost behind it takes its place and style, as on
+// the canvas, with its own curves.
+TEST(PlotPanel, RemovingAVariantRemovesItsGraphs) {
+  SceneDocument document;
+  PlotPanel panel(document);
+  ASSERT_TRUE(document.loadScenario(readScenario(":/scenarios/compare-pinv-dls.json")).isEmpty());
+  runFrames(document, 10);
+  ASSERT_TRUE(document.planTrajectory().isEmpty());
+  panel.refreshNow();
+  const QCustomPlot* q = panel.plot(PlotKind::JointPositions);
+  ASSERT_EQ(q->graphCount(), 9);
+
+  ASSERT_TRUE(document.removeVariant(0).isEmpty());
+  panel.refreshNow();
+  ASSERT_EQ(document.ghosts().size(), 1u);
+  EXPECT_EQ(q->graphCount(), 6);
+  EXPECT_TRUE(ghostGraphs(q, 1).empty());
+  ASSERT_EQ(ghostGraphs(q, 0).size(), 3u);
+  EXPECT_EQ(ghostGraphs(q, 0).front()->name(), "DLS lambda 0.3");
+  EXPECT_FALSE(graphNames(q).join("|").contains("0.1"));
+  const TrajectoryHistory& history = document.ghosts()[0].run->history;
+  expectRunCurves(panel, 0, history);
+
+  // Live, the remaining ghost shows the trace it recorded before the removal, in its new place.
+  ASSERT_TRUE(document.setMode(RunMode::Live).isEmpty());
+  panel.refreshNow();
+  const std::deque<TraceSample>& trace = document.ghosts()[0].trace;
+  ASSERT_EQ(trace.size(), 10u);
+  expectTraceCurves(panel, 0, trace);
+
+  // Without variants only the scene's graphs are left.
+  ASSERT_TRUE(document.removeVariant(0).isEmpty());
+  panel.refreshNow();
+  for (PlotKind kind : kAllKinds)
+    EXPECT_TRUE(ghostGraphs(panel.plot(kind), 0).empty());
+  EXPECT_EQ(q->graphCount(), 3);
+  EXPECT_EQ(legendEntries(q), 3);
 }
 
 TEST(PlotPanel, ExportsPngAndPdfAndRefusesAPathItCannotWrite) {
