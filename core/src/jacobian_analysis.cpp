@@ -9,7 +9,11 @@
 namespace redlab {
 
 double defaultRankTolerance(const Eigen::VectorXd& singularValues, int rows, int cols) {
-  const double largest = singularValues.size() > 0 ? singularValues.maxCoeff() : 0.0;
+  // A plain loop: the solvers call this at every step for two or three values, where
+  // maxCoeff()'s dynamic-size reduction costs more than the comparisons.
+  double largest = 0.0;
+  for (Eigen::Index i = 0; i < singularValues.size(); ++i)
+    largest = std::max(largest, singularValues[i]);
   return std::max(rows, cols) * largest * std::numeric_limits<double>::epsilon();
 }
 
@@ -25,7 +29,8 @@ JacobianAnalysis analyzeJacobian(const Eigen::MatrixXd& jacobian, double toleran
       tolerance < 0.0 ? defaultRankTolerance(analysis.singularValues, m, n) : tolerance;
   int rank = 0;
   for (int i = 0; i < analysis.singularValues.size(); ++i)
-    if (analysis.singularValues[i] > analysis.tolerance) ++rank;
+    if (analysis.singularValues[i] > analysis.tolerance)
+      ++rank;
   analysis.rank = rank;
   analysis.rangeBasis = analysis.u.leftCols(rank);
   analysis.nullSpaceBasis = analysis.v.rightCols(n - rank);

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "finite_values.h"
 #include "kinematics_detail.h"
 
 namespace redlab {
@@ -22,7 +23,7 @@ void checkPosture(const ArmModel& model, const Eigen::VectorXd& q) {
   if (q.size() != model.dof())
     throw std::invalid_argument("posture has " + std::to_string(q.size()) +
                                 " entries, the arm has " + std::to_string(model.dof()) + " joints");
-  if (!q.allFinite())
+  if (!detail::allFiniteValues(q))
     throw std::invalid_argument("posture contains NaN or infinite values");
 }
 

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "finite_values.h"
 #include "kinematics_detail.h"
 #include "redundancy_problem_detail.h"
 
@@ -27,16 +28,19 @@ void requireFinite(bool ok, const char* field) {
     throw std::invalid_argument(std::string(field) + " must be finite numbers");
 }
 
+// Sizes every record for `steps` columns without clearing them: the loop writes every
+// column it keeps, so zero-filling some 140 kB first would only cost time. The per-step
+// vectors start as 0 and Ok, which the last column keeps.
 void allocateHistory(TrajectoryHistory& h, int n, int m, int taskRows, int steps) {
-  h.time.setZero(steps);
-  h.q.setZero(n, steps);
-  h.jointRates.setZero(n, steps);
-  h.x.setZero(m, steps);
-  h.plannedVelocity.setZero(m, steps);
-  h.achievedVelocity.setZero(m, steps);
-  h.pathDeviation.setZero(steps);
-  h.taskWeights.setZero(taskRows, steps);
-  h.singularValues.setZero(std::min(m, n), steps);
+  h.time.resize(steps);
+  h.q.resize(n, steps);
+  h.jointRates.resize(n, steps);
+  h.x.resize(m, steps);
+  h.plannedVelocity.resize(m, steps);
+  h.achievedVelocity.resize(m, steps);
+  h.pathDeviation.resize(steps);
+  h.taskWeights.resize(taskRows, steps);
+  h.singularValues.resize(std::min(m, n), steps);
   h.activeTasks.assign(static_cast<std::size_t>(steps), 0u);
   h.status.assign(static_cast<std::size_t>(steps), SolveStatus::Ok);
 }
@@ -203,12 +207,17 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
     // A solver that rejected its input reports no singular values; the column stays zero.
     if (r.singularValues.size() == h.singularValues.rows())
       h.singularValues.col(c) = r.singularValues;
+    else
+      h.singularValues.col(c).setZero();
     if (taskRows > 0)
       h.taskWeights.col(c) = step.extra.weights;
     h.activeTasks[static_cast<std::size_t>(c)] = activeTaskBits(step);
     h.status[static_cast<std::size_t>(c)] = r.status;
     recorded = k;
     if (!r.ok()) {
+      // The failed step has no rates; its column records where and why the run stopped.
+      h.jointRates.col(c).setZero();
+      h.achievedVelocity.col(c).setZero();
       result.failed = true;
       std::ostringstream message;
       message << "step " << k << " (t = " << c * dt << " s): " << r.message;
@@ -223,7 +232,7 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
     } else {
       integrateRungeKutta4(problem, resolver, stage, planned, dt, r.jointRates, q);
     }
-    if (!q.allFinite()) {
+    if (!detail::allFiniteValues(q)) {
       // Legal but extreme parameters (huge gains) can make the rates blow up; stop with the
       // history up to the last finite posture instead of throwing from the kinematics.
       result.failed = true;
@@ -241,6 +250,11 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
     h.q.col(N) = q;
     h.x.col(N) = x;
     h.pathDeviation[N] = distanceToSegment(x.head<2>(), start, goal);
+    // Nothing is planned or resolved at the last instant.
+    h.jointRates.col(N).setZero();
+    h.plannedVelocity.col(N).setZero();
+    h.achievedVelocity.col(N).setZero();
+    h.taskWeights.col(N).setZero();
     endEffectorJacobian(model, q, problem.space, step.jacobian);
     h.singularValues.col(N) = step.jacobian.jacobiSvd().singularValues();
     recorded = N + 1;

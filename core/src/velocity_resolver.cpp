@@ -77,8 +77,25 @@ void VelocityResolver::setSettings(const ResolverSettings& settings) {
 
 namespace {
 
-void copyCommon(const VelocitySolution& from, Resolution& to) {
-  static_cast<VelocitySolution&>(to) = from;
+// Takes over a vector of the solver's result. Once both have the size, swapping exchanges the
+// buffers instead of copying the values: the solver's result is only a workspace that its next
+// solve overwrites. The first solve copies, so that the solver keeps its sized buffers and a
+// single warm-up solve still leaves nothing to allocate.
+void takeVector(Eigen::VectorXd& from, Eigen::VectorXd& to) {
+  if (from.size() == to.size())
+    to.swap(from);
+  else
+    to = from;
+}
+
+void copyCommon(VelocitySolution& from, Resolution& to) {
+  takeVector(from.jointRates, to.jointRates);
+  takeVector(from.taskError, to.taskError);
+  takeVector(from.singularValues, to.singularValues);
+  to.message = from.message;  // empty on success; swapping would hand over unreserved storage
+  to.rank = from.rank;
+  to.metSingularity = from.metSingularity;
+  to.status = from.status;
 }
 
 }  // namespace

@@ -201,6 +201,37 @@ TEST(CheckPosture, ThrowsForNaNOrInfinity) {
                std::invalid_argument);
 }
 
+TEST(CheckPosture, FindsANonFiniteEntryAnywhereAndAcceptsEveryFiniteOne) {
+  // The test reads exponent bits, so the edge cases of the encoding are worth a look: every
+  // position in arms of 1 to 9 joints, NaN of either sign and both infinities against the
+  // largest, smallest, subnormal and signed-zero finite values.
+  using limits = std::numeric_limits<double>;
+  const double notFinite[] = {limits::quiet_NaN(), -limits::quiet_NaN(), limits::infinity(),
+                              -limits::infinity()};
+  const double finite[] = {limits::max(),
+                           limits::lowest(),
+                           limits::min(),
+                           limits::denorm_min(),
+                           -limits::denorm_min(),
+                           -0.0,
+                           1.0};
+  for (int n = 1; n <= 9; ++n) {
+    const ArmModel arm = samples::randomRevoluteArm(static_cast<std::uint32_t>(n), n);
+    for (int at = 0; at < n; ++at) {
+      for (double value : notFinite) {
+        Eigen::VectorXd q = Eigen::VectorXd::Constant(n, 0.25);
+        q[at] = value;
+        EXPECT_THROW(checkPosture(arm, q), std::invalid_argument) << n << " joints, at " << at;
+      }
+      for (double value : finite) {
+        Eigen::VectorXd q = Eigen::VectorXd::Constant(n, 0.25);
+        q[at] = value;
+        EXPECT_NO_THROW(checkPosture(arm, q)) << n << " joints, " << value << " at " << at;
+      }
+    }
+  }
+}
+
 TEST(CheckPosture, GuardsEveryKinematicsFunction) {
   const ArmModel arm = prrArm();
   const Eigen::VectorXd wrong = Eigen::VectorXd::Zero(2);

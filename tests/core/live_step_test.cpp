@@ -66,8 +66,9 @@ TEST_P(LiveStepEveryMethod, StaysCalmBeforeAnUnreachableTarget) {
   // loop holds the posture rather than let such a step overshoot (the lesson of Sec. 2.2.3).
   const bool damped =
       GetParam() == Method::DampedLeastSquares || GetParam() == Method::ConfigurationControl;
-  if (damped)
+  if (damped) {
     EXPECT_NEAR(x[0], 0.4, 1e-2) << "below the target";
+  }
   // Calm: after 15 s the arm moves less than 0.1 mrad (or 0.1 mm) per frame.
   EXPECT_LT(lastMove, 1e-4);
 }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "finite_values.h"
 #include "redlab/jacobian_analysis.h"
 #include "solvers/small_systems.h"
 
@@ -45,7 +46,7 @@ void markFailed(VelocitySolution& result, SolveStatus status, const char* messag
 
 bool rejectNonFinite(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
                      VelocitySolution& result) {
-  if (jacobian.allFinite() && taskRate.allFinite())
+  if (allFiniteValues(jacobian) && allFiniteValues(taskRate))
     return false;
   markFailed(result, SolveStatus::InvalidInput, "the Jacobian or task rate is not finite",
              static_cast<int>(jacobian.cols()), static_cast<int>(jacobian.rows()));
@@ -130,20 +131,38 @@ namespace {
 // these sizes JacobiSVD spends most of its time in its QR preconditioner, and a trajectory
 // asks for the values at every step.
 void twoRowSingularValues(const Eigen::MatrixXd& jacobian, Eigen::VectorXd& values) {
-  const FixedRowsMap<2> rows(jacobian.data(), 2, jacobian.cols());
-  const double a = rows.row(0).squaredNorm();
-  const double b = rows.row(0).dot(rows.row(1));
-  const double c = rows.row(1).squaredNorm();
+  // Plain loops over the column-major entries (row 0 at even, row 1 at odd offsets): for a
+  // handful of columns Eigen's dynamic-size reductions cost more than the arithmetic.
+  const double* entries = jacobian.data();
+  const Eigen::Index cols = jacobian.cols();
+  double a = 0.0;
+  double b = 0.0;
+  double c = 0.0;
+  for (Eigen::Index j = 0; j < cols; ++j) {
+    const double top = entries[2 * j];
+    const double bottom = entries[2 * j + 1];
+    a += top * top;
+    b += top * bottom;
+    c += bottom * bottom;
+  }
   values.resize(2);
   if (!(a > 0.0)) {
-    values << std::sqrt(c), 0.0;
+    values[0] = std::sqrt(c);
+    values[1] = 0.0;
     return;
   }
-  const double determinant = a * (rows.row(1) - (b / a) * rows.row(0)).squaredNorm();
+  const double ratio = b / a;
+  double residual = 0.0;  // |r2 - (b / a) r1|^2
+  for (Eigen::Index j = 0; j < cols; ++j) {
+    const double d = entries[2 * j + 1] - ratio * entries[2 * j];
+    residual += d * d;
+  }
+  const double determinant = a * residual;
   const double half = 0.5 * (a - c);
   // No hypot: glibc's is slow here, and |J| stays far below the overflow of its squares.
   const double largest = std::sqrt(0.5 * (a + c) + std::sqrt(half * half + b * b));
-  values << largest, std::sqrt(determinant) / largest;
+  values[0] = largest;
+  values[1] = std::sqrt(determinant) / largest;
 }
 
 }  // namespace

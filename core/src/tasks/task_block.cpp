@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "finite_values.h"
+
 namespace redlab {
 
 int TaskBlock::activeRows() const {
@@ -16,12 +18,11 @@ void TaskBlock::resize(int rows, int cols) {
 
 namespace {
 
-// x * 0 is 0 for every finite x and NaN for NaN and +-infinity, so the sum is 0 exactly when
-// all entries are finite. Unlike allFinite()'s early-exit loop it vectorises; every step of a
-// run checks its task blocks more than once.
-template <typename Derived>
-bool allEntriesFinite(const Eigen::DenseBase<Derived>& values) {
-  return (values.derived().array() * 0.0).sum() == 0.0;
+bool hasNegative(const Eigen::VectorXd& values) {
+  bool negative = false;
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    negative |= values[i] < 0.0;
+  return negative;
 }
 
 }  // namespace
@@ -38,9 +39,9 @@ void checkTaskBlock(const TaskBlock& block, int cols) {
   if (block.desiredRate.size() != block.rows() || block.weights.size() != block.rows())
     throw std::invalid_argument(label() +
                                 ": J_c, z-dot^d and W_c must have the same number of rows");
-  if (!allEntriesFinite(block.jacobian))
+  if (!detail::allFiniteValues(block.jacobian))
     throw std::invalid_argument(label() + ": J_c is not finite");
-  if (!allEntriesFinite(block.weights) || (block.weights.array() < 0.0).any())
+  if (!detail::allFiniteValues(block.weights) || hasNegative(block.weights))
     throw std::invalid_argument(label() + ": W_c entries must be finite numbers >= 0");
 }
 
