@@ -1,5 +1,6 @@
 #include "redlab/collision_check.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -127,11 +128,34 @@ CollisionChecker::CollisionChecker(CollisionCheckOptions options) : options_(opt
 
 namespace {
 
+// Above this (m) Box2D's float answer cannot differ from the exact distance: a pair whose
+// bounding boxes are further apart than the smallest clearance so far plus this cannot become
+// the new minimum, even after rounding.
+constexpr double kFloatAllowance = 1e-5;
+
+// A lower bound on the distance between a link body (within thickness / 2 of its segment,
+// whether capsule or box) and a disc: the gap between their axis-aligned bounding boxes.
+double boundingBoxGap(const Eigen::Vector2d& start, const Eigen::Vector2d& end,
+                      double halfThickness, const Eigen::Vector2d& centre, double radius) {
+  const Eigen::Vector2d low = start.cwiseMin(end).array() - halfThickness;
+  const Eigen::Vector2d high = start.cwiseMax(end).array() + halfThickness;
+  const double gapX = std::max(low.x() - (centre.x() + radius), (centre.x() - radius) - high.x());
+  const double gapY = std::max(low.y() - (centre.y() + radius), (centre.y() - radius) - high.y());
+  return std::max({gapX, gapY, 0.0});
+}
+
 // Every link (segments between the columns of `points`) against every obstacle at its current
 // centre. `caches`, when given, holds one GJK warm start per pair in report order.
+//
+// A pair whose bounding boxes are more than `skipBeyond` + kFloatAllowance apart is not
+// measured: it cannot touch, and cannot be closer than skipBeyond. Its report entry then holds
+// that box gap as its clearance (a lower bound) and no closest points. A run's check passes the
+// smallest clearance met so far, which is all it keeps; a single posture passes infinity, so
+// every pair is measured.
 void checkPairs(const Eigen::Matrix2Xd& points, const std::vector<Obstacle>& obstacles,
                 const CollisionCheckOptions& options, CollisionReport& report,
-                b2SimplexCache* caches) {
+                b2SimplexCache* caches,
+                double skipBeyond = std::numeric_limits<double>::infinity()) {
   const int links = static_cast<int>(points.cols()) - 1;
   report.pairs.resize(obstacles.size() * static_cast<std::size_t>(links));
   report.anyOverlap = false;
@@ -148,8 +172,19 @@ void checkPairs(const Eigen::Matrix2Xd& points, const std::vector<Obstacle>& obs
       fresh.count = 0;
       b2SimplexCache& cache = caches ? caches[next] : fresh;
       LinkObstacleContact& contact = report.pairs[next++];
-      contact = measurePair(points.col(link), points.col(link + 1), obstacle.centre, bodyRadius,
-                            options, cache);
+      const double gap =
+          std::isfinite(skipBeyond)
+              ? boundingBoxGap(points.col(link), points.col(link + 1), 0.5 * options.linkThickness,
+                               obstacle.centre, bodyRadius)
+              : 0.0;
+      if (gap > skipBeyond + kFloatAllowance) {
+        contact = LinkObstacleContact{};
+        contact.clearance = gap;
+        contact.obstacleBodyRadius = bodyRadius;
+      } else {
+        contact = measurePair(points.col(link), points.col(link + 1), obstacle.centre, bodyRadius,
+                              options, cache);
+      }
       contact.link = link;
       contact.obstacle = o;
       contact.obstacleInfluenceRadius = obstacle.radius;
@@ -201,7 +236,7 @@ RunCollisionSummary checkTrajectory(const ArmModel& model, const TrajectoryResul
       placed[o].centre = obstacles[o].centre + obstacles[o].velocity * time;
     q = run.history.q.col(step);
     framePoints(model, q, points);  // validates q
-    checkPairs(points, placed, options, report, caches.data());
+    checkPairs(points, placed, options, report, caches.data(), summary.minClearance);
 
     if (report.anyOverlap)
       summary.collidingSteps.push_back(step);

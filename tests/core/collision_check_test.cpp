@@ -382,5 +382,79 @@ TEST(CollisionTrajectory, AvoidanceLetsTheLinksGrazeTheSoiButNotMore) {
   }
 }
 
+// checkTrajectory() does not measure pairs whose bounding boxes lie further apart than the
+// smallest clearance so far; its summary must equal that of measuring every pair at every
+// sample with the one-posture check.
+RunCollisionSummary measureEveryPair(const ArmModel& arm, const TrajectoryResult& run,
+                                     const std::vector<Obstacle>& obstacles,
+                                     const CollisionCheckOptions& options) {
+  RunCollisionSummary summary;
+  std::vector<bool> was(obstacles.size() * arm.dof(), false);
+  for (int step = 0; step < run.size(); ++step) {
+    std::vector<Obstacle> placed = obstacles;
+    for (Obstacle& obstacle : placed)
+      obstacle.centre += obstacle.velocity * run.history.time[step];
+    const CollisionReport report = checkCollisions(arm, run.history.q.col(step), placed, options);
+    if (report.anyOverlap)
+      summary.collidingSteps.push_back(step);
+    for (std::size_t p = 0; p < report.pairs.size(); ++p) {
+      const LinkObstacleContact& pair = report.pairs[p];
+      if (pair.overlapping && !was[p])
+        summary.touches.push_back({step, pair.link, pair.obstacle, run.history.time[step]});
+      was[p] = pair.overlapping;
+    }
+    if (report.minClearance < summary.minClearance) {
+      summary.minClearance = report.minClearance;
+      summary.minClearanceStep = step;
+    }
+  }
+  return summary;
+}
+
+void expectSameSummary(const RunCollisionSummary& pruned, const RunCollisionSummary& full) {
+  EXPECT_EQ(pruned.collidingSteps, full.collidingSteps);
+  ASSERT_EQ(pruned.touches.size(), full.touches.size());
+  for (std::size_t i = 0; i < full.touches.size(); ++i) {
+    EXPECT_EQ(pruned.touches[i].step, full.touches[i].step);
+    EXPECT_EQ(pruned.touches[i].link, full.touches[i].link);
+    EXPECT_EQ(pruned.touches[i].obstacle, full.touches[i].obstacle);
+  }
+  // The run's check starts GJK from the previous sample's simplex; in float that may end a
+  // few ulps away from a cold start.
+  EXPECT_NEAR(pruned.minClearance, full.minClearance, kFloat);
+  if (full.minClearance > kFloat) {
+    EXPECT_EQ(pruned.minClearanceStep, full.minClearanceStep);
+  }
+}
+
+TEST(CollisionTrajectory, SkippingDistantPairsChangesNoVerdict) {
+  const TrajectoryResult avoiding = runWithAvoidance(CriticalPointRule::ClampToLink);
+  const TrajectoryResult sweeping = runExample2_9(Method::DampedLeastSquares, nullptr);
+  // Three obstacles: the book's, one the arm passes at a few centimetres and one moving.
+  Obstacle passing = disc(0.9, 0.45, 0.08);
+  Obstacle moving = disc(0.2, -0.6, 0.1);
+  moving.velocity = Eigen::Vector2d(0.02, 0.06);
+  const std::vector<Obstacle> obstacles = {example2_9Obstacle(), passing, moving};
+  int collidingCases = 0;
+  for (const TrajectoryResult* run : {&avoiding, &sweeping}) {
+    for (const CollisionCheckOptions& options :
+         {soiAddsHalfThickness(), soiAddsThickness(), links(LinkShape::ThinBox),
+          CollisionCheckOptions::linkLineVersusSoi()}) {
+      const RunCollisionSummary pruned = checkTrajectory(prrArm(), *run, obstacles, options);
+      const RunCollisionSummary full = measureEveryPair(prrArm(), *run, obstacles, options);
+      expectSameSummary(pruned, full);
+      collidingCases += full.collided();
+    }
+    // Far away, nothing touches and the minimum is still the true one.
+    const std::vector<Obstacle> far = {disc(3.0, 3.0, 0.2), disc(-2.0, 1.0, 0.1)};
+    const RunCollisionSummary pruned = checkTrajectory(prrArm(), *run, far);
+    const RunCollisionSummary full = measureEveryPair(prrArm(), *run, far, {});
+    EXPECT_FALSE(full.collided());
+    EXPECT_GT(full.minClearance, 1.0);
+    expectSameSummary(pruned, full);
+  }
+  EXPECT_GT(collidingCases, 0);  // verdicts with contacts were compared, too
+}
+
 }  // namespace
 }  // namespace redlab
