@@ -7,6 +7,7 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFont>
 #include <QKeySequence>
 #include <QLabel>
 #include <QMenuBar>
@@ -174,10 +175,15 @@ void MainWindow::buildMenus() {
   presentation_ = view->addAction("P&resentation (large lines and text)");
   presentation_->setCheckable(true);
   presentation_->setShortcut(QKeySequence(Qt::Key_F5));
-  connect(presentation_, &QAction::toggled, this, [this](bool on) {
+  // Switching presentation off brings back the font the desktop gave the app, which need not
+  // be 10 pt (the tests' offscreen platform gives 12 pt): a fixed size would leave the panels
+  // smaller or larger than they were before F5.
+  const QFont normalFont = QApplication::font();
+  connect(presentation_, &QAction::toggled, this, [this, normalFont](bool on) {
     canvas_->setPresentation(on);
-    QFont font = QApplication::font();
-    font.setPointSizeF(on ? 15.0 : 10.0);
+    QFont font = normalFont;
+    if (on)
+      font.setPointSizeF(15.0);
     QApplication::setFont(font);
   });
 
