@@ -1,8 +1,12 @@
 #include "run_controls.h"
 
+#include <algorithm>
+
+#include <QBoxLayout>
 #include <QButtonGroup>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -27,8 +31,15 @@ QToolButton* makeButton(QWidget* owner, QStyle::StandardPixmap icon, const QStri
 
 RunControls::RunControls(const SceneDocument& document, QWidget* parent)
     : QWidget(parent), document_(document) {
-  auto* layout = new QHBoxLayout(this);
-  layout->setContentsMargins(6, 2, 6, 2);
+  rows_ = new QBoxLayout(QBoxLayout::LeftToRight, this);
+  rows_->setContentsMargins(6, 2, 6, 2);
+  rows_->setSpacing(8);
+  transport_ = new QWidget;
+  planFields_ = new QWidget;
+  rows_->addWidget(transport_, 1);
+  rows_->addWidget(planFields_);
+  auto* layout = new QHBoxLayout(transport_);
+  layout->setContentsMargins(0, 0, 0, 0);
 
   live_ = new QToolButton;
   live_->setText("Live");
@@ -66,7 +77,9 @@ RunControls::RunControls(const SceneDocument& document, QWidget* parent)
   time_ = new QLabel;
   time_->setMinimumWidth(170);
   layout->addWidget(time_);
-  layout->addSpacing(8);
+
+  auto* planLayout = new QHBoxLayout(planFields_);
+  planLayout->setContentsMargins(0, 0, 0, 0);
 
   period_ = new QDoubleSpinBox;
   period_->setRange(0.01, 1e4);
@@ -87,16 +100,18 @@ RunControls::RunControls(const SceneDocument& document, QWidget* parent)
   integrator_ = new QComboBox;
   integrator_->addItem("Euler (Eq. 2.71)", static_cast<int>(Integrator::Euler));
   integrator_->addItem("RK4", static_cast<int>(Integrator::RungeKutta4));
-  layout->addWidget(new QLabel("T"));
-  layout->addWidget(period_);
-  layout->addWidget(new QLabel("N"));
-  layout->addWidget(intervals_);
-  layout->addWidget(new QLabel("α"));
-  layout->addWidget(deceleration_);
-  layout->addWidget(integrator_);
+  planLayout->addWidget(new QLabel("T"));
+  planLayout->addWidget(period_);
+  planLayout->addWidget(new QLabel("N"));
+  planLayout->addWidget(intervals_);
+  planLayout->addWidget(new QLabel("α"));
+  planLayout->addWidget(deceleration_);
+  planLayout->addWidget(integrator_);
   plan_ = new QPushButton("Plan");
   plan_->setToolTip("Plan and run Sec. 2.3 from the current posture to the target");
-  layout->addWidget(plan_);
+  planLayout->addWidget(plan_);
+
+  planLayout->addStretch(1);  // in its own row the fields stay together on the left
 
   connect(live_, &QToolButton::clicked, this, [this] { emit modeRequested(RunMode::Live); });
   connect(trajectory_, &QToolButton::clicked, this,
@@ -169,6 +184,43 @@ void RunControls::emitPlan() {
     return;
   emit planParametersRequested(period_->value(), intervals_->value(), deceleration_->value(),
                                static_cast<Integrator>(integrator_->currentData().toInt()));
+}
+
+bool RunControls::twoRows() const {
+  return rows_->direction() == QBoxLayout::TopToBottom;
+}
+
+QSize RunControls::minimumSizeHint() const {
+  const QMargins margins = rows_->contentsMargins();
+  const QSize transport = transport_->minimumSizeHint();
+  const QSize plan = planFields_->minimumSizeHint();
+  const int height = twoRows() ? transport.height() + rows_->spacing() + plan.height()
+                               : std::max(transport.height(), plan.height());
+  return QSize(std::max(transport.width(), plan.width()) + margins.left() + margins.right(),
+               height + margins.top() + margins.bottom());
+}
+
+void RunControls::arrangeRows() {
+  const QMargins margins = rows_->contentsMargins();
+  const int oneRow = transport_->minimumSizeHint().width() + rows_->spacing() +
+                     planFields_->sizeHint().width() + margins.left() + margins.right();
+  const auto direction = width() >= oneRow ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom;
+  if (rows_->direction() == direction)
+    return;
+  rows_->setDirection(direction);
+  updateGeometry();  // the height changes; the parent's layout must hear of it
+}
+
+void RunControls::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  arrangeRows();
+}
+
+void RunControls::changeEvent(QEvent* event) {
+  QWidget::changeEvent(event);
+  // A new font (presentation mode) changes how wide one row must be.
+  if (event->type() == QEvent::FontChange)
+    arrangeRows();
 }
 
 }  // namespace redlab::gui

@@ -24,6 +24,10 @@ StatusReadout::StatusReadout(const SceneDocument& document, const ArmCanvas& can
   layout->setContentsMargins(4, 0, 4, 0);
   label_ = new QLabel;
   label_->setTextFormat(Qt::RichText);
+  // Wraps rather than claims the width: with presentation mode's large text the figures would
+  // otherwise squeeze the status message to a sliver.
+  label_->setWordWrap(true);
+  label_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
   layout->addWidget(label_);
   connect(&document_, &SceneDocument::frameChanged, this, [this] { ++frames_; });
   timer_.setInterval(250);

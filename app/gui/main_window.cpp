@@ -95,7 +95,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   hover_ = new QLabel;
   readout_ = new StatusReadout(*document_, *canvas_);
   statusBar()->addWidget(status_, 1);
-  statusBar()->addPermanentWidget(readout_);
+  statusBar()->addPermanentWidget(readout_, 1);  // both halves wrap when the text is large
   auto* hoverBar = new QToolBar("Pointer");
   hoverBar->setObjectName("hoverBar");
   hoverBar->addWidget(hover_);

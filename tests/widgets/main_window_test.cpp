@@ -2,6 +2,7 @@
 // panels, checked through the scene document and against the core.
 #include <gtest/gtest.h>
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -216,6 +217,31 @@ TEST_F(MainWindowTest, ManipulabilityAndNullSpaceOverlaysAreDrawn) {
   EXPECT_NE(plain, ellipse);
   EXPECT_NE(plain, nullSpace);
   EXPECT_NE(ellipse, nullSpace);
+}
+
+TEST_F(MainWindowTest, PresentationModeStillFitsAProjectorScreen) {
+  // 1280 px is a common projector width. The large text must not push the window wider: the
+  // run controls fold their plan fields into a second row instead.
+  window_.setPresentation(false);
+  window_.resize(1280, 800);
+  QApplication::processEvents();
+  RunControls& controls = *window_.runControls();
+  window_.setPresentation(true);
+  QApplication::processEvents();
+  EXPECT_TRUE(controls.twoRows());
+  EXPECT_LE(window_.minimumSizeHint().width(), 1280);
+  EXPECT_LE(window_.width(), 1280);
+  // Every plan field is still on screen, inside the controls.
+  for (QWidget* field : {static_cast<QWidget*>(controls.planButton()),
+                         static_cast<QWidget*>(controls.intervalsField())}) {
+    const QRect inControls(field->mapTo(&controls, QPoint(0, 0)), field->size());
+    EXPECT_TRUE(controls.rect().contains(inControls));
+  }
+  window_.setPresentation(false);
+  // A wide window has room for one row again.
+  window_.resize(2400, 900);
+  QApplication::processEvents();
+  EXPECT_FALSE(controls.twoRows());
 }
 
 }  // namespace
