@@ -91,10 +91,10 @@ Eigen::VectorXd forwardKinematics(const ArmModel& model, const Eigen::VectorXd& 
 
 namespace {
 
-// J_e at q; the walk that builds it also ends at the tip, so the pose comes for free.
+// J_e at q; the walk that builds it also ends at the tip, so the pose comes for free. The
+// callers check q.
 void jacobianAndTip(const ArmModel& model, const Eigen::VectorXd& q, TaskSpace space,
                     Eigen::MatrixXd& jacobian, Eigen::Vector3d& tip) {
-  checkPosture(model, q);
   const int n = model.dof();
   jacobian.resize(taskDimension(space), n);
   // First pass stores each joint's position (revolute) or axis (prismatic) in the column;
@@ -130,6 +130,7 @@ void jacobianAndTip(const ArmModel& model, const Eigen::VectorXd& q, TaskSpace s
 
 void endEffectorJacobian(const ArmModel& model, const Eigen::VectorXd& q, TaskSpace space,
                          Eigen::MatrixXd& jacobian) {
+  checkPosture(model, q);
   Eigen::Vector3d tip;
   jacobianAndTip(model, q, space, jacobian, tip);
 }

@@ -39,7 +39,8 @@ void walkChain(const ArmModel& model, const Eigen::VectorXd& q, Visit&& visit) {
 }
 
 /// J_e(q) and x = f(q) from one walk along the chain. A trajectory step needs both at the
-/// same posture, and computing them separately repeats every sine and cosine.
+/// same posture, and computing them separately repeats every sine and cosine. It does not
+/// check q: the run's loop has (one entry per joint, finite), once per step.
 void endEffectorJacobianAndPose(const ArmModel& model, const Eigen::VectorXd& q, TaskSpace space,
                                 Eigen::MatrixXd& jacobian, Eigen::VectorXd& x);
 
