@@ -137,7 +137,9 @@ CollisionReport checkCollisions(const ArmModel& model, const Eigen::VectorXd& q,
 
 /// Checks every sample of a run. A moving obstacle is placed at centre + velocity * t for the
 /// sample's time t (the run starts at t = 0, as runTrajectory() records it), the same
-/// constant-velocity motion the avoidance task's x-dot_o assumes.
+/// constant-velocity motion the avoidance task's x-dot_o assumes. Pairs whose bounding boxes lie
+/// further apart than the smallest clearance found so far are not handed to Box2D: they can
+/// neither touch nor lower the minimum, so the summary equals that of measuring every pair.
 RunCollisionSummary checkTrajectory(const ArmModel& model, const TrajectoryResult& run,
                                     const std::vector<Obstacle>& obstacles,
                                     const CollisionCheckOptions& options = {});
