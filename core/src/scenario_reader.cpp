@@ -27,7 +27,9 @@ constexpr std::size_t kMaxJoints = 32;
 constexpr long long kMaxIntervals = 10'000'000;
 constexpr std::size_t kMaxObstacles = 64;
 constexpr std::size_t kMaxTasks = 16;
-constexpr std::size_t kMaxVariants = 8;
+// Compare mode draws at most four ghost arms, each in its own colour and dash (the issue's
+// "two to four methods" beside the scene's own); a fifth would look like the first.
+constexpr std::size_t kMaxVariants = 4;
 constexpr std::size_t kMaxNameLength = 64;
 constexpr double kMaxNormOrder = 100.0;  // |y|^p overflows long before p = 1000
 // Lower bounds for the two quantities the algorithm divides by (dt = T / N in Eq. 2.69, Delta q

@@ -660,7 +660,32 @@ std::vector<BadInput> badInputs() {
       {"link listed twice", edited("\"links\": [2, 3]", "\"links\": [2, 2]"),
        "obstacles[0].links[1]"},
       {"empty link list", edited("\"links\": [2, 3]", "\"links\": []"), "obstacles[0].links"},
+      // Compare mode has four ghost styles.
+      {"five compare variants",
+       edited("\"task_space\": \"position\",",
+              "\"task_space\": \"position\", \"compare\": ["
+              "{\"method\": {\"name\": \"dls\"}}, {\"method\": {\"name\": \"pinv\"}}, "
+              "{\"method\": {\"name\": \"rowrank\"}}, {\"method\": {\"name\": \"config\"}}, "
+              "{\"method\": {\"name\": \"nullspace\"}}],"),
+       "compare"},
   };
+}
+
+TEST(ScenarioCompare, FourVariantsAreAcceptedInOrder) {
+  const std::string text =
+      edited("\"task_space\": \"position\",",
+             "\"task_space\": \"position\", \"compare\": ["
+             "{\"label\": \"a\", \"method\": {\"name\": \"dls\", \"lambda\": 0.2}}, "
+             "{\"label\": \"b\", \"method\": {\"name\": \"pinv\"}}, "
+             "{\"label\": \"c\", \"method\": {\"name\": \"rowrank\"}}, "
+             "{\"label\": \"d\", \"method\": {\"name\": \"config\"}}],");
+  const Scenario scenario = parseScenario(text, "four.json");
+  ASSERT_EQ(scenario.variants.size(), 4u);
+  EXPECT_EQ(scenario.variants[0].label, "a");
+  EXPECT_EQ(scenario.variants[0].settings.method, Method::DampedLeastSquares);
+  EXPECT_DOUBLE_EQ(scenario.variants[0].settings.lambda, 0.2);
+  EXPECT_EQ(scenario.variants[3].label, "d");
+  EXPECT_EQ(scenario.variants[3].settings.method, Method::ConfigurationControl);
 }
 
 TEST(ScenarioErrors, EveryBadInputNamesTheSourceAndTheField) {
