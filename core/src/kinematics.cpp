@@ -1,6 +1,7 @@
 #include "redlab/kinematics.h"
 
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -96,7 +97,12 @@ namespace {
 void jacobianAndTip(const ArmModel& model, const Eigen::VectorXd& q, TaskSpace space,
                     Eigen::MatrixXd& jacobian, Eigen::Vector3d& tip) {
   const int n = model.dof();
-  jacobian.resize(taskDimension(space), n);
+  const int m = taskDimension(space);
+  jacobian.resize(m, n);
+  // Column j starts at j * m (column-major). Every step of a run builds J_e, and for a few
+  // joints the indexing of the dynamic matrix costs as much as the arithmetic.
+  double* columns = jacobian.data();
+  const Joint* joints = model.joints.data();
   // First pass stores each joint's position (revolute) or axis (prismatic) in the column;
   // the tip position is only known at the end, so revolute columns are finished afterwards:
   // column j of a revolute joint is z x (p_tip - p_j) = [-(y_tip - y_j), x_tip - x_j].
@@ -105,24 +111,21 @@ void jacobianAndTip(const ArmModel& model, const Eigen::VectorXd& q, TaskSpace s
       tip << px, py, angle;
       return;
     }
-    if (model.joints[i].type == JointType::Revolute) {
-      jacobian(0, i) = px;
-      jacobian(1, i) = py;
-    } else {
-      jacobian(0, i) = c;
-      jacobian(1, i) = s;
-    }
+    const bool revolute = joints[i].type == JointType::Revolute;
+    double* column = columns + static_cast<std::ptrdiff_t>(i) * m;
+    column[0] = revolute ? px : c;
+    column[1] = revolute ? py : s;
   });
   for (int j = 0; j < n; ++j) {
-    const bool revolute = model.joints[j].type == JointType::Revolute;
+    const bool revolute = joints[j].type == JointType::Revolute;
+    double* column = columns + static_cast<std::ptrdiff_t>(j) * m;
     if (revolute) {
-      const double px = jacobian(0, j);
-      const double py = jacobian(1, j);
-      jacobian(0, j) = -(tip.y() - py);
-      jacobian(1, j) = tip.x() - px;
+      const double px = column[0];
+      column[0] = -(tip.y() - column[1]);
+      column[1] = tip.x() - px;
     }
-    if (space == TaskSpace::PositionOrientation)
-      jacobian(2, j) = revolute ? 1.0 : 0.0;
+    if (m == 3)
+      column[2] = revolute ? 1.0 : 0.0;
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <sstream>
 #include <stdexcept>
 
@@ -71,6 +72,14 @@ void achievedVelocity(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& jo
   } else {
     column.noalias() = jacobian * jointRates;
   }
+}
+
+// Column c of a history record := values (one entry per row). A plain copy: Eigen's
+// dynamic-size column assignment costs more than the two or three doubles it moves, and the
+// loop stores five such columns per step.
+void storeColumn(Eigen::MatrixXd& record, int c, const Eigen::VectorXd& values) {
+  std::copy_n(values.data(), record.rows(),
+              record.data() + static_cast<std::ptrdiff_t>(c) * record.rows());
 }
 
 std::uint32_t activeTaskBits(const RateStep& step) {
@@ -200,13 +209,13 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
     detail::resolveRatesWithJacobian(problem, resolver, q, planned, step);  // step 4
     const Resolution& r = step.resolution;
     h.time[c] = c * dt;
-    h.q.col(c) = q;
-    h.x.col(c) = x;
-    h.plannedVelocity.col(c) = planned;
+    storeColumn(h.q, c, q);
+    storeColumn(h.x, c, x);
+    storeColumn(h.plannedVelocity, c, planned);
     h.pathDeviation[c] = distanceToSegment(x.head<2>(), start, goal);
     // A solver that rejected its input reports no singular values; the column stays zero.
     if (r.singularValues.size() == h.singularValues.rows())
-      h.singularValues.col(c) = r.singularValues;
+      storeColumn(h.singularValues, c, r.singularValues);
     else
       h.singularValues.col(c).setZero();
     if (taskRows > 0)
@@ -224,7 +233,7 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
       result.message = message.str();
       break;
     }
-    h.jointRates.col(c) = r.jointRates;
+    storeColumn(h.jointRates, c, r.jointRates);
     achievedVelocity(step.jacobian, r.jointRates, h.achievedVelocity.col(c));
     // Step 5.
     if (plan.integrator == Integrator::Euler) {
