@@ -50,10 +50,12 @@ TEST(SelfMotionExplorer, MarksWhereGradientProjectionSettles) {
   }
   const PNormJointRangeCost cost(weights, 6.0);
   const double atSettle = cost.value(panel.path().postures.col(settle));
-  if (settle > 0)
+  if (settle > 0) {
     EXPECT_LE(atSettle, cost.value(panel.path().postures.col(settle - 1)));
-  if (settle + 1 < panel.path().size())
+  }
+  if (settle + 1 < panel.path().size()) {
     EXPECT_LE(atSettle, cost.value(panel.path().postures.col(settle + 1)));
+  }
   EXPECT_LE(atSettle, cost.value(panel.path().postures.col(panel.path().origin)));
 }
 
