@@ -247,6 +247,8 @@ void ArmCanvas::mouseMoveEvent(QMouseEvent* event) {
   lastMouse_ = pixel;
   if (dragged_.kind != CanvasHandle::Kind::None) {
     dragTo(pixel);
+    // The dragged value as it changes: students read the target or radius off the status line.
+    emit hoverTextChanged(describe(dragged_, view_.toWorld(pixel)));
     return;
   }
   const CanvasHandle hovered = handleAt(pixel);

@@ -57,6 +57,19 @@ TEST_F(MainWindowTest, DraggingTheTargetMakesTheEndEffectorFollow) {
   EXPECT_LT((document().endEffector().head<2>() - after).norm(), 1e-3);
 }
 
+TEST_F(MainWindowTest, TheHoverLineFollowsADraggedTarget) {
+  QString lastText;
+  QObject::connect(&canvas(), &ArmCanvas::hoverTextChanged,
+                   [&lastText](const QString& text) { lastText = text; });
+  const QPointF grab = canvas().targetPixel();
+  drag(grab, grab + QPointF(60, 40));
+  // The line names where the target went, not where the press started.
+  const QString expected = QString("target x^d = (%1, %2) m")
+                               .arg(document().target()[0], 0, 'f', 4)
+                               .arg(document().target()[1], 0, 'f', 4);
+  EXPECT_TRUE(lastText.contains(expected)) << lastText.toStdString();
+}
+
 TEST_F(MainWindowTest, ObstacleDraggedOntoALinkIsReportedAsContact) {
   QCheckBox* avoidance = window_.solverPanel()->taskBox(SceneTask::Obstacles);
   ASSERT_TRUE(avoidance->isChecked());
