@@ -26,21 +26,15 @@ constexpr int kLegendFontPoints = 13;
 constexpr int kExportWidth = 1280;
 constexpr int kExportHeight = 800;
 
-// The Okabe-Ito palette, which stays distinguishable with every common colour-vision
-// deficiency. Its yellow comes last: on white it is the hardest to see.
+// The canvas's Okabe-Ito colours (distinguishable with every common colour-vision
+// deficiency) in the order the curves take them. Yellow comes last: on white it is the hardest
+// to see.
 const QColor& paletteColour(int index) {
-  static const QColor colours[] = {
-      QColor(0x00, 0x72, 0xB2),  // blue
-      QColor(0xD5, 0x5E, 0x00),  // vermillion
-      QColor(0x00, 0x9E, 0x73),  // bluish green
-      QColor(0xCC, 0x79, 0xA7),  // reddish purple
-      QColor(0xE6, 0x9F, 0x00),  // orange
-      QColor(0x56, 0xB4, 0xE9),  // sky blue
-      QColor(0x00, 0x00, 0x00),  // black
-      QColor(0xF0, 0xE4, 0x42),  // yellow
-  };
+  static const QColor* const colours[] = {&style::kBlue,   &style::kVermillion, &style::kGreen,
+                                          &style::kPurple, &style::kOrange,     &style::kSkyBlue,
+                                          &style::kBlack,  &style::kYellow};
   constexpr int count = static_cast<int>(sizeof(colours) / sizeof(colours[0]));
-  return colours[index % count];
+  return *colours[index % count];
 }
 
 const char* jointUnit(JointType type) {

@@ -213,7 +213,7 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
     storeColumn(h.x, c, x);
     storeColumn(h.plannedVelocity, c, planned);
     h.pathDeviation[c] = distanceToSegment(x.head<2>(), start, goal);
-    // A solver that rejected its input reports no singular values; the column stays zero.
+    // A solver that rejected its input reports no singular values; the column gets zeros.
     if (r.singularValues.size() == h.singularValues.rows())
       storeColumn(h.singularValues, c, r.singularValues);
     else

@@ -88,7 +88,9 @@ void takeVector(Eigen::VectorXd& from, Eigen::VectorXd& to) {
     to = from;
 }
 
-void copyCommon(VelocitySolution& from, Resolution& to) {
+// Every field of VelocitySolution, named one by one so that the vectors can be swapped; a
+// field added there must be handed over here too.
+void takeCommon(VelocitySolution& from, Resolution& to) {
   takeVector(from.jointRates, to.jointRates);
   takeVector(from.taskError, to.taskError);
   takeVector(from.singularValues, to.singularValues);
@@ -115,7 +117,7 @@ void VelocityResolver::resolve(const Eigen::MatrixXd& jacobian, const Eigen::Vec
   switch (settings_.method) {
     case Method::PseudoInverse:
       pinv_.solve(jacobian, taskRate, pinvResult_);
-      copyCommon(pinvResult_, out);
+      takeCommon(pinvResult_, out);
       if (settings_.keepMatrices) {
         out.inverse = pinvResult_.pseudoInverse;
         out.u = pinvResult_.u;
@@ -124,7 +126,7 @@ void VelocityResolver::resolve(const Eigen::MatrixXd& jacobian, const Eigen::Vec
       break;
     case Method::RowRank:
       rowRank_.solve(jacobian, taskRate, rowRankResult_);
-      copyCommon(rowRankResult_, out);
+      takeCommon(rowRankResult_, out);
       if (settings_.keepMatrices)
         out.inverse = rowRankResult_.pseudoInverse;
       break;
@@ -135,7 +137,7 @@ void VelocityResolver::resolve(const Eigen::MatrixXd& jacobian, const Eigen::Vec
         v = &zeroSecondary_;
       }
       nullSpace_.solve(jacobian, taskRate, *v, nullSpaceResult_);
-      copyCommon(nullSpaceResult_, out);
+      takeCommon(nullSpaceResult_, out);
       out.particularRate = nullSpaceResult_.particularRate;
       out.homogeneousRate = nullSpaceResult_.homogeneousRate;
       if (settings_.keepMatrices) {
@@ -146,7 +148,7 @@ void VelocityResolver::resolve(const Eigen::MatrixXd& jacobian, const Eigen::Vec
     }
     case Method::Augmented:
       augmented_.solve(jacobian, taskRate, extra, augmentedResult_);
-      copyCommon(augmentedResult_, out);
+      takeCommon(augmentedResult_, out);
       out.determinant = augmentedResult_.determinant;
       if (settings_.keepMatrices) {
         out.inverse = augmentedResult_.inverse;
@@ -155,13 +157,13 @@ void VelocityResolver::resolve(const Eigen::MatrixXd& jacobian, const Eigen::Vec
       break;
     case Method::DampedLeastSquares:
       dls_.solve(jacobian, taskRate, dlsResult_);
-      copyCommon(dlsResult_, out);
+      takeCommon(dlsResult_, out);
       if (settings_.keepMatrices)
         out.inverse = dlsResult_.dampedInverse;
       break;
     case Method::ConfigurationControl:
       config_.solve(jacobian, taskRate, extra, configResult_);
-      copyCommon(configResult_, out);
+      takeCommon(configResult_, out);
       out.activeTaskRows = configResult_.activeTaskRows;
       if (settings_.keepMatrices) {
         out.normalMatrix = configResult_.normalMatrix;

@@ -16,17 +16,6 @@ void TaskBlock::resize(int rows, int cols) {
   weights.setZero(rows);
 }
 
-namespace {
-
-bool hasNegative(const Eigen::VectorXd& values) {
-  bool negative = false;
-  for (Eigen::Index i = 0; i < values.size(); ++i)
-    negative |= values[i] < 0.0;
-  return negative;
-}
-
-}  // namespace
-
 void checkTaskBlock(const TaskBlock& block, int cols) {
   // Built only for a message: every solve checks its blocks, and copying a stacked name such
   // as "obstacles + joint limits" would allocate on every step.
@@ -41,7 +30,7 @@ void checkTaskBlock(const TaskBlock& block, int cols) {
                                 ": J_c, z-dot^d and W_c must have the same number of rows");
   if (!detail::allFiniteValues(block.jacobian))
     throw std::invalid_argument(label() + ": J_c is not finite");
-  if (!detail::allFiniteValues(block.weights) || hasNegative(block.weights))
+  if (!detail::allFiniteValues(block.weights) || (block.weights.array() < 0.0).any())
     throw std::invalid_argument(label() + ": W_c entries must be finite numbers >= 0");
 }
 
