@@ -13,7 +13,9 @@ add_executable(redlab_benchmarks
   control_cycle_benchmarks.cpp
   trajectory_benchmarks.cpp
 )
-target_link_libraries(redlab_benchmarks PRIVATE redlab::core benchmark::benchmark
+# The sample arms and problems come from tests/support/sample_arms.h, shared with the tests;
+# that header also holds GoogleTest assertion helpers, hence redlab_test_support.
+target_link_libraries(redlab_benchmarks PRIVATE redlab_test_support benchmark::benchmark
                                                 benchmark::benchmark_main)
 
 # Only proves the program runs; a timed test on a shared machine would be flaky.

@@ -8,11 +8,15 @@
 namespace redlab::bench {
 namespace {
 
+using samples::kProblemSpace;
+using samples::SampleProblem;
+using samples::sampleProblem;
+
 void BM_EndEffectorJacobian(benchmark::State& state) {
   const SampleProblem problem = sampleProblem(static_cast<int>(state.range(0)));
   Eigen::MatrixXd jacobian;
   for (auto _ : state) {
-    endEffectorJacobian(problem.arm, problem.q, kSpace, jacobian);
+    endEffectorJacobian(problem.arm, problem.q, kProblemSpace, jacobian);
     benchmark::DoNotOptimize(jacobian.data());
     benchmark::ClobberMemory();
   }

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// Seeded, deterministic sample arms and postures for property tests, plus the small numeric
-/// helpers (finite differences, matrix comparison) the core test programs share.
+/// Seeded, deterministic sample arms and postures for the property tests and the benchmarks,
+/// plus the small numeric helpers (finite differences, matrix comparison) the core test
+/// programs share.
 ///
 /// Every generator takes a seed for std::mt19937, so a failing case can be reproduced from the
 /// seed and the joint count printed by SCOPED_TRACE.
@@ -20,6 +21,7 @@
 
 #include "redlab/arm_model.h"
 #include "redlab/kinematics.h"
+#include "redlab/tasks/task_block.h"
 
 namespace redlab::samples {
 
@@ -145,6 +147,75 @@ inline Eigen::VectorXd stretchedPosture(const ArmModel& arm, std::uint32_t seed,
     first = false;
   }
   return q;
+}
+
+/// Task space of sampleProblem(): the planar position, so m = 2 and the arms are redundant for
+/// n > 2.
+inline constexpr TaskSpace kProblemSpace = TaskSpace::Position;
+inline constexpr int kProblemRows = 2;
+/// Smallest sigma_min / sigma_max of J_e that sampleProblem() accepts (the augmented Jacobian
+/// with lastJointsTask() may have kProblemConditionLimit / n). A well-conditioned problem keeps
+/// timings free of the rank drops and failed factorisations a controller meets only rarely.
+inline constexpr double kProblemConditionLimit = 0.05;
+
+/// sigma_min / sigma_max of a matrix with at least one row (0 for a rank-deficient one).
+inline double reciprocalCondition(const Eigen::MatrixXd& matrix) {
+  const Eigen::VectorXd sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(matrix).singularValues();
+  return sigma[0] > 0.0 ? sigma[sigma.size() - 1] / sigma[0] : 0.0;
+}
+
+/// An arm at a posture with its J_e in kProblemSpace and a task rate x-dot to resolve.
+struct SampleProblem {
+  ArmModel arm{};
+  Eigen::VectorXd q{};
+  Eigen::MatrixXd jacobian{};
+  Eigen::VectorXd taskRate{};
+};
+
+/// The J_c rows of "the last `rows` joints keep their rates": z = [q_{n-rows+1} ... q_n] with
+/// unit weights and zero rates, so J_a = [J_e; 0 I] is regular exactly when the first n - rows
+/// columns of J_e are.
+inline TaskBlock lastJointsTask(int n, int rows) {
+  TaskBlock block;
+  block.name = "last joints";
+  block.resize(rows, n);
+  for (int i = 0; i < rows; ++i)
+    block.jacobian(i, n - rows + i) = 1.0;
+  block.weights.setOnes();
+  return block;
+}
+
+/// A random arm of n >= 3 joints (randomArm()) at a random posture (randomPosture()) where both
+/// J_e and the augmented Jacobian with lastJointsTask(n, n - 2) are well conditioned, so every
+/// method solves a regular problem, and a task rate with entries in [-0.5, 0.5]. Arms and
+/// postures are drawn from `seed` and n until both conditions hold.
+inline SampleProblem sampleProblem(int n, std::uint32_t seed = 2024) {
+  std::mt19937 rng(seed + static_cast<std::uint32_t>(n));
+  const TaskBlock extra = lastJointsTask(n, n - kProblemRows);
+  for (;;) {
+    SampleProblem problem;
+    problem.arm = randomArm(rng(), n);
+    problem.q = randomPosture(problem.arm, rng);
+    endEffectorJacobian(problem.arm, problem.q, kProblemSpace, problem.jacobian);
+    Eigen::MatrixXd augmented(n, n);
+    augmented << problem.jacobian, extra.jacobian;
+    if (reciprocalCondition(problem.jacobian) < kProblemConditionLimit ||
+        reciprocalCondition(augmented) < kProblemConditionLimit / n)
+      continue;
+    problem.taskRate = randomVector(rng, kProblemRows, -0.5, 0.5);
+    return problem;
+  }
+}
+
+/// The PRR arm of Example 2.1 at the regular posture of Example 2.2 (a),
+/// q = [0.25 m, pi/12, pi/3], moving along x at 0.5 m/s.
+inline SampleProblem prrProblem() {
+  SampleProblem problem;
+  problem.arm = prrArm();
+  problem.q = Eigen::Vector3d(0.25, kPi / 12, kPi / 3);
+  endEffectorJacobian(problem.arm, problem.q, kProblemSpace, problem.jacobian);
+  problem.taskRate = Eigen::Vector2d(0.5, 0.0);
+  return problem;
 }
 
 /// Central finite-difference Jacobian of f: R^n -> R^k at q with step h.
