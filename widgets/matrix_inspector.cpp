@@ -13,9 +13,10 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
-#include "redlab/jacobian_analysis.h"
 #include "redlab/kinematics.h"
+#include "redlab/method_matrices.h"
 
 namespace redlab::gui {
 namespace {
@@ -23,145 +24,32 @@ namespace {
 constexpr int kMatrixFontPoints = 12;
 constexpr int kTitleFontPoints = 11;
 
-// "Eq. 2.15-2.17" of the method catalogue without its "Eq. " prefix, for a \tag.
-std::string methodEquations(Method method) {
-  std::string equations = methodInfo(method).equations;
-  const std::string prefix = "Eq. ";
-  if (equations.rfind(prefix, 0) == 0)
-    equations.erase(0, prefix.size());
-  return equations;
-}
-
-LabelledMatrix labelled(std::string name, std::string latexName, std::string equation,
-                        Eigen::MatrixXd value, std::string note = {}) {
-  return LabelledMatrix{std::move(name), std::move(latexName), std::move(equation), std::move(note),
-                        std::move(value)};
-}
-
-// The method's inverse and the matrices that come with it, named as in the book.
-void appendInverse(const ResolverSettings& settings, const Resolution& resolution,
-                   std::vector<LabelledMatrix>& out) {
-  const Eigen::MatrixXd& inverse = resolution.inverse;
-  switch (settings.method) {
-    case Method::PseudoInverse:
-      out.push_back(labelled("J_e⁺", "J_e^{+}", "2.16-2.17", inverse, "by the SVD"));
-      break;
-    case Method::RowRank:
-      out.push_back(labelled("J_e⁺ = J_eᵀ(J_e J_eᵀ)⁻¹", "J_e^{+} = J_e^T (J_e J_e^T)^{-1}", "2.18",
-                             inverse, inverse.size() == 0 ? "J_e J_eᵀ is singular" : ""));
-      break;
-    case Method::NullSpace:
-      if (settings.nullSpaceLambda > 0.0)
-        out.push_back(labelled("J_λ⁺ = (J_eᵀJ_e + λ²I)⁻¹J_eᵀ",
-                               "J_\\lambda^{+} = (J_e^T J_e + \\lambda^2 I)^{-1} J_e^T", "2.96",
-                               inverse, "damped"));
-      else
-        out.push_back(labelled("J_e⁺", "J_e^{+}", "2.16", inverse));
-      break;
-    case Method::Augmented:
-      out.push_back(labelled("J_a = [J_e; J_c]", "J_a", "2.35", resolution.augmented));
-      out.push_back(labelled("J_a⁻¹", "J_a^{-1}", "2.36", inverse,
-                             inverse.size() == 0 ? "J_a is singular" : ""));
-      break;
-    case Method::DampedLeastSquares:
-      out.push_back(labelled("J_λ⁺ = (J_eᵀJ_e + λ²I)⁻¹J_eᵀ",
-                             "J_\\lambda^{+} = (J_e^T J_e + \\lambda^2 I)^{-1} J_e^T", "2.47",
-                             inverse, "damped"));
-      break;
-    case Method::ConfigurationControl:
-      out.push_back(labelled("J_eᵀW_eJ_e + J_cᵀW_cJ_c + W_v", "J_e^T W_e J_e + J_c^T W_c J_c + W_v",
-                             "2.59", resolution.normalMatrix));
-      out.push_back(labelled("(J_eᵀW_eJ_e + J_cᵀW_cJ_c + W_v)⁻¹",
-                             "(J_e^T W_e J_e + J_c^T W_c J_c + W_v)^{-1}", "2.59", inverse));
-      break;
-  }
-}
-
-// I - J^+ J with the method's own J^+ where it has one (for the damped null-space method that
-// is the projector it applies), else with the exact pseudo-inverse of Eq. 2.16.
-void appendProjector(const ResolverSettings& settings, const Eigen::MatrixXd& jacobian,
-                     const Resolution& resolution, std::vector<LabelledMatrix>& out) {
-  const Eigen::Index n = jacobian.cols();
-  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
-  const bool ownPseudoInverse =
-      (settings.method == Method::PseudoInverse || settings.method == Method::RowRank) &&
-      resolution.inverse.rows() == n;
-  if (settings.method == Method::NullSpace && resolution.projector.rows() == n) {
-    const bool damped = settings.nullSpaceLambda > 0.0;
-    out.push_back(labelled(damped ? "I − J_λ⁺J_e" : "I − J_e⁺J_e",
-                           damped ? "I - J_\\lambda^{+} J_e" : "I - J_e^{+} J_e", "2.20",
-                           resolution.projector, damped ? "damped" : ""));
-  } else if (ownPseudoInverse) {
-    out.push_back(labelled("I − J_e⁺J_e", "I - J_e^{+} J_e", "2.20",
-                           identity - resolution.inverse * jacobian));
-  } else {
-    const Eigen::MatrixXd exact = pseudoInverseFromAnalysis(analyzeJacobian(jacobian));
-    out.push_back(labelled("I − J_e⁺J_e", "I - J_e^{+} J_e", "2.20", identity - exact * jacobian,
-                           "with the exact J_e⁺ of Eq. 2.16"));
-  }
-}
-
-// diag(W_e), diag(W_c), diag(W_v) of configuration control, as rows.
-void appendWeights(const ResolverSettings& settings, const RateStep& step,
-                   std::vector<LabelledMatrix>& out) {
-  const Eigen::MatrixXd& jacobian = step.jacobian;
-  const Eigen::VectorXd mainWeights = settings.mainWeights.size() == jacobian.rows()
-                                          ? settings.mainWeights
-                                          : Eigen::VectorXd::Ones(jacobian.rows());
-  out.push_back(
-      labelled("diag(W_e)", "\\operatorname{diag}(W_e)", "2.55", mainWeights.transpose()));
-  if (step.extra.rows() > 0)
-    out.push_back(labelled("diag(W_c)", "\\operatorname{diag}(W_c)", "2.56",
-                           step.extra.weights.transpose(), "0: inactive row"));
-  // W_v is read back from the core's own matrix of Eq. 2.59, so that the default damping the
-  // solver applies to empty settings is shown as the solver applied it.
-  const Eigen::MatrixXd& normal = step.resolution.normalMatrix;
-  if (normal.rows() == jacobian.cols() && normal.cols() == jacobian.cols()) {
-    Eigen::MatrixXd known = jacobian.transpose() * mainWeights.asDiagonal() * jacobian;
-    if (step.extra.rows() > 0)
-      known +=
-          step.extra.jacobian.transpose() * step.extra.weights.asDiagonal() * step.extra.jacobian;
-    out.push_back(labelled("diag(W_v)", "\\operatorname{diag}(W_v)", "2.59",
-                           (normal - known).diagonal().transpose()));
-  }
-}
-
+// The core's matrices of the step without the SVD factors, which the inspector leaves to the
+// CLI, annotated with what only the scene knows: the posture is the one on screen, J_e of the
+// book's PRR arm is Eq. 2.14, where x-dot comes from depends on the mode, and v is the step
+// along the cost's gradient (the panel's null-space method always follows a cost).
 std::vector<LabelledMatrix> stepMatrices(const RedundancyProblem& problem, const RateStep& step,
                                          const Eigen::VectorXd& q, const Eigen::VectorXd& taskRate,
                                          const char* rateEquation, const char* rateNote) {
-  const ResolverSettings& settings = problem.settings;
-  const Resolution& resolution = step.resolution;
-  const bool prr = problem.model.name == "PRR";
-  std::vector<LabelledMatrix> out;
-  out.push_back(labelled("q", "q", "", q, "posture on screen"));
-  out.push_back(labelled("J_e", "J_e", prr ? "2.14" : "2.2", step.jacobian));
-  appendInverse(settings, resolution, out);
-  appendProjector(settings, step.jacobian, resolution, out);
-  const bool configuration = settings.method == Method::ConfigurationControl;
-  const char* taskEquation = configuration ? "2.56" : "2.33";
-  if (step.extra.rows() > 0)
-    out.push_back(labelled("J_c", "J_c", taskEquation, step.extra.jacobian, "stacked tasks"));
-  if (configuration)
-    appendWeights(settings, step, out);
-  out.push_back(labelled("ẋ", "\\dot{x}", rateEquation, taskRate, rateNote));
-  if (step.extra.rows() > 0)
-    out.push_back(labelled("ż_d", "\\dot{z}_d", taskEquation, step.extra.desiredRate));
-  if (settings.method == Method::NullSpace) {
-    if (step.secondary.size() > 0)
-      out.push_back(labelled("v = −k∇Φ", "v = -k \\nabla \\Phi", "2.21", step.secondary));
-    // With lambda > 0 both parts use the damped inverse (Eq. 2.94-2.97).
-    const bool damped = settings.nullSpaceLambda > 0.0;
-    out.push_back(labelled(damped ? "J_λ⁺ẋ" : "J_e⁺ẋ",
-                           damped ? "J_\\lambda^{+} \\dot{x}" : "J_e^{+} \\dot{x}",
-                           damped ? "2.94-2.97" : "2.15", resolution.particularRate, "particular"));
-    out.push_back(labelled(damped ? "(I − J_λ⁺J_e)v" : "(I − J_e⁺J_e)v",
-                           damped ? "(I - J_\\lambda^{+} J_e) v" : "(I - J_e^{+} J_e) v",
-                           damped ? "2.94-2.97" : "2.20", resolution.homogeneousRate,
-                           "homogeneous"));
+  std::vector<LabelledMatrix> shown;
+  for (LabelledMatrix& matrix : methodMatrices(problem.settings, step.resolution, step.jacobian,
+                                               step.extra, StepInputs{q, taskRate, step.secondary}))
+    if (matrix.role != MatrixRole::Factor)
+      shown.push_back(std::move(matrix));
+  if (LabelledMatrix* posture = matrixByKey(shown, "q"))
+    posture->note = "posture on screen";
+  if (LabelledMatrix* jacobian = matrixByKey(shown, "J_e"); jacobian && problem.model.name == "PRR")
+    jacobian->equation = "2.14";
+  if (LabelledMatrix* rate = matrixByKey(shown, "xdot")) {
+    rate->equation = rateEquation;
+    rate->note = rateNote;
   }
-  out.push_back(labelled("q̇", "\\dot{q}", methodEquations(settings.method), resolution.jointRates,
-                         resolution.ok() ? "" : "method failed: zeros"));
-  return out;
+  if (LabelledMatrix* v = matrixByKey(shown, "secondary")) {
+    v->name = "v = −k∇Φ";
+    v->latexName = "v = -k \\nabla \\Phi";
+    v->equation = "2.21";
+  }
+  return shown;
 }
 
 }  // namespace
@@ -284,7 +172,7 @@ void MatrixInspector::refresh() {
   QString problemText;
   try {
     resolver_.setSettings(settings);
-    resolveRates(problem, resolver_, document_.posture(), taskRate, step_);
+    resolveRates(problem, document_.obstacles(), resolver_, document_.posture(), taskRate, step_);
     matrices_ = stepMatrices(problem, step_, document_.posture(), taskRate, rateEquation, rateNote);
     if (!step_.resolution.ok())
       problemText = QString::fromStdString(step_.resolution.message);
@@ -329,7 +217,7 @@ void MatrixInspector::rebuildView() {
   matrixLayout_->addStretch(1);
   for (std::size_t k = 0; k < matrices_.size(); ++k) {
     const LabelledMatrix& matrix = matrices_[k];
-    QString title = "<b>" + QString::fromStdString(matrix.name).toHtmlEscaped() + "</b>";
+    QString title = "<b>" + QString::fromStdString(shownName(matrix)).toHtmlEscaped() + "</b>";
     if (!matrix.equation.empty())
       title += QString("&nbsp;&nbsp;(Eq. %1)").arg(QString::fromStdString(matrix.equation));
     if (!matrix.note.empty())
@@ -337,7 +225,7 @@ void MatrixInspector::rebuildView() {
     auto* titleLabel = qobject_cast<QLabel*>(matrixLayout_->itemAt(2 * k)->widget());
     auto* bodyLabel = qobject_cast<QLabel*>(matrixLayout_->itemAt(2 * k + 1)->widget());
     titleLabel->setText(title);
-    bodyLabel->setText(QString::fromStdString(formatMatrixBody(matrix.value)));
+    bodyLabel->setText(QString::fromStdString(formatMatrixBody(shownValue(matrix))));
   }
 }
 

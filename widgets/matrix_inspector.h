@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// The matrices of one velocity-level step, laid out as the book prints them: J_e (Eq. 2.2,
+/// The matrices of one velocity-level step, laid out as the book prints them (the core's
+/// methodMatrices(), which `redundancy-cli rates --verbose` prints too): J_e (Eq. 2.2,
 /// 2.14), the method's inverse (J_e^+ of Eq. 2.16-2.18, the damped inverse of Eq. 2.47 and
 /// 2.96, J_a and J_a^-1 of Eq. 2.35-2.40, the matrix of Eq. 2.59), the null-space projector
 /// I - J_e^+ J_e (Eq. 2.20), the stacked additional tasks J_c and z-dot_d (Eq. 2.33, 2.56),

@@ -1,8 +1,8 @@
 #include "matrix_text.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
+
+#include "redlab/number_format.h"
 
 namespace redlab::gui {
 namespace {
@@ -48,17 +48,22 @@ std::string equationSuffix(const LabelledMatrix& matrix) {
 }  // namespace
 
 std::string formatEntry(double value) {
-  if (std::isnan(value))
-    return "nan";
-  if (std::isinf(value))
-    return value > 0 ? "inf" : "-inf";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", kMatrixDecimals, value);
-  std::string text = buffer;
-  // -0.00004 rounds to "-0.0000", which reads as a sign error in a homework answer.
-  if (text.find_first_not_of("-0.") == std::string::npos && text[0] == '-')
-    text.erase(0, 1);
-  return text;
+  return formatFixed(value, kBookDecimals);
+}
+
+std::string shownName(const LabelledMatrix& matrix) {
+  return matrix.shape == MatrixShape::Diagonal ? "diag(" + matrix.name + ")" : matrix.name;
+}
+
+std::string shownLatexName(const LabelledMatrix& matrix) {
+  return matrix.shape == MatrixShape::Diagonal ? "\\operatorname{diag}(" + matrix.latexName + ")"
+                                               : matrix.latexName;
+}
+
+Eigen::MatrixXd shownValue(const LabelledMatrix& matrix) {
+  if (matrix.shape == MatrixShape::Diagonal)
+    return Eigen::Map<const Eigen::RowVectorXd>(matrix.value.data(), matrix.value.size());
+  return matrix.value;
 }
 
 namespace {
@@ -97,12 +102,12 @@ std::string formatMatrixBody(const Eigen::MatrixXd& value) {
 }
 
 std::string formatMatrixText(const LabelledMatrix& matrix) {
-  const std::string lead = matrix.name + " = ";
+  const std::string lead = shownName(matrix) + " = ";
   const std::string suffix = equationSuffix(matrix);
   if (matrix.value.size() == 0)
     return lead + "(empty)" + (suffix.empty() ? "" : "   " + suffix);
 
-  const std::vector<std::string> lines = bracketLines(matrix.value);
+  const std::vector<std::string> lines = bracketLines(shownValue(matrix));
   // The name and the equation number sit on the middle row, as the book sets them.
   const std::size_t middle = (lines.size() - 1) / 2;
   const std::string blank(displayWidth(lead), ' ');
@@ -118,11 +123,11 @@ std::string formatMatrixText(const LabelledMatrix& matrix) {
 }
 
 std::string formatMatrixLatex(const LabelledMatrix& matrix) {
-  const Eigen::MatrixXd& a = matrix.value;
-  std::string text = "% " + matrix.name;
+  const Eigen::MatrixXd a = shownValue(matrix);
+  std::string text = "% " + shownName(matrix);
   if (!matrix.note.empty())
     text += " (" + matrix.note + ")";
-  text += "\n\\[\n" + matrix.latexName + " = ";
+  text += "\n\\[\n" + shownLatexName(matrix) + " = ";
   if (a.size() == 0) {
     text += "\\text{(empty)}";
   } else {

@@ -1,32 +1,30 @@
 #pragma once
 /// \file
-/// Matrices written the way the book prints them, for the matrix inspector and its copy
-/// buttons: plain text with bracketed columns (4 decimals, right-aligned, the name and the
-/// equation number on the middle row) and LaTeX bmatrix environments for slides. Qt-free, so
-/// that the formatting is tested without widgets.
+/// The core's labelled matrices (method_matrices.h) written the way the book prints them, for
+/// the matrix inspector and its copy buttons: plain text with bracketed columns (4 decimals,
+/// right-aligned, the name and the equation number on the middle row) and LaTeX bmatrix
+/// environments for slides. Qt-free, so that the formatting is tested without widgets.
 
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "redlab/method_matrices.h"
+
 namespace redlab::gui {
 
-/// Decimals of every printed entry, as in the book's examples.
-inline constexpr int kMatrixDecimals = 4;
-
-/// A matrix with the names it is shown under.
-struct LabelledMatrix {
-  std::string name{};       ///< Plain-text name, e.g. "J_e+" (UTF-8 allowed).
-  std::string latexName{};  ///< The same in LaTeX math, e.g. "J_e^{+}".
-  std::string equation{};   ///< The book's equation number(s), e.g. "2.16"; may be empty.
-  std::string note{};       ///< A short remark shown after the equation, e.g. "damped".
-  Eigen::MatrixXd value{};
-};
-
-/// One entry with kMatrixDecimals decimals; a negative zero prints as 0.0000 and the
-/// non-finite values as "nan", "inf" and "-inf".
+/// One entry with the book's kBookDecimals decimals: formatFixed() of the core, so that the
+/// inspector prints every number exactly as `redundancy-cli` does (a negative zero as
+/// 0.0000, the non-finite values as "inf", "-inf" and "undefined").
 std::string formatEntry(double value);
+
+/// The name an entry is shown under: diag(W_e) for a diagonal matrix given by its entries.
+std::string shownName(const LabelledMatrix& matrix);
+/// The same in LaTeX: \operatorname{diag}(W_e) for a diagonal matrix.
+std::string shownLatexName(const LabelledMatrix& matrix);
+/// The numbers an entry shows: the entries of a diagonal matrix as one row, else its value.
+Eigen::MatrixXd shownValue(const LabelledMatrix& matrix);
 
 /// Only the bracketed rows of `value` (no name), lines joined by '\n'; "(empty)" when empty.
 std::string formatMatrixBody(const Eigen::MatrixXd& value);

@@ -10,6 +10,7 @@
 #include <QVBoxLayout>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "number_list.h"
 
@@ -30,6 +31,48 @@ QDoubleSpinBox* makeSpin(double min, double max, double step, int decimals, cons
   return spin;
 }
 
+// The parameter kept in `field`, as the first method that reads it describes it; the methods
+// that share a field agree on it.
+const MethodParameter& describedParameter(ParameterField field) {
+  for (const MethodInfo& info : methodCatalogue())
+    if (const MethodParameter* parameter = info.parameter(field))
+      return *parameter;
+  throw std::logic_error("no method reads this parameter");
+}
+
+// The lower end of a spin box for a scalar parameter: its bound, as close as the box's
+// decimals can come to a strict one.
+double spinMinimum(const MethodParameter& parameter, int decimals) {
+  switch (parameter.bound) {
+    case ValueBound::NonNegative:
+      return 0.0;
+    case ValueBound::Positive:
+      return std::pow(10.0, -decimals);
+    case ValueBound::Any:
+      break;
+  }
+  return -1e6;
+}
+
+QDoubleSpinBox* makeParameterSpin(ParameterField field) {
+  constexpr int kDecimals = 4;
+  const MethodParameter& parameter = describedParameter(field);
+  return makeSpin(spinMinimum(parameter, kDecimals), 10.0, 0.01, kDecimals, "", parameter.help);
+}
+
+QLineEdit* makeParameterList(ParameterField field) {
+  auto* list = new QLineEdit;
+  list->setToolTip(describedParameter(field).help);
+  return list;
+}
+
+// The list a field shows: the settings' value, or the described default of every entry.
+Eigen::VectorXd shownList(const Eigen::VectorXd& values, int size, ParameterField field) {
+  return values.size() == size
+             ? values
+             : Eigen::VectorXd::Constant(size, describedParameter(field).defaultValue);
+}
+
 }  // namespace
 
 SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
@@ -46,18 +89,19 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
   equations_ = new QLabel;
   equations_->setWordWrap(true);
   form_->addRow("", equations_);
-  lambda_ = makeSpin(0.0, 10.0, 0.01, 4, "", "Damping factor lambda of Eq. 2.47");
+  // One field per parameter a method may read; refresh() shows those the method reads.
+  lambda_ = makeParameterSpin(ParameterField::Lambda);
   form_->addRow("λ (damping)", lambda_);
-  nullSpaceLambda_ = makeSpin(0.0, 10.0, 0.01, 4, "",
-                              "lambda of the damped inverse in Eq. 2.96 (0: the exact "
-                              "pseudo-inverse of Eq. 2.19)");
+  nullSpaceLambda_ = makeParameterSpin(ParameterField::NullSpaceLambda);
   form_->addRow("λ (Eq. 2.96)", nullSpaceLambda_);
-  mainWeights_ = new QLineEdit;
-  mainWeights_->setToolTip("diag(W_e) of Eq. 2.59: one number > 0 per task coordinate");
+  mainWeights_ = makeParameterList(ParameterField::MainWeights);
   form_->addRow("W_e", mainWeights_);
-  dampingWeights_ = new QLineEdit;
-  dampingWeights_->setToolTip("diag(W_v) of Eq. 2.59: one number >= 0 per joint");
+  dampingWeights_ = makeParameterList(ParameterField::DampingWeights);
   form_->addRow("W_v", dampingWeights_);
+  parameterFields_ = {{ParameterField::Lambda, lambda_},
+                      {ParameterField::NullSpaceLambda, nullSpaceLambda_},
+                      {ParameterField::MainWeights, mainWeights_},
+                      {ParameterField::DampingWeights, dampingWeights_}};
   layout->addWidget(methodGroup);
 
   auto* taskGroup = new QGroupBox("Additional tasks");
@@ -119,11 +163,10 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
       if (!refreshing_)
         emitSettings();
     });
-  connect(mainWeights_, &QLineEdit::editingFinished, this, [this] {
-    emitVectorSetting(mainWeights_, "W_e", taskDimension(document_.scenario().problem.space), true);
-  });
+  connect(mainWeights_, &QLineEdit::editingFinished, this,
+          [this] { emitVectorSetting(mainWeights_, ParameterField::MainWeights); });
   connect(dampingWeights_, &QLineEdit::editingFinished, this,
-          [this] { emitVectorSetting(dampingWeights_, "W_v", document_.model().dof(), false); });
+          [this] { emitVectorSetting(dampingWeights_, ParameterField::DampingWeights); });
   const auto connectTask = [this](QCheckBox* box, SceneTask task) {
     connect(box, &QCheckBox::toggled, this, [this, task](bool on) {
       if (!refreshing_)
@@ -202,21 +245,18 @@ void SolverPanel::refresh() {
   refreshing_ = true;
   const ResolverSettings& settings = document_.settings();
   const Method method = settings.method;
+  const MethodInfo& info = methodInfo(method);
   method_->setCurrentIndex(method_->findData(static_cast<int>(method)));
-  lambda_->setValue(settings.lambda);
-  nullSpaceLambda_->setValue(settings.nullSpaceLambda);
-  setRowVisible(lambda_, method == Method::DampedLeastSquares);
-  setRowVisible(nullSpaceLambda_, method == Method::NullSpace);
-  const bool config = method == Method::ConfigurationControl;
-  setRowVisible(mainWeights_, config);
-  setRowVisible(dampingWeights_, config);
-  const int m = taskDimension(document_.scenario().problem.space);
-  const int n = document_.model().dof();
-  mainWeights_->setText(formatNumberList(
-      settings.mainWeights.size() == m ? settings.mainWeights : Eigen::VectorXd::Ones(m)));
-  dampingWeights_->setText(formatNumberList(settings.dampingWeights.size() == n
-                                                ? settings.dampingWeights
-                                                : Eigen::VectorXd::Constant(n, 0.1)));
+  lambda_->setValue(scalarParameter(settings, ParameterField::Lambda));
+  nullSpaceLambda_->setValue(scalarParameter(settings, ParameterField::NullSpaceLambda));
+  for (const auto& [field, widget] : parameterFields_)
+    setRowVisible(widget, info.reads(field));
+  mainWeights_->setText(formatNumberList(shownList(settings.mainWeights,
+                                                   parameterSize(ParameterSize::PerTaskCoordinate),
+                                                   ParameterField::MainWeights)));
+  dampingWeights_->setText(
+      formatNumberList(shownList(settings.dampingWeights, parameterSize(ParameterSize::PerJoint),
+                                 ParameterField::DampingWeights)));
   mainWeights_->setStyleSheet({});
   dampingWeights_->setStyleSheet({});
 
@@ -224,10 +264,12 @@ void SolverPanel::refresh() {
   orientationWeight_->setValue(document_.taskWeight(SceneTask::Orientation));
   jointLimits_->setChecked(document_.taskEnabled(SceneTask::JointLimits));
   w0_->setValue(document_.taskWeight(SceneTask::JointLimits));
-  const bool nullSpace = method == Method::NullSpace;
-  w0_->setEnabled(!nullSpace);
-  p_->setEnabled(nullSpace);
-  costGain_->setEnabled(nullSpace);
+  // A method that follows a cost avoids the joint limits by the p-norm cost (Eq. 2.88), the
+  // others by the weighted task of Eq. 2.74-2.77.
+  const bool followsCost = info.usesSecondaryVector;
+  w0_->setEnabled(!followsCost);
+  p_->setEnabled(followsCost);
+  costGain_->setEnabled(followsCost);
   if (const auto& cost = document_.scenario().cost) {
     p_->setValue(cost->type == ScenarioCost::Type::PNorm ? cost->p : 2.0);
     costGain_->setValue(cost->stepGain);
@@ -240,15 +282,14 @@ void SolverPanel::refresh() {
   recoveryGain_->setValue(document_.recoveryGain());
   criticalPoint_->setCurrentIndex(
       criticalPoint_->findData(static_cast<int>(document_.criticalPointRule())));
-  const bool usesTasks = method == Method::ConfigurationControl || method == Method::Augmented;
   const bool anyTask = !document_.scenario().tasks.empty();
-  const QString note = usesTasks || nullSpace || !anyTask
+  const QString note = info.usesTasks || followsCost || !anyTask
                            ? QString()
                            : QString(
                                  "\n%1 does not use additional tasks: "
                                  "they are only evaluated.")
-                                 .arg(methodInfo(method).title);
-  equations_->setText(QString("%1%2").arg(methodInfo(method).equations).arg(note));
+                                 .arg(info.title);
+  equations_->setText(QString("%1%2").arg(info.equations).arg(note));
   gain_->setValue(document_.liveOptions().gain);
   maxSpeed_->setValue(document_.liveOptions().maxSpeed);
   refreshing_ = false;
@@ -261,19 +302,34 @@ void SolverPanel::emitSettings() {
   emit settingsRequested(settings);
 }
 
-void SolverPanel::emitVectorSetting(QLineEdit* field, const char* name, int size,
-                                    bool strictlyPositive) {
+int SolverPanel::parameterSize(ParameterSize size) const {
+  switch (size) {
+    case ParameterSize::Scalar:
+      return 1;
+    case ParameterSize::PerTaskCoordinate:
+      return taskDimension(document_.scenario().problem.space);
+    case ParameterSize::PerJoint:
+      return document_.model().dof();
+    case ParameterSize::PerTaskRow:
+      break;
+  }
+  throw std::logic_error("the panel has no field for a list per task row");
+}
+
+void SolverPanel::emitVectorSetting(QLineEdit* field, ParameterField parameterField) {
   if (refreshing_)
     return;
-  const NumberListParse parsed = parseNumberList(field->text(), size, strictlyPositive);
+  const MethodParameter& parameter = describedParameter(parameterField);
+  const NumberListParse parsed = parseNumberList(field->text(), parameterSize(parameter.size),
+                                                 parameter.bound == ValueBound::Positive);
   if (!parsed.problem.isEmpty()) {
     field->setStyleSheet("QLineEdit { border: 2px solid #d55e00; }");
-    showResult(QString("%1: %2").arg(name, parsed.problem));
+    showResult(QString("%1: %2").arg(parameter.label, parsed.problem));
     return;
   }
   field->setStyleSheet({});
   ResolverSettings settings = document_.settings();
-  if (field == mainWeights_)
+  if (parameterField == ParameterField::MainWeights)
     settings.mainWeights = parsed.values;
   else
     settings.dampingWeights = parsed.values;

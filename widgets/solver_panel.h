@@ -1,11 +1,16 @@
 #pragma once
 /// \file
 /// The method and its parameters: the method menu, lambda, W_e, W_v, the additional tasks
-/// with their weights (W_c, W_0, p, k), the critical-point rule and the live loop's gain. The
-/// panel shows the document's values and emits requests; values the document refuses are
-/// reported inline, next to the fields, and the document stays as it was.
+/// with their weights (W_c, W_0, p, k), the critical-point rule and the live loop's gain. Which
+/// parameter fields show, their defaults, bounds and tool tips come from the method
+/// descriptions (method_description.h). The panel shows the document's values and emits
+/// requests; values the document refuses are reported inline, next to the fields, and the
+/// document stays as it was.
 
 #include <QWidget>
+
+#include <utility>
+#include <vector>
 
 #include "redlab/live_step.h"
 #include "redlab/velocity_resolver.h"
@@ -50,7 +55,10 @@ class SolverPanel : public QWidget {
  private:
   void refresh();
   void emitSettings();
-  void emitVectorSetting(QLineEdit* field, const char* name, int size, bool strictlyPositive);
+  /// Parses a weight list and requests it, or shows why not.
+  void emitVectorSetting(QLineEdit* field, ParameterField parameterField);
+  /// How many entries a parameter of `size` has for the scene's arm and task.
+  int parameterSize(ParameterSize size) const;
   void setRowVisible(QWidget* field, bool visible);
 
   const SceneDocument& document_;
@@ -62,6 +70,8 @@ class SolverPanel : public QWidget {
   QDoubleSpinBox* nullSpaceLambda_{nullptr};
   QLineEdit* mainWeights_{nullptr};
   QLineEdit* dampingWeights_{nullptr};
+  /// The field of each method parameter, shown when the method's description reads it.
+  std::vector<std::pair<ParameterField, QWidget*>> parameterFields_{};
   QCheckBox* orientation_{nullptr};
   QDoubleSpinBox* orientationWeight_{nullptr};
   QCheckBox* jointLimits_{nullptr};

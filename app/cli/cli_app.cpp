@@ -14,6 +14,7 @@
 #include "cli/rates_options.h"
 #include "cli/run_command.h"
 #include "cli/run_options.h"
+#include "redlab/number_format.h"
 #include "redlab/scenario.h"
 #include "redlab/velocity_resolver.h"
 
@@ -39,6 +40,11 @@ std::string methodKeys() {
   return keys;
 }
 
+// The default of a method's parameter as the help states it, from the method's description.
+std::string parameterDefault(Method method, ParameterField field) {
+  return formatNumber(methodInfo(method).parameter(field)->defaultValue);
+}
+
 CLI::App* addRatesCommand(CLI::App& app, RatesOptions& options) {
   CLI::App* rates = app.add_subcommand(
       "rates", "Joint rates q-dot that produce the end-effector rate x-dot (Sec. 2.2)");
@@ -55,14 +61,19 @@ CLI::App* addRatesCommand(CLI::App& app, RatesOptions& options) {
   addTextOption(*rates, "--xdot", "LIST", options.xdot,
                 "Desired task rate x-dot, e.g. 0.5,0 [required]");
   addTextOption(*rates, "--lambda", "NUMBER", options.lambda,
-                "Damping factor >= 0 (dls: default 0.1; nullspace: default 0, >0 selects "
-                "Eq. 2.96)");
+                "Damping factor >= 0 (dls: default " +
+                    parameterDefault(Method::DampedLeastSquares, ParameterField::Lambda) +
+                    "; nullspace: default " +
+                    parameterDefault(Method::NullSpace, ParameterField::NullSpaceLambda) +
+                    ", >0 selects Eq. 2.96)");
   addTextOption(*rates, "--we", "LIST", options.we,
                 "config: diag(W_e), m entries > 0 (default ones)");
   addTextOption(*rates, "--wc", "LIST", options.wc,
                 "config: diag(W_c), one per additional-task row, >= 0 (default ones)");
   addTextOption(*rates, "--wv", "LIST", options.wv,
-                "config: diag(W_v), n entries >= 0 (default 0.1)");
+                "config: diag(W_v), n entries >= 0 (default " +
+                    parameterDefault(Method::ConfigurationControl, ParameterField::DampingWeights) +
+                    ")");
   addTextOption(*rates, "--extra", "TASK", options.extra,
                 "Additional task: orientation (Example 2.3) or joints (z = q)");
   addTextOption(*rates, "--zdot", "LIST", options.zdot,
@@ -87,7 +98,7 @@ CLI::App* addRunCommand(CLI::App& app, RunOptions& options) {
   addTextOption(*run, "--csv", "FILE", options.csv,
                 "Write one row per recorded step (t, q, q-dot, x, x-dot, planned x-dot, path "
                 "deviation, active tasks) to FILE");
-  addTextOption(*run, "--integrator", "euler|rk4", options.integrator,
+  addTextOption(*run, "--integrator", integratorChoices("|"), options.integrator,
                 "Replace the scenario's integrator");
   run->add_option_function<int>(
          "--steps", [&options](int steps) { options.steps = steps; },

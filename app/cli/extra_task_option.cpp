@@ -4,6 +4,7 @@
 
 #include "cli/input_error.h"
 #include "cli/list_parsing.h"
+#include "redlab/method_description.h"
 #include "redlab/tasks/additional_task.h"
 
 namespace redlab::cli {
@@ -53,7 +54,10 @@ TaskBlock buildExtraTask(const RatesOptions& options, const ArmModel& arm,
     throw InputError("--extra", "unknown additional task '" + name + "' (choose " + kOrientation +
                                     " or " + kJoints + ")");
   const Eigen::VectorXd desiredRate = rowValues(options.zdot, "--zdot", name, arm, 0.0);
-  const Eigen::VectorXd weights = rowValues(options.wc, "--wc", name, arm, 1.0);
+  // Without --wc every row gets the default of W_c that the method descriptions give.
+  const double defaultWeight =
+      methodInfo(Method::ConfigurationControl).parameter(ParameterField::TaskWeights)->defaultValue;
+  const Eigen::VectorXd weights = rowValues(options.wc, "--wc", name, arm, defaultWeight);
   requireNonNegative("--wc", weights);
 
   std::unique_ptr<AdditionalTask> task;
@@ -62,7 +66,7 @@ TaskBlock buildExtraTask(const RatesOptions& options, const ArmModel& arm,
   else
     task = std::make_unique<JointPositionTask>(desiredRate, weights);
   TaskBlock block;
-  task->evaluate(arm, q, block);
+  task->evaluate(arm, q, Environment{}, block);  // neither task reads the surroundings
   return block;
 }
 

@@ -80,8 +80,8 @@ void writeJsonReport(const RatesRequest& request, const RatesOutcome& outcome, s
   report["condition_number"] = jsonNumber(outcome.analysis.conditionNumber);
   if (request.verbose) {
     json matrices = json::object();
-    for (const NamedMatrix& named : methodMatrices(request, outcome))
-      matrices[named.jsonKey] = matrixJson(named.matrix);
+    for (const LabelledMatrix& matrix : verboseMatrices(request, outcome))
+      matrices[matrix.key] = matrixJson(fullMatrix(matrix));
     report["matrices"] = std::move(matrices);
   }
   out << report.dump(2) << '\n';

@@ -1,43 +1,15 @@
 #include "cli/matrix_format.h"
 
 #include <algorithm>
-#include <cmath>
-#include <iomanip>
-#include <sstream>
 
 namespace redlab::cli {
 namespace {
-
-std::string formatNonFinite(double value) {
-  if (std::isinf(value))
-    return value > 0.0 ? "inf" : "-inf";
-  return "undefined";
-}
 
 std::string padLeft(const std::string& text, std::size_t width) {
   return std::string(width > text.size() ? width - text.size() : 0, ' ') + text;
 }
 
 }  // namespace
-
-std::string formatNumber(double value) {
-  if (!std::isfinite(value))
-    return formatNonFinite(value);
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
-
-std::string formatFixed(double value, int decimals) {
-  if (!std::isfinite(value))
-    return formatNonFinite(value);
-  const double unit = std::pow(10.0, -decimals);
-  if (std::abs(value) < 0.5 * unit)
-    value = 0.0;
-  std::ostringstream text;
-  text << std::fixed << std::setprecision(decimals) << value;
-  return text.str();
-}
 
 std::string formatList(const Eigen::VectorXd& values) {
   std::string text;

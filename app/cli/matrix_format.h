@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// Numbers, vectors and matrices as the book prints them: fixed point with 4 decimals.
+/// Vectors and matrices as the book prints them, for a terminal: every entry with
+/// formatFixed() of the core (number_format.h), columns aligned.
 
 #include <ostream>
 #include <string>
@@ -8,17 +9,9 @@
 
 #include <Eigen/Core>
 
+#include "redlab/number_format.h"
+
 namespace redlab::cli {
-
-/// The book's precision.
-constexpr int kBookDecimals = 4;
-
-/// Shortest readable form (up to 6 significant digits), for messages.
-std::string formatNumber(double value);
-
-/// Fixed point. A value that rounds to zero prints without a sign (0.0000, not -0.0000), as
-/// in the book. Non-finite values print as inf, -inf or "undefined", never as NaN.
-std::string formatFixed(double value, int decimals = kBookDecimals);
 
 /// Entries separated by ", ", each with formatFixed().
 std::string formatList(const Eigen::VectorXd& values);

@@ -1,5 +1,6 @@
 #include "cli/rates_request.h"
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <utility>
@@ -60,29 +61,48 @@ Method methodFromOption(const std::string& key) {
   throw InputError("--method", "unknown method '" + key + "' (choose " + known + ")");
 }
 
-// A parameter only some methods read is an error for the others: silently ignoring it would
-// let a student believe it changed the answer.
-void rejectUnusedFlag(const std::optional<std::string>& value, const std::string& flag,
-                      Method method, const std::vector<Method>& users, const std::string& what) {
-  if (!value)
-    return;
-  for (Method user : users)
-    if (user == method)
-      return;
-  std::string userKeys;
-  for (std::size_t i = 0; i < users.size(); ++i)
-    userKeys += (i == 0 ? "" : " and ") + std::string(methodInfo(users[i]).key);
-  throw InputError(flag, std::string("--method ") + methodInfo(method).key + " does not use " +
-                             what + " (only " + userKeys + (users.size() == 1 ? " does)" : " do)"));
+// The flags of the parameters that only some methods read, in the order they are checked,
+// with the words a refusal uses for them. The keys are those of the method descriptions.
+struct ParameterFlag {
+  const char* key;
+  const char* what;
+  std::optional<std::string> RatesOptions::*value;
+};
+
+constexpr ParameterFlag kParameterFlags[] = {
+    {"lambda", "a damping factor", &RatesOptions::lambda},
+    {"we", "W_e", &RatesOptions::we},
+    {"wv", "W_v", &RatesOptions::wv},
+    {"wc", "W_c", &RatesOptions::wc},
+    {"v", "a secondary vector v", &RatesOptions::v},
+};
+
+// The keys of the methods that read a parameter, in alphabetical order, as a reader scans a
+// short list.
+std::vector<std::string> methodsReading(const std::string& key) {
+  std::vector<std::string> keys;
+  for (const MethodInfo& info : methodCatalogue())
+    if (info.parameter(key))
+      keys.push_back(info.key);
+  std::sort(keys.begin(), keys.end());
+  return keys;
 }
 
+// A parameter only some methods read is an error for the others: silently ignoring it would
+// let a student believe it changed the answer.
 void rejectUnusedFlags(const RatesOptions& options, Method method) {
-  rejectUnusedFlag(options.lambda, "--lambda", method,
-                   {Method::DampedLeastSquares, Method::NullSpace}, "a damping factor");
-  rejectUnusedFlag(options.we, "--we", method, {Method::ConfigurationControl}, "W_e");
-  rejectUnusedFlag(options.wv, "--wv", method, {Method::ConfigurationControl}, "W_v");
-  rejectUnusedFlag(options.wc, "--wc", method, {Method::ConfigurationControl}, "W_c");
-  rejectUnusedFlag(options.v, "--v", method, {Method::NullSpace}, "a secondary vector v");
+  const MethodInfo& info = methodInfo(method);
+  for (const ParameterFlag& flag : kParameterFlags) {
+    if (!(options.*flag.value) || info.parameter(flag.key))
+      continue;
+    const std::vector<std::string> users = methodsReading(flag.key);
+    std::string userKeys;
+    for (std::size_t i = 0; i < users.size(); ++i)
+      userKeys += (i == 0 ? "" : " and ") + users[i];
+    throw InputError(std::string("--") + flag.key,
+                     std::string("--method ") + info.key + " does not use " + flag.what +
+                         " (only " + userKeys + (users.size() == 1 ? " does)" : " do)"));
+  }
 }
 
 const std::string& requiredOption(const std::optional<std::string>& value, const std::string& flag,
@@ -113,16 +133,17 @@ Eigen::VectorXd taskList(const std::string& flag, const std::string& text, TaskS
   return values;
 }
 
+// --lambda into the field the method's lambda is kept in (Eq. 2.47 or 2.96).
 void applyLambda(const RatesOptions& options, ResolverSettings& settings) {
   if (!options.lambda)
     return;
   const double lambda = parseNumber("--lambda", *options.lambda);
-  if (lambda < 0.0)
-    throw InputError("--lambda", "must be >= 0, got " + *options.lambda);
-  if (settings.method == Method::NullSpace)
-    settings.nullSpaceLambda = lambda;
-  else
-    settings.lambda = lambda;
+  // rejectUnusedFlags() has made sure that the method reads it.
+  const MethodParameter& parameter = *methodInfo(settings.method).parameter("lambda");
+  if (!withinBound(lambda, parameter.bound))
+    throw InputError("--lambda", std::string("must be ") + boundText(parameter.bound) + ", got " +
+                                     *options.lambda);
+  setScalarParameter(settings, parameter.field, lambda);
 }
 
 // The augmented Jacobian J_a = [J_e; J_c] must be square (Eq. 2.36).
@@ -131,28 +152,41 @@ void requireSquareAugmentedJacobian(const RatesRequest& request, const RatesOpti
   if (request.extra.rows() == redundancy)
     return;
   const std::string needed =
-      "--method augmented needs an additional task with exactly r = n - m = " +
-      std::to_string(redundancy) + (redundancy == 1 ? " row" : " rows");
+      std::string("--method ") + methodInfo(request.settings.method).key +
+      " needs an additional task with exactly r = n - m = " + std::to_string(redundancy) +
+      (redundancy == 1 ? " row" : " rows");
   if (!options.extra)
     throw InputError("--extra", needed + " (e.g. --extra orientation)");
   throw InputError("--extra", needed + "; the " + *options.extra + " task has " +
                                   std::to_string(request.extra.rows()) + " rows");
 }
 
-void applyConfigurationWeights(const RatesOptions& options, RatesRequest& request) {
-  const int m = taskDimension(request.taskSpace);
-  const int n = request.arm.dof();
-  ResolverSettings& settings = request.settings;
-  settings.mainWeights = Eigen::VectorXd::Ones(m);
-  if (options.we) {
-    settings.mainWeights = taskList("--we", *options.we, request.taskSpace);
-    requirePositive("--we", settings.mainWeights);
-  }
-  settings.dampingWeights = Eigen::VectorXd::Constant(n, kDefaultDampingWeight);
-  if (options.wv) {
-    settings.dampingWeights = jointList("--wv", *options.wv, request.arm);
-    requireNonNegative("--wv", settings.dampingWeights);
-  }
+// A weight list of the method's description: the flag's values, checked against the
+// parameter's bound, or the default of every entry.
+Eigen::VectorXd weightList(const std::optional<std::string>& text, const MethodParameter& parameter,
+                           const RatesRequest& request) {
+  const std::string flag = std::string("--") + parameter.key;
+  const bool perJoint = parameter.size == ParameterSize::PerJoint;
+  if (!text)
+    return Eigen::VectorXd::Constant(
+        perJoint ? request.arm.dof() : taskDimension(request.taskSpace), parameter.defaultValue);
+  const Eigen::VectorXd values =
+      perJoint ? jointList(flag, *text, request.arm) : taskList(flag, *text, request.taskSpace);
+  if (parameter.bound == ValueBound::Positive)
+    requirePositive(flag, values);
+  else if (parameter.bound == ValueBound::NonNegative)
+    requireNonNegative(flag, values);
+  return values;
+}
+
+// The weights are filled in, defaults included, so that the report shows the W matrices the
+// method used.
+void applyWeights(const RatesOptions& options, RatesRequest& request) {
+  const MethodInfo& info = methodInfo(request.settings.method);
+  if (const MethodParameter* we = info.parameter(ParameterField::MainWeights))
+    request.settings.mainWeights = weightList(options.we, *we, request);
+  if (const MethodParameter* wv = info.parameter(ParameterField::DampingWeights))
+    request.settings.dampingWeights = weightList(options.wv, *wv, request);
 }
 
 // CLI11 hands an option the next argument even when that is another flag ("--lambda --json"),
@@ -188,10 +222,9 @@ RatesRequest buildRatesRequest(const RatesOptions& options) {
       taskList("--xdot", requiredOption(options.xdot, "--xdot", example), request.taskSpace);
   applyLambda(options, request.settings);
   request.extra = buildExtraTask(options, request.arm, request.q);
-  if (request.settings.method == Method::Augmented)
+  if (methodInfo(request.settings.method).needsRedundancyRows)
     requireSquareAugmentedJacobian(request, options);
-  if (request.settings.method == Method::ConfigurationControl)
-    applyConfigurationWeights(options, request);
+  applyWeights(options, request);
   if (options.v)
     request.secondary = jointList("--v", *options.v, request.arm);
 

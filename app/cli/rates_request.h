@@ -12,9 +12,6 @@
 
 namespace redlab::cli {
 
-/// The damping weight of every joint when --wv is not given (Example 2.5).
-constexpr double kDefaultDampingWeight = 0.1;
-
 struct RatesRequest {
   ArmModel arm{};
   TaskSpace taskSpace{TaskSpace::Position};

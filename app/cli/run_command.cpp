@@ -12,6 +12,7 @@
 #include "cli/run_outcome.h"
 #include "cli/run_text_report.h"
 #include "cli/scenario_argument.h"
+#include "redlab/integrator_names.h"
 #include "redlab/trajectory_csv.h"
 
 namespace redlab::cli {
@@ -22,13 +23,11 @@ constexpr int kMaxIntervals = 10'000'000;
 
 void applyOverrides(const RunOptions& options, Scenario& scenario) {
   if (options.integrator) {
-    if (*options.integrator == "euler")
-      scenario.plan.integrator = Integrator::Euler;
-    else if (*options.integrator == "rk4")
-      scenario.plan.integrator = Integrator::RungeKutta4;
-    else
-      throw InputError("--integrator",
-                       "unknown integrator '" + *options.integrator + "' (choose euler or rk4)");
+    const std::optional<Integrator> integrator = integratorFromKey(*options.integrator);
+    if (!integrator)
+      throw InputError("--integrator", "unknown integrator '" + *options.integrator + "' (choose " +
+                                           integratorChoices(" or ") + ")");
+    scenario.plan.integrator = *integrator;
   }
   if (options.steps) {
     if (*options.steps < 1 || *options.steps > kMaxIntervals)
@@ -51,6 +50,13 @@ std::optional<std::ofstream> openCsv(const RunOptions& options) {
 }
 
 }  // namespace
+
+std::string integratorChoices(const std::string& separator) {
+  std::string choices;
+  for (const IntegratorName& name : integratorCatalogue())
+    choices += (choices.empty() ? "" : separator) + name.key;
+  return choices;
+}
 
 int runRunCommand(const RunOptions& options, std::ostream& out, std::ostream& err) {
   Scenario scenario = loadScenarioArgument(options.scenario);

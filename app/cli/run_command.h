@@ -4,6 +4,7 @@
 /// the Box2D check of every recorded step.
 
 #include <ostream>
+#include <string>
 
 #include "cli/run_options.h"
 
@@ -14,5 +15,9 @@ namespace redlab::cli {
 /// report says so), or kExitMethodFailed when the method failed and the run stopped early.
 /// Throws ScenarioError or InputError for bad input, before anything is printed or run.
 int runRunCommand(const RunOptions& options, std::ostream& out, std::ostream& err);
+
+/// The words --integrator takes, joined by `separator`: "euler or rk4" for a message,
+/// "euler|rk4" for the help.
+std::string integratorChoices(const std::string& separator);
 
 }  // namespace redlab::cli

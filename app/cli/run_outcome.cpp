@@ -4,15 +4,11 @@
 
 namespace redlab::cli {
 
-const char* integratorKey(Integrator integrator) {
-  return integrator == Integrator::Euler ? "euler" : "rk4";
-}
-
 RunOutcome runScenario(Scenario scenario) {
   RunOutcome outcome;
   outcome.scenario = std::move(scenario);
   const Scenario& s = outcome.scenario;
-  outcome.result = runTrajectory(s.problem, s.plan);
+  outcome.result = runTrajectory(s);
   outcome.collisions =
       checkTrajectory(s.problem.model, outcome.result, s.obstacles, outcome.checkOptions);
   const TrajectoryHistory& history = outcome.result.history;

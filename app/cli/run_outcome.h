@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "redlab/collision_check.h"
+#include "redlab/integrator_names.h"
 #include "redlab/scenario.h"
 #include "redlab/trajectory.h"
 
@@ -23,9 +24,6 @@ struct RunOutcome {
 
 /// Runs the scenario and checks every recorded step with Box2D (default options).
 RunOutcome runScenario(Scenario scenario);
-
-/// "euler" or "rk4", the words the scenario format and --integrator use.
-const char* integratorKey(Integrator integrator);
 
 /// Steps are reported as the book counts them: k = 1 at t = 0, up to N + 1.
 inline int bookStep(int column) {

@@ -82,8 +82,8 @@ void writeTextReport(const RatesRequest& request, const RatesOutcome& outcome, s
                      std::ostream& err) {
   writeProblem(request, out);
   if (request.verbose)
-    for (const NamedMatrix& named : methodMatrices(request, outcome))
-      writeMatrix(out, named.title, named.matrix);
+    for (const LabelledMatrix& matrix : verboseMatrices(request, outcome))
+      writeMatrix(out, matrix.asciiName, fullMatrix(matrix));
   const Resolution& resolution = outcome.resolution;
   if (resolution.ok())
     writeRates(request, resolution, out);

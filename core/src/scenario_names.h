@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "redlab/arm_model.h"
+#include "redlab/integrator_names.h"
 #include "redlab/kinematics.h"
 #include "redlab/scenario.h"
 #include "redlab/tasks/obstacle_task.h"
@@ -35,9 +36,14 @@ inline const NameTable<TaskSpace>& taskSpaceNames() {
   return table;
 }
 
+// The integrators' words are public (integrator_names.h): the CLI's --integrator takes them too.
 inline const NameTable<Integrator>& integratorNames() {
-  static const NameTable<Integrator> table = {{Integrator::Euler, "euler"},
-                                              {Integrator::RungeKutta4, "rk4"}};
+  static const NameTable<Integrator> table = [] {
+    NameTable<Integrator> names;
+    for (const IntegratorName& name : integratorCatalogue())
+      names.push_back({name.integrator, name.key});
+    return names;
+  }();
   return table;
 }
 

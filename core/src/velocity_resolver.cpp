@@ -7,32 +7,6 @@
 
 namespace redlab {
 
-const std::vector<MethodInfo>& methodCatalogue() {
-  static const std::vector<MethodInfo> catalogue = {
-      {Method::PseudoInverse, "pinv", "Pseudo-inverse (SVD)", "Eq. 2.15-2.17"},
-      {Method::RowRank, "rowrank", "Full-row-rank pseudo-inverse", "Eq. 2.18"},
-      {Method::NullSpace, "nullspace", "Null-space projection", "Eq. 2.19-2.21, 2.94-2.97"},
-      {Method::Augmented, "augmented", "Augmented Jacobian", "Eq. 2.33-2.36"},
-      {Method::DampedLeastSquares, "dls", "Damped least squares", "Eq. 2.43-2.48"},
-      {Method::ConfigurationControl, "config", "Configuration control", "Eq. 2.55-2.59"},
-  };
-  return catalogue;
-}
-
-const MethodInfo& methodInfo(Method method) {
-  for (const MethodInfo& info : methodCatalogue())
-    if (info.method == method)
-      return info;
-  throw std::invalid_argument("unknown method");
-}
-
-std::optional<Method> methodFromKey(const std::string& key) {
-  for (const MethodInfo& info : methodCatalogue())
-    if (key == info.key)
-      return info.method;
-  return std::nullopt;
-}
-
 VelocityResolver::VelocityResolver(ResolverSettings settings) {
   setSettings(settings);
 }
@@ -173,10 +147,8 @@ void VelocityResolver::resolve(const Eigen::MatrixXd& jacobian, const Eigen::Vec
   }
   // Every method is judged on the additional task too, so methods can be compared.
   if (extra.rows() > 0) {
-    // Configuration control and the augmented Jacobian have checked the block already.
-    const bool checked =
-        settings_.method == Method::ConfigurationControl || settings_.method == Method::Augmented;
-    if (!checked)
+    // The methods that resolve the tasks have checked the block already.
+    if (!methodInfo(settings_.method).usesTasks)
       checkTaskBlock(extra, static_cast<int>(jacobian.cols()));
     // The solvers' fixed-size product: a run evaluates this at every step, and for one to
     // three task rows Eigen's general kernel costs more than the product.

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "redlab/method_description.h"
 #include "redlab/solvers/augmented_jacobian.h"
 #include "redlab/solvers/configuration_control.h"
 #include "redlab/solvers/damped_least_squares.h"
@@ -19,31 +20,6 @@
 
 namespace redlab {
 
-/// The velocity-level methods of the chapter.
-enum class Method {
-  PseudoInverse,         ///< Eq. 2.15-2.17, SVD
-  RowRank,               ///< Eq. 2.18
-  NullSpace,             ///< Eq. 2.19-2.21 (Eq. 2.94-2.97 with lambda > 0)
-  Augmented,             ///< Eq. 2.33-2.36
-  DampedLeastSquares,    ///< Eq. 2.47
-  ConfigurationControl,  ///< Eq. 2.59
-};
-
-/// Name, title and equations of a method, for menus, help texts and output.
-struct MethodInfo {
-  Method method;
-  const char* key;        ///< Command-line name: pinv, rowrank, nullspace, augmented, dls, config.
-  const char* title;      ///< Human title.
-  const char* equations;  ///< The book's equation numbers.
-};
-
-/// All methods in the chapter's order.
-const std::vector<MethodInfo>& methodCatalogue();
-/// Information on one method.
-const MethodInfo& methodInfo(Method method);
-/// Looks a method up by its key (case-sensitive). Empty when unknown.
-std::optional<Method> methodFromKey(const std::string& key);
-
 /// Parameters of every method in one place; each method reads the fields it needs.
 struct ResolverSettings {
   Method method{Method::DampedLeastSquares};
@@ -51,9 +27,10 @@ struct ResolverSettings {
   /// The null-space method's lambda: > 0 selects the damped inverse of Eq. 2.96 (Example 2.8),
   /// 0 the exact SVD pseudo-inverse.
   double nullSpaceLambda{0.0};
-  double rankTolerance{-1.0};         ///< Of the SVD pseudo-inverse; negative is the default.
-  Eigen::VectorXd mainWeights{};      ///< diag(W_e) for configuration control; empty: ones.
-  Eigen::VectorXd dampingWeights{};   ///< diag(W_v) for configuration control; empty: 0.1.
+  double rankTolerance{-1.0};     ///< Of the SVD pseudo-inverse; negative is the default.
+  Eigen::VectorXd mainWeights{};  ///< diag(W_e) for configuration control; empty: ones.
+  Eigen::VectorXd
+      dampingWeights{};  ///< diag(W_v) for configuration control; empty: kDefaultDampingWeight.
   bool computeSingularValues{false};  ///< Ask every method for the singular values of J_e.
   bool keepMatrices{false};           ///< Keep the method's matrices for display.
 };

@@ -23,7 +23,6 @@ void checkWeights(const Eigen::VectorXd& weights, const char* name, bool strictl
   }
 }
 
-constexpr double kDefaultDamping = 0.1;
 // The joint-space matrix counts as singular below this reciprocal condition number.
 constexpr double kConditionLimit = 1e-12;
 // Margin between the guaranteed bound on the condition number and the limit above, which
@@ -45,8 +44,8 @@ void ConfigurationControlSolver::setOptions(const ConfigurationControlOptions& o
   // Derived once here instead of on every solve.
   sqrtMainWeights_ = options.mainWeights.cwiseSqrt();
   const bool defaultDamping = options.dampingWeights.size() == 0;
-  minDamping_ = defaultDamping ? kDefaultDamping : options.dampingWeights.minCoeff();
-  maxDamping_ = defaultDamping ? kDefaultDamping : options.dampingWeights.maxCoeff();
+  minDamping_ = defaultDamping ? kDefaultDampingWeight : options.dampingWeights.minCoeff();
+  maxDamping_ = defaultDamping ? kDefaultDampingWeight : options.dampingWeights.maxCoeff();
 }
 
 void ConfigurationControlSolver::solve(const Eigen::MatrixXd& jacobian,
@@ -121,7 +120,7 @@ void ConfigurationControlSolver::solve(const Eigen::MatrixXd& jacobian,
 }
 
 double ConfigurationControlSolver::damping(int joint) const {
-  return options_.dampingWeights.size() ? options_.dampingWeights[joint] : kDefaultDamping;
+  return options_.dampingWeights.size() ? options_.dampingWeights[joint] : kDefaultDampingWeight;
 }
 
 bool ConfigurationControlSolver::conditionCheckNeeded(int n) const {

@@ -12,11 +12,14 @@
 
 namespace redlab {
 
+/// diag(W_v) of every joint when no damping weights are given: the damping of Example 2.5.
+inline constexpr double kDefaultDampingWeight = 0.1;
+
 /// Options of ConfigurationControlSolver. Weight matrices are diagonal and given by their
 /// diagonals; empty vectors select the defaults.
 struct ConfigurationControlOptions {
   Eigen::VectorXd mainWeights{};      ///< diag(W_e), m entries > 0; default all ones.
-  Eigen::VectorXd dampingWeights{};   ///< diag(W_v), n entries >= 0; default all 0.1.
+  Eigen::VectorXd dampingWeights{};   ///< diag(W_v), n entries >= 0; default kDefaultDampingWeight.
   bool computeSingularValues{false};  ///< Also compute the singular values and rank of J_e.
   bool keepMatrices{false};           ///< Store the n x n matrix of Eq. 2.59 and its inverse.
   /// Which linear system is factored. Both give the same q-dot (Woodbury identity); the task

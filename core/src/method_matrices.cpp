@@ -1,0 +1,262 @@
+#include "redlab/method_matrices.h"
+
+#include <utility>
+
+#include <Eigen/SVD>
+
+#include "redlab/jacobian_analysis.h"
+
+namespace redlab {
+namespace {
+
+// The names of one entry: UTF-8, LaTeX, ASCII.
+struct Names {
+  std::string text;
+  std::string latex;
+  std::string ascii;
+};
+
+// Builds the list in display order; every entry is added through one of these.
+class MatrixList {
+ public:
+  void add(std::string key, const Names& names, std::string equation, Eigen::MatrixXd value,
+           MatrixRole role, MatrixShape shape = MatrixShape::Matrix, std::string note = {}) {
+    LabelledMatrix entry;
+    entry.name = names.text;
+    entry.latexName = names.latex;
+    entry.equation = std::move(equation);
+    entry.note = std::move(note);
+    entry.value = std::move(value);
+    entry.asciiName = names.ascii;
+    entry.key = std::move(key);
+    entry.shape = shape;
+    entry.role = role;
+    list_.push_back(std::move(entry));
+  }
+
+  std::vector<LabelledMatrix> take() { return std::move(list_); }
+
+ private:
+  std::vector<LabelledMatrix> list_;
+};
+
+const Names kPseudoInverse{"J_e⁺", "J_e^{+}", "J_e^+"};
+const Names kDampedInverse{"J_λ⁺ = (J_eᵀJ_e + λ²I)⁻¹J_eᵀ",
+                           "J_\\lambda^{+} = (J_e^T J_e + \\lambda^2 I)^{-1} J_e^T",
+                           "(J_e^T J_e + lambda^2 I)^-1 J_e^T"};
+const Names kProjector{"I − J_e⁺J_e", "I - J_e^{+} J_e", "I - J_e^+ J_e"};
+constexpr const char* kProjectorEquation = "2.20";
+
+// "Eq. 2.15-2.17" of the method catalogue without its "Eq. ", for the q-dot entry.
+std::string methodEquations(const MethodInfo& info) {
+  std::string equations = info.equations;
+  const std::string prefix = "Eq. ";
+  if (equations.rfind(prefix, 0) == 0)
+    equations.erase(0, prefix.size());
+  return equations;
+}
+
+// A vector parameter as the method applied it: the settings' value, or the default of every
+// entry when the field is empty (or does not fit, which the solver would have refused).
+Eigen::VectorXd appliedWeights(const Eigen::VectorXd& given, Eigen::Index size,
+                               const MethodParameter& parameter) {
+  return given.size() == size ? given : Eigen::VectorXd::Constant(size, parameter.defaultValue);
+}
+
+// diag(W_e), diag(W_c), diag(W_v) of the methods that read them (configuration control).
+void addWeights(const MethodInfo& info, const ResolverSettings& settings,
+                const Eigen::MatrixXd& jacobian, const TaskBlock& extra, MatrixList& list) {
+  if (const MethodParameter* we = info.parameter(ParameterField::MainWeights))
+    list.add("W_e", {"W_e", "W_e", "W_e"}, we->equation,
+             appliedWeights(settings.mainWeights, jacobian.rows(), *we), MatrixRole::Method,
+             MatrixShape::Diagonal);
+  if (const MethodParameter* wc = info.parameter(ParameterField::TaskWeights);
+      wc && extra.rows() > 0)
+    list.add("W_c", {"W_c", "W_c", "W_c"}, wc->equation, extra.weights, MatrixRole::Method,
+             MatrixShape::Diagonal, "0: inactive row");
+  if (const MethodParameter* wv = info.parameter(ParameterField::DampingWeights))
+    list.add("W_v", {"W_v", "W_v", "W_v"}, wv->equation,
+             appliedWeights(settings.dampingWeights, jacobian.cols(), *wv), MatrixRole::Method,
+             MatrixShape::Diagonal);
+}
+
+// Sigma as the book prints it in Eq. 2.27: m x n with the singular values on its diagonal.
+Eigen::MatrixXd sigmaMatrix(const Eigen::MatrixXd& jacobian, const Resolution& resolution) {
+  const Eigen::VectorXd singular =
+      resolution.singularValues.size() > 0
+          ? resolution.singularValues
+          : Eigen::JacobiSVD<Eigen::MatrixXd>(jacobian).singularValues();
+  Eigen::MatrixXd sigma = Eigen::MatrixXd::Zero(jacobian.rows(), jacobian.cols());
+  for (Eigen::Index i = 0; i < singular.size() && i < sigma.rows() && i < sigma.cols(); ++i)
+    sigma(i, i) = singular[i];
+  return sigma;
+}
+
+void addConfigurationMatrices(const Resolution& resolution, bool hasExtra, MatrixList& list) {
+  const Names normal =
+      hasExtra ? Names{"J_eᵀW_eJ_e + J_cᵀW_cJ_c + W_v", "J_e^T W_e J_e + J_c^T W_c J_c + W_v",
+                       "J_e^T W_e J_e + J_c^T W_c J_c + W_v"}
+               : Names{"J_eᵀW_eJ_e + W_v", "J_e^T W_e J_e + W_v", "J_e^T W_e J_e + W_v"};
+  list.add("normal_matrix", normal, "2.59", resolution.normalMatrix, MatrixRole::Method);
+  list.add("normal_inverse",
+           {"(" + normal.text + ")⁻¹", "(" + normal.latex + ")^{-1}", "(" + normal.ascii + ")^-1"},
+           "2.59", resolution.inverse, MatrixRole::Method);
+}
+
+// The matrices the method forms, named as in the book.
+void addMethodMatrices(const ResolverSettings& settings, const Resolution& resolution,
+                       const Eigen::MatrixXd& jacobian, bool hasExtra, MatrixList& list) {
+  const Eigen::MatrixXd& inverse = resolution.inverse;
+  switch (settings.method) {
+    case Method::PseudoInverse:
+      list.add("u", {"U", "U", "u"}, "2.17", resolution.u, MatrixRole::Factor);
+      list.add("sigma", {"Σ", "\\Sigma", "sigma"}, "2.17", sigmaMatrix(jacobian, resolution),
+               MatrixRole::Factor);
+      list.add("v", {"V", "V", "v"}, "2.17", resolution.v, MatrixRole::Factor);
+      list.add("pseudo_inverse",
+               {kPseudoInverse.text, kPseudoInverse.latex, "J_e^+ = v sigma* u^T"}, "2.16-2.17",
+               inverse, MatrixRole::Method, MatrixShape::Matrix, "by the SVD");
+      break;
+    case Method::RowRank:
+      list.add("pseudo_inverse",
+               {"J_e⁺ = J_eᵀ(J_e J_eᵀ)⁻¹", "J_e^{+} = J_e^T (J_e J_e^T)^{-1}",
+                "J_e^+ = J_e^T (J_e J_e^T)^-1"},
+               "2.18", inverse, MatrixRole::Method, MatrixShape::Matrix,
+               inverse.size() == 0 ? "J_e J_eᵀ is singular" : "");
+      break;
+    case Method::NullSpace:
+      if (settings.nullSpaceLambda > 0.0)
+        list.add("pseudo_inverse",
+                 {kDampedInverse.text, kDampedInverse.latex, "J_e^+ = " + kDampedInverse.ascii},
+                 "2.96", inverse, MatrixRole::Method, MatrixShape::Matrix, "damped");
+      else
+        list.add("pseudo_inverse", kPseudoInverse, "2.16", inverse, MatrixRole::Method);
+      break;
+    case Method::Augmented:
+      list.add("J_a", {"J_a = [J_e; J_c]", "J_a", "J_a"}, "2.35", resolution.augmented,
+               MatrixRole::Method);
+      list.add("J_a_inverse", {"J_a⁻¹", "J_a^{-1}", "J_a^-1"}, "2.36", inverse, MatrixRole::Method,
+               MatrixShape::Matrix, inverse.size() == 0 ? "J_a is singular" : "");
+      break;
+    case Method::DampedLeastSquares:
+      list.add("damped_inverse", kDampedInverse, "2.47", inverse, MatrixRole::Method,
+               MatrixShape::Matrix, "damped");
+      break;
+    case Method::ConfigurationControl:
+      addConfigurationMatrices(resolution, hasExtra, list);
+      break;
+  }
+}
+
+// I - J^+ J: the null-space method's own projector (for the damped method the one it
+// applies); beside the other methods the one of their own J^+ where they have one, else of
+// the exact pseudo-inverse of Eq. 2.16.
+void addProjector(const ResolverSettings& settings, const Eigen::MatrixXd& jacobian,
+                  const Resolution& resolution, MatrixList& list) {
+  const Eigen::Index n = jacobian.cols();
+  if (settings.method == Method::NullSpace && resolution.projector.rows() == n) {
+    const bool damped = settings.nullSpaceLambda > 0.0;
+    const Names names =
+        damped ? Names{"I − J_λ⁺J_e", "I - J_\\lambda^{+} J_e", kProjector.ascii} : kProjector;
+    list.add("projector", names, kProjectorEquation, resolution.projector, MatrixRole::Method,
+             MatrixShape::Matrix, damped ? "damped" : "");
+    return;
+  }
+  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
+  const bool ownPseudoInverse =
+      (settings.method == Method::PseudoInverse || settings.method == Method::RowRank) &&
+      resolution.inverse.rows() == n && resolution.inverse.cols() == jacobian.rows();
+  if (ownPseudoInverse) {
+    list.add("projector", kProjector, kProjectorEquation, identity - resolution.inverse * jacobian,
+             MatrixRole::Insight);
+    return;
+  }
+  const Eigen::MatrixXd exact = pseudoInverseFromAnalysis(analyzeJacobian(jacobian));
+  list.add("projector", kProjector, kProjectorEquation, identity - exact * jacobian,
+           MatrixRole::Insight, MatrixShape::Matrix, "with the exact J_e⁺ of Eq. 2.16");
+}
+
+// x-dot, z-dot_d and v, as far as the step was given them.
+void addGivenRates(const MethodInfo& info, const TaskBlock& extra, const StepInputs& inputs,
+                   const std::string& taskEquation, MatrixList& list) {
+  if (inputs.taskRate.size() > 0)
+    list.add("xdot", {"ẋ", "\\dot{x}", "x-dot"}, "", inputs.taskRate, MatrixRole::Given,
+             MatrixShape::Vector);
+  if (extra.rows() > 0)
+    list.add("zdot_d", {"ż_d", "\\dot{z}_d", "z-dot^d"}, taskEquation, extra.desiredRate,
+             MatrixRole::Given, MatrixShape::Vector);
+  if (const MethodParameter* v = info.parameter(ParameterField::SecondaryVector);
+      v && inputs.secondary.size() > 0)
+    list.add("secondary", {v->label, v->label, v->key}, v->equation, inputs.secondary,
+             MatrixRole::Given, MatrixShape::Vector);
+}
+
+// q-dot = J^+ x-dot + (I - J^+ J) v; with lambda > 0 both parts use the damped inverse
+// (Eq. 2.94-2.97).
+void addNullSpaceParts(const ResolverSettings& settings, const Resolution& resolution,
+                       MatrixList& list) {
+  const bool damped = settings.nullSpaceLambda > 0.0;
+  const char* equations = "2.94-2.97";
+  list.add("particular_rate",
+           damped ? Names{"J_λ⁺ẋ", "J_\\lambda^{+} \\dot{x}", "J_lambda^+ x-dot"}
+                  : Names{"J_e⁺ẋ", "J_e^{+} \\dot{x}", "J_e^+ x-dot"},
+           damped ? equations : "2.15", resolution.particularRate, MatrixRole::Rate,
+           MatrixShape::Vector, "particular");
+  list.add("homogeneous_rate",
+           damped ? Names{"(I − J_λ⁺J_e)v", "(I - J_\\lambda^{+} J_e) v", "(I - J_lambda^+ J_e) v"}
+                  : Names{"(I − J_e⁺J_e)v", "(I - J_e^{+} J_e) v", "(I - J_e^+ J_e) v"},
+           damped ? equations : kProjectorEquation, resolution.homogeneousRate, MatrixRole::Rate,
+           MatrixShape::Vector, "homogeneous");
+}
+
+}  // namespace
+
+std::vector<LabelledMatrix> methodMatrices(const ResolverSettings& settings,
+                                           const Resolution& resolution,
+                                           const Eigen::MatrixXd& jacobian, const TaskBlock& extra,
+                                           const StepInputs& inputs) {
+  const MethodInfo& info = methodInfo(settings.method);
+  const bool hasExtra = extra.rows() > 0;
+  // Configuration control stacks the tasks as Eq. 2.56 does, the others as Eq. 2.33.
+  const std::string taskEquation =
+      settings.method == Method::ConfigurationControl ? "2.56" : "2.33";
+  MatrixList list;
+  if (inputs.posture.size() > 0)
+    list.add("q", {"q", "q", "q"}, "", inputs.posture, MatrixRole::Given, MatrixShape::Vector);
+  list.add("J_e", {"J_e", "J_e", "J_e"}, "2.2", jacobian, MatrixRole::Method);
+  if (hasExtra)
+    list.add("J_c", {"J_c", "J_c", "J_c"}, taskEquation, extra.jacobian, MatrixRole::Method,
+             MatrixShape::Matrix, "stacked tasks");
+  addWeights(info, settings, jacobian, extra, list);
+  addMethodMatrices(settings, resolution, jacobian, hasExtra, list);
+  addProjector(settings, jacobian, resolution, list);
+  addGivenRates(info, extra, inputs, taskEquation, list);
+  if (settings.method == Method::NullSpace)
+    addNullSpaceParts(settings, resolution, list);
+  list.add("qdot", {"q̇", "\\dot{q}", "q-dot"}, methodEquations(info), resolution.jointRates,
+           MatrixRole::Rate, MatrixShape::Vector, resolution.ok() ? "" : "method failed: zeros");
+  return list.take();
+}
+
+Eigen::MatrixXd fullMatrix(const LabelledMatrix& matrix) {
+  if (matrix.shape == MatrixShape::Diagonal)
+    return Eigen::Map<const Eigen::VectorXd>(matrix.value.data(), matrix.value.size()).asDiagonal();
+  return matrix.value;
+}
+
+const LabelledMatrix* matrixByKey(const std::vector<LabelledMatrix>& matrices,
+                                  const std::string& key) {
+  for (const LabelledMatrix& matrix : matrices)
+    if (matrix.key == key)
+      return &matrix;
+  return nullptr;
+}
+
+LabelledMatrix* matrixByKey(std::vector<LabelledMatrix>& matrices, const std::string& key) {
+  for (LabelledMatrix& matrix : matrices)
+    if (matrix.key == key)
+      return &matrix;
+  return nullptr;
+}
+
+}  // namespace redlab
