@@ -5,8 +5,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include <Eigen/SVD>
-
 #include "redlab/jacobian_analysis.h"
 
 namespace redlab::gui {
@@ -23,7 +21,8 @@ constexpr double kLargestGainRatio = 20.0;
 // One resolver of method Augmented and its workspace, for det(J_a) along a run.
 class DeterminantProbe {
  public:
-  explicit DeterminantProbe(const RedundancyProblem& problem) : problem_(problem) {
+  DeterminantProbe(const RedundancyProblem& problem, const Environment& environment)
+      : problem_(problem), environment_(environment) {
     ResolverSettings settings = problem.settings;
     settings.method = Method::Augmented;
     settings.keepMatrices = false;
@@ -34,7 +33,7 @@ class DeterminantProbe {
 
   double at(const Eigen::VectorXd& q) {
     try {
-      resolveRates(problem_, resolver_, q, zeroRate_, step_);
+      resolveRates(problem_, environment_, resolver_, q, zeroRate_, step_);
     } catch (const std::invalid_argument&) {
       return kNaN;
     }
@@ -46,19 +45,13 @@ class DeterminantProbe {
 
  private:
   const RedundancyProblem& problem_;
+  Environment environment_;
   VelocityResolver resolver_;
   RateStep step_;
   Eigen::VectorXd zeroRate_;
 };
 
 }  // namespace
-
-double manipulability(const Eigen::MatrixXd& jacobian) {
-  if (jacobian.size() == 0)
-    return 0.0;
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian);
-  return svd.singularValues().prod();
-}
 
 double insightLambda(const ResolverSettings& settings) {
   return settings.method == Method::NullSpace ? settings.nullSpaceLambda : settings.lambda;
@@ -119,14 +112,16 @@ GainPlotRange gainPlotRange(const Eigen::VectorXd& singularValues, double lambda
   return range;
 }
 
-double augmentedDeterminant(const RedundancyProblem& problem, const Eigen::VectorXd& q) {
-  DeterminantProbe probe(problem);
+double augmentedDeterminant(const RedundancyProblem& problem, const Eigen::VectorXd& q,
+                            const Environment& environment) {
+  DeterminantProbe probe(problem, environment);
   return probe.at(q);
 }
 
 std::vector<double> augmentedDeterminants(const RedundancyProblem& problem,
-                                          const Eigen::MatrixXd& postures) {
-  DeterminantProbe probe(problem);
+                                          const Eigen::MatrixXd& postures,
+                                          const Environment& environment) {
+  DeterminantProbe probe(problem, environment);
   std::vector<double> values;
   values.reserve(postures.cols());
   for (Eigen::Index k = 0; k < postures.cols(); ++k)

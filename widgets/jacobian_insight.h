@@ -1,22 +1,19 @@
 #pragma once
 /// \file
 /// The numbers behind the SVD panel, kept Qt-free so that they are tested without widgets:
-/// the manipulability of J_e, samples of the two singular-value maps of Eq. 2.48 for a plot,
-/// and det(J_a) of the augmented Jacobian (Eq. 2.35) at one posture or along a run, whose
-/// zero crossings are the algorithmic singularities of Sec. 2.2.1.2.
+/// samples of the two singular-value maps of Eq. 2.48 for a plot, and det(J_a) of the
+/// augmented Jacobian (Eq. 2.35) at one posture or along a run, whose zero crossings are the
+/// algorithmic singularities of Sec. 2.2.1.2. The manipulability of J_e is the core's
+/// (manipulability.h).
 
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "redlab/manipulability.h"
 #include "redlab/redundancy_problem.h"
 
 namespace redlab::gui {
-
-/// Manipulability w = sqrt(det(J J^T)), the product of the min(m, n) singular values of
-/// `jacobian` (0 at a singularity). Computed from the SVD, which stays accurate near zero
-/// where the determinant of J J^T loses half of its digits.
-double manipulability(const Eigen::MatrixXd& jacobian);
 
 /// The lambda of Eq. 2.48 that belongs to the settings: nullSpaceLambda for the null-space
 /// method (its damped inverse, Eq. 2.96), else lambda of damped least squares.
@@ -52,12 +49,14 @@ GainPlotRange gainPlotRange(const Eigen::VectorXd& singularValues, double lambda
 
 /// det(J_a) of J_a = [J_e; J_c] (Eq. 2.35) at posture q, with the problem's additional tasks
 /// stacked as the augmented method stacks them. NaN when the tasks do not have exactly
-/// n - m rows, so that J_a is not square.
-double augmentedDeterminant(const RedundancyProblem& problem, const Eigen::VectorXd& q);
+/// n - m rows, so that J_a is not square. Obstacle rows count as the `environment` has them.
+double augmentedDeterminant(const RedundancyProblem& problem, const Eigen::VectorXd& q,
+                            const Environment& environment = {});
 
 /// det(J_a) at every column of `postures` (n x steps, e.g. TrajectoryHistory::q), with one
 /// resolver of method Augmented reused along the run.
 std::vector<double> augmentedDeterminants(const RedundancyProblem& problem,
-                                          const Eigen::MatrixXd& postures);
+                                          const Eigen::MatrixXd& postures,
+                                          const Environment& environment = {});
 
 }  // namespace redlab::gui

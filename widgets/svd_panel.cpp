@@ -15,6 +15,8 @@
 
 #include "jacobian_insight.h"
 #include "redlab/kinematics.h"
+#include "redlab/manipulability.h"
+#include "redlab/number_format.h"
 
 namespace redlab::gui {
 namespace {
@@ -41,7 +43,7 @@ QString number(double value) {
     return QStringLiteral("—");
   if (std::isinf(value))
     return QStringLiteral("∞");
-  return QString::number(value, 'f', 4);
+  return QString::fromStdString(formatFixed(value));
 }
 
 void styleAxis(QCPAxis* axis, const QString& label) {
@@ -213,7 +215,7 @@ void SvdPanel::refresh() {
   const Eigen::MatrixXd jacobian = endEffectorJacobian(document_.model(), document_.posture(),
                                                        document_.scenario().problem.space);
   analysis_ = analyzeJacobian(jacobian, document_.settings().rankTolerance);
-  manipulability_ = gui::manipulability(jacobian);
+  manipulability_ = redlab::manipulability(jacobian);
   updateLabels();
   updateGainPlot();
   updateDeterminantPlot();
@@ -245,7 +247,8 @@ void SvdPanel::updateLabels() {
   const ResolverSettings& settings = document_.settings();
   row(tr("λ (Eq. 2.48)"), insightLambda(settings), QString());
   if (augmented()) {
-    const double det = augmentedDeterminant(document_.scenario().problem, document_.posture());
+    const double det = augmentedDeterminant(document_.scenario().problem, document_.posture(),
+                                            document_.obstacles());
     row(tr("det(J<sub>a</sub>) (Eq. 2.35)"), det, QString());
   }
   numbers_->setText("<table cellspacing='1'>" + rows + "</table>");
@@ -316,7 +319,8 @@ void SvdPanel::recordDeterminant() {
       liveDeterminants_.pop_front();
   }
   lastRecordedPosture_ = q;
-  liveDeterminants_.push_back({key, augmentedDeterminant(document_.scenario().problem, q)});
+  liveDeterminants_.push_back(
+      {key, augmentedDeterminant(document_.scenario().problem, q, document_.obstacles())});
 }
 
 void SvdPanel::updateDeterminantPlot() {
@@ -331,7 +335,7 @@ void SvdPanel::updateDeterminantPlot() {
   if (trajectory) {
     const TrajectoryHistory& history = document_.trajectory()->history;
     if (runDeterminantsStale_) {
-      runDeterminants_ = augmentedDeterminants(problem, history.q);
+      runDeterminants_ = augmentedDeterminants(problem, history.q, document_.obstacles());
       runDeterminantsStale_ = false;
     }
     keys = QVector<double>(history.time.data(), history.time.data() + history.time.size());

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace redlab {
 
@@ -47,7 +48,15 @@ std::vector<ComparisonFigures> compareVariants(const std::vector<ComparisonVaria
     runs->clear();
   for (const ComparisonVariant& variant : variants) {
     const auto start = std::chrono::steady_clock::now();
-    TrajectoryResult run = runTrajectory(variant.problem, plan);
+    TrajectoryResult run;
+    try {
+      run = runTrajectory(variant.problem, plan, obstacles);
+    } catch (const std::invalid_argument& error) {
+      // A variant that does not fit the plan (e.g. the augmented method without n - m task
+      // rows) is a row of its own that says why; the other variants still run.
+      run.failed = true;
+      run.message = error.what();
+    }
     const double millis =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     rows.push_back(figuresOf(variant.label, variant.problem.model, run, obstacles, options));

@@ -34,9 +34,9 @@ void checkLiveStepOptions(const LiveStepOptions& options) {
   requirePositive(options.maxJointRate, "maxJointRate");
 }
 
-void liveStep(const RedundancyProblem& problem, VelocityResolver& resolver,
-              const LiveStepOptions& options, const Eigen::VectorXd& target, Eigen::VectorXd& q,
-              LiveStepResult& result) {
+void liveStep(const RedundancyProblem& problem, const Environment& environment,
+              VelocityResolver& resolver, const LiveStepOptions& options,
+              const Eigen::VectorXd& target, Eigen::VectorXd& q, LiveStepResult& result) {
   const int m = taskDimension(problem.space);
   if (target.size() != m)
     throw std::invalid_argument("live step: the target needs " + std::to_string(m) +
@@ -50,7 +50,7 @@ void liveStep(const RedundancyProblem& problem, VelocityResolver& resolver,
   if (m == 3 && std::abs(result.plannedVelocity[2]) > options.maxAngularSpeed)
     result.plannedVelocity[2] = std::copysign(options.maxAngularSpeed, result.plannedVelocity[2]);
 
-  resolveRates(problem, resolver, q, result.plannedVelocity, result.rates);
+  resolveRates(problem, environment, resolver, q, result.plannedVelocity, result.rates);
   const Resolution& resolution = result.rates.resolution;
   result.status = resolution.status;
   result.message = resolution.message;

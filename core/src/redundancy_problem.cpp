@@ -4,20 +4,28 @@
 
 namespace redlab {
 
-void resolveRates(const RedundancyProblem& problem, VelocityResolver& resolver,
-                  const Eigen::VectorXd& q, const Eigen::VectorXd& taskRate, RateStep& step) {
+void resolveRates(const RedundancyProblem& problem, const Environment& environment,
+                  VelocityResolver& resolver, const Eigen::VectorXd& q,
+                  const Eigen::VectorXd& taskRate, RateStep& step) {
   endEffectorJacobian(problem.model, q, problem.space, step.jacobian);
-  detail::resolveRatesWithJacobian(problem, resolver, q, taskRate, step);
+  detail::resolveRatesWithJacobian(problem, environment, resolver, q, taskRate, step);
+}
+
+int taskRowCount(const RedundancyProblem& problem, const Environment& environment) {
+  int rows = 0;
+  for (const auto& task : problem.tasks)
+    rows += task->rowCount(problem.model, environment);
+  return rows;
 }
 
 namespace detail {
 
-void resolveRatesWithJacobian(const RedundancyProblem& problem, VelocityResolver& resolver,
-                              const Eigen::VectorXd& q, const Eigen::VectorXd& taskRate,
-                              RateStep& step) {
+void resolveRatesWithJacobian(const RedundancyProblem& problem, const Environment& environment,
+                              VelocityResolver& resolver, const Eigen::VectorXd& q,
+                              const Eigen::VectorXd& taskRate, RateStep& step) {
   step.blocks.resize(problem.tasks.size());
   for (std::size_t i = 0; i < problem.tasks.size(); ++i)
-    problem.tasks[i]->evaluate(problem.model, q, step.blocks[i]);
+    problem.tasks[i]->evaluate(problem.model, q, environment, step.blocks[i]);
   stackTaskBlocks(step.blocks, problem.model.dof(), step.extra);
   if (problem.cost && resolver.settings().method == Method::NullSpace)
     gradientProjectionVector(*problem.cost, q, problem.costGain, step.secondary);

@@ -10,8 +10,8 @@ namespace redlab::detail {
 
 /// resolveRates() with step.jacobian already set to J_e(q): runTrajectory() builds it in the
 /// same walk as x = f(q) (see kinematics_detail.h).
-void resolveRatesWithJacobian(const RedundancyProblem& problem, VelocityResolver& resolver,
-                              const Eigen::VectorXd& q, const Eigen::VectorXd& taskRate,
-                              RateStep& step);
+void resolveRatesWithJacobian(const RedundancyProblem& problem, const Environment& environment,
+                              VelocityResolver& resolver, const Eigen::VectorXd& q,
+                              const Eigen::VectorXd& taskRate, RateStep& step);
 
 }  // namespace redlab::detail

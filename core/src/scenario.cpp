@@ -47,8 +47,7 @@ std::string diagnostic(const std::string& source, const std::string& field,
   return out.str();
 }
 
-std::shared_ptr<const AdditionalTask> makeTask(const ScenarioTask& task,
-                                               const std::vector<Obstacle>& obstacles) {
+std::shared_ptr<const AdditionalTask> makeTask(const ScenarioTask& task) {
   switch (task.type) {
     case ScenarioTask::Type::Orientation:
       return std::make_shared<OrientationTask>(task.rate, task.weight);
@@ -57,7 +56,7 @@ std::shared_ptr<const AdditionalTask> makeTask(const ScenarioTask& task,
     case ScenarioTask::Type::JointLimits:
       return std::make_shared<JointLimitTask>(task.w0);
     case ScenarioTask::Type::Obstacles:
-      return std::make_shared<ObstacleAvoidanceTask>(obstacles, task.weight, task.criticalPoint,
+      return std::make_shared<ObstacleAvoidanceTask>(task.weight, task.criticalPoint,
                                                      task.recoveryGain);
   }
   throw std::invalid_argument("unknown scenario task type");
@@ -88,11 +87,20 @@ ScenarioError::ScenarioError(std::string source, std::string field, std::string 
 
 void rebuildScenarioProblem(Scenario& scenario) {
   RedundancyProblem& problem = scenario.problem;
+  checkObstacles(scenario.obstacles);
   problem.tasks.clear();
   for (const ScenarioTask& task : scenario.tasks)
-    problem.tasks.push_back(makeTask(task, scenario.obstacles));
+    problem.tasks.push_back(makeTask(task));
   problem.cost = scenario.cost ? makeCost(*scenario.cost) : nullptr;
   problem.costGain = scenario.cost ? scenario.cost->stepGain : 1.0;
+}
+
+bool sameScenario(const Scenario& a, const Scenario& b) {
+  return toJson(a) == toJson(b);
+}
+
+TrajectoryResult runTrajectory(const Scenario& scenario) {
+  return runTrajectory(scenario.problem, scenario.plan, scenario.obstacles);
 }
 
 RedundancyProblem variantProblem(const Scenario& scenario, const ScenarioVariant& variant) {
@@ -101,7 +109,7 @@ RedundancyProblem variantProblem(const Scenario& scenario, const ScenarioVariant
   if (variant.tasks) {
     problem.tasks.clear();
     for (const ScenarioTask& task : *variant.tasks)
-      problem.tasks.push_back(makeTask(task, scenario.obstacles));
+      problem.tasks.push_back(makeTask(task));
   }
   if (variant.replacesCost) {
     problem.cost = variant.cost ? makeCost(*variant.cost) : nullptr;

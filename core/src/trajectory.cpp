@@ -93,13 +93,14 @@ std::uint32_t activeTaskBits(const RateStep& step) {
 // One classical RK4 step of q-dot = g(q) with the planned x-dot_k held over the interval; g is
 // the problem's method. A failure in an intermediate stage falls back to the Euler step, which
 // is already known to be good.
-void integrateRungeKutta4(const RedundancyProblem& problem, VelocityResolver& resolver,
-                          RateStep& stage, const Eigen::VectorXd& planned, double dt,
-                          const Eigen::VectorXd& k1, Eigen::VectorXd& q) {
+void integrateRungeKutta4(const RedundancyProblem& problem, const Environment& environment,
+                          VelocityResolver& resolver, RateStep& stage,
+                          const Eigen::VectorXd& planned, double dt, const Eigen::VectorXd& k1,
+                          Eigen::VectorXd& q) {
   auto rate = [&](const Eigen::VectorXd& at, Eigen::VectorXd& out) {
     if (!at.allFinite())
       return false;
-    resolveRates(problem, resolver, at, planned, stage);
+    resolveRates(problem, environment, resolver, at, planned, stage);
     if (!stage.resolution.ok())
       return false;
     out = stage.resolution.jointRates;
@@ -166,7 +167,8 @@ void checkPlan(const RedundancyProblem& problem, const TrajectoryPlan& plan) {
     throw std::invalid_argument("reach tolerance must be a number >= 0");
 }
 
-TrajectoryResult runTrajectory(const RedundancyProblem& problem, const TrajectoryPlan& plan) {
+TrajectoryResult runTrajectory(const RedundancyProblem& problem, const TrajectoryPlan& plan,
+                               const Environment& environment) {
   checkPlan(problem, plan);
   const std::string modelProblem = validateArmModel(problem.model);
   if (!modelProblem.empty())
@@ -183,9 +185,7 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
   const int m = taskDimension(problem.space);
   const int N = plan.intervals;
   const double dt = plan.period / N;
-  int taskRows = 0;
-  for (const auto& task : problem.tasks)
-    taskRows += task->rowCount(model);
+  const int taskRows = taskRowCount(problem, environment);
 
   TrajectoryResult result;
   TrajectoryHistory& h = result.history;
@@ -205,8 +205,8 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
     const int c = k - 1;
     // Step 6 of the previous interval, and J_e for step 4 from the same walk along the chain.
     detail::endEffectorJacobianAndPose(model, q, problem.space, step.jacobian, x);
-    planned = plan.deceleration * (plan.target - x) / ((N + 1 - k) * dt);   // step 3, Eq. 2.69
-    detail::resolveRatesWithJacobian(problem, resolver, q, planned, step);  // step 4
+    planned = plan.deceleration * (plan.target - x) / ((N + 1 - k) * dt);  // step 3, Eq. 2.69
+    detail::resolveRatesWithJacobian(problem, environment, resolver, q, planned, step);  // step 4
     const Resolution& r = step.resolution;
     h.time[c] = c * dt;
     storeColumn(h.q, c, q);
@@ -239,7 +239,7 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
     if (plan.integrator == Integrator::Euler) {
       q += r.jointRates * dt;  // Eq. 2.71
     } else {
-      integrateRungeKutta4(problem, resolver, stage, planned, dt, r.jointRates, q);
+      integrateRungeKutta4(problem, environment, resolver, stage, planned, dt, r.jointRates, q);
     }
     if (!detail::allFiniteValues(q)) {
       // Legal but extreme parameters (huge gains) can make the rates blow up; stop with the

@@ -14,12 +14,17 @@
 namespace redlab::bench {
 namespace {
 
+using samples::kProblemSpace;
+using samples::prrProblem;
+using samples::SampleProblem;
+using samples::sampleProblem;
+
 void jacobianAndDampedLeastSquares(benchmark::State& state, const SampleProblem& problem) {
   Eigen::MatrixXd jacobian;
   DampedLeastSquaresSolver solver;
   DampedLeastSquaresResult result;
   for (auto _ : state) {
-    endEffectorJacobian(problem.arm, problem.q, kSpace, jacobian);
+    endEffectorJacobian(problem.arm, problem.q, kProblemSpace, jacobian);
     solver.solve(jacobian, problem.taskRate, result);
     keep(result);
   }
@@ -41,12 +46,12 @@ BENCHMARK(BM_JacobianAndDampedLeastSquares)->ArgName("n")->Arg(20);
 void BM_JacobianAndConfigurationControl_PRR(benchmark::State& state) {
   const SampleProblem problem = prrProblem();
   TaskBlock orientation;
-  OrientationTask(0.1).evaluate(problem.arm, problem.q, orientation);
+  OrientationTask(0.1).evaluate(problem.arm, problem.q, {}, orientation);
   Eigen::MatrixXd jacobian;
   ConfigurationControlSolver solver;
   ConfigurationControlResult result;
   for (auto _ : state) {
-    endEffectorJacobian(problem.arm, problem.q, kSpace, jacobian);
+    endEffectorJacobian(problem.arm, problem.q, kProblemSpace, jacobian);
     solver.solve(jacobian, problem.taskRate, orientation, result);
     keep(result);
   }

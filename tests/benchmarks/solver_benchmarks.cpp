@@ -18,6 +18,11 @@
 namespace redlab::bench {
 namespace {
 
+using samples::kProblemRows;
+using samples::lastJointsTask;
+using samples::SampleProblem;
+using samples::sampleProblem;
+
 int jointCount(const benchmark::State& state) {
   return static_cast<int>(state.range(0));
 }
@@ -62,7 +67,7 @@ void BM_NullSpace(benchmark::State& state) {
 void BM_Augmented(benchmark::State& state) {
   const int n = jointCount(state);
   const SampleProblem problem = sampleProblem(n);
-  const TaskBlock extra = lastJointsTask(n, n - kTaskRows);
+  const TaskBlock extra = lastJointsTask(n, n - kProblemRows);
   AugmentedJacobianSolver solver;
   AugmentedJacobianResult result;
   for (auto _ : state) {
@@ -86,7 +91,7 @@ void BM_DampedLeastSquares(benchmark::State& state) {
 void BM_ConfigurationControl(benchmark::State& state) {
   const SampleProblem problem = sampleProblem(jointCount(state));
   TaskBlock orientation;
-  OrientationTask(0.1).evaluate(problem.arm, problem.q, orientation);
+  OrientationTask(0.1).evaluate(problem.arm, problem.q, {}, orientation);
   ConfigurationControlSolver solver;
   ConfigurationControlResult result;
   for (auto _ : state) {

@@ -19,6 +19,8 @@
 namespace redlab::bench {
 namespace {
 
+using samples::kProblemSpace;
+
 // Loading and validating the file is not part of the timed run.
 Scenario shippedScenario(const char* name) {
   return loadScenarioFile(findScenario(name));
@@ -42,7 +44,7 @@ void BM_ScenarioRun(benchmark::State& state, const char* name) {
   const Scenario scenario = shippedScenario(name);
   TrajectoryResult run;
   for (auto _ : state) {
-    run = runTrajectory(scenario.problem, scenario.plan);
+    run = runTrajectory(scenario);
     keep(run);
   }
   if (skipUnlessCompleted(state, run))
@@ -55,7 +57,7 @@ void runAndCheck(benchmark::State& state, const RedundancyProblem& problem,
   TrajectoryResult run;
   RunCollisionSummary collisions;
   for (auto _ : state) {
-    run = runTrajectory(problem, plan);
+    run = runTrajectory(problem, plan, obstacles);
     collisions = checkTrajectory(problem.model, run, obstacles);
     keep(run);
     benchmark::DoNotOptimize(collisions.minClearance);
@@ -82,7 +84,7 @@ BENCHMARK_CAPTURE(BM_ScenarioRun, Example29, "example-2.9")->Unit(benchmark::kMi
 
 void BM_Example29Box2DCheckOnly(benchmark::State& state) {
   const Scenario scenario = shippedScenario("example-2.9");
-  const TrajectoryResult run = runTrajectory(scenario.problem, scenario.plan);
+  const TrajectoryResult run = runTrajectory(scenario);
   for (auto _ : state) {
     const RunCollisionSummary collisions =
         checkTrajectory(scenario.problem.model, run, scenario.obstacles);
@@ -119,7 +121,8 @@ GuardedArm guardedArm(int links, int obstacleCount) {
   plan.target = Eigen::Vector2d(0.8, 1.4);
   plan.deceleration = 3.0;
 
-  const Eigen::Vector2d start = forwardKinematics(problem.model, plan.initialPosture, kSpace);
+  const Eigen::Vector2d start =
+      forwardKinematics(problem.model, plan.initialPosture, kProblemSpace);
   const Eigen::Vector2d path = plan.target - start;
   Eigen::Vector2d outward(path.y(), -path.x());
   outward.normalize();
@@ -133,7 +136,7 @@ GuardedArm guardedArm(int links, int obstacleCount) {
     arm.obstacles.push_back(obstacle);
   }
   if (obstacleCount > 0)
-    problem.tasks.push_back(std::make_shared<ObstacleAvoidanceTask>(arm.obstacles, 1000.0));
+    problem.tasks.push_back(std::make_shared<ObstacleAvoidanceTask>(1000.0));
   return arm;
 }
 

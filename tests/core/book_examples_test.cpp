@@ -164,7 +164,7 @@ TEST(Example2_3, AugmentedJacobianWithOrientationTask) {
   const ArmModel arm = prrArm();
   const Eigen::MatrixXd jacobian = endEffectorJacobian(arm, kRegularPosture);
   TaskBlock orientation;
-  OrientationTask(kPi / 12).evaluate(arm, kRegularPosture, orientation);
+  OrientationTask(kPi / 12).evaluate(arm, kRegularPosture, {}, orientation);
   // Eq. 2.38.
   expectMatrixPrinted(orientation.jacobian, mat(1, 3, {0, 1, 1}));
 
@@ -222,7 +222,7 @@ TEST(Example2_4, DampedLeastSquaresAtTheSingularPosture) {
 ConfigurationControlResult solveExample2_5(const Eigen::VectorXd& q) {
   const ArmModel arm = prrArm();
   TaskBlock orientation;
-  OrientationTask(kPi / 12, 1.0).evaluate(arm, q, orientation);
+  OrientationTask(kPi / 12, 1.0).evaluate(arm, q, {}, orientation);
   ConfigurationControlOptions options;
   options.mainWeights = vec({3, 3});
   options.dampingWeights = vec({0.1, 0.1, 0.1});
@@ -231,7 +231,7 @@ ConfigurationControlResult solveExample2_5(const Eigen::VectorXd& q) {
 }
 
 TEST(Example2_5, ConfigurationControlAtTheRegularPosture) {
-  // Printed as part "(b)" although it is part (a) (erratum E5).
+  // Printed as part "(b)" although it is part (a) (erratum T7).
   const ConfigurationControlResult result = solveExample2_5(kRegularPosture);
   ASSERT_TRUE(result.ok());
   EXPECT_EQ(result.activeTaskRows, 1);

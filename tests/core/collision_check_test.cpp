@@ -281,7 +281,8 @@ TrajectoryResult runExample2_9(Method method, std::shared_ptr<const AdditionalTa
   plan.period = 10.0;
   plan.intervals = 1000;
   plan.deceleration = 3.0;
-  TrajectoryResult run = runTrajectory(problem, plan);
+  // Without avoidance the method runs among the same obstacle and ignores it.
+  TrajectoryResult run = runTrajectory(problem, plan, std::vector<Obstacle>{example2_9Obstacle()});
   EXPECT_FALSE(run.failed) << run.message;
   EXPECT_TRUE(run.reachedTarget);
   return run;
@@ -289,8 +290,7 @@ TrajectoryResult runExample2_9(Method method, std::shared_ptr<const AdditionalTa
 
 TrajectoryResult runWithAvoidance(CriticalPointRule rule) {
   return runExample2_9(Method::ConfigurationControl,
-                       std::make_shared<ObstacleAvoidanceTask>(
-                           std::vector<Obstacle>{example2_9Obstacle()}, 1000.0, rule));
+                       std::make_shared<ObstacleAvoidanceTask>(1000.0, rule));
 }
 
 // The two readings of "the thickness of the manipulator links should also be added to the

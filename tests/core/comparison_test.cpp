@@ -25,7 +25,8 @@ TEST(Comparison, OneRowPerVariantMatchingItsOwnRun) {
   ASSERT_EQ(runs.size(), 2u);
   for (std::size_t i = 0; i < rows.size(); ++i) {
     SCOPED_TRACE(rows[i].label);
-    const TrajectoryResult alone = runTrajectory(variants[i].problem, inequality.plan);
+    const TrajectoryResult alone =
+        runTrajectory(variants[i].problem, inequality.plan, inequality.obstacles);
     EXPECT_EQ(rows[i].label, variants[i].label);
     EXPECT_EQ(runs[i].finalPosture(), alone.finalPosture());
     EXPECT_DOUBLE_EQ(rows[i].finalError, alone.residual);

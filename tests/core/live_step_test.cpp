@@ -29,7 +29,7 @@ double runLive(const RedundancyProblem& problem, const Eigen::VectorXd& target, 
   Eigen::VectorXd before = q;
   for (int k = 0; k < steps; ++k) {
     before = q;
-    liveStep(problem, resolver, options, target, q, result);
+    liveStep(problem, {}, resolver, options, target, q, result);
   }
   return (q - before).cwiseAbs().maxCoeff();
 }
@@ -90,7 +90,7 @@ TEST(LiveStep, LimitsTheCommandedSpeedAndJointRates) {
   Eigen::VectorXd q(3);
   q << 0.0, 0.5, 0.5;
   LiveStepResult result;
-  liveStep(problem, resolver, options, Eigen::Vector2d(2.0, 0.0), q, result);
+  liveStep(problem, {}, resolver, options, Eigen::Vector2d(2.0, 0.0), q, result);
   ASSERT_TRUE(result.ok());
   EXPECT_NEAR(result.plannedVelocity.norm(), 0.2, 1e-12);
   EXPECT_NEAR(result.jointRates.cwiseAbs().maxCoeff(), 0.05, 1e-12);
@@ -108,7 +108,7 @@ TEST(LiveStep, KeepsThePostureWhenTheStepFails) {
   const Eigen::VectorXd before = q;
   LiveStepResult result;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  liveStep(problem, resolver, {}, Eigen::Vector2d(nan, 0.0), q, result);
+  liveStep(problem, {}, resolver, {}, Eigen::Vector2d(nan, 0.0), q, result);
   EXPECT_FALSE(result.ok());
   EXPECT_FALSE(result.message.empty());
   EXPECT_EQ(q, before);
@@ -123,15 +123,16 @@ TEST(LiveStep, GuardedLinkStaysOutOfTheObstacle) {
   obstacle.centre = Eigen::Vector2d(0.6, 0.0);
   obstacle.radius = 0.15;
   obstacle.links = {1};
-  problem.tasks.push_back(std::make_shared<ObstacleAvoidanceTask>(
-      std::vector<Obstacle>{obstacle}, 1000.0, CriticalPointRule::ClampToLink));
+  const std::vector<Obstacle> obstacles{obstacle};
+  problem.tasks.push_back(
+      std::make_shared<ObstacleAvoidanceTask>(1000.0, CriticalPointRule::ClampToLink));
   VelocityResolver resolver(problem.settings);
   Eigen::VectorXd q(3);
   q << 0.0, 0.5, 0.5;
   LiveStepResult result;
   double closest = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 600; ++k) {
-    liveStep(problem, resolver, {}, Eigen::Vector2d(1.15, 0.15), q, result);
+    liveStep(problem, obstacles, resolver, {}, Eigen::Vector2d(1.15, 0.15), q, result);
     ASSERT_TRUE(result.ok()) << result.message;
     closest = std::min(
         closest,
@@ -160,13 +161,14 @@ TEST(LiveStep, RecoveryGainPushesALinkOutOfTheSurfaceOfInfluence) {
                       0.05 * Eigen::Vector2d(along.y(), -along.x());  // below the link
     obstacle.radius = 0.15;
     obstacle.links = {1};
+    const std::vector<Obstacle> obstacles{obstacle};
     problem.tasks.push_back(std::make_shared<ObstacleAvoidanceTask>(
-        std::vector<Obstacle>{obstacle}, 1000.0, CriticalPointRule::ClampToLink, recoveryGain));
+        1000.0, CriticalPointRule::ClampToLink, recoveryGain));
     VelocityResolver resolver(problem.settings);
     const Eigen::VectorXd target = forwardKinematics(problem.model, q, problem.space);
     LiveStepResult result;
     for (int k = 0; k < 240; ++k)
-      liveStep(problem, resolver, {}, target, q, result);
+      liveStep(problem, obstacles, resolver, {}, target, q, result);
     return criticalPoint(problem.model, q, 1, obstacle, CriticalPointRule::ClampToLink).distance;
   };
   EXPECT_NEAR(distanceAfter(0.0), 0.05, 5e-3) << "the book's task holds the distance";
@@ -181,7 +183,7 @@ TEST(LiveStep, RefusesBadOptionsAndSizes) {
   LiveStepOptions options;
   options.gain = 0.0;
   EXPECT_THROW(checkLiveStepOptions(options), std::invalid_argument);
-  EXPECT_THROW(liveStep(problem, resolver, {}, Eigen::Vector3d::Zero(), q, result),
+  EXPECT_THROW(liveStep(problem, {}, resolver, {}, Eigen::Vector3d::Zero(), q, result),
                std::invalid_argument);
 }
 

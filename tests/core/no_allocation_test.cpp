@@ -276,8 +276,8 @@ Problem makeProblem(int n) {
   endEffectorJacobian(p.arm, p.q, TaskSpace::Position, p.jacobian);
   p.taskRate = Eigen::Vector2d(0.3, -0.2);
   p.secondary = Eigen::VectorXd::LinSpaced(n, -0.5, 0.5);
-  OrientationTask(0.1).evaluate(p.arm, p.q, p.orientation);
-  JointPositionTask().evaluate(p.arm, p.q, p.allJoints);
+  OrientationTask(0.1).evaluate(p.arm, p.q, {}, p.orientation);
+  JointPositionTask().evaluate(p.arm, p.q, {}, p.allJoints);
   const int r = n - 2;
   p.lastJoints.resize(r, n);
   p.lastJoints.jacobian.rightCols(r).setIdentity();
@@ -444,13 +444,14 @@ TEST_P(WarmObstacleStep, ResolveRatesWithTheObstacleTask) {
   }
   problem.settings.method = Method::ConfigurationControl;
   problem.tasks.push_back(std::make_shared<OrientationTask>(0.0));
-  problem.tasks.push_back(std::make_shared<ObstacleAvoidanceTask>(obstacles, 1000.0));
+  problem.tasks.push_back(std::make_shared<ObstacleAvoidanceTask>(1000.0));
   ResolverSettings settings = problem.settings;
   settings.computeSingularValues = true;
   VelocityResolver resolver(settings);
   const Eigen::VectorXd taskRate = Eigen::Vector2d(0.1, 0.0);
   RateStep step;
-  expectNoAllocationsAfterWarmUp([&] { resolveRates(problem, resolver, q, taskRate, step); });
+  expectNoAllocationsAfterWarmUp(
+      [&] { resolveRates(problem, obstacles, resolver, q, taskRate, step); });
   EXPECT_TRUE(step.resolution.ok()) << step.resolution.message;
   EXPECT_GT(step.blocks[1].activeRows(), 0);
   EXPECT_EQ(step.extra.name, "orientation + obstacles");
@@ -489,7 +490,7 @@ TEST_F(WarmFailure, UndampedLeastSquaresAtTheSingularPosture) {
 
 TEST_F(WarmFailure, AugmentedAtTheSingularPosture) {
   TaskBlock orientation;
-  OrientationTask(0.0).evaluate(arm, q, orientation);
+  OrientationTask(0.0).evaluate(arm, q, {}, orientation);
   AugmentedJacobianSolver solver;
   AugmentedJacobianResult result;
   expectNoAllocationsAfterWarmUp([&] { solver.solve(jacobian, taskRate, orientation, result); });
@@ -567,7 +568,7 @@ TEST_F(FirstSingularity, ConfigurationControlWithoutDamping) {
   // With the orientation row [0 1 1], S = [J_e; J_c] is square: regular at Example 2.2 (a),
   // singular where J_e loses rank.
   TaskBlock orientation;
-  OrientationTask(0.0).evaluate(arm, q, orientation);
+  OrientationTask(0.0).evaluate(arm, q, {}, orientation);
   expectNoAllocationsAtTheFirstSingularity([&](const Eigen::MatrixXd& j) {
     solver.solve(j, taskRate, orientation, result);
     return result.ok();

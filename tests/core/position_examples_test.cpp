@@ -41,8 +41,8 @@ TEST(Example2_6, DampedLeastSquaresTrajectory) {
   problem.model = prrArm();
   problem.settings.method = Method::DampedLeastSquares;
   problem.settings.lambda = 0.1;
-  const TrajectoryResult result =
-      runTrajectory(problem, bookPlan(Eigen::Vector3d::Zero(), Eigen::Vector2d(1.25, 0.25), 2.0));
+  const TrajectoryResult result = runTrajectory(
+      problem, bookPlan(Eigen::Vector3d::Zero(), Eigen::Vector2d(1.25, 0.25), 2.0), {});
   ASSERT_FALSE(result.failed) << result.message;
   ASSERT_EQ(result.size(), 1001);
   expectPrinted(result.sample(0).x, {1.0, 0.0});  // x_1
@@ -63,8 +63,8 @@ TEST(Example2_7, JointLimitsByInequalityConstraints) {
   problem.settings.mainWeights = Eigen::Vector2d(3, 3);  // Eq. 2.83
   problem.settings.dampingWeights = Eigen::Vector3d::Constant(0.1);
   problem.tasks.push_back(std::make_shared<JointLimitTask>(50.0));  // Eq. 2.81
-  const TrajectoryResult result =
-      runTrajectory(problem, bookPlan(Eigen::Vector3d::Zero(), Eigen::Vector2d(1.25, 0.25), 2.0));
+  const TrajectoryResult result = runTrajectory(
+      problem, bookPlan(Eigen::Vector3d::Zero(), Eigen::Vector2d(1.25, 0.25), 2.0), {});
   ASSERT_FALSE(result.failed) << result.message;
   expectPrinted(result.last().q, {0.2962, 0.0887, 0.3353});  // Eq. 2.84
   expectPrinted(result.last().x, {1.2500, 0.2500});
@@ -92,8 +92,8 @@ TEST(Example2_8, JointLimitsByKinematicOptimization) {
   weights.range = Eigen::Vector3d(1.0, 0.1, 1.0);
   weights.gain = Eigen::Vector3d(0.0, 0.01, 0.0);
   problem.cost = std::make_shared<PNormJointRangeCost>(weights, 2.0);
-  const TrajectoryResult result =
-      runTrajectory(problem, bookPlan(Eigen::Vector3d::Zero(), Eigen::Vector2d(1.25, 0.25), 3.0));
+  const TrajectoryResult result = runTrajectory(
+      problem, bookPlan(Eigen::Vector3d::Zero(), Eigen::Vector2d(1.25, 0.25), 3.0), {});
   ASSERT_FALSE(result.failed) << result.message;
   expectPrinted(result.last().q, {0.3116, 0.0193, 0.4821});  // Eq. 2.98
   expectPrinted(result.last().x, {1.2500, 0.2500});
@@ -114,8 +114,8 @@ TEST(Example2_8, TheLiteralRangeBreaksTheLimit) {
   weights.range = Eigen::Vector3d(1.0, 0.2, 1.0);
   weights.gain = Eigen::Vector3d(0.0, 0.01, 0.0);
   problem.cost = std::make_shared<PNormJointRangeCost>(weights, 2.0);
-  const TrajectoryResult result =
-      runTrajectory(problem, bookPlan(Eigen::Vector3d::Zero(), Eigen::Vector2d(1.25, 0.25), 3.0));
+  const TrajectoryResult result = runTrajectory(
+      problem, bookPlan(Eigen::Vector3d::Zero(), Eigen::Vector2d(1.25, 0.25), 3.0), {});
   EXPECT_NEAR(result.last().q[1], 0.1095, kPrinted);
 }
 
@@ -125,13 +125,17 @@ RedundancyProblem example2_9(CriticalPointRule rule) {
   problem.settings.method = Method::ConfigurationControl;
   problem.settings.mainWeights = Eigen::Vector2d::Ones();  // Eq. 2.121
   problem.settings.dampingWeights = Eigen::Vector3d::Constant(0.1);
+  problem.tasks.push_back(std::make_shared<ObstacleAvoidanceTask>(1000.0, rule));
+  return problem;
+}
+
+// The one obstacle of Example 2.9, guarding only link 2.
+std::vector<Obstacle> example2_9Obstacles() {
   Obstacle obstacle;
   obstacle.centre = Eigen::Vector2d(0.6, 0.0);
   obstacle.radius = 0.15;
   obstacle.links = {1};  // only link 2
-  problem.tasks.push_back(
-      std::make_shared<ObstacleAvoidanceTask>(std::vector<Obstacle>{obstacle}, 1000.0, rule));
-  return problem;
+  return {obstacle};
 }
 
 TEST(Example2_9, ObstacleAvoidanceByConfigurationControl) {
@@ -139,7 +143,8 @@ TEST(Example2_9, ObstacleAvoidanceByConfigurationControl) {
   // printed posture follows. alpha_2 exceeds l2 = 0.5 for part of the run (erratum E7).
   const TrajectoryResult result =
       runTrajectory(example2_9(CriticalPointRule::InfiniteLine),
-                    bookPlan(Eigen::Vector3d(0, 0.5, 0.5), Eigen::Vector2d(1.15, 0.15), 3.0));
+                    bookPlan(Eigen::Vector3d(0, 0.5, 0.5), Eigen::Vector2d(1.15, 0.15), 3.0),
+                    example2_9Obstacles());
   ASSERT_FALSE(result.failed) << result.message;
   expectPrinted(result.last().q, {0.1841, 0.3668, -0.4254});  // Eq. 2.122
   expectPrinted(result.last().x, {1.1500, 0.1500});
@@ -149,7 +154,8 @@ TEST(Example2_9, ClampedCriticalPointKeepsLinkTwoOutsideTheObstacle) {
   const ArmModel arm = prrArm();
   const RedundancyProblem problem = example2_9(CriticalPointRule::ClampToLink);
   const TrajectoryResult result = runTrajectory(
-      problem, bookPlan(Eigen::Vector3d(0, 0.5, 0.5), Eigen::Vector2d(1.15, 0.15), 3.0));
+      problem, bookPlan(Eigen::Vector3d(0, 0.5, 0.5), Eigen::Vector2d(1.15, 0.15), 3.0),
+      example2_9Obstacles());
   ASSERT_FALSE(result.failed) << result.message;
   EXPECT_TRUE(result.reachedTarget);
   // The clamped rule ends near, but not at, the printed posture.

@@ -55,7 +55,7 @@ TEST_P(ScenarioExamples, ReproduceTheBooksFinalPosture) {
   const BookExample& example = GetParam();
   const Scenario scenario = shipped(example.name);
   EXPECT_TRUE(scenario.warnings.empty()) << scenario.warnings.front();
-  const TrajectoryResult result = runTrajectory(scenario.problem, scenario.plan);
+  const TrajectoryResult result = runTrajectory(scenario);
   ASSERT_FALSE(result.failed) << result.message;
   EXPECT_TRUE(result.reachedTarget) << result.message;
   expectPrinted(result.finalPosture(), example.finalPosture);
@@ -119,7 +119,7 @@ int stepsWithActiveTasks(const TrajectoryResult& result) {
 TEST(ScenarioProblems, Problem2_6aInequalityConstraintsKeepTheSlideInItsRange) {
   const Scenario scenario = shipped("problem-2.6a");
   expectNegativeBufferWarning(scenario);
-  const TrajectoryResult result = runTrajectory(scenario.problem, scenario.plan);
+  const TrajectoryResult result = runTrajectory(scenario);
   ASSERT_FALSE(result.failed) << result.message;
   EXPECT_TRUE(result.reachedTarget) << result.message;
   expectPrinted(result.last().x, {1.78, 1.42});
@@ -133,7 +133,7 @@ TEST(ScenarioProblems, Problem2_6aInequalityConstraintsKeepTheSlideInItsRange) {
 TEST(ScenarioProblems, Problem2_6bKinematicOptimizationKeepsTheSlideInItsRange) {
   const Scenario scenario = shipped("problem-2.6b");
   expectNegativeBufferWarning(scenario);
-  const TrajectoryResult result = runTrajectory(scenario.problem, scenario.plan);
+  const TrajectoryResult result = runTrajectory(scenario);
   ASSERT_FALSE(result.failed) << result.message;
   EXPECT_TRUE(result.reachedTarget) << result.message;
   expectPrinted(result.last().x, {1.78, 1.42});
@@ -145,7 +145,7 @@ TEST(ScenarioProblems, Problem2_6bKinematicOptimizationKeepsTheSlideInItsRange) 
 TEST(ScenarioProblems, Problem2_7GuardedLinksKeepClearOfTheObstacle) {
   const Scenario scenario = shipped("problem-2.7");
   EXPECT_TRUE(scenario.warnings.empty());
-  const TrajectoryResult result = runTrajectory(scenario.problem, scenario.plan);
+  const TrajectoryResult result = runTrajectory(scenario);
   ASSERT_FALSE(result.failed) << result.message;
   EXPECT_TRUE(result.reachedTarget) << result.message;
   expectPrinted(result.last().x, {2.0, 0.0});
@@ -166,7 +166,7 @@ TEST(ScenarioProblems, Problem2_7WithALargerObstacleTheTaskActs) {
   Scenario scenario = shipped("problem-2.7");
   scenario.obstacles[0].radius = 0.25;
   rebuildScenarioProblem(scenario);
-  const TrajectoryResult result = runTrajectory(scenario.problem, scenario.plan);
+  const TrajectoryResult result = runTrajectory(scenario);
   ASSERT_FALSE(result.failed) << result.message;
   EXPECT_TRUE(result.reachedTarget) << result.message;
   EXPECT_GT(stepsWithActiveTasks(result), 100);
@@ -215,7 +215,7 @@ TEST(ScenarioFiles, VelocityExercisesGiveTheBooksJointRates) {
     ASSERT_TRUE(scenario.velocity.has_value());
     VelocityResolver resolver(scenario.problem.settings);
     RateStep step;
-    resolveRates(scenario.problem, resolver, scenario.plan.initialPosture,
+    resolveRates(scenario.problem, scenario.obstacles, resolver, scenario.plan.initialPosture,
                  scenario.velocity->taskRate, step);
     ASSERT_TRUE(step.resolution.ok()) << step.resolution.message;
     for (int i = 0; i < 3; ++i)
@@ -226,13 +226,13 @@ TEST(ScenarioFiles, VelocityExercisesGiveTheBooksJointRates) {
   Scenario singular = shipped("example-2.2b");
   VelocityResolver rowRank(singular.problem.settings);
   RateStep step;
-  resolveRates(singular.problem, rowRank, singular.plan.initialPosture, singular.velocity->taskRate,
-               step);
+  resolveRates(singular.problem, singular.obstacles, rowRank, singular.plan.initialPosture,
+               singular.velocity->taskRate, step);
   EXPECT_FALSE(step.resolution.ok());
   singular.problem.settings.method = Method::PseudoInverse;
   VelocityResolver pinv(singular.problem.settings);
-  resolveRates(singular.problem, pinv, singular.plan.initialPosture, singular.velocity->taskRate,
-               step);
+  resolveRates(singular.problem, singular.obstacles, pinv, singular.plan.initialPosture,
+               singular.velocity->taskRate, step);
   ASSERT_TRUE(step.resolution.ok());
   const double printed[] = {0.2222, -0.2222, -0.1111};
   for (int i = 0; i < 3; ++i)
@@ -375,8 +375,8 @@ TEST_P(ScenarioRoundTrip, ShippedFileSurvivesToJsonAndBack) {
   // The rebuilt problem runs to the same posture, bit for bit.
   TrajectoryPlan shortPlan = original.plan;
   shortPlan.intervals = 50;
-  const TrajectoryResult a = runTrajectory(original.problem, shortPlan);
-  const TrajectoryResult b = runTrajectory(reread.problem, shortPlan);
+  const TrajectoryResult a = runTrajectory(original.problem, shortPlan, original.obstacles);
+  const TrajectoryResult b = runTrajectory(reread.problem, shortPlan, reread.obstacles);
   expectSameVector(a.finalPosture(), b.finalPosture(), "posture after 50 steps");
 }
 
@@ -485,7 +485,7 @@ TEST(ScenarioWarnings, BaseDocumentLoadsAndRuns) {
   ASSERT_EQ(scenario.warnings.size(), 1u);
   EXPECT_EQ(scenario.warnings[0].rfind("cost:", 0), 0u) << scenario.warnings[0];
   EXPECT_EQ(scenario.problem.tasks.size(), 2u);
-  EXPECT_FALSE(runTrajectory(scenario.problem, scenario.plan).failed);
+  EXPECT_FALSE(runTrajectory(scenario).failed);
 }
 
 TEST(ScenarioWarnings, NegativeBufferIsTakenAsItsMagnitude) {

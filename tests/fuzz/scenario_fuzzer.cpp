@@ -30,7 +30,7 @@ void checkUsable(const redlab::Scenario& scenario) {
 
   redlab::TrajectoryPlan shortPlan = scenario.plan;
   shortPlan.intervals = 1;
-  redlab::runTrajectory(scenario.problem, shortPlan);
+  redlab::runTrajectory(scenario.problem, shortPlan, scenario.obstacles);
 }
 
 }  // namespace

@@ -40,7 +40,8 @@ ComparisonFigures figuresOf(const std::string& label, const ArmModel& model,
                             const CollisionCheckOptions& options = {});
 
 /// Runs every variant on the same plan and obstacles; one row per variant, in order, with the
-/// runs themselves in `runs` when given. Throws std::invalid_argument as runTrajectory() does.
+/// runs themselves in `runs` when given. A variant runTrajectory() refuses (sizes that do not
+/// fit) gets a failed row with the reason and an empty run; the others still run.
 std::vector<ComparisonFigures> compareVariants(const std::vector<ComparisonVariant>& variants,
                                                const TrajectoryPlan& plan,
                                                const std::vector<Obstacle>& obstacles,

@@ -48,12 +48,13 @@ struct LiveStepResult {
 /// Throws std::invalid_argument naming the field unless every option is finite and positive.
 void checkLiveStepOptions(const LiveStepOptions& options);
 
-/// Advances q by one live step toward `target` (m entries of the problem's task space). On a
+/// Advances q by one live step toward `target` (m entries of the problem's task space) among
+/// the obstacles of `environment` as they are at this instant. On a
 /// method failure, or rates that are not finite, q is left untouched and result.status and
 /// result.message say why, so the caller keeps the last good posture. Throws
 /// std::invalid_argument for sizes that do not fit the problem.
-void liveStep(const RedundancyProblem& problem, VelocityResolver& resolver,
-              const LiveStepOptions& options, const Eigen::VectorXd& target, Eigen::VectorXd& q,
-              LiveStepResult& result);
+void liveStep(const RedundancyProblem& problem, const Environment& environment,
+              VelocityResolver& resolver, const LiveStepOptions& options,
+              const Eigen::VectorXd& target, Eigen::VectorXd& q, LiveStepResult& result);
 
 }  // namespace redlab

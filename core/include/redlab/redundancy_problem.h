@@ -11,13 +11,15 @@
 
 #include "redlab/arm_model.h"
 #include "redlab/costs.h"
+#include "redlab/environment.h"
 #include "redlab/kinematics.h"
 #include "redlab/tasks/additional_task.h"
 #include "redlab/velocity_resolver.h"
 
 namespace redlab {
 
-/// A redundancy-resolution problem: model plus method. It holds no per-step state.
+/// A redundancy-resolution problem: model plus method. It holds no per-step state: the
+/// obstacles its tasks avoid arrive as an Environment with every evaluation.
 struct RedundancyProblem {
   ArmModel model{};
   TaskSpace space{TaskSpace::Position};
@@ -38,10 +40,14 @@ struct RateStep {
   Resolution resolution{};
 };
 
-/// Evaluates J_e(q), the additional tasks and the cost gradient at q and resolves
-/// J_e q-dot = x-dot with the problem's method. The answer is step.resolution.
-void resolveRates(const RedundancyProblem& problem, VelocityResolver& resolver,
-                  const Eigen::VectorXd& q, const Eigen::VectorXd& taskRate, RateStep& step);
+/// Evaluates J_e(q), the additional tasks (among `environment`) and the cost gradient at q and
+/// resolves J_e q-dot = x-dot with the problem's method. The answer is step.resolution.
+void resolveRates(const RedundancyProblem& problem, const Environment& environment,
+                  VelocityResolver& resolver, const Eigen::VectorXd& q,
+                  const Eigen::VectorXd& taskRate, RateStep& step);
+
+/// Number of stacked task rows the problem's tasks have among `environment`.
+int taskRowCount(const RedundancyProblem& problem, const Environment& environment);
 
 /// Names of the additional tasks with at least one active row in step.blocks.
 std::vector<std::string> activeTaskNames(const RateStep& step);

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "redlab/environment.h"
 #include "redlab/redundancy_problem.h"
 #include "redlab/tasks/obstacle_task.h"
 #include "redlab/trajectory.h"
@@ -91,9 +92,10 @@ struct ScenarioVariant {
   bool replacesCost{false};
 };
 
-/// A loaded exercise. `problem` and `plan` are ready for runTrajectory(). `problem.tasks` and
-/// `problem.cost` are built from `tasks`, `cost` and `obstacles`; after editing those, call
-/// rebuildScenarioProblem().
+/// A loaded exercise. `problem`, `plan` and `obstacles` (its environment) are ready for
+/// runTrajectory(). `problem.tasks` and `problem.cost` are built from
+/// `tasks` and `cost`; after editing those, call rebuildScenarioProblem(). The obstacles are
+/// read by the tasks at each evaluation, so moving one needs no rebuild.
 struct Scenario {
   std::string name{};         ///< Short identifier, also the file's stem (example-2.6).
   std::string title{};        ///< One line for menus.
@@ -123,10 +125,18 @@ Scenario loadScenarioFile(const std::string& path);
 /// (warnings aside: a negative buffer is written as the magnitude that was used).
 std::string toJson(const Scenario& scenario);
 
-/// Rebuilds scenario.problem.tasks and scenario.problem.cost from scenario.tasks, .cost and
-/// .obstacles (as parseScenario() does). Throws std::invalid_argument for parameters the
-/// task or cost classes reject.
+/// Whether two scenarios describe the same exercise: every field the file format holds is
+/// equal (compared as toJson() writes them, so a field added to the format is compared too).
+/// Warnings and the source path do not count.
+bool sameScenario(const Scenario& a, const Scenario& b);
+
+/// Rebuilds scenario.problem.tasks and scenario.problem.cost from scenario.tasks and .cost (as
+/// parseScenario() does). Throws std::invalid_argument for parameters the task or cost classes
+/// reject, and for obstacles that are not finite (checkObstacles).
 void rebuildScenarioProblem(Scenario& scenario);
+
+/// The scenario's own run: runTrajectory(problem, plan, obstacles).
+TrajectoryResult runTrajectory(const Scenario& scenario);
 
 /// The problem a variant runs: the scenario's arm and task space with the variant's method,
 /// and its tasks and cost where it gives them. Throws std::invalid_argument as

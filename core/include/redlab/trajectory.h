@@ -88,9 +88,11 @@ struct TrajectoryResult {
 /// (sizes, T <= 0, N <= 0, alpha <= 0, non-finite numbers).
 void checkPlan(const RedundancyProblem& problem, const TrajectoryPlan& plan);
 
-/// Runs steps 1-7 of Sec. 2.3 with the problem's method as step 4 and records every step.
-/// A method failure (e.g. a singular augmented Jacobian) stops the run, keeps the history up
-/// to the last good posture and says so in `message`.
-TrajectoryResult runTrajectory(const RedundancyProblem& problem, const TrajectoryPlan& plan);
+/// Runs steps 1-7 of Sec. 2.3 with the problem's method as step 4 among the obstacles of
+/// `environment` (held still for the run) and records every step. A method failure (e.g. a
+/// singular augmented Jacobian) stops the run, keeps the history up to the last good posture
+/// and says so in `message`.
+TrajectoryResult runTrajectory(const RedundancyProblem& problem, const TrajectoryPlan& plan,
+                               const Environment& environment);
 
 }  // namespace redlab

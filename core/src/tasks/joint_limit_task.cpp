@@ -28,7 +28,7 @@ JointLimitTask::JointLimitTask(double w0) : w0_(w0) {
     throw std::invalid_argument("W_0 must be a number > 0");
 }
 
-void JointLimitTask::evaluate(const ArmModel& model, const Eigen::VectorXd& q,
+void JointLimitTask::evaluate(const ArmModel& model, const Eigen::VectorXd& q, const Environment&,
                               TaskBlock& block) const {
   const int n = model.dof();
   if (block.rows() != n || block.jacobian.cols() != n)

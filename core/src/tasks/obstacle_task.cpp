@@ -9,10 +9,6 @@
 
 namespace redlab {
 
-bool Obstacle::guards(int link) const {
-  return links.empty() || std::find(links.begin(), links.end(), link) != links.end();
-}
-
 namespace {
 
 // Frame points and link directions of the whole chain: column i holds x_i, y_i and the cosine
@@ -106,31 +102,25 @@ CriticalPoint criticalPoint(const ArmModel& model, const Eigen::VectorXd& q, int
   return cp;
 }
 
-ObstacleAvoidanceTask::ObstacleAvoidanceTask(std::vector<Obstacle> obstacles, double weight,
-                                             CriticalPointRule rule, double recoveryGain)
-    : obstacles_(std::move(obstacles)), weight_(weight), rule_(rule), recoveryGain_(recoveryGain) {
+ObstacleAvoidanceTask::ObstacleAvoidanceTask(double weight, CriticalPointRule rule,
+                                             double recoveryGain)
+    : weight_(weight), rule_(rule), recoveryGain_(recoveryGain) {
   if (!std::isfinite(weight) || weight <= 0.0)
     throw std::invalid_argument("obstacle weight must be a number > 0");
   if (!std::isfinite(recoveryGain) || recoveryGain < 0.0)
     throw std::invalid_argument("obstacle recovery gain must be a number >= 0");
-  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
-    const Obstacle& o = obstacles_[i];
-    if (!o.centre.allFinite() || !o.velocity.allFinite() || !std::isfinite(o.radius) ||
-        o.radius <= 0.0)
-      throw std::invalid_argument("obstacle " + std::to_string(i + 1) +
-                                  ": centre, velocity and radius must be finite, radius > 0");
-  }
 }
 
-int ObstacleAvoidanceTask::rowCount(const ArmModel& model) const {
-  return static_cast<int>(obstacles_.size()) * model.dof();
+int ObstacleAvoidanceTask::rowCount(const ArmModel& model, const Environment& environment) const {
+  return static_cast<int>(environment.obstacles().size()) * model.dof();
 }
 
-std::vector<CriticalPoint> ObstacleAvoidanceTask::criticalPoints(const ArmModel& model,
-                                                                 const Eigen::VectorXd& q) const {
+std::vector<CriticalPoint> ObstacleAvoidanceTask::criticalPoints(
+    const ArmModel& model, const Eigen::VectorXd& q, const Environment& environment) const {
+  checkObstacles(environment.obstacles());
   std::vector<CriticalPoint> result;
   withFrames(model, q, [&](const FramesRef& frames) {
-    for (const Obstacle& obstacle : obstacles_)
+    for (const Obstacle& obstacle : environment.obstacles())
       for (int link = 0; link < model.dof(); ++link)
         if (obstacle.guards(link))
           result.push_back(criticalPointFromFrames(model, q, frames, link, obstacle, rule_));
@@ -139,9 +129,13 @@ std::vector<CriticalPoint> ObstacleAvoidanceTask::criticalPoints(const ArmModel&
 }
 
 void ObstacleAvoidanceTask::evaluate(const ArmModel& model, const Eigen::VectorXd& q,
-                                     TaskBlock& block) const {
+                                     const Environment& environment, TaskBlock& block) const {
+  const std::vector<Obstacle>& obstacles = environment.obstacles();
+  // Obstacles change between evaluations (dragged, moving), so they are checked here rather
+  // than once at construction; a handful of comparisons per obstacle.
+  checkObstacles(obstacles);
   const int n = model.dof();
-  const int rows = rowCount(model);
+  const int rows = rowCount(model, environment);
   if (block.rows() != rows || block.jacobian.cols() != n)
     block.resize(rows, n);
   block.name = name();
@@ -149,8 +143,8 @@ void ObstacleAvoidanceTask::evaluate(const ArmModel& model, const Eigen::VectorX
   block.desiredRate.setZero();
   block.weights.setZero();
   withFrames(model, q, [&](const FramesRef& frames) {
-    for (std::size_t o = 0; o < obstacles_.size(); ++o) {
-      const Obstacle& obstacle = obstacles_[o];
+    for (std::size_t o = 0; o < obstacles.size(); ++o) {
+      const Obstacle& obstacle = obstacles[o];
       for (int link = 0; link < n; ++link) {
         if (!obstacle.guards(link))
           continue;

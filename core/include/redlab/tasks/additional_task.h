@@ -8,23 +8,25 @@
 #include <Eigen/Core>
 
 #include "redlab/arm_model.h"
+#include "redlab/environment.h"
 #include "redlab/tasks/task_block.h"
 
 namespace redlab {
 
 /// An additional task z = g(q) (Sec. 2.2.1.2, 2.2.2.2). Implementations are small and
 /// stateless apart from their parameters, so configuration control, the augmented Jacobian
-/// and the GUI can compose them without special cases.
+/// and the GUI can compose them without special cases. What changes from step to step (the
+/// obstacles) is not a parameter: it arrives as the Environment of each evaluation.
 class AdditionalTask {
  public:
   virtual ~AdditionalTask() = default;
   /// Short label used in results and the CLI ("orientation", "joint positions", ...).
   virtual std::string name() const = 0;
-  /// Number of rows k the task has for this model.
-  virtual int rowCount(const ArmModel& model) const = 0;
+  /// Number of rows k the task has for this model among these surroundings.
+  virtual int rowCount(const ArmModel& model, const Environment& environment) const = 0;
   /// Fills `block` for posture q; reuses the block's storage when it has the size already.
   virtual void evaluate(const ArmModel& model, const Eigen::VectorXd& q,
-                        TaskBlock& block) const = 0;
+                        const Environment& environment, TaskBlock& block) const = 0;
 };
 
 /// The end-effector orientation phi = sum of revolute angles as a one-row task (Example 2.3):
@@ -34,8 +36,9 @@ class OrientationTask final : public AdditionalTask {
  public:
   OrientationTask(double desiredRate, double weight = 1.0);
   std::string name() const override { return "orientation"; }
-  int rowCount(const ArmModel&) const override { return 1; }
-  void evaluate(const ArmModel& model, const Eigen::VectorXd& q, TaskBlock& block) const override;
+  int rowCount(const ArmModel&, const Environment&) const override { return 1; }
+  void evaluate(const ArmModel& model, const Eigen::VectorXd& q, const Environment& environment,
+                TaskBlock& block) const override;
 
  private:
   double desiredRate_;
@@ -49,8 +52,9 @@ class JointPositionTask final : public AdditionalTask {
   /// Empty vectors select zero rates and unit weights; otherwise they must have n entries.
   JointPositionTask(Eigen::VectorXd desiredRates = {}, Eigen::VectorXd weights = {});
   std::string name() const override { return "joint positions"; }
-  int rowCount(const ArmModel& model) const override { return model.dof(); }
-  void evaluate(const ArmModel& model, const Eigen::VectorXd& q, TaskBlock& block) const override;
+  int rowCount(const ArmModel& model, const Environment&) const override { return model.dof(); }
+  void evaluate(const ArmModel& model, const Eigen::VectorXd& q, const Environment& environment,
+                TaskBlock& block) const override;
 
  private:
   Eigen::VectorXd desiredRates_;

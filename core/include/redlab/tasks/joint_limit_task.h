@@ -25,8 +25,9 @@ class JointLimitTask final : public AdditionalTask {
   /// `w0` is the weight coefficient W_0 (> 0), e.g. 50 in Example 2.7.
   explicit JointLimitTask(double w0);
   std::string name() const override { return "joint limits"; }
-  int rowCount(const ArmModel& model) const override { return model.dof(); }
-  void evaluate(const ArmModel& model, const Eigen::VectorXd& q, TaskBlock& block) const override;
+  int rowCount(const ArmModel& model, const Environment&) const override { return model.dof(); }
+  void evaluate(const ArmModel& model, const Eigen::VectorXd& q, const Environment& environment,
+                TaskBlock& block) const override;
   double w0() const { return w0_; }
 
  private:

@@ -8,19 +8,10 @@
 #include <Eigen/Core>
 
 #include "redlab/arm_model.h"
+#include "redlab/environment.h"
 #include "redlab/tasks/additional_task.h"
 
 namespace redlab {
-
-/// A circular Surface of Influence (SOI) around an obstacle, optionally moving.
-struct Obstacle {
-  Eigen::Vector2d centre{Eigen::Vector2d::Zero()};    ///< x_o (m)
-  double radius{0.1};                                 ///< r_o (m), link thickness included
-  Eigen::Vector2d velocity{Eigen::Vector2d::Zero()};  ///< x-dot_o (m/s), enters Eq. 2.106
-  std::vector<int> links{};  ///< 0-based links it guards; empty means every link.
-
-  bool guards(int link) const;
-};
 
 /// The critical point of one link with respect to one obstacle (Eq. 2.99-2.104).
 struct CriticalPoint {
@@ -51,7 +42,8 @@ CriticalPoint criticalPoint(const ArmModel& model, const Eigen::VectorXd& q, int
                             const Obstacle& obstacle,
                             CriticalPointRule rule = CriticalPointRule::ClampToLink);
 
-/// The obstacle avoidance task: one row per (obstacle, link) pair, in obstacle-major order,
+/// The obstacle avoidance task: one row per (obstacle, link) pair of the environment's
+/// obstacles, in obstacle-major order,
 /// with J_ci = -u_i^T J_xci (Eq. 2.109-2.110), z-dot^d = -u_i^T x-dot_o so that
 /// z-dot = -u^T (J_xc q-dot - x-dot_o) = 0 (Eq. 2.106-2.108), and weight `weight` while the
 /// pair is active (d_ci < r_o), 0 otherwise. For Example 2.9 (one obstacle, only link 2
@@ -62,21 +54,26 @@ class ObstacleAvoidanceTask final : public AdditionalTask {
   /// each active pair, so a link that is already inside the surface of influence (an obstacle
   /// dropped onto it) is pushed back out instead of only held where it is. 0, the default, is
   /// the book's task (Eq. 2.106-2.108), which only stops the approach.
-  ObstacleAvoidanceTask(std::vector<Obstacle> obstacles, double weight,
-                        CriticalPointRule rule = CriticalPointRule::ClampToLink,
-                        double recoveryGain = 0.0);
+  /// The obstacles themselves are not parameters: evaluate() reads them from its Environment,
+  /// so one task object serves while they move. Throws std::invalid_argument for a weight that
+  /// is not > 0 or a gain that is negative.
+  explicit ObstacleAvoidanceTask(double weight,
+                                 CriticalPointRule rule = CriticalPointRule::ClampToLink,
+                                 double recoveryGain = 0.0);
   std::string name() const override { return "obstacles"; }
-  int rowCount(const ArmModel& model) const override;
-  void evaluate(const ArmModel& model, const Eigen::VectorXd& q, TaskBlock& block) const override;
+  int rowCount(const ArmModel& model, const Environment& environment) const override;
+  /// Throws std::invalid_argument (checkObstacles) for an obstacle that is not finite.
+  void evaluate(const ArmModel& model, const Eigen::VectorXd& q, const Environment& environment,
+                TaskBlock& block) const override;
 
-  const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  double weight() const { return weight_; }
   CriticalPointRule rule() const { return rule_; }
   double recoveryGain() const { return recoveryGain_; }
   /// Critical points of every guarded (obstacle, link) pair at q, in row order.
-  std::vector<CriticalPoint> criticalPoints(const ArmModel& model, const Eigen::VectorXd& q) const;
+  std::vector<CriticalPoint> criticalPoints(const ArmModel& model, const Eigen::VectorXd& q,
+                                            const Environment& environment) const;
 
  private:
-  std::vector<Obstacle> obstacles_;
   double weight_;
   CriticalPointRule rule_;
   double recoveryGain_;

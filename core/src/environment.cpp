@@ -1,0 +1,34 @@
+#include "redlab/environment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace redlab {
+
+bool Obstacle::guards(int link) const {
+  return links.empty() || std::find(links.begin(), links.end(), link) != links.end();
+}
+
+bool Obstacle::operator==(const Obstacle& other) const {
+  return centre == other.centre && radius == other.radius && velocity == other.velocity &&
+         links == other.links;
+}
+
+void checkObstacles(const std::vector<Obstacle>& obstacles) {
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const Obstacle& o = obstacles[i];
+    if (!o.centre.allFinite() || !o.velocity.allFinite() || !std::isfinite(o.radius) ||
+        o.radius <= 0.0)
+      throw std::invalid_argument("obstacle " + std::to_string(i + 1) +
+                                  ": centre, velocity and radius must be finite, radius > 0");
+  }
+}
+
+const std::vector<Obstacle>& Environment::none() {
+  static const std::vector<Obstacle> empty;
+  return empty;
+}
+
+}  // namespace redlab
