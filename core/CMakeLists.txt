@@ -1,10 +1,16 @@
 # The Qt-free core: arm model, kinematics, velocity solvers, additional tasks, costs.
 add_library(redlab_core STATIC
   src/arm_model.cpp
+  src/environment.cpp
   src/kinematics.cpp
   src/jacobian_analysis.cpp
   src/costs.cpp
   src/velocity_resolver.cpp
+  src/method_description.cpp
+  src/method_matrices.cpp
+  src/number_format.cpp
+  src/manipulability.cpp
+  src/integrator_names.cpp
   src/redundancy_problem.cpp
   src/trajectory.cpp
   src/trajectory_csv.cpp
@@ -17,6 +23,11 @@ add_library(redlab_core STATIC
   src/scenario_reader.cpp
   src/scenario_writer.cpp
   src/collision_check.cpp
+  src/session/lab_defaults.cpp
+  src/session/lab_session.cpp
+  src/session/live_trace.cpp
+  src/session/scene_edit.cpp
+  src/session/scene_editor.cpp
   src/solvers/solver_support.cpp
   src/solvers/pseudo_inverse.cpp
   src/solvers/row_rank_pseudo_inverse.cpp

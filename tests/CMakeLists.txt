@@ -10,7 +10,18 @@ add_executable(core_tests
   core/position_examples_test.cpp
   core/kinematics_test.cpp
   core/jacobian_analysis_test.cpp
-  core/solver_properties_test.cpp
+  core/solvers/pseudo_inverse_test.cpp
+  core/solvers/row_rank_pseudo_inverse_test.cpp
+  core/solvers/null_space_projection_test.cpp
+  core/solvers/augmented_jacobian_test.cpp
+  core/solvers/damped_least_squares_test.cpp
+  core/solvers/configuration_control_test.cpp
+  core/solvers/velocity_resolver_test.cpp
+  core/tasks/joint_limit_weight_test.cpp
+  core/tasks/task_block_test.cpp
+  core/tasks/orientation_task_test.cpp
+  core/tasks/joint_position_task_test.cpp
+  core/tasks/obstacle_task_test.cpp
   core/costs_test.cpp
   core/scenario_test.cpp
   core/collision_check_test.cpp
@@ -18,6 +29,17 @@ add_executable(core_tests
   core/comparison_test.cpp
   core/obstacle_motion_test.cpp
   core/self_motion_test.cpp
+  core/method_description_test.cpp
+  core/method_matrices_test.cpp
+  core/number_format_test.cpp
+  core/manipulability_test.cpp
+  core/integrator_names_test.cpp
+  core/session/live_test.cpp
+  core/session/trajectory_playback_test.cpp
+  core/session/rates_test.cpp
+  core/session/compare_test.cpp
+  core/session/moving_obstacles_test.cpp
+  core/session/edits_test.cpp
 )
 target_link_libraries(core_tests PRIVATE redlab_test_support GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

@@ -360,7 +360,8 @@ void CanvasPainter::drawGhosts() {
     const QPointF tip = view_.toPixels(points.col(points.cols() - 1));
     p_.setBrush(colour);
     p_.drawEllipse(tip, 5.0, 5.0);
-    drawLabel(tip + QPointF(10, 16 + 16 * index), ghost.label, colour.darker(150));
+    drawLabel(tip + QPointF(10, 16 + 16 * index), QString::fromStdString(ghost.label),
+              colour.darker(150));
   }
 }
 

@@ -206,7 +206,7 @@ PlotPanel::Layout PlotPanel::currentLayout() const {
   layout.taskDimension = taskDimension(document_.scenario().problem.space);
   layout.trajectory = showsTrajectory();
   for (const GhostArm& ghost : document_.ghosts())
-    layout.ghosts.push_back(ghost.label);
+    layout.ghosts.push_back(QString::fromStdString(ghost.label));
   return layout;
 }
 
@@ -380,13 +380,13 @@ void fitValueAxis(QCustomPlot* plot) {
 }  // namespace
 
 void PlotPanel::updateLiveData(int index) {
-  const std::deque<TraceSample>& trace = document_.trace();
+  const LiveTrace& trace = document_.trace();
   const std::vector<GhostArm>& ghosts = document_.ghosts();
   QCustomPlot* plot = plots_[index];
   const std::vector<PlotSeries>& series = series_[index];
   for (int g = 0; g < static_cast<int>(series.size()); ++g) {
     const PlotSeries& s = series[g];
-    const std::deque<TraceSample>* source = &trace;
+    const LiveTrace* source = &trace;
     if (s.ghost >= 0)
       source = s.ghost < static_cast<int>(ghosts.size()) ? &ghosts[s.ghost].trace : nullptr;
     const int samples = source ? static_cast<int>(source->size()) : 0;

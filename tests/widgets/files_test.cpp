@@ -267,18 +267,22 @@ TEST_F(FilesTest, RecentFilesAndPresentationAreRememberedBetweenRuns) {
   window_->setPresentation(false);
 }
 
-TEST(DescribeEdit, NamesWhatChanged) {
+TEST(SceneUndoNames, EachStepIsNamedByItsEdit) {
   SceneDocument document;
-  const SceneSnapshot start = document.snapshot();
-  EXPECT_TRUE(describeEdit(start, start).isEmpty());
+  SceneUndo undo(document);
   ASSERT_TRUE(document.setObstacleRadius(0, 0.2).isEmpty());
-  EXPECT_EQ(describeEdit(start, document.snapshot()), "Resize obstacle");
-  const SceneSnapshot resized = document.snapshot();
+  EXPECT_EQ(undo.stack().undoText(), "Resize obstacle");
   ASSERT_TRUE(document.setTarget({0.3, 0.9}).isEmpty());
-  EXPECT_EQ(describeEdit(resized, document.snapshot()), "Move target");
-  const SceneSnapshot moved = document.snapshot();
+  EXPECT_EQ(undo.stack().undoText(), "Move target");
   ASSERT_TRUE(document.setTaskEnabled(SceneTask::JointLimits, false).isEmpty());
-  EXPECT_EQ(describeEdit(moved, document.snapshot()), "Switch task");
+  EXPECT_EQ(undo.stack().undoText(), "Switch task");
+  EXPECT_EQ(undo.stack().count(), 3);
+  // An edit that changes nothing (a value typed again) makes no step.
+  ASSERT_TRUE(document.setObstacleRadius(0, 0.2).isEmpty());
+  EXPECT_EQ(undo.stack().count(), 3);
+  undo.stack().undo();
+  EXPECT_TRUE(document.taskEnabled(SceneTask::JointLimits));
+  EXPECT_EQ(undo.stack().undoText(), "Move target");
 }
 
 }  // namespace

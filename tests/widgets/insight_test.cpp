@@ -227,7 +227,7 @@ TEST(JacobianInsight, AugmentedDeterminantChangesSignAtTheAlgorithmicSingularity
   const std::vector<double> determinants = augmentedDeterminants(problem, postures);
   ASSERT_EQ(static_cast<int>(determinants.size()), kSteps);
   TaskBlock orientation;
-  problem.tasks.front()->evaluate(problem.model, start, orientation);
+  problem.tasks.front()->evaluate(problem.model, start, {}, orientation);
   int crossings = 0;
   for (int k = 0; k < kSteps; ++k) {
     const Eigen::VectorXd q = postures.col(k);

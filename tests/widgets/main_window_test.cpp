@@ -137,7 +137,7 @@ TEST_F(MainWindowTest, Example29PlannedAndPlayedEndsAtTheCorePosture) {
   while (document().cursor() < document().trajectory()->size() - 1 && frames++ < 10000)
     document().step();
   const Scenario scenario = readScenario(":/scenarios/example-2.9.json");
-  const Eigen::VectorXd core = runTrajectory(scenario.problem, scenario.plan).finalPosture();
+  const Eigen::VectorXd core = runTrajectory(scenario).finalPosture();
   EXPECT_LT((document().posture() - core).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_NEAR(document().posture()[2], -0.4254, 5e-5);
   // Scrubbing the timeline moves the cursor.

@@ -15,18 +15,16 @@ namespace {
 TEST(MovingObstacles, GlideInsideTheWallsAndReachTheTask) {
   SceneDocument document;
   const Eigen::Vector2d start = document.obstacles()[0].centre;
+  const AdditionalTask* avoidance = document.scenario().problem.tasks.back().get();
   ASSERT_TRUE(document.setObstacleVelocity(0, Eigen::Vector2d(0.0, 0.4)).isEmpty());
   ASSERT_TRUE(document.anyObstacleMoving());
   for (int k = 0; k < 30; ++k)
     document.step();
   const Obstacle& moved = document.obstacles()[0];
   EXPECT_NEAR(moved.centre.y() - start.y(), 0.4 * 0.5, 1e-3) << "half a second at 0.4 m/s";
-  // The task the solver uses carries the same obstacle, velocity included (Eq. 2.106).
-  const auto* task =
-      dynamic_cast<const ObstacleAvoidanceTask*>(document.scenario().problem.tasks.back().get());
-  ASSERT_NE(task, nullptr);
-  EXPECT_EQ(task->obstacles()[0].centre, moved.centre);
-  EXPECT_EQ(task->obstacles()[0].velocity, moved.velocity);
+  // The solver reads the obstacles where they are at every step (Eq. 2.106), so the task
+  // objects built at load serve on: nothing was rebuilt while the obstacle moved.
+  EXPECT_EQ(document.scenario().problem.tasks.back().get(), avoidance);
   // Ten seconds later it is still inside the walls.
   for (int k = 0; k < 600; ++k)
     document.step();

@@ -141,7 +141,7 @@ void expectRunCurves(const PlotPanel& panel, int ghost, const TrajectoryHistory&
 }
 
 // The ghost graphs hold the whole of `trace`, one point per sample.
-void expectTraceCurves(const PlotPanel& panel, int ghost, const std::deque<TraceSample>& trace) {
+void expectTraceCurves(const PlotPanel& panel, int ghost, const LiveTrace& trace) {
   expectGhostCurves(
       panel, ghost, static_cast<int>(trace.size()), [&](int k) { return trace[k].time; },
       [&](PlotKind kind, int k) { return traceValues(kind, trace[k]); });
@@ -164,7 +164,7 @@ TEST(PlotPanel, LivePlotsHoldTheDocumentsTrace) {
   runFrames(document, kFrames);
   panel.refreshNow();
 
-  const std::deque<TraceSample>& trace = document.trace();
+  const LiveTrace& trace = document.trace();
   ASSERT_EQ(static_cast<int>(trace.size()), kFrames);
   const QCustomPlot* q = panel.plot(PlotKind::JointPositions);
   ASSERT_EQ(q->graphCount(), document.model().dof());
@@ -364,7 +364,7 @@ TEST(PlotPanel, CompareLiveOverlaysEveryGhostsTrace) {
   runFrames(document, kFrames);
   panel.refreshNow();
   for (int ghost = 0; ghost < 2; ++ghost) {
-    const std::deque<TraceSample>& trace = document.ghosts()[ghost].trace;
+    const LiveTrace& trace = document.ghosts()[ghost].trace;
     ASSERT_EQ(static_cast<int>(trace.size()), kFrames);
     EXPECT_EQ(trace.back().time, document.trace().back().time);
     expectTraceCurves(panel, ghost, trace);
@@ -376,7 +376,7 @@ TEST(PlotPanel, CompareLiveOverlaysEveryGhostsTrace) {
   const int frames = static_cast<int>(1.5 * SceneDocument::kTraceSeconds * 60.0);
   runFrames(document, frames);
   panel.refreshNow();
-  const std::deque<TraceSample>& trace = document.ghosts()[1].trace;
+  const LiveTrace& trace = document.ghosts()[1].trace;
   EXPECT_EQ(trace.size(), document.trace().size());
   EXPECT_GE(trace.front().time, document.liveTime() - SceneDocument::kTraceSeconds);
   EXPECT_LT(static_cast<int>(trace.size()), kFrames + frames);
@@ -414,7 +414,7 @@ TEST(PlotPanel, RemovingAVariantRemovesItsGraphs) {
   // Live, the remaining ghost shows the trace it recorded before the removal, in its new place.
   ASSERT_TRUE(document.setMode(RunMode::Live).isEmpty());
   panel.refreshNow();
-  const std::deque<TraceSample>& trace = document.ghosts()[0].trace;
+  const LiveTrace& trace = document.ghosts()[0].trace;
   ASSERT_EQ(trace.size(), 10u);
   expectTraceCurves(panel, 0, trace);
 

@@ -1,0 +1,47 @@
+#pragma once
+/// \file
+/// The desktop app's own choices, kept in the core so that the session and its tests share
+/// them: the scene a first-time user sees, the weights a task gets when switched on, and how
+/// Box2D models the bodies.
+
+#include <cstddef>
+
+#include "redlab/collision_check.h"
+#include "redlab/scenario.h"
+
+namespace redlab {
+
+/// Weights a task gets when it is switched on: the book's values (Examples 2.3, 2.7, 2.9).
+inline constexpr double kDefaultOrientationWeight = 1.0;
+inline constexpr double kDefaultJointLimitW0 = 50.0;
+inline constexpr double kDefaultObstacleWeight = 1000.0;
+/// k_r of the app's obstacle task: it pushes a link that is inside a surface of influence back
+/// out; the book's task (k_r = 0) would leave a link where a drag dropped it.
+inline constexpr double kLabRecoveryGain = 2.0;
+/// The p-norm cost's p and step gain when the app derives it from the limits: p = 6 pushes
+/// harder near the limits than the quadratic p = 2 of Example 2.8 (Eq. 2.88).
+inline constexpr double kDefaultCostP = 6.0;
+inline constexpr double kDefaultCostStepGain = 1.0;
+/// Thickness of the links as drawn and as Box2D checks them (m).
+inline constexpr double kLabLinkThickness = 0.02;
+/// Largest N a plan may have in the app (a run of 10^5 steps takes about 0.1 s).
+inline constexpr int kMaxLabIntervals = 100000;
+/// Compare mode: at most this many variants beside the scene's own method.
+inline constexpr std::size_t kMaxVariants = 4;
+/// Seconds of live trace kept for the plots.
+inline constexpr double kTraceSeconds = 10.0;
+
+/// The scene a first-time user sees: the PRR arm of Example 2.1 in live mode, configuration
+/// control with joint-limit and obstacle avoidance, at rest on its target, one obstacle.
+Scenario defaultLabScenario();
+
+/// 2 cm capsules against discs of radius r_o - 2 cm: the book adds the link thickness to the
+/// radius (Sec. 2.4.2), so the avoidance task holds a guarded link about 1 cm off the body.
+CollisionCheckOptions labCollisionOptions();
+
+/// The p-norm joint-range cost of Eq. 2.88 built from the arm's limits: centre and range of
+/// every joint with both limits; joints without them get a range so wide that their gradient
+/// is negligible.
+ScenarioCost costFromLimits(const ArmModel& model, double p, double stepGain);
+
+}  // namespace redlab

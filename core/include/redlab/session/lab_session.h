@@ -1,0 +1,193 @@
+#pragma once
+/// \file
+/// The lab session: everything the desktop app does between two frames, as plain C++ that is
+/// tested without Qt. It owns the scene (scenario, live posture, target, x-dot), the mode and
+/// its clock, the live step, planning and playback of a trajectory (Sec. 2.3), the live
+/// traces the plots read, the compare-mode ghosts and their figures, moving obstacles (Box2D)
+/// and the collision check of every frame.
+///
+/// A front end changes the scene only through apply() (one SceneEdit at a time), moves the
+/// clock with step(), and draws from the const queries. After any call, takeChanges() says
+/// which parts of the picture changed, so the Qt document can turn them into signals.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "redlab/collision_check.h"
+#include "redlab/comparison.h"
+#include "redlab/live_step.h"
+#include "redlab/obstacle_motion.h"
+#include "redlab/scenario.h"
+#include "redlab/session/ghost_arm.h"
+#include "redlab/session/live_trace.h"
+#include "redlab/session/scene_edit.h"
+#include "redlab/session/scene_editor.h"
+#include "redlab/session/session_types.h"
+#include "redlab/trajectory.h"
+
+namespace redlab {
+
+/// What a call changed, as bits for takeChanges().
+enum SessionChange : unsigned {
+  kSceneChanged = 1u << 0,       ///< Arm, limits, obstacle list, tasks, method or parameters.
+  kModeChanged = 1u << 1,        ///< mode()
+  kTrajectoryChanged = 1u << 2,  ///< A run was planned or dropped.
+  kComparisonChanged = 1u << 3,  ///< Ghosts added, removed or restarted.
+  kCursorChanged = 1u << 4,      ///< cursor()
+  kFrameChanged = 1u << 5,    ///< Posture, target, collisions, traces (every frame while running).
+  kStatusChanged = 1u << 6,   ///< status()
+  kRunningChanged = 1u << 7,  ///< running()
+};
+
+class LabSession {
+ public:
+  /// Opens on defaultLabScenario() with a hint in the status line.
+  LabSession();
+  LabSession(const LabSession&) = delete;
+  LabSession& operator=(const LabSession&) = delete;
+
+  // ---- The scene ---------------------------------------------------------------------
+  const Scenario& scenario() const { return scene_.scenario; }
+  const ArmModel& model() const { return scene_.scenario.problem.model; }
+  const ResolverSettings& settings() const { return scene_.scenario.problem.settings; }
+  const std::vector<Obstacle>& obstacles() const { return scene_.scenario.obstacles; }
+  /// The posture on screen: the live posture, or the trajectory's posture at the cursor.
+  const Eigen::VectorXd& posture() const { return shownPosture_; }
+  /// The live posture (where live mode goes on from; the start of the next plan).
+  const Eigen::VectorXd& livePosture() const { return scene_.posture; }
+  /// x^d (m entries of the task space).
+  const Eigen::VectorXd& target() const { return scene_.target; }
+  /// The desired end-effector rate x-dot of rates mode (m entries).
+  const Eigen::VectorXd& taskRate() const { return scene_.taskRate; }
+  /// End-effector position and orientation [x, y, phi] of the posture on screen.
+  Eigen::Vector3d endEffector() const;
+  RunMode mode() const { return scene_.mode; }
+  bool running() const { return running_; }
+  bool taskEnabled(SessionTask task) const { return redlab::taskEnabled(scenario(), task); }
+  /// W_c of orientation/obstacles, W_0 of joint limits (the default while the task is off).
+  double taskWeight(SessionTask task) const { return redlab::taskWeight(scenario(), task); }
+  CriticalPointRule criticalPointRule() const { return redlab::criticalPointRule(scenario()); }
+  double recoveryGain() const { return redlab::recoveryGain(scenario()); }
+  /// Weight of Eq. 2.74 of each joint at the posture on screen (0 where it has no limits).
+  Eigen::VectorXd jointLimitWeights() const;
+  /// The scene as it stands, for undo.
+  const SceneSnapshot& snapshot() const { return scene_; }
+  /// The scene as a scenario to save: the live posture as initial_posture, the current
+  /// target, and in rates mode the current x-dot as its velocity section.
+  Scenario currentScenario() const;
+
+  // ---- What the clock produced -------------------------------------------------------
+  const LiveStepOptions& liveOptions() const { return liveOptions_; }
+  /// The last live step (its resolution holds q-dot, singular values and task errors), or in
+  /// rates mode the resolution of x-dot at the shown posture.
+  const LiveStepResult& lastStep() const { return lastStep_; }
+  const CollisionReport& collisions() const { return collisions_; }
+  const LiveTrace& trace() const { return trace_; }
+  double liveTime() const { return liveTime_; }
+  const std::optional<TrajectoryResult>& trajectory() const { return trajectory_; }
+  /// Straight-line plan of the trajectory: start x_1 and the target it was planned to.
+  const Eigen::VectorXd& plannedStart() const { return plannedStart_; }
+  const Eigen::VectorXd& plannedTarget() const { return plannedTarget_; }
+  int cursor() const { return cursor_; }
+  const std::string& status() const { return status_; }
+  bool statusIsError() const { return statusIsError_; }
+  const FrameTiming& timing() const { return timing_; }
+  /// Compare mode: the ghost arms of the scenario's variants (empty: compare mode is off).
+  const std::vector<GhostArm>& ghosts() const { return ghosts_; }
+  /// One row per arm, the scene's own first: live, running figures since the last restart
+  /// (final error = the current distance to the target); trajectory, those of the runs.
+  std::vector<ComparisonFigures> comparison() const;
+  /// The walls moving obstacles bounce off in live mode (a square around the arm's reach).
+  const ObstacleMotion& obstacleMotion() const { return *motion_; }
+  bool anyObstacleMoving() const;
+
+  // ---- Changing the scene ------------------------------------------------------------
+  /// Validates and applies one edit; on failure the scene is untouched and the outcome says
+  /// why. A trajectory on screen is re-run from the same start after every edit but a plan
+  /// change, keeping the cursor.
+  EditOutcome apply(const SceneEdit& edit);
+  /// Brings back a snapshot (undo and redo); not an edit. Returns why not, or empty.
+  std::string restore(const SceneSnapshot& snapshot);
+  /// Says in the status line that a scene the front end could not even read (a file) was not
+  /// loaded, as apply() says it of a scenario that cannot be used.
+  void reportUnusableScene(const std::string& problem);
+  /// Live-loop parameters (not part of the scene). Returns why not, or empty.
+  std::string setLiveOptions(const LiveStepOptions& options);
+
+  // ---- The clock ---------------------------------------------------------------------
+  /// Switches mode; to trajectory mode without a run, plans one. Returns why not, or empty.
+  std::string setMode(RunMode mode);
+  /// Starts or stops the clock (the front end's timer follows running()).
+  void setRunning(bool running);
+  /// One frame of liveOptions().timeStep seconds.
+  void step() { step(liveOptions_.timeStep); }
+  /// One frame of dt seconds: a live step of every arm (obstacles moving), the trajectory
+  /// cursor dt further (the clock stops at the end), or in rates mode a fresh resolution.
+  void step(double dt);
+  /// Plans and runs Sec. 2.3 from the live posture to the target with the scenario's T, N and
+  /// alpha; switches to trajectory mode with the cursor at the start.
+  std::string planTrajectory();
+  void setCursor(int sample);
+  /// Moves the cursor by `delta` samples, clamped to the run.
+  void stepCursor(int delta) { setCursor(cursor_ + delta); }
+  /// Back to the start: the cursor to 0 in trajectory mode (not an edit), else the scenario's
+  /// initial posture and target (the edit ResetScene), with the traces emptied.
+  EditOutcome reset();
+
+  /// The changes since the last call (SessionChange bits), and clears them.
+  unsigned takeChanges() { return std::exchange(changes_, 0u); }
+
+ private:
+  void sceneReplaced();
+  void afterEdit(const EditEffects& effects);
+  void setStatus(std::string message, bool error);
+  void refreshDerived();
+  void resolveShownRates();
+  void liveFrame(double dt);
+  void stepGhosts(const LiveStepOptions& options);
+  void showGhostsAtCursor();
+  void accumulateFigures(ComparisonFigures& figures, const Eigen::VectorXd& q,
+                         const LiveStepResult& step, const CollisionReport& collisions,
+                         double micros);
+  void rebuildGhosts(bool keepPostures);
+  void rebuildWalls();
+  void clearTraces();
+  void dropTrajectory();
+  void emitFrame();
+  void showSample(int sample);
+  std::string runPlan(bool keepCursor);
+  /// The live step's resolver settings: the scene's, with singular values for the readout.
+  static ResolverSettings withDiagnostics(ResolverSettings settings);
+
+  SceneSnapshot scene_;
+  Eigen::VectorXd shownPosture_;
+  LiveStepOptions liveOptions_;
+  VelocityResolver resolver_;
+  LiveStepResult lastStep_;
+  CollisionChecker checker_;
+  CollisionReport collisions_;
+  LiveTrace trace_;
+  std::vector<GhostArm> ghosts_;
+  std::unique_ptr<ObstacleMotion> motion_;
+  ComparisonFigures mainFigures_;
+  Eigen::VectorXd figuresX_;  ///< Workspace of accumulateFigures().
+  int liveFrames_{0};
+  double liveTime_{0.0};
+  std::optional<TrajectoryResult> trajectory_;
+  Eigen::VectorXd plannedStart_;
+  Eigen::VectorXd plannedTarget_;
+  int cursor_{0};
+  double playbackTime_{0.0};
+  bool running_{false};
+  std::string status_;
+  bool statusIsError_{false};
+  FrameTiming timing_;
+  unsigned changes_{0};
+};
+
+}  // namespace redlab

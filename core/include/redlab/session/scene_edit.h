@@ -1,0 +1,134 @@
+#pragma once
+/// \file
+/// Every change a user can make to a scene, as a value. A front end builds one and hands it to
+/// LabSession::apply(), the one entry point that validates it and applies it whole or not at
+/// all. Each edit names itself (editName) for the undo menu, so nothing has to guess what
+/// changed by comparing two scenes.
+
+#include <optional>
+#include <string>
+#include <variant>
+
+#include <Eigen/Core>
+
+#include "redlab/arm_model.h"
+#include "redlab/scenario.h"
+#include "redlab/session/session_types.h"
+
+namespace redlab {
+
+namespace edit {
+
+/// Replaces the scene (a file or an example).
+struct LoadScene {
+  Scenario scenario{};
+};
+/// Moves the target's position part; an orientation entry, if any, is kept.
+struct MoveTarget {
+  Eigen::Vector2d position{Eigen::Vector2d::Zero()};
+};
+struct TurnTarget {
+  double phi{0.0};
+};
+/// Rates mode: the desired end-effector velocity (position part; m/s).
+struct SetTaskRate {
+  Eigen::Vector2d velocity{Eigen::Vector2d::Zero()};
+};
+/// Sets the live posture (pose mode, typed values); drops a planned trajectory.
+struct SetPosture {
+  Eigen::VectorXd q{};
+};
+struct MoveObstacle {
+  int index{0};
+  Eigen::Vector2d centre{Eigen::Vector2d::Zero()};
+};
+struct ResizeObstacle {
+  int index{0};
+  double radius{0.1};
+};
+struct SetObstacleVelocity {
+  int index{0};
+  Eigen::Vector2d velocity{Eigen::Vector2d::Zero()};
+};
+/// Adds an obstacle guarding every link.
+struct AddObstacle {
+  Eigen::Vector2d centre{Eigen::Vector2d::Zero()};
+  double radius{0.1};
+};
+struct RemoveObstacle {
+  int index{0};
+};
+/// Sets (or with std::nullopt removes) the limits of one joint (0-based).
+struct SetJointLimits {
+  int joint{0};
+  std::optional<JointLimits> limits{};
+};
+/// A new method; joint-limit avoidance changes form with it (Sec. 2.4.1).
+struct SetMethod {
+  Method method{Method::DampedLeastSquares};
+};
+/// Every method parameter at once (lambda, weights, tolerances).
+struct SetSettings {
+  ResolverSettings settings{};
+};
+struct SetTaskEnabled {
+  SessionTask task{SessionTask::Orientation};
+  bool enabled{false};
+};
+/// W_c of the orientation or obstacle task, W_0 of the joint-limit task.
+struct SetTaskWeight {
+  SessionTask task{SessionTask::Orientation};
+  double weight{1.0};
+};
+struct SetCriticalPointRule {
+  CriticalPointRule rule{CriticalPointRule::ClampToLink};
+};
+/// k_r of the obstacle task (obstacle_task.h).
+struct SetRecoveryGain {
+  double gain{0.0};
+};
+/// The p of the p-norm joint-range cost (Eq. 2.88) and the step gain k of v = -k grad Phi.
+struct SetCostParameters {
+  double p{6.0};
+  double stepGain{1.0};
+};
+/// T, N, alpha and the integrator of Sec. 2.3.
+struct SetPlan {
+  double period{10.0};
+  int intervals{1000};
+  double deceleration{2.0};
+  Integrator integrator{Integrator::Euler};
+};
+/// Compare mode: the scene's current method and parameters as one more variant.
+struct AddVariant {
+  std::string label{};  ///< Empty: the method's key.
+};
+struct RemoveVariant {
+  int index{0};
+};
+/// Back to the scenario's initial posture and target (live and rates modes).
+struct ResetScene {};
+
+}  // namespace edit
+
+using SceneEdit =
+    std::variant<edit::LoadScene, edit::MoveTarget, edit::TurnTarget, edit::SetTaskRate,
+                 edit::SetPosture, edit::MoveObstacle, edit::ResizeObstacle,
+                 edit::SetObstacleVelocity, edit::AddObstacle, edit::RemoveObstacle,
+                 edit::SetJointLimits, edit::SetMethod, edit::SetSettings, edit::SetTaskEnabled,
+                 edit::SetTaskWeight, edit::SetCriticalPointRule, edit::SetRecoveryGain,
+                 edit::SetCostParameters, edit::SetPlan, edit::AddVariant, edit::RemoveVariant,
+                 edit::ResetScene>;
+
+/// The name of the edit for the undo menu ("Move obstacle", "Change method").
+std::string editName(const SceneEdit& edit);
+
+/// What LabSession::apply() says of an edit: empty `error` when it was applied, else why not
+/// (naming the field), with the scene untouched; `undoText` is editName() of the edit.
+struct EditOutcome {
+  std::string error{};
+  std::string undoText{};
+  bool ok() const { return error.empty(); }
+};
+
+}  // namespace redlab

@@ -1,0 +1,86 @@
+#include "redlab/session/lab_defaults.h"
+
+#include "redlab/kinematics.h"
+
+namespace redlab {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// The p-norm cost's range for a joint without two-sided limits: wide enough that its gradient
+// is negligible, so only limited joints are pushed toward the middle of their range.
+constexpr double kUnlimitedCostRange = 1e3;
+
+}  // namespace
+
+Scenario defaultLabScenario() {
+  Scenario scenario;
+  scenario.name = "live-prr";
+  scenario.title = "PRR arm of Example 2.1, live";
+  scenario.description =
+      "The PRR arm of Example 2.1 under configuration control: the end-effector follows the "
+      "target, joint-limit avoidance (Eq. 2.74-2.77) keeps the joints out of their buffers and "
+      "obstacle avoidance (Eq. 2.105-2.110) keeps the links outside the obstacle's surface of "
+      "influence.";
+  ArmModel model = prrArm();
+  model.name = "PRR";
+  model.joints[0].limits = JointLimits{-0.3, 0.8, 0.05};
+  model.joints[1].limits = JointLimits{-kPi / 2, kPi / 2, 0.2};
+  model.joints[2].limits = JointLimits{-2.6, 2.6, 0.3};
+  scenario.problem.model = model;
+  scenario.problem.space = TaskSpace::Position;
+  scenario.problem.settings.method = Method::ConfigurationControl;
+  scenario.problem.settings.mainWeights = Eigen::Vector2d::Ones();
+  scenario.problem.settings.dampingWeights = Eigen::Vector3d::Constant(kDefaultDampingWeight);
+  scenario.plan.initialPosture = Eigen::Vector3d(0.25, kPi / 12, kPi / 3);
+  // The arm starts at rest on its target; the hint invites the user to drag it.
+  scenario.plan.target =
+      forwardKinematics(model, scenario.plan.initialPosture, TaskSpace::Position);
+  scenario.plan.period = 10.0;
+  scenario.plan.intervals = 1000;
+  scenario.plan.deceleration = 3.0;
+  Obstacle obstacle;
+  obstacle.centre = Eigen::Vector2d(1.2, 0.25);
+  obstacle.radius = 0.12;
+  scenario.obstacles.push_back(obstacle);
+  ScenarioTask limits;
+  limits.type = ScenarioTask::Type::JointLimits;
+  limits.w0 = kDefaultJointLimitW0;
+  ScenarioTask avoid;
+  avoid.type = ScenarioTask::Type::Obstacles;
+  avoid.weight = kDefaultObstacleWeight;
+  avoid.criticalPoint = CriticalPointRule::ClampToLink;
+  avoid.recoveryGain = kLabRecoveryGain;
+  scenario.tasks = {limits, avoid};
+  rebuildScenarioProblem(scenario);
+  return scenario;
+}
+
+CollisionCheckOptions labCollisionOptions() {
+  CollisionCheckOptions options;
+  options.linkThickness = kLabLinkThickness;
+  options.shape = LinkShape::Capsule;
+  options.obstacleRadiusScale = 1.0;
+  options.obstacleRadiusMargin = kLabLinkThickness;
+  return options;
+}
+
+ScenarioCost costFromLimits(const ArmModel& model, double p, double stepGain) {
+  const int n = model.dof();
+  ScenarioCost cost;
+  cost.type = ScenarioCost::Type::PNorm;
+  cost.p = p;
+  cost.centre = Eigen::VectorXd::Zero(n);
+  cost.range = Eigen::VectorXd::Constant(n, kUnlimitedCostRange);
+  cost.gain = Eigen::VectorXd::Ones(n);
+  cost.stepGain = stepGain;
+  for (int i = 0; i < n; ++i) {
+    const std::optional<JointLimits>& limits = model.joints[i].limits;
+    if (limits && limits->twoSided() && limits->range() > 0.0) {
+      cost.centre[i] = limits->centre();
+      cost.range[i] = limits->range();
+    }
+  }
+  return cost;
+}
+
+}  // namespace redlab

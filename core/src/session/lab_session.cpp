@@ -1,0 +1,594 @@
+#include "redlab/session/lab_session.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <sstream>
+#include <stdexcept>
+
+#include "redlab/kinematics.h"
+#include "redlab/session/lab_defaults.h"
+#include "redlab/tasks/joint_limit_task.h"
+
+namespace redlab {
+namespace {
+
+double microsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+// Room for the samples of a whole trace window at this frame length, so that a steady live
+// loop never grows its traces.
+std::size_t traceCapacity(double timeStep) {
+  return static_cast<std::size_t>(std::ceil(kTraceSeconds / timeStep)) + 2;
+}
+
+std::string fixed(double value, int decimals) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(decimals);
+  out << value;
+  return out.str();
+}
+
+std::string plain(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+std::string methodTitle(const ResolverSettings& settings) {
+  return methodInfo(settings.method).title;
+}
+
+}  // namespace
+
+LabSession::LabSession()
+    : checker_(labCollisionOptions()), trace_(kTraceSeconds, traceCapacity(liveOptions_.timeStep)) {
+  std::string error;
+  EditEffects effects;
+  if (!applyEdit(scene_, edit::LoadScene{defaultLabScenario()}, effects, error))
+    throw std::logic_error("the built-in default scene is invalid: " + error);
+  sceneReplaced();
+  setStatus(
+      "Drag the red target: the arm follows it. Drag an obstacle onto a link to see "
+      "avoidance push it away.",
+      false);
+  changes_ = 0;
+}
+
+ResolverSettings LabSession::withDiagnostics(ResolverSettings settings) {
+  settings.computeSingularValues = true;
+  return settings;
+}
+
+Eigen::Vector3d LabSession::endEffector() const {
+  return forwardKinematics(model(), shownPosture_, TaskSpace::PositionOrientation);
+}
+
+Eigen::VectorXd LabSession::jointLimitWeights() const {
+  const int n = model().dof();
+  Eigen::VectorXd weights = Eigen::VectorXd::Zero(n);
+  const double w0 = taskWeight(SessionTask::JointLimits);
+  for (int i = 0; i < n && i < shownPosture_.size(); ++i)
+    if (const auto& limits = model().joints[i].limits)
+      weights[i] = jointLimitWeight(shownPosture_[i], *limits, w0);
+  return weights;
+}
+
+Scenario LabSession::currentScenario() const {
+  Scenario scenario = scene_.scenario;
+  scenario.plan.initialPosture = scene_.posture;
+  scenario.plan.target = scene_.target;
+  if (scene_.mode == RunMode::Rates) {
+    VelocityExercise exercise = scenario.velocity.value_or(VelocityExercise{});
+    exercise.taskRate = scene_.taskRate;
+    scenario.velocity = exercise;
+  }
+  return scenario;
+}
+
+bool LabSession::anyObstacleMoving() const {
+  for (const Obstacle& obstacle : obstacles())
+    if (obstacle.velocity.squaredNorm() > 0.0)
+      return true;
+  return false;
+}
+
+// ---- Edits -------------------------------------------------------------------------------
+
+EditOutcome LabSession::apply(const SceneEdit& edit) {
+  EditOutcome outcome;
+  outcome.undoText = editName(edit);
+  EditEffects effects;
+  if (!applyEdit(scene_, edit, effects, outcome.error)) {
+    if (std::holds_alternative<edit::LoadScene>(edit))
+      reportUnusableScene(outcome.error);
+    return outcome;
+  }
+  if (effects.replaced) {
+    sceneReplaced();
+    std::string message = "Loaded " + scenario().title;
+    for (const std::string& warning : scenario().warnings)
+      message += "\nNote: " + warning;
+    // A velocity example may be built to fail at its posture (Example 2.2 b): say so at once.
+    const bool failed = mode() == RunMode::Rates && !lastStep_.ok();
+    if (failed)
+      message += "\n" + methodTitle(settings()) + ": " + lastStep_.message;
+    setStatus(message, failed);
+    return outcome;
+  }
+  afterEdit(effects);
+  return outcome;
+}
+
+void LabSession::reportUnusableScene(const std::string& problem) {
+  setStatus("The scene was not changed: " + problem, true);
+}
+
+void LabSession::sceneReplaced() {
+  resolver_.setSettings(withDiagnostics(settings()));
+  rebuildWalls();
+  clearTraces();
+  liveTime_ = 0.0;
+  lastStep_ = LiveStepResult{};
+  dropTrajectory();
+  rebuildGhosts(false);
+  refreshDerived();
+  changes_ |= kSceneChanged | kModeChanged;
+  emitFrame();
+}
+
+void LabSession::afterEdit(const EditEffects& effects) {
+  if (effects.structure) {
+    resolver_.setSettings(withDiagnostics(settings()));
+    lastStep_.status = SolveStatus::Ok;
+    if (statusIsError_)
+      setStatus(std::string(), false);
+    changes_ |= kSceneChanged;
+  }
+  if (effects.obstacleList)
+    changes_ |= kSceneChanged;
+  if (effects.plan) {
+    changes_ |= kSceneChanged;
+    return;
+  }
+  if (effects.variants || effects.posture) {
+    if (effects.posture && mode() == RunMode::Trajectory) {
+      scene_.mode = RunMode::Live;
+      changes_ |= kModeChanged;
+    }
+    if (effects.posture)
+      dropTrajectory();
+    // Every arm starts again together, so the figures compare like with like.
+    rebuildGhosts(false);
+  } else if (effects.structure && !ghosts_.empty()) {
+    // The ghosts run the edited scene too (new limits, tasks), from where they are.
+    rebuildGhosts(true);
+  }
+  if (mode() == RunMode::Trajectory && trajectory_) {
+    runPlan(true);
+    return;
+  }
+  emitFrame();
+}
+
+std::string LabSession::restore(const SceneSnapshot& snapshot) {
+  SceneSnapshot candidate = snapshot;
+  try {
+    rebuildScenarioProblem(candidate.scenario);
+    checkPosture(candidate.scenario.problem.model, candidate.posture);
+    resolver_.setSettings(withDiagnostics(candidate.scenario.problem.settings));
+  } catch (const std::exception& error) {
+    return error.what();
+  }
+  const bool rerun =
+      mode() == RunMode::Trajectory && trajectory_ && snapshot.mode == RunMode::Trajectory;
+  scene_ = std::move(candidate);
+  if (scene_.mode == RunMode::Trajectory)
+    scene_.mode = RunMode::Live;
+  rebuildWalls();
+  dropTrajectory();
+  rebuildGhosts(false);
+  refreshDerived();
+  changes_ |= kSceneChanged | kModeChanged;
+  if (rerun)
+    runPlan(true);  // re-run: the restored scene's trajectory
+  else
+    changes_ |= kFrameChanged;
+  return {};
+}
+
+std::string LabSession::setLiveOptions(const LiveStepOptions& options) {
+  try {
+    checkLiveStepOptions(options);
+  } catch (const std::exception& error) {
+    return error.what();
+  }
+  liveOptions_ = options;
+  changes_ |= kSceneChanged;
+  return {};
+}
+
+// ---- The clock ---------------------------------------------------------------------------
+
+std::string LabSession::setMode(RunMode mode) {
+  if (mode == scene_.mode)
+    return {};
+  if (mode == RunMode::Trajectory && !trajectory_)
+    return planTrajectory();
+  if (scene_.mode == RunMode::Rates) {
+    // Leaving rates mode: the arm starts at rest on its current end-effector position.
+    scene_.target = forwardKinematics(model(), scene_.posture, scenario().problem.space);
+    lastStep_ = LiveStepResult{};
+  }
+  scene_.mode = mode;
+  refreshDerived();
+  changes_ |= kModeChanged;
+  emitFrame();
+  return {};
+}
+
+void LabSession::setRunning(bool running) {
+  if (running == running_)
+    return;
+  if (running && mode() == RunMode::Trajectory && trajectory_ && cursor_ >= trajectory_->size() - 1)
+    setCursor(0);
+  running_ = running;
+  changes_ |= kRunningChanged;
+}
+
+void LabSession::step(double dt) {
+  try {
+    if (mode() == RunMode::Rates) {
+      refreshDerived();
+      changes_ |= kFrameChanged;
+      return;
+    }
+    if (mode() == RunMode::Live) {
+      liveFrame(dt);
+      return;
+    }
+    if (!trajectory_)
+      return;
+    // Real-time playback: the timeline advances dt of the run's time per frame.
+    const double interval = scenario().plan.period / scenario().plan.intervals;
+    const int last = trajectory_->size() - 1;
+    playbackTime_ += dt;
+    const int next = std::min(last, static_cast<int>(std::floor(playbackTime_ / interval + 1e-9)));
+    showSample(next);
+    if (next >= last)
+      setRunning(false);
+  } catch (const std::exception& error) {
+    // Nothing in a frame should throw for a scene that passed its edits' checks; if something
+    // does, the clock stops and the status line says what, instead of the program ending.
+    setRunning(false);
+    setStatus(std::string("The frame failed and the clock was stopped: ") + error.what(), true);
+  }
+}
+
+void LabSession::liveFrame(double dt) {
+  if (anyObstacleMoving()) {
+    // Box2D moves the obstacles; every arm's avoidance task sees where they are and how fast
+    // they go at its next evaluation (Eq. 2.106). Nothing is rebuilt.
+    motion_->step(scene_.scenario.obstacles, dt);
+  }
+  LiveStepOptions options = liveOptions_;
+  options.timeStep = dt;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    liveStep(scenario().problem, obstacles(), resolver_, options, scene_.target, scene_.posture,
+             lastStep_);
+  } catch (const std::invalid_argument& error) {
+    // Sizes that do not fit the method (e.g. the augmented method without n - m task rows).
+    lastStep_.status = SolveStatus::InvalidInput;
+    lastStep_.message = error.what();
+  }
+  timing_.solverMicros = microsSince(start);
+  liveTime_ += dt;
+  if (!lastStep_.ok()) {
+    std::string message =
+        methodTitle(settings()) + ": " + lastStep_.message + " (the posture is kept)";
+    if (message != status_)
+      setStatus(std::move(message), true);
+  } else if (statusIsError_) {
+    setStatus(std::string(), false);
+  }
+  refreshDerived();
+  ++liveFrames_;
+  if (!ghosts_.empty()) {
+    accumulateFigures(mainFigures_, scene_.posture, lastStep_, collisions_, timing_.solverMicros);
+    stepGhosts(options);
+  }
+  trace_.append(liveTime_, scene_.posture, lastStep_);
+  changes_ |= kFrameChanged;
+}
+
+std::string LabSession::planTrajectory() {
+  return runPlan(false);
+}
+
+std::string LabSession::runPlan(bool keepCursor) {
+  TrajectoryPlan plan = scenario().plan;
+  plan.initialPosture = scene_.posture;
+  plan.target = scene_.target;
+  TrajectoryResult result;
+  try {
+    if (ghosts_.empty()) {
+      result = runTrajectory(scenario().problem, plan, obstacles());
+    } else {
+      // The scene's run and every ghost's come from the same comparison the CLI and the
+      // tests use, so the table's figures are the core's.
+      std::vector<ComparisonVariant> variants;
+      variants.push_back(
+          {std::string("scene: ") + methodInfo(settings().method).key, scenario().problem});
+      for (const GhostArm& ghost : ghosts_)
+        variants.push_back({ghost.label, ghost.problem});
+      std::vector<TrajectoryResult> runs;
+      const std::vector<ComparisonFigures> rows =
+          compareVariants(variants, plan, obstacles(), labCollisionOptions(), &runs);
+      if (runs.front().size() == 0)
+        throw std::invalid_argument(rows.front().message);
+      result = std::move(runs.front());
+      mainFigures_ = rows.front();
+      for (std::size_t i = 0; i < ghosts_.size(); ++i) {
+        ghosts_[i].figures = rows[i + 1];
+        if (runs[i + 1].size() > 0)
+          ghosts_[i].run = std::move(runs[i + 1]);
+        else
+          ghosts_[i].run.reset();
+      }
+      changes_ |= kComparisonChanged;
+    }
+  } catch (const std::exception& error) {
+    setStatus(std::string("No trajectory: ") + error.what(), true);
+    return error.what();
+  }
+  if (result.size() == 0) {
+    setStatus("No trajectory: the method failed at the first step", true);
+    return "the method failed at the first step";
+  }
+  const bool modeChanges = mode() != RunMode::Trajectory;
+  trajectory_ = std::move(result);
+  plannedStart_ = trajectory_->history.x.col(0);
+  plannedTarget_ = plan.target;
+  scene_.mode = RunMode::Trajectory;
+  cursor_ = keepCursor ? std::min(cursor_, trajectory_->size() - 1) : 0;
+  playbackTime_ = trajectory_->history.time[cursor_];
+  const TrajectoryResult& run = *trajectory_;
+  std::string summary =
+      "Trajectory of " + std::to_string(run.size() - 1) + " steps (T = " + plain(plan.period) +
+      " s, N = " + std::to_string(plan.intervals) + ", alpha = " + plain(plan.deceleration) + "): ";
+  if (run.failed)
+    summary += "the method failed: " + run.message;
+  else if (run.reachedTarget)
+    summary += "reached the target, residual " + fixed(1e3 * run.residual, 3) + " mm";
+  else
+    summary += "did NOT reach the target, residual " + fixed(1e3 * run.residual, 1) + " mm";
+  setStatus(summary, run.failed || !run.reachedTarget);
+  refreshDerived();
+  changes_ |= kTrajectoryChanged | kCursorChanged | kFrameChanged;
+  if (modeChanges)
+    changes_ |= kModeChanged;
+  return {};
+}
+
+void LabSession::setCursor(int sample) {
+  if (!trajectory_)
+    return;
+  showSample(sample);
+  playbackTime_ = trajectory_->history.time[cursor_];
+}
+
+void LabSession::showSample(int sample) {
+  const int clamped = std::clamp(sample, 0, trajectory_->size() - 1);
+  if (mode() != RunMode::Trajectory) {
+    scene_.mode = RunMode::Trajectory;
+    changes_ |= kModeChanged;
+  }
+  cursor_ = clamped;
+  refreshDerived();
+  changes_ |= kCursorChanged | kFrameChanged;
+}
+
+EditOutcome LabSession::reset() {
+  setRunning(false);
+  if (mode() == RunMode::Trajectory && trajectory_) {
+    setCursor(0);
+    return {};
+  }
+  clearTraces();
+  liveTime_ = 0.0;
+  lastStep_ = LiveStepResult{};
+  return apply(edit::ResetScene{});
+}
+
+// ---- Compare mode ------------------------------------------------------------------------
+
+std::vector<ComparisonFigures> LabSession::comparison() const {
+  std::vector<ComparisonFigures> rows;
+  if (ghosts_.empty())
+    return rows;
+  rows.push_back(mainFigures_);
+  rows.front().label = std::string("scene: ") + methodInfo(settings().method).key;
+  for (const GhostArm& ghost : ghosts_)
+    rows.push_back(ghost.figures);
+  return rows;
+}
+
+void LabSession::rebuildGhosts(bool keepPostures) {
+  std::vector<GhostArm> rebuilt;
+  std::vector<bool> traceTaken(ghosts_.size(), false);
+  const std::vector<ScenarioVariant>& variants = scenario().variants;
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    const ScenarioVariant& variant = variants[i];
+    GhostArm ghost;
+    ghost.label = variant.label;
+    ghost.figures.label = variant.label;
+    ghost.posture = scene_.posture;
+    ghost.trace = LiveTrace(kTraceSeconds, traceCapacity(liveOptions_.timeStep));
+    try {
+      ghost.problem = variantProblem(scenario(), variant);
+      ghost.problem.settings = withDiagnostics(ghost.problem.settings);
+      ghost.resolver.setSettings(ghost.problem.settings);
+    } catch (const std::exception& error) {
+      // The ghost stays, without a method it can run, and its row says why.
+      ghost.figures.failed = true;
+      ghost.figures.message = error.what();
+    }
+    if (keepPostures && i < ghosts_.size() && ghosts_[i].posture.size() == scene_.posture.size()) {
+      ghost.posture = ghosts_[i].posture;
+      ghost.figures = ghosts_[i].figures;
+    }
+    // The trace goes on through a restart, as the scene's own does, also when the variant
+    // moved up a place (one before it was removed); a variant that was not there (an undo,
+    // another scene) starts its own.
+    for (std::size_t j = 0; j < ghosts_.size(); ++j) {
+      if (!traceTaken[j] && ghosts_[j].label == ghost.label) {
+        ghost.trace = std::move(ghosts_[j].trace);
+        traceTaken[j] = true;
+        break;
+      }
+    }
+    rebuilt.push_back(std::move(ghost));
+  }
+  ghosts_ = std::move(rebuilt);
+  if (!keepPostures) {
+    mainFigures_ = ComparisonFigures{};
+    liveFrames_ = 0;
+  }
+  changes_ |= kComparisonChanged;
+}
+
+void LabSession::accumulateFigures(ComparisonFigures& figures, const Eigen::VectorXd& q,
+                                   const LiveStepResult& step, const CollisionReport& collisions,
+                                   double micros) {
+  if (step.x.size() >= 2) {
+    forwardKinematics(model(), q, TaskSpace::Position, figuresX_);
+    figures.finalError = (scene_.target.head<2>() - figuresX_.head<2>()).norm();
+  }
+  if (step.jointRates.size() > 0)
+    figures.largestJointRate =
+        std::max(figures.largestJointRate, step.jointRates.cwiseAbs().maxCoeff());
+  if (liveFrames_ <= 1 || collisions.minClearance < figures.smallestClearance)
+    figures.smallestClearance = collisions.minClearance;
+  figures.limitViolations += jointsOutsideLimits(model(), q) > 0 ? 1 : 0;
+  figures.collidingSteps += collisions.anyOverlap ? 1 : 0;
+  // A running mean of the solve time per frame (reported in ms like a run's).
+  figures.solveMillis += (1e-3 * micros - figures.solveMillis) / std::max(1, liveFrames_);
+  figures.failed = !step.ok();
+  figures.message = step.message;
+}
+
+void LabSession::stepGhosts(const LiveStepOptions& options) {
+  for (GhostArm& ghost : ghosts_) {
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      liveStep(ghost.problem, obstacles(), ghost.resolver, options, scene_.target, ghost.posture,
+               ghost.step);
+    } catch (const std::invalid_argument& error) {
+      ghost.step.status = SolveStatus::InvalidInput;
+      ghost.step.message = error.what();
+    }
+    const double micros = microsSince(start);
+    checker_.check(model(), ghost.posture, obstacles(), ghost.collisions);
+    accumulateFigures(ghost.figures, ghost.posture, ghost.step, ghost.collisions, micros);
+    // A failed step records nothing (its rates are not the arm's), but the window still moves.
+    if (ghost.step.ok())
+      ghost.trace.append(liveTime_, ghost.posture, ghost.step);
+    else
+      ghost.trace.dropBefore(liveTime_);
+  }
+}
+
+void LabSession::showGhostsAtCursor() {
+  for (GhostArm& ghost : ghosts_) {
+    if (!ghost.run || ghost.run->size() == 0)
+      continue;
+    ghost.posture = ghost.run->history.q.col(std::min(cursor_, ghost.run->size() - 1));
+    checker_.check(model(), ghost.posture, obstacles(), ghost.collisions);
+  }
+}
+
+// ---- Internals ---------------------------------------------------------------------------
+
+void LabSession::setStatus(std::string message, bool error) {
+  status_ = std::move(message);
+  statusIsError_ = error;
+  changes_ |= kStatusChanged;
+}
+
+void LabSession::rebuildWalls() {
+  // Walls for moving obstacles: a square half again as wide as the arm's reach.
+  double reach = std::max(0.5, model().totalLength());
+  for (const Joint& joint : model().joints)
+    if (joint.type == JointType::Prismatic && joint.limits && std::isfinite(joint.limits->upper))
+      reach += std::max(0.0, joint.limits->upper);
+  const double half = 1.5 * reach + 0.5;
+  motion_ = std::make_unique<ObstacleMotion>(Eigen::Vector2d::Constant(-half),
+                                             Eigen::Vector2d::Constant(half));
+}
+
+void LabSession::refreshDerived() {
+  if (mode() == RunMode::Trajectory && trajectory_)
+    shownPosture_ = trajectory_->history.q.col(cursor_);
+  else
+    shownPosture_ = scene_.posture;
+  if (mode() == RunMode::Rates)
+    resolveShownRates();
+  if (mode() == RunMode::Trajectory && trajectory_)
+    showGhostsAtCursor();
+  const auto start = std::chrono::steady_clock::now();
+  checker_.check(model(), shownPosture_, obstacles(), collisions_);
+  timing_.collisionMicros = microsSince(start);
+}
+
+void LabSession::resolveShownRates() {
+  const auto start = std::chrono::steady_clock::now();
+  lastStep_.x = forwardKinematics(model(), shownPosture_, scenario().problem.space);
+  lastStep_.error = Eigen::VectorXd::Zero(lastStep_.x.size());
+  lastStep_.plannedVelocity = scene_.taskRate;
+  lastStep_.rateScale = 1.0;
+  try {
+    resolveRates(scenario().problem, obstacles(), resolver_, shownPosture_, scene_.taskRate,
+                 lastStep_.rates);
+    lastStep_.status = lastStep_.rates.resolution.status;
+    lastStep_.message = lastStep_.rates.resolution.message;
+  } catch (const std::invalid_argument& error) {
+    lastStep_.status = SolveStatus::InvalidInput;
+    lastStep_.message = error.what();
+  }
+  lastStep_.jointRates = lastStep_.ok() ? lastStep_.rates.resolution.jointRates
+                                        : Eigen::VectorXd::Zero(shownPosture_.size());
+  timing_.solverMicros = microsSince(start);
+  const std::string message =
+      lastStep_.ok() ? std::string() : methodTitle(settings()) + ": " + lastStep_.message;
+  if (message != status_ && (!message.empty() || statusIsError_))
+    setStatus(message, !message.empty());
+}
+
+void LabSession::clearTraces() {
+  trace_.clear();
+  for (GhostArm& ghost : ghosts_)
+    ghost.trace.clear();
+}
+
+void LabSession::dropTrajectory() {
+  const bool had = trajectory_.has_value();
+  trajectory_.reset();
+  cursor_ = 0;
+  playbackTime_ = 0.0;
+  if (had)
+    changes_ |= kTrajectoryChanged;
+}
+
+void LabSession::emitFrame() {
+  // A scene edit while paused still shows its effect on the posture at once.
+  if (mode() == RunMode::Rates || (mode() == RunMode::Live && !running_))
+    refreshDerived();
+  changes_ |= kFrameChanged;
+}
+
+}  // namespace redlab

@@ -1,0 +1,423 @@
+#include "redlab/session/scene_editor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include "redlab/session/lab_defaults.h"
+#include "redlab/velocity_resolver.h"
+
+namespace redlab {
+namespace {
+
+ScenarioTask::Type taskType(SessionTask task) {
+  switch (task) {
+    case SessionTask::Orientation:
+      return ScenarioTask::Type::Orientation;
+    case SessionTask::JointLimits:
+      return ScenarioTask::Type::JointLimits;
+    case SessionTask::Obstacles:
+      return ScenarioTask::Type::Obstacles;
+  }
+  return ScenarioTask::Type::Orientation;
+}
+
+ScenarioTask* findTask(Scenario& scenario, ScenarioTask::Type type) {
+  for (ScenarioTask& task : scenario.tasks)
+    if (task.type == type)
+      return &task;
+  return nullptr;
+}
+
+const ScenarioTask* findTask(const Scenario& scenario, ScenarioTask::Type type) {
+  return findTask(const_cast<Scenario&>(scenario), type);
+}
+
+bool anyTwoSidedLimit(const ArmModel& model) {
+  for (const Joint& joint : model.joints)
+    if (joint.limits && joint.limits->twoSided())
+      return true;
+  return false;
+}
+
+bool sameCost(const ScenarioCost& a, const ScenarioCost& b) {
+  auto same = [](const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+    return u.size() == v.size() && (u.size() == 0 || u == v);
+  };
+  return a.type == b.type && a.p == b.p && same(a.centre, b.centre) && same(a.range, b.range) &&
+         same(a.gain, b.gain) && a.stepGain == b.stepGain;
+}
+
+// A cost the app derived from the limits follows them; one read from a file keeps its numbers.
+// Which one it is shows in the numbers themselves, so nothing has to remember it.
+bool costFollowsLimits(const Scenario& scenario) {
+  const std::optional<ScenarioCost>& cost = scenario.cost;
+  return cost && cost->type == ScenarioCost::Type::PNorm &&
+         sameCost(*cost, costFromLimits(scenario.problem.model, cost->p, cost->stepGain));
+}
+
+std::string obstacleField(int index) {
+  return "obstacle O" + std::to_string(index + 1);
+}
+
+// Validates and applies each kind of edit to a copy of the scene; applyEdit() keeps the copy
+// only when every check passed.
+struct EditVisitor {
+  SceneSnapshot& scene;
+  EditEffects& effects;
+  std::string& error;
+
+  Scenario& scenario() { return scene.scenario; }
+  const ArmModel& model() { return scene.scenario.problem.model; }
+
+  bool fail(std::string message) {
+    error = std::move(message);
+    return false;
+  }
+
+  bool badObstacle(int index) {
+    return index < 0 || index >= static_cast<int>(scenario().obstacles.size());
+  }
+
+  // Rebuilds the problem's tasks and cost after their plain data changed.
+  bool rebuild() {
+    try {
+      rebuildScenarioProblem(scenario());
+    } catch (const std::exception& problem) {
+      return fail(problem.what());
+    }
+    effects.structure = true;
+    return true;
+  }
+
+  bool operator()(const edit::LoadScene& e) {
+    Scenario candidate = e.scenario;
+    try {
+      const std::string armProblem = validateArmModel(candidate.problem.model);
+      if (!armProblem.empty())
+        return fail(armProblem);
+      rebuildScenarioProblem(candidate);
+      checkPosture(candidate.problem.model, candidate.plan.initialPosture);
+      checkPlan(candidate.problem, candidate.plan);
+      VelocityResolver probe(candidate.problem.settings);
+    } catch (const std::exception& problem) {
+      return fail(problem.what());
+    }
+    const int m = taskDimension(candidate.problem.space);
+    scene.posture = candidate.plan.initialPosture;
+    scene.target = candidate.plan.target;
+    if (candidate.velocity) {
+      scene.taskRate = candidate.velocity->taskRate;
+      scene.mode = RunMode::Rates;
+    } else {
+      scene.taskRate = Eigen::VectorXd::Zero(m);
+      scene.taskRate[0] = 0.5;  // the book's x-dot, for a switch to rates mode
+      scene.mode = RunMode::Live;
+    }
+    scene.scenario = std::move(candidate);
+    effects.replaced = true;
+    return true;
+  }
+
+  bool operator()(const edit::MoveTarget& e) {
+    if (!e.position.allFinite())
+      return fail("target: the position must be finite");
+    scene.target.head<2>() = e.position;
+    return true;
+  }
+
+  bool operator()(const edit::TurnTarget& e) {
+    if (scene.target.size() < 3)
+      return fail("target: the task space has no orientation");
+    if (!std::isfinite(e.phi))
+      return fail("target: the orientation must be finite");
+    scene.target[2] = e.phi;
+    return true;
+  }
+
+  bool operator()(const edit::SetTaskRate& e) {
+    if (!e.velocity.allFinite())
+      return fail("x-dot: the velocity must be finite");
+    scene.taskRate.head<2>() = e.velocity;
+    return true;
+  }
+
+  bool operator()(const edit::SetPosture& e) {
+    try {
+      checkPosture(model(), e.q);
+    } catch (const std::exception& problem) {
+      return fail(problem.what());
+    }
+    scene.posture = e.q;
+    effects.posture = true;
+    return true;
+  }
+
+  bool operator()(const edit::MoveObstacle& e) {
+    if (badObstacle(e.index))
+      return fail(obstacleField(e.index) + ": no such obstacle");
+    if (!e.centre.allFinite())
+      return fail(obstacleField(e.index) + " centre: must be finite");
+    scenario().obstacles[e.index].centre = e.centre;
+    return true;
+  }
+
+  bool operator()(const edit::ResizeObstacle& e) {
+    if (badObstacle(e.index))
+      return fail(obstacleField(e.index) + ": no such obstacle");
+    if (!std::isfinite(e.radius) || e.radius <= 0.0)
+      return fail(obstacleField(e.index) + " radius: must be a number > 0 m");
+    scenario().obstacles[e.index].radius = e.radius;
+    return true;
+  }
+
+  bool operator()(const edit::SetObstacleVelocity& e) {
+    if (badObstacle(e.index))
+      return fail(obstacleField(e.index) + ": no such obstacle");
+    if (!e.velocity.allFinite())
+      return fail(obstacleField(e.index) + " velocity: must be finite");
+    scenario().obstacles[e.index].velocity = e.velocity;
+    return true;
+  }
+
+  bool operator()(const edit::AddObstacle& e) {
+    if (!e.centre.allFinite())
+      return fail("obstacle centre: must be finite");
+    if (!std::isfinite(e.radius) || e.radius <= 0.0)
+      return fail("obstacle radius: must be a number > 0 m");
+    Obstacle obstacle;
+    obstacle.centre = e.centre;
+    obstacle.radius = e.radius;
+    scenario().obstacles.push_back(obstacle);
+    effects.obstacleList = true;
+    return true;
+  }
+
+  bool operator()(const edit::RemoveObstacle& e) {
+    if (badObstacle(e.index))
+      return fail(obstacleField(e.index) + ": no such obstacle");
+    scenario().obstacles.erase(scenario().obstacles.begin() + e.index);
+    effects.obstacleList = true;
+    return true;
+  }
+
+  bool operator()(const edit::SetJointLimits& e) {
+    if (e.joint < 0 || e.joint >= model().dof())
+      return fail("joint " + std::to_string(e.joint + 1) + ": no such joint");
+    const bool follows = costFollowsLimits(scenario());
+    scenario().problem.model.joints[e.joint].limits = e.limits;
+    const std::string problem = validateArmModel(model());
+    if (!problem.empty())
+      return fail(problem);
+    if (follows)
+      scenario().cost = costFromLimits(model(), scenario().cost->p, scenario().cost->stepGain);
+    return rebuild();
+  }
+
+  bool setSettings(const ResolverSettings& settings) {
+    try {
+      VelocityResolver probe(settings);
+    } catch (const std::exception& problem) {
+      return fail(problem.what());
+    }
+    scenario().problem.settings = settings;
+    effects.structure = true;
+    return true;
+  }
+
+  bool operator()(const edit::SetSettings& e) { return setSettings(e.settings); }
+
+  bool operator()(const edit::SetMethod& e) {
+    ResolverSettings settings = scenario().problem.settings;
+    settings.method = e.method;
+    const int n = model().dof();
+    const int m = taskDimension(scenario().problem.space);
+    if (e.method == Method::ConfigurationControl) {
+      if (settings.mainWeights.size() != m)
+        settings.mainWeights = Eigen::VectorXd::Ones(m);
+      if (settings.dampingWeights.size() != n)
+        settings.dampingWeights = Eigen::VectorXd::Constant(n, kDefaultDampingWeight);
+    }
+    const bool limitsOn = taskEnabled(scenario(), SessionTask::JointLimits);
+    if (!setSettings(settings))
+      return false;
+    // Joint-limit avoidance changes form with the method: a cost for the null-space method,
+    // the inequality task for the others (Sec. 2.4.1). Where the cost cannot be built (no
+    // joint has both limits) the avoidance goes off.
+    if (limitsOn) {
+      const std::string kept = error;
+      if (!(*this)(edit::SetTaskEnabled{SessionTask::JointLimits, false}))
+        return false;
+      if (!(*this)(edit::SetTaskEnabled{SessionTask::JointLimits, true}))
+        error = kept;
+    }
+    return rebuild();
+  }
+
+  bool operator()(const edit::SetTaskEnabled& e) {
+    const ScenarioTask::Type type = taskType(e.task);
+    const double weight = taskWeight(scenario(), e.task);
+    std::vector<ScenarioTask> tasks = scenario().tasks;
+    tasks.erase(std::remove_if(tasks.begin(), tasks.end(),
+                               [type](const ScenarioTask& t) { return t.type == type; }),
+                tasks.end());
+    std::optional<ScenarioCost> cost = scenario().cost;
+    if (e.task == SessionTask::JointLimits)
+      cost.reset();
+    if (e.enabled) {
+      if (e.task == SessionTask::JointLimits &&
+          scenario().problem.settings.method == Method::NullSpace) {
+        if (!anyTwoSidedLimit(model()))
+          return fail(
+              "joint limits: the cost (Eq. 2.88) needs at least one joint with both limits");
+        cost = costFromLimits(model(), kDefaultCostP, kDefaultCostStepGain);
+      } else {
+        ScenarioTask added;
+        added.type = type;
+        added.weight = weight;
+        added.w0 = weight;
+        added.criticalPoint = CriticalPointRule::ClampToLink;
+        added.recoveryGain = kLabRecoveryGain;
+        tasks.push_back(added);
+      }
+    }
+    scenario().tasks = std::move(tasks);
+    scenario().cost = std::move(cost);
+    return rebuild();
+  }
+
+  bool operator()(const edit::SetTaskWeight& e) {
+    if (!std::isfinite(e.weight) || e.weight <= 0.0)
+      return fail(e.task == SessionTask::JointLimits ? "W_0: must be a number > 0"
+                                                     : "W_c: must be a number > 0");
+    if (ScenarioTask* found = findTask(scenario(), taskType(e.task))) {
+      if (e.task == SessionTask::JointLimits)
+        found->w0 = e.weight;
+      else
+        found->weight = e.weight;
+    }
+    return rebuild();
+  }
+
+  bool operator()(const edit::SetCriticalPointRule& e) {
+    if (ScenarioTask* found = findTask(scenario(), ScenarioTask::Type::Obstacles))
+      found->criticalPoint = e.rule;
+    return rebuild();
+  }
+
+  bool operator()(const edit::SetRecoveryGain& e) {
+    if (!std::isfinite(e.gain) || e.gain < 0.0)
+      return fail("push-out gain k_r: must be a number >= 0");
+    if (ScenarioTask* found = findTask(scenario(), ScenarioTask::Type::Obstacles))
+      found->recoveryGain = e.gain;
+    return rebuild();
+  }
+
+  bool operator()(const edit::SetCostParameters& e) {
+    if (!std::isfinite(e.p) || e.p < 2.0)
+      return fail("p: must be a number >= 2");
+    if (!std::isfinite(e.stepGain) || e.stepGain <= 0.0)
+      return fail("cost gain k must be a number > 0");
+    if (std::optional<ScenarioCost>& cost = scenario().cost) {
+      if (cost->type == ScenarioCost::Type::PNorm)
+        cost->p = e.p;
+      cost->stepGain = e.stepGain;
+    }
+    return rebuild();
+  }
+
+  bool operator()(const edit::SetPlan& e) {
+    if (!std::isfinite(e.period) || e.period <= 0.0)
+      return fail("T must be a number > 0");
+    if (e.intervals <= 0 || e.intervals > kMaxLabIntervals)
+      return fail("N must be an integer from 1 to " + std::to_string(kMaxLabIntervals));
+    if (!std::isfinite(e.deceleration) || e.deceleration <= 0.0)
+      return fail("alpha must be a number > 0");
+    TrajectoryPlan& plan = scenario().plan;
+    plan.period = e.period;
+    plan.intervals = e.intervals;
+    plan.deceleration = e.deceleration;
+    plan.integrator = e.integrator;
+    effects.plan = true;
+    return true;
+  }
+
+  bool operator()(const edit::AddVariant& e) {
+    if (scenario().variants.size() >= kMaxVariants)
+      return fail("compare: at most " + std::to_string(kMaxVariants) +
+                  " variants beside the scene's method");
+    ScenarioVariant variant;
+    variant.label =
+        e.label.empty() ? std::string(methodInfo(scenario().problem.settings.method).key) : e.label;
+    variant.settings = scenario().problem.settings;
+    variant.tasks = scenario().tasks;
+    variant.replacesCost = true;
+    variant.cost = scenario().cost;
+    scenario().variants.push_back(variant);
+    effects.variants = true;
+    return true;
+  }
+
+  bool operator()(const edit::RemoveVariant& e) {
+    if (e.index < 0 || e.index >= static_cast<int>(scenario().variants.size()))
+      return fail("compare: no variant " + std::to_string(e.index + 1));
+    scenario().variants.erase(scenario().variants.begin() + e.index);
+    effects.variants = true;
+    return true;
+  }
+
+  bool operator()(const edit::ResetScene&) {
+    scene.posture = scenario().plan.initialPosture;
+    scene.target = scenario().plan.target;
+    effects.posture = true;
+    return true;
+  }
+};
+
+}  // namespace
+
+bool applyEdit(SceneSnapshot& scene, const SceneEdit& edit, EditEffects& effects,
+               std::string& error) {
+  SceneSnapshot candidate = scene;
+  EditEffects candidateEffects;
+  std::string problem;
+  if (!std::visit(EditVisitor{candidate, candidateEffects, problem}, edit)) {
+    error = problem.empty() ? std::string("the edit could not be applied") : problem;
+    return false;
+  }
+  scene = std::move(candidate);
+  effects = candidateEffects;
+  error.clear();
+  return true;
+}
+
+bool taskEnabled(const Scenario& scenario, SessionTask task) {
+  if (task == SessionTask::JointLimits && scenario.cost)
+    return true;
+  return findTask(scenario, taskType(task)) != nullptr;
+}
+
+double taskWeight(const Scenario& scenario, SessionTask task) {
+  const ScenarioTask* found = findTask(scenario, taskType(task));
+  switch (task) {
+    case SessionTask::Orientation:
+      return found ? found->weight : kDefaultOrientationWeight;
+    case SessionTask::JointLimits:
+      return found ? found->w0 : kDefaultJointLimitW0;
+    case SessionTask::Obstacles:
+      return found ? found->weight : kDefaultObstacleWeight;
+  }
+  return 0.0;
+}
+
+CriticalPointRule criticalPointRule(const Scenario& scenario) {
+  const ScenarioTask* found = findTask(scenario, ScenarioTask::Type::Obstacles);
+  return found ? found->criticalPoint : CriticalPointRule::ClampToLink;
+}
+
+double recoveryGain(const Scenario& scenario) {
+  const ScenarioTask* found = findTask(scenario, ScenarioTask::Type::Obstacles);
+  return found ? found->recoveryGain : kLabRecoveryGain;
+}
+
+}  // namespace redlab

@@ -1,0 +1,115 @@
+// The session's live mode: one live step per frame toward the target, the trace the plots
+// read, the Box2D check of every frame and a failing method that keeps the posture.
+#include <gtest/gtest.h>
+
+#include "redlab/kinematics.h"
+#include "redlab/session/lab_defaults.h"
+#include "session_helpers.h"
+
+namespace redlab {
+namespace {
+
+using testing::runFrames;
+using testing::tipDistance;
+
+TEST(SessionLive, OpensOnAReadyLiveScene) {
+  LabSession session;
+  EXPECT_EQ(session.mode(), RunMode::Live);
+  EXPECT_FALSE(session.running());
+  EXPECT_EQ(session.model().dof(), 3);
+  EXPECT_EQ(session.obstacles().size(), 1u);
+  EXPECT_TRUE(session.taskEnabled(SessionTask::JointLimits));
+  EXPECT_TRUE(session.taskEnabled(SessionTask::Obstacles));
+  EXPECT_FALSE(session.status().empty()) << "a hint for the first-time user";
+  EXPECT_FALSE(session.statusIsError());
+  // At rest on its target.
+  EXPECT_LT(tipDistance(session, session.target().head<2>()), 1e-12);
+}
+
+TEST(SessionLive, StepsFollowTheTargetAndFillTheTrace) {
+  LabSession session;
+  ASSERT_TRUE(session.apply(edit::SetTaskEnabled{SessionTask::Obstacles, false}).ok());
+  const Eigen::Vector2d target(0.7, 0.6);
+  ASSERT_TRUE(session.apply(edit::MoveTarget{target}).ok());
+  session.takeChanges();
+  runFrames(session, 240);
+  EXPECT_TRUE(session.takeChanges() & kFrameChanged);
+  EXPECT_LT(tipDistance(session, target), 1e-3);
+  EXPECT_NEAR(session.liveTime(), 240 * session.liveOptions().timeStep, 1e-9);
+  ASSERT_EQ(session.trace().size(), 240u) << "four seconds fit the ten-second window";
+  EXPECT_NEAR(session.trace().back().time, session.liveTime(), 1e-12);
+  EXPECT_EQ(session.trace().back().q, session.posture());
+  // The sample's velocity is the achieved J_e q-dot and its error the distance left before
+  // the step.
+  const TraceSample& last = session.trace().back();
+  const Eigen::MatrixXd jacobian =
+      endEffectorJacobian(session.model(), session.trace()[238].q, TaskSpace::Position);
+  EXPECT_LT((last.velocity - session.lastStep().rates.jacobian * last.jointRates).norm(), 1e-12);
+  EXPECT_EQ(jacobian.cols(), 3);
+}
+
+TEST(SessionLive, TraceKeepsTenSecondsOldestFirst) {
+  LabSession session;
+  ASSERT_TRUE(session.apply(edit::MoveTarget{Eigen::Vector2d(0.8, 0.5)}).ok());
+  runFrames(session, 900);  // 15 s at 60 Hz
+  const LiveTrace& trace = session.trace();
+  ASSERT_FALSE(trace.empty());
+  EXPECT_LE(trace.back().time - trace.front().time, kTraceSeconds + 1e-9);
+  EXPECT_GE(trace.back().time - trace.front().time, kTraceSeconds - 2 * 1.0 / 60.0);
+  double previous = -1.0;
+  for (const TraceSample& sample : trace) {
+    EXPECT_GT(sample.time, previous);
+    previous = sample.time;
+  }
+}
+
+TEST(SessionLive, ObstacleOnALinkIsReportedAndAvoidancePushesTheLinkOut) {
+  LabSession session;
+  runFrames(session, 120);
+  const Eigen::Matrix2Xd points = framePoints(session.model(), session.posture());
+  const Eigen::Vector2d middle = 0.5 * (points.col(1) + points.col(2));
+  ASSERT_TRUE(session.apply(edit::MoveObstacle{0, middle}).ok());
+  EXPECT_TRUE(session.collisions().anyOverlap) << "the paused scene is checked at once";
+  runFrames(session, 240);
+  EXPECT_FALSE(session.collisions().anyOverlap)
+      << "clearance " << session.collisions().minClearance;
+}
+
+TEST(SessionLive, WithoutAvoidanceTheLinkStaysInTheObstacle) {
+  LabSession session;
+  ASSERT_TRUE(session.apply(edit::SetTaskEnabled{SessionTask::Obstacles, false}).ok());
+  const Eigen::Matrix2Xd points = framePoints(session.model(), session.posture());
+  ASSERT_TRUE(session.apply(edit::MoveObstacle{0, 0.5 * (points.col(1) + points.col(2))}).ok());
+  runFrames(session, 120);
+  EXPECT_TRUE(session.collisions().anyOverlap);
+}
+
+TEST(SessionLive, FailingMethodKeepsThePostureAndSaysWhy) {
+  LabSession session;
+  // The augmented method needs exactly n - m = 1 task row; two tasks give 3 + 3 rows.
+  ASSERT_TRUE(session.apply(edit::SetMethod{Method::Augmented}).ok());
+  const Eigen::VectorXd before = session.posture();
+  session.step();
+  EXPECT_TRUE(session.statusIsError());
+  EXPECT_NE(session.status().find("posture is kept"), std::string::npos) << session.status();
+  EXPECT_EQ(session.posture(), before);
+  // A method that works again clears the message at the next good frame.
+  ASSERT_TRUE(session.apply(edit::SetMethod{Method::DampedLeastSquares}).ok());
+  session.step();
+  EXPECT_FALSE(session.statusIsError()) << session.status();
+}
+
+TEST(SessionLive, ClockRunsOnlyWhenStartedAndStepTakesItsDt) {
+  LabSession session;
+  session.setRunning(true);
+  EXPECT_TRUE(session.running());
+  EXPECT_TRUE(session.takeChanges() & kRunningChanged);
+  ASSERT_TRUE(session.apply(edit::MoveTarget{Eigen::Vector2d(0.9, 0.4)}).ok());
+  session.step(0.05);
+  EXPECT_NEAR(session.liveTime(), 0.05, 1e-15);
+  session.setRunning(false);
+  EXPECT_FALSE(session.running());
+}
+
+}  // namespace
+}  // namespace redlab

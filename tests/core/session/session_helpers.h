@@ -1,0 +1,26 @@
+#pragma once
+// Small helpers the session tests share: a shipped scenario by name, frames of the clock.
+
+#include <string>
+
+#include "redlab/kinematics.h"
+#include "redlab/scenario.h"
+#include "redlab/session/lab_session.h"
+
+namespace redlab::testing {
+
+inline Scenario shippedScenario(const std::string& name) {
+  return loadScenarioFile(findScenario(name));
+}
+
+inline void runFrames(LabSession& session, int frames) {
+  for (int k = 0; k < frames; ++k)
+    session.step();
+}
+
+/// Distance of the shown end-effector position from `point` (m).
+inline double tipDistance(const LabSession& session, const Eigen::Vector2d& point) {
+  return (session.endEffector().head<2>() - point).norm();
+}
+
+}  // namespace redlab::testing

@@ -1,0 +1,94 @@
+// The session's trajectory mode: planning Sec. 2.3 from the live posture, the book's answer at
+// the last sample, real-time playback, seeking, and re-running after an edit.
+#include <gtest/gtest.h>
+
+#include "redlab/kinematics.h"
+#include "session_helpers.h"
+
+namespace redlab {
+namespace {
+
+using testing::runFrames;
+using testing::shippedScenario;
+
+TEST(SessionTrajectory, Example29EndsAtTheCoreAndTheBookPosture) {
+  LabSession session;
+  const Scenario scenario = shippedScenario("example-2.9");
+  ASSERT_TRUE(session.apply(edit::LoadScene{scenario}).ok());
+  ASSERT_TRUE(session.planTrajectory().empty()) << session.status();
+  ASSERT_EQ(session.mode(), RunMode::Trajectory);
+  ASSERT_TRUE(session.trajectory().has_value());
+  const TrajectoryResult core = runTrajectory(scenario);
+  ASSERT_EQ(session.trajectory()->size(), core.size());
+  session.setCursor(session.trajectory()->size() - 1);
+  EXPECT_LT((session.posture() - core.finalPosture()).cwiseAbs().maxCoeff(), 1e-12);
+  // The book's printed answer (Eq. 2.122).
+  EXPECT_NEAR(session.posture()[0], 0.1841, 5e-5);
+  EXPECT_NEAR(session.posture()[1], 0.3668, 5e-5);
+  EXPECT_NEAR(session.posture()[2], -0.4254, 5e-5);
+  EXPECT_FALSE(session.statusIsError()) << session.status();
+  EXPECT_NE(session.status().find("reached the target"), std::string::npos);
+}
+
+TEST(SessionTrajectory, PlaybackAdvancesInRealTimeAndStopsAtTheEnd) {
+  LabSession session;
+  ASSERT_TRUE(session.planTrajectory().empty());
+  const double dt = session.scenario().plan.period / session.scenario().plan.intervals;
+  session.setRunning(true);
+  runFrames(session, 60);  // one second at 60 Hz
+  EXPECT_NEAR(session.trajectory()->history.time[session.cursor()], 1.0, dt + 1e-9);
+  session.stepCursor(-1000000);
+  EXPECT_EQ(session.cursor(), 0);
+  session.stepCursor(1);
+  EXPECT_EQ(session.cursor(), 1);
+  EXPECT_EQ(session.posture(), session.trajectory()->history.q.col(1));
+  // Past the end the cursor stays on the last sample and the clock stops.
+  session.step(1e3);
+  EXPECT_EQ(session.cursor(), session.trajectory()->size() - 1);
+  EXPECT_FALSE(session.running());
+  // Starting again from the end starts from the beginning.
+  session.setRunning(true);
+  EXPECT_EQ(session.cursor(), 0);
+}
+
+TEST(SessionTrajectory, EditingTheSceneReRunsTheShownTrajectoryKeepingTheCursor) {
+  LabSession session;
+  ASSERT_TRUE(session.planTrajectory().empty());
+  session.setCursor(400);
+  session.takeChanges();
+  const Eigen::Vector2d moved(0.7, 0.65);
+  ASSERT_TRUE(session.apply(edit::MoveTarget{moved}).ok());
+  EXPECT_TRUE(session.takeChanges() & kTrajectoryChanged);
+  EXPECT_EQ(session.cursor(), 400);
+  EXPECT_FALSE(session.statusIsError()) << session.status();
+  const Eigen::VectorXd last = session.trajectory()->finalPosture();
+  EXPECT_LT((forwardKinematics(session.model(), last, TaskSpace::Position) - moved).norm(), 1e-3);
+  EXPECT_EQ(session.plannedTarget(), moved);
+}
+
+TEST(SessionTrajectory, APlanChangeIsKeptForTheNextRunAndANewPostureGoesBackToLive) {
+  LabSession session;
+  ASSERT_TRUE(session.planTrajectory().empty());
+  ASSERT_TRUE(session.apply(edit::SetPlan{5.0, 200, 2.0, Integrator::RungeKutta4}).ok());
+  EXPECT_EQ(session.trajectory()->size(), 1001) << "a plan change does not re-run by itself";
+  ASSERT_TRUE(session.planTrajectory().empty());
+  EXPECT_EQ(session.trajectory()->size(), 201);
+  EXPECT_DOUBLE_EQ(session.trajectory()->history.time[200], 5.0);
+  ASSERT_TRUE(session.apply(edit::SetPosture{Eigen::Vector3d(0.1, 0.2, 0.3)}).ok());
+  EXPECT_EQ(session.mode(), RunMode::Live);
+  EXPECT_FALSE(session.trajectory().has_value());
+}
+
+TEST(SessionTrajectory, ResetGoesBackToTheFirstSample) {
+  LabSession session;
+  ASSERT_TRUE(session.planTrajectory().empty());
+  session.setCursor(700);
+  const EditOutcome outcome = session.reset();
+  EXPECT_TRUE(outcome.ok());
+  EXPECT_TRUE(outcome.undoText.empty()) << "moving the cursor is not an edit";
+  EXPECT_EQ(session.cursor(), 0);
+  EXPECT_EQ(session.mode(), RunMode::Trajectory);
+}
+
+}  // namespace
+}  // namespace redlab
