@@ -10,6 +10,7 @@ add_library(redlab_widgets STATIC
   plot_panel.cpp
   example_browser.cpp
   arm_canvas.cpp
+  canvas_handles.cpp
   canvas_painter.cpp
   joint_gauge.cpp
   number_list.cpp

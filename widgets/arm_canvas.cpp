@@ -1,6 +1,7 @@
 #include "arm_canvas.h"
 
 #include <QContextMenuEvent>
+#include <QElapsedTimer>
 #include <QInputDialog>
 #include <QKeyEvent>
 #include <QLineEdit>
@@ -11,47 +12,50 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
+#include "canvas_handles.h"
 #include "canvas_painter.h"
-#include "joint_gauge.h"
 #include "number_list.h"
 #include "redlab/kinematics.h"
 #include "scene_document.h"
 
 namespace redlab::gui {
 namespace {
-
-// How close (pixels) the mouse must be to grab a handle.
-constexpr double kGrabRadius = 12.0;
-// The wheel over an obstacle scales its radius by this per notch.
-constexpr double kRadiusStep = 1.06;
+// The wheel over empty canvas zooms by this per notch.
 constexpr double kZoomStep = 1.15;
-// Smallest radius a drag or the wheel can give an obstacle (m): its body (radius less the link
-// thickness) must stay a disc.
-constexpr double kMinObstacleRadius = 0.03;
-
-double distance(const QPointF& a, const QPointF& b) {
-  return std::hypot(a.x() - b.x(), a.y() - b.y());
-}
-
-// Distance from p to the segment ab, in pixels.
-double distanceToSegment(const QPointF& p, const QPointF& a, const QPointF& b) {
-  const QPointF ab = b - a;
-  const double length2 = ab.x() * ab.x() + ab.y() * ab.y();
-  double t = length2 > 0 ? ((p.x() - a.x()) * ab.x() + (p.y() - a.y()) * ab.y()) / length2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return distance(p, a + t * ab);
-}
-
-bool isLimitHandle(CanvasHandle::Kind kind) {
-  return kind == CanvasHandle::Kind::LimitLower || kind == CanvasHandle::Kind::LimitUpper ||
-         kind == CanvasHandle::Kind::BufferLower || kind == CanvasHandle::Kind::BufferUpper;
-}
-
 }  // namespace
 
+/// The handles' requests as the canvas's signals, which MainWindow wires to the document.
+class CanvasSignals final : public CanvasRequests {
+ public:
+  explicit CanvasSignals(ArmCanvas& canvas) : canvas_(canvas) {}
+  void setTarget(const Eigen::Vector2d& position) override {
+    emit canvas_.targetDragRequested(position);
+  }
+  void setTaskRate(const Eigen::Vector2d& velocity) override {
+    emit canvas_.taskRateRequested(velocity);
+  }
+  void moveObstacle(int index, const Eigen::Vector2d& centre) override {
+    emit canvas_.obstacleMoveRequested(index, centre);
+  }
+  void setObstacleRadius(int index, double radius) override {
+    emit canvas_.obstacleRadiusRequested(index, radius);
+  }
+  void setObstacleVelocity(int index, const Eigen::Vector2d& velocity) override {
+    emit canvas_.obstacleVelocityRequested(index, velocity);
+  }
+  void setJointLimits(int joint, const JointLimits& limits) override {
+    emit canvas_.jointLimitsRequested(joint, limits);
+  }
+  void setPosture(const Eigen::VectorXd& q) override { emit canvas_.postureRequested(q); }
+
+ private:
+  ArmCanvas& canvas_;
+};
+
 ArmCanvas::ArmCanvas(const SceneDocument& document, QWidget* parent)
-    : QWidget(parent), document_(document) {
+    : QWidget(parent), document_(document), requests_(std::make_unique<CanvasSignals>(*this)) {
   setMouseTracking(true);
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 240);
@@ -60,9 +64,11 @@ ArmCanvas::ArmCanvas(const SceneDocument& document, QWidget* parent)
   connect(&document_, &SceneDocument::sceneChanged, this, qOverload<>(&QWidget::update));
 }
 
+ArmCanvas::~ArmCanvas() = default;
+
 void ArmCanvas::setPoseMode(bool on) {
   poseMode_ = on;
-  setCursor(on ? Qt::OpenHandCursor : Qt::ArrowCursor);
+  setCursor(idleCursor());
   update();
 }
 
@@ -117,9 +123,7 @@ QPointF ArmCanvas::targetPixel() const {
 }
 
 QPointF ArmCanvas::taskRatePixel() const {
-  const Eigen::Vector2d tip =
-      document_.endEffector().head<2>() + kRateArrowScale * document_.taskRate().head<2>();
-  return view_.toPixels(tip);
+  return view_.toPixels(taskRateTip(document_));
 }
 
 QPointF ArmCanvas::obstaclePixel(int index) const {
@@ -130,68 +134,17 @@ QPointF ArmCanvas::jointPixel(int joint) const {
   return view_.toPixels(framePoints(document_.model(), document_.posture()).col(joint));
 }
 
-std::optional<Eigen::Vector2d> ArmCanvas::limitHandlePosition(int joint,
-                                                              CanvasHandle::Kind kind) const {
-  const auto& limits = document_.model().joints[joint].limits;
-  if (!limits)
-    return std::nullopt;
-  double value = 0.0;
-  switch (kind) {
-    case CanvasHandle::Kind::LimitLower:
-      value = limits->lower;
-      break;
-    case CanvasHandle::Kind::LimitUpper:
-      value = limits->upper;
-      break;
-    case CanvasHandle::Kind::BufferLower:
-      value = limits->lower + limits->buffer;
-      break;
-    case CanvasHandle::Kind::BufferUpper:
-      value = limits->upper - limits->buffer;
-      break;
-    default:
-      return std::nullopt;
-  }
-  if (!std::isfinite(value))
-    return std::nullopt;
-  const JointGauge gauge(document_.model(), document_.posture(), joint, view_);
-  return view_.toWorld(gauge.point(value));
+std::unique_ptr<DragHandle> ArmCanvas::pickAt(const QPointF& pixel) const {
+  return pickHandle(buildCanvasHandles({document_, view_}, poseMode_), pixel);
 }
 
 CanvasHandle ArmCanvas::handleAt(const QPointF& pixel) const {
-  if (document_.mode() == RunMode::Rates) {
-    if (distance(pixel, taskRatePixel()) <= kGrabRadius + 4)
-      return {CanvasHandle::Kind::TaskRate, -1};
-  } else if (distance(pixel, targetPixel()) <= kGrabRadius + 4) {
-    return {CanvasHandle::Kind::Target, -1};
-  }
-  const ArmModel& model = document_.model();
-  // Limit handles sit on small gauges: test them before the larger obstacle areas.
-  const CanvasHandle::Kind limitKinds[] = {
-      CanvasHandle::Kind::BufferLower, CanvasHandle::Kind::BufferUpper,
-      CanvasHandle::Kind::LimitLower, CanvasHandle::Kind::LimitUpper};
-  for (int joint = 0; joint < model.dof(); ++joint)
-    for (CanvasHandle::Kind kind : limitKinds)
-      if (const auto world = limitHandlePosition(joint, kind))
-        if (distance(pixel, view_.toPixels(*world)) <= kGrabRadius)
-          return {kind, joint};
-  if (poseMode_) {
-    const Eigen::Matrix2Xd points = framePoints(model, document_.posture());
-    for (int link = model.dof() - 1; link >= 0; --link)
-      if (distanceToSegment(pixel, view_.toPixels(points.col(link)),
-                            view_.toPixels(points.col(link + 1))) <= kGrabRadius)
-        return {CanvasHandle::Kind::Link, link};
-  }
-  const auto& obstacles = document_.obstacles();
-  for (int i = static_cast<int>(obstacles.size()) - 1; i >= 0; --i) {
-    const double d = distance(pixel, obstaclePixel(i));
-    const double ring = view_.toPixels(obstacles[i].radius);
-    if (std::abs(d - ring) <= 6.0)
-      return {CanvasHandle::Kind::ObstacleRadius, i};
-    if (d < ring)
-      return {CanvasHandle::Kind::ObstacleBody, i};
-  }
-  return {};
+  const std::unique_ptr<DragHandle> handle = pickAt(pixel);
+  return handle ? handle->id() : CanvasHandle{};
+}
+
+Qt::CursorShape ArmCanvas::idleCursor() const {
+  return poseMode_ ? Qt::OpenHandCursor : Qt::ArrowCursor;
 }
 
 void ArmCanvas::paintEvent(QPaintEvent*) {
@@ -213,26 +166,13 @@ void ArmCanvas::mousePressEvent(QMouseEvent* event) {
   }
   if (event->button() != Qt::LeftButton)
     return;
-  dragged_ = handleAt(event->localPos());
-  const Eigen::Vector2d world = view_.toWorld(event->localPos());
-  if (dragged_.kind == CanvasHandle::Kind::None) {
+  dragged_ = pickAt(event->localPos());
+  if (!dragged_) {
     panning_ = true;
     setCursor(Qt::ClosedHandCursor);
     return;
   }
-  // Keep the grab point under the mouse, so an obstacle does not jump to the cursor.
-  if (dragged_.kind == CanvasHandle::Kind::ObstacleBody) {
-    const Obstacle& obstacle = document_.obstacles()[dragged_.index];
-    grabOffset_ = obstacle.centre - world;
-    // A moving obstacle stops in the hand; a flick on release throws it again.
-    if (obstacle.velocity.squaredNorm() > 0.0)
-      emit obstacleVelocityRequested(dragged_.index, Eigen::Vector2d::Zero());
-    dragClock_.start();
-    dragTrail_.clear();
-  } else if (dragged_.kind == CanvasHandle::Kind::Target)
-    grabOffset_ = document_.target().head<2>() - world;
-  else
-    grabOffset_.setZero();
+  dragged_->press(event->localPos(), *requests_);
   emit dragStarted();
 }
 
@@ -245,144 +185,50 @@ void ArmCanvas::mouseMoveEvent(QMouseEvent* event) {
     return;
   }
   lastMouse_ = pixel;
-  if (dragged_.kind != CanvasHandle::Kind::None) {
-    dragTo(pixel);
+  if (dragged_) {
+    dragged_->dragTo(pixel, *requests_);
     // The dragged value as it changes: students read the target or radius off the status line.
-    emit hoverTextChanged(describe(dragged_, view_.toWorld(pixel)));
+    emit hoverTextChanged(hoverText(dragged_.get(), pixel));
     return;
   }
-  const CanvasHandle hovered = handleAt(pixel);
+  const std::unique_ptr<DragHandle> handle = pickAt(pixel);
+  const CanvasHandle hovered = handle ? handle->id() : CanvasHandle{};
   if (!(hovered == hovered_)) {
     hovered_ = hovered;
-    setCursor(hovered.kind == CanvasHandle::Kind::None
-                  ? (poseMode_ ? Qt::OpenHandCursor : Qt::ArrowCursor)
-                  : Qt::PointingHandCursor);
+    setCursor(handle ? Qt::PointingHandCursor : idleCursor());
     update();
   }
-  emit hoverTextChanged(describe(hovered, view_.toWorld(pixel)));
+  emit hoverTextChanged(hoverText(handle.get(), pixel));
 }
 
 void ArmCanvas::mouseReleaseEvent(QMouseEvent* event) {
   if (panning_) {
     panning_ = false;
-    setCursor(poseMode_ ? Qt::OpenHandCursor : Qt::ArrowCursor);
+    setCursor(idleCursor());
     return;
   }
-  if (dragged_.kind != CanvasHandle::Kind::None) {
-    dragTo(event->localPos());
-    if (dragged_.kind == CanvasHandle::Kind::ObstacleBody)
-      throwObstacle(dragged_.index);
-    dragged_ = {};
+  if (dragged_) {
+    dragged_->dragTo(event->localPos(), *requests_);
+    dragged_->release(*requests_);
+    dragged_.reset();
     emit dragFinished();
   }
 }
 
-void ArmCanvas::throwObstacle(int index) {
-  // The velocity over the last 100 ms of the drag; a hand that stopped before letting go
-  // (or moved too little) leaves the obstacle at rest.
-  constexpr qint64 kWindowMs = 100;
-  constexpr qint64 kShortestMs = 15;
-  constexpr double kSlowest = 0.05;  // m/s
-  if (dragTrail_.size() < 2)
-    return;
-  const auto& last = dragTrail_.back();
-  auto first = dragTrail_.begin();
-  while (first + 1 != dragTrail_.end() && last.first - first->first > kWindowMs)
-    ++first;
-  const qint64 span = last.first - first->first;
-  if (span < kShortestMs || dragClock_.elapsed() - last.first > kWindowMs)
-    return;
-  const Eigen::Vector2d velocity = (last.second - first->second) / (1e-3 * span);
-  if (velocity.norm() >= kSlowest && velocity.allFinite())
-    emit obstacleVelocityRequested(index, velocity);
-}
-
 void ArmCanvas::mouseDoubleClickEvent(QMouseEvent* event) {
-  if (handleAt(event->localPos()).kind == CanvasHandle::Kind::None)
+  if (!pickAt(event->localPos()))
     fitToScene();
-}
-
-void ArmCanvas::dragTo(const QPointF& pixel) {
-  const Eigen::Vector2d world = view_.toWorld(pixel);
-  const int index = dragged_.index;
-  switch (dragged_.kind) {
-    case CanvasHandle::Kind::Target:
-      emit targetDragRequested(world + grabOffset_);
-      break;
-    case CanvasHandle::Kind::TaskRate:
-      emit taskRateRequested((world - document_.endEffector().head<2>()) / kRateArrowScale);
-      break;
-    case CanvasHandle::Kind::ObstacleBody:
-      emit obstacleMoveRequested(index, world + grabOffset_);
-      dragTrail_.emplace_back(dragClock_.elapsed(), world + grabOffset_);
-      if (dragTrail_.size() > 8)
-        dragTrail_.erase(dragTrail_.begin());
-      break;
-    case CanvasHandle::Kind::ObstacleRadius: {
-      const double radius = (world - document_.obstacles()[index].centre).norm();
-      emit obstacleRadiusRequested(index, std::max(kMinObstacleRadius, radius));
-      break;
-    }
-    case CanvasHandle::Kind::Link: {
-      // Pose mode: turn (or slide) joint `index` so that its link points at the mouse.
-      Eigen::VectorXd q = document_.posture();
-      const JointGauge gauge(document_.model(), q, index, view_);
-      q[index] = gauge.valueAt(pixel, q[index]);
-      emit postureRequested(q);
-      break;
-    }
-    default:
-      if (isLimitHandle(dragged_.kind)) {
-        JointLimits limits = *document_.model().joints[index].limits;
-        const double value = limitValueAt(index, world);
-        switch (dragged_.kind) {
-          case CanvasHandle::Kind::LimitLower:
-            limits.lower = std::min(value, limits.upper);
-            break;
-          case CanvasHandle::Kind::LimitUpper:
-            limits.upper = std::max(value, limits.lower);
-            break;
-          case CanvasHandle::Kind::BufferLower:
-            limits.buffer = std::max(0.0, value - limits.lower);
-            break;
-          case CanvasHandle::Kind::BufferUpper:
-            limits.buffer = std::max(0.0, limits.upper - value);
-            break;
-          default:
-            break;
-        }
-        // A buffer wider than half the range would make the two zones overlap.
-        if (limits.twoSided())
-          limits.buffer = std::min(limits.buffer, 0.5 * limits.range());
-        emit jointLimitsRequested(index, limits);
-      }
-      break;
-  }
-}
-
-double ArmCanvas::limitValueAt(int joint, const Eigen::Vector2d& world) const {
-  const JointGauge gauge(document_.model(), document_.posture(), joint, view_);
-  const JointLimits& limits = *document_.model().joints[joint].limits;
-  // Unwrap the angle near the edge being dragged, so it does not jump by 2 pi.
-  const bool lowerSide = dragged_.kind == CanvasHandle::Kind::LimitLower ||
-                         dragged_.kind == CanvasHandle::Kind::BufferLower;
-  double near = lowerSide ? limits.lower : limits.upper;
-  if (!std::isfinite(near))
-    near = document_.posture()[joint];
-  return gauge.valueAt(view_.toPixels(world), near);
 }
 
 void ArmCanvas::wheelEvent(QWheelEvent* event) {
   const double notches = event->angleDelta().y() / 120.0;
   if (notches == 0.0)
     return;
-  const CanvasHandle handle = handleAt(event->position());
-  if (handle.kind == CanvasHandle::Kind::ObstacleBody ||
-      handle.kind == CanvasHandle::Kind::ObstacleRadius) {
-    const double radius = document_.obstacles()[handle.index].radius;
+  const std::unique_ptr<DragHandle> handle = pickAt(event->position());
+  if (handle && handle->takesWheel()) {
+    // One notch is one edit, like one drag.
     emit dragStarted();
-    emit obstacleRadiusRequested(
-        handle.index, std::max(kMinObstacleRadius, radius * std::pow(kRadiusStep, notches)));
+    handle->turnWheel(notches, *requests_);
     emit dragFinished();
     return;
   }
@@ -402,8 +248,7 @@ void ArmCanvas::contextMenuEvent(QContextMenuEvent* event) {
   const CanvasHandle handle = handleAt(event->pos());
   const Eigen::Vector2d world = view_.toWorld(event->pos());
   QMenu menu(this);
-  if (handle.kind == CanvasHandle::Kind::ObstacleBody ||
-      handle.kind == CanvasHandle::Kind::ObstacleRadius) {
+  if (handle.isObstacle()) {
     const int index = handle.index;
     menu.addAction(QString("Remove obstacle O%1").arg(index + 1),
                    [this, index] { emit removeObstacleRequested(index); });
@@ -442,63 +287,11 @@ void ArmCanvas::resizeEvent(QResizeEvent*) {
   fitToScene();
 }
 
-QString ArmCanvas::describe(const CanvasHandle& handle, const Eigen::Vector2d& world) const {
+QString ArmCanvas::hoverText(const DragHandle* handle, const QPointF& pixel) const {
+  const Eigen::Vector2d world = view_.toWorld(pixel);
   QString text = QString("x = %1 m, y = %2 m").arg(world.x(), 0, 'f', 3).arg(world.y(), 0, 'f', 3);
-  const ArmModel& model = document_.model();
-  const auto unit = [&](int joint) {
-    return model.joints[joint].type == JointType::Revolute ? QString("rad") : QString("m");
-  };
-  switch (handle.kind) {
-    case CanvasHandle::Kind::Target:
-      text += QString("  |  target x^d = (%1, %2) m: drag it")
-                  .arg(document_.target()[0], 0, 'f', 4)
-                  .arg(document_.target()[1], 0, 'f', 4);
-      break;
-    case CanvasHandle::Kind::ObstacleBody:
-    case CanvasHandle::Kind::ObstacleRadius: {
-      const Obstacle& obstacle = document_.obstacles()[handle.index];
-      text += QString("  |  obstacle O%1 at (%2, %3) m, r_o = %4 m")
-                  .arg(handle.index + 1)
-                  .arg(obstacle.centre.x(), 0, 'f', 3)
-                  .arg(obstacle.centre.y(), 0, 'f', 3)
-                  .arg(obstacle.radius, 0, 'f', 3);
-      for (const LinkObstacleContact& pair : document_.collisions().pairs)
-        if (pair.obstacle == handle.index && pair.link == document_.collisions().closestLink)
-          text += QString(", clearance to link %1: %2 mm")
-                      .arg(pair.link + 1)
-                      .arg(1e3 * pair.clearance, 0, 'f', 1);
-      text += handle.kind == CanvasHandle::Kind::ObstacleRadius ? "  (drag: radius)"
-                                                                : "  (drag: move; wheel: radius)";
-      break;
-    }
-    case CanvasHandle::Kind::LimitLower:
-    case CanvasHandle::Kind::LimitUpper:
-    case CanvasHandle::Kind::BufferLower:
-    case CanvasHandle::Kind::BufferUpper: {
-      const JointLimits& limits = *model.joints[handle.index].limits;
-      text += QString("  |  joint %1: q_min = %2, q_max = %3 %4, buffer tau = %5, w = %6")
-                  .arg(handle.index + 1)
-                  .arg(limits.lower, 0, 'f', 3)
-                  .arg(limits.upper, 0, 'f', 3)
-                  .arg(unit(handle.index))
-                  .arg(limits.buffer, 0, 'f', 3)
-                  .arg(document_.jointLimitWeights()[handle.index], 0, 'f', 2);
-      break;
-    }
-    case CanvasHandle::Kind::TaskRate:
-      text += QString("  |  desired end-effector velocity x-dot = (%1, %2) m/s: drag it")
-                  .arg(document_.taskRate()[0], 0, 'f', 3)
-                  .arg(document_.taskRate()[1], 0, 'f', 3);
-      break;
-    case CanvasHandle::Kind::Link:
-      text += QString("  |  link %1, q%1 = %2 %3: drag to set the posture")
-                  .arg(handle.index + 1)
-                  .arg(document_.posture()[handle.index], 0, 'f', 4)
-                  .arg(unit(handle.index));
-      break;
-    case CanvasHandle::Kind::None:
-      break;
-  }
+  if (handle != nullptr)
+    text += handle->describe();
   return text;
 }
 

@@ -4,21 +4,21 @@
 /// paths, obstacles with their surfaces of influence, critical points, joint-limit zones,
 /// joint rates) and turns mouse gestures into requests. It computes nothing of the scene
 /// itself: every drag is emitted as a request, and the canvas redraws from the document.
+/// What a press grabs and what its drag asks for are the handles' business (canvas_handles.h);
+/// the canvas picks the handle under the press and hands it the gesture.
 ///
 /// Mouse: drag the target, an obstacle (its body) or its surface-of-influence ring (radius);
 /// the wheel over an obstacle changes its radius, elsewhere it zooms; drag the limit and buffer
 /// handles of a joint; in pose mode drag a link to set the posture; drag empty space to pan;
 /// right-click for a menu (add or remove an obstacle, fit). Keys: F fits the scene.
 
-#include <QElapsedTimer>
 #include <QWidget>
 
-#include <optional>
-#include <utility>
-#include <vector>
+#include <memory>
 
 #include <Eigen/Core>
 
+#include "canvas_handle.h"
 #include "canvas_style.h"
 #include "redlab/arm_model.h"
 #include "view_transform.h"
@@ -26,36 +26,17 @@
 namespace redlab::gui {
 
 class SceneDocument;
-
-/// Something under the mouse that a drag can move.
-struct CanvasHandle {
-  enum class Kind {
-    None,
-    Target,
-    ObstacleBody,
-    ObstacleRadius,
-    LimitLower,
-    LimitUpper,
-    BufferLower,
-    BufferUpper,
-    Link,      ///< Pose mode: the link after joint `index`
-    TaskRate,  ///< Rates mode: the tip of the x-dot arrow at the end-effector
-  };
-  Kind kind{Kind::None};
-  int index{-1};  ///< Obstacle or joint index (0-based)
-  bool operator==(const CanvasHandle& other) const {
-    return kind == other.kind && index == other.index;
-  }
-};
+class CanvasSignals;
 
 class ArmCanvas : public QWidget {
   Q_OBJECT
 
  public:
   /// Rates mode draws x-dot as an arrow this many metres long per m/s.
-  static constexpr double kRateArrowScale = 0.5;
+  static constexpr double kRateArrowScale = redlab::gui::kRateArrowScale;
 
   explicit ArmCanvas(const SceneDocument& document, QWidget* parent = nullptr);
+  ~ArmCanvas() override;
 
   /// Pose mode: dragging a link sets the posture instead of panning.
   void setPoseMode(bool on);
@@ -112,14 +93,12 @@ class ArmCanvas : public QWidget {
   void resizeEvent(QResizeEvent* event) override;
 
  private:
-  void dragTo(const QPointF& pixel);
-  void throwObstacle(int index);
-  QString describe(const CanvasHandle& handle, const Eigen::Vector2d& world) const;
-  /// World position of a limit handle of joint `joint` (revolute: on its arc; prismatic: on
-  /// its slide bar).
-  std::optional<Eigen::Vector2d> limitHandlePosition(int joint, CanvasHandle::Kind kind) const;
-  /// The joint value a limit handle dragged to `world` stands for.
-  double limitValueAt(int joint, const Eigen::Vector2d& world) const;
+  /// The handle a press at `pixel` grabs, built afresh from the scene (null: none in reach).
+  std::unique_ptr<DragHandle> pickAt(const QPointF& pixel) const;
+  /// The status line for the mouse at `pixel`, over `handle` (null: over nothing).
+  QString hoverText(const DragHandle* handle, const QPointF& pixel) const;
+  /// The cursor over empty canvas.
+  Qt::CursorShape idleCursor() const;
 
   const SceneDocument& document_;
   ViewTransform view_;
@@ -128,14 +107,13 @@ class ArmCanvas : public QWidget {
   CanvasOverlays overlays_{};
   bool presentation_{false};
   CanvasHandle hovered_{};
-  CanvasHandle dragged_{};
+  /// The handle in hand between press and release (null otherwise).
+  std::unique_ptr<DragHandle> dragged_;
+  /// Turns the handles' requests into this canvas's signals.
+  std::unique_ptr<CanvasSignals> requests_;
   bool panning_{false};
   QPointF lastMouse_{};
-  Eigen::Vector2d grabOffset_{Eigen::Vector2d::Zero()};
   double lastPaintMillis_{0.0};
-  // Recent (milliseconds, centre) samples of an obstacle drag, to throw it on release.
-  QElapsedTimer dragClock_;
-  std::vector<std::pair<qint64, Eigen::Vector2d>> dragTrail_;
 };
 
 }  // namespace redlab::gui

@@ -1,0 +1,210 @@
+// The canvas's handles without the canvas: what a press at a pixel grabs, and what a drag of
+// each handle asks the document for. The scene is the app's default (the PRR arm of Example
+// 2.1 with limits on every joint and one obstacle) in a fixed view.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <optional>
+
+#include "canvas_handles.h"
+#include "joint_gauge.h"
+#include "scene_document.h"
+#include "view_transform.h"
+
+namespace redlab::gui {
+namespace {
+
+// What the handles asked for, the last request of each kind.
+struct RecordedRequests final : CanvasRequests {
+  void setTarget(const Eigen::Vector2d& position) override { target = position; }
+  void setTaskRate(const Eigen::Vector2d& velocity) override { taskRate = velocity; }
+  void moveObstacle(int, const Eigen::Vector2d& centre) override { obstacleCentre = centre; }
+  void setObstacleRadius(int, double r) override { radius = r; }
+  void setObstacleVelocity(int, const Eigen::Vector2d& velocity) override {
+    obstacleVelocity = velocity;
+  }
+  void setJointLimits(int joint, const JointLimits& value) override {
+    limitsJoint = joint;
+    limits = value;
+  }
+  void setPosture(const Eigen::VectorXd& q) override { posture = q; }
+
+  std::optional<Eigen::Vector2d> target;
+  std::optional<Eigen::Vector2d> taskRate;
+  std::optional<Eigen::Vector2d> obstacleCentre;
+  std::optional<double> radius;
+  std::optional<Eigen::Vector2d> obstacleVelocity;
+  int limitsJoint{-1};
+  std::optional<JointLimits> limits;
+  std::optional<Eigen::VectorXd> posture;
+};
+
+class CanvasHandlesTest : public ::testing::Test {
+ protected:
+  CanvasHandlesTest() {
+    document_.setRunning(false);
+    view_.fit(Eigen::Vector2d(-0.5, -0.6), Eigen::Vector2d(2.0, 1.8), QSizeF(900, 700));
+  }
+
+  HandleList handles(bool poseMode = false) const {
+    return buildCanvasHandles({document_, view_}, poseMode);
+  }
+  CanvasHandle idAt(const QPointF& pixel, bool poseMode = false) const {
+    const std::unique_ptr<DragHandle> handle = pickHandle(handles(poseMode), pixel);
+    return handle ? handle->id() : CanvasHandle{};
+  }
+  std::unique_ptr<DragHandle> take(const CanvasHandle& id, bool poseMode = false) const {
+    for (std::unique_ptr<DragHandle>& handle : handles(poseMode))
+      if (handle->id() == id)
+        return std::move(handle);
+    return nullptr;
+  }
+  QPointF obstaclePixel() const { return view_.toPixels(document_.obstacles()[0].centre); }
+  double ringPixels() const { return view_.toPixels(document_.obstacles()[0].radius); }
+
+  SceneDocument document_;
+  ViewTransform view_;
+};
+
+TEST_F(CanvasHandlesTest, TheTargetIsGrabbedWithinSixteenPixels) {
+  const QPointF target = view_.toPixels(document_.target().head<2>());
+  EXPECT_EQ(idAt(target).kind, CanvasHandle::Kind::Target);
+  EXPECT_EQ(idAt(target + QPointF(15, 0)).kind, CanvasHandle::Kind::Target);
+  EXPECT_NE(idAt(target + QPointF(0, -17)).kind, CanvasHandle::Kind::Target);
+}
+
+TEST_F(CanvasHandlesTest, AnObstacleIsGrabbedByItsRingNearTheCircleAndByItsBodyInside) {
+  ASSERT_GT(ringPixels(), 20.0);
+  const QPointF centre = obstaclePixel();
+  EXPECT_EQ(idAt(centre), (CanvasHandle{CanvasHandle::Kind::ObstacleBody, 0}));
+  EXPECT_EQ(idAt(centre + QPointF(0, ringPixels() - 5)).kind, CanvasHandle::Kind::ObstacleRadius);
+  EXPECT_EQ(idAt(centre + QPointF(0, ringPixels() + 5)).kind, CanvasHandle::Kind::ObstacleRadius);
+  EXPECT_EQ(idAt(centre + QPointF(0, ringPixels() - 8)).kind, CanvasHandle::Kind::ObstacleBody);
+  EXPECT_EQ(idAt(centre + QPointF(0, ringPixels() + 8)).kind, CanvasHandle::Kind::None);
+}
+
+TEST_F(CanvasHandlesTest, EmptySpaceGrabsNothing) {
+  EXPECT_EQ(idAt(view_.toPixels(Eigen::Vector2d(-0.45, 1.75))).kind, CanvasHandle::Kind::None);
+}
+
+TEST_F(CanvasHandlesTest, EveryLimitHandleSitsOnItsJointsGauge) {
+  const ArmModel& model = document_.model();
+  int found = 0;
+  for (const std::unique_ptr<DragHandle>& handle : handles()) {
+    const CanvasHandle id = handle->id();
+    const int joint = id.index;
+    if (id.kind != CanvasHandle::Kind::LimitLower && id.kind != CanvasHandle::Kind::LimitUpper &&
+        id.kind != CanvasHandle::Kind::BufferLower && id.kind != CanvasHandle::Kind::BufferUpper)
+      continue;
+    const JointLimits& limits = *model.joints[joint].limits;
+    const double value = id.kind == CanvasHandle::Kind::LimitLower   ? limits.lower
+                         : id.kind == CanvasHandle::Kind::LimitUpper ? limits.upper
+                         : id.kind == CanvasHandle::Kind::BufferLower
+                             ? limits.lower + limits.buffer
+                             : limits.upper - limits.buffer;
+    const JointGauge gauge(model, document_.posture(), joint, view_);
+    EXPECT_NEAR(handle->distance(gauge.point(value)), 0.0, 1e-9) << "joint " << joint;
+    ++found;
+  }
+  EXPECT_EQ(found, 4 * model.dof());
+}
+
+TEST_F(CanvasHandlesTest, PoseModeAddsOneHandlePerLink) {
+  const auto links = [](const HandleList& list) {
+    return std::count_if(list.begin(), list.end(), [](const std::unique_ptr<DragHandle>& h) {
+      return h->id().kind == CanvasHandle::Kind::Link;
+    });
+  };
+  EXPECT_EQ(links(handles(false)), 0);
+  EXPECT_EQ(links(handles(true)), document_.model().dof());
+}
+
+TEST_F(CanvasHandlesTest, RatesModeOffersTheArrowTipInsteadOfTheTarget) {
+  ASSERT_EQ(document_.setMode(RunMode::Rates), QString());
+  for (const std::unique_ptr<DragHandle>& handle : handles())
+    EXPECT_NE(handle->id().kind, CanvasHandle::Kind::Target);
+  EXPECT_EQ(idAt(view_.toPixels(taskRateTip(document_))).kind, CanvasHandle::Kind::TaskRate);
+}
+
+TEST_F(CanvasHandlesTest, ATargetDragKeepsTheGrabPointUnderTheMouse) {
+  const Eigen::Vector2d before = document_.target().head<2>();
+  const QPointF grab = view_.toPixels(before) + QPointF(5, 3);
+  std::unique_ptr<DragHandle> target = pickHandle(handles(), grab);
+  ASSERT_TRUE(target);
+  RecordedRequests requests;
+  target->press(grab, requests);
+  target->dragTo(grab + QPointF(40, 0), requests);
+  ASSERT_TRUE(requests.target);
+  EXPECT_NEAR((*requests.target - before - Eigen::Vector2d(40.0 / view_.scale(), 0.0)).norm(), 0.0,
+              1e-12);
+  EXPECT_TRUE(target->describe().contains("target x^d"));
+}
+
+TEST_F(CanvasHandlesTest, ARingDraggedOntoTheCentreLeavesTheSmallestRadius) {
+  std::unique_ptr<DragHandle> ring = take({CanvasHandle::Kind::ObstacleRadius, 0});
+  ASSERT_TRUE(ring);
+  RecordedRequests requests;
+  ring->press(obstaclePixel() + QPointF(ringPixels(), 0), requests);
+  ring->dragTo(obstaclePixel(), requests);
+  ASSERT_TRUE(requests.radius);
+  EXPECT_EQ(*requests.radius, ObstacleHandle::kMinRadius);
+  EXPECT_TRUE(ring->takesWheel());
+}
+
+TEST_F(CanvasHandlesTest, ABufferDraggedPastTheMiddleStopsAtHalfTheRange) {
+  constexpr int kJoint = 1;
+  const JointLimits before = *document_.model().joints[kJoint].limits;
+  std::unique_ptr<DragHandle> buffer = take({CanvasHandle::Kind::BufferLower, kJoint});
+  ASSERT_TRUE(buffer);
+  const JointGauge gauge(document_.model(), document_.posture(), kJoint, view_);
+  RecordedRequests requests;
+  buffer->press(gauge.point(before.lower + before.buffer), requests);
+  buffer->dragTo(gauge.point(before.upper - 0.1), requests);
+  ASSERT_TRUE(requests.limits);
+  EXPECT_EQ(requests.limitsJoint, kJoint);
+  EXPECT_DOUBLE_EQ(requests.limits->lower, before.lower);
+  EXPECT_DOUBLE_EQ(requests.limits->upper, before.upper);
+  EXPECT_DOUBLE_EQ(requests.limits->buffer, 0.5 * before.range());
+}
+
+TEST_F(CanvasHandlesTest, ALinkDragTurnsItsJointTowardTheMouse) {
+  constexpr int kLink = 2;  // the last revolute joint of the PRR arm
+  std::unique_ptr<DragHandle> link = take({CanvasHandle::Kind::Link, kLink}, true);
+  ASSERT_TRUE(link);
+  const JointGauge gauge(document_.model(), document_.posture(), kLink, view_);
+  const double wanted = document_.posture()[kLink] + 0.3;
+  RecordedRequests requests;
+  link->dragTo(gauge.point(wanted), requests);
+  ASSERT_TRUE(requests.posture);
+  EXPECT_NEAR((*requests.posture)[kLink], wanted, 1e-9);
+  EXPECT_EQ((*requests.posture)[0], document_.posture()[0]);
+}
+
+// A handle with a fixed distance, to pin the picking rule down on its own.
+class FixedHandle final : public DragHandle {
+ public:
+  FixedHandle(const HandleContext& context, int index, double distance)
+      : DragHandle(context), index_(index), distance_(distance) {}
+  CanvasHandle id() const override { return {CanvasHandle::Kind::Link, index_}; }
+  double distance(const QPointF&) const override { return distance_; }
+  void dragTo(const QPointF&, CanvasRequests&) override {}
+  QString describe() const override { return {}; }
+
+ private:
+  int index_;
+  double distance_;
+};
+
+TEST_F(CanvasHandlesTest, APressGrabsTheFirstHandleInReach) {
+  HandleList list;
+  list.push_back(std::make_unique<FixedHandle>(HandleContext{document_, view_}, 0, 30.0));
+  list.push_back(std::make_unique<FixedHandle>(HandleContext{document_, view_}, 1, 10.0));
+  list.push_back(std::make_unique<FixedHandle>(HandleContext{document_, view_}, 2, 1.0));
+  const std::unique_ptr<DragHandle> picked = pickHandle(std::move(list), QPointF());
+  ASSERT_TRUE(picked);
+  EXPECT_EQ(picked->id().index, 1);
+  EXPECT_FALSE(pickHandle(HandleList{}, QPointF()));
+}
+
+}  // namespace
+}  // namespace redlab::gui
