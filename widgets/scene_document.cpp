@@ -1,5 +1,7 @@
 #include "scene_document.h"
 
+#include <QMetaMethod>
+
 #include <cmath>
 #include <exception>
 #include <utility>
@@ -23,7 +25,11 @@ SceneDocument::SceneDocument(QObject* parent) : QObject(parent) {
 }
 
 QString SceneDocument::request(const SceneEdit& edit) {
-  SceneSnapshot before = session_.snapshot();
+  // The scene before the edit is kept for whoever records edits (the undo stack); without a
+  // listener, a drag copies no scenario per mouse move.
+  SceneSnapshot before;
+  if (isSignalConnected(QMetaMethod::fromSignal(&SceneDocument::edited)))
+    before = session_.snapshot();
   return reported(session_.apply(edit), std::move(before));
 }
 
@@ -104,7 +110,9 @@ void SceneDocument::stepCursor(int delta) {
 }
 
 void SceneDocument::reset() {
-  SceneSnapshot before = session_.snapshot();
+  SceneSnapshot before;
+  if (isSignalConnected(QMetaMethod::fromSignal(&SceneDocument::edited)))
+    before = session_.snapshot();
   reported(session_.reset(), std::move(before));
 }
 

@@ -81,7 +81,8 @@ class SceneDocument : public QObject {
   Eigen::VectorXd jointLimitWeights() const { return session_.jointLimitWeights(); }
   const SceneSnapshot& snapshot() const { return session_.snapshot(); }
   Scenario currentScenario() const { return session_.currentScenario(); }
-  /// The scene as it was just before the last edit that edited() reported (for undo).
+  /// The scene as it was just before the last edit that edited() reported (for undo); kept
+  /// only while something is connected to edited().
   const SceneSnapshot& beforeLastEdit() const { return beforeLastEdit_; }
 
   // ---- Requests: each is one SceneEdit (scene_edit.h) -----------------------------------

@@ -6,6 +6,8 @@
 
 #include <Eigen/SVD>
 
+#include "redlab/manipulability.h"
+
 namespace redlab {
 
 double defaultRankTolerance(const Eigen::VectorXd& singularValues, int rows, int cols) {
@@ -40,7 +42,7 @@ JacobianAnalysis analyzeJacobian(const Eigen::MatrixXd& jacobian, double toleran
     analysis.conditionNumber = smallest > analysis.tolerance
                                    ? analysis.singularValues[0] / smallest
                                    : std::numeric_limits<double>::infinity();
-    analysis.manipulability = analysis.singularValues.prod();
+    analysis.manipulability = manipulabilityFromSingularValues(analysis.singularValues);
   }
   return analysis;
 }

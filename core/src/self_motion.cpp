@@ -9,6 +9,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "redlab/manipulability.h"
+
 namespace redlab {
 namespace {
 
@@ -116,8 +118,7 @@ SelfMotionPath traceSelfMotion(const ArmModel& model, TaskSpace space, const Eig
 }
 
 double manipulability(const ArmModel& model, TaskSpace space, const Eigen::VectorXd& q) {
-  const Eigen::MatrixXd jacobian = endEffectorJacobian(model, q, space);
-  return std::sqrt(std::max(0.0, (jacobian * jacobian.transpose()).determinant()));
+  return manipulability(endEffectorJacobian(model, q, space));
 }
 
 double obstacleClearance(const ArmModel& model, const Eigen::VectorXd& q,

@@ -12,6 +12,7 @@ add_executable(redlab_benchmarks
   solver_benchmarks.cpp
   control_cycle_benchmarks.cpp
   trajectory_benchmarks.cpp
+  session_benchmarks.cpp
 )
 # The sample arms and problems come from tests/support/sample_arms.h, shared with the tests;
 # that header also holds GoogleTest assertion helpers, hence redlab_test_support.

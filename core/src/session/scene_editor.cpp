@@ -374,19 +374,39 @@ struct EditVisitor {
   }
 };
 
+// Edits that rebuild the problem after changing the scenario's plain data may still fail at the
+// rebuild, so they work on a copy. Every other edit checks everything before it writes, and is
+// applied in place: a dragged target or obstacle copies no scenario.
+bool editsACopy(const SceneEdit& edit) {
+  return std::holds_alternative<edit::SetJointLimits>(edit) ||
+         std::holds_alternative<edit::SetMethod>(edit) ||
+         std::holds_alternative<edit::SetTaskEnabled>(edit) ||
+         std::holds_alternative<edit::SetTaskWeight>(edit) ||
+         std::holds_alternative<edit::SetCriticalPointRule>(edit) ||
+         std::holds_alternative<edit::SetRecoveryGain>(edit) ||
+         std::holds_alternative<edit::SetCostParameters>(edit);
+}
+
 }  // namespace
 
 bool applyEdit(SceneSnapshot& scene, const SceneEdit& edit, EditEffects& effects,
                std::string& error) {
-  SceneSnapshot candidate = scene;
-  EditEffects candidateEffects;
+  EditEffects applied;
   std::string problem;
-  if (!std::visit(EditVisitor{candidate, candidateEffects, problem}, edit)) {
+  bool ok = false;
+  if (editsACopy(edit)) {
+    SceneSnapshot candidate = scene;
+    ok = std::visit(EditVisitor{candidate, applied, problem}, edit);
+    if (ok)
+      scene = std::move(candidate);
+  } else {
+    ok = std::visit(EditVisitor{scene, applied, problem}, edit);
+  }
+  if (!ok) {
     error = problem.empty() ? std::string("the edit could not be applied") : problem;
     return false;
   }
-  scene = std::move(candidate);
-  effects = candidateEffects;
+  effects = applied;
   error.clear();
   return true;
 }

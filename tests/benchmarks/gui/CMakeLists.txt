@@ -3,6 +3,7 @@
 # whole frame, for the issue's 20-link arm with 10 obstacles.
 add_executable(frame_benchmarks frame_benchmarks.cpp)
 target_link_libraries(frame_benchmarks PRIVATE redlab_widgets benchmark::benchmark)
+target_include_directories(frame_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 
 add_test(NAME frame_benchmarks_smoke COMMAND frame_benchmarks --benchmark_min_time=0.001)
 set_tests_properties(frame_benchmarks_smoke PROPERTIES LABELS benchmark TIMEOUT 120

@@ -16,59 +16,22 @@
 #include "canvas_painter.h"
 #include "plot_panel.h"
 #include "redlab/kinematics.h"
+#include "sample_scenes.h"
 #include "scene_document.h"
 
 namespace redlab::gui {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-// 20 revolute links of 0.08 m curled into a gentle arc, 10 obstacles around it (none on a
-// link at the start), the target a little way off so that every frame moves the arm.
-Scenario twentyLinksTenObstacles() {
-  Scenario scenario;
-  scenario.name = "bench-20x10";
-  scenario.title = "20 links, 10 obstacles";
-  ArmModel& model = scenario.problem.model;
-  model.name = "R20";
-  for (int i = 0; i < 20; ++i)
-    model.joints.push_back(Joint{JointType::Revolute, 0.08, JointLimits{-2.5, 2.5, 0.2}});
-  scenario.problem.settings.method = Method::ConfigurationControl;
-  scenario.problem.settings.mainWeights = Eigen::Vector2d::Ones();
-  scenario.problem.settings.dampingWeights = Eigen::VectorXd::Constant(20, 0.1);
-  scenario.plan.initialPosture = Eigen::VectorXd::Constant(20, 0.06);
-  const Eigen::Vector2d tip =
-      forwardKinematics(model, scenario.plan.initialPosture, TaskSpace::Position);
-  scenario.plan.target = tip + Eigen::Vector2d(-0.25, 0.2);
-  for (int k = 0; k < 10; ++k) {
-    Obstacle obstacle;
-    const double angle = 2.0 * kPi * k / 10.0;
-    obstacle.centre = Eigen::Vector2d(0.8 + 1.1 * std::cos(angle), 0.6 + 1.1 * std::sin(angle));
-    obstacle.radius = 0.08;
-    scenario.obstacles.push_back(obstacle);
-  }
-  ScenarioTask limits;
-  limits.type = ScenarioTask::Type::JointLimits;
-  ScenarioTask avoid;
-  avoid.type = ScenarioTask::Type::Obstacles;
-  avoid.weight = 1000.0;
-  avoid.recoveryGain = 2.0;
-  scenario.tasks = {limits, avoid};
-  rebuildScenarioProblem(scenario);
-  return scenario;
-}
-
 // The document cycles its target between two points so that the arm keeps moving.
 void loadBusyScene(SceneDocument& document) {
-  const QString problem = document.loadScenario(twentyLinksTenObstacles());
+  const QString problem = document.loadScenario(samples::twentyLinksTenObstacles());
   if (!problem.isEmpty())
     std::abort();
   document.setRunning(false);
 }
 
 void nudgeTarget(SceneDocument& document, int frame) {
-  const double phase = 2.0 * kPi * (frame % 240) / 240.0;
-  document.setTarget(Eigen::Vector2d(0.9 + 0.3 * std::cos(phase), 0.9 + 0.3 * std::sin(phase)));
+  document.setTarget(samples::circlingTarget(frame));
 }
 
 // Solver step (kinematics, 2 tasks, configuration control, Euler) + Box2D check of 20 links x
