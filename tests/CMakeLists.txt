@@ -22,6 +22,7 @@ add_executable(core_tests
   core/tasks/orientation_task_test.cpp
   core/tasks/joint_position_task_test.cpp
   core/tasks/obstacle_task_test.cpp
+  core/tasks/joint_limit_recovery_test.cpp
   core/costs_test.cpp
   core/scenario_test.cpp
   core/collision_check_test.cpp

@@ -241,8 +241,10 @@ void CanvasPainter::drawLimitGauges(const CanvasHandle& hovered) {
                  static_cast<int>(std::lround((gauge.baseAngle() + from) * kSixteenthDegrees)),
                  static_cast<int>(std::lround((to - from) * kSixteenthDegrees)));
     };
+    // A joint past one of its limits shows its whole range in red until it is back inside.
+    const bool outside = q[i] < limits->lower || q[i] > limits->upper;
     p_.setBrush(Qt::NoBrush);
-    p_.setPen(QPen(style::kGreen, 3.0, Qt::SolidLine, Qt::FlatCap));
+    p_.setPen(QPen(outside ? style::kVermillion : style::kGreen, 3.0, Qt::SolidLine, Qt::FlatCap));
     stroke(lower, upper);
     // Buffer zones (Eq. 2.74), coloured by the joint's current weight w_i / W_0.
     const QColor zone = blend(style::kBuffer, style::kVermillion, weights[i] / w0);
@@ -252,8 +254,8 @@ void CanvasPainter::drawLimitGauges(const CanvasHandle& hovered) {
     if (std::isfinite(limits->upper))
       stroke(std::max(lower, upper - tau), upper);
     // Current value.
-    p_.setPen(QPen(style::kBlack, 2.0));
-    p_.setBrush(style::kBlack);
+    p_.setPen(QPen(outside ? style::kVermillion : style::kBlack, 2.0));
+    p_.setBrush(outside ? style::kVermillion : style::kBlack);
     p_.drawEllipse(gauge.point(q[i]), 3.5, 3.5);
     // Handles: limits as squares, buffer edges as circles.
     const auto handle = [&](CanvasHandle::Kind kind, double value, bool square) {

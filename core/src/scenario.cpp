@@ -54,7 +54,7 @@ std::shared_ptr<const AdditionalTask> makeTask(const ScenarioTask& task) {
     case ScenarioTask::Type::JointPositions:
       return std::make_shared<JointPositionTask>(task.rates, task.weights);
     case ScenarioTask::Type::JointLimits:
-      return std::make_shared<JointLimitTask>(task.w0);
+      return std::make_shared<JointLimitTask>(task.w0, task.recoveryGain);
     case ScenarioTask::Type::Obstacles:
       return std::make_shared<ObstacleAvoidanceTask>(task.weight, task.criticalPoint,
                                                      task.recoveryGain);

@@ -293,8 +293,9 @@ ScenarioTask readTask(const Field& field, int n) {
         task.weights = weights->vectorAtLeast(n, 0.0, /*strict=*/false, "one per joint");
       break;
     case ScenarioTask::Type::JointLimits:
-      field.allowOnly({"type", "w0"});
+      field.allowOnly({"type", "w0", "recovery_gain"});
       task.w0 = optionalNumberAbove(field, "w0", 0.0, kDefaultW0);
+      task.recoveryGain = optionalNumberAtLeast(field, "recovery_gain", 0.0, 0.0);
       break;
     case ScenarioTask::Type::Obstacles:
       field.allowOnly({"type", "weight", "critical_point", "recovery_gain"});

@@ -99,6 +99,8 @@ Json taskJson(const ScenarioTask& task) {
       break;
     case ScenarioTask::Type::JointLimits:
       entry["w0"] = task.w0;
+      if (task.recoveryGain > 0.0)
+        entry["recovery_gain"] = task.recoveryGain;
       break;
     case ScenarioTask::Type::Obstacles:
       entry["weight"] = task.weight;

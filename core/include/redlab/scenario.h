@@ -58,7 +58,9 @@ struct ScenarioTask {
   Eigen::VectorXd weights{};  ///< Joint positions: diag(W_c) (n entries; empty: ones).
   double w0{50.0};            ///< Joint limits: W_0 of Eq. 2.74.
   CriticalPointRule criticalPoint{CriticalPointRule::ClampToLink};  ///< Obstacles.
-  double recoveryGain{0.0};  ///< Obstacles: k_r (1/s) that pushes a link back out; 0: the book.
+  /// Obstacles: k_r (1/s) that pushes a link back out; joint limits: k_q (1/s) that brings a
+  /// joint back inside its range. 0: the book's task.
+  double recoveryGain{0.0};
 };
 
 /// The file's "cost" object: a joint-range cost for the null-space method (Eq. 2.85-2.89).

@@ -45,6 +45,7 @@ Scenario defaultLabScenario() {
   ScenarioTask limits;
   limits.type = ScenarioTask::Type::JointLimits;
   limits.w0 = kDefaultJointLimitW0;
+  limits.recoveryGain = kLabRecoveryGain;
   ScenarioTask avoid;
   avoid.type = ScenarioTask::Type::Obstacles;
   avoid.weight = kDefaultObstacleWeight;

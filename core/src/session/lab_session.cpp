@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "redlab/kinematics.h"
+#include "redlab/number_format.h"
 #include "redlab/session/lab_defaults.h"
 #include "redlab/tasks/joint_limit_task.h"
 
@@ -293,6 +294,10 @@ void LabSession::liveFrame(double dt) {
         methodTitle(settings()) + ": " + lastStep_.message + " (the posture is kept)";
     if (message != status_)
       setStatus(std::move(message), true);
+  } else if (jointsOutsideLimits(model(), scene_.posture) > 0) {
+    std::string message = outsideRangeMessage();
+    if (message != status_)
+      setStatus(std::move(message), true);
   } else if (statusIsError_) {
     setStatus(std::string(), false);
   }
@@ -513,6 +518,37 @@ void LabSession::showGhostsAtCursor() {
 }
 
 // ---- Internals ---------------------------------------------------------------------------
+
+std::string LabSession::outsideRangeMessage() const {
+  const Eigen::VectorXd& q = scene_.posture;
+  for (int i = 0; i < model().dof(); ++i) {
+    const std::optional<JointLimits>& limits = model().joints[i].limits;
+    if (!limits || (q[i] >= limits->lower && q[i] <= limits->upper))
+      continue;
+    const bool below = q[i] < limits->lower;
+    const std::string unit = model().joints[i].type == JointType::Prismatic ? " m" : " rad";
+    std::string message = "q" + std::to_string(i + 1) + " is past its " +
+                          (below ? "lower" : "upper") + " limit " +
+                          formatNumber(below ? limits->lower : limits->upper) + unit + ": ";
+    const std::vector<ScenarioTask>& tasks = scenario().tasks;
+    const auto task = std::find_if(tasks.begin(), tasks.end(), [](const ScenarioTask& t) {
+      return t.type == ScenarioTask::Type::JointLimits;
+    });
+    const bool resolvesTasks = methodInfo(settings().method).usesTasks;
+    if (settings().method == Method::NullSpace && scenario().cost)
+      message += "the joint-range cost (Eq. 2.88) draws it back toward the middle";
+    else if (task != tasks.end() && task->recoveryGain > 0.0 && resolvesTasks)
+      message +=
+          "the joint-limit task brings it back (k_q = " + formatNumber(task->recoveryGain) + "/s)";
+    else if (task != tasks.end() && resolvesTasks)
+      message += "the joint-limit task only stops it going further (k_q = 0, as in the book)";
+    else
+      message += "nothing brings it back (" + std::string(methodInfo(settings().method).key) +
+                 " ignores joint-limit avoidance)";
+    return message;
+  }
+  return {};
+}
 
 void LabSession::setStatus(std::string message, bool error) {
   status_ = std::move(message);

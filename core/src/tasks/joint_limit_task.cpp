@@ -1,5 +1,6 @@
 #include "redlab/tasks/joint_limit_task.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -23,9 +24,12 @@ double jointLimitWeight(double q, const JointLimits& limits, double w0) {
   return 0.5 * w0 * (1.0 + std::cos(kPi * gap / tau));
 }
 
-JointLimitTask::JointLimitTask(double w0) : w0_(w0) {
+JointLimitTask::JointLimitTask(double w0, double recoveryGain)
+    : w0_(w0), recoveryGain_(recoveryGain) {
   if (!std::isfinite(w0) || w0 <= 0.0)
     throw std::invalid_argument("W_0 must be a number > 0");
+  if (!std::isfinite(recoveryGain) || recoveryGain < 0.0)
+    throw std::invalid_argument("joint-limit recovery gain must be a number >= 0");
 }
 
 void JointLimitTask::evaluate(const ArmModel& model, const Eigen::VectorXd& q, const Environment&,
@@ -39,6 +43,11 @@ void JointLimitTask::evaluate(const ArmModel& model, const Eigen::VectorXd& q, c
   for (int i = 0; i < n; ++i) {
     const auto& limits = model.joints[i].limits;
     block.weights[i] = limits ? jointLimitWeight(q[i], *limits, w0_) : 0.0;
+    // Past a limit the weight is W_0 (Eq. 2.74); the recovery term drives the joint back.
+    if (limits && q[i] < limits->lower)
+      block.desiredRate[i] = -recoveryGain_ * (q[i] - limits->lower);
+    else if (limits && q[i] > limits->upper)
+      block.desiredRate[i] = -recoveryGain_ * (q[i] - limits->upper);
   }
 }
 

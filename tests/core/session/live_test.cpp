@@ -111,5 +111,41 @@ TEST(SessionLive, ClockRunsOnlyWhenStartedAndStepTakesItsDt) {
   EXPECT_FALSE(session.running());
 }
 
+TEST(SessionLive, AJointDraggedPastItsLimitIsSaidAndBroughtBack) {
+  // Issue "in front of a class", item 1: a pose drag left q2 = 2.28 rad past its pi/2 limit
+  // and the tip stalled 416 mm from an easy target. The app's scene recovers it (k_q = 2/s).
+  LabSession session;
+  const Eigen::Vector2d target = session.target().head<2>();
+  Eigen::VectorXd q = session.posture();
+  q[1] = 2.28;
+  ASSERT_TRUE(session.apply(edit::SetPosture{q}).ok());
+  session.step();
+  EXPECT_TRUE(session.statusIsError());
+  EXPECT_NE(session.status().find("q2 is past its upper limit"), std::string::npos)
+      << session.status();
+  EXPECT_NE(session.status().find("brings it back"), std::string::npos) << session.status();
+  runFrames(session, 180);  // 3 s
+  const JointLimits& limits = *session.model().joints[1].limits;
+  EXPECT_LE(session.posture()[1], limits.upper) << "back inside its range";
+  // With q1 and q2 both in their buffers the arm then creeps along the limits (the slow
+  // approach the classroom issue's item 4 is about) and reaches the target within 25 s.
+  runFrames(session, 1320);
+  EXPECT_LT(tipDistance(session, target), 1e-3);
+  EXPECT_EQ(jointsOutsideLimits(session.model(), session.posture()), 0);
+  EXPECT_FALSE(session.statusIsError()) << session.status();
+}
+
+TEST(SessionLive, AMethodThatIgnoresTheLimitsSaysNothingBringsTheJointBack) {
+  LabSession session;
+  ASSERT_TRUE(session.apply(edit::SetMethod{Method::DampedLeastSquares}).ok());
+  Eigen::VectorXd q = session.posture();
+  q[0] = 0.9;  // past q1's upper limit of 0.8 m
+  ASSERT_TRUE(session.apply(edit::SetPosture{q}).ok());
+  session.step();
+  EXPECT_NE(session.status().find("q1 is past its upper limit 0.8 m"), std::string::npos)
+      << session.status();
+  EXPECT_NE(session.status().find("dls ignores"), std::string::npos) << session.status();
+}
+
 }  // namespace
 }  // namespace redlab

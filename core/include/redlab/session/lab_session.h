@@ -146,6 +146,8 @@ class LabSession {
   void sceneReplaced();
   void afterEdit(const EditEffects& effects);
   void setStatus(std::string message, bool error);
+  /// Which joint is outside its range and whether anything brings it back; empty when none.
+  std::string outsideRangeMessage() const;
   void refreshDerived();
   void resolveShownRates();
   void liveFrame(double dt);

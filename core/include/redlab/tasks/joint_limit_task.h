@@ -20,18 +20,26 @@ double jointLimitWeight(double q, const JointLimits& limits, double w0);
 /// z = q, J_c = I, z-dot^d = 0 (Eq. 2.75-2.77) with the weights of Eq. 2.74 taken from each
 /// joint's limits and buffer in the model. Joints without limits get weight 0 (inactive), so
 /// the task is part-time and meant for configuration control.
+///
+/// The book's task only stops a joint from moving further toward its limit, so a joint that
+/// is already past one (dragged there, started there, or left there by a method that ignores
+/// the task) stays outside its range. With a recovery gain k_q > 0, a joint beyond a limit
+/// asks for z-dot^d_i = -k_q (q_i - q_limit), which brings it back with time constant 1/k_q.
 class JointLimitTask final : public AdditionalTask {
  public:
-  /// `w0` is the weight coefficient W_0 (> 0), e.g. 50 in Example 2.7.
-  explicit JointLimitTask(double w0);
+  /// `w0` is the weight coefficient W_0 (> 0), e.g. 50 in Example 2.7; `recoveryGain` k_q >= 0
+  /// (1/s), 0 for the book's task. Throws std::invalid_argument otherwise.
+  explicit JointLimitTask(double w0, double recoveryGain = 0.0);
   std::string name() const override { return "joint limits"; }
   int rowCount(const ArmModel& model, const Environment&) const override { return model.dof(); }
   void evaluate(const ArmModel& model, const Eigen::VectorXd& q, const Environment& environment,
                 TaskBlock& block) const override;
   double w0() const { return w0_; }
+  double recoveryGain() const { return recoveryGain_; }
 
  private:
   double w0_;
+  double recoveryGain_;
 };
 
 }  // namespace redlab
