@@ -4,6 +4,7 @@
 #include <QLabel>
 
 #include <cmath>
+#include <limits>
 
 #include "arm_canvas.h"
 #include "scene_document.h"
@@ -64,7 +65,9 @@ void StatusReadout::refresh() {
     const LiveStepResult& step = document_.lastStep();
     const Eigen::VectorXd& taskError = step.rates.resolution.taskError;
     if (document_.mode() == RunMode::Rates)
-      error = step.ok() && taskError.size() >= 2 ? taskError.head<2>().norm() : 0.0;
+      // A failed resolution has no q-dot whose error could be shown: "–", not 0.
+      error = step.ok() && taskError.size() >= 2 ? taskError.head<2>().norm()
+                                                 : std::numeric_limits<double>::quiet_NaN();
     else
       error = (document_.target().head<2>() - document_.endEffector().head<2>()).norm();
     if (step.rates.resolution.singularValues.size() > 0)

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -373,6 +374,7 @@ std::string LabSession::runPlan(bool keepCursor) {
   else
     summary += "did NOT reach the target, residual " + fixed(1e3 * run.residual, 1) + " mm";
   setStatus(summary, run.failed || !run.reachedTarget);
+  statusDescribesRun_ = true;
   refreshDerived();
   changes_ |= kTrajectoryChanged | kCursorChanged | kFrameChanged;
   if (modeChanges)
@@ -461,10 +463,21 @@ void LabSession::rebuildGhosts(bool keepPostures) {
   }
   ghosts_ = std::move(rebuilt);
   if (!keepPostures) {
+    // Every arm starts again from the live posture: until a frame has run, each row's error
+    // is the distance the status line shows, and no clearance has been measured ("–").
     mainFigures_ = ComparisonFigures{};
+    startFigures(mainFigures_, scene_.posture);
+    for (GhostArm& ghost : ghosts_)
+      startFigures(ghost.figures, ghost.posture);
     liveFrames_ = 0;
   }
   changes_ |= kComparisonChanged;
+}
+
+void LabSession::startFigures(ComparisonFigures& figures, const Eigen::VectorXd& q) {
+  forwardKinematics(model(), q, TaskSpace::Position, figuresX_);
+  figures.finalError = (scene_.target.head<2>() - figuresX_.head<2>()).norm();
+  figures.smallestClearance = std::numeric_limits<double>::infinity();
 }
 
 void LabSession::accumulateFigures(ComparisonFigures& figures, const Eigen::VectorXd& q,
@@ -477,8 +490,7 @@ void LabSession::accumulateFigures(ComparisonFigures& figures, const Eigen::Vect
   if (step.jointRates.size() > 0)
     figures.largestJointRate =
         std::max(figures.largestJointRate, step.jointRates.cwiseAbs().maxCoeff());
-  if (liveFrames_ <= 1 || collisions.minClearance < figures.smallestClearance)
-    figures.smallestClearance = collisions.minClearance;
+  figures.smallestClearance = std::min(figures.smallestClearance, collisions.minClearance);
   figures.limitViolations += jointsOutsideLimits(model(), q) > 0 ? 1 : 0;
   figures.collidingSteps += collisions.anyOverlap ? 1 : 0;
   // A running mean of the solve time per frame (reported in ms like a run's).
@@ -553,6 +565,7 @@ std::string LabSession::outsideRangeMessage() const {
 void LabSession::setStatus(std::string message, bool error) {
   status_ = std::move(message);
   statusIsError_ = error;
+  statusDescribesRun_ = false;
   changes_ |= kStatusChanged;
 }
 
@@ -618,6 +631,9 @@ void LabSession::dropTrajectory() {
   playbackTime_ = 0.0;
   if (had)
     changes_ |= kTrajectoryChanged;
+  // The run's summary would now describe a run that is gone.
+  if (statusDescribesRun_)
+    setStatus(std::string(), false);
 }
 
 void LabSession::emitFrame() {

@@ -2,6 +2,8 @@
 // compareVariants() in trajectory mode, and each row matches a separate run.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "redlab/kinematics.h"
 #include "redlab/session/lab_defaults.h"
 #include "session_helpers.h"
@@ -85,6 +87,28 @@ TEST(SessionCompare, AVariantThatCannotRunGetsAFailedRowAndTheOthersRun) {
   ASSERT_TRUE(session.ghosts()[0].run.has_value());
   EXPECT_TRUE(session.ghosts()[0].run->failed);
   EXPECT_EQ(session.ghosts()[0].run->size(), 1);
+}
+
+TEST(SessionCompare, BeforeTheFirstFrameEachRowShowsTheDistanceTheStatusShows) {
+  // Classroom issue, item 7: after a compare example was loaded in live mode the table said
+  // error 0.00 while the arm was 353.55 mm from its target, and "Min clearance 0.00" with no
+  // obstacle at all.
+  LabSession session;
+  ASSERT_TRUE(session.apply(edit::LoadScene{shippedScenario("compare-pinv-dls")}).ok());
+  ASSERT_TRUE(session.setMode(RunMode::Live).empty());
+  const double distance = testing::tipDistance(session, session.target().head<2>());
+  ASSERT_GT(distance, 0.1);
+  ASSERT_TRUE(session.obstacles().empty());
+  const std::vector<ComparisonFigures> rows = session.comparison();
+  ASSERT_GE(rows.size(), 2u);
+  for (const ComparisonFigures& row : rows) {
+    SCOPED_TRACE(row.label);
+    EXPECT_DOUBLE_EQ(row.finalError, distance);
+    EXPECT_EQ(row.smallestClearance, std::numeric_limits<double>::infinity()) << "not 0";
+  }
+  runFrames(session, 5);
+  for (const ComparisonFigures& row : session.comparison())
+    EXPECT_LT(row.finalError, distance) << row.label;
 }
 
 TEST(SessionCompare, AtMostFourVariantsAndRemovalByIndex) {

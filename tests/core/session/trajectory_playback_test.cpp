@@ -74,9 +74,12 @@ TEST(SessionTrajectory, APlanChangeIsKeptForTheNextRunAndANewPostureGoesBackToLi
   ASSERT_TRUE(session.planTrajectory().empty());
   EXPECT_EQ(session.trajectory()->size(), 201);
   EXPECT_DOUBLE_EQ(session.trajectory()->history.time[200], 5.0);
+  ASSERT_NE(session.status().find("Trajectory of 200 steps"), std::string::npos);
   ASSERT_TRUE(session.apply(edit::SetPosture{Eigen::Vector3d(0.1, 0.2, 0.3)}).ok());
   EXPECT_EQ(session.mode(), RunMode::Live);
   EXPECT_FALSE(session.trajectory().has_value());
+  // Classroom issue, item 9: the summary of a dropped run does not stay in the status line.
+  EXPECT_EQ(session.status().find("Trajectory of"), std::string::npos) << session.status();
 }
 
 TEST(SessionTrajectory, ResetGoesBackToTheFirstSample) {

@@ -153,6 +153,8 @@ class LabSession {
   void liveFrame(double dt);
   void stepGhosts(const LiveStepOptions& options);
   void showGhostsAtCursor();
+  /// A row's figures before its first live frame, for an arm at posture q.
+  void startFigures(ComparisonFigures& figures, const Eigen::VectorXd& q);
   void accumulateFigures(ComparisonFigures& figures, const Eigen::VectorXd& q,
                          const LiveStepResult& step, const CollisionReport& collisions,
                          double micros);
@@ -188,6 +190,7 @@ class LabSession {
   bool running_{false};
   std::string status_;
   bool statusIsError_{false};
+  bool statusDescribesRun_{false};  ///< The status is the summary of the run on screen.
   FrameTiming timing_;
   unsigned changes_{0};
 };
