@@ -14,9 +14,10 @@ add_executable(redlab_benchmarks
   trajectory_benchmarks.cpp
   session_benchmarks.cpp
 )
-# The sample arms and problems come from tests/support/sample_arms.h, shared with the tests;
-# that header also holds GoogleTest assertion helpers, hence redlab_test_support.
-target_link_libraries(redlab_benchmarks PRIVATE redlab_test_support benchmark::benchmark
+# The sample arms, problems and scenes come from tests/support/, shared with the tests (the
+# GoogleTest assertions live apart, in matrix_assertions.h, so the benchmarks need no gtest).
+target_include_directories(redlab_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(redlab_benchmarks PRIVATE redlab::core benchmark::benchmark
                                                 benchmark::benchmark_main)
 
 # Only proves the program runs; a timed test on a shared machine would be flaky.

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "redlab/costs.h"
+#include "matrix_assertions.h"
 #include "sample_arms.h"
 
 namespace redlab {

@@ -13,6 +13,7 @@
 
 #include "redlab/jacobian_analysis.h"
 #include "redlab/kinematics.h"
+#include "matrix_assertions.h"
 #include "sample_arms.h"
 
 namespace redlab {

@@ -15,6 +15,7 @@
 
 #include "redlab/arm_model.h"
 #include "redlab/kinematics.h"
+#include "matrix_assertions.h"
 #include "sample_arms.h"
 
 namespace redlab {

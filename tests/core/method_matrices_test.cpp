@@ -20,6 +20,7 @@
 #include "redlab/solvers/configuration_control.h"
 #include "redlab/tasks/task_block.h"
 #include "redlab/velocity_resolver.h"
+#include "matrix_assertions.h"
 #include "sample_arms.h"
 
 namespace redlab {

@@ -7,8 +7,6 @@
 /// Every generator takes a seed for std::mt19937, so a failing case can be reproduced from the
 /// seed and the joint count printed by SCOPED_TRACE.
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -236,29 +234,6 @@ Eigen::MatrixXd centralDifference(Function&& f, const Eigen::VectorXd& q, double
 /// Largest absolute entry of a matrix (0 for an empty one).
 inline double maxAbs(const Eigen::MatrixXd& a) {
   return a.size() ? a.cwiseAbs().maxCoeff() : 0.0;
-}
-
-/// Succeeds when a and b have the same shape and every entry differs by at most `tolerance`.
-inline ::testing::AssertionResult matricesNear(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                                               double tolerance) {
-  if (a.rows() != b.rows() || a.cols() != b.cols())
-    return ::testing::AssertionFailure() << "shapes differ: " << a.rows() << "x" << a.cols()
-                                         << " vs " << b.rows() << "x" << b.cols();
-  const double error = maxAbs(a - b);
-  if (error <= tolerance)
-    return ::testing::AssertionSuccess();
-  std::ostringstream text;
-  text << "max |a - b| = " << error << " > " << tolerance << "\na =\n" << a << "\nb =\n" << b;
-  return ::testing::AssertionFailure() << text.str();
-}
-
-/// Succeeds when every entry of a is finite and zero.
-inline ::testing::AssertionResult allZero(const Eigen::MatrixXd& a) {
-  if (a.size() > 0 && !a.allFinite())
-    return ::testing::AssertionFailure() << "not finite:\n" << a;
-  if (maxAbs(a) != 0.0)
-    return ::testing::AssertionFailure() << "not all zero:\n" << a;
-  return ::testing::AssertionSuccess();
 }
 
 /// An arm at a posture, and the rank its end-effector Jacobian has there.

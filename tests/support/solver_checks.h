@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
+#include "matrix_assertions.h"
 #include "redlab/kinematics.h"
 #include "redlab/solvers/velocity_solution.h"
 #include "redlab/tasks/task_block.h"

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../support/matrix_assertions.h"
 #include "../support/sample_arms.h"
 #include "jacobian_insight.h"
 #include "matrix_inspector.h"

@@ -16,6 +16,7 @@
 #include "redlab/solvers/augmented_jacobian.h"
 #include "redlab/tasks/task_block.h"
 #include "redlab/velocity_resolver.h"
+#include "matrix_assertions.h"
 #include "sample_arms.h"
 #include "solver_checks.h"
 

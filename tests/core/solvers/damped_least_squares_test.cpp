@@ -15,6 +15,7 @@
 
 #include "redlab/jacobian_analysis.h"
 #include "redlab/solvers/damped_least_squares.h"
+#include "matrix_assertions.h"
 #include "sample_arms.h"
 #include "solver_checks.h"
 

@@ -14,6 +14,7 @@
 #include "redlab/jacobian_analysis.h"
 #include "redlab/solvers/null_space_projection.h"
 #include "redlab/solvers/pseudo_inverse.h"
+#include "matrix_assertions.h"
 #include "sample_arms.h"
 #include "solver_checks.h"
 

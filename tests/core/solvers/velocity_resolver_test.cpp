@@ -22,6 +22,7 @@
 #include "redlab/solvers/row_rank_pseudo_inverse.h"
 #include "redlab/tasks/task_block.h"
 #include "redlab/velocity_resolver.h"
+#include "matrix_assertions.h"
 #include "sample_arms.h"
 #include "solver_checks.h"
 

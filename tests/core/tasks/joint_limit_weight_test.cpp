@@ -19,6 +19,7 @@
 #include "redlab/environment.h"
 #include "redlab/tasks/joint_limit_task.h"
 #include "redlab/tasks/task_block.h"
+#include "matrix_assertions.h"
 #include "sample_arms.h"
 
 namespace redlab {

@@ -14,6 +14,7 @@
 #include "redlab/environment.h"
 #include "redlab/tasks/additional_task.h"
 #include "redlab/tasks/task_block.h"
+#include "matrix_assertions.h"
 #include "sample_arms.h"
 
 namespace redlab {

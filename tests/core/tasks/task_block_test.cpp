@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "redlab/tasks/task_block.h"
+#include "matrix_assertions.h"
 #include "sample_arms.h"
 
 namespace redlab {
