@@ -87,6 +87,11 @@ class DragHandle {
   /// A press at most this many pixels away grabs the handle.
   virtual double reach() const { return kGrabRadius; }
   bool reaches(const QPointF& pixel) const { return distance(pixel) <= reach(); }
+  /// Handles that crowd one another (the squares and circles on the joints' small gauges) share
+  /// a cluster; a press that reaches several handles of one cluster grabs the nearest of them
+  /// (see pickHandle). kNoCluster: the order of the handle list alone decides.
+  virtual int cluster() const { return kNoCluster; }
+  static constexpr int kNoCluster = 0;
 
   /// The left button went down on the handle at `pixel`.
   virtual void press(const QPointF& /*pixel*/, CanvasRequests& /*requests*/) {}

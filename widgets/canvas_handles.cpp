@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "joint_gauge.h"
@@ -46,10 +47,12 @@ HandleList buildCanvasHandles(const HandleContext& context, bool poseMode) {
   for (int joint = 0; joint < model.dof(); ++joint) {
     if (!model.joints[joint].limits)
       continue;
-    handles.push_back(std::make_unique<BufferCircleHandle>(context, joint, Side::Lower));
-    handles.push_back(std::make_unique<BufferCircleHandle>(context, joint, Side::Upper));
+    // Squares first: a press on a square that a circle overlaps grabs the square (the tie rule
+    // of pickHandle).
     handles.push_back(std::make_unique<LimitSquareHandle>(context, joint, Side::Lower));
     handles.push_back(std::make_unique<LimitSquareHandle>(context, joint, Side::Upper));
+    handles.push_back(std::make_unique<BufferCircleHandle>(context, joint, Side::Lower));
+    handles.push_back(std::make_unique<BufferCircleHandle>(context, joint, Side::Upper));
   }
   if (poseMode)
     for (int link = model.dof() - 1; link >= 0; --link)
@@ -63,10 +66,25 @@ HandleList buildCanvasHandles(const HandleContext& context, bool poseMode) {
 }
 
 std::unique_ptr<DragHandle> pickHandle(HandleList handles, const QPointF& pixel) {
-  for (std::unique_ptr<DragHandle>& handle : handles)
-    if (handle->reaches(pixel))
-      return std::move(handle);
-  return nullptr;
+  auto first = std::find_if(handles.begin(), handles.end(),
+                            [&pixel](const auto& handle) { return handle->reaches(pixel); });
+  if (first == handles.end())
+    return nullptr;
+  const int cluster = (*first)->cluster();
+  auto picked = first;
+  if (cluster != DragHandle::kNoCluster) {
+    double nearest = (*first)->distance(pixel);
+    for (auto it = std::next(first); it != handles.end(); ++it) {
+      if ((*it)->cluster() != cluster)
+        continue;
+      const double distance = (*it)->distance(pixel);
+      if (distance <= (*it)->reach() && distance < nearest) {
+        nearest = distance;
+        picked = it;
+      }
+    }
+  }
+  return std::move(*picked);
 }
 
 Eigen::Vector2d taskRateTip(const SceneDocument& document) {
@@ -214,7 +232,17 @@ double JointLimitHandle::distance(const QPointF& pixel) const {
   if (!std::isfinite(at))
     return kOffScreen;
   const JointGauge gauge(document().model(), document().posture(), joint_, view());
-  return pixelDistance(pixel, gauge.point(at));
+  return shapeDistance(pixel, gauge.point(at));
+}
+
+QString JointLimitHandle::unit() const {
+  return jointUnit(document().model(), joint_);
+}
+
+void JointLimitHandle::press(const QPointF&, CanvasRequests&) {
+  if (const auto& limits = document().model().joints[joint_].limits)
+    pressBuffer_ = limits->buffer;
+  stopped_.clear();
 }
 
 void JointLimitHandle::dragTo(const QPointF& pixel, CanvasRequests& requests) {
@@ -222,15 +250,14 @@ void JointLimitHandle::dragTo(const QPointF& pixel, CanvasRequests& requests) {
   if (!current)
     return;
   JointLimits limits = *current;
+  if (pressBuffer_)
+    limits.buffer = *pressBuffer_;
   // Unwrap the angle near the edge being dragged, so it does not jump by 2 pi.
   double near = side_ == Side::Lower ? limits.lower : limits.upper;
   if (!std::isfinite(near))
     near = document().posture()[joint_];
   const JointGauge gauge(document().model(), document().posture(), joint_, view());
-  apply(gauge.valueAt(pixel, near), limits);
-  // A buffer wider than half the range would make the two zones overlap.
-  if (limits.twoSided())
-    limits.buffer = std::min(limits.buffer, 0.5 * limits.range());
+  stopped_ = apply(gauge.valueAt(pixel, near), limits);
   requests.setJointLimits(joint_, limits);
 }
 
@@ -239,13 +266,16 @@ QString JointLimitHandle::describe() const {
   const auto& limits = model.joints[joint_].limits;
   if (!limits)
     return {};
-  return QString("  |  joint %1: q_min = %2, q_max = %3 %4, buffer tau = %5, w = %6")
-      .arg(joint_ + 1)
-      .arg(limits->lower, 0, 'f', 3)
-      .arg(limits->upper, 0, 'f', 3)
-      .arg(jointUnit(model, joint_))
-      .arg(limits->buffer, 0, 'f', 3)
-      .arg(document().jointLimitWeights()[joint_], 0, 'f', 2);
+  QString text = QString("  |  joint %1: q_min = %2, q_max = %3 %4, buffer tau = %5, w = %6")
+                     .arg(joint_ + 1)
+                     .arg(limits->lower, 0, 'f', 3)
+                     .arg(limits->upper, 0, 'f', 3)
+                     .arg(unit())
+                     .arg(limits->buffer, 0, 'f', 3)
+                     .arg(document().jointLimitWeights()[joint_], 0, 'f', 2);
+  if (!stopped_.isEmpty())
+    text += "  |  " + stopped_;
+  return text;
 }
 
 CanvasHandle LimitSquareHandle::id() const {
@@ -257,11 +287,34 @@ double LimitSquareHandle::value(const JointLimits& limits) const {
   return side() == Side::Lower ? limits.lower : limits.upper;
 }
 
-void LimitSquareHandle::apply(double value, JointLimits& limits) const {
-  if (side() == Side::Lower)
-    limits.lower = std::min(value, limits.upper);
-  else
-    limits.upper = std::max(value, limits.lower);
+double LimitSquareHandle::shapeDistance(const QPointF& pixel, const QPointF& centre) const {
+  const double dx = std::max(0.0, std::abs(pixel.x() - centre.x()) - kShapeSize);
+  const double dy = std::max(0.0, std::abs(pixel.y() - centre.y()) - kShapeSize);
+  return std::hypot(dx, dy);
+}
+
+QString LimitSquareHandle::apply(double value, JointLimits& limits) const {
+  const QString gap = QString::number(kMinRange) + " " + unit();
+  QString stopped;
+  if (side() == Side::Lower) {
+    // std::isfinite(limits.upper) is false for a one-sided limit: nothing to stop at.
+    const double highest = limits.upper - kMinRange;
+    limits.lower = std::isfinite(highest) ? std::min(value, highest) : value;
+    if (value > highest)
+      stopped = "q_min stops at q_max - " + gap + ": the range must stay open";
+  } else {
+    const double lowest = limits.lower + kMinRange;
+    limits.upper = std::isfinite(lowest) ? std::max(value, lowest) : value;
+    if (value < lowest)
+      stopped = "q_max stops at q_min + " + gap + ": the range must stay open";
+  }
+  // Buffer zones wider than half the range would overlap (Eq. 2.74).
+  if (limits.twoSided() && limits.buffer > 0.5 * limits.range()) {
+    limits.buffer = 0.5 * limits.range();
+    stopped += QString(stopped.isEmpty() ? "" : "; ") +
+               "buffer narrows to half the range, so the two zones do not overlap";
+  }
+  return stopped;
 }
 
 CanvasHandle BufferCircleHandle::id() const {
@@ -273,11 +326,26 @@ double BufferCircleHandle::value(const JointLimits& limits) const {
   return side() == Side::Lower ? limits.lower + limits.buffer : limits.upper - limits.buffer;
 }
 
-void BufferCircleHandle::apply(double value, JointLimits& limits) const {
-  if (side() == Side::Lower)
-    limits.buffer = std::max(0.0, value - limits.lower);
-  else
-    limits.buffer = std::max(0.0, limits.upper - value);
+double BufferCircleHandle::shapeDistance(const QPointF& pixel, const QPointF& centre) const {
+  return std::max(0.0, pixelDistance(pixel, centre) - kShapeSize);
+}
+
+QString BufferCircleHandle::apply(double value, JointLimits& limits) const {
+  const double edge = side() == Side::Lower ? limits.lower : limits.upper;
+  if (!std::isfinite(edge))
+    return {};  // No limit on this side, so no buffer to set.
+  const double wanted = side() == Side::Lower ? value - edge : edge - value;
+  if (!(wanted >= 0.0)) {
+    limits.buffer = 0.0;
+    return "buffer stops at 0: the circle cannot pass its limit";
+  }
+  // Buffer zones wider than half the range would overlap (Eq. 2.74).
+  if (limits.twoSided() && wanted > 0.5 * limits.range()) {
+    limits.buffer = 0.5 * limits.range();
+    return "buffer stops at half the range: the two zones would overlap";
+  }
+  limits.buffer = wanted;
+  return {};
 }
 
 // ---- Pose mode ---------------------------------------------------------------------------

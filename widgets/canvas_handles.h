@@ -6,10 +6,12 @@
 #include <QElapsedTimer>
 
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
 #include "canvas_handle.h"
+#include "canvas_style.h"
 
 namespace redlab {
 struct Obstacle;
@@ -20,11 +22,15 @@ namespace redlab::gui {
 using HandleList = std::vector<std::unique_ptr<DragHandle>>;
 
 /// Every handle of the scene as it stands, in the order a press prefers them: the target (or in
-/// rates mode the x-dot arrow), each joint's buffer circles and limit squares, in pose mode the
+/// rates mode the x-dot arrow), each joint's limit squares and buffer circles, in pose mode the
 /// links from the tip down, then the obstacles from the last added down (ring before body).
 HandleList buildCanvasHandles(const HandleContext& context, bool poseMode);
 
-/// The handle a press at `pixel` grabs, taken out of `handles`: the first one in reach.
+/// The handle a press at `pixel` grabs, taken out of `handles`: the first one in reach, unless it
+/// belongs to a cluster (DragHandle::cluster(), the joint gauges' handles): then the nearest of
+/// that cluster's handles in reach, the earlier one on a tie. A gauge handle's hit shape is the
+/// square or circle drawn for it (distance 0 on it), and squares come before circles, so a press
+/// on a limit square grabs the limit even with its buffer circle a pixel away (Example 2.7).
 /// Returns null when none is in reach. Every pick (press, hover, wheel, menu) goes through here.
 std::unique_ptr<DragHandle> pickHandle(HandleList handles, const QPointF& pixel);
 
@@ -122,30 +128,57 @@ class ObstacleRingHandle final : public ObstacleHandle {
 };
 
 /// A handle on a joint's gauge (joint_gauge.h) that edits the joint's limits.
+///
+/// A drag keeps the limits valid: q_min < q_max by at least kMinRange, and 0 <= tau <= half the
+/// range when both limits are finite (so the buffer zones of Eq. 2.74 do not overlap). A handle
+/// dragged past what is allowed stops there, and describe() says why until the drag ends.
 class JointLimitHandle : public DragHandle {
  public:
   enum class Side { Lower, Upper };
+  /// Narrowest range a drag leaves (rad or m). Core validation only needs q_min <= q_max, but
+  /// the range cost (Eq. 2.85) divides by q_max - q_min; a hundredth keeps it open with margin
+  /// through the scenario file's rounding and is narrower than any range in the book.
+  static constexpr double kMinRange = 0.01;
+  /// Half the side of a limit square and the radius of a buffer circle, as drawn (pixels).
+  static constexpr double kShapeSize = style::Sizes{}.handle;
 
   JointLimitHandle(const HandleContext& context, int joint, Side side)
       : DragHandle(context), joint_(joint), side_(side) {}
+  /// Pixels off the drawn square or circle (0 on it).
   double distance(const QPointF& pixel) const override;
+  /// Reach counted from the shape's edge, so a press grabs within kGrabRadius of its centre.
+  double reach() const override { return kGrabRadius - kShapeSize; }
+  int cluster() const override { return kGaugeCluster; }
+  void press(const QPointF& pixel, CanvasRequests& requests) override;
   void dragTo(const QPointF& pixel, CanvasRequests& requests) override;
   QString describe() const override;
 
  protected:
+  static constexpr int kGaugeCluster = 1;
+
   int joint() const { return joint_; }
   Side side() const { return side_; }
+  /// "rad" or "m".
+  QString unit() const;
   /// The joint value the handle stands at.
   virtual double value(const JointLimits& limits) const = 0;
-  /// Moves the handle's edge of `limits` to `value`.
-  virtual void apply(double value, JointLimits& limits) const = 0;
+  /// Pixels from `pixel` to the handle's shape drawn centred at `centre` (0 on or inside it).
+  virtual double shapeDistance(const QPointF& pixel, const QPointF& centre) const = 0;
+  /// Moves the handle's edge of `limits` toward `value` as far as the limits stay valid, and
+  /// returns why it stopped short (empty when it did not).
+  virtual QString apply(double value, JointLimits& limits) const = 0;
 
  private:
   int joint_;
   Side side_;
+  /// The buffer when the drag began: a limit drag narrows it only while the range needs it.
+  std::optional<double> pressBuffer_;
+  /// Why the last dragTo() stopped short of the mouse (empty: it did not).
+  QString stopped_;
 };
 
-/// A square at q_min or q_max: a drag moves that limit.
+/// A square at q_min or q_max: a drag moves that limit, up to kMinRange from the other one; the
+/// buffer narrows to half the range when the range gets that narrow.
 class LimitSquareHandle final : public JointLimitHandle {
  public:
   using JointLimitHandle::JointLimitHandle;
@@ -153,10 +186,12 @@ class LimitSquareHandle final : public JointLimitHandle {
 
  private:
   double value(const JointLimits& limits) const override;
-  void apply(double value, JointLimits& limits) const override;
+  double shapeDistance(const QPointF& pixel, const QPointF& centre) const override;
+  QString apply(double value, JointLimits& limits) const override;
 };
 
-/// A circle at the inner edge of a buffer zone (q_min + tau or q_max - tau): a drag sets tau.
+/// A circle at the inner edge of a buffer zone (q_min + tau or q_max - tau): a drag sets tau,
+/// from 0 (the circle on its limit) to half the range (on the middle).
 class BufferCircleHandle final : public JointLimitHandle {
  public:
   using JointLimitHandle::JointLimitHandle;
@@ -164,7 +199,8 @@ class BufferCircleHandle final : public JointLimitHandle {
 
  private:
   double value(const JointLimits& limits) const override;
-  void apply(double value, JointLimits& limits) const override;
+  double shapeDistance(const QPointF& pixel, const QPointF& centre) const override;
+  QString apply(double value, JointLimits& limits) const override;
 };
 
 /// Pose mode: the link after joint `link`; a drag turns (or slides) that joint so the link

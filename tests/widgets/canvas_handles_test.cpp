@@ -1,13 +1,21 @@
 // The canvas's handles without the canvas: what a press at a pixel grabs, and what a drag of
 // each handle asks the document for. The scene is the app's default (the PRR arm of Example
-// 2.1 with limits on every joint and one obstacle) in a fixed view.
+// 2.1 with limits on every joint and one obstacle) in a fixed view. The last tests drive a real
+// canvas with mouse events, its requests wired to the document as MainWindow wires them.
 #include <gtest/gtest.h>
 
+#include <QTest>
+
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
+#include "arm_canvas.h"
+#include "canvas_drag.h"
 #include "canvas_handles.h"
 #include "joint_gauge.h"
+#include "redlab/arm_model.h"
+#include "scenario_library.h"
 #include "scene_document.h"
 #include "view_transform.h"
 
@@ -165,6 +173,24 @@ TEST_F(CanvasHandlesTest, ABufferDraggedPastTheMiddleStopsAtHalfTheRange) {
   EXPECT_DOUBLE_EQ(requests.limits->lower, before.lower);
   EXPECT_DOUBLE_EQ(requests.limits->upper, before.upper);
   EXPECT_DOUBLE_EQ(requests.limits->buffer, 0.5 * before.range());
+  // The status line says why the circle does not follow the mouse.
+  EXPECT_TRUE(buffer->describe().contains("buffer stops at half the range"))
+      << buffer->describe().toStdString();
+}
+
+TEST_F(CanvasHandlesTest, ABufferDraggedPastItsLimitStopsAtZero) {
+  constexpr int kJoint = 2;
+  const JointLimits before = *document_.model().joints[kJoint].limits;
+  std::unique_ptr<DragHandle> buffer = take({CanvasHandle::Kind::BufferUpper, kJoint});
+  ASSERT_TRUE(buffer);
+  const JointGauge gauge(document_.model(), document_.posture(), kJoint, view_);
+  RecordedRequests requests;
+  buffer->press(gauge.point(before.upper - before.buffer), requests);
+  buffer->dragTo(gauge.point(before.upper + 0.2), requests);
+  ASSERT_TRUE(requests.limits);
+  EXPECT_DOUBLE_EQ(requests.limits->upper, before.upper);
+  EXPECT_EQ(requests.limits->buffer, 0.0);
+  EXPECT_TRUE(buffer->describe().contains("buffer stops at 0")) << buffer->describe().toStdString();
 }
 
 TEST_F(CanvasHandlesTest, ALinkDragTurnsItsJointTowardTheMouse) {
@@ -183,16 +209,18 @@ TEST_F(CanvasHandlesTest, ALinkDragTurnsItsJointTowardTheMouse) {
 // A handle with a fixed distance, to pin the picking rule down on its own.
 class FixedHandle final : public DragHandle {
  public:
-  FixedHandle(const HandleContext& context, int index, double distance)
-      : DragHandle(context), index_(index), distance_(distance) {}
+  FixedHandle(const HandleContext& context, int index, double distance, int cluster = kNoCluster)
+      : DragHandle(context), index_(index), distance_(distance), cluster_(cluster) {}
   CanvasHandle id() const override { return {CanvasHandle::Kind::Link, index_}; }
   double distance(const QPointF&) const override { return distance_; }
+  int cluster() const override { return cluster_; }
   void dragTo(const QPointF&, CanvasRequests&) override {}
   QString describe() const override { return {}; }
 
  private:
   int index_;
   double distance_;
+  int cluster_;
 };
 
 TEST_F(CanvasHandlesTest, APressGrabsTheFirstHandleInReach) {
@@ -204,6 +232,100 @@ TEST_F(CanvasHandlesTest, APressGrabsTheFirstHandleInReach) {
   ASSERT_TRUE(picked);
   EXPECT_EQ(picked->id().index, 1);
   EXPECT_FALSE(pickHandle(HandleList{}, QPointF()));
+}
+
+TEST_F(CanvasHandlesTest, WithinAClusterThePressGrabsTheNearestHandleInReach) {
+  const HandleContext context{document_, view_};
+  HandleList list;
+  list.push_back(std::make_unique<FixedHandle>(context, 0, 10.0, 1));
+  list.push_back(std::make_unique<FixedHandle>(context, 1, 4.0, 1));
+  list.push_back(std::make_unique<FixedHandle>(context, 2, 4.0, 1));   // a tie: the earlier wins
+  list.push_back(std::make_unique<FixedHandle>(context, 3, 30.0, 1));  // out of reach
+  list.push_back(std::make_unique<FixedHandle>(context, 4, 1.0));      // not of the cluster
+  const std::unique_ptr<DragHandle> picked = pickHandle(std::move(list), QPointF());
+  ASSERT_TRUE(picked);
+  EXPECT_EQ(picked->id().index, 1);
+}
+
+TEST_F(CanvasHandlesTest, APressOnALimitSquareOrABufferCircleGrabsThatHandle) {
+  constexpr int kJoint = 2;
+  const JointLimits& limits = *document_.model().joints[kJoint].limits;
+  const JointGauge gauge(document_.model(), document_.posture(), kJoint, view_);
+  EXPECT_EQ(idAt(gauge.point(limits.upper)),
+            (CanvasHandle{CanvasHandle::Kind::LimitUpper, kJoint}));
+  EXPECT_EQ(idAt(gauge.point(limits.upper - limits.buffer)),
+            (CanvasHandle{CanvasHandle::Kind::BufferUpper, kJoint}));
+}
+
+// A real canvas on the document, driven by mouse events.
+class CanvasLimitDragTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    document_.setRunning(false);
+    QObject::connect(&canvas_, &ArmCanvas::jointLimitsRequested,
+                     [this](int joint, const JointLimits& limits) {
+                       refusals_ += document_.setJointLimits(joint, limits);
+                     });
+    QObject::connect(&canvas_, &ArmCanvas::hoverTextChanged,
+                     [this](const QString& text) { hoverText_ = text; });
+    canvas_.resize(900, 700);
+    canvas_.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&canvas_));
+    canvas_.fitToScene();
+  }
+  QPointF gaugePixel(int joint, double value) const {
+    return JointGauge(document_.model(), document_.posture(), joint, canvas_.view()).point(value);
+  }
+  const JointLimits& limits(int joint) const { return *document_.model().joints[joint].limits; }
+
+  SceneDocument document_;
+  ArmCanvas canvas_{document_};
+  QString refusals_;
+  QString hoverText_;
+};
+
+TEST_F(CanvasLimitDragTest, QmaxDraggedFarBelowQminStopsJustAboveItAndSaysWhy) {
+  constexpr int kJoint = 0;  // the prismatic joint, q in [-0.3, 0.8] m, buffer 0.05 m
+  const JointLimits before = limits(kJoint);
+  const QPointF square = gaugePixel(kJoint, before.upper);
+  ASSERT_EQ(canvas_.handleAt(square), (CanvasHandle{CanvasHandle::Kind::LimitUpper, kJoint}));
+  test::dragOnWidget(canvas_, square, gaugePixel(kJoint, before.lower - 0.4));
+  EXPECT_EQ(refusals_, QString());
+  const JointLimits after = limits(kJoint);
+  EXPECT_DOUBLE_EQ(after.lower, before.lower);
+  EXPECT_LT(after.lower, after.upper);
+  EXPECT_NEAR(after.range(), JointLimitHandle::kMinRange, 1e-12);
+  EXPECT_GE(after.buffer, 0.0);
+  EXPECT_LE(after.buffer, 0.5 * after.range());
+  EXPECT_EQ(validateArmModel(document_.model()), "");
+  EXPECT_TRUE(hoverText_.contains("q_max stops at q_min + 0.01 m: the range must stay open"))
+      << hoverText_.toStdString();
+  EXPECT_TRUE(hoverText_.contains("buffer narrows to half the range")) << hoverText_.toStdString();
+}
+
+TEST_F(CanvasLimitDragTest, OnExample27APressOnTheUpperLimitSquareGrabsTheLimit) {
+  ASSERT_EQ(document_.loadScenario(readScenario(":/scenarios/example-2.7.json")), QString());
+  document_.setRunning(false);
+  canvas_.fitToScene();
+  constexpr int kJoint = 1;  // q2 <= 0.1 rad, buffer tau = 0.02 rad
+  const JointLimits before = limits(kJoint);
+  ASSERT_EQ(before.buffer, 0.02);
+  const QPointF square = gaugePixel(kJoint, before.upper);
+  const QPointF circle = gaugePixel(kJoint, before.upper - before.buffer);
+  const QPointF apart = circle - square;
+  const double pixelsApart = std::hypot(apart.x(), apart.y());
+  ASSERT_LT(pixelsApart, 3.0);
+  // On the square, 3 px from its centre toward the circle: nearer the circle's centre.
+  const QPointF press = square + (3.0 / pixelsApart) * apart;
+  EXPECT_EQ(canvas_.handleAt(press), (CanvasHandle{CanvasHandle::Kind::LimitUpper, kJoint}));
+  EXPECT_EQ(canvas_.handleAt(square), (CanvasHandle{CanvasHandle::Kind::LimitUpper, kJoint}));
+  // The drag moves the limit, and the buffer stays.
+  test::dragOnWidget(canvas_, press, gaugePixel(kJoint, before.upper + 0.3));
+  EXPECT_EQ(refusals_, QString());
+  const JointLimits after = limits(kJoint);
+  EXPECT_NEAR(after.upper, before.upper + 0.3, 0.05);
+  EXPECT_EQ(after.buffer, before.buffer);
+  EXPECT_EQ(after.lower, before.lower);
 }
 
 }  // namespace
