@@ -22,9 +22,12 @@
 
 #include <qcustomplot.h>
 
+#include <utility>
+
 #include "arm_canvas.h"
 #include "compare_panel.h"
 #include "example_browser.h"
+#include "help_texts.h"
 #include "matrix_inspector.h"
 #include "plot_panel.h"
 #include "recent_files.h"
@@ -114,6 +117,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   wireInsightPanels();
   // Last: the saved dock layout names docks that the lines above create.
   restoreSettings();
+  // Until a file or an example is opened, Reset to the example brings back the start-up scene.
+  rememberLoadedScene();
 }
 
 MainWindow::~MainWindow() = default;
@@ -131,7 +136,9 @@ void MainWindow::buildMenus() {
       QKeySequence::Open);
   buildFileActions(file);
   file->addSeparator();
-  file->addAction("&Quit", qApp, &QApplication::quit, QKeySequence::Quit);
+  // Through close(), not QApplication::quit(): closeEvent() asks about unsaved changes and
+  // saves the settings, whichever way the user leaves.
+  file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
 
   QMenu* run = menuBar()->addMenu("&Run");
   run->addAction(
@@ -150,6 +157,8 @@ void MainWindow::buildMenus() {
       "Step back", this, [this] { document_->stepCursor(-1); }, QKeySequence(Qt::Key_Left));
   run->addAction(
       "Reset", this, [this] { document_->reset(); }, QKeySequence(Qt::Key_Home));
+  run->addAction("Reset to the &example", this,
+                 [this] { showRequestResult(resetToLoadedScene()); });
   run->addAction(
       "Plan trajectory", this, [this] { showRequestResult(document_->planTrajectory()); },
       QKeySequence(Qt::CTRL + Qt::Key_P));
@@ -199,6 +208,9 @@ void MainWindow::buildMenus() {
         "Trajectory mode: Plan runs Sec. 2.3 from the current posture; play, step and scrub.\n"
         "Keys: Space play/pause, Left/Right step, Home reset, F fit, F5 presentation.");
   });
+  help->addAction("Canvas &key", this, &MainWindow::showCanvasKey);
+  help->addSeparator();
+  help->addAction("&About Redundancy Lab", this, &MainWindow::showAbout);
 }
 
 void MainWindow::wireCanvas() {
@@ -283,6 +295,7 @@ void MainWindow::wirePanels() {
 QString MainWindow::openScenario(const QString& path) {
   const QString problem = document_->loadScenarioFile(path);
   if (problem.isEmpty()) {
+    rememberLoadedScene();
     canvas_->fitToScene();
     adoptFile(path);
     if (!document_->ghosts().empty())
@@ -383,6 +396,7 @@ bool MainWindow::openRecentFile(const QString& path) {
   // The document reports a file it cannot read in the status line and keeps the scene.
   if (!document_->loadScenarioFile(path).isEmpty())
     return false;
+  rememberLoadedScene();
   canvas_->fitToScene();
   adoptFile(path);
   return true;
@@ -514,8 +528,93 @@ void MainWindow::saveWindowSettings() const {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!settleUnsavedChanges()) {
+    event->ignore();
+    return;
+  }
   saveWindowSettings();
   QMainWindow::closeEvent(event);
+}
+
+// ---- Quitting, Help and Reset to the example --------------------------------------------
+
+void MainWindow::setUnsavedChangesQuestion(UnsavedChangesQuestion question) {
+  unsavedChangesQuestion_ = std::move(question);
+}
+
+bool MainWindow::hasUnsavedChanges() const {
+  return !undo_->stack().isClean();
+}
+
+bool MainWindow::settleUnsavedChanges() {
+  if (!hasUnsavedChanges())
+    return true;
+  QMessageBox::StandardButton answer = QMessageBox::Cancel;
+  if (unsavedChangesQuestion_) {
+    answer = unsavedChangesQuestion_(*this);
+  } else {
+    const QString name =
+        currentFile_.isEmpty() ? QString("The scene") : QFileInfo(currentFile_).fileName();
+    QMessageBox box(QMessageBox::Warning, "Unsaved changes",
+                    name + " has changes that are not saved. Save them before quitting?",
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+    box.setObjectName("unsavedChanges");
+    box.setDefaultButton(QMessageBox::Save);
+    box.setEscapeButton(QMessageBox::Cancel);
+    answer = static_cast<QMessageBox::StandardButton>(box.exec());
+  }
+  if (answer == QMessageBox::Discard)
+    return true;
+  if (answer != QMessageBox::Save)
+    return false;
+  saveOrSaveAs();
+  // A Save As dialog cancelled, or a write that failed (its message box is open): stay.
+  return !hasUnsavedChanges();
+}
+
+void MainWindow::rememberLoadedScene() {
+  loadedScene_ = document_->snapshot();
+}
+
+QString MainWindow::resetToLoadedScene() {
+  if (sameSnapshot(document_->snapshot(), loadedScene_)) {
+    status_->setText("The scene is already as it was loaded.");
+    return {};
+  }
+  // The reload is one LoadScene edit; the macro gives its undo step the menu's name.
+  QUndoStack& stack = undo_->stack();
+  stack.beginMacro("Reset to the example");
+  const QString problem = document_->loadScenario(loadedScene_.scenario);
+  stack.endMacro();
+  if (problem.isEmpty())
+    canvas_->fitToScene();
+  return problem;
+}
+
+QMessageBox* MainWindow::showInformation(const QString& name, const QString& title,
+                                         const QString& text) {
+  // One box of each kind: asking again raises the open one.
+  for (QMessageBox* open : findChildren<QMessageBox*>(name)) {
+    if (open->isVisible()) {
+      open->raise();
+      return open;
+    }
+  }
+  auto* box = new QMessageBox(QMessageBox::Information, title, text, QMessageBox::Close, this);
+  box->setObjectName(name);
+  box->setTextFormat(Qt::RichText);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  // open(), as for the file problems: no nested event loop, so the live loop keeps running.
+  box->open();
+  return box;
+}
+
+QMessageBox* MainWindow::showAbout() {
+  return showInformation("about", "About Redundancy Lab", aboutText(applicationVersionText()));
+}
+
+QMessageBox* MainWindow::showCanvasKey() {
+  return showInformation("canvasKey", "Canvas key", canvasKeyText());
 }
 
 void MainWindow::wireInsightPanels() {

@@ -4,10 +4,14 @@
 /// around one SceneDocument and wires the widgets' requests to it. It holds no scene state.
 
 #include <QMainWindow>
+#include <QMessageBox>
 #include <QString>
 #include <QStringList>
 
+#include <functional>
 #include <memory>
+
+#include "redlab/session/session_types.h"
 
 class QDockWidget;
 class QLabel;
@@ -66,7 +70,24 @@ class MainWindow : public QMainWindow {
   /// Writes the plot of the front tab as PNG or PDF, by the suffix (message box on failure).
   bool exportCurrentPlot(const QString& path);
 
+  // ---- Quitting, Help and Reset to the example -------------------------------------------
+  /// What a close with unsaved changes asks: Save, Discard or Cancel. The default shows a
+  /// modal QMessageBox named "unsavedChanges"; tests replace it to answer without a dialog.
+  using UnsavedChangesQuestion = std::function<QMessageBox::StandardButton(MainWindow&)>;
+  void setUnsavedChangesQuestion(UnsavedChangesQuestion question);
+  /// Whether the scene differs from the file it was opened from or last saved to.
+  bool hasUnsavedChanges() const;
+  /// Run > Reset to the example: loads again the scene last opened (file or example list, or
+  /// the start-up scene), as one undo step. Returns the document's problem, if any.
+  QString resetToLoadedScene();
+  /// Help > About and Help > Canvas key: non-blocking message boxes named "about" and
+  /// "canvasKey" (returned so that a caller can read or close them).
+  QMessageBox* showAbout();
+  QMessageBox* showCanvasKey();
+
  protected:
+  /// Every way out (File > Quit, Ctrl+Q, the window's close button) ends here: it asks about
+  /// unsaved changes, and saves the settings unless the user cancelled.
   void closeEvent(QCloseEvent* event) override;
 
  private:
@@ -98,6 +119,13 @@ class MainWindow : public QMainWindow {
   void rememberDirectory(const QString& path);
   void restoreSettings();
   void saveWindowSettings() const;
+  /// The unsaved-changes question before closing; false when the user keeps the window open
+  /// (Cancel, or a Save that did not write the scene).
+  bool settleUnsavedChanges();
+  /// The document now shows a freshly loaded scene: remember it for Reset to the example.
+  void rememberLoadedScene();
+  /// A non-blocking, window-modal information box.
+  QMessageBox* showInformation(const QString& name, const QString& title, const QString& text);
 
   SceneDocument* document_{nullptr};
   ArmCanvas* canvas_{nullptr};
@@ -118,6 +146,9 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<RecentFiles> recent_;
   QMenu* recentMenu_{nullptr};
   QString currentFile_;
+  /// The scene as last loaded (its scenario and the state loading gave it), for Reset.
+  SceneSnapshot loadedScene_{};
+  UnsavedChangesQuestion unsavedChangesQuestion_;
 };
 
 }  // namespace redlab::gui

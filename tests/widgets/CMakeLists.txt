@@ -13,6 +13,7 @@ add_executable(widget_tests
   files_test.cpp
   shortcuts_test.cpp
   canvas_handles_test.cpp
+  quit_and_help_test.cpp
 )
 target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets Qt5::Test GTest::gtest)
 gtest_discover_tests(widget_tests DISCOVERY_TIMEOUT 60

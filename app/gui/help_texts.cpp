@@ -1,0 +1,61 @@
+#include "help_texts.h"
+
+#ifndef REDLAB_VERSION
+#error "app/CMakeLists.txt defines REDLAB_VERSION from the project's version"
+#endif
+
+namespace redlab::gui {
+
+QString applicationVersionText() {
+  return QStringLiteral(REDLAB_VERSION);
+}
+
+QString aboutText(const QString& version) {
+  return QString(
+             "<h3>Redundancy Lab %1</h3>"
+             "<p>A teaching app for redundant planar manipulators: the redundancy-resolution "
+             "methods, joint-limit and obstacle avoidance and the trajectories of "
+             "<i>Chapter 2, Redundant Manipulators</i>, every example reproduced to its last "
+             "digit.</p>"
+             "<p>The chapter is based on the second chapter of R. V. Patel and F. Shadpey, "
+             "<i>Control of Redundant Manipulators: Theory and Experiments</i>, "
+             "Springer-Verlag Berlin Heidelberg, 2005.</p>"
+             "<p>Built with:</p><ul>"
+             "<li>Qt 5 — GNU Lesser General Public License v3 (LGPL v3)</li>"
+             "<li>QCustomPlot — GNU General Public License v3 (GPL v3)</li>"
+             "<li>Box2D — MIT License</li>"
+             "<li>Eigen — Mozilla Public License 2.0 (MPL 2)</li>"
+             "</ul>")
+      .arg(version.toHtmlEscaped());
+}
+
+QString canvasKeyText() {
+  return QStringLiteral(
+      "<h3>Canvas key</h3>"
+      "<p><b>Arm.</b> Blue links (red where a link touches an obstacle); joints as white "
+      "circles (revolute) or squares (prismatic, a hollow rail with its rod); the "
+      "end-effector is a black dot in a ring; the hatched block is the base.</p>"
+      "<p><b>Target.</b> The red cross-hair circle is the target x<sup>d</sup>: drag it. "
+      "The black dashed line joins the end-effector to it; the green line is the path "
+      "travelled (in trajectory mode: solid up to the cursor, dotted after it, with the "
+      "planned straight line dashed).</p>"
+      "<p><b>Obstacles.</b> Grey discs are the bodies Box2D checks (purple with a red edge "
+      "when touched); the blue dashed ring around each is its surface of influence, where "
+      "avoidance switches on: drag the disc to move it, the ring (or the wheel) to resize "
+      "it. An arrow shows a moving obstacle's velocity; grey dash-dot lines are the walls it "
+      "bounces off. Orange dots with arrows are the critical points and their avoidance "
+      "directions (white dot, dotted line: the nearest point of a link outside the "
+      "ring).</p>"
+      "<p><b>Joint limits.</b> Each joint has a gauge: the green arc (a bar for a prismatic "
+      "joint) is its range, the black dot its value. <b>Squares</b> are the limits, "
+      "<b>circles</b> the edges of the buffers; the thick buffer zones turn from yellow to "
+      "red as the joint's weight rises to W<sub>0</sub>. A <b>red gauge</b> is a joint "
+      "outside its range. A handle under the pointer turns orange.</p>"
+      "<p><b>Rates and overlays.</b> Purple arcs are the joint rates dq/dt; in rates mode "
+      "the black arrow is the desired ẋ (drag its round tip) and the green dashed one what "
+      "the method achieved. The green dashed ellipse is the manipulability ellipse (M), "
+      "green arrows the null-space direction (N). In compare mode the ghost arms are "
+      "orange, purple, sky blue and green, each with its own dash.</p>");
+}
+
+}  // namespace redlab::gui

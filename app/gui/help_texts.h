@@ -1,0 +1,21 @@
+#pragma once
+/// \file
+/// The texts of Help > About and Help > Canvas key, kept out of the dialogs so that the tests
+/// read exactly what the window shows.
+
+#include <QString>
+
+namespace redlab::gui {
+
+/// The app's version: CMake's PROJECT_VERSION, compiled in by app/CMakeLists.txt.
+QString applicationVersionText();
+
+/// Help > About (rich text): the version, the chapter the app teaches and its source, and the
+/// licences of the libraries the app is built on.
+QString aboutText(const QString& version);
+
+/// Help > Canvas key (rich text): what each handle, colour and line of the canvas means, as
+/// widgets/canvas_painter.cpp draws them.
+QString canvasKeyText();
+
+}  // namespace redlab::gui
