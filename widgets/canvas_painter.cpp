@@ -269,14 +269,16 @@ void CanvasPainter::drawLimitGauges(const CanvasHandle& hovered) {
       else
         p_.drawEllipse(c, r, r);
     };
-    if (std::isfinite(limits->lower)) {
-      handle(CanvasHandle::Kind::LimitLower, lower, true);
+    // Buffer circles first, limit squares on top: where they overlap (a narrow buffer) the
+    // square is what a press grabs (pickHandle), so it is also what shows.
+    if (std::isfinite(limits->lower))
       handle(CanvasHandle::Kind::BufferLower, lower + tau, false);
-    }
-    if (std::isfinite(limits->upper)) {
-      handle(CanvasHandle::Kind::LimitUpper, upper, true);
+    if (std::isfinite(limits->upper))
       handle(CanvasHandle::Kind::BufferUpper, upper - tau, false);
-    }
+    if (std::isfinite(limits->lower))
+      handle(CanvasHandle::Kind::LimitLower, lower, true);
+    if (std::isfinite(limits->upper))
+      handle(CanvasHandle::Kind::LimitUpper, upper, true);
   }
 }
 

@@ -291,8 +291,8 @@ void LabSession::liveFrame(double dt) {
   timing_.solverMicros = microsSince(start);
   liveTime_ += dt;
   if (!lastStep_.ok()) {
-    std::string message =
-        methodTitle(settings()) + ": " + lastStep_.message + " (the posture is kept)";
+    std::string message = methodTitle(settings()) + ": " + lastStep_.message +
+                          " (the posture is kept)" + augmentedRowsHint();
     if (message != status_)
       setStatus(std::move(message), true);
   } else if (jointsOutsideLimits(model(), scene_.posture) > 0) {
@@ -531,6 +531,20 @@ void LabSession::showGhostsAtCursor() {
 
 // ---- Internals ---------------------------------------------------------------------------
 
+std::string LabSession::augmentedRowsHint() const {
+  if (settings().method != Method::Augmented)
+    return {};
+  const int wanted = model().dof() - taskDimension(scenario().problem.space);
+  if (taskRowCount(scenario().problem, obstacles()) == wanted)
+    return {};
+  std::string hint = ". To fix it, keep exactly " + std::to_string(wanted) + " task row" +
+                     (wanted == 1 ? "" : "s");
+  // The orientation task is the one-row task a user can tick (n - m = 1 for a 3-joint arm).
+  if (wanted == 1)
+    hint += ": tick Hold orientation and untick the other tasks";
+  return hint;
+}
+
 std::string LabSession::outsideRangeMessage() const {
   const Eigen::VectorXd& q = scene_.posture;
   for (int i = 0; i < model().dof(); ++i) {
@@ -613,7 +627,8 @@ void LabSession::resolveShownRates() {
                                         : Eigen::VectorXd::Zero(shownPosture_.size());
   timing_.solverMicros = microsSince(start);
   const std::string message =
-      lastStep_.ok() ? std::string() : methodTitle(settings()) + ": " + lastStep_.message;
+      lastStep_.ok() ? std::string()
+                     : methodTitle(settings()) + ": " + lastStep_.message + augmentedRowsHint();
   if (message != status_ && (!message.empty() || statusIsError_))
     setStatus(message, !message.empty());
 }

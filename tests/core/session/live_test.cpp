@@ -92,6 +92,14 @@ TEST(SessionLive, FailingMethodKeepsThePostureAndSaysWhy) {
   session.step();
   EXPECT_TRUE(session.statusIsError());
   EXPECT_NE(session.status().find("posture is kept"), std::string::npos) << session.status();
+  // Classroom issue, item 13 (c): the refusal says how to fix it.
+  EXPECT_NE(session.status().find("tick Hold orientation"), std::string::npos) << session.status();
+  // Done as it says, the method runs.
+  ASSERT_TRUE(session.apply(edit::SetTaskEnabled{SessionTask::Obstacles, false}).ok());
+  ASSERT_TRUE(session.apply(edit::SetTaskEnabled{SessionTask::JointLimits, false}).ok());
+  ASSERT_TRUE(session.apply(edit::SetTaskEnabled{SessionTask::Orientation, true}).ok());
+  session.step();
+  EXPECT_TRUE(session.lastStep().ok()) << session.lastStep().message;
   EXPECT_EQ(session.posture(), before);
   // A method that works again clears the message at the next good frame.
   ASSERT_TRUE(session.apply(edit::SetMethod{Method::DampedLeastSquares}).ok());

@@ -148,6 +148,8 @@ class LabSession {
   void setStatus(std::string message, bool error);
   /// Which joint is outside its range and whether anything brings it back; empty when none.
   std::string outsideRangeMessage() const;
+  /// For the augmented method with the wrong number of task rows, how to fix it in the app.
+  std::string augmentedRowsHint() const;
   void refreshDerived();
   void resolveShownRates();
   void liveFrame(double dt);
