@@ -25,6 +25,8 @@ add_library(redlab_core STATIC
   src/collision_check.cpp
   src/session/lab_defaults.cpp
   src/session/lab_session.cpp
+  src/session/lab_session_compare.cpp
+  src/session/lab_session_status.cpp
   src/session/live_trace.cpp
   src/session/scene_edit.cpp
   src/session/scene_editor.cpp

@@ -5,47 +5,19 @@
 #include <cmath>
 #include <exception>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
 #include "redlab/kinematics.h"
 #include "redlab/number_format.h"
 #include "redlab/session/lab_defaults.h"
 #include "redlab/tasks/joint_limit_task.h"
+#include "session_detail.h"
 
 namespace redlab {
-namespace {
 
-double microsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
-// Room for the samples of a whole trace window at this frame length, so that a steady live
-// loop never grows its traces.
-std::size_t traceCapacity(double timeStep) {
-  return static_cast<std::size_t>(std::ceil(kTraceSeconds / timeStep)) + 2;
-}
-
-std::string fixed(double value, int decimals) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(decimals);
-  out << value;
-  return out.str();
-}
-
-std::string plain(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
-std::string methodTitle(const ResolverSettings& settings) {
-  return methodInfo(settings.method).title;
-}
-
-}  // namespace
+using session_detail::methodTitle;
+using session_detail::microsSince;
+using session_detail::traceCapacity;
 
 LabSession::LabSession()
     : checker_(labCollisionOptions()), trace_(kTraceSeconds, traceCapacity(liveOptions_.timeStep)) {
@@ -243,6 +215,8 @@ void LabSession::setRunning(bool running) {
 }
 
 void LabSession::step(double dt) {
+  if (!std::isfinite(dt) || dt <= 0.0)
+    return;  // a frame of no time (or of nonsense) changes nothing
   try {
     if (mode() == RunMode::Rates) {
       refreshDerived();
@@ -364,15 +338,16 @@ std::string LabSession::runPlan(bool keepCursor) {
   cursor_ = keepCursor ? std::min(cursor_, trajectory_->size() - 1) : 0;
   playbackTime_ = trajectory_->history.time[cursor_];
   const TrajectoryResult& run = *trajectory_;
-  std::string summary =
-      "Trajectory of " + std::to_string(run.size() - 1) + " steps (T = " + plain(plan.period) +
-      " s, N = " + std::to_string(plan.intervals) + ", alpha = " + plain(plan.deceleration) + "): ";
+  std::string summary = "Trajectory of " + std::to_string(run.size() - 1) +
+                        " steps (T = " + formatNumber(plan.period) +
+                        " s, N = " + std::to_string(plan.intervals) +
+                        ", alpha = " + formatNumber(plan.deceleration) + "): ";
   if (run.failed)
     summary += "the method failed: " + run.message;
   else if (run.reachedTarget)
-    summary += "reached the target, residual " + fixed(1e3 * run.residual, 3) + " mm";
+    summary += "reached the target, residual " + formatFixed(1e3 * run.residual, 3) + " mm";
   else
-    summary += "did NOT reach the target, residual " + fixed(1e3 * run.residual, 1) + " mm";
+    summary += "did NOT reach the target, residual " + formatFixed(1e3 * run.residual, 1) + " mm";
   setStatus(summary, run.failed || !run.reachedTarget);
   statusDescribesRun_ = true;
   refreshDerived();
@@ -412,169 +387,7 @@ EditOutcome LabSession::reset() {
   return apply(edit::ResetScene{});
 }
 
-// ---- Compare mode ------------------------------------------------------------------------
-
-std::vector<ComparisonFigures> LabSession::comparison() const {
-  std::vector<ComparisonFigures> rows;
-  if (ghosts_.empty())
-    return rows;
-  rows.push_back(mainFigures_);
-  rows.front().label = std::string("scene: ") + methodInfo(settings().method).key;
-  for (const GhostArm& ghost : ghosts_)
-    rows.push_back(ghost.figures);
-  return rows;
-}
-
-void LabSession::rebuildGhosts(bool keepPostures) {
-  std::vector<GhostArm> rebuilt;
-  std::vector<bool> traceTaken(ghosts_.size(), false);
-  const std::vector<ScenarioVariant>& variants = scenario().variants;
-  for (std::size_t i = 0; i < variants.size(); ++i) {
-    const ScenarioVariant& variant = variants[i];
-    GhostArm ghost;
-    ghost.label = variant.label;
-    ghost.figures.label = variant.label;
-    ghost.posture = scene_.posture;
-    ghost.trace = LiveTrace(kTraceSeconds, traceCapacity(liveOptions_.timeStep));
-    try {
-      ghost.problem = variantProblem(scenario(), variant);
-      ghost.problem.settings = withDiagnostics(ghost.problem.settings);
-      ghost.resolver.setSettings(ghost.problem.settings);
-    } catch (const std::exception& error) {
-      // The ghost stays, without a method it can run, and its row says why.
-      ghost.figures.failed = true;
-      ghost.figures.message = error.what();
-    }
-    if (keepPostures && i < ghosts_.size() && ghosts_[i].posture.size() == scene_.posture.size()) {
-      ghost.posture = ghosts_[i].posture;
-      ghost.figures = ghosts_[i].figures;
-    }
-    // The trace goes on through a restart, as the scene's own does, also when the variant
-    // moved up a place (one before it was removed); a variant that was not there (an undo,
-    // another scene) starts its own.
-    for (std::size_t j = 0; j < ghosts_.size(); ++j) {
-      if (!traceTaken[j] && ghosts_[j].label == ghost.label) {
-        ghost.trace = std::move(ghosts_[j].trace);
-        traceTaken[j] = true;
-        break;
-      }
-    }
-    rebuilt.push_back(std::move(ghost));
-  }
-  ghosts_ = std::move(rebuilt);
-  if (!keepPostures) {
-    // Every arm starts again from the live posture: until a frame has run, each row's error
-    // is the distance the status line shows, and no clearance has been measured ("–").
-    mainFigures_ = ComparisonFigures{};
-    startFigures(mainFigures_, scene_.posture);
-    for (GhostArm& ghost : ghosts_)
-      startFigures(ghost.figures, ghost.posture);
-    liveFrames_ = 0;
-  }
-  changes_ |= kComparisonChanged;
-}
-
-void LabSession::startFigures(ComparisonFigures& figures, const Eigen::VectorXd& q) {
-  forwardKinematics(model(), q, TaskSpace::Position, figuresX_);
-  figures.finalError = (scene_.target.head<2>() - figuresX_.head<2>()).norm();
-  figures.smallestClearance = std::numeric_limits<double>::infinity();
-}
-
-void LabSession::accumulateFigures(ComparisonFigures& figures, const Eigen::VectorXd& q,
-                                   const LiveStepResult& step, const CollisionReport& collisions,
-                                   double micros) {
-  if (step.x.size() >= 2) {
-    forwardKinematics(model(), q, TaskSpace::Position, figuresX_);
-    figures.finalError = (scene_.target.head<2>() - figuresX_.head<2>()).norm();
-  }
-  if (step.jointRates.size() > 0)
-    figures.largestJointRate =
-        std::max(figures.largestJointRate, step.jointRates.cwiseAbs().maxCoeff());
-  figures.smallestClearance = std::min(figures.smallestClearance, collisions.minClearance);
-  figures.limitViolations += jointsOutsideLimits(model(), q) > 0 ? 1 : 0;
-  figures.collidingSteps += collisions.anyOverlap ? 1 : 0;
-  // A running mean of the solve time per frame (reported in ms like a run's).
-  figures.solveMillis += (1e-3 * micros - figures.solveMillis) / std::max(1, liveFrames_);
-  figures.failed = !step.ok();
-  figures.message = step.message;
-}
-
-void LabSession::stepGhosts(const LiveStepOptions& options) {
-  for (GhostArm& ghost : ghosts_) {
-    const auto start = std::chrono::steady_clock::now();
-    try {
-      liveStep(ghost.problem, obstacles(), ghost.resolver, options, scene_.target, ghost.posture,
-               ghost.step);
-    } catch (const std::invalid_argument& error) {
-      ghost.step.status = SolveStatus::InvalidInput;
-      ghost.step.message = error.what();
-    }
-    const double micros = microsSince(start);
-    checker_.check(model(), ghost.posture, obstacles(), ghost.collisions);
-    accumulateFigures(ghost.figures, ghost.posture, ghost.step, ghost.collisions, micros);
-    // A failed step records nothing (its rates are not the arm's), but the window still moves.
-    if (ghost.step.ok())
-      ghost.trace.append(liveTime_, ghost.posture, ghost.step);
-    else
-      ghost.trace.dropBefore(liveTime_);
-  }
-}
-
-void LabSession::showGhostsAtCursor() {
-  for (GhostArm& ghost : ghosts_) {
-    if (!ghost.run || ghost.run->size() == 0)
-      continue;
-    ghost.posture = ghost.run->history.q.col(std::min(cursor_, ghost.run->size() - 1));
-    checker_.check(model(), ghost.posture, obstacles(), ghost.collisions);
-  }
-}
-
 // ---- Internals ---------------------------------------------------------------------------
-
-std::string LabSession::augmentedRowsHint() const {
-  if (settings().method != Method::Augmented)
-    return {};
-  const int wanted = model().dof() - taskDimension(scenario().problem.space);
-  if (taskRowCount(scenario().problem, obstacles()) == wanted)
-    return {};
-  std::string hint = ". To fix it, keep exactly " + std::to_string(wanted) + " task row" +
-                     (wanted == 1 ? "" : "s");
-  // The orientation task is the one-row task a user can tick (n - m = 1 for a 3-joint arm).
-  if (wanted == 1)
-    hint += ": tick Hold orientation and untick the other tasks";
-  return hint;
-}
-
-std::string LabSession::outsideRangeMessage() const {
-  const Eigen::VectorXd& q = scene_.posture;
-  for (int i = 0; i < model().dof(); ++i) {
-    const std::optional<JointLimits>& limits = model().joints[i].limits;
-    if (!limits || (q[i] >= limits->lower && q[i] <= limits->upper))
-      continue;
-    const bool below = q[i] < limits->lower;
-    const std::string unit = model().joints[i].type == JointType::Prismatic ? " m" : " rad";
-    std::string message = "q" + std::to_string(i + 1) + " is past its " +
-                          (below ? "lower" : "upper") + " limit " +
-                          formatNumber(below ? limits->lower : limits->upper) + unit + ": ";
-    const std::vector<ScenarioTask>& tasks = scenario().tasks;
-    const auto task = std::find_if(tasks.begin(), tasks.end(), [](const ScenarioTask& t) {
-      return t.type == ScenarioTask::Type::JointLimits;
-    });
-    const bool resolvesTasks = methodInfo(settings().method).usesTasks;
-    if (settings().method == Method::NullSpace && scenario().cost)
-      message += "the joint-range cost (Eq. 2.88) draws it back toward the middle";
-    else if (task != tasks.end() && task->recoveryGain > 0.0 && resolvesTasks)
-      message +=
-          "the joint-limit task brings it back (k_q = " + formatNumber(task->recoveryGain) + "/s)";
-    else if (task != tasks.end() && resolvesTasks)
-      message += "the joint-limit task only stops it going further (k_q = 0, as in the book)";
-    else
-      message += "nothing brings it back (" + std::string(methodInfo(settings().method).key) +
-                 " ignores joint-limit avoidance)";
-    return message;
-  }
-  return {};
-}
 
 void LabSession::setStatus(std::string message, bool error) {
   status_ = std::move(message);

@@ -22,15 +22,13 @@ ScenarioTask::Type taskType(SessionTask task) {
   return ScenarioTask::Type::Orientation;
 }
 
-ScenarioTask* findTask(Scenario& scenario, ScenarioTask::Type type) {
-  for (ScenarioTask& task : scenario.tasks)
+// The scenario's task of that type (a scenario has at most one of each switchable kind).
+template <typename ScenarioT>
+auto findTask(ScenarioT& scenario, ScenarioTask::Type type) -> decltype(&scenario.tasks[0]) {
+  for (auto& task : scenario.tasks)
     if (task.type == type)
       return &task;
   return nullptr;
-}
-
-const ScenarioTask* findTask(const Scenario& scenario, ScenarioTask::Type type) {
-  return findTask(const_cast<Scenario&>(scenario), type);
 }
 
 bool anyTwoSidedLimit(const ArmModel& model) {
@@ -242,14 +240,14 @@ struct EditVisitor {
     if (!setSettings(settings))
       return false;
     // Joint-limit avoidance changes form with the method: a cost for the null-space method,
-    // the inequality task for the others (Sec. 2.4.1). Where the cost cannot be built (no
-    // joint has both limits) the avoidance goes off.
+    // the inequality task for the others (Sec. 2.4.1).
     if (limitsOn) {
-      const std::string kept = error;
       if (!(*this)(edit::SetTaskEnabled{SessionTask::JointLimits, false}))
         return false;
+      // Where the cost cannot be built (no joint has both limits) the method still changes
+      // and the avoidance goes off, as the task panel then shows; that is not a refusal.
       if (!(*this)(edit::SetTaskEnabled{SessionTask::JointLimits, true}))
-        error = kept;
+        error.clear();
     }
     return rebuild();
   }

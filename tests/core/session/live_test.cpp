@@ -2,6 +2,8 @@
 // read, the Box2D check of every frame and a failing method that keeps the posture.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "redlab/kinematics.h"
 #include "redlab/session/lab_defaults.h"
 #include "session_helpers.h"
@@ -117,6 +119,13 @@ TEST(SessionLive, ClockRunsOnlyWhenStartedAndStepTakesItsDt) {
   EXPECT_NEAR(session.liveTime(), 0.05, 1e-15);
   session.setRunning(false);
   EXPECT_FALSE(session.running());
+  // Frames of no time, negative or not-a-number time change nothing.
+  const Eigen::VectorXd posture = session.posture();
+  session.step(0.0);
+  session.step(-0.1);
+  session.step(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_EQ(session.posture(), posture);
+  EXPECT_NEAR(session.liveTime(), 0.05, 1e-15);
 }
 
 TEST(SessionLive, AJointDraggedPastItsLimitIsSaidAndBroughtBack) {

@@ -128,6 +128,7 @@ class LabSession {
   void step() { step(liveOptions_.timeStep); }
   /// One frame of dt seconds: a live step of every arm (obstacles moving), the trajectory
   /// cursor dt further (the clock stops at the end), or in rates mode a fresh resolution.
+  /// A dt that is not a number > 0 does nothing.
   void step(double dt);
   /// Plans and runs Sec. 2.3 from the live posture to the target with the scenario's T, N and
   /// alpha; switches to trajectory mode with the cursor at the start.
