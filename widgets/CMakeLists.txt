@@ -21,6 +21,7 @@ add_library(redlab_widgets STATIC
   solver_panel.cpp
   run_controls.cpp
   status_readout.cpp
+  status_label.cpp
   compare_panel.cpp
   self_motion_panel.cpp
   scene_undo.cpp

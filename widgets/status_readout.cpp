@@ -3,6 +3,8 @@
 #include <QHBoxLayout>
 #include <QLabel>
 
+#include "status_label.h"
+
 #include <cmath>
 #include <limits>
 
@@ -23,11 +25,11 @@ StatusReadout::StatusReadout(const SceneDocument& document, const ArmCanvas& can
     : QWidget(parent), document_(document), canvas_(canvas) {
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(4, 0, 4, 0);
-  label_ = new QLabel;
+  // Two lines at most: it wraps rather than claims the width (with presentation mode's large
+  // text the figures would otherwise squeeze the status message to a sliver), and it keeps its
+  // height, so the canvas above does not jump as the figures change.
+  label_ = new StatusLabel(2);
   label_->setTextFormat(Qt::RichText);
-  // Wraps rather than claims the width: with presentation mode's large text the figures would
-  // otherwise squeeze the status message to a sliver.
-  label_->setWordWrap(true);
   label_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
   layout->addWidget(label_);
   connect(&document_, &SceneDocument::frameChanged, this, [this] { ++frames_; });
@@ -99,7 +101,7 @@ void StatusReadout::refresh() {
                .arg(formatNumber(timing.collisionMicros, 0))
                .arg(formatNumber(canvas_.lastPaintMillis(), 1));
   parts << QString("%1 fps").arg(formatNumber(framesPerSecond_, 0));
-  label_->setText(parts.join("  ·  "));
+  label_->showText(parts.join("  ·  "));
 }
 
 }  // namespace redlab::gui

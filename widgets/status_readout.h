@@ -13,6 +13,7 @@ class QLabel;
 namespace redlab::gui {
 
 class SceneDocument;
+class StatusLabel;
 class ArmCanvas;
 
 class StatusReadout : public QWidget {
@@ -27,7 +28,7 @@ class StatusReadout : public QWidget {
  private:
   const SceneDocument& document_;
   const ArmCanvas& canvas_;
-  QLabel* label_{nullptr};
+  StatusLabel* label_{nullptr};
   QTimer timer_;
   QElapsedTimer clock_;
   int frames_{0};

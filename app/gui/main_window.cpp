@@ -12,6 +12,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
@@ -22,6 +23,7 @@
 
 #include <qcustomplot.h>
 
+#include <algorithm>
 #include <utility>
 
 #include "arm_canvas.h"
@@ -37,6 +39,7 @@
 #include "scene_undo.h"
 #include "self_motion_panel.h"
 #include "solver_panel.h"
+#include "status_label.h"
 #include "status_readout.h"
 #include "svd_panel.h"
 
@@ -93,8 +96,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   plotDock->raise();
   compareDock_ = compareDock;
 
-  status_ = new QLabel;
-  status_->setWordWrap(true);
+  status_ = new StatusLabel(2);
   hover_ = new QLabel;
   readout_ = new StatusReadout(*document_, *canvas_);
   statusBar()->addWidget(status_, 1);
@@ -112,6 +114,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(document_, &SceneDocument::sceneChanged, canvas_, [this] { canvas_->update(); });
   showDocumentStatus();
   resize(1500, 950);
+  fitToScreen();
   resizeDocks({plotDock}, {240}, Qt::Vertical);
   resizeDocks({sideDock}, {330}, Qt::Horizontal);
   wireInsightPanels();
@@ -310,13 +313,13 @@ void MainWindow::setPresentation(bool on) {
 
 void MainWindow::showRequestResult(const QString& problem) {
   if (!problem.isEmpty())
-    status_->setText("<span style='color:#b03000'><b>Refused:</b> " + problem.toHtmlEscaped() +
-                     "</span>");
+    status_->showText("<span style='color:#b03000'><b>Refused:</b> " + problem.toHtmlEscaped() +
+                      "</span>");
 }
 
 void MainWindow::showDocumentStatus() {
   const QString text = document_->statusMessage().toHtmlEscaped().replace("\n", "<br>");
-  status_->setText(
+  status_->showText(
       document_->statusIsError() ? "<span style='color:#b03000'><b>" + text + "</b></span>" : text);
 }
 
@@ -366,8 +369,8 @@ void MainWindow::buildFileActions(QMenu* file) {
 void MainWindow::rebuildRecentMenu() {
   const QStringList missing = recent_->dropMissing();
   if (!missing.isEmpty())
-    status_->setText("Taken off the recent files, no longer there: " +
-                     QDir::toNativeSeparators(missing.join(", ")).toHtmlEscaped());
+    status_->showText("Taken off the recent files, no longer there: " +
+                      QDir::toNativeSeparators(missing.join(", ")).toHtmlEscaped());
   recentMenu_->clear();
   int number = 0;
   for (const QString& path : recent_->paths()) {
@@ -466,7 +469,7 @@ bool MainWindow::reportWrite(const QString& title, const QString& problem, const
     return false;
   }
   rememberDirectory(path);
-  status_->setText(done + " " + QDir::toNativeSeparators(path).toHtmlEscaped());
+  status_->showText(done + " " + QDir::toNativeSeparators(path).toHtmlEscaped());
   return true;
 }
 
@@ -516,8 +519,22 @@ void MainWindow::rememberDirectory(const QString& path) {
 void MainWindow::restoreSettings() {
   const QSettings settings;
   restoreGeometry(settings.value(kGeometryKey).toByteArray());
+  fitToScreen();  // a layout saved on a larger screen must not open past this one
   restoreState(settings.value(kStateKey).toByteArray());
   presentation_->setChecked(settings.value(kPresentationKey, false).toBool());
+}
+
+void MainWindow::fitToScreen() {
+  const QScreen* screen = QGuiApplication::primaryScreen();
+  if (!screen)
+    return;
+  const QRect available = screen->availableGeometry();
+  // The frame (title bar, borders) comes on top of the widget's size.
+  const QSize room = available.size() - (frameGeometry().size() - geometry().size());
+  if (width() > room.width() || height() > room.height())
+    resize(std::min(width(), room.width()), std::min(height(), room.height()));
+  if (!available.contains(frameGeometry()))
+    move(available.topLeft());
 }
 
 void MainWindow::saveWindowSettings() const {
@@ -578,7 +595,7 @@ void MainWindow::rememberLoadedScene() {
 
 QString MainWindow::resetToLoadedScene() {
   if (sameSnapshot(document_->snapshot(), loadedScene_)) {
-    status_->setText("The scene is already as it was loaded.");
+    status_->showText("The scene is already as it was loaded.");
     return {};
   }
   // The reload is one LoadScene edit; the macro gives its undo step the menu's name.

@@ -19,6 +19,8 @@ class QMenu;
 
 namespace redlab::gui {
 
+class StatusLabel;
+
 class ArmCanvas;
 class ComparePanel;
 class SelfMotionPanel;
@@ -118,6 +120,8 @@ class MainWindow : public QMainWindow {
   QString lastDirectory() const;
   void rememberDirectory(const QString& path);
   void restoreSettings();
+  /// Shrinks and moves the window so that it fits the screen it opens on.
+  void fitToScreen();
   void saveWindowSettings() const;
   /// The unsaved-changes question before closing; false when the user keeps the window open
   /// (Cancel, or a Save that did not write the scene).
@@ -139,7 +143,7 @@ class MainWindow : public QMainWindow {
   StatusReadout* readout_{nullptr};
   SvdPanel* svdPanel_{nullptr};
   MatrixInspector* matrixInspector_{nullptr};
-  QLabel* status_{nullptr};
+  StatusLabel* status_{nullptr};
   QLabel* hover_{nullptr};
   QAction* presentation_{nullptr};
   SceneUndo* undo_{nullptr};
