@@ -43,6 +43,10 @@ add_executable(core_tests
   core/session/edits_test.cpp
 )
 target_link_libraries(core_tests PRIVATE redlab_test_support GTest::gtest_main)
+# Every test file parses GoogleTest and Eigen; parsing them once per program instead of once
+# per file takes minutes off a clean build (CI builds the tests twice: gcc, then clang + ASan).
+set(redlab_test_pch <gtest/gtest.h> <Eigen/Core> <Eigen/Dense> <string> <vector>)
+target_precompile_headers(core_tests PRIVATE ${redlab_test_pch})
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 # Replaces the global operator new to count allocations, so it is a program of its own.
