@@ -14,8 +14,8 @@
 
 #include <Eigen/Core>
 
-#include "redlab/costs.h"
 #include "matrix_assertions.h"
+#include "redlab/costs.h"
 #include "sample_arms.h"
 
 namespace redlab {

@@ -11,9 +11,9 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
+#include "matrix_assertions.h"
 #include "redlab/jacobian_analysis.h"
 #include "redlab/kinematics.h"
-#include "matrix_assertions.h"
 #include "sample_arms.h"
 
 namespace redlab {

@@ -13,9 +13,9 @@
 
 #include <Eigen/Core>
 
+#include "matrix_assertions.h"
 #include "redlab/arm_model.h"
 #include "redlab/kinematics.h"
-#include "matrix_assertions.h"
 #include "sample_arms.h"
 
 namespace redlab {

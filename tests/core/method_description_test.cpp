@@ -12,13 +12,13 @@
 
 #include <Eigen/Core>
 
+#include "matrix_assertions.h"
 #include "redlab/arm_model.h"
 #include "redlab/kinematics.h"
 #include "redlab/method_description.h"
 #include "redlab/solvers/configuration_control.h"
 #include "redlab/tasks/task_block.h"
 #include "redlab/velocity_resolver.h"
-#include "matrix_assertions.h"
 #include "sample_arms.h"
 
 namespace redlab {

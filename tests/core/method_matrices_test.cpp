@@ -14,13 +14,13 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
+#include "matrix_assertions.h"
 #include "redlab/arm_model.h"
 #include "redlab/kinematics.h"
 #include "redlab/method_matrices.h"
 #include "redlab/solvers/configuration_control.h"
 #include "redlab/tasks/task_block.h"
 #include "redlab/velocity_resolver.h"
-#include "matrix_assertions.h"
 #include "sample_arms.h"
 
 namespace redlab {

@@ -22,10 +22,10 @@
 
 #include <Eigen/Core>
 
-#include "redlab/session/lab_defaults.h"
-#include "redlab/session/lab_session.h"
 #include "redlab/kinematics.h"
 #include "redlab/redundancy_problem.h"
+#include "redlab/session/lab_defaults.h"
+#include "redlab/session/lab_session.h"
 #include "redlab/solvers/augmented_jacobian.h"
 #include "redlab/solvers/configuration_control.h"
 #include "redlab/solvers/damped_least_squares.h"

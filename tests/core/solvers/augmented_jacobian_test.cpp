@@ -12,11 +12,11 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
+#include "matrix_assertions.h"
 #include "redlab/kinematics.h"
 #include "redlab/solvers/augmented_jacobian.h"
 #include "redlab/tasks/task_block.h"
 #include "redlab/velocity_resolver.h"
-#include "matrix_assertions.h"
 #include "sample_arms.h"
 #include "solver_checks.h"
 

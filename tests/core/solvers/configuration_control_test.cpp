@@ -14,11 +14,11 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
+#include "matrix_assertions.h"
 #include "redlab/solvers/configuration_control.h"
 #include "redlab/solvers/damped_least_squares.h"
 #include "redlab/tasks/task_block.h"
 #include "redlab/velocity_resolver.h"
-#include "matrix_assertions.h"
 #include "sample_arms.h"
 #include "solver_checks.h"
 

@@ -13,9 +13,9 @@
 #include <Eigen/Core>
 #include <Eigen/SVD>
 
+#include "matrix_assertions.h"
 #include "redlab/jacobian_analysis.h"
 #include "redlab/solvers/damped_least_squares.h"
-#include "matrix_assertions.h"
 #include "sample_arms.h"
 #include "solver_checks.h"
 

@@ -10,10 +10,10 @@
 
 #include <Eigen/Core>
 
+#include "matrix_assertions.h"
 #include "redlab/jacobian_analysis.h"
 #include "redlab/kinematics.h"
 #include "redlab/solvers/pseudo_inverse.h"
-#include "matrix_assertions.h"
 #include "sample_arms.h"
 #include "solver_checks.h"
 

@@ -7,9 +7,9 @@
 
 #include <Eigen/Core>
 
+#include "matrix_assertions.h"
 #include "redlab/jacobian_analysis.h"
 #include "redlab/solvers/row_rank_pseudo_inverse.h"
-#include "matrix_assertions.h"
 #include "sample_arms.h"
 #include "solver_checks.h"
 

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "matrix_assertions.h"
 #include "redlab/jacobian_analysis.h"
 #include "redlab/solvers/augmented_jacobian.h"
 #include "redlab/solvers/configuration_control.h"
@@ -22,7 +23,6 @@
 #include "redlab/solvers/row_rank_pseudo_inverse.h"
 #include "redlab/tasks/task_block.h"
 #include "redlab/velocity_resolver.h"
-#include "matrix_assertions.h"
 #include "sample_arms.h"
 #include "solver_checks.h"
 

@@ -15,11 +15,11 @@
 
 #include <Eigen/Core>
 
+#include "matrix_assertions.h"
 #include "redlab/arm_model.h"
 #include "redlab/environment.h"
 #include "redlab/tasks/joint_limit_task.h"
 #include "redlab/tasks/task_block.h"
-#include "matrix_assertions.h"
 #include "sample_arms.h"
 
 namespace redlab {

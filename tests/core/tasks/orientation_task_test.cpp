@@ -16,12 +16,12 @@
 
 #include <Eigen/Core>
 
+#include "matrix_assertions.h"
 #include "redlab/arm_model.h"
 #include "redlab/environment.h"
 #include "redlab/kinematics.h"
 #include "redlab/tasks/additional_task.h"
 #include "redlab/tasks/task_block.h"
-#include "matrix_assertions.h"
 #include "sample_arms.h"
 
 namespace redlab {

@@ -12,8 +12,8 @@
 
 #include <Eigen/Core>
 
-#include "redlab/tasks/task_block.h"
 #include "matrix_assertions.h"
+#include "redlab/tasks/task_block.h"
 #include "sample_arms.h"
 
 namespace redlab {
