@@ -37,8 +37,13 @@ ComparePanel::ComparePanel(const SceneDocument& document, QWidget* parent)
   table_->horizontalHeaderItem(3)->setText("Max |dq/dt|");
   table_->horizontalHeaderItem(1)->setToolTip(
       "Live: the current distance to the target. Trajectory: |x_{N+1} - x^d|.");
+  table_->horizontalHeaderItem(4)->setToolTip(
+      "Smallest Box2D distance from a link to an obstacle's body (body_radius, by default "
+      "r_o - 0.02 m)");
   table_->horizontalHeaderItem(5)->setToolTip("Frames or samples with a joint outside its limits");
-  table_->horizontalHeaderItem(6)->setToolTip("Frames or samples with a Box2D overlap");
+  table_->horizontalHeaderItem(6)->setToolTip(
+      "Frames or samples with a link touching an obstacle's body (Box2D). A link inside the "
+      "surface of influence r_o is no contact: that is where avoidance acts.");
   table_->horizontalHeaderItem(7)->setToolTip(
       "Live: mean per frame. Trajectory: the whole run of Sec. 2.3.");
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);

@@ -106,7 +106,8 @@ CLI::App* addRunCommand(CLI::App& app, RunOptions& options) {
       ->type_name("N");
   run->footer(
       "The collision check uses Box2D with the default options: capsule links 0.02 m thick "
-      "against discs of each obstacle's radius r_o.\n"
+      "against each obstacle's body (its body_radius, by default r_o - 0.02 m); the report "
+      "also counts the steps with a link inside a surface of influence r_o.\n"
       "Exit codes: 0 ok (also when the target is not reached; the report says so), 2 bad "
       "input, 3 the method failed during the run.");
   return run;

@@ -13,13 +13,14 @@
 #include "cli/run_text_report.h"
 #include "cli/scenario_argument.h"
 #include "redlab/integrator_names.h"
+#include "redlab/scenario.h"
 #include "redlab/trajectory_csv.h"
 
 namespace redlab::cli {
 namespace {
 
-// The scenario format's own bound on N, so --steps cannot start a run of hours either.
-constexpr int kMaxIntervals = 10'000'000;
+// The scenario format's own bound on N, so --steps cannot start a run of minutes either.
+constexpr int kMaxIntervals = kMaxPlanIntervals;
 
 void applyOverrides(const RunOptions& options, Scenario& scenario) {
   if (options.integrator) {

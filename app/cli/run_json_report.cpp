@@ -1,6 +1,7 @@
 #include "cli/run_json_report.h"
 
 #include <string>
+#include <vector>
 
 #include "cli/json_numbers.h"
 #include "redlab/velocity_resolver.h"
@@ -14,20 +15,27 @@ std::string outcomeMessage(const TrajectoryResult& result) {
   return result.reachedTarget ? "reached the target" : "";
 }
 
-OrderedJson checkOptionsJson(const CollisionCheckOptions& options) {
+OrderedJson checkOptionsJson(const CollisionCheckOptions& options,
+                             const std::vector<Obstacle>& obstacles) {
   OrderedJson json;
   json["engine"] = "box2d";
   json["link_shape"] = options.shape == LinkShape::Capsule ? "capsule" : "thin_box";
   json["link_thickness"] = jsonNumber(options.linkThickness);
-  json["obstacle_radius_scale"] = jsonNumber(options.obstacleRadiusScale);
-  json["obstacle_radius_margin"] = jsonNumber(options.obstacleRadiusMargin);
+  const bool bodies = options.obstacleDisc == ObstacleDisc::Body;
+  json["obstacle_disc"] = bodies ? "body" : "surface_of_influence";
+  // The radius of each disc checked, in obstacle order (the file's or the default body).
+  OrderedJson radii = OrderedJson::array();
+  for (const Obstacle& obstacle : obstacles)
+    radii.push_back(jsonNumber(bodies ? obstacle.effectiveBodyRadius() : obstacle.radius));
+  json["obstacle_radii"] = std::move(radii);
   return json;
 }
 
 void addCollisions(const RunOutcome& outcome, OrderedJson& report) {
   const RunCollisionSummary& c = outcome.collisions;
-  report["collision_check"] = checkOptionsJson(outcome.checkOptions);
+  report["collision_check"] = checkOptionsJson(outcome.checkOptions, outcome.scenario.obstacles);
   report["collisions"] = c.collidingSteps.size();
+  report["soi_steps"] = outcome.soiSteps;
   OrderedJson touches = OrderedJson::array();
   for (const RunCollisionSummary::Touch& touch : c.touches)
     touches.push_back({{"step", bookStep(touch.step)},

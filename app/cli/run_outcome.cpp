@@ -11,6 +11,7 @@ RunOutcome runScenario(Scenario scenario) {
   outcome.result = runTrajectory(s);
   outcome.collisions =
       checkTrajectory(s.problem.model, outcome.result, s.obstacles, outcome.checkOptions);
+  outcome.soiSteps = stepsInsideSurfaceOfInfluence(s.problem.model, outcome.result, s.obstacles);
   const TrajectoryHistory& history = outcome.result.history;
   for (std::size_t i = 0; i < history.taskNames.size(); ++i) {
     int steps = 0;

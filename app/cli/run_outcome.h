@@ -17,12 +17,17 @@ struct RunOutcome {
   Scenario scenario{};  ///< With the command line's overrides (--steps, --integrator) applied.
   TrajectoryResult result{};
   CollisionCheckOptions checkOptions{};
+  /// Box2D against the obstacles' bodies: the contacts.
   RunCollisionSummary collisions{};
+  /// Steps with a link's line inside some surface of influence r_o (no collision: where the
+  /// avoidance task acts).
+  int soiSteps{0};
   /// Every additional task with the number of recorded steps in which it had an active row.
   std::vector<std::pair<std::string, int>> activeTaskSteps{};
 };
 
-/// Runs the scenario and checks every recorded step with Box2D (default options).
+/// Runs the scenario and checks every recorded step with Box2D (default options: against the
+/// bodies), and for links inside the surfaces of influence.
 RunOutcome runScenario(Scenario scenario);
 
 /// Steps are reported as the book counts them: k = 1 at t = 0, up to N + 1.

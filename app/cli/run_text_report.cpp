@@ -89,9 +89,11 @@ void writeCollisions(const RunOutcome& outcome, std::ostream& out) {
     out << "none (the scenario has no obstacles)\n";
     return;
   }
-  out << "Box2D, " << describeCheckOptions(outcome.checkOptions) << '\n';
-  writeLabel(out, "Collisions");
-  out << c.collidingSteps.size() << " of " << result.size() << " steps with an overlap\n";
+  out << "Box2D, " << describeCheckOptions(outcome.checkOptions, outcome.scenario.obstacles)
+      << '\n';
+  const std::string steps = " of " + std::to_string(result.size()) + " steps";
+  writeLabel(out, "Body contacts");
+  out << c.collidingSteps.size() << steps << " with a link touching an obstacle's body\n";
   for (std::size_t i = 0; i < c.touches.size() && i < kTouchesShown; ++i) {
     const RunCollisionSummary::Touch& touch = c.touches[i];
     writeLabel(out, i == 0 ? "First touches" : "");
@@ -106,8 +108,11 @@ void writeCollisions(const RunOutcome& outcome, std::ostream& out) {
   if (c.minClearanceStep < 0)
     out << "none (nothing was checked)\n";
   else
-    out << formatFixed(c.minClearance) << " m at "
+    out << formatFixed(c.minClearance) << " m between a link and a body at "
         << atStep(c.minClearanceStep, result.history.time[c.minClearanceStep]) << '\n';
+  writeLabel(out, "Inside the SOI");
+  out << outcome.soiSteps << steps
+      << " with a link inside a surface of influence r_o (where avoidance acts; not a contact)\n";
 }
 
 void writeTasksAndWarnings(const RunOutcome& outcome, std::ostream& out) {
@@ -133,13 +138,21 @@ void writeTasksAndWarnings(const RunOutcome& outcome, std::ostream& out) {
 
 }  // namespace
 
-std::string describeCheckOptions(const CollisionCheckOptions& options) {
+std::string describeCheckOptions(const CollisionCheckOptions& options,
+                                 const std::vector<Obstacle>& obstacles) {
   std::string text = options.shape == LinkShape::Capsule ? "capsule" : "thin-box";
-  text += " links " + formatNumber(options.linkThickness) + " m thick against discs of radius ";
-  if (options.obstacleRadiusScale == 1.0 && options.obstacleRadiusMargin == 0.0)
-    return text + "r_o (each obstacle's surface of influence)";
-  return text + formatNumber(options.obstacleRadiusScale) + " r_o - " +
-         formatNumber(options.obstacleRadiusMargin) + " m";
+  text += " links " + formatNumber(options.linkThickness) + " m thick against ";
+  if (options.obstacleDisc == ObstacleDisc::SurfaceOfInfluence)
+    return text + "discs of radius r_o (each obstacle's surface of influence)";
+  text += "each obstacle's body";
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const Obstacle& obstacle = obstacles[i];
+    text += (i == 0 ? " (" : "; ") + std::string("obstacle ") + std::to_string(i + 1) + ": " +
+            formatNumber(obstacle.effectiveBodyRadius()) + " m, " +
+            (obstacle.bodyRadius ? "its body_radius" : "by default from r_o = ") +
+            (obstacle.bodyRadius ? std::string() : formatNumber(obstacle.radius) + " m");
+  }
+  return obstacles.empty() ? text : text + ")";
 }
 
 void writeRunTextReport(const RunOutcome& outcome, std::ostream& out) {

@@ -4,6 +4,8 @@
 /// target, what the Box2D check found, which tasks acted, and the scenario's warnings.
 
 #include <ostream>
+#include <string>
+#include <vector>
 
 #include "cli/run_outcome.h"
 
@@ -12,7 +14,8 @@ namespace redlab::cli {
 void writeRunTextReport(const RunOutcome& outcome, std::ostream& out);
 
 /// One line saying what the collision check builds, e.g. "capsule links 0.02 m thick against
-/// discs of radius r_o (each obstacle's surface of influence)".
-std::string describeCheckOptions(const CollisionCheckOptions& options);
+/// each obstacle's body (obstacle 1: 0.13 m, by default from r_o = 0.15 m)".
+std::string describeCheckOptions(const CollisionCheckOptions& options,
+                                 const std::vector<Obstacle>& obstacles);
 
 }  // namespace redlab::cli

@@ -27,17 +27,19 @@ Eigen::Vector2d fromBox2d(const b2Vec2& v) {
   return Eigen::Vector2d(v.x, v.y);
 }
 
-double obstacleBodyRadius(const Obstacle& obstacle, int index,
+double obstacleDiscRadius(const Obstacle& obstacle, int index,
                           const CollisionCheckOptions& options) {
   if (!obstacle.centre.allFinite() || !obstacle.velocity.allFinite() ||
-      !std::isfinite(obstacle.radius))
+      !std::isfinite(obstacle.radius) || obstacle.radius < 0.0)
     throw std::invalid_argument("obstacle " + std::to_string(index + 1) +
-                                ": centre, velocity and radius must be finite");
-  const double radius =
-      options.obstacleRadiusScale * obstacle.radius - options.obstacleRadiusMargin;
-  if (radius < 0.0)
+                                ": centre, velocity and radius must be finite, radius >= 0");
+  if (options.obstacleDisc == ObstacleDisc::SurfaceOfInfluence)
+    return obstacle.radius;
+  const double radius = obstacle.effectiveBodyRadius();
+  if (!(std::isfinite(radius) && radius > 0.0 && radius <= obstacle.radius))
     throw std::invalid_argument("obstacle " + std::to_string(index + 1) +
-                                ": body radius (scale * radius - margin) is negative");
+                                ": the body radius must be > 0 and at most the radius of the "
+                                "surface of influence");
   return radius;
 }
 
@@ -116,10 +118,6 @@ LinkObstacleContact measurePair(const Eigen::Vector2d& start, const Eigen::Vecto
 void checkCollisionOptions(const CollisionCheckOptions& options) {
   if (!std::isfinite(options.linkThickness) || options.linkThickness < 0.0)
     throw std::invalid_argument("link thickness must be a finite number >= 0");
-  if (!std::isfinite(options.obstacleRadiusScale) || options.obstacleRadiusScale < 0.0)
-    throw std::invalid_argument("obstacle radius scale must be a finite number >= 0");
-  if (!std::isfinite(options.obstacleRadiusMargin))
-    throw std::invalid_argument("obstacle radius margin must be finite");
 }
 
 CollisionChecker::CollisionChecker(CollisionCheckOptions options) : options_(options) {
@@ -166,7 +164,7 @@ void checkPairs(const Eigen::Matrix2Xd& points, const std::vector<Obstacle>& obs
   std::size_t next = 0;
   for (int o = 0; o < static_cast<int>(obstacles.size()); ++o) {
     const Obstacle& obstacle = obstacles[o];
-    const double bodyRadius = obstacleBodyRadius(obstacle, o, options);
+    const double bodyRadius = obstacleDiscRadius(obstacle, o, options);
     for (int link = 0; link < links; ++link) {
       b2SimplexCache fresh;
       fresh.count = 0;
@@ -252,6 +250,13 @@ RunCollisionSummary checkTrajectory(const ArmModel& model, const TrajectoryResul
     }
   }
   return summary;
+}
+
+int stepsInsideSurfaceOfInfluence(const ArmModel& model, const TrajectoryResult& run,
+                                  const std::vector<Obstacle>& obstacles) {
+  return static_cast<int>(
+      checkTrajectory(model, run, obstacles, CollisionCheckOptions::linkLineVersusSoi())
+          .collidingSteps.size());
 }
 
 }  // namespace redlab

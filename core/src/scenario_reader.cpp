@@ -24,17 +24,17 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // Bounds that keep a mistyped or hostile file from asking for absurd work; none is near what a
 // planar exercise needs.
 constexpr std::size_t kMaxJoints = 32;
-constexpr long long kMaxIntervals = 10'000'000;
+constexpr long long kMaxIntervals = kMaxPlanIntervals;
 constexpr std::size_t kMaxObstacles = 64;
 constexpr std::size_t kMaxTasks = 16;
 // Compare mode draws at most four ghost arms, each in its own colour and dash (the issue's
 // "two to four methods" beside the scene's own); a fifth would look like the first.
 constexpr std::size_t kMaxVariants = 4;
 constexpr std::size_t kMaxNameLength = 64;
-constexpr double kMaxNormOrder = 100.0;  // |y|^p overflows long before p = 1000
+constexpr double kMaxNormOrder = kMaxCostNormOrder;
 // Lower bounds for the two quantities the algorithm divides by (dt = T / N in Eq. 2.69, Delta q
 // in Eq. 2.85-2.89), so no quotient overflows.
-constexpr double kShortestPeriod = 1e-6;
+constexpr double kShortestPeriod = kMinPlanPeriod;
 constexpr double kSmallestRange = 1e-6;
 // A target counts as out of reach only beyond this margin, so a point exactly at full stretch
 // (written with rounded decimals) is still accepted.
@@ -332,7 +332,7 @@ ScenarioCost readCost(const Field& field, int n) {
 }
 
 Obstacle readObstacle(const Field& field, int n) {
-  field.allowOnly({"centre", "radius", "velocity", "links"});
+  field.allowOnly({"centre", "radius", "body_radius", "velocity", "links"});
   Obstacle obstacle;
   obstacle.centre = field.member("centre").vector(2, "x, y in m");
   const Field radius = field.member("radius");
@@ -340,6 +340,17 @@ Obstacle readObstacle(const Field& field, int n) {
   if (!(obstacle.radius > 0.0))
     radius.fail("the radius of the surface of influence must be > 0, got " +
                 formatNumber(obstacle.radius));
+  if (const auto body = field.optionalMember("body_radius")) {
+    const double bodyRadius = body->number();
+    if (!(bodyRadius > 0.0))
+      body->fail("the radius of the obstacle's body must be > 0 m, got " +
+                 formatNumber(bodyRadius));
+    if (bodyRadius > obstacle.radius)
+      body->fail("the body (" + formatNumber(bodyRadius) +
+                 " m) must lie inside its surface of influence: at most \"radius\" " +
+                 formatNumber(obstacle.radius) + " m");
+    obstacle.bodyRadius = bodyRadius;
+  }
   if (const auto velocity = field.optionalMember("velocity"))
     obstacle.velocity = velocity->vector(2, "x, y in m/s");
   if (const auto links = field.optionalMember("links")) {

@@ -126,6 +126,8 @@ Json costJson(const ScenarioCost& cost) {
 
 Json obstacleJson(const Obstacle& obstacle) {
   Json entry = {{"centre", vectorJson(obstacle.centre)}, {"radius", obstacle.radius}};
+  if (obstacle.bodyRadius)  // unset: the default derived from r_o, which follows the radius
+    entry["body_radius"] = *obstacle.bodyRadius;
   if (!obstacle.velocity.isZero(0.0))
     entry["velocity"] = vectorJson(obstacle.velocity);
   if (!obstacle.links.empty()) {

@@ -83,22 +83,88 @@ TEST(RunCommand, JsonHasTheRunAndTheCollisionVerdict) {
               report["residual"].get<double>(), 1e-12);
   EXPECT_LE(report["residual"].get<double>(), 1e-4);
 
-  // The avoidance task holds link 2 about 1 mm inside its surface of influence, which the
-  // default check (capsules against the SOI discs) reports as contact, starting with link 2.
+  // The avoidance task holds link 2 about 1 mm inside its surface of influence: steps inside
+  // the SOI, but no contact with the obstacle's body (r_o - 0.02 m = 0.13 m), which the 1 cm
+  // half thickness of the capsule misses by about 9 mm.
+  EXPECT_EQ(report["collisions"], 0);
+  EXPECT_TRUE(report["touches"].empty());
+  const int soiSteps = report["soi_steps"].get<int>();
+  EXPECT_GT(soiSteps, 600);
+  EXPECT_LT(soiSteps, 1001);
+  EXPECT_GT(report["min_clearance"].get<double>(), 0.009);
+  EXPECT_LT(report["min_clearance"].get<double>(), 0.01);
+  EXPECT_GT(report["active_task_steps"]["obstacles"].get<int>(), 0);
+  EXPECT_EQ(report["collision_check"]["link_thickness"].get<double>(), 0.02);
+  EXPECT_EQ(report["collision_check"]["obstacle_disc"], "body");
+  ASSERT_EQ(report["collision_check"]["obstacle_radii"].size(), 1u);
+  EXPECT_DOUBLE_EQ(report["collision_check"]["obstacle_radii"][0].get<double>(), 0.13);
+}
+
+// Example 2.9 with its scene changed as a student would, written to a file of its own.
+std::string writeExample2_9(const TempDirectory& directory, const std::string& name,
+                            void (*change)(Scenario&)) {
+  Scenario scenario = loadScenarioFile(findScenario("example-2.9"));
+  scenario.name = name;
+  change(scenario);
+  rebuildScenarioProblem(scenario);
+  return directory.write(name + ".json", toJson(scenario));
+}
+
+// The same scene without the avoidance task: configuration control drives link 2 into the
+// obstacle's body, and every step with a contact is a step inside the SOI.
+TEST(RunCommand, Example2_9WithoutAvoidanceTouchesTheBody) {
+  const TempDirectory directory;
+  const std::string file =
+      writeExample2_9(directory, "no-avoidance", [](Scenario& s) { s.tasks.clear(); });
+  const nlohmann::json report = runJson({"run", file, "--json"});
   const int collisions = report["collisions"].get<int>();
-  EXPECT_GT(collisions, 0);
-  EXPECT_LT(collisions, 1001);
+  EXPECT_GT(collisions, 100);
+  EXPECT_GE(report["soi_steps"].get<int>(), collisions);
   ASSERT_FALSE(report["touches"].empty());
   EXPECT_EQ(report["touches"][0]["link"], 2);
   EXPECT_EQ(report["touches"][0]["obstacle"], 1);
   EXPECT_EQ(report["min_clearance"].get<double>(), 0.0);
-  EXPECT_GT(report["active_task_steps"]["obstacles"].get<int>(), 0);
-  EXPECT_EQ(report["collision_check"]["link_thickness"].get<double>(), 0.02);
+
+  const CliRun text = runCliArgs({"run", file});
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  const std::string contacts = "Body contacts:   " + std::to_string(collisions) +
+                               " of 1001 steps with a link touching an obstacle's body";
+  EXPECT_NE(text.out.find(contacts), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("First touches:   link 2 / obstacle 1"), std::string::npos) << text.out;
+}
+
+// A body_radius in the file is the body the check uses: a body that fills all but 1 mm of
+// the SOI is touched where the default body is not.
+TEST(RunCommand, TheFilesBodyRadiusIsTheBodyChecked) {
+  const TempDirectory directory;
+  const std::string file = writeExample2_9(directory, "big-body",
+                                           [](Scenario& s) { s.obstacles[0].bodyRadius = 0.149; });
+  const nlohmann::json report = runJson({"run", file, "--json"});
+  EXPECT_DOUBLE_EQ(report["collision_check"]["obstacle_radii"][0].get<double>(), 0.149);
+  EXPECT_GT(report["collisions"].get<int>(), 0);
+  const nlohmann::json book = runJson({"run", "example-2.9", "--json"});
+  EXPECT_EQ(report["soi_steps"], book["soi_steps"]) << "the SOI is the same";
+  const CliRun text = runCliArgs({"run", file});
+  EXPECT_NE(text.out.find("obstacle 1: 0.149 m, its body_radius"), std::string::npos) << text.out;
+}
+
+// Problem 2.7's description says the task never switches on because link 2 stays outside
+// the surface of influence; the report says the same.
+TEST(RunCommand, Problem2_7AgreesWithItsDescription) {
+  const nlohmann::json report = runJson({"run", "problem-2.7", "--json"});
+  EXPECT_EQ(report["collisions"], 0);
+  EXPECT_EQ(report["soi_steps"], 0);
+  EXPECT_EQ(report["active_task_steps"]["obstacles"], 0);
+  const Scenario scenario = loadScenarioFile(findScenario("problem-2.7"));
+  EXPECT_NE(scenario.description.find("never switches on"), std::string::npos);
+  EXPECT_NE(scenario.description.find("no link touches"), std::string::npos)
+      << scenario.description;
 }
 
 TEST(RunCommand, WithoutObstaclesThereIsNoClearance) {
   const nlohmann::json report = runJson({"run", "example-2.6", "--json"});
   EXPECT_EQ(report["collisions"], 0);
+  EXPECT_EQ(report["soi_steps"], 0);
   EXPECT_TRUE(report["min_clearance"].is_null());
   EXPECT_TRUE(report["touches"].empty());
 }
@@ -109,10 +175,20 @@ TEST(RunCommand, TextSummaryNamesEveryPart) {
   for (const char* part :
        {"Example 2.9", "Method:", "config", "Steps:           1001", "Final q:", "q1 = 0.1841 m",
         "q2 = 0.3668 rad", "q3 = -0.4254 rad", "Final x:", "Target:", "x1 = 1.1500 m",
-        "Residual:", "Reached:         yes", "Box2D, capsule links 0.02 m thick",
-        "First touches:   link 2 / obstacle 1", "Min clearance:", "obstacles in",
-        "Warnings:        none"})
+        "Residual:", "Reached:         yes", "obstacles in", "Warnings:        none"})
     EXPECT_NE(run.out.find(part), std::string::npos) << part << "\n" << run.out;
+  // Contacts with the body, and steps inside the surface of influence, each said in words.
+  for (const char* part : {
+           "Box2D, capsule links 0.02 m thick against each obstacle's body",
+           "(obstacle 1: 0.13 m, by default from r_o = 0.15 m)",
+           "Body contacts:   0 of 1001 steps with a link touching an obstacle's body",
+           "Min clearance:   0.009",
+           "m between a link and a body at step",
+           "Inside the SOI:  ",
+           " of 1001 steps with a link inside a surface of influence r_o",
+       })
+    EXPECT_NE(run.out.find(part), std::string::npos) << part << "\n" << run.out;
+  EXPECT_EQ(run.out.find("First touches"), std::string::npos) << run.out;
   EXPECT_FALSE(mentionsNan(run.out));
 }
 

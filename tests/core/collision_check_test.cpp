@@ -1,6 +1,6 @@
 // The Box2D collision check: hand-made postures with known answers, agreement with the
-// analytic critical-point distance of the avoidance task, and recorded runs of Example 2.9
-// with and without avoidance.
+// analytic critical-point distance of the avoidance task, the obstacle's body against its
+// surface of influence, and recorded runs of Example 2.9 with and without avoidance.
 
 #include <gtest/gtest.h>
 
@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -32,14 +33,16 @@ ArmModel straightArm() {
   return arm;
 }
 
+// A disc whose body fills its surface of influence, so the geometry below has one radius.
 Obstacle disc(double x, double y, double radius) {
   Obstacle obstacle;
   obstacle.centre = Eigen::Vector2d(x, y);
   obstacle.radius = radius;
+  obstacle.bodyRadius = radius;
   return obstacle;
 }
 
-// Options whose obstacle body is the full given radius (scale 1, no margin).
+// Links of the given shape and thickness against the obstacles' bodies.
 CollisionCheckOptions links(LinkShape shape, double thickness = kThickness) {
   CollisionCheckOptions options;
   options.linkThickness = thickness;
@@ -118,15 +121,34 @@ TEST(CollisionCheck, LineVersusSoiFlagsEntryIntoTheSurfaceOfInfluence) {
   EXPECT_NEAR(outside.minClearance, 1e-4, kFloat);
 }
 
-TEST(CollisionCheck, BodyRadiusComesFromScaleAndMargin) {
-  CollisionCheckOptions options;
-  options.obstacleRadiusScale = 0.5;
-  options.obstacleRadiusMargin = 0.01;
+TEST(CollisionCheck, TheBodyIsTheObstaclesOwnRadiusOrRoLessTheLinkThickness) {
+  // r_o - t (Sec. 2.4.2 adds the link thickness t to the enclosing circle), r_o / 2 for small
+  // surfaces of influence, so the body stays a disc; continuous at r_o = 2 t.
+  EXPECT_DOUBLE_EQ(defaultBodyRadius(0.15), 0.13);
+  EXPECT_DOUBLE_EQ(defaultBodyRadius(0.2), 0.18);
+  EXPECT_DOUBLE_EQ(defaultBodyRadius(2 * kDefaultLinkThickness), kDefaultLinkThickness);
+  EXPECT_DOUBLE_EQ(defaultBodyRadius(0.03), 0.015);
+  EXPECT_DOUBLE_EQ(kDefaultLinkThickness, CollisionCheckOptions{}.linkThickness);
+
+  Obstacle derived;
+  derived.centre = Eigen::Vector2d(0.25, 0.3);
+  derived.radius = 0.2;
+  Obstacle given = derived;
+  given.bodyRadius = 0.09;
   const CollisionReport report =
-      checkCollisions(straightArm(), Eigen::Vector2d::Zero(), {disc(0.25, 0.3, 0.2)}, options);
-  EXPECT_DOUBLE_EQ(report.pairs[0].obstacleBodyRadius, 0.09);
+      checkCollisions(straightArm(), Eigen::Vector2d::Zero(), {derived, given});
+  EXPECT_DOUBLE_EQ(report.pairs[0].obstacleBodyRadius, 0.18);
   EXPECT_DOUBLE_EQ(report.pairs[0].obstacleInfluenceRadius, 0.2);
-  EXPECT_NEAR(report.pairs[0].clearance, 0.3 - 0.09 - kThickness / 2, kFloat);
+  EXPECT_NEAR(report.pairs[0].clearance, 0.3 - 0.18 - kThickness / 2, kFloat);
+  EXPECT_DOUBLE_EQ(report.pairs[2].obstacleBodyRadius, 0.09);
+  EXPECT_NEAR(report.pairs[2].clearance, 0.3 - 0.09 - kThickness / 2, kFloat);
+  // The surface of influence ignores the body.
+  CollisionCheckOptions soi;
+  soi.obstacleDisc = ObstacleDisc::SurfaceOfInfluence;
+  const CollisionReport influence =
+      checkCollisions(straightArm(), Eigen::Vector2d::Zero(), {derived, given}, soi);
+  EXPECT_DOUBLE_EQ(influence.pairs[0].obstacleBodyRadius, 0.2);
+  EXPECT_DOUBLE_EQ(influence.pairs[2].obstacleBodyRadius, 0.2);
 }
 
 TEST(CollisionCheck, ZeroLengthLinkIsADisc) {
@@ -187,10 +209,13 @@ TEST(CollisionCheck, RejectsBadInput) {
   CollisionCheckOptions thin;
   thin.linkThickness = -0.01;
   EXPECT_THROW(CollisionChecker{thin}, std::invalid_argument);
-  CollisionCheckOptions tooMuchMargin;
-  tooMuchMargin.obstacleRadiusMargin = 0.2;
-  EXPECT_THROW(checkCollisions(arm, Eigen::Vector2d::Zero(), {disc(0.5, 0.5, 0.1)}, tooMuchMargin),
-               std::invalid_argument);
+  for (double body : {0.0, -0.05, 0.2, std::numeric_limits<double>::quiet_NaN()}) {
+    Obstacle bad = disc(0.5, 0.5, 0.1);
+    bad.bodyRadius = body;  // a body must be a disc inside its surface of influence
+    EXPECT_THROW(checkCollisions(arm, Eigen::Vector2d::Zero(), {bad}), std::invalid_argument)
+        << body;
+    EXPECT_THROW(checkObstacles({bad}), std::invalid_argument) << body;
+  }
   EXPECT_THROW(checkCollisions(arm, Eigen::Vector3d::Zero(), {disc(0.5, 0.5, 0.1)}),
                std::invalid_argument);
   EXPECT_THROW(checkCollisions(arm, Eigen::Vector2d::Zero(),
@@ -260,8 +285,12 @@ TEST(CollisionTrajectory, ReportsEpisodesOfAMovingObstacle) {
 
 constexpr double kSoiRadius = 0.15;
 
-Obstacle example2_9Obstacle() {
-  Obstacle obstacle = disc(0.6, 0.0, kSoiRadius);
+// The book's obstacle, with the default body r_o - t unless another is given.
+Obstacle example2_9Obstacle(std::optional<double> body = std::nullopt) {
+  Obstacle obstacle;
+  obstacle.centre = Eigen::Vector2d(0.6, 0.0);
+  obstacle.radius = kSoiRadius;
+  obstacle.bodyRadius = body;
   obstacle.links = {1};  // the book guards link 2 only
   return obstacle;
 }
@@ -294,27 +323,24 @@ TrajectoryResult runWithAvoidance(CriticalPointRule rule) {
 }
 
 // The two readings of "the thickness of the manipulator links should also be added to the
-// radii" (Sec. 2.4.2), for capsules of thickness t around the links:
-// the tight one adds t/2, so r_body = r_o - t/2 and the capsule touches the body exactly when
-// the link line enters the SOI; the literal one adds the whole t, r_body = r_o - t.
-CollisionCheckOptions soiAddsHalfThickness() {
-  CollisionCheckOptions options;
-  options.obstacleRadiusMargin = options.linkThickness / 2;
-  return options;
+// radii" (Sec. 2.4.2), for capsules of thickness t around the links: the tight one adds t/2,
+// so r_body = r_o - t/2 and the capsule touches the body exactly when the link line enters
+// the SOI; the literal one adds the whole t, r_body = r_o - t, the default body.
+Obstacle soiAddsHalfThickness() {
+  return example2_9Obstacle(kSoiRadius - kThickness / 2);
 }
 
-CollisionCheckOptions soiAddsThickness() {
-  CollisionCheckOptions options;
-  options.obstacleRadiusMargin = options.linkThickness;
-  return options;
+Obstacle soiAddsThickness() {
+  return example2_9Obstacle();
 }
 
 // Box2D's distance from the obstacle centre to the nearest link line over the run: line links
-// against a point obstacle.
+// against a body of 1 nm.
 double closestApproach(const TrajectoryResult& run) {
-  CollisionCheckOptions point = CollisionCheckOptions::linkLineVersusSoi();
-  point.obstacleRadiusScale = 0.0;
-  return checkTrajectory(prrArm(), run, {example2_9Obstacle()}, point).minClearance;
+  constexpr double kPoint = 1e-9;
+  return checkTrajectory(prrArm(), run, {example2_9Obstacle(kPoint)}, links(LinkShape::Capsule, 0))
+             .minClearance +
+         kPoint;
 }
 
 int firstActiveStep(const TrajectoryResult& run) {
@@ -328,8 +354,7 @@ TEST(CollisionTrajectory, WithoutAvoidanceLinkTwoSweepsThroughTheObstacle) {
   // DLS alone drives the elbow x_3 from (0.44, 0.24) to (0.67, 0.01), so link 2 passes within
   // 7 mm of the centre (0.6, 0): the obstacle of Example 2.9 lies on the swept path as it is.
   const TrajectoryResult run = runExample2_9(Method::DampedLeastSquares, nullptr);
-  const RunCollisionSummary summary =
-      checkTrajectory(prrArm(), run, {example2_9Obstacle()}, soiAddsThickness());
+  const RunCollisionSummary summary = checkTrajectory(prrArm(), run, {soiAddsThickness()});
   ASSERT_TRUE(summary.collided());
   EXPECT_EQ(summary.collidingSteps.back(), run.size() - 1);  // it ends inside, too
   EXPECT_EQ(summary.minClearance, 0.0);
@@ -354,8 +379,7 @@ TEST(CollisionTrajectory, AvoidanceLetsTheLinksGrazeTheSoiButNotMore) {
     // settle a fraction of a millimetre inside the SOI: against r_body = r_o - t/2 Box2D
     // reports contact from then to the end. Link 3, which the example does not guard, dips
     // in as well.
-    const RunCollisionSummary tight =
-        checkTrajectory(prrArm(), run, {example2_9Obstacle()}, soiAddsHalfThickness());
+    const RunCollisionSummary tight = checkTrajectory(prrArm(), run, {soiAddsHalfThickness()});
     ASSERT_TRUE(tight.collided());
     EXPECT_EQ(tight.collidingSteps.back(), run.size() - 1);
     if (clamped) {
@@ -373,13 +397,60 @@ TEST(CollisionTrajectory, AvoidanceLetsTheLinksGrazeTheSoiButNotMore) {
 
     // With the literal reading (r_body = r_o - t) that leaves t/2 = 1 cm of the SOI as a
     // margin, no link touches the obstacle: about 8.5 mm (clamped) or 9.1 mm of clearance.
-    const RunCollisionSummary literal =
-        checkTrajectory(prrArm(), run, {example2_9Obstacle()}, soiAddsThickness());
+    const RunCollisionSummary literal = checkTrajectory(prrArm(), run, {soiAddsThickness()});
     EXPECT_FALSE(literal.collided());
     EXPECT_GT(literal.minClearance, 0.008);
     EXPECT_NEAR(literal.minClearance,
                 closestApproach(run) - (kSoiRadius - kThickness) - kThickness / 2, kFloat);
   }
+}
+
+// The one definition of a contact (the default options against the default body), which the
+// app, the CLI and compareVariants() share: Example 2.9 as the book runs it touches nothing,
+// although its links spend most of the run inside the surface of influence; the same
+// configuration control without the avoidance task drives link 2 into the body.
+TEST(CollisionTrajectory, Example2_9TouchesNoBodyWithAvoidanceAndTheBodyWithout) {
+  const std::vector<Obstacle> book = {example2_9Obstacle()};
+  const TrajectoryResult avoiding = runWithAvoidance(CriticalPointRule::InfiniteLine);
+  const RunCollisionSummary contacts = checkTrajectory(prrArm(), avoiding, book);
+  EXPECT_FALSE(contacts.collided()) << contacts.collidingSteps.size() << " steps";
+  EXPECT_TRUE(contacts.touches.empty());
+  EXPECT_GT(contacts.minClearance, 0.009);
+  EXPECT_LT(contacts.minClearance, 0.01);  // the link's axis sits about 1 mm inside r_o
+  const int inside = stepsInsideSurfaceOfInfluence(prrArm(), avoiding, book);
+  EXPECT_GT(inside, 600);
+  EXPECT_LT(inside, avoiding.size());
+
+  const TrajectoryResult plain = runExample2_9(Method::ConfigurationControl, nullptr);
+  const RunCollisionSummary hits = checkTrajectory(prrArm(), plain, book);
+  ASSERT_TRUE(hits.collided());
+  EXPECT_EQ(hits.minClearance, 0.0);
+  ASSERT_FALSE(hits.touches.empty());
+  EXPECT_EQ(hits.touches.front().link, 1);
+  // Every step with a contact has a link inside the SOI, which encloses the body.
+  EXPECT_GE(stepsInsideSurfaceOfInfluence(prrArm(), plain, book),
+            static_cast<int>(hits.collidingSteps.size()));
+}
+
+// Steps inside the SOI are the steps in which some link segment comes within r_o of the
+// centre, which the clamped critical point (Eq. 2.99-2.102) measures analytically.
+TEST(CollisionTrajectory, StepsInsideTheSoiAreThoseWithACriticalPointWithinRo) {
+  const TrajectoryResult run = runExample2_9(Method::ConfigurationControl, nullptr);
+  Obstacle wide = example2_9Obstacle();
+  wide.radius = 0.2;  // wider than the book's, so every link takes part
+  int analytic = 0;
+  for (int k = 0; k < run.size(); ++k) {
+    bool in = false;
+    for (int link = 0; link < 3; ++link) {
+      const double d = criticalPoint(prrArm(), run.history.q.col(k), link, wide).distance;
+      ASSERT_GT(std::abs(d - wide.radius), kFloat) << "step " << k << " is too close to call";
+      in = in || d < wide.radius;
+    }
+    analytic += in ? 1 : 0;
+  }
+  EXPECT_GT(analytic, 0);
+  EXPECT_LT(analytic, run.size());
+  EXPECT_EQ(stepsInsideSurfaceOfInfluence(prrArm(), run, {wide}), analytic);
 }
 
 // checkTrajectory() does not measure pairs whose bounding boxes lie further apart than the
@@ -434,16 +505,18 @@ TEST(CollisionTrajectory, SkippingDistantPairsChangesNoVerdict) {
   Obstacle passing = disc(0.9, 0.45, 0.08);
   Obstacle moving = disc(0.2, -0.6, 0.1);
   moving.velocity = Eigen::Vector2d(0.02, 0.06);
-  const std::vector<Obstacle> obstacles = {example2_9Obstacle(), passing, moving};
   int collidingCases = 0;
   for (const TrajectoryResult* run : {&avoiding, &sweeping}) {
-    for (const CollisionCheckOptions& options :
-         {soiAddsHalfThickness(), soiAddsThickness(), links(LinkShape::ThinBox),
-          CollisionCheckOptions::linkLineVersusSoi()}) {
-      const RunCollisionSummary pruned = checkTrajectory(prrArm(), *run, obstacles, options);
-      const RunCollisionSummary full = measureEveryPair(prrArm(), *run, obstacles, options);
-      expectSameSummary(pruned, full);
-      collidingCases += full.collided();
+    for (const Obstacle& book : {soiAddsHalfThickness(), soiAddsThickness()}) {
+      const std::vector<Obstacle> obstacles = {book, passing, moving};
+      for (const CollisionCheckOptions& options :
+           {CollisionCheckOptions{}, links(LinkShape::ThinBox),
+            CollisionCheckOptions::linkLineVersusSoi()}) {
+        const RunCollisionSummary pruned = checkTrajectory(prrArm(), *run, obstacles, options);
+        const RunCollisionSummary full = measureEveryPair(prrArm(), *run, obstacles, options);
+        expectSameSummary(pruned, full);
+        collidingCases += full.collided();
+      }
     }
     // Far away, nothing touches and the minimum is still the true one.
     const std::vector<Obstacle> far = {disc(3.0, 3.0, 0.2), disc(-2.0, 1.0, 0.1)};

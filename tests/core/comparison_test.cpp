@@ -65,12 +65,12 @@ TEST(Comparison, ObstacleAvoidanceClearsWhereThePlainMethodCollides) {
   RedundancyProblem plain = avoid.problem;
   plain.tasks.clear();
   plain.settings.method = Method::DampedLeastSquares;
-  CollisionCheckOptions bodies;
-  bodies.obstacleRadiusMargin = bodies.linkThickness;  // r_body = r_o - t, as the app draws it
+  // The default options are the app's and the CLI's: links against the obstacles' bodies
+  // (r_b = r_o - t here, as the file gives no body_radius).
   const std::vector<ComparisonFigures> rows = compareVariants(
-      {{"avoidance", avoid.problem}, {"plain dls", plain}}, avoid.plan, avoid.obstacles, bodies);
+      {{"avoidance", avoid.problem}, {"plain dls", plain}}, avoid.plan, avoid.obstacles);
   EXPECT_EQ(rows[0].collidingSteps, 0);
-  EXPECT_GT(rows[0].smallestClearance, 0.0);
+  EXPECT_GT(rows[0].smallestClearance, 0.009);
   EXPECT_GT(rows[1].collidingSteps, 0);
 }
 
@@ -80,9 +80,7 @@ std::vector<ComparisonFigures> compareShipped(const std::string& name) {
   std::vector<ComparisonVariant> variants = {{"scenario", scenario.problem}};
   for (const ScenarioVariant& variant : scenario.variants)
     variants.push_back({variant.label, variantProblem(scenario, variant)});
-  CollisionCheckOptions bodies;
-  bodies.obstacleRadiusMargin = bodies.linkThickness;
-  return compareVariants(variants, scenario.plan, scenario.obstacles, bodies);
+  return compareVariants(variants, scenario.plan, scenario.obstacles);
 }
 
 TEST(Comparison, ShippedComparisonsShowTheirContrast) {

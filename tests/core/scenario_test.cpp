@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "redlab/collision_check.h"
 #include "redlab/scenario.h"
 #include "redlab/tasks/obstacle_task.h"
 #include "redlab/trajectory.h"
@@ -79,10 +80,10 @@ INSTANTIATE_TEST_SUITE_P(
 // -- the chapter's problems -----------------------------------------------------------------
 
 // Problem 2.6 prints tau_3 = -0.02 m; the file keeps the book's number and the reader warns.
-void expectNegativeBufferWarning(const Scenario& scenario) {
-  ASSERT_EQ(scenario.warnings.size(), 1u);
-  EXPECT_NE(scenario.warnings[0].find("arm.joints[2].limits.buffer"), std::string::npos)
-      << scenario.warnings[0];
+// The book prints tau3 = -0.02 m; the files store the width 0.02 m (erratum T11) and load
+// without a warning.
+void expectSlideBufferOfTheBook(const Scenario& scenario) {
+  EXPECT_TRUE(scenario.warnings.empty()) << scenario.warnings.front();
   ASSERT_TRUE(scenario.problem.model.joints[2].limits);
   EXPECT_DOUBLE_EQ(scenario.problem.model.joints[2].limits->buffer, 0.02);
 }
@@ -118,7 +119,7 @@ int stepsWithActiveTasks(const TrajectoryResult& result) {
 
 TEST(ScenarioProblems, Problem2_6aInequalityConstraintsKeepTheSlideInItsRange) {
   const Scenario scenario = shipped("problem-2.6a");
-  expectNegativeBufferWarning(scenario);
+  expectSlideBufferOfTheBook(scenario);
   const TrajectoryResult result = runTrajectory(scenario);
   ASSERT_FALSE(result.failed) << result.message;
   EXPECT_TRUE(result.reachedTarget) << result.message;
@@ -132,7 +133,7 @@ TEST(ScenarioProblems, Problem2_6aInequalityConstraintsKeepTheSlideInItsRange) {
 
 TEST(ScenarioProblems, Problem2_6bKinematicOptimizationKeepsTheSlideInItsRange) {
   const Scenario scenario = shipped("problem-2.6b");
-  expectNegativeBufferWarning(scenario);
+  expectSlideBufferOfTheBook(scenario);
   const TrajectoryResult result = runTrajectory(scenario);
   ASSERT_FALSE(result.failed) << result.message;
   EXPECT_TRUE(result.reachedTarget) << result.message;
@@ -159,6 +160,13 @@ TEST(ScenarioProblems, Problem2_7GuardedLinksKeepClearOfTheObstacle) {
   EXPECT_GT(closest, obstacle.radius);
   EXPECT_LT(closest, obstacle.radius + 0.01);
   EXPECT_EQ(stepsWithActiveTasks(result), 0);
+  // What `redundancy-cli run problem-2.7` reports, as the description says: no link inside
+  // the surface of influence, and none touching the obstacle's body (r_o - 0.02 m).
+  EXPECT_EQ(stepsInsideSurfaceOfInfluence(scenario.problem.model, result, scenario.obstacles), 0);
+  const RunCollisionSummary contacts =
+      checkTrajectory(scenario.problem.model, result, scenario.obstacles);
+  EXPECT_FALSE(contacts.collided()) << contacts.collidingSteps.size() << " steps";
+  EXPECT_GT(contacts.minClearance, 0.01);
 }
 
 TEST(ScenarioProblems, Problem2_7WithALargerObstacleTheTaskActs) {
@@ -188,8 +196,10 @@ TEST(ScenarioFiles, EveryShippedFileIsListedNamedAfterItselfAndDescribed) {
     EXPECT_EQ(scenario.name, name);
     EXPECT_FALSE(scenario.title.empty());
     EXPECT_GT(scenario.description.size(), 100u);
+    // A shipped scene loads silently: a lecturer should never see a warning for our own file
+    // (Problem 2.6's printed negative buffer is stored as its width, erratum T11).
     for (const std::string& warning : scenario.warnings)
-      EXPECT_NE(warning.find("buffer"), std::string::npos) << warning;
+      ADD_FAILURE() << warning;
   }
 }
 
@@ -338,6 +348,7 @@ void expectSameScenario(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(a.obstacles[i].radius, b.obstacles[i].radius);
     EXPECT_EQ(a.obstacles[i].velocity, b.obstacles[i].velocity);
     EXPECT_EQ(a.obstacles[i].links, b.obstacles[i].links);
+    EXPECT_EQ(a.obstacles[i].bodyRadius, b.obstacles[i].bodyRadius);
   }
   ASSERT_EQ(a.tasks.size(), b.tasks.size());
   for (std::size_t i = 0; i < a.tasks.size(); ++i) {
@@ -427,6 +438,30 @@ TEST(ScenarioRoundTripOf, EveryFeatureAtOnce) {
   EXPECT_EQ(reread.description, "Line one.\nTwo \"quoted\".");
   EXPECT_EQ(reread.plan.integrator, Integrator::RungeKutta4);
   EXPECT_EQ(reread.problem.space, TaskSpace::PositionOrientation);
+}
+
+TEST(ScenarioRoundTripOf, ObstacleBodyRadiusIsWrittenOnlyWhenGiven) {
+  Scenario scenario = shipped("example-2.9");
+  ASSERT_EQ(scenario.obstacles.size(), 1u);
+  // Without the field the body is derived from r_o, and stays derived through a save.
+  EXPECT_FALSE(scenario.obstacles[0].bodyRadius.has_value());
+  EXPECT_DOUBLE_EQ(scenario.obstacles[0].effectiveBodyRadius(), 0.13);
+  const std::string derived = toJson(scenario);
+  EXPECT_EQ(derived.find("body_radius"), std::string::npos) << derived;
+  EXPECT_FALSE(parseScenario(derived, "derived").obstacles[0].bodyRadius.has_value());
+
+  scenario.obstacles[0].bodyRadius = 0.1;  // not exact in binary
+  const std::string given = toJson(scenario);
+  EXPECT_NE(given.find("\"body_radius\": 0.1"), std::string::npos) << given;
+  const Scenario reread = parseScenario(given, "given");
+  ASSERT_TRUE(reread.obstacles[0].bodyRadius.has_value());
+  EXPECT_EQ(*reread.obstacles[0].bodyRadius, 0.1);
+  EXPECT_EQ(reread.obstacles[0], scenario.obstacles[0]);
+  EXPECT_EQ(toJson(reread), given);
+  EXPECT_TRUE(reread.warnings.empty());
+  // Equal to the radius is allowed: a body that fills its surface of influence.
+  scenario.obstacles[0].bodyRadius = scenario.obstacles[0].radius;
+  EXPECT_EQ(parseScenario(toJson(scenario), "full").obstacles[0].bodyRadius, 0.15);
 }
 
 TEST(ScenarioRoundTripOf, UnchangedPresetIsWrittenByName) {
@@ -660,6 +695,21 @@ std::vector<BadInput> badInputs() {
       {"link listed twice", edited("\"links\": [2, 3]", "\"links\": [2, 2]"),
        "obstacles[0].links[1]"},
       {"empty link list", edited("\"links\": [2, 3]", "\"links\": []"), "obstacles[0].links"},
+      // The obstacle's body: a disc inside its surface of influence.
+      {"zero body radius", edited("\"radius\": 0.1, ", "\"radius\": 0.1, \"body_radius\": 0, "),
+       "obstacles[0].body_radius"},
+      {"negative body radius",
+       edited("\"radius\": 0.1, ", "\"radius\": 0.1, \"body_radius\": -0.05, "),
+       "obstacles[0].body_radius"},
+      {"body larger than its surface of influence",
+       edited("\"radius\": 0.1, ", "\"radius\": 0.1, \"body_radius\": 0.12, "),
+       "obstacles[0].body_radius"},
+      {"infinite body radius",
+       edited("\"radius\": 0.1, ", "\"radius\": 0.1, \"body_radius\": 1e999, "),
+       "obstacles[0].body_radius"},
+      {"body radius as text",
+       edited("\"radius\": 0.1, ", "\"radius\": 0.1, \"body_radius\": \"0.05\", "),
+       "obstacles[0].body_radius"},
       // Compare mode has four ghost styles.
       {"five compare variants",
        edited("\"task_space\": \"position\",",

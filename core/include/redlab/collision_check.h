@@ -9,21 +9,21 @@
 /// 1e-6 m.
 ///
 /// Geometry and radii. Each link is a capsule (the segment swept by a disc of diameter
-/// `linkThickness`) or a thin box of that thickness; each obstacle is a disc of its *body* radius
-/// r_body = obstacleRadiusScale * r_o - obstacleRadiusMargin, where r_o = Obstacle::radius is
-/// the radius of the Surface of Influence (SOI). The book's r_o already contains the link
-/// thickness and a safety allowance (Sec. 2.4.2: the circle encloses the obstacle with a larger
-/// diameter, "the thickness of the manipulator links should also be added"). Hence:
-///  - thickness 0, scale 1, margin 0 (linkLineVersusSoi()) asks "did the link line enter the
-///    SOI?", exactly the event the avoidance task reacts to;
-///  - capsules of thickness t against r_body = r_o - t/2 give the same overlap verdict (the
-///    capsule touches the disc when the line comes within r_body + t/2 = r_o), but
-///    clearances and contact points are on the physical surfaces;
-///  - capsules of thickness t against r_body = r_o - t read the book literally (the whole
-///    thickness added to the radius) and leave t/2 of the SOI as a margin. The avoidance task
-///    switches on only inside the SOI and then holds the distance, so the links of Example 2.9
-///    settle about 1 mm inside the SOI: the reading above reports that grazing as contact,
-///    this one does not (tests/core/collision_check_test.cpp).
+/// `linkThickness`) or a thin box of that thickness; each obstacle is a disc. Which disc is one
+/// choice, ObstacleDisc:
+///  - Body (the default): the obstacle itself, of radius Obstacle::effectiveBodyRadius(), the
+///    scenario's `body_radius` or by default r_o - 0.02 m. Overlap is a *contact with the body*,
+///    what a physical link must never do. This is the one definition the app, the CLI and
+///    compareVariants() use. The book's r_o already contains the link thickness and a safety
+///    allowance (Sec. 2.4.2: circles "with diameters larger than the largest obstacle
+///    dimension", to whose radii "the thickness of the manipulator links should also be
+///    added"), so the avoidance task, which switches on only inside the SOI and then holds the
+///    distance, leaves a guarded link of Example 2.9 about 9 mm off the default body
+///    (tests/core/collision_check_test.cpp);
+///  - SurfaceOfInfluence: the disc of radius r_o = Obstacle::radius. With thickness 0
+///    (linkLineVersusSoi()) overlap means "the link line entered the SOI" (d_c <= r_o with the
+///    clamped critical point of Eq. 2.102), the event the avoidance task reacts to and no
+///    collision: Example 2.9's link settles about 1 mm inside it.
 ///
 /// The check covers every link against every obstacle; Obstacle::links (which links the
 /// avoidance task guards) is ignored on purpose, since an unguarded link can hit an obstacle
@@ -35,6 +35,7 @@
 #include <Eigen/Core>
 
 #include "redlab/arm_model.h"
+#include "redlab/environment.h"
 #include "redlab/tasks/obstacle_task.h"
 #include "redlab/trajectory.h"
 
@@ -48,16 +49,26 @@ enum class LinkShape {
   ThinBox,
 };
 
+/// Which disc stands for an obstacle.
+enum class ObstacleDisc {
+  /// The obstacle's body, radius Obstacle::effectiveBodyRadius(). The default.
+  Body,
+  /// Its surface of influence, radius r_o (Obstacle::radius).
+  SurfaceOfInfluence,
+};
+
 /// What bodies the check builds. A link of zero current length (a prismatic link retracted to
-/// length 0) is a disc of radius thickness / 2 whatever the shape.
+/// length 0) is a disc of radius thickness / 2 whatever the shape. The defaults are the app's
+/// and the CLI's: 2 cm capsules against the obstacles' bodies.
 struct CollisionCheckOptions {
-  double linkThickness{0.02};  ///< Full link thickness t (m), >= 0.
+  double linkThickness{kDefaultLinkThickness};  ///< Full link thickness t (m), >= 0.
   LinkShape shape{LinkShape::Capsule};
-  double obstacleRadiusScale{1.0};   ///< r_body = scale * r_o - margin, scale >= 0
-  double obstacleRadiusMargin{0.0};  ///< (m); the resulting r_body must be >= 0.
+  ObstacleDisc obstacleDisc{ObstacleDisc::Body};
 
   /// Line links against the SOI itself: overlap means the link line entered the SOI.
-  static CollisionCheckOptions linkLineVersusSoi() { return {0.0, LinkShape::Capsule, 1.0, 0.0}; }
+  static CollisionCheckOptions linkLineVersusSoi() {
+    return {0.0, LinkShape::Capsule, ObstacleDisc::SurfaceOfInfluence};
+  }
 };
 
 /// The Box2D answer for one (link, obstacle) pair.
@@ -72,7 +83,7 @@ struct LinkObstacleContact {
   /// midpoint between the closest points of the link's core (segment or box) and the centre.
   Eigen::Vector2d pointOnLink{Eigen::Vector2d::Zero()};
   Eigen::Vector2d pointOnObstacle{Eigen::Vector2d::Zero()};
-  double obstacleBodyRadius{0.0};       ///< r_body used for the disc (m)
+  double obstacleBodyRadius{0.0};       ///< Radius of the disc checked (m): r_b or r_o
   double obstacleInfluenceRadius{0.0};  ///< r_o, the SOI radius it came from (m)
 };
 
@@ -106,7 +117,7 @@ struct RunCollisionSummary {
   bool collided() const { return !collidingSteps.empty(); }
 };
 
-/// Throws std::invalid_argument unless the options are finite, thickness >= 0 and scale >= 0.
+/// Throws std::invalid_argument unless the link thickness is a finite number >= 0.
 void checkCollisionOptions(const CollisionCheckOptions& options);
 
 /// Reusable checker for a live loop: it keeps its frame-point buffer and fills a caller-owned
@@ -118,7 +129,7 @@ class CollisionChecker {
 
   /// Checks every link of `model` at posture q against every obstacle at its current centre,
   /// writing the answer into `report`. Throws std::invalid_argument for a bad posture, a
-  /// non-finite obstacle or a negative body radius.
+  /// non-finite obstacle or a body radius that is not in (0, r_o].
   void check(const ArmModel& model, const Eigen::VectorXd& q,
              const std::vector<Obstacle>& obstacles, CollisionReport& report);
 
@@ -143,5 +154,11 @@ CollisionReport checkCollisions(const ArmModel& model, const Eigen::VectorXd& q,
 RunCollisionSummary checkTrajectory(const ArmModel& model, const TrajectoryResult& run,
                                     const std::vector<Obstacle>& obstacles,
                                     const CollisionCheckOptions& options = {});
+
+/// Samples of a run in which some link's line (its axis, the segment Eq. 2.102 measures) is
+/// inside or on some obstacle's surface of influence r_o: checkTrajectory() with
+/// linkLineVersusSoi(). Being there is no collision; it is where the avoidance task acts.
+int stepsInsideSurfaceOfInfluence(const ArmModel& model, const TrajectoryResult& run,
+                                  const std::vector<Obstacle>& obstacles);
 
 }  // namespace redlab

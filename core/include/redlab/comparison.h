@@ -25,9 +25,9 @@ struct ComparisonFigures {
   double finalError{0.0};         ///< |x_{N+1} - x^d| over the position (m)
   double largestDeviation{0.0};   ///< Largest distance from the planned straight line (m)
   double largestJointRate{0.0};   ///< Largest |q-dot_i| over the run (rad/s or m/s)
-  double smallestClearance{0.0};  ///< Box2D, over every link and obstacle (m; +inf: none)
+  double smallestClearance{0.0};  ///< Box2D, links to obstacle bodies (m; +inf: none)
   int limitViolations{0};         ///< Samples with some joint outside [q_min, q_max]
-  int collidingSteps{0};          ///< Samples with a Box2D overlap
+  int collidingSteps{0};          ///< Samples with a link touching an obstacle's body (Box2D)
   double solveMillis{0.0};        ///< Wall time of runTrajectory (ms)
   bool reachedTarget{false};
   bool failed{false};
@@ -40,8 +40,9 @@ ComparisonFigures figuresOf(const std::string& label, const ArmModel& model,
                             const CollisionCheckOptions& options = {});
 
 /// Runs every variant on the same plan and obstacles; one row per variant, in order, with the
-/// runs themselves in `runs` when given. A variant runTrajectory() refuses (sizes that do not
-/// fit) gets a failed row with the reason and an empty run; the others still run.
+/// runs themselves in `runs` when given. The default options check the links against the
+/// obstacles' bodies, as the app and the CLI do. A variant runTrajectory() refuses (sizes that do
+/// not fit) gets a failed row with the reason and an empty run; the others still run.
 std::vector<ComparisonFigures> compareVariants(const std::vector<ComparisonVariant>& variants,
                                                const TrajectoryPlan& plan,
                                                const std::vector<Obstacle>& obstacles,

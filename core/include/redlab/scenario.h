@@ -23,6 +23,20 @@ namespace redlab {
 /// The newest format version this build reads and the one toJson() writes.
 inline constexpr int kScenarioFormatVersion = 1;
 
+/// Limits of the plan and the cost that the file format, the lab session's edits and the
+/// app's fields share, so that what one accepts the others accept too.
+/// The shortest T (s): dt = T / N divides the distance to go (Eq. 2.69).
+inline constexpr double kMinPlanPeriod = 1e-6;
+/// The largest N a file, the CLI's --steps and the app's N field accept. A run of 10^7 steps
+/// takes about a minute and 1.3 GB (Example 2.6 on a 2-core machine): the app re-plans by
+/// itself only up to kMaxAutoReplanIntervals and waits for Plan beyond.
+inline constexpr int kMaxPlanIntervals = 10'000'000;
+/// The largest N the app re-plans at after an edit without a click (about 0.1 s, 14 MB).
+inline constexpr int kMaxAutoReplanIntervals = 100'000;
+/// The largest p of the p-norm cost (Eq. 2.88): |y|^p overflows long before p = 1000, and
+/// p = 6 already approximates the infinity norm.
+inline constexpr double kMaxCostNormOrder = 100.0;
+
 /// A scenario file that cannot be used. what() reads like a compiler diagnostic:
 /// "<source>:<line>:<column>: <field>: <problem>", with the line and column only where the
 /// parser knows them (syntax errors) and the field path (e.g. `arm.joints[2].limits.lower`,

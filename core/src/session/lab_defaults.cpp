@@ -60,8 +60,7 @@ CollisionCheckOptions labCollisionOptions() {
   CollisionCheckOptions options;
   options.linkThickness = kLabLinkThickness;
   options.shape = LinkShape::Capsule;
-  options.obstacleRadiusScale = 1.0;
-  options.obstacleRadiusMargin = kLabLinkThickness;
+  options.obstacleDisc = ObstacleDisc::Body;
   return options;
 }
 

@@ -24,6 +24,29 @@ TEST(SessionEdits, EveryEditNamesItself) {
   EXPECT_EQ(session.apply(edit::ResizeObstacle{0, 0.2}).undoText, "Resize obstacle");
 }
 
+// The frame's Box2D check uses the obstacle's body: the file's body_radius, or r_o - 0.02 m,
+// which follows the radius when the surface of influence is resized.
+TEST(SessionEdits, TheObstacleBodyIsTheFilesOrFollowsTheRadius) {
+  LabSession session;
+  ASSERT_FALSE(session.collisions().pairs.empty());
+  EXPECT_DOUBLE_EQ(session.collisions().pairs[0].obstacleBodyRadius, 0.12 - kLabLinkThickness);
+  ASSERT_TRUE(session.apply(edit::ResizeObstacle{0, 0.2}).ok());
+  EXPECT_DOUBLE_EQ(session.collisions().pairs[0].obstacleBodyRadius, 0.2 - kLabLinkThickness);
+
+  Scenario scenario = defaultLabScenario();
+  scenario.obstacles[0].bodyRadius = 0.05;
+  ASSERT_TRUE(session.apply(edit::LoadScene{scenario}).ok());
+  EXPECT_DOUBLE_EQ(session.collisions().pairs[0].obstacleBodyRadius, 0.05);
+  ASSERT_TRUE(session.apply(edit::ResizeObstacle{0, 0.3}).ok());
+  EXPECT_DOUBLE_EQ(session.collisions().pairs[0].obstacleBodyRadius, 0.05);
+  // The surface of influence cannot shrink inside the body.
+  const EditOutcome inside = session.apply(edit::ResizeObstacle{0, 0.04});
+  EXPECT_FALSE(inside.ok());
+  EXPECT_NE(inside.error.find("body"), std::string::npos) << inside.error;
+  EXPECT_DOUBLE_EQ(session.obstacles()[0].radius, 0.3);
+  EXPECT_TRUE(session.apply(edit::ResizeObstacle{0, 0.05}).ok()) << "r_b = r_o is allowed";
+}
+
 TEST(SessionEdits, RefusedEditsNameTheFieldAndLeaveTheSceneUntouched) {
   LabSession session;
   const SceneSnapshot before = session.snapshot();

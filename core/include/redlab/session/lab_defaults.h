@@ -22,10 +22,11 @@ inline constexpr double kLabRecoveryGain = 2.0;
 /// harder near the limits than the quadratic p = 2 of Example 2.8 (Eq. 2.88).
 inline constexpr double kDefaultCostP = 6.0;
 inline constexpr double kDefaultCostStepGain = 1.0;
-/// Thickness of the links as drawn and as Box2D checks them (m).
-inline constexpr double kLabLinkThickness = 0.02;
-/// Largest N a plan may have in the app (a run of 10^5 steps takes about 0.1 s).
-inline constexpr int kMaxLabIntervals = 100000;
+/// Thickness of the links as drawn and as Box2D checks them (m): the one the obstacles'
+/// default body radius leaves out of r_o.
+inline constexpr double kLabLinkThickness = kDefaultLinkThickness;
+/// Largest N a plan may have in the app: the scenario format's (scenario.h).
+inline constexpr int kMaxLabIntervals = kMaxPlanIntervals;
 /// Compare mode: at most this many variants beside the scene's own method.
 inline constexpr std::size_t kMaxVariants = 4;
 /// Seconds of live trace kept for the plots.
@@ -35,8 +36,10 @@ inline constexpr double kTraceSeconds = 10.0;
 /// control with joint-limit and obstacle avoidance, at rest on its target, one obstacle.
 Scenario defaultLabScenario();
 
-/// 2 cm capsules against discs of radius r_o - 2 cm: the book adds the link thickness to the
-/// radius (Sec. 2.4.2), so the avoidance task holds a guarded link about 1 cm off the body.
+/// 2 cm capsules against each obstacle's body (Obstacle::effectiveBodyRadius(), by default
+/// r_o - 2 cm: the book adds the link thickness to the radius, Sec. 2.4.2), so the avoidance
+/// task holds a guarded link about 1 cm off the body. The same as CollisionCheckOptions{},
+/// which the CLI and compareVariants() use.
 CollisionCheckOptions labCollisionOptions();
 
 /// The p-norm joint-range cost of Eq. 2.88 built from the arm's limits: centre and range of
