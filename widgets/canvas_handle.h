@@ -55,7 +55,12 @@ class CanvasRequests {
   virtual void setObstacleRadius(int index, double radius) = 0;
   virtual void setObstacleVelocity(int index, const Eigen::Vector2d& velocity) = 0;
   virtual void setJointLimits(int joint, const JointLimits& limits) = 0;
-  virtual void setPosture(const Eigen::VectorXd& q) = 0;
+  /// Pose mode: one joint's value (the document clamps it to the joint's limits).
+  virtual void setJointValue(int joint, double value) = 0;
+  /// Pose mode: the live step keeps `joint` still while its link is in hand, until
+  /// releaseJoint().
+  virtual void holdJoint(int joint) = 0;
+  virtual void releaseJoint() = 0;
 };
 
 /// What a handle reads: the scene and the map from metres to pixels. Both must outlive it.

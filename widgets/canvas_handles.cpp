@@ -356,11 +356,18 @@ double LinkHandle::distance(const QPointF& pixel) const {
                            view().toPixels(points.col(link_ + 1)));
 }
 
+void LinkHandle::press(const QPointF&, CanvasRequests& requests) {
+  requests.holdJoint(link_);
+}
+
 void LinkHandle::dragTo(const QPointF& pixel, CanvasRequests& requests) {
-  Eigen::VectorXd q = document().posture();
+  const Eigen::VectorXd& q = document().posture();
   const JointGauge gauge(document().model(), q, link_, view());
-  q[link_] = gauge.valueAt(pixel, q[link_]);
-  requests.setPosture(q);
+  requests.setJointValue(link_, gauge.valueAt(pixel, q[link_]));
+}
+
+void LinkHandle::release(CanvasRequests& requests) {
+  requests.releaseJoint();
 }
 
 QString LinkHandle::describe() const {

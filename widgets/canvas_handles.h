@@ -204,14 +204,17 @@ class BufferCircleHandle final : public JointLimitHandle {
 };
 
 /// Pose mode: the link after joint `link`; a drag turns (or slides) that joint so the link
-/// points at the mouse.
+/// points at the mouse, stopping at the joint's limits. While the link is in hand the live
+/// loop holds the joint still (press to release), so only the drag moves it.
 class LinkHandle final : public DragHandle {
  public:
   LinkHandle(const HandleContext& context, int link) : DragHandle(context), link_(link) {}
   CanvasHandle id() const override { return {CanvasHandle::Kind::Link, link_}; }
   /// Pixels to the link's segment.
   double distance(const QPointF& pixel) const override;
+  void press(const QPointF& pixel, CanvasRequests& requests) override;
   void dragTo(const QPointF& pixel, CanvasRequests& requests) override;
+  void release(CanvasRequests& requests) override;
   QString describe() const override;
 
  private:

@@ -172,7 +172,19 @@ void MatrixInspector::refresh() {
   QString problemText;
   try {
     resolver_.setSettings(settings);
-    resolveRates(problem, document_.obstacles(), resolver_, document_.posture(), taskRate, step_);
+    if (document_.mode() == RunMode::Live) {
+      // The posture on screen is the one after the last step: its own J_e and tasks.
+      resolveRates(problem, document_.obstacles(), resolver_, document_.posture(), taskRate, step_);
+    } else {
+      // J_e and the tasks' W_c from the session's evaluation of the instant on screen, the
+      // one the status line's "active:" reads; only the method's matrices are made here.
+      const RateStep& shown = document_.session().shownRates();
+      step_.jacobian = shown.jacobian;
+      step_.blocks = shown.blocks;
+      step_.extra = shown.extra;
+      step_.secondary = shown.secondary;
+      resolver_.resolve(step_.jacobian, taskRate, step_.extra, step_.secondary, step_.resolution);
+    }
     matrices_ = stepMatrices(problem, step_, document_.posture(), taskRate, rateEquation, rateNote);
     if (!step_.resolution.ok())
       problemText = QString::fromStdString(step_.resolution.message);

@@ -100,6 +100,14 @@ class SceneDocument : public QObject {
     return request(edit::SetTaskRate{velocity});
   }
   QString setPosture(const Eigen::VectorXd& q) { return request(edit::SetPosture{q}); }
+  /// A pose drag's value of one joint, clamped to its limits.
+  QString setJointValue(int joint, double value) {
+    return request(edit::SetJointValue{joint, value});
+  }
+  /// Holds a joint still in the live step while its link is dragged (LabSession::holdJoint);
+  /// not an edit.
+  QString holdJoint(int joint) { return QString::fromStdString(session_.holdJoint(joint)); }
+  void releaseJoint() { session_.releaseJoint(); }
   QString moveObstacle(int index, const Eigen::Vector2d& centre) {
     return request(edit::MoveObstacle{index, centre});
   }

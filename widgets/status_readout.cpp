@@ -41,7 +41,7 @@ StatusReadout::StatusReadout(const SceneDocument& document, const ArmCanvas& can
 }
 
 QString StatusReadout::text() const {
-  return label_->text();
+  return label_->fullText();
 }
 
 void StatusReadout::refresh() {
@@ -61,8 +61,6 @@ void StatusReadout::refresh() {
     error = (document_.plannedTarget().head<2>() - run.history.x.col(k).head<2>()).norm();
     if (run.history.singularValues.rows() > 0)
       smallest = run.history.singularValues.col(k).minCoeff();
-    for (const std::string& name : run.history.activeTaskNames(k))
-      active << QString::fromStdString(name);
   } else {
     const LiveStepResult& step = document_.lastStep();
     const Eigen::VectorXd& taskError = step.rates.resolution.taskError;
@@ -74,9 +72,10 @@ void StatusReadout::refresh() {
       error = (document_.target().head<2>() - document_.endEffector().head<2>()).norm();
     if (step.rates.resolution.singularValues.size() > 0)
       smallest = step.rates.resolution.singularValues.minCoeff();
-    for (const std::string& name : activeTaskNames(step.rates))
-      active << QString::fromStdString(name);
   }
+  // The tasks the matrix inspector shows the weights of: one evaluation, the session's.
+  for (const std::string& name : activeTaskNames(document_.session().shownRates()))
+    active << QString::fromStdString(name);
   if (document_.mode() == RunMode::Rates)
     parts << QString("|J dq/dt − ẋ| %1 mm/s").arg(formatNumber(1e3 * error, 2));
   else

@@ -36,7 +36,8 @@ void checkLiveStepOptions(const LiveStepOptions& options) {
 
 void liveStep(const RedundancyProblem& problem, const Environment& environment,
               VelocityResolver& resolver, const LiveStepOptions& options,
-              const Eigen::VectorXd& target, Eigen::VectorXd& q, LiveStepResult& result) {
+              const Eigen::VectorXd& target, Eigen::VectorXd& q, LiveStepResult& result,
+              int heldJoint) {
   const int m = taskDimension(problem.space);
   if (target.size() != m)
     throw std::invalid_argument("live step: the target needs " + std::to_string(m) +
@@ -50,7 +51,8 @@ void liveStep(const RedundancyProblem& problem, const Environment& environment,
   if (m == 3 && std::abs(result.plannedVelocity[2]) > options.maxAngularSpeed)
     result.plannedVelocity[2] = std::copysign(options.maxAngularSpeed, result.plannedVelocity[2]);
 
-  resolveRates(problem, environment, resolver, q, result.plannedVelocity, result.rates);
+  resolveRatesHolding(problem, environment, resolver, q, result.plannedVelocity, heldJoint,
+                      result.rates);
   const Resolution& resolution = result.rates.resolution;
   result.status = resolution.status;
   result.message = resolution.message;

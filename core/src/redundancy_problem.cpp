@@ -1,5 +1,8 @@
 #include "redlab/redundancy_problem.h"
 
+#include <stdexcept>
+#include <string>
+
 #include "redundancy_problem_detail.h"
 
 namespace redlab {
@@ -9,6 +12,16 @@ void resolveRates(const RedundancyProblem& problem, const Environment& environme
                   const Eigen::VectorXd& taskRate, RateStep& step) {
   endEffectorJacobian(problem.model, q, problem.space, step.jacobian);
   detail::resolveRatesWithJacobian(problem, environment, resolver, q, taskRate, step);
+}
+
+void resolveRatesHolding(const RedundancyProblem& problem, const Environment& environment,
+                         VelocityResolver& resolver, const Eigen::VectorXd& q,
+                         const Eigen::VectorXd& taskRate, int heldJoint, RateStep& step) {
+  if (heldJoint < -1 || heldJoint >= problem.model.dof())
+    throw std::invalid_argument("held joint " + std::to_string(heldJoint + 1) +
+                                ": the arm has joints 1 to " + std::to_string(problem.model.dof()));
+  endEffectorJacobian(problem.model, q, problem.space, step.jacobian);
+  detail::resolveRatesWithJacobian(problem, environment, resolver, q, taskRate, step, heldJoint);
 }
 
 int taskRowCount(const RedundancyProblem& problem, const Environment& environment) {
@@ -22,7 +35,7 @@ namespace detail {
 
 void resolveRatesWithJacobian(const RedundancyProblem& problem, const Environment& environment,
                               VelocityResolver& resolver, const Eigen::VectorXd& q,
-                              const Eigen::VectorXd& taskRate, RateStep& step) {
+                              const Eigen::VectorXd& taskRate, RateStep& step, int heldJoint) {
   step.blocks.resize(problem.tasks.size());
   for (std::size_t i = 0; i < problem.tasks.size(); ++i)
     problem.tasks[i]->evaluate(problem.model, q, environment, step.blocks[i]);
@@ -31,7 +44,20 @@ void resolveRatesWithJacobian(const RedundancyProblem& problem, const Environmen
     gradientProjectionVector(*problem.cost, q, problem.costGain, step.secondary);
   else
     step.secondary.resize(0);
+  const bool holding = heldJoint >= 0;
+  if (holding && resolver.settings().method != Method::Augmented) {
+    // A zero column takes the joint out of every row: each method then gives it no rate (the
+    // minimum-norm and damped solutions, and configuration control's W_v term) and moves
+    // the others as the arm without it would move.
+    step.jacobian.col(heldJoint).setZero();
+    if (step.extra.rows() > 0)
+      step.extra.jacobian.col(heldJoint).setZero();
+    if (step.secondary.size() > heldJoint)
+      step.secondary[heldJoint] = 0.0;
+  }
   resolver.resolve(step.jacobian, taskRate, step.extra, step.secondary, step.resolution);
+  if (holding && step.resolution.jointRates.size() > heldJoint)
+    step.resolution.jointRates[heldJoint] = 0.0;
 }
 
 }  // namespace detail

@@ -9,9 +9,10 @@
 namespace redlab::detail {
 
 /// resolveRates() with step.jacobian already set to J_e(q): runTrajectory() builds it in the
-/// same walk as x = f(q) (see kinematics_detail.h).
+/// same walk as x = f(q) (see kinematics_detail.h). `heldJoint` as in resolveRatesHolding()
+/// (-1: none; the caller has checked it).
 void resolveRatesWithJacobian(const RedundancyProblem& problem, const Environment& environment,
                               VelocityResolver& resolver, const Eigen::VectorXd& q,
-                              const Eigen::VectorXd& taskRate, RateStep& step);
+                              const Eigen::VectorXd& taskRate, RateStep& step, int heldJoint = -1);
 
 }  // namespace redlab::detail

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include "redlab/kinematics.h"
@@ -73,6 +74,27 @@ TEST_P(LiveStepEveryMethod, StaysCalmBeforeAnUnreachableTarget) {
   EXPECT_LT(lastMove, 1e-4);
 }
 
+TEST_P(LiveStepEveryMethod, AHeldJointStaysWhileTheOthersReachTheTarget) {
+  // Classroom issue, item 3: a pose drag holds its joint; the live step moves the others only,
+  // solving without the held joint's column, so they still bring the tip to the target.
+  const RedundancyProblem problem = prrProblem(GetParam());
+  VelocityResolver resolver(problem.settings);
+  Eigen::VectorXd q(3);
+  q << 0.0, 0.5, 0.5;
+  // Reachable with q2 = 0.5 rad: q1 = 0.219 m, q3 = -0.681 rad.
+  const Eigen::Vector2d target(1.15, 0.15);
+  LiveStepResult result;
+  for (int k = 0; k < 600; ++k) {
+    liveStep(problem, {}, resolver, {}, target, q, result, /*heldJoint=*/1);
+    ASSERT_TRUE(result.ok()) << result.message;
+    ASSERT_EQ(result.jointRates[1], 0.0);
+  }
+  EXPECT_EQ(q[1], 0.5) << "only the drag moves a held joint";
+  EXPECT_LT((forwardKinematics(problem.model, q, problem.space) - target).norm(), 1e-4);
+  // The step's J_e is the arm's with the joint locked.
+  EXPECT_EQ(result.rates.jacobian.col(1).norm(), 0.0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Methods, LiveStepEveryMethod,
                          ::testing::Values(Method::PseudoInverse, Method::NullSpace,
                                            Method::DampedLeastSquares,
@@ -98,6 +120,23 @@ TEST(LiveStep, LimitsTheCommandedSpeedAndJointRates) {
   // The scaled rates point the same way as the method's answer.
   EXPECT_NEAR(result.jointRates.normalized().dot(result.rates.resolution.jointRates.normalized()),
               1.0, 1e-12);
+}
+
+TEST(LiveStep, HoldingAJointKeepsItStillWithTheAugmentedMethodAndChecksTheIndex) {
+  RedundancyProblem problem = prrProblem(Method::Augmented);
+  problem.tasks.push_back(std::make_shared<OrientationTask>(0.0));
+  VelocityResolver resolver(problem.settings);
+  Eigen::VectorXd q(3);
+  q << 0.1, 0.5, 0.5;
+  LiveStepResult result;
+  // J_a must stay square and regular: the method solves for every joint and the held one's
+  // rate is set to zero.
+  liveStep(problem, {}, resolver, {}, Eigen::Vector2d(0.9, 0.6), q, result, 2);
+  ASSERT_TRUE(result.ok()) << result.message;
+  EXPECT_EQ(result.jointRates[2], 0.0);
+  EXPECT_EQ(q[2], 0.5);
+  EXPECT_THROW(liveStep(problem, {}, resolver, {}, Eigen::Vector2d(0.9, 0.6), q, result, 3),
+               std::invalid_argument);
 }
 
 TEST(LiveStep, KeepsThePostureWhenTheStepFails) {

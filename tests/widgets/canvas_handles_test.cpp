@@ -35,7 +35,12 @@ struct RecordedRequests final : CanvasRequests {
     limitsJoint = joint;
     limits = value;
   }
-  void setPosture(const Eigen::VectorXd& q) override { posture = q; }
+  void setJointValue(int joint, double value) override {
+    valueJoint = joint;
+    jointValue = value;
+  }
+  void holdJoint(int joint) override { heldJoint = joint; }
+  void releaseJoint() override { heldJoint = -1; }
 
   std::optional<Eigen::Vector2d> target;
   std::optional<Eigen::Vector2d> taskRate;
@@ -44,7 +49,9 @@ struct RecordedRequests final : CanvasRequests {
   std::optional<Eigen::Vector2d> obstacleVelocity;
   int limitsJoint{-1};
   std::optional<JointLimits> limits;
-  std::optional<Eigen::VectorXd> posture;
+  int valueJoint{-1};
+  std::optional<double> jointValue;
+  int heldJoint{-1};
 };
 
 class CanvasHandlesTest : public ::testing::Test {
@@ -193,17 +200,22 @@ TEST_F(CanvasHandlesTest, ABufferDraggedPastItsLimitStopsAtZero) {
   EXPECT_TRUE(buffer->describe().contains("buffer stops at 0")) << buffer->describe().toStdString();
 }
 
-TEST_F(CanvasHandlesTest, ALinkDragTurnsItsJointTowardTheMouse) {
+TEST_F(CanvasHandlesTest, ALinkDragTurnsItsJointTowardTheMouseAndHoldsItMeanwhile) {
   constexpr int kLink = 2;  // the last revolute joint of the PRR arm
   std::unique_ptr<DragHandle> link = take({CanvasHandle::Kind::Link, kLink}, true);
   ASSERT_TRUE(link);
   const JointGauge gauge(document_.model(), document_.posture(), kLink, view_);
   const double wanted = document_.posture()[kLink] + 0.3;
   RecordedRequests requests;
+  // Classroom issue, item 3: the live loop keeps the joint still while its link is in hand.
+  link->press(gauge.point(document_.posture()[kLink]), requests);
+  EXPECT_EQ(requests.heldJoint, kLink);
   link->dragTo(gauge.point(wanted), requests);
-  ASSERT_TRUE(requests.posture);
-  EXPECT_NEAR((*requests.posture)[kLink], wanted, 1e-9);
-  EXPECT_EQ((*requests.posture)[0], document_.posture()[0]);
+  EXPECT_EQ(requests.valueJoint, kLink);
+  ASSERT_TRUE(requests.jointValue);
+  EXPECT_NEAR(*requests.jointValue, wanted, 1e-9);
+  link->release(requests);
+  EXPECT_EQ(requests.heldJoint, -1);
 }
 
 // A handle with a fixed distance, to pin the picking rule down on its own.

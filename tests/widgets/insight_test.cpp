@@ -16,6 +16,7 @@
 
 #include "../support/matrix_assertions.h"
 #include "../support/sample_arms.h"
+#include "arm_canvas.h"
 #include "jacobian_insight.h"
 #include "matrix_inspector.h"
 #include "matrix_text.h"
@@ -23,6 +24,7 @@
 #include "redlab/kinematics.h"
 #include "redlab/solvers/pseudo_inverse.h"
 #include "scene_document.h"
+#include "status_readout.h"
 #include "svd_panel.h"
 
 namespace redlab::gui {
@@ -102,6 +104,25 @@ TEST(MatrixInspector, SplitsTheNullSpaceRatesIntoTheirTwoParts) {
   // The projector maps into N(J_e): J_e (I - J^+ J) = 0 (Eq. 2.20).
   const Eigen::MatrixXd jacobian = endEffectorJacobian(document.model(), document.posture());
   EXPECT_LT(samples::maxAbs(jacobian * projector->value), 1e-12);
+}
+
+TEST(MatrixInspector, Example27AtTheEndShowsTheWeightOfTheTaskTheStatusCallsActive) {
+  // Classroom issue, item 7: at t = 10 s the status said "active: none" beside W_c = 19.9.
+  SceneDocument document;
+  loadExample(document, "example-2.7");
+  ASSERT_TRUE(document.planTrajectory().isEmpty());
+  document.setCursor(document.trajectory()->size() - 1);
+  MatrixInspector inspector(document);
+  inspector.refreshNow();
+  const LabelledMatrix* weights = findMatrix(inspector, "W_c");
+  ASSERT_NE(weights, nullptr);
+  ASSERT_EQ(weights->value.size(), 3);
+  EXPECT_NEAR(weights->value(1), 19.9, 0.05);
+  EXPECT_EQ(weights->value(1), document.session().shownRates().extra.weights[1]);
+  ArmCanvas canvas(document);
+  StatusReadout readout(document, canvas);
+  readout.refresh();
+  EXPECT_TRUE(readout.text().contains("active: joint limits")) << readout.text().toStdString();
 }
 
 TEST(MatrixText, PrintsBracketedColumnsAndBmatrix) {

@@ -52,9 +52,12 @@ void checkLiveStepOptions(const LiveStepOptions& options);
 /// the obstacles of `environment` as they are at this instant. On a
 /// method failure, or rates that are not finite, q is left untouched and result.status and
 /// result.message say why, so the caller keeps the last good posture. Throws
-/// std::invalid_argument for sizes that do not fit the problem.
+/// std::invalid_argument for sizes that do not fit the problem. With `heldJoint` >= 0 (0-based)
+/// that joint stays where it is and the others track the target without it
+/// (resolveRatesHolding()): a user holds its link in a pose drag.
 void liveStep(const RedundancyProblem& problem, const Environment& environment,
               VelocityResolver& resolver, const LiveStepOptions& options,
-              const Eigen::VectorXd& target, Eigen::VectorXd& q, LiveStepResult& result);
+              const Eigen::VectorXd& target, Eigen::VectorXd& q, LiveStepResult& result,
+              int heldJoint = -1);
 
 }  // namespace redlab

@@ -46,6 +46,17 @@ void resolveRates(const RedundancyProblem& problem, const Environment& environme
                   VelocityResolver& resolver, const Eigen::VectorXd& q,
                   const Eigen::VectorXd& taskRate, RateStep& step);
 
+/// resolveRates() with joint `heldJoint` (0-based) kept still, as while a user holds its link
+/// in a pose drag: the method solves for the other joints, which go on tracking x-dot and the
+/// tasks around it. The held joint's columns of J_e and J_c (and its entry of v) are zeroed
+/// before the solve, and step.jacobian and step.extra keep them so: they are the arm's with
+/// that joint locked. Its q-dot is exactly 0. The augmented method, whose square J_a would
+/// turn singular, solves for every joint and the held joint's rate is then set to 0. A
+/// `heldJoint` of -1 holds nothing; throws std::invalid_argument for one outside 0 ... n - 1.
+void resolveRatesHolding(const RedundancyProblem& problem, const Environment& environment,
+                         VelocityResolver& resolver, const Eigen::VectorXd& q,
+                         const Eigen::VectorXd& taskRate, int heldJoint, RateStep& step);
+
 /// Number of stacked task rows the problem's tasks have among `environment`.
 int taskRowCount(const RedundancyProblem& problem, const Environment& environment);
 

@@ -104,9 +104,12 @@ void LabSession::reportUnusableScene(const std::string& problem) {
 
 void LabSession::sceneReplaced() {
   resolver_.setSettings(withDiagnostics(settings()));
+  heldJoint_ = -1;
   rebuildWalls();
   clearTraces();
   liveTime_ = 0.0;
+  stuckSince_ = -1.0;  // the stuck watch starts again with the clock
+  stuck_ = false;
   lastStep_ = LiveStepResult{};
   dropTrajectory();
   rebuildGhosts(false);
@@ -163,6 +166,8 @@ std::string LabSession::restore(const SceneSnapshot& snapshot) {
   scene_ = std::move(candidate);
   if (scene_.mode == RunMode::Trajectory)
     scene_.mode = RunMode::Live;
+  if (heldJoint_ >= model().dof())
+    heldJoint_ = -1;
   rebuildWalls();
   dropTrajectory();
   rebuildGhosts(false);
@@ -183,6 +188,13 @@ std::string LabSession::setLiveOptions(const LiveStepOptions& options) {
   }
   liveOptions_ = options;
   changes_ |= kSceneChanged;
+  return {};
+}
+
+std::string LabSession::holdJoint(int joint) {
+  if (joint < 0 || joint >= model().dof())
+    return "joint " + std::to_string(joint + 1) + ": no such joint";
+  heldJoint_ = joint;
   return {};
 }
 
@@ -256,7 +268,7 @@ void LabSession::liveFrame(double dt) {
   const auto start = std::chrono::steady_clock::now();
   try {
     liveStep(scenario().problem, obstacles(), resolver_, options, scene_.target, scene_.posture,
-             lastStep_);
+             lastStep_, heldJoint_);
   } catch (const std::invalid_argument& error) {
     // Sizes that do not fit the method (e.g. the augmented method without n - m task rows).
     lastStep_.status = SolveStatus::InvalidInput;
@@ -264,6 +276,7 @@ void LabSession::liveFrame(double dt) {
   }
   timing_.solverMicros = microsSince(start);
   liveTime_ += dt;
+  const bool stuck = updateStuck();
   if (!lastStep_.ok()) {
     std::string message = methodTitle(settings()) + ": " + lastStep_.message +
                           " (the posture is kept)" + augmentedRowsHint();
@@ -273,6 +286,15 @@ void LabSession::liveFrame(double dt) {
     std::string message = outsideRangeMessage();
     if (message != status_)
       setStatus(std::move(message), true);
+  } else if (stuck) {
+    // Written when the arm comes to rest and once a second after (the distance changes
+    // slowly), not every frame.
+    if (liveTime_ - stuckReported_ >= session_detail::kStuckSeconds) {
+      stuckReported_ = liveTime_;
+      std::string message = stuckMessage();
+      if (message != status_)
+        setStatus(std::move(message), true);
+    }
   } else if (statusIsError_) {
     setStatus(std::string(), false);
   }
@@ -383,11 +405,33 @@ EditOutcome LabSession::reset() {
   }
   clearTraces();
   liveTime_ = 0.0;
+  stuckSince_ = -1.0;  // the stuck watch starts again with the clock
+  stuck_ = false;
   lastStep_ = LiveStepResult{};
   return apply(edit::ResetScene{});
 }
 
 // ---- Internals ---------------------------------------------------------------------------
+
+bool LabSession::updateStuck() {
+  using session_detail::kStuckDistance;
+  const bool watching = lastStep_.ok() && lastStep_.x.size() >= 2 && lastStep_.error.size() >= 2;
+  // The step's x and error are those before it: a frame late, which a one-second watch
+  // does not notice, and nothing to compute.
+  if (!watching || lastStep_.error.head<2>().norm() < kStuckDistance || stuckSince_ < 0.0 ||
+      (lastStep_.x.head<2>() - stuckAnchor_).norm() >= kStuckDistance) {
+    if (watching)
+      stuckAnchor_ = lastStep_.x.head<2>();
+    stuckSince_ = watching ? liveTime_ : -1.0;
+    stuck_ = false;
+    return false;
+  }
+  if (!stuck_ && liveTime_ - stuckSince_ >= session_detail::kStuckSeconds) {
+    stuck_ = true;
+    stuckReported_ = -std::numeric_limits<double>::infinity();
+  }
+  return stuck_;
+}
 
 void LabSession::setStatus(std::string message, bool error) {
   status_ = std::move(message);
@@ -414,8 +458,10 @@ void LabSession::refreshDerived() {
     shownPosture_ = scene_.posture;
   if (mode() == RunMode::Rates)
     resolveShownRates();
-  if (mode() == RunMode::Trajectory && trajectory_)
+  if (mode() == RunMode::Trajectory && trajectory_) {
     showGhostsAtCursor();
+    resolveCursorRates();
+  }
   const auto start = std::chrono::steady_clock::now();
   checker_.check(model(), shownPosture_, obstacles(), collisions_);
   timing_.collisionMicros = microsSince(start);
@@ -444,6 +490,27 @@ void LabSession::resolveShownRates() {
                      : methodTitle(settings()) + ": " + lastStep_.message + augmentedRowsHint();
   if (message != status_ && (!message.empty() || statusIsError_))
     setStatus(message, !message.empty());
+}
+
+const RateStep& LabSession::shownRates() const {
+  return mode() == RunMode::Trajectory && trajectory_ ? cursorRates_ : lastStep_.rates;
+}
+
+void LabSession::resolveCursorRates() {
+  // The run's own step at this sample, evaluated again: the history keeps only the figures
+  // of each step, and none at the last instant, where the tasks' weights are still those of
+  // the final posture.
+  cursorRate_ = trajectory_->history.plannedVelocity.col(cursor_);
+  try {
+    resolveRates(scenario().problem, obstacles(), resolver_, shownPosture_, cursorRate_,
+                 cursorRates_);
+  } catch (const std::invalid_argument& error) {
+    // Nothing of this sample is known, so no task may look active.
+    cursorRates_.blocks.clear();
+    cursorRates_.extra = TaskBlock{};
+    cursorRates_.resolution.status = SolveStatus::InvalidInput;
+    cursorRates_.resolution.message = error.what();
+  }
 }
 
 void LabSession::clearTraces() {

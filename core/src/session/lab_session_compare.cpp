@@ -107,7 +107,7 @@ void LabSession::stepGhosts(const LiveStepOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     try {
       liveStep(ghost.problem, obstacles(), ghost.resolver, options, scene_.target, ghost.posture,
-               ghost.step);
+               ghost.step, heldJoint_);
     } catch (const std::invalid_argument& error) {
       ghost.step.status = SolveStatus::InvalidInput;
       ghost.step.message = error.what();

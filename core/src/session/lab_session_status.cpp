@@ -1,13 +1,26 @@
 // LabSession, the status line's explanations: which joint is outside its range and what brings
-// it back, and how to give the augmented method the task rows it needs.
+// it back, what holds a stuck arm short of its target, and how to give the augmented method the
+// task rows it needs.
 
 #include <algorithm>
+#include <cmath>
+#include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "redlab/number_format.h"
 #include "redlab/session/lab_session.h"
+#include "redlab/tasks/joint_limit_task.h"
+#include "redlab/tasks/obstacle_task.h"
 
 namespace redlab {
+namespace {
+
+// Below this smallest singular value of J_e a stuck arm is said to be stretched or folded.
+constexpr double kStuckSingularValue = 1e-2;
+
+}  // namespace
 
 std::string LabSession::augmentedRowsHint() const {
   if (settings().method != Method::Augmented)
@@ -52,6 +65,63 @@ std::string LabSession::outsideRangeMessage() const {
     return message;
   }
   return {};
+}
+
+std::string LabSession::stuckMessage() const {
+  const int n = model().dof();
+  const Eigen::VectorXd& q = scene_.posture;
+  const RateStep& rates = lastStep_.rates;
+  // The links an obstacle holds first, then the joints at a limit, then the drag.
+  std::vector<std::string> holds;
+  std::vector<std::string> joints;
+  auto add = [](std::vector<std::string>& list, std::string hold) {
+    if (std::find(list.begin(), list.end(), hold) == list.end())
+      list.push_back(std::move(hold));
+  };
+  // The rows that hold the arm are the tasks' active ones, for a method that resolves them.
+  const std::vector<std::shared_ptr<const AdditionalTask>>& tasks = scenario().problem.tasks;
+  if (methodInfo(settings().method).usesTasks) {
+    for (std::size_t t = 0; t < tasks.size() && t < rates.blocks.size(); ++t) {
+      const TaskBlock& block = rates.blocks[t];
+      if (dynamic_cast<const ObstacleAvoidanceTask*>(tasks[t].get())) {
+        // One row per (obstacle, link) pair, obstacle-major (obstacle_task.h).
+        for (int row = 0; row < block.rows(); ++row)
+          if (block.weights[row] > 0.0)
+            add(holds,
+                "link " + std::to_string(row % n + 1) + " held by O" + std::to_string(row / n + 1));
+      } else if (dynamic_cast<const JointLimitTask*>(tasks[t].get())) {
+        for (int i = 0; i < block.rows() && i < n; ++i) {
+          const std::optional<JointLimits>& limits = model().joints[i].limits;
+          if (!limits || !(block.weights[i] > 0.0))
+            continue;
+          const bool upper = !std::isfinite(limits->lower) ||
+                             (std::isfinite(limits->upper) && q[i] > limits->centre());
+          const std::string unit = model().joints[i].type == JointType::Prismatic ? " m" : " rad";
+          add(joints, "q" + std::to_string(i + 1) + " at its " + (upper ? "upper" : "lower") +
+                          " limit (" + formatFixed(q[i], 3) + " of " +
+                          formatNumber(upper ? limits->upper : limits->lower) + unit + ")");
+        }
+      }
+    }
+  }
+  if (heldJoint_ >= 0)
+    add(joints, "q" + std::to_string(heldJoint_ + 1) + " held by the pose drag");
+  holds.insert(holds.end(), joints.begin(), joints.end());
+  // A singular J_e has no direction left toward the target (an arm stretched toward one out
+  // of reach, or folded).
+  const Eigen::VectorXd& sigma = rates.resolution.singularValues;
+  const double smallest = sigma.size() > 0 ? sigma.minCoeff() : 1.0;
+  if (smallest < kStuckSingularValue)
+    holds.push_back("the arm is stretched or folded (sigma_min = " + formatFixed(smallest, 4) +
+                    "): the target is out of its reach from here");
+  if (holds.empty())
+    holds.push_back("nothing it avoids holds it; the method has come to rest here");
+  std::string message = "The arm is stuck " +
+                        formatFixed(1e3 * lastStep_.error.head<2>().norm(), 1) +
+                        " mm short of the target: ";
+  for (std::size_t i = 0; i < holds.size(); ++i)
+    message += (i == 0 ? "" : "; ") + holds[i];
+  return message + ". Move the target or pose the arm to free it";
 }
 
 }  // namespace redlab

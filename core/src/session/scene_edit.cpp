@@ -10,6 +10,7 @@ struct EditNamer {
   std::string operator()(const edit::TurnTarget&) const { return "Turn target"; }
   std::string operator()(const edit::SetTaskRate&) const { return "Change x-dot"; }
   std::string operator()(const edit::SetPosture&) const { return "Set posture"; }
+  std::string operator()(const edit::SetJointValue&) const { return "Set posture"; }
   std::string operator()(const edit::MoveObstacle&) const { return "Move obstacle"; }
   std::string operator()(const edit::ResizeObstacle&) const { return "Resize obstacle"; }
   std::string operator()(const edit::SetObstacleVelocity&) const {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 
+#include "redlab/number_format.h"
 #include "redlab/session/lab_defaults.h"
 #include "redlab/velocity_resolver.h"
 
@@ -151,6 +152,20 @@ struct EditVisitor {
     return true;
   }
 
+  bool operator()(const edit::SetJointValue& e) {
+    if (e.joint < 0 || e.joint >= model().dof())
+      return fail("joint " + std::to_string(e.joint + 1) + ": no such joint");
+    if (!std::isfinite(e.value))
+      return fail("q" + std::to_string(e.joint + 1) + ": must be finite");
+    double value = e.value;
+    // A drag stops at the limits (a one-sided limit has an infinite other side).
+    if (const std::optional<JointLimits>& limits = model().joints[e.joint].limits)
+      value = std::clamp(value, limits->lower, limits->upper);
+    scene.posture[e.joint] = value;
+    effects.posture = true;
+    return true;
+  }
+
   bool operator()(const edit::MoveObstacle& e) {
     if (badObstacle(e.index))
       return fail(obstacleField(e.index) + ": no such obstacle");
@@ -165,6 +180,12 @@ struct EditVisitor {
       return fail(obstacleField(e.index) + ": no such obstacle");
     if (!std::isfinite(e.radius) || e.radius <= 0.0)
       return fail(obstacleField(e.index) + " radius: must be a number > 0 m");
+    // A body the file sets stays as it is; the surface of influence must still enclose it.
+    // Without one the body is derived from r_o and follows it.
+    const std::optional<double>& body = scenario().obstacles[e.index].bodyRadius;
+    if (body && e.radius < *body)
+      return fail(obstacleField(e.index) + " radius: must enclose the obstacle's body (" +
+                  formatNumber(*body) + " m)");
     scenario().obstacles[e.index].radius = e.radius;
     return true;
   }
@@ -312,8 +333,8 @@ struct EditVisitor {
   }
 
   bool operator()(const edit::SetCostParameters& e) {
-    if (!std::isfinite(e.p) || e.p < 2.0)
-      return fail("p: must be a number >= 2");
+    if (!std::isfinite(e.p) || e.p < 2.0 || e.p > kMaxCostNormOrder)
+      return fail("p: must be a number from 2 to " + formatNumber(kMaxCostNormOrder));
     if (!std::isfinite(e.stepGain) || e.stepGain <= 0.0)
       return fail("cost gain k must be a number > 0");
     if (std::optional<ScenarioCost>& cost = scenario().cost) {
@@ -325,10 +346,11 @@ struct EditVisitor {
   }
 
   bool operator()(const edit::SetPlan& e) {
-    if (!std::isfinite(e.period) || e.period <= 0.0)
-      return fail("T must be a number > 0");
-    if (e.intervals <= 0 || e.intervals > kMaxLabIntervals)
-      return fail("N must be an integer from 1 to " + std::to_string(kMaxLabIntervals));
+    // The scenario format's limits (scenario.h), so that a saved plan always loads again.
+    if (!std::isfinite(e.period) || e.period < kMinPlanPeriod)
+      return fail("T must be a number >= " + formatNumber(kMinPlanPeriod) + " s");
+    if (e.intervals <= 0 || e.intervals > kMaxPlanIntervals)
+      return fail("N must be a whole number from 1 to " + std::to_string(kMaxPlanIntervals));
     if (!std::isfinite(e.deceleration) || e.deceleration <= 0.0)
       return fail("alpha must be a number > 0");
     TrajectoryPlan& plan = scenario().plan;

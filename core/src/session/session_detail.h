@@ -22,6 +22,11 @@ inline std::size_t traceCapacity(double timeStep) {
   return static_cast<std::size_t>(std::ceil(kTraceSeconds / timeStep)) + 2;
 }
 
+// The live arm counts as stuck when it stands (its tip moves less than kStuckDistance) for
+// kStuckSeconds while it is more than kStuckDistance from its target.
+inline constexpr double kStuckDistance = 1e-3;  // m
+inline constexpr double kStuckSeconds = 1.0;
+
 inline std::string methodTitle(const ResolverSettings& settings) {
   return methodInfo(settings.method).title;
 }

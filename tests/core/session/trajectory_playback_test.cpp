@@ -2,7 +2,12 @@
 // the last sample, real-time playback, seeking, and re-running after an edit.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "redlab/kinematics.h"
+#include "redlab/method_matrices.h"
+#include "redlab/tasks/joint_limit_task.h"
 #include "session_helpers.h"
 
 namespace redlab {
@@ -80,6 +85,37 @@ TEST(SessionTrajectory, APlanChangeIsKeptForTheNextRunAndANewPostureGoesBackToLi
   EXPECT_FALSE(session.trajectory().has_value());
   // Classroom issue, item 9: the summary of a dropped run does not stay in the status line.
   EXPECT_EQ(session.status().find("Trajectory of"), std::string::npos) << session.status();
+}
+
+TEST(SessionTrajectory, Example27AtTheEndNamesTheActiveTaskWhoseWeightTheMatricesShow) {
+  // Classroom issue, item 7: at t = 10 s the status said "active: none" (the run's history
+  // resolves nothing at its last instant) while the matrix inspector, evaluating the tasks at
+  // the posture, showed W_c = 19.9 for q2. Both now read shownRates().
+  LabSession session;
+  ASSERT_TRUE(session.apply(edit::LoadScene{shippedScenario("example-2.7")}).ok());
+  ASSERT_TRUE(session.planTrajectory().empty()) << session.status();
+  const TrajectoryResult& run = *session.trajectory();
+  // Inside the run the instant on screen is the run's own step.
+  session.setCursor(500);
+  EXPECT_EQ(activeTaskNames(session.shownRates()), run.history.activeTaskNames(500));
+  EXPECT_LT((session.shownRates().extra.weights - run.history.taskWeights.col(500)).norm(), 1e-12);
+  EXPECT_LT((session.shownRates().resolution.jointRates - run.history.jointRates.col(500)).norm(),
+            1e-12);
+  // At t = T.
+  session.setCursor(run.size() - 1);
+  const RateStep& shown = session.shownRates();
+  const std::vector<LabelledMatrix> matrices =
+      methodMatrices(session.settings(), shown.resolution, shown.jacobian, shown.extra);
+  const LabelledMatrix* wc = matrixByKey(matrices, "W_c");
+  ASSERT_NE(wc, nullptr);
+  ASSERT_EQ(wc->value.size(), 3);
+  const double expected =
+      jointLimitWeight(session.posture()[1], *session.model().joints[1].limits, 50.0);
+  EXPECT_NEAR(expected, 19.9, 0.05) << "the book's q2 = 0.0887 rad, 0.0113 rad into the buffer";
+  EXPECT_DOUBLE_EQ(wc->value(1), expected);
+  EXPECT_EQ(activeTaskNames(shown), std::vector<std::string>{"joint limits"});
+  EXPECT_TRUE(shown.resolution.ok()) << shown.resolution.message;
+  EXPECT_EQ(shown.resolution.jointRates.norm(), 0.0) << "nothing planned: x-dot = 0, at rest";
 }
 
 TEST(SessionTrajectory, ResetGoesBackToTheFirstSample) {

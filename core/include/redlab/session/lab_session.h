@@ -86,6 +86,12 @@ class LabSession {
   /// The last live step (its resolution holds q-dot, singular values and task errors), or in
   /// rates mode the resolution of x-dot at the shown posture.
   const LiveStepResult& lastStep() const { return lastStep_; }
+  /// J_e, the additional tasks (J_c, z-dot^d, W_c) and the method's resolution of the instant
+  /// on screen, the one source of the figures that describe it (the tasks a status line calls
+  /// active, the matrices an inspector shows): live, the last step's; in rates mode, x-dot's
+  /// at the posture; in trajectory mode, the cursor's planned x-dot resolved at its posture,
+  /// also at t = T, where the run plans nothing (x-dot = 0) but the tasks still weigh q.
+  const RateStep& shownRates() const;
   const CollisionReport& collisions() const { return collisions_; }
   const LiveTrace& trace() const { return trace_; }
   double liveTime() const { return liveTime_; }
@@ -119,6 +125,17 @@ class LabSession {
   /// Live-loop parameters (not part of the scene). Returns why not, or empty.
   std::string setLiveOptions(const LiveStepOptions& options);
 
+  // ---- Holding a joint ---------------------------------------------------------------
+  /// Holds joint `joint` (0-based) still in the live step while a pose drag has its link in
+  /// hand: only the drag moves it (edit::SetJointValue), and the other joints go on tracking
+  /// the target around it (resolveRatesHolding()), the ghosts' too. Not an edit; a new scene
+  /// lets go. Returns why not (no such joint), or empty.
+  std::string holdJoint(int joint);
+  /// Lets go of the held joint (the drag's release): the live step moves it again.
+  void releaseJoint() { heldJoint_ = -1; }
+  /// The joint held still (0-based), or -1.
+  int heldJoint() const { return heldJoint_; }
+
   // ---- The clock ---------------------------------------------------------------------
   /// Switches mode; to trajectory mode without a run, plans one. Returns why not, or empty.
   std::string setMode(RunMode mode);
@@ -149,10 +166,18 @@ class LabSession {
   void setStatus(std::string message, bool error);
   /// Which joint is outside its range and whether anything brings it back; empty when none.
   std::string outsideRangeMessage() const;
+  /// Watches the live arm's progress: true once it has stood (tip moving less than a
+  /// millimetre) for a second short of its target.
+  bool updateStuck();
+  /// What holds a stuck arm short of its target ("link 2 held by O1; q1 at its upper
+  /// limit"), from the last step's tasks.
+  std::string stuckMessage() const;
   /// For the augmented method with the wrong number of task rows, how to fix it in the app.
   std::string augmentedRowsHint() const;
   void refreshDerived();
   void resolveShownRates();
+  /// Trajectory mode: shownRates() at the cursor.
+  void resolveCursorRates();
   void liveFrame(double dt);
   void stepGhosts(const LiveStepOptions& options);
   void showGhostsAtCursor();
@@ -176,6 +201,8 @@ class LabSession {
   LiveStepOptions liveOptions_;
   VelocityResolver resolver_;
   LiveStepResult lastStep_;
+  RateStep cursorRates_;
+  Eigen::VectorXd cursorRate_;  ///< Workspace: the planned x-dot at the cursor.
   CollisionChecker checker_;
   CollisionReport collisions_;
   LiveTrace trace_;
@@ -195,6 +222,12 @@ class LabSession {
   bool statusIsError_{false};
   bool statusDescribesRun_{false};  ///< The status is the summary of the run on screen.
   FrameTiming timing_;
+  int heldJoint_{-1};
+  // The stuck watch (updateStuck): where the tip was when it last moved, and since when.
+  Eigen::Vector2d stuckAnchor_{Eigen::Vector2d::Zero()};
+  double stuckSince_{-1.0};  ///< -1: not watching yet.
+  bool stuck_{false};
+  double stuckReported_{0.0};  ///< liveTime() when the stuck message was last written.
   unsigned changes_{0};
 };
 

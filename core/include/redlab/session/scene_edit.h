@@ -34,9 +34,15 @@ struct TurnTarget {
 struct SetTaskRate {
   Eigen::Vector2d velocity{Eigen::Vector2d::Zero()};
 };
-/// Sets the live posture (pose mode, typed values); drops a planned trajectory.
+/// Sets the live posture (typed values, the self-motion slider); drops a planned trajectory.
 struct SetPosture {
   Eigen::VectorXd q{};
+};
+/// A pose drag: sets one joint (0-based) of the live posture, clamped to its limits so that a
+/// drag stops at them; drops a planned trajectory, as SetPosture does.
+struct SetJointValue {
+  int joint{0};
+  double value{0.0};
 };
 struct MoveObstacle {
   int index{0};
@@ -113,7 +119,7 @@ struct ResetScene {};
 
 using SceneEdit =
     std::variant<edit::LoadScene, edit::MoveTarget, edit::TurnTarget, edit::SetTaskRate,
-                 edit::SetPosture, edit::MoveObstacle, edit::ResizeObstacle,
+                 edit::SetPosture, edit::SetJointValue, edit::MoveObstacle, edit::ResizeObstacle,
                  edit::SetObstacleVelocity, edit::AddObstacle, edit::RemoveObstacle,
                  edit::SetJointLimits, edit::SetMethod, edit::SetSettings, edit::SetTaskEnabled,
                  edit::SetTaskWeight, edit::SetCriticalPointRule, edit::SetRecoveryGain,
