@@ -1,12 +1,15 @@
 #include "example_browser.h"
 
 #include <QHBoxLayout>
+#include <QKeyEvent>
 #include <QListWidget>
 #include <QPushButton>
 #include <QTextBrowser>
 #include <QVBoxLayout>
 
 #include <algorithm>
+
+#include "canvas_style.h"
 
 namespace redlab::gui {
 namespace {
@@ -18,6 +21,13 @@ void enlargeFont(QWidget* widget) {
   QFont font = widget->font();
   font.setPointSize(std::max(font.pointSize(), kFontPoints));
   widget->setFont(font);
+}
+
+// The loaded entry's background: a light tint of the canvas's arm blue.
+QColor loadedTint() {
+  QColor tint = style::kBlue;
+  tint.setAlpha(45);
+  return tint;
 }
 
 }  // namespace
@@ -36,6 +46,7 @@ ExampleBrowser::ExampleBrowser(QWidget* parent) : QWidget(parent), entries_(buil
     item->setToolTip(entry.name);
     item->setData(Qt::UserRole, entry.resource);
   }
+  list_->installEventFilter(this);  // Enter loads
 
   description_ = new QTextBrowser(this);
   description_->setReadOnly(true);
@@ -51,10 +62,12 @@ ExampleBrowser::ExampleBrowser(QWidget* parent) : QWidget(parent), entries_(buil
   buttons->addWidget(loadButton_);
   buttons->addStretch(1);
   buttons->addWidget(openFileButton_);
+  // The buttons right under the list: next to what they act on, and at a place that neither
+  // the description's length nor a short panel moves.
   auto* layout = new QVBoxLayout(this);
-  layout->addWidget(list_, 1);
-  layout->addWidget(description_, 1);
+  layout->addWidget(list_, 3);
   layout->addLayout(buttons);
+  layout->addWidget(description_, 2);
 
   connect(list_, &QListWidget::currentRowChanged, this, &ExampleBrowser::showDescription);
   connect(list_, &QListWidget::itemDoubleClicked, this,
@@ -79,6 +92,44 @@ void ExampleBrowser::showDescription(int row) {
   description_->setHtml(QString("<h3>%1</h3><p><b>%2</b> %3</p>")
                             .arg(entry.title.toHtmlEscaped(), tr("What to watch for:"),
                                  entry.description.toHtmlEscaped()));
+}
+
+void ExampleBrowser::markLoaded(const QString& name) {
+  int row = -1;
+  for (int i = 0; i < static_cast<int>(entries_.size()); ++i)
+    if (entries_[i].name == name)
+      row = i;
+  if (row == loadedRow_)
+    return;
+  for (int i : {loadedRow_, row}) {
+    if (i < 0)
+      continue;
+    QListWidgetItem* item = list_->item(i);
+    const bool loaded = i == row;
+    QFont font = item->font();
+    font.setBold(loaded);
+    item->setFont(font);
+    item->setBackground(loaded ? QBrush(loadedTint()) : QBrush());
+    item->setToolTip(loaded ? entries_[i].name + " (on screen)" : entries_[i].name);
+  }
+  loadedRow_ = row;
+  // A scene loaded from elsewhere (a file, the command line, undo) shows up in the list, with
+  // what to watch for in it.
+  if (row >= 0) {
+    list_->setCurrentRow(row);
+    list_->scrollToItem(list_->item(row));
+  }
+}
+
+bool ExampleBrowser::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == list_ && event->type() == QEvent::KeyPress) {
+    const int key = static_cast<QKeyEvent*>(event)->key();
+    if (key == Qt::Key_Return || key == Qt::Key_Enter) {
+      requestLoad();
+      return true;
+    }
+  }
+  return QWidget::eventFilter(watched, event);
 }
 
 void ExampleBrowser::requestLoad() {

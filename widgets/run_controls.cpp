@@ -1,19 +1,22 @@
 #include "run_controls.h"
 
 #include <algorithm>
+#include <initializer_list>
 
 #include <QBoxLayout>
 #include <QButtonGroup>
 #include <QComboBox>
-#include <QDoubleSpinBox>
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QSlider>
-#include <QSpinBox>
 #include <QStyle>
 #include <QToolButton>
+#include <QVBoxLayout>
+
+#include "number_field.h"
+#include "redlab/number_format.h"
 
 namespace redlab::gui {
 namespace {
@@ -27,13 +30,24 @@ QToolButton* makeButton(QWidget* owner, QStyle::StandardPixmap icon, const QStri
   return button;
 }
 
+bool samePlan(const TrajectoryPlan& a, const TrajectoryPlan& b) {
+  return a.period == b.period && a.intervals == b.intervals && a.deceleration == b.deceleration &&
+         a.integrator == b.integrator;
+}
+
+const char* const kPlanTip = "Plan and run Sec. 2.3 from the current posture to the target";
+
 }  // namespace
 
 RunControls::RunControls(const SceneDocument& document, QWidget* parent)
     : QWidget(parent), document_(document) {
-  rows_ = new QBoxLayout(QBoxLayout::LeftToRight, this);
-  rows_->setContentsMargins(6, 2, 6, 2);
+  outer_ = new QVBoxLayout(this);
+  outer_->setContentsMargins(6, 2, 6, 2);
+  outer_->setSpacing(2);
+  rows_ = new QBoxLayout(QBoxLayout::LeftToRight);
+  rows_->setContentsMargins(0, 0, 0, 0);
   rows_->setSpacing(8);
+  outer_->addLayout(rows_);
   transport_ = new QWidget;
   planFields_ = new QWidget;
   rows_->addWidget(transport_, 1);
@@ -71,7 +85,7 @@ RunControls::RunControls(const SceneDocument& document, QWidget* parent)
     layout->addWidget(button);
 
   timeline_ = new QSlider(Qt::Horizontal);
-  timeline_->setMinimumWidth(160);
+  timeline_->setMinimumWidth(80);  // a 1024 px screen still fits the row beside the side panel
   timeline_->setToolTip("Timeline of the planned run: drag to scrub");
   layout->addWidget(timeline_, 1);
   time_ = new QLabel;
@@ -81,22 +95,24 @@ RunControls::RunControls(const SceneDocument& document, QWidget* parent)
   auto* planLayout = new QHBoxLayout(planFields_);
   planLayout->setContentsMargins(0, 0, 0, 0);
 
-  period_ = new QDoubleSpinBox;
-  period_->setRange(0.01, 1e4);
-  period_->setDecimals(2);
-  period_->setSuffix(" s");
-  period_->setKeyboardTracking(false);
-  period_->setToolTip("T: duration of the run (Sec. 2.3, step 1). Allowed: 0.01 to 10000 s");
-  intervals_ = new QSpinBox;
-  intervals_->setRange(1, SceneDocument::kMaxIntervals);
-  intervals_->setKeyboardTracking(false);
-  intervals_->setToolTip(QString("N: number of intervals, Δt = T/N. Allowed: 1 to %1")
-                             .arg(SceneDocument::kMaxIntervals));
-  deceleration_ = new QDoubleSpinBox;
-  deceleration_->setRange(0.1, 100.0);
-  deceleration_->setDecimals(2);
-  deceleration_->setKeyboardTracking(false);
-  deceleration_->setToolTip("α of Eq. 2.69: the deceleration factor (the book uses 2 and 3)");
+  // The scenario format's ranges (scenario.h): what a file may say, the fields accept.
+  period_ = new NumberField("T", atLeast(kMinPlanPeriod), "s");
+  period_->setWidthInDigits(6);
+  period_->setToolTip(
+      QString("T: duration of the run (Sec. 2.3, step 1).\n%1").arg(period_->rangeMessage()));
+  intervals_ = new NumberField("N", wholeBetween(1, kMaxPlanIntervals));
+  intervals_->setWidthInDigits(7);
+  intervals_->setSingleStep(100);
+  intervals_->setToolTip(
+      QString("N: number of intervals, Δt = T/N.\n%1").arg(intervals_->rangeMessage()));
+  deceleration_ = new NumberField("α", atLeast(0.0, /*open=*/true));
+  deceleration_->setWidthInDigits(5);
+  deceleration_->setSingleStep(0.5);
+  deceleration_->setToolTip(QString("α of Eq. 2.69: the deceleration factor (the book uses 2 "
+                                    "and 3; below 1 the run ends short).\n%1")
+                                .arg(deceleration_->rangeMessage()));
+  for (NumberField* field : {period_, intervals_, deceleration_})
+    field->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
   integrator_ = new QComboBox;
   integrator_->addItem("Euler (Eq. 2.71)", static_cast<int>(Integrator::Euler));
   integrator_->addItem("RK4", static_cast<int>(Integrator::RungeKutta4));
@@ -108,10 +124,24 @@ RunControls::RunControls(const SceneDocument& document, QWidget* parent)
   planLayout->addWidget(deceleration_);
   planLayout->addWidget(integrator_);
   plan_ = new QPushButton("Plan");
-  plan_->setToolTip("Plan and run Sec. 2.3 from the current posture to the target");
+  plan_->setToolTip(kPlanTip);
   planLayout->addWidget(plan_);
 
   planLayout->addStretch(1);  // in its own row the fields stay together on the left
+
+  message_ = new QLabel;
+  message_->setObjectName("planMessage");
+  message_->setWordWrap(true);
+  message_->setStyleSheet("QLabel { color: #b03000; font-weight: bold; }");
+  message_->hide();
+  outer_->addWidget(message_);
+
+  replan_.setSingleShot(true);
+  replan_.setInterval(kReplanDelayMs);
+  connect(&replan_, &QTimer::timeout, this, [this] {
+    if (replansByItself())
+      emit planRequested();
+  });
 
   connect(live_, &QToolButton::clicked, this, [this] { emit modeRequested(RunMode::Live); });
   connect(trajectory_, &QToolButton::clicked, this,
@@ -127,16 +157,22 @@ RunControls::RunControls(const SceneDocument& document, QWidget* parent)
     if (!refreshing_)
       emit cursorRequested(value);
   });
-  connect(period_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &RunControls::emitPlan);
-  connect(intervals_, qOverload<int>(&QSpinBox::valueChanged), this, &RunControls::emitPlan);
-  connect(deceleration_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
-          &RunControls::emitPlan);
-  connect(integrator_, qOverload<int>(&QComboBox::activated), this, &RunControls::emitPlan);
+  for (NumberField* field : {period_, intervals_, deceleration_}) {
+    connect(field, &NumberField::valueEdited, this,
+            [this, field](double value) { emitPlan(field, value); });
+    connect(field, &NumberField::entryRejected, this, &RunControls::showRefusal);
+  }
+  connect(integrator_, qOverload<int>(&QComboBox::activated), this, &RunControls::emitIntegrator);
 
   connect(&document_, &SceneDocument::sceneChanged, this, &RunControls::refresh);
   connect(&document_, &SceneDocument::modeChanged, this, &RunControls::refresh);
   connect(&document_, &SceneDocument::runningChanged, this, &RunControls::refresh);
-  connect(&document_, &SceneDocument::trajectoryChanged, this, &RunControls::refresh);
+  connect(&document_, &SceneDocument::trajectoryChanged, this, [this] {
+    // Every run the session makes uses the scene's plan as it is at that moment.
+    if (document_.trajectory())
+      planOfRun_ = document_.scenario().plan;
+    refresh();
+  });
   connect(&document_, &SceneDocument::cursorChanged, this, &RunControls::refreshTimeline);
   connect(&document_, &SceneDocument::frameChanged, this, [this] {
     if (document_.mode() == RunMode::Live)
@@ -155,13 +191,70 @@ void RunControls::refresh() {
       style()->standardIcon(document_.running() ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
   back_->setEnabled(trajectory && document_.trajectory());
   timeline_->setEnabled(trajectory && document_.trajectory());
+  // Outside trajectory mode nothing reads the plan until the next Plan: its fields rest.
+  for (QWidget* field :
+       std::initializer_list<QWidget*>{period_, intervals_, deceleration_, integrator_})
+    field->setEnabled(trajectory);
   const TrajectoryPlan& plan = document_.scenario().plan;
   period_->setValue(plan.period);
   intervals_->setValue(plan.intervals);
   deceleration_->setValue(plan.deceleration);
   integrator_->setCurrentIndex(integrator_->findData(static_cast<int>(plan.integrator)));
   refreshing_ = false;
+  refreshStaleness();
   refreshTimeline();
+}
+
+bool RunControls::planIsStale() const {
+  return document_.trajectory().has_value() && !samePlan(planOfRun_, document_.scenario().plan);
+}
+
+bool RunControls::replansByItself() const {
+  // A run of 10^7 steps takes a minute on the GUI thread: that waits for a click.
+  return document_.mode() == RunMode::Trajectory && planIsStale() &&
+         document_.scenario().plan.intervals <= kMaxAutoReplanIntervals;
+}
+
+void RunControls::refreshStaleness() {
+  const bool stale = planIsStale();
+  plan_->setStyleSheet(stale ? "QPushButton { color: #b03000; font-weight: bold; }" : QString());
+  const QString planned = QString(
+                              "The run on screen was planned with T = %1 s, N = %2, α = %3; "
+                              "the fields now differ. ")
+                              .arg(QString::fromStdString(formatNumber(planOfRun_.period)))
+                              .arg(planOfRun_.intervals)
+                              .arg(QString::fromStdString(formatNumber(planOfRun_.deceleration)));
+  const QString when =
+      document_.scenario().plan.intervals <= kMaxAutoReplanIntervals
+          ? QString("It re-plans %1 ms after an edit in trajectory mode; click to plan now.")
+                .arg(kReplanDelayMs)
+          : QString("Above N = %1 it waits for a click on Plan (a long run holds the window).")
+                .arg(kMaxAutoReplanIntervals);
+  plan_->setToolTip(stale ? planned + when : QString(kPlanTip));
+}
+
+void RunControls::showResult(const QString& problem) {
+  if (problem.isEmpty()) {
+    message_->clear();
+    message_->hide();
+    // The edit was taken: whatever else was refused before is no longer the question.
+    for (NumberField* field : {period_, intervals_, deceleration_})
+      if (field->showsRefusedEntry())
+        field->discardEntry();
+    return;
+  }
+  if (lastEdited_ != nullptr)
+    lastEdited_->showRefused();
+  showRefusal(problem);
+}
+
+QString RunControls::message() const {
+  return message_->isHidden() ? QString() : message_->text();
+}
+
+void RunControls::showRefusal(const QString& message) {
+  message_->setText(message);
+  message_->show();
 }
 
 void RunControls::refreshTimeline() {
@@ -179,11 +272,32 @@ void RunControls::refreshTimeline() {
   refreshing_ = false;
 }
 
-void RunControls::emitPlan() {
+void RunControls::emitPlan(NumberField* field, double value) {
   if (refreshing_)
     return;
-  emit planParametersRequested(period_->value(), intervals_->value(), deceleration_->value(),
+  lastEdited_ = field;
+  // The other fields' values in effect; a refused entry in one of them is not sent.
+  TrajectoryPlan plan = document_.scenario().plan;
+  if (field == period_)
+    plan.period = value;
+  else if (field == intervals_)
+    plan.intervals = static_cast<int>(value);
+  else
+    plan.deceleration = value;
+  emit planParametersRequested(plan.period, plan.intervals, plan.deceleration, plan.integrator);
+  if (replansByItself())
+    replan_.start();  // a burst of edits plans once, after the last
+}
+
+void RunControls::emitIntegrator() {
+  if (refreshing_)
+    return;
+  lastEdited_ = nullptr;
+  const TrajectoryPlan& plan = document_.scenario().plan;
+  emit planParametersRequested(plan.period, plan.intervals, plan.deceleration,
                                static_cast<Integrator>(integrator_->currentData().toInt()));
+  if (replansByItself())
+    replan_.start();
 }
 
 bool RunControls::twoRows() const {
@@ -191,17 +305,19 @@ bool RunControls::twoRows() const {
 }
 
 QSize RunControls::minimumSizeHint() const {
-  const QMargins margins = rows_->contentsMargins();
+  const QMargins margins = outer_->contentsMargins();
   const QSize transport = transport_->minimumSizeHint();
   const QSize plan = planFields_->minimumSizeHint();
-  const int height = twoRows() ? transport.height() + rows_->spacing() + plan.height()
-                               : std::max(transport.height(), plan.height());
+  int height = twoRows() ? transport.height() + rows_->spacing() + plan.height()
+                         : std::max(transport.height(), plan.height());
+  if (!message_->isHidden())
+    height += outer_->spacing() + message_->minimumSizeHint().height();
   return QSize(std::max(transport.width(), plan.width()) + margins.left() + margins.right(),
                height + margins.top() + margins.bottom());
 }
 
 void RunControls::arrangeRows() {
-  const QMargins margins = rows_->contentsMargins();
+  const QMargins margins = outer_->contentsMargins();
   const int oneRow = transport_->minimumSizeHint().width() + rows_->spacing() +
                      planFields_->sizeHint().width() + margins.left() + margins.right();
   const auto direction = width() >= oneRow ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom;

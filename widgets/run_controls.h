@@ -4,6 +4,13 @@
 /// reset, the timeline slider, and the plan of Sec. 2.3 (T, N, alpha, integrator). They show
 /// the document's state and emit requests.
 ///
+/// The plan fields accept what the scenario format accepts (scenario.h) and never clamp: an
+/// entry outside that range is framed red and named in a red line under the controls, and the
+/// plan in effect stays. A valid edit takes effect at once and, in trajectory mode, re-plans
+/// 300 ms later (one run for a burst of edits); until then the Plan button says the run on
+/// screen is stale. Outside trajectory mode the timeline and the plan fields do nothing and are
+/// disabled; Plan stays, as the way from live mode to a planned run.
+///
 /// The controls sit in one row when the window is wide enough and fold the plan fields into
 /// a second row when it is not (presentation mode's large text on a projector), so they never
 /// force the window wider than the screen.
@@ -12,16 +19,18 @@
 
 #include "scene_document.h"
 
+#include <QTimer>
+
 class QBoxLayout;
 class QComboBox;
-class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
 class QSlider;
-class QSpinBox;
 class QToolButton;
 
 namespace redlab::gui {
+
+class NumberField;
 
 class RunControls : public QWidget {
   Q_OBJECT
@@ -32,7 +41,22 @@ class RunControls : public QWidget {
   QToolButton* playButton() const { return play_; }
   QPushButton* planButton() const { return plan_; }
   QSlider* timeline() const { return timeline_; }
-  QSpinBox* intervalsField() const { return intervals_; }
+  NumberField* periodField() const { return period_; }
+  NumberField* intervalsField() const { return intervals_; }
+  NumberField* decelerationField() const { return deceleration_; }
+  QComboBox* integratorBox() const { return integrator_; }
+  /// Delay between a valid plan edit and the re-plan it starts in trajectory mode.
+  static constexpr int kReplanDelayMs = 300;
+  /// True while the run on screen was planned with other T, N, alpha or integrator than the
+  /// fields show (between an edit and its re-plan, or after a re-plan that failed).
+  bool planIsStale() const;
+  /// True when an edit should re-plan after the pause: trajectory mode, a stale plan and an N
+  /// small enough to plan without holding the window (kMaxAutoReplanIntervals).
+  bool replansByItself() const;
+  /// Shows the answer to a plan request: empty clears the red line, else it says why.
+  void showResult(const QString& problem);
+  /// The red line under the controls (empty when hidden).
+  QString message() const;
   /// True while the plan fields are folded into a second row.
   bool twoRows() const;
 
@@ -58,10 +82,19 @@ class RunControls : public QWidget {
   void arrangeRows();
   void refresh();
   void refreshTimeline();
-  void emitPlan();
+  void refreshStaleness();
+  /// Requests the plan with `field`'s new value (the others as in effect).
+  void emitPlan(NumberField* field, double value);
+  void emitIntegrator();
+  void showRefusal(const QString& message);
 
   const SceneDocument& document_;
   bool refreshing_{false};
+  /// The plan the run on screen was made with (meaningful while there is one).
+  TrajectoryPlan planOfRun_{};
+  QTimer replan_;
+  NumberField* lastEdited_{nullptr};
+  QBoxLayout* outer_{nullptr};
   QBoxLayout* rows_{nullptr};
   QWidget* transport_{nullptr};   ///< Modes, play buttons, timeline, time
   QWidget* planFields_{nullptr};  ///< T, N, alpha, integrator, Plan
@@ -74,11 +107,12 @@ class RunControls : public QWidget {
   QToolButton* forward_{nullptr};
   QSlider* timeline_{nullptr};
   QLabel* time_{nullptr};
-  QDoubleSpinBox* period_{nullptr};
-  QSpinBox* intervals_{nullptr};
-  QDoubleSpinBox* deceleration_{nullptr};
+  NumberField* period_{nullptr};
+  NumberField* intervals_{nullptr};
+  NumberField* deceleration_{nullptr};
   QComboBox* integrator_{nullptr};
   QPushButton* plan_{nullptr};
+  QLabel* message_{nullptr};  ///< Why an entry was refused, in red under the controls.
 };
 
 }  // namespace redlab::gui

@@ -14,6 +14,7 @@
 
 #include "canvas_style.h"
 #include "redlab/costs.h"
+#include "redlab/kinematics.h"
 #include "scene_document.h"
 
 namespace redlab::gui {
@@ -72,10 +73,13 @@ SelfMotionPanel::SelfMotionPanel(const SceneDocument& document, QWidget* parent)
   layout->addLayout(buttons);
 
   connect(slider_, &QSlider::valueChanged, this, &SelfMotionPanel::showSample);
+  connect(slider_, &QSlider::sliderPressed, this, &SelfMotionPanel::dragStarted);
+  connect(slider_, &QSlider::sliderReleased, this, &SelfMotionPanel::dragFinished);
   connect(measure_, qOverload<int>(&QComboBox::activated), this, [this] { updateCurve(); });
   connect(trace, &QPushButton::clicked, this, &SelfMotionPanel::retrace);
   connect(settleButton_, &QPushButton::clicked, this, [this] { slider_->setValue(settle_); });
-  // A new scene, or a posture set by someone else, starts a new trace.
+  // A new scene, or a posture set by someone else, starts a new trace; while the panel is
+  // hidden, showing it does (showEvent).
   connect(&document_, &SceneDocument::sceneChanged, this, [this] {
     if (isVisible())
       retrace();
@@ -86,6 +90,20 @@ SelfMotionPanel::SelfMotionPanel(const SceneDocument& document, QWidget* parent)
       retrace();
   });
   retrace();
+}
+
+void SelfMotionPanel::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  retrace();  // whatever happened while the panel was hidden, it shows the scene on screen
+}
+
+bool SelfMotionPanel::keepsTheTip(const Eigen::VectorXd& q) const {
+  const ArmModel& model = document_.model();
+  if (q.size() != model.dof() || document_.posture().size() != model.dof())
+    return false;
+  const Eigen::Vector2d tip = forwardKinematics(model, q, TaskSpace::Position).head<2>();
+  return (tip - document_.endEffector().head<2>()).norm() <= kTipTolerance &&
+         (tip - tip_).norm() <= kTipTolerance;
 }
 
 double SelfMotionPanel::measureAt(const Eigen::VectorXd& q) const {
@@ -120,6 +138,11 @@ void SelfMotionPanel::retrace() {
     path_ = traceSelfMotion(model, TaskSpace::Position, document_.posture(), kStepsEachWay, kStep);
   } catch (const std::exception& error) {
     path_ = SelfMotionPath{};
+    values_.clear();
+    // Nothing of an earlier trace stays on the plot.
+    for (QCPGraph* graph : {curve_, current_, settled_})
+      graph->data()->clear();
+    plot_->replot(QCustomPlot::rpQueuedReplot);
     readout_->setText(QString("No self-motion here: %1").arg(error.what()));
     slider_->setEnabled(false);
     settleButton_->setEnabled(false);
@@ -128,6 +151,7 @@ void SelfMotionPanel::retrace() {
   slider_->setEnabled(true);
   settleButton_->setEnabled(true);
   requested_ = document_.posture();
+  tip_ = document_.endEffector().head<2>();
   const QSignalBlocker block(slider_);
   slider_->setRange(0, path_.size() - 1);
   slider_->setValue(path_.origin);
@@ -164,6 +188,8 @@ void SelfMotionPanel::showSample(int sample) {
   const Eigen::VectorXd q = path_.postures.col(sample);
   if (sample < static_cast<int>(values_.size()) && std::isfinite(values_[sample]))
     current_->setData({path_.arcLength[sample]}, {values_[sample]});
+  else
+    current_->data()->clear();  // no marker left over from an earlier trace
   QStringList joints;
   for (int i = 0; i < q.size(); ++i)
     joints << QString::number(q[i], 'f', 4);
@@ -179,7 +205,13 @@ void SelfMotionPanel::showSample(int sample) {
                    ? QString()
                    : QString("\nThe path ends: %1").arg(QString::fromStdString(path_.message))));
   plot_->replot(QCustomPlot::rpQueuedReplot);
-  if (sample != path_.origin || (requested_ - q).norm() > 0.0) {
+  if (sample != path_.origin || requested_.size() != q.size() || (requested_ - q).norm() > 0.0) {
+    // A trace of another arm, or of a posture the arm has left, would move the end-effector:
+    // trace again from the scene on screen instead.
+    if (!keepsTheTip(q)) {
+      retrace();
+      return;
+    }
     requested_ = q;
     emit postureRequested(q);
   }

@@ -2,33 +2,28 @@
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QVBoxLayout>
 
-#include <cmath>
 #include <stdexcept>
 
+#include "number_field.h"
 #include "number_list.h"
 
 namespace redlab::gui {
 namespace {
 
-QDoubleSpinBox* makeSpin(double min, double max, double step, int decimals, const QString& unit,
-                         const QString& tip) {
-  auto* spin = new QDoubleSpinBox;
-  spin->setRange(min, max);
-  spin->setSingleStep(step);
-  spin->setDecimals(decimals);
-  spin->setKeyboardTracking(false);  // apply on Enter or focus loss, not per keystroke
-  spin->setAccelerated(true);
-  if (!unit.isEmpty())
-    spin->setSuffix(" " + unit);
-  spin->setToolTip(QString("%1\nAllowed: %2 to %3").arg(tip).arg(min).arg(max));
-  return spin;
+// A field that accepts what the session's edit (and so the scenario format) accepts; it
+// applies on Enter or focus loss, and reports an entry outside `range` instead of clamping it.
+NumberField* makeField(const QString& name, const NumberRange& range, double step,
+                       const QString& unit, const QString& tip) {
+  auto* field = new NumberField(name, range, unit);
+  field->setSingleStep(step);
+  field->setToolTip(QString("%1\n%2").arg(tip, field->rangeMessage()));
+  return field;
 }
 
 // The parameter kept in `field`, as the first method that reads it describes it; the methods
@@ -40,24 +35,23 @@ const MethodParameter& describedParameter(ParameterField field) {
   throw std::logic_error("no method reads this parameter");
 }
 
-// The lower end of a spin box for a scalar parameter: its bound, as close as the box's
-// decimals can come to a strict one.
-double spinMinimum(const MethodParameter& parameter, int decimals) {
+// The values the description allows a scalar parameter, with no upper end: the scenario
+// format has none either.
+NumberRange parameterRange(const MethodParameter& parameter) {
   switch (parameter.bound) {
     case ValueBound::NonNegative:
-      return 0.0;
+      return atLeast(0.0);
     case ValueBound::Positive:
-      return std::pow(10.0, -decimals);
+      return atLeast(0.0, /*open=*/true);
     case ValueBound::Any:
       break;
   }
-  return -1e6;
+  return NumberRange{};
 }
 
-QDoubleSpinBox* makeParameterSpin(ParameterField field) {
-  constexpr int kDecimals = 4;
+NumberField* makeParameterField(ParameterField field, const QString& name) {
   const MethodParameter& parameter = describedParameter(field);
-  return makeSpin(spinMinimum(parameter, kDecimals), 10.0, 0.01, kDecimals, "", parameter.help);
+  return makeField(name, parameterRange(parameter), 0.01, "", parameter.help);
 }
 
 QLineEdit* makeParameterList(ParameterField field) {
@@ -90,9 +84,9 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
   equations_->setWordWrap(true);
   form_->addRow("", equations_);
   // One field per parameter a method may read; refresh() shows those the method reads.
-  lambda_ = makeParameterSpin(ParameterField::Lambda);
+  lambda_ = makeParameterField(ParameterField::Lambda, "λ (damping)");
   form_->addRow("λ (damping)", lambda_);
-  nullSpaceLambda_ = makeParameterSpin(ParameterField::NullSpaceLambda);
+  nullSpaceLambda_ = makeParameterField(ParameterField::NullSpaceLambda, "λ (Eq. 2.96)");
   form_->addRow("λ (Eq. 2.96)", nullSpaceLambda_);
   mainWeights_ = makeParameterList(ParameterField::MainWeights);
   form_->addRow("W_e", mainWeights_);
@@ -107,22 +101,27 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
   auto* taskGroup = new QGroupBox("Additional tasks");
   auto* tasks = new QFormLayout(taskGroup);
   orientation_ = new QCheckBox("Hold orientation φ (Eq. 2.37)");
-  orientationWeight_ = makeSpin(0.0, 1e6, 1.0, 3, "", "Weight W_c of the orientation row");
+  const NumberRange positive = atLeast(0.0, /*open=*/true);
+  orientationWeight_ =
+      makeField("W_c (orientation)", positive, 1.0, "", "Weight W_c of the orientation row");
   tasks->addRow(orientation_);
   tasks->addRow("   W_c", orientationWeight_);
   jointLimits_ = new QCheckBox("Joint-limit avoidance (Sec. 2.4.1)");
   jointLimits_->setToolTip(
       "Configuration control: the inequality task of Eq. 2.74-2.77.\n"
       "Null-space method: the p-norm cost of Eq. 2.88.");
-  w0_ = makeSpin(0.01, 1e6, 5.0, 2, "", "W_0 of Eq. 2.74: the weight inside a buffer's inner edge");
-  p_ = makeSpin(2.0, 20.0, 1.0, 1, "", "p of the p-norm cost, Eq. 2.88 (the book uses 6)");
-  costGain_ = makeSpin(1e-4, 1e3, 0.1, 4, "", "Step gain k of v = -k grad Phi (Eq. 2.21)");
+  w0_ = makeField("W_0", positive, 5.0, "",
+                  "W_0 of Eq. 2.74: the weight inside a buffer's inner edge");
+  p_ = makeField("p", between(2.0, kMaxCostNormOrder), 1.0, "",
+                 "p of the p-norm cost, Eq. 2.88 (the book uses 6)");
+  costGain_ = makeField("k", positive, 0.1, "", "Step gain k of v = -k grad Phi (Eq. 2.21)");
   tasks->addRow(jointLimits_);
   tasks->addRow("   W_0", w0_);
   tasks->addRow("   p", p_);
   tasks->addRow("   k", costGain_);
   obstacles_ = new QCheckBox("Obstacle avoidance (Sec. 2.4.2)");
-  obstacleWeight_ = makeSpin(0.001, 1e7, 100.0, 1, "", "Weight W_c of each active obstacle row");
+  obstacleWeight_ =
+      makeField("W_c (obstacles)", positive, 100.0, "", "Weight W_c of each active obstacle row");
   criticalPoint_ = new QComboBox;
   criticalPoint_->addItem("Clamp to the link", static_cast<int>(CriticalPointRule::ClampToLink));
   criticalPoint_->addItem("Infinite line (book, E7)",
@@ -130,10 +129,10 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
   criticalPoint_->setToolTip(
       "Where the critical point of Eq. 2.100 may lie: on the link "
       "segment, or anywhere on its line as the book computes it");
-  recoveryGain_ = makeSpin(0.0, 50.0, 0.5, 2, "1/s",
-                           "Push-out gain k_r: a link inside a surface of influence is pushed "
-                           "out at d-dot = k_r (r_o - d).\n0 is the book's task (Eq. 2.106), "
-                           "which only stops the approach.");
+  recoveryGain_ = makeField("k_r", atLeast(0.0), 0.5, "1/s",
+                            "Push-out gain k_r: a link inside a surface of influence is pushed "
+                            "out at d-dot = k_r (r_o - d).\n0 is the book's task (Eq. 2.106), "
+                            "which only stops the approach.");
   tasks->addRow(obstacles_);
   tasks->addRow("   W_c", obstacleWeight_);
   tasks->addRow("   Push-out k_r", recoveryGain_);
@@ -142,8 +141,8 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
 
   auto* liveGroup = new QGroupBox("Live loop");
   auto* live = new QFormLayout(liveGroup);
-  gain_ = makeSpin(0.1, 50.0, 0.5, 2, "1/s", "Gain K of x-dot = K (x^d - x)");
-  maxSpeed_ = makeSpin(0.01, 10.0, 0.1, 2, "m/s", "Largest commanded end-effector speed");
+  gain_ = makeField("K", positive, 0.5, "1/s", "Gain K of x-dot = K (x^d - x)");
+  maxSpeed_ = makeField("Max speed", positive, 0.1, "m/s", "Largest commanded end-effector speed");
   live->addRow("Gain K", gain_);
   live->addRow("Max speed", maxSpeed_);
   layout->addWidget(liveGroup);
@@ -156,19 +155,37 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
   layout->addStretch(1);
 
   connect(method_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
+    lastEdited_ = nullptr;
     emit methodRequested(static_cast<Method>(method_->itemData(index).toInt()));
   });
-  for (QDoubleSpinBox* spin : {lambda_, nullSpaceLambda_})
-    connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] {
-      if (!refreshing_)
-        emitSettings();
+  // Each number field: an entry it refuses is reported here; one it takes is requested, and
+  // remembered so that a refusal by the document frames it red.
+  const auto connectField = [this](NumberField* field, auto request) {
+    connect(field, &NumberField::entryRejected, this, &SolverPanel::showRejection);
+    connect(field, &NumberField::valueEdited, this, [this, field, request](double value) {
+      if (refreshing_)
+        return;
+      lastEdited_ = field;
+      request(value);
     });
+  };
+  connectField(lambda_, [this](double value) {
+    ResolverSettings settings = document_.settings();
+    settings.lambda = value;
+    emit settingsRequested(settings);
+  });
+  connectField(nullSpaceLambda_, [this](double value) {
+    ResolverSettings settings = document_.settings();
+    settings.nullSpaceLambda = value;
+    emit settingsRequested(settings);
+  });
   connect(mainWeights_, &QLineEdit::editingFinished, this,
           [this] { emitVectorSetting(mainWeights_, ParameterField::MainWeights); });
   connect(dampingWeights_, &QLineEdit::editingFinished, this,
           [this] { emitVectorSetting(dampingWeights_, ParameterField::DampingWeights); });
   const auto connectTask = [this](QCheckBox* box, SceneTask task) {
     connect(box, &QCheckBox::toggled, this, [this, task](bool on) {
+      lastEdited_ = nullptr;
       if (!refreshing_)
         emit taskRequested(task, on);
     });
@@ -176,37 +193,32 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
   connectTask(orientation_, SceneTask::Orientation);
   connectTask(jointLimits_, SceneTask::JointLimits);
   connectTask(obstacles_, SceneTask::Obstacles);
-  const auto connectWeight = [this](QDoubleSpinBox* spin, SceneTask task) {
-    connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, task](double v) {
-      if (!refreshing_)
-        emit taskWeightRequested(task, v);
-    });
+  const auto connectWeight = [this, connectField](NumberField* field, SceneTask task) {
+    connectField(field, [this, task](double value) { emit taskWeightRequested(task, value); });
   };
   connectWeight(orientationWeight_, SceneTask::Orientation);
   connectWeight(w0_, SceneTask::JointLimits);
   connectWeight(obstacleWeight_, SceneTask::Obstacles);
-  for (QDoubleSpinBox* spin : {p_, costGain_})
-    connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] {
-      if (!refreshing_)
-        emit costParametersRequested(p_->value(), costGain_->value());
-    });
-  connect(recoveryGain_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double v) {
-    if (!refreshing_)
-      emit recoveryGainRequested(v);
-  });
+  connectField(p_,
+               [this](double value) { emit costParametersRequested(value, costGain_->value()); });
+  connectField(costGain_,
+               [this](double value) { emit costParametersRequested(p_->value(), value); });
+  connectField(recoveryGain_, [this](double value) { emit recoveryGainRequested(value); });
   connect(criticalPoint_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
+    lastEdited_ = nullptr;
     emit criticalPointRuleRequested(
         static_cast<CriticalPointRule>(criticalPoint_->itemData(index).toInt()));
   });
-  for (QDoubleSpinBox* spin : {gain_, maxSpeed_})
-    connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] {
-      if (refreshing_)
-        return;
-      LiveStepOptions options = document_.liveOptions();
-      options.gain = gain_->value();
-      options.maxSpeed = maxSpeed_->value();
-      emit liveOptionsRequested(options);
-    });
+  connectField(gain_, [this](double value) {
+    LiveStepOptions options = document_.liveOptions();
+    options.gain = value;
+    emit liveOptionsRequested(options);
+  });
+  connectField(maxSpeed_, [this](double value) {
+    LiveStepOptions options = document_.liveOptions();
+    options.maxSpeed = value;
+    emit liveOptionsRequested(options);
+  });
 
   connect(&document_, &SceneDocument::sceneChanged, this, &SolverPanel::refresh);
   refresh();
@@ -225,10 +237,23 @@ QCheckBox* SolverPanel::taskBox(SceneTask task) const {
 }
 
 void SolverPanel::showResult(const QString& problem) {
-  message_->setText(problem);
-  message_->setVisible(!problem.isEmpty());
+  if (!problem.isEmpty() && lastEdited_ != nullptr)
+    lastEdited_->showRefused();  // the entry stays, red; the value in effect is the document's
+  lastEdited_ = nullptr;
+  if (problem.isEmpty()) {
+    // The request was taken: entries refused before are no longer the question.
+    for (NumberField* field : findChildren<NumberField*>())
+      if (field->showsRefusedEntry())
+        field->discardEntry();
+  }
+  showRejection(problem);
   if (problem.isEmpty())
     refresh();  // show the document's values again
+}
+
+void SolverPanel::showRejection(const QString& message) {
+  message_->setText(message);
+  message_->setVisible(!message.isEmpty());
 }
 
 QString SolverPanel::message() const {
@@ -295,13 +320,6 @@ void SolverPanel::refresh() {
   refreshing_ = false;
 }
 
-void SolverPanel::emitSettings() {
-  ResolverSettings settings = document_.settings();
-  settings.lambda = lambda_->value();
-  settings.nullSpaceLambda = nullSpaceLambda_->value();
-  emit settingsRequested(settings);
-}
-
 int SolverPanel::parameterSize(ParameterSize size) const {
   switch (size) {
     case ParameterSize::Scalar:
@@ -319,6 +337,7 @@ int SolverPanel::parameterSize(ParameterSize size) const {
 void SolverPanel::emitVectorSetting(QLineEdit* field, ParameterField parameterField) {
   if (refreshing_)
     return;
+  lastEdited_ = nullptr;
   const MethodParameter& parameter = describedParameter(parameterField);
   const NumberListParse parsed = parseNumberList(field->text(), parameterSize(parameter.size),
                                                  parameter.bound == ValueBound::Positive);

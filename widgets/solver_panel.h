@@ -4,8 +4,9 @@
 /// with their weights (W_c, W_0, p, k), the critical-point rule and the live loop's gain. Which
 /// parameter fields show, their defaults, bounds and tool tips come from the method
 /// descriptions (method_description.h). The panel shows the document's values and emits
-/// requests; values the document refuses are reported inline, next to the fields, and the
-/// document stays as it was.
+/// requests. The number fields never clamp: an entry outside what the session's edit and the
+/// scenario format accept, or one the document refuses, stays in its field framed red, a red
+/// line under the panel names the field and what it allows, and the document stays as it was.
 
 #include <QWidget>
 
@@ -18,12 +19,13 @@
 
 class QCheckBox;
 class QComboBox;
-class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
 class QFormLayout;
 
 namespace redlab::gui {
+
+class NumberField;
 
 class SolverPanel : public QWidget {
   Q_OBJECT
@@ -37,7 +39,7 @@ class SolverPanel : public QWidget {
 
   // Fields, for tests.
   QComboBox* methodBox() const { return method_; }
-  QDoubleSpinBox* lambdaField() const { return lambda_; }
+  NumberField* lambdaField() const { return lambda_; }
   QLineEdit* mainWeightsField() const { return mainWeights_; }
   QLineEdit* dampingWeightsField() const { return dampingWeights_; }
   QCheckBox* taskBox(SceneTask task) const;
@@ -54,7 +56,8 @@ class SolverPanel : public QWidget {
 
  private:
   void refresh();
-  void emitSettings();
+  /// Shows `message` in the red line under the panel (empty hides it).
+  void showRejection(const QString& message);
   /// Parses a weight list and requests it, or shows why not.
   void emitVectorSetting(QLineEdit* field, ParameterField parameterField);
   /// How many entries a parameter of `size` has for the scene's arm and task.
@@ -66,24 +69,26 @@ class SolverPanel : public QWidget {
   QFormLayout* form_{nullptr};
   QComboBox* method_{nullptr};
   QLabel* equations_{nullptr};
-  QDoubleSpinBox* lambda_{nullptr};
-  QDoubleSpinBox* nullSpaceLambda_{nullptr};
+  /// The number field whose request was sent last, framed red if the document refuses it.
+  NumberField* lastEdited_{nullptr};
+  NumberField* lambda_{nullptr};
+  NumberField* nullSpaceLambda_{nullptr};
   QLineEdit* mainWeights_{nullptr};
   QLineEdit* dampingWeights_{nullptr};
   /// The field of each method parameter, shown when the method's description reads it.
   std::vector<std::pair<ParameterField, QWidget*>> parameterFields_{};
   QCheckBox* orientation_{nullptr};
-  QDoubleSpinBox* orientationWeight_{nullptr};
+  NumberField* orientationWeight_{nullptr};
   QCheckBox* jointLimits_{nullptr};
-  QDoubleSpinBox* w0_{nullptr};
-  QDoubleSpinBox* p_{nullptr};
-  QDoubleSpinBox* costGain_{nullptr};
+  NumberField* w0_{nullptr};
+  NumberField* p_{nullptr};
+  NumberField* costGain_{nullptr};
   QCheckBox* obstacles_{nullptr};
-  QDoubleSpinBox* obstacleWeight_{nullptr};
+  NumberField* obstacleWeight_{nullptr};
   QComboBox* criticalPoint_{nullptr};
-  QDoubleSpinBox* recoveryGain_{nullptr};
-  QDoubleSpinBox* gain_{nullptr};
-  QDoubleSpinBox* maxSpeed_{nullptr};
+  NumberField* recoveryGain_{nullptr};
+  NumberField* gain_{nullptr};
+  NumberField* maxSpeed_{nullptr};
   QLabel* message_{nullptr};
 };
 

@@ -2,15 +2,21 @@
 // for it to be loaded; the resource it names must load into a scene document.
 #include <gtest/gtest.h>
 
+#include <QApplication>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
 #include <QTextBrowser>
 
+#include <QUndoStack>
+
 #include "example_browser.h"
+#include "main_window.h"
 #include "scenario_library.h"
 #include "scene_document.h"
+#include "scene_undo.h"
+#include "window_fixture.h"
 
 namespace redlab::gui {
 namespace {
@@ -87,6 +93,96 @@ TEST_F(ExampleBrowserTest, OpenFileButtonAsksForAFile) {
   QTest::mouseClick(browser_.openFileButton(), Qt::LeftButton);
   EXPECT_EQ(requests.count(), 1);
   EXPECT_EQ(loads.count(), 0);
+}
+
+// Classroom issue, item 14.
+int rowOf(const ExampleBrowser& browser, const QString& name) {
+  for (int row = 0; row < static_cast<int>(browser.entries().size()); ++row)
+    if (browser.entries()[row].name == name)
+      return row;
+  return -1;
+}
+
+TEST_F(ExampleBrowserTest, EnterInTheListLoadsTheSelectedEntry) {
+  clickRow(browser_, 4);
+  QSignalSpy requests(&browser_, &ExampleBrowser::loadRequested);
+  ASSERT_TRUE(browser_.list()->hasFocus());
+  QTest::keyClick(browser_.list(), Qt::Key_Down);
+  QTest::keyClick(browser_.list(), Qt::Key_Return);
+  ASSERT_EQ(requests.count(), 1);
+  EXPECT_EQ(requests.at(0).at(0).toString(), browser_.entries()[5].resource);
+  QTest::keyClick(browser_.list(), Qt::Key_Enter);  // the keypad's
+  EXPECT_EQ(requests.count(), 2);
+}
+
+TEST_F(ExampleBrowserTest, MarksTheLoadedEntryAndOnlyIt) {
+  const int row = rowOf(browser_, "example-2.9");
+  ASSERT_GE(row, 0);
+  browser_.markLoaded("example-2.9");
+  EXPECT_EQ(browser_.loadedRow(), row);
+  EXPECT_TRUE(browser_.list()->item(row)->font().bold());
+  EXPECT_EQ(browser_.list()->item(row)->text(), browser_.entries()[row].title);
+  browser_.markLoaded("problem-2.7");
+  EXPECT_EQ(browser_.loadedRow(), rowOf(browser_, "problem-2.7"));
+  EXPECT_FALSE(browser_.list()->item(row)->font().bold());
+  browser_.markLoaded("my-own-scene");
+  EXPECT_EQ(browser_.loadedRow(), -1);
+  for (int i = 0; i < browser_.list()->count(); ++i)
+    EXPECT_FALSE(browser_.list()->item(i)->font().bold());
+}
+
+TEST_F(ExampleBrowserTest, TheLoadButtonStaysInPlaceAndInView) {
+  // Whatever the entry (long descriptions or short), the button does not move, and in a short
+  // panel (a projector's side dock) it is still inside the browser.
+  browser_.resize(360, 320);
+  QApplication::processEvents();
+  const QRect first(browser_.loadButton()->mapTo(&browser_, QPoint(0, 0)),
+                    browser_.loadButton()->size());
+  for (int row = 0; row < browser_.list()->count(); ++row) {
+    clickRow(browser_, row);
+    QApplication::processEvents();
+    const QRect now(browser_.loadButton()->mapTo(&browser_, QPoint(0, 0)),
+                    browser_.loadButton()->size());
+    EXPECT_EQ(now, first) << "row " << row;
+  }
+  EXPECT_TRUE(browser_.rect().contains(first));
+  // Right under the list, next to what it loads.
+  const int listBottom =
+      browser_.list()->mapTo(&browser_, QPoint(0, browser_.list()->height())).y();
+  EXPECT_LT(first.top() - listBottom, 20);
+}
+
+class ExamplesInTheWindowTest : public test::WindowTest {
+ protected:
+  ExampleBrowser& browser() { return *window_.exampleBrowser(); }
+};
+
+TEST_F(ExamplesInTheWindowTest, TheListMarksTheSceneOnScreen) {
+  EXPECT_EQ(browser().loadedRow(), -1) << "the start-up scene is none of the examples";
+  const int row = rowOf(browser(), "example-2.9");
+  browser().list()->setCurrentRow(row);
+  QTest::mouseClick(browser().loadButton(), Qt::LeftButton);
+  ASSERT_EQ(document().scenario().name, "example-2.9");
+  EXPECT_EQ(browser().loadedRow(), row);
+  window_.undo().stack().undo();  // back to the start-up scene
+  EXPECT_EQ(browser().loadedRow(), -1);
+}
+
+TEST_F(ExamplesInTheWindowTest, ACompareExampleOpensPlannedInTrajectoryMode) {
+  for (const char* name :
+       {"compare-pinv-dls", "compare-joint-limits", "compare-obstacle-avoidance"}) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(window_.openScenario(QString(":/scenarios/%1.json").arg(name)).isEmpty());
+    EXPECT_EQ(document().mode(), RunMode::Trajectory);
+    ASSERT_TRUE(document().trajectory().has_value());
+    EXPECT_EQ(document().trajectory()->size(), document().scenario().plan.intervals + 1);
+    ASSERT_FALSE(document().ghosts().empty());
+    for (const GhostArm& ghost : document().ghosts())
+      EXPECT_TRUE(ghost.run.has_value()) << ghost.label;
+  }
+  // A plain example still opens live.
+  ASSERT_TRUE(window_.openScenario(":/scenarios/example-2.9.json").isEmpty());
+  EXPECT_EQ(document().mode(), RunMode::Live);
 }
 
 }  // namespace

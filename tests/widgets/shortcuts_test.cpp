@@ -12,7 +12,6 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
-#include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QWheelEvent>
@@ -21,6 +20,7 @@
 
 #include "arm_canvas.h"
 #include "main_window.h"
+#include "number_field.h"
 #include "run_controls.h"
 #include "scenario_library.h"
 #include "scene_document.h"
@@ -339,10 +339,9 @@ TEST_F(ShortcutsTest, LettersAndCtrlZTypedInALineEditStayInTheField) {
 
 TEST_F(ShortcutsTest, ASpinBoxKeepsArrowsAndHome) {
   planAndPlaceCursor(10);
-  QSpinBox* intervals = window_->runControls()->intervalsField();
+  QLineEdit* intervals = window_->runControls()->intervalsField();
   ASSERT_TRUE(intervals->isVisible());
-  QLineEdit* text = intervals->findChild<QLineEdit*>();
-  ASSERT_NE(text, nullptr);
+  QLineEdit* text = intervals;  // a number field is its own line edit
   focusOn(intervals);
   text->setCursorPosition(text->text().size());
   const int end = text->cursorPosition();

@@ -1,0 +1,26 @@
+#pragma once
+// The whole main window, shown, with its loop stopped: the tests that drive the window step
+// the session themselves, frame by frame, as the timer would.
+
+#include <gtest/gtest.h>
+
+#include <QTest>
+
+#include "main_window.h"
+#include "scene_document.h"
+
+namespace redlab::gui::test {
+
+class WindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    window_.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window_));
+    document().setRunning(false);
+  }
+  SceneDocument& document() { return window_.document(); }
+
+  MainWindow window_;
+};
+
+}  // namespace redlab::gui::test
