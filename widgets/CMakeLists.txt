@@ -12,8 +12,10 @@ add_library(redlab_widgets STATIC
   arm_canvas.cpp
   canvas_handles.cpp
   canvas_painter.cpp
+  label_placement.cpp
   joint_gauge.cpp
   number_list.cpp
+  number_field.cpp
   jacobian_insight.cpp
   matrix_text.cpp
   svd_panel.cpp

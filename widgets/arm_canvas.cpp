@@ -1,13 +1,17 @@
 #include "arm_canvas.h"
 
+#include <QAction>
+#include <QActionGroup>
 #include <QContextMenuEvent>
 #include <QElapsedTimer>
 #include <QInputDialog>
 #include <QKeyEvent>
+#include <QKeySequence>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QVariantAnimation>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -24,6 +28,10 @@ namespace redlab::gui {
 namespace {
 // The wheel over empty canvas zooms by this per notch.
 constexpr double kZoomStep = 1.15;
+// A fit leaves this many pixels between the scene's rectangle and the legend.
+constexpr double kLegendGap = 8.0;
+// A strip beside the legend narrower than this is no place for the scene.
+constexpr double kSmallestFitArea = 60.0;
 }  // namespace
 
 /// The handles' requests as the canvas's signals, which MainWindow wires to the document.
@@ -48,7 +56,11 @@ class CanvasSignals final : public CanvasRequests {
   void setJointLimits(int joint, const JointLimits& limits) override {
     emit canvas_.jointLimitsRequested(joint, limits);
   }
-  void setPosture(const Eigen::VectorXd& q) override { emit canvas_.postureRequested(q); }
+  void setJointValue(int joint, double value) override {
+    emit canvas_.jointValueRequested(joint, value);
+  }
+  void holdJoint(int joint) override { emit canvas_.jointHoldRequested(joint); }
+  void releaseJoint() override { emit canvas_.jointReleaseRequested(); }
 
  private:
   ArmCanvas& canvas_;
@@ -62,6 +74,20 @@ ArmCanvas::ArmCanvas(const SceneDocument& document, QWidget* parent)
   setAttribute(Qt::WA_OpaquePaintEvent);
   connect(&document_, &SceneDocument::frameChanged, this, qOverload<>(&QWidget::update));
   connect(&document_, &SceneDocument::sceneChanged, this, qOverload<>(&QWidget::update));
+  connect(&document_, &SceneDocument::sceneChanged, this, &ArmCanvas::refreshHover);
+  connect(&document_, &SceneDocument::modeChanged, this, &ArmCanvas::refreshHover);
+  connect(&document_, &SceneDocument::statusChanged, this, &ArmCanvas::showStatusError);
+  bannerFade_ = new QVariantAnimation(this);
+  connect(bannerFade_, &QVariantAnimation::valueChanged, this, [this](const QVariant& value) {
+    bannerOpacity_ = value.toDouble();
+    update();
+  });
+  connect(bannerFade_, &QVariantAnimation::finished, this, [this] {
+    bannerText_.clear();
+    bannerOpacity_ = 0.0;
+    update();
+  });
+  buildLegendMenu();
 }
 
 ArmCanvas::~ArmCanvas() = default;
@@ -108,14 +134,194 @@ void ArmCanvas::fitToScene() {
   const Eigen::Vector2d target = document_.target().head<2>();
   low = low.cwiseMin(target);
   high = high.cwiseMax(target);
+  if (document_.mode() == RunMode::Rates) {
+    // The x-dot arrow is the handle of a velocity exercise: its tip is kept in view too.
+    const Eigen::Vector2d tip = taskRateTip(document_);
+    low = low.cwiseMin(tip);
+    high = high.cwiseMax(tip);
+  }
   for (const Obstacle& obstacle : document_.obstacles()) {
     low = low.cwiseMin(obstacle.centre - Eigen::Vector2d::Constant(obstacle.radius));
     high = high.cwiseMax(obstacle.centre + Eigen::Vector2d::Constant(obstacle.radius));
   }
   const Eigen::Vector2d margin = 0.12 * (high - low);
-  view_.fit(low - margin, high + margin, QSizeF(width(), height()));
+  view_.fit(low - margin, high + margin, fitArea(high - low + 2.0 * margin));
   fitted_ = true;
+  viewIsFit_ = true;
   update();
+}
+
+QRectF ArmCanvas::fitArea(const Eigen::Vector2d& extent) const {
+  const QRectF full(0.0, 0.0, width(), height());
+  const QRectF legend = legendRect();
+  if (legend.isEmpty() || extent.x() <= 0.0 || extent.y() <= 0.0)
+    return full;
+  // The scene's rectangle as a fit into `area` draws it (centred, the smaller scale).
+  const auto scaleIn = [&](const QRectF& area) {
+    return std::min(area.width() / extent.x(), area.height() / extent.y());
+  };
+  const auto drawnIn = [&](const QRectF& area) {
+    const double scale = scaleIn(area);
+    const QSizeF size(scale * extent.x(), scale * extent.y());
+    return QRectF(area.center() - QPointF(0.5 * size.width(), 0.5 * size.height()), size);
+  };
+  const QRectF candidates[] = {
+      full,
+      QRectF(QPointF(0.0, 0.0), QPointF(legend.left() - kLegendGap, full.bottom())),
+      QRectF(QPointF(legend.right() + kLegendGap, 0.0), full.bottomRight()),
+      QRectF(QPointF(0.0, 0.0), QPointF(full.right(), legend.top() - kLegendGap)),
+      QRectF(QPointF(0.0, legend.bottom() + kLegendGap), full.bottomRight()),
+  };
+  QRectF best = full;
+  double bestScale = -1.0;
+  for (const QRectF& area : candidates) {
+    if (area.width() < kSmallestFitArea || area.height() < kSmallestFitArea)
+      continue;
+    if (drawnIn(area).intersects(legend.adjusted(-kLegendGap, -kLegendGap, kLegendGap, kLegendGap)))
+      continue;
+    if (scaleIn(area) > bestScale) {
+      bestScale = scaleIn(area);
+      best = area;
+    }
+  }
+  return best;
+}
+
+QFont ArmCanvas::canvasFont() const {
+  return CanvasPainter::canvasFont(font(), style::sizes(presentation_));
+}
+
+QRectF ArmCanvas::legendRect() const {
+  if (!overlays_.legend)
+    return {};
+  const QRectF box =
+      CanvasPainter::legendRect(document_.mode(), canvasFont(), size(), overlays_.legendCorner);
+  return draggingLegend_ ? QRectF(legendTopLeft_, box.size()) : box;
+}
+
+void ArmCanvas::setLegendVisible(bool on) {
+  const bool changed = overlays_.legend != on;
+  overlays_.legend = on;
+  if (legendAction_->isChecked() != on)
+    legendAction_->setChecked(on);
+  if (changed && viewIsFit_)
+    fitToScene();
+  update();
+}
+
+void ArmCanvas::setLegendCorner(Qt::Corner corner) {
+  const bool changed = overlays_.legendCorner != corner;
+  overlays_.legendCorner = corner;
+  for (const auto& [where, action] : cornerActions_)
+    if (where == corner && !action->isChecked())
+      action->setChecked(true);
+  if (changed && viewIsFit_)
+    fitToScene();
+  update();
+}
+
+void ArmCanvas::buildLegendMenu() {
+  legendMenu_ = new QMenu("&Legend", this);
+  legendAction_ = legendMenu_->addAction("Show &legend");
+  legendAction_->setCheckable(true);
+  legendAction_->setChecked(overlays_.legend);
+  legendAction_->setShortcut(QKeySequence(Qt::Key_L));
+  // Also the canvas's own action: the key works wherever the View menu is not.
+  addAction(legendAction_);
+  connect(legendAction_, &QAction::toggled, this, &ArmCanvas::setLegendVisible);
+  legendMenu_->addSeparator();
+  auto* corners = new QActionGroup(legendMenu_);
+  const std::pair<Qt::Corner, const char*> places[] = {{Qt::TopLeftCorner, "Top &left"},
+                                                       {Qt::TopRightCorner, "Top &right"},
+                                                       {Qt::BottomLeftCorner, "&Bottom left"},
+                                                       {Qt::BottomRightCorner, "Bottom ri&ght"}};
+  for (const auto& [corner, text] : places) {
+    QAction* action = legendMenu_->addAction(text);
+    action->setCheckable(true);
+    action->setChecked(corner == overlays_.legendCorner);
+    corners->addAction(action);
+    const Qt::Corner where = corner;
+    connect(action, &QAction::triggered, this, [this, where] { setLegendCorner(where); });
+    cornerActions_.emplace_back(corner, action);
+  }
+}
+
+QRectF ArmCanvas::bannerRect() const {
+  if (bannerText_.isEmpty())
+    return {};
+  // What the banner should not hide: points along the links; the joints, the tip and the
+  // target (or the x-dot arrow) most of all.
+  const Eigen::Matrix2Xd points = framePoints(document_.model(), document_.posture());
+  std::vector<QPointF> links;
+  std::vector<QPointF> marks;
+  constexpr int kPerLink = 8;
+  for (int k = 0; k < points.cols(); ++k) {
+    marks.push_back(view_.toPixels(points.col(k)));
+    for (int s = 1; s < kPerLink && k + 1 < points.cols(); ++s)
+      links.push_back(view_.toPixels(points.col(k) + (points.col(k + 1) - points.col(k)) *
+                                                         (static_cast<double>(s) / kPerLink)));
+  }
+  marks.push_back(document_.mode() == RunMode::Rates ? taskRatePixel() : targetPixel());
+  std::vector<QRectF> keepOut = {CanvasPainter::scaleBarRect(view_, size())};
+  if (overlays_.legend)
+    keepOut.push_back(legendRect());
+  return CanvasPainter::bannerRect(bannerText_, canvasFont(), size(), keepOut, links, marks);
+}
+
+void ArmCanvas::setBannerTimes(int holdMs, int fadeMs) {
+  bannerHoldMs_ = std::max(0, holdMs);
+  bannerFadeMs_ = std::max(1, fadeMs);
+}
+
+void ArmCanvas::showBanner(const QString& text) {
+  bannerFade_->stop();
+  bannerText_ = text;
+  bannerOpacity_ = text.isEmpty() ? 0.0 : 1.0;
+  update();
+  if (text.isEmpty())
+    return;
+  const int total = bannerHoldMs_ + bannerFadeMs_;
+  bannerFade_->setDuration(total);
+  bannerFade_->setKeyValues(
+      {{0.0, 1.0}, {static_cast<double>(bannerHoldMs_) / total, 1.0}, {1.0, 0.0}});
+  bannerFade_->start();
+}
+
+void ArmCanvas::showStatusError() {
+  if (!document_.statusIsError()) {
+    lastStatusError_.clear();
+    return;
+  }
+  const QString text = document_.statusMessage();
+  // Said once: the first frame after a load repeats the load's message without its first line.
+  const bool alreadySaid = !lastStatusError_.isEmpty() && lastStatusError_.contains(text);
+  lastStatusError_ = text;
+  if (!alreadySaid)
+    showBanner(text);
+}
+
+void ArmCanvas::refreshHover() {
+  if (dragged_ || panning_ || draggingLegend_)
+    return;
+  if (!underMouse()) {
+    hovered_ = {};
+    emit hoverTextChanged(QString());
+    return;
+  }
+  const std::unique_ptr<DragHandle> handle = pickAt(lastMouse_);
+  hovered_ = handle ? handle->id() : CanvasHandle{};
+  setCursor(handle ? Qt::PointingHandCursor : idleCursor());
+  emit hoverTextChanged(hoverText(handle.get(), lastMouse_));
+}
+
+void ArmCanvas::leaveEvent(QEvent* event) {
+  // The line described where the pointer was on the canvas; off the canvas it says nothing.
+  if (!dragged_ && !panning_ && !draggingLegend_) {
+    hovered_ = {};
+    emit hoverTextChanged(QString());
+    update();
+  }
+  QWidget::leaveEvent(event);
 }
 
 QPointF ArmCanvas::targetPixel() const {
@@ -135,6 +341,9 @@ QPointF ArmCanvas::jointPixel(int joint) const {
 }
 
 std::unique_ptr<DragHandle> ArmCanvas::pickAt(const QPointF& pixel) const {
+  // The legend is drawn over the scene: what it covers cannot be grabbed through it.
+  if (legendRect().contains(pixel))
+    return nullptr;
   return pickHandle(buildCanvasHandles({document_, view_}, poseMode_), pixel);
 }
 
@@ -153,8 +362,15 @@ void ArmCanvas::paintEvent(QPaintEvent*) {
   if (!fitted_)
     fitToScene();
   QPainter painter(this);
-  CanvasPainter(painter, view_, document_, style::sizes(presentation_), size())
-      .drawAll(hovered_, overlays_);
+  CanvasPainter layers(painter, view_, document_, style::sizes(presentation_), size());
+  CanvasOverlays shown = overlays_;
+  shown.legend = overlays_.legend && !draggingLegend_;
+  layers.drawAll(hovered_, shown);
+  if (overlays_.legend && draggingLegend_)
+    layers.drawLegendIn(legendRect());
+  if (!bannerText_.isEmpty())
+    layers.drawBanner(bannerRect(), bannerText_, bannerOpacity_);
+  jointLabels_ = layers.placedLabels();
   lastPaintMillis_ = 1e-6 * static_cast<double>(clock.nsecsElapsed());
 }
 
@@ -166,6 +382,14 @@ void ArmCanvas::mousePressEvent(QMouseEvent* event) {
   }
   if (event->button() != Qt::LeftButton)
     return;
+  if (legendRect().contains(event->localPos())) {
+    // The legend is carried to another corner; where it is dropped decides which.
+    legendTopLeft_ = legendRect().topLeft();
+    legendGrip_ = event->localPos() - legendTopLeft_;
+    draggingLegend_ = true;
+    setCursor(Qt::ClosedHandCursor);
+    return;
+  }
   dragged_ = pickAt(event->localPos());
   if (!dragged_) {
     panning_ = true;
@@ -178,8 +402,14 @@ void ArmCanvas::mousePressEvent(QMouseEvent* event) {
 
 void ArmCanvas::mouseMoveEvent(QMouseEvent* event) {
   const QPointF pixel = event->localPos();
+  if (draggingLegend_) {
+    legendTopLeft_ = pixel - legendGrip_;
+    update();
+    return;
+  }
   if (panning_) {
     view_.pan(pixel - lastMouse_);
+    viewIsFit_ = false;
     lastMouse_ = pixel;
     update();
     return;
@@ -198,10 +428,25 @@ void ArmCanvas::mouseMoveEvent(QMouseEvent* event) {
     setCursor(handle ? Qt::PointingHandCursor : idleCursor());
     update();
   }
-  emit hoverTextChanged(hoverText(handle.get(), pixel));
+  QString text = hoverText(handle.get(), pixel);
+  if (legendRect().contains(pixel))
+    text += "  |  legend: drag it to another corner; L hides it";
+  emit hoverTextChanged(text);
 }
 
 void ArmCanvas::mouseReleaseEvent(QMouseEvent* event) {
+  if (draggingLegend_) {
+    const QPointF centre = legendRect().center();
+    draggingLegend_ = false;
+    const bool left = centre.x() < 0.5 * width();
+    const bool top = centre.y() < 0.5 * height();
+    setLegendCorner(top ? (left ? Qt::TopLeftCorner : Qt::TopRightCorner)
+                        : (left ? Qt::BottomLeftCorner : Qt::BottomRightCorner));
+    setCursor(idleCursor());
+    lastMouse_ = event->localPos();
+    refreshHover();
+    return;
+  }
   if (panning_) {
     panning_ = false;
     setCursor(idleCursor());
@@ -233,6 +478,7 @@ void ArmCanvas::wheelEvent(QWheelEvent* event) {
     return;
   }
   view_.zoom(std::pow(kZoomStep, notches), event->position());
+  viewIsFit_ = false;
   update();
 }
 
@@ -266,7 +512,7 @@ void ArmCanvas::contextMenuEvent(QContextMenuEvent* event) {
       if (parsed.problem.isEmpty())
         emit obstacleVelocityRequested(index, Eigen::Vector2d(parsed.values[0], parsed.values[1]));
       else
-        emit hoverTextChanged("Obstacle velocity refused: " + parsed.problem);
+        showBanner("Obstacle velocity refused: " + parsed.problem);
     });
     if (velocity.squaredNorm() > 0.0)
       menu.addAction(QString("Stop O%1").arg(index + 1), [this, index] {
@@ -278,6 +524,7 @@ void ArmCanvas::contextMenuEvent(QContextMenuEvent* event) {
   menu.addAction("Move target here", [this, world] { emit targetDragRequested(world); });
   menu.addSeparator();
   menu.addAction("Fit to scene\tF", [this] { fitToScene(); });
+  menu.addMenu(legendMenu_);
   menu.exec(event->globalPos());
 }
 

@@ -10,11 +10,19 @@
 /// Mouse: drag the target, an obstacle (its body) or its surface-of-influence ring (radius);
 /// the wheel over an obstacle changes its radius, elsewhere it zooms; drag the limit and buffer
 /// handles of a joint; in pose mode drag a link to set the posture; drag empty space to pan;
-/// right-click for a menu (add or remove an obstacle, fit). Keys: F fits the scene.
+/// right-click for a menu (add or remove an obstacle, fit, the legend); drag the legend to
+/// another corner. Keys: F fits the scene clear of the legend, L shows or hides the legend.
+///
+/// A refused edit or a failing method is also shown on the canvas, as a banner at the top that
+/// fades after a few seconds (showBanner()); the status line keeps the full text.
 
+#include <QRectF>
+#include <QString>
 #include <QWidget>
 
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -22,6 +30,10 @@
 #include "canvas_style.h"
 #include "redlab/arm_model.h"
 #include "view_transform.h"
+
+class QAction;
+class QMenu;
+class QVariantAnimation;
 
 namespace redlab::gui {
 
@@ -49,8 +61,34 @@ class ArmCanvas : public QWidget {
   void setShowNullSpace(bool on);
   /// Larger lines and labels for a projector.
   void setPresentation(bool on);
-  /// Shows the whole scene: the arm's reach, the target and the obstacles.
+  /// Shows the whole scene: the arm's reach, the target and the obstacles, clear of the legend.
   void fitToScene();
+
+  /// The legend (the key to the colours): shown or hidden, and the corner it sits in.
+  void setLegendVisible(bool on);
+  bool legendVisible() const { return overlays_.legend; }
+  void setLegendCorner(Qt::Corner corner);
+  Qt::Corner legendCorner() const { return overlays_.legendCorner; }
+  /// Where the legend is drawn (empty when hidden).
+  QRectF legendRect() const;
+  /// "Show legend" (key L) and the four corners, for the View menu; the canvas's context menu
+  /// shows the same menu. Owned by the canvas.
+  QMenu* legendMenu() const { return legendMenu_; }
+
+  /// Shows `text` over the canvas: opaque for bannerHoldMs(), then fading out over
+  /// bannerFadeMs(). A new text replaces the one shown and starts the time again.
+  void showBanner(const QString& text);
+  /// The banner's text while it shows (empty once it has faded).
+  QString bannerText() const { return bannerText_; }
+  /// Where the banner is drawn (empty when none shows).
+  QRectF bannerRect() const;
+  /// How long a banner stays and fades (ms); tests shorten them.
+  void setBannerTimes(int holdMs, int fadeMs);
+  int bannerHoldMs() const { return bannerHoldMs_; }
+  int bannerFadeMs() const { return bannerFadeMs_; }
+
+  /// The boxes of the joint-rate (and null-space) labels of the last paint, in pixels.
+  const std::vector<QRectF>& jointLabelRects() const { return jointLabels_; }
   const ViewTransform& view() const { return view_; }
   /// The handle under a pixel (what a press there would drag).
   CanvasHandle handleAt(const QPointF& pixel) const;
@@ -74,7 +112,11 @@ class ArmCanvas : public QWidget {
   void addObstacleRequested(const Eigen::Vector2d& centre);
   void removeObstacleRequested(int index);
   void jointLimitsRequested(int joint, const redlab::JointLimits& limits);
-  void postureRequested(const Eigen::VectorXd& q);
+  /// Pose mode: one joint's value (the document clamps it to the limits); the live loop
+  /// holds the joint still from jointHoldRequested() to jointReleaseRequested().
+  void jointValueRequested(int joint, double value);
+  void jointHoldRequested(int joint);
+  void jointReleaseRequested();
   /// A drag began or ended: lets an undo stack merge one drag into one edit.
   void dragStarted();
   void dragFinished();
@@ -91,6 +133,7 @@ class ArmCanvas : public QWidget {
   void keyPressEvent(QKeyEvent* event) override;
   void contextMenuEvent(QContextMenuEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
+  void leaveEvent(QEvent* event) override;
 
  private:
   /// The handle a press at `pixel` grabs, built afresh from the scene (null: none in reach).
@@ -99,10 +142,24 @@ class ArmCanvas : public QWidget {
   QString hoverText(const DragHandle* handle, const QPointF& pixel) const;
   /// The cursor over empty canvas.
   Qt::CursorShape idleCursor() const;
+  /// The canvas's text at the current size (presentation or not).
+  QFont canvasFont() const;
+  /// The part of the canvas a fit of a world rectangle of `extent` metres uses: all of it,
+  /// or the largest strip beside, above or below the legend.
+  QRectF fitArea(const Eigen::Vector2d& extent) const;
+  /// The hover line and the hovered handle for the scene as it now is (after a new scene or
+  /// mode: the old text would describe what is no longer there).
+  void refreshHover();
+  /// A failing method or another error in the document's status: the banner shows it once.
+  void showStatusError();
+  void buildLegendMenu();
 
   const SceneDocument& document_;
   ViewTransform view_;
   bool fitted_{false};
+  /// The view is the one fitToScene() chose (no pan or zoom since): a change of the legend
+  /// fits again, so that the legend stays clear of the scene.
+  bool viewIsFit_{false};
   bool poseMode_{false};
   CanvasOverlays overlays_{};
   bool presentation_{false};
@@ -114,6 +171,23 @@ class ArmCanvas : public QWidget {
   bool panning_{false};
   QPointF lastMouse_{};
   double lastPaintMillis_{0.0};
+  std::vector<QRectF> jointLabels_;
+
+  QMenu* legendMenu_{nullptr};
+  QAction* legendAction_{nullptr};
+  std::vector<std::pair<Qt::Corner, QAction*>> cornerActions_;
+  /// Between a press on the legend and its release: where the legend is, and where it was held.
+  bool draggingLegend_{false};
+  QPointF legendTopLeft_{};
+  QPointF legendGrip_{};
+
+  QString bannerText_;
+  double bannerOpacity_{0.0};
+  int bannerHoldMs_{4000};
+  int bannerFadeMs_{1500};
+  QVariantAnimation* bannerFade_{nullptr};
+  /// The error status the banner last showed (cleared when the status is no longer an error).
+  QString lastStatusError_;
 };
 
 }  // namespace redlab::gui

@@ -6,9 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
+#include <vector>
 
 #include "joint_gauge.h"
+#include "label_placement.h"
 #include "redlab/kinematics.h"
 #include "redlab/tasks/obstacle_task.h"
 #include "scene_document.h"
@@ -46,6 +49,43 @@ bool finitePoint(const QPointF& p) {
   return std::isfinite(p.x()) && std::isfinite(p.y());
 }
 
+// The legend's place: this far from the viewport's edges, and above the scale bar.
+constexpr double kLegendMargin = 10.0;
+constexpr double kScaleBarHeight = 56.0;
+// The error banner: its padding and at most this many lines of text.
+constexpr double kBannerPadding = 10.0;
+constexpr double kBannerMaxLines = 4.0;
+// What hiding a joint, the tip or the target costs a banner's place, against a point of a link.
+constexpr double kBannerMarkCost = 8.0;
+// A banner is never squeezed narrower than this beside something it must not cover.
+constexpr double kBannerNarrowest = 240.0;
+
+struct LegendEntry {
+  QColor colour;
+  Qt::PenStyle style;
+  QString text;
+};
+
+// The legend's lines: rates mode shows x-dot and what was achieved, the others the paths.
+const std::vector<LegendEntry>& legendEntries(RunMode mode) {
+  static const std::vector<LegendEntry> live = {
+      {style::kVermillion, Qt::SolidLine, "target x^d"},
+      {style::kGreen, Qt::SolidLine, "path travelled"},
+      {style::kBlack, Qt::DashLine, "planned straight line"},
+      {style::kSkyBlue, Qt::DashLine, "surface of influence"},
+      {style::kOrange, Qt::SolidLine, "critical point, avoidance direction"},
+      {style::kBuffer, Qt::SolidLine, "limit buffer (red: weight W_0)"},
+      {style::kPurple, Qt::SolidLine, "joint rates dq/dt"},
+  };
+  static const std::vector<LegendEntry> velocity = {
+      {style::kBlack, Qt::SolidLine, "desired ẋ (drag its tip)"},
+      {style::kGreen, Qt::DashLine, "achieved J_e dq/dt = ẋ + e"},
+      {style::kPurple, Qt::SolidLine, "joint rates dq/dt"},
+      {style::kBuffer, Qt::SolidLine, "limit buffer (red: weight W_0)"},
+  };
+  return mode == RunMode::Rates ? velocity : live;
+}
+
 }  // namespace
 
 CanvasPainter::CanvasPainter(QPainter& painter, const ViewTransform& view,
@@ -56,9 +96,9 @@ CanvasPainter::CanvasPainter(QPainter& painter, const ViewTransform& view,
 void CanvasPainter::drawAll(const CanvasHandle& hovered, const CanvasOverlays& overlays) {
   p_.setRenderHint(QPainter::Antialiasing, true);
   p_.fillRect(QRect(QPoint(0, 0), viewport_), style::kBackground);
-  QFont font = p_.font();
-  font.setPixelSize(static_cast<int>(sizes_.font));
-  p_.setFont(font);
+  p_.setFont(canvasFont(p_.font(), sizes_));
+  if (overlays.legend)
+    legendBox_ = legendRect(document_.mode(), p_.font(), viewport_, overlays.legendCorner);
   drawGrid();
   drawObstacles();
   drawPaths();
@@ -77,7 +117,8 @@ void CanvasPainter::drawAll(const CanvasHandle& hovered, const CanvasOverlays& o
   else
     drawTarget(hovered.kind == CanvasHandle::Kind::Target);
   drawScaleBar();
-  drawLegend();
+  if (overlays.legend)
+    drawLegendIn(legendBox_);
 }
 
 void CanvasPainter::drawGrid() {
@@ -128,7 +169,6 @@ void CanvasPainter::drawObstacles() {
     p_.drawRect(walls);
   }
   const CollisionReport& report = document_.collisions();
-  const double margin = SceneDocument::collisionOptions().obstacleRadiusMargin;
   const auto& obstacles = document_.obstacles();
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const Obstacle& obstacle = obstacles[i];
@@ -137,7 +177,7 @@ void CanvasPainter::drawObstacles() {
       touched = touched || (pair.obstacle == static_cast<int>(i) && pair.overlapping);
     const QPointF centre = view_.toPixels(obstacle.centre);
     const double influence = view_.toPixels(obstacle.radius);
-    const double body = view_.toPixels(std::max(0.0, obstacle.radius - margin));
+    const double body = view_.toPixels(obstacle.effectiveBodyRadius());
     // Surface of influence: where avoidance switches on (Eq. 2.105).
     QColor fill = style::kSkyBlue;
     fill.setAlpha(40);
@@ -420,6 +460,30 @@ void CanvasPainter::drawJointRates() {
   drawJointArrows(rates, style::kPurple, "dq%1/dt = %2 %3", 30.0);
 }
 
+LabelPlacer& CanvasPainter::labelPlacer() {
+  if (labels_)
+    return *labels_;
+  labels_.emplace(QRectF(QPointF(0, 0), viewport_));
+  // The arm as drawArm() draws it, with a few pixels to spare: no label may cover a link or a
+  // joint.
+  const ArmModel& model = document_.model();
+  const Eigen::Matrix2Xd points = framePoints(model, document_.posture());
+  const double width = std::max(sizes_.link, view_.toPixels(SceneDocument::kLinkThickness));
+  constexpr double kSpare = 3.0;
+  for (int i = 0; i < model.dof(); ++i) {
+    const bool prismatic = model.joints[i].type == JointType::Prismatic;
+    labels_->avoidSegment(view_.toPixels(points.col(i)), view_.toPixels(points.col(i + 1)),
+                          0.5 * (prismatic ? width + 6 : width) + kSpare);
+    // A prismatic joint is a square of side 2.4 r: the disc around it.
+    labels_->avoidDisc(view_.toPixels(points.col(i)),
+                       (prismatic ? 1.7 : 1.0) * sizes_.joint + 1.25 + kSpare);
+  }
+  labels_->avoidDisc(view_.toPixels(points.col(model.dof())), 1.3 * sizes_.joint + 1.25 + kSpare);
+  if (!legendBox_.isEmpty())
+    labels_->avoidRect(legendBox_);
+  return *labels_;
+}
+
 void CanvasPainter::drawJointArrows(const Eigen::VectorXd& rates, const QColor& colour,
                                     const char* labelFormat, double radius) {
   const ArmModel& model = document_.model();
@@ -427,6 +491,14 @@ void CanvasPainter::drawJointArrows(const Eigen::VectorXd& rates, const QColor& 
     return;
   const Eigen::VectorXd& q = document_.posture();
   const Eigen::Matrix2Xd points = framePoints(model, q);
+  LabelPlacer& labels = labelPlacer();
+  // The arrows first, each kept clear of the labels: a label placed later must not hide one.
+  struct Pending {
+    QPointF joint;
+    QString text;
+    double preferred;
+  };
+  std::vector<Pending> pending;
   for (int i = 0; i < model.dof(); ++i) {
     const double rate = rates[i];
     if (std::abs(rate) < 1e-4)
@@ -435,6 +507,10 @@ void CanvasPainter::drawJointArrows(const Eigen::VectorXd& rates, const QColor& 
     const double base = i == 0 ? 0.0 : linkAngle(model, q, i - 1);
     const QString unit = model.joints[i].type == JointType::Revolute ? "rad/s" : "m/s";
     const QString label = QString(labelFormat).arg(i + 1).arg(rate, 0, 'f', 4).arg(unit);
+    // The label goes on the joint's free side: between its links, where the widest angle is.
+    std::vector<QPointF> links;
+    links.push_back(i == 0 ? QPointF(0, 1) : view_.toPixels(points.col(i - 1)) - joint);
+    links.push_back(view_.toPixels(points.col(i + 1)) - joint);
     if (model.joints[i].type == JointType::Revolute) {
       // An arc around the joint, from the link's direction, sweeping 0.5 rad per rad/s.
       const double start = linkAngle(model, q, i);
@@ -456,15 +532,24 @@ void CanvasPainter::drawJointArrows(const Eigen::VectorXd& rates, const QColor& 
       p_.setPen(QPen(colour, 3.0, Qt::SolidLine, Qt::RoundCap));
       p_.drawPath(arc);
       drawArrow(beforeLast, last, colour, 3.0);
-      drawLabel(joint + QPointF(radius + 6, -radius - 4), label, colour.darker(160));
+      labels.avoidDisc(joint, radius + 4.0);
     } else {
       const Eigen::Vector2d along(std::cos(base), std::sin(base));
       const QPointF from = view_.toPixels(points.col(i + 1));
       const QPointF to =
           from + QPointF(along.x(), -along.y()) * std::clamp(40.0 * rate, -80.0, 80.0);
       drawArrow(from, to, colour, 3.0);
-      drawLabel(joint + QPointF(8, radius - 2), label, colour.darker(160));
+      labels.avoidSegment(from, to, 6.0);
+      links.push_back(to - joint);
     }
+    pending.push_back({joint, label, freeSideAngle(links)});
+  }
+  const QFontMetricsF metrics(p_.font());
+  for (const Pending& entry : pending) {
+    const QSizeF size(metrics.horizontalAdvance(entry.text) + 6, metrics.height() + 4);
+    const QRectF box = labels.place(entry.joint, size, entry.preferred, 6.0);
+    placedLabels_.push_back(box);
+    drawLabelIn(box, entry.text, colour.darker(160));
   }
 }
 
@@ -556,53 +641,131 @@ void CanvasPainter::drawTaskRate(bool hovered) {
   p_.setPen(QPen(style::kBlack, 2.0));
   p_.setBrush(hovered ? style::kOrange : QColor(255, 255, 255));
   p_.drawEllipse(to, hovered ? 9.0 : 7.0, hovered ? 9.0 : 7.0);
-  drawLabel(to + QPointF(12, -10),
-            QString("ẋ = (%1, %2) m/s").arg(rate.x(), 0, 'f', 3).arg(rate.y(), 0, 'f', 3),
-            style::kBlack);
+  // Its value up and right of the tip, or wherever it covers neither the arm nor the legend.
+  const QString label =
+      QString("ẋ = (%1, %2) m/s").arg(rate.x(), 0, 'f', 3).arg(rate.y(), 0, 'f', 3);
+  const QFontMetricsF metrics(p_.font());
+  const QSizeF size(metrics.horizontalAdvance(label) + 6, metrics.height() + 4);
+  drawLabelIn(labelPlacer().place(to, size, -0.25 * kPi, 8.0), label, style::kBlack);
 }
 
-void CanvasPainter::drawLegend() {
-  struct Entry {
-    QColor colour;
-    Qt::PenStyle style;
-    const char* text;
-  };
-  const bool rates = document_.mode() == RunMode::Rates;
-  const Entry live[] = {
-      {style::kVermillion, Qt::SolidLine, "target x^d"},
-      {style::kGreen, Qt::SolidLine, "path travelled"},
-      {style::kBlack, Qt::DashLine, "planned straight line"},
-      {style::kSkyBlue, Qt::DashLine, "surface of influence"},
-      {style::kOrange, Qt::SolidLine, "critical point, avoidance direction"},
-      {style::kBuffer, Qt::SolidLine, "limit buffer (red: weight W_0)"},
-      {style::kPurple, Qt::SolidLine, "joint rates dq/dt"},
-  };
-  const Entry velocity[] = {
-      {style::kBlack, Qt::SolidLine, "desired ẋ (drag its tip)"},
-      {style::kGreen, Qt::DashLine, "achieved J_e dq/dt = ẋ + e"},
-      {style::kPurple, Qt::SolidLine, "joint rates dq/dt"},
-      {style::kBuffer, Qt::SolidLine, "limit buffer (red: weight W_0)"},
-  };
-  const Entry* entries = rates ? velocity : live;
-  const std::size_t count = rates ? std::size(velocity) : std::size(live);
+QFont CanvasPainter::canvasFont(const QFont& base, const style::Sizes& sizes) {
+  QFont font = base;
+  font.setPixelSize(static_cast<int>(sizes.font));
+  return font;
+}
+
+QRectF CanvasPainter::legendRect(RunMode mode, const QFont& font, QSize viewport,
+                                 Qt::Corner corner) {
+  const std::vector<LegendEntry>& entries = legendEntries(mode);
+  const QFontMetricsF metrics(font);
+  double widest = 0;
+  for (const LegendEntry& entry : entries)
+    widest = std::max(widest, metrics.horizontalAdvance(entry.text));
+  const QSizeF size(widest + 46, (metrics.height() + 4) * static_cast<double>(entries.size()) + 10);
+  const bool left = corner == Qt::TopLeftCorner || corner == Qt::BottomLeftCorner;
+  const bool top = corner == Qt::TopLeftCorner || corner == Qt::TopRightCorner;
+  const double x = left ? kLegendMargin : viewport.width() - size.width() - kLegendMargin;
+  // At the bottom left the scale bar has the corner: the legend sits above it.
+  const double bottom = viewport.height() - kLegendMargin - (left ? kScaleBarHeight : 0.0);
+  const double y = top ? kLegendMargin : bottom - size.height();
+  return QRectF(QPointF(x, y), size);
+}
+
+void CanvasPainter::drawLegend(Qt::Corner corner) {
+  drawLegendIn(legendRect(document_.mode(), p_.font(), viewport_, corner));
+}
+
+void CanvasPainter::drawLegendIn(const QRectF& box) {
+  const std::vector<LegendEntry>& entries = legendEntries(document_.mode());
   const QFontMetricsF metrics(p_.font());
   const double lineHeight = metrics.height() + 4;
-  double widest = 0;
-  for (std::size_t i = 0; i < count; ++i)
-    widest = std::max(widest, metrics.horizontalAdvance(entries[i].text));
-  const QRectF box(viewport_.width() - widest - 56, 10, widest + 46, lineHeight * count + 10);
   p_.setPen(QPen(QColor(200, 200, 200), 1.0));
   p_.setBrush(QColor(255, 255, 255, 225));
   p_.drawRoundedRect(box, 6, 6);
   double y = box.top() + 5 + lineHeight / 2;
-  for (std::size_t i = 0; i < count; ++i) {
-    const Entry& entry = entries[i];
+  for (const LegendEntry& entry : entries) {
     p_.setPen(QPen(entry.colour, 4.0, entry.style, Qt::FlatCap));
     p_.drawLine(QPointF(box.left() + 8, y), QPointF(box.left() + 32, y));
     p_.setPen(style::kBlack);
     p_.drawText(QPointF(box.left() + 38, y + metrics.ascent() / 2 - 2), entry.text);
     y += lineHeight;
   }
+}
+
+QRectF CanvasPainter::bannerRect(const QString& text, const QFont& font, QSize viewport,
+                                 const std::vector<QRectF>& keepOut,
+                                 const std::vector<QPointF>& links,
+                                 const std::vector<QPointF>& marks) {
+  const QFontMetricsF metrics(font);
+  const double w = viewport.width();
+  // The box of `text` wrapped within the span [left, right], centred in it, at the top or the
+  // bottom of the viewport.
+  const auto boxIn = [&](double left, double right, bool top) {
+    const double maxWidth = std::max(120.0, std::min(0.7 * w, right - left) - 2 * kBannerPadding);
+    const QRectF textBox =
+        metrics.boundingRect(QRectF(0, 0, maxWidth, 1e6), Qt::TextWordWrap | Qt::AlignLeft, text);
+    const double height =
+        std::min(textBox.height(), kBannerMaxLines * metrics.lineSpacing()) + 2 * kBannerPadding;
+    const double width = textBox.width() + 2 * kBannerPadding;
+    const double y = top ? kLegendMargin : viewport.height() - kLegendMargin - height;
+    return QRectF(0.5 * (left + right - width), y, width, height);
+  };
+  // The whole width, and the room either side of each thing the banner must not cover.
+  std::vector<std::pair<double, double>> spans = {{kLegendMargin, w - kLegendMargin}};
+  for (const QRectF& out : keepOut) {
+    spans.emplace_back(kLegendMargin, out.left() - kLegendMargin);
+    spans.emplace_back(out.right() + kLegendMargin, w - kLegendMargin);
+  }
+  // The first place that covers nothing it must not and hides least of the arm, the tip and
+  // the target (a mark counts as much as a length of link); the top comes first.
+  QRectF best;
+  double bestCost = std::numeric_limits<double>::infinity();
+  for (bool top : {true, false}) {
+    for (const auto& [left, right] : spans) {
+      if (right - left < kBannerNarrowest)
+        continue;
+      const QRectF box = boxIn(left, right, top);
+      double cost = 0.0;
+      for (const QRectF& out : keepOut)
+        if (box.intersects(out))
+          cost += 1000.0;
+      const QRectF reach =
+          box.adjusted(-kBannerPadding, -kBannerPadding, kBannerPadding, kBannerPadding);
+      for (const QPointF& point : links)
+        if (reach.contains(point))
+          cost += 1.0;
+      for (const QPointF& point : marks)
+        if (reach.contains(point))
+          cost += kBannerMarkCost;
+      if (cost < bestCost) {
+        bestCost = cost;
+        best = box;
+      }
+    }
+  }
+  return best;
+}
+
+QRectF CanvasPainter::scaleBarRect(const ViewTransform& view, QSize viewport) {
+  const double px = view.toPixels(niceStep(view.toWorld(120.0)));
+  return QRectF(14, viewport.height() - 52, px + 12, 36);
+}
+
+void CanvasPainter::drawBanner(const QRectF& box, const QString& text, double opacity) {
+  if (text.isEmpty() || opacity <= 0.0 || box.isEmpty())
+    return;
+  p_.save();
+  p_.setOpacity(std::clamp(opacity, 0.0, 1.0));
+  p_.setPen(QPen(style::kVermillion.darker(130), 2.0));
+  p_.setBrush(QColor(255, 240, 230, 240));
+  p_.drawRoundedRect(box, 6, 6);
+  p_.setPen(QColor(150, 40, 0));
+  const QRectF inside =
+      box.adjusted(kBannerPadding, kBannerPadding, -kBannerPadding, -kBannerPadding);
+  p_.setClipRect(inside.adjusted(0, -1, 0, 1));
+  p_.drawText(inside, Qt::TextWordWrap | Qt::AlignLeft | Qt::AlignTop, text);
+  p_.restore();
 }
 
 void CanvasPainter::drawArrow(const QPointF& from, const QPointF& to, const QColor& colour,
@@ -625,13 +788,18 @@ void CanvasPainter::drawArrow(const QPointF& from, const QPointF& to, const QCol
 
 void CanvasPainter::drawLabel(const QPointF& at, const QString& text, const QColor& colour) {
   const QFontMetricsF metrics(p_.font());
-  const QRectF box(at.x() - 3, at.y() - metrics.ascent() - 2, metrics.horizontalAdvance(text) + 6,
-                   metrics.height() + 4);
+  drawLabelIn(QRectF(at.x() - 3, at.y() - metrics.ascent() - 2, metrics.horizontalAdvance(text) + 6,
+                     metrics.height() + 4),
+              text, colour);
+}
+
+void CanvasPainter::drawLabelIn(const QRectF& box, const QString& text, const QColor& colour) {
+  const QFontMetricsF metrics(p_.font());
   p_.setPen(Qt::NoPen);
   p_.setBrush(QColor(255, 255, 255, 210));
   p_.drawRoundedRect(box, 3, 3);
   p_.setPen(colour);
-  p_.drawText(at, text);
+  p_.drawText(QPointF(box.left() + 3, box.top() + 2 + metrics.ascent()), text);
 }
 
 }  // namespace redlab::gui

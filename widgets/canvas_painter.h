@@ -4,10 +4,17 @@
 /// that the canvas (and the screenshots and frame benchmark) share one drawing.
 
 #include <QPainter>
+#include <QRectF>
 #include <QSize>
+#include <QString>
+
+#include <optional>
+#include <vector>
 
 #include "arm_canvas.h"
 #include "canvas_style.h"
+#include "label_placement.h"
+#include "redlab/session/session_types.h"
 #include "view_transform.h"
 
 namespace redlab::gui {
@@ -39,7 +46,29 @@ class CanvasPainter {
   void drawTarget(bool hovered);
   /// Rates mode: x-dot as an arrow at the end-effector, and what the method achieved.
   void drawTaskRate(bool hovered);
-  void drawLegend();
+  /// The legend in `corner` of the viewport.
+  void drawLegend(Qt::Corner corner = Qt::TopRightCorner);
+  /// The legend in the box `box` (the canvas's while it is dragged).
+  void drawLegendIn(const QRectF& box);
+  /// An error over the canvas in `box` (bannerRect()), `opacity` 1 (opaque) to 0.
+  void drawBanner(const QRectF& box, const QString& text, double opacity);
+
+  /// The canvas's text: `base` at the pixel size of `sizes`.
+  static QFont canvasFont(const QFont& base, const style::Sizes& sizes);
+  /// Where drawAll() puts the legend of `mode` in `corner`, the text in `font`.
+  static QRectF legendRect(RunMode mode, const QFont& font, QSize viewport, Qt::Corner corner);
+  /// Where an error banner with `text` goes: at the top or the bottom, across the middle or
+  /// beside what it must not cover (`keepOut`: the legend, the scale bar), wherever it hides
+  /// least of the `links` (points along them) and of the `marks` (joints, tip, target: each
+  /// worth a link's length).
+  static QRectF bannerRect(const QString& text, const QFont& font, QSize viewport,
+                           const std::vector<QRectF>& keepOut, const std::vector<QPointF>& links,
+                           const std::vector<QPointF>& marks);
+  /// Where drawScaleBar() draws, with its label.
+  static QRectF scaleBarRect(const ViewTransform& view, QSize viewport);
+  /// The boxes of the joint-arrow labels drawn so far (rates and null-space direction), each
+  /// clear of the links, the joints, the legend and the other labels.
+  const std::vector<QRectF>& placedLabels() const { return placedLabels_; }
 
  private:
   void drawArrow(const QPointF& from, const QPointF& to, const QColor& colour, double width);
@@ -48,12 +77,18 @@ class CanvasPainter {
   void drawJointArrows(const Eigen::VectorXd& rates, const QColor& colour, const char* labelFormat,
                        double radius);
   void drawLabel(const QPointF& at, const QString& text, const QColor& colour);
+  void drawLabelIn(const QRectF& box, const QString& text, const QColor& colour);
+  /// The arm and the legend as places no label may cover (built on first use in a paint).
+  LabelPlacer& labelPlacer();
 
   QPainter& p_;
   const ViewTransform& view_;
   const SceneDocument& document_;
   style::Sizes sizes_;
   QSize viewport_;
+  QRectF legendBox_{};
+  std::optional<LabelPlacer> labels_;
+  std::vector<QRectF> placedLabels_;
 };
 
 }  // namespace redlab::gui

@@ -63,6 +63,9 @@ struct CanvasOverlays {
   bool rates{true};            ///< q-dot as arrows with their values
   bool manipulability{false};  ///< the velocity ellipse at the end-effector
   bool nullSpace{false};       ///< a unit null-space direction on the joints
+  bool legend{true};           ///< the key to the colours and lines
+  /// The corner the legend sits in.
+  Qt::Corner legendCorner{Qt::TopRightCorner};
 };
 
 }  // namespace redlab::gui

@@ -22,9 +22,6 @@ constexpr double kPenWidth = 2.5;
 constexpr int kTickFontPoints = 13;
 constexpr int kLabelFontPoints = 14;
 constexpr int kLegendFontPoints = 13;
-// Used for an export of a plot that was never laid out on screen (e.g. from a test).
-constexpr int kExportWidth = 1280;
-constexpr int kExportHeight = 800;
 
 // The canvas's Okabe-Ito colours (distinguishable with every common colour-vision
 // deficiency) in the order the curves take them. Yellow comes last: on white it is the hardest
@@ -170,12 +167,12 @@ QString PlotPanel::exportPlot(PlotKind kind, const QString& path) {
     updateData(index);
   updateCursorLines();
   QCustomPlot* plot = plots_[index];
-  // A plot that is on screen is exported as the user sees it; otherwise at a slide size.
-  const bool laidOut = plot->isVisible();
-  const int width = laidOut ? plot->width() : kExportWidth;
-  const int height = laidOut ? plot->height() : kExportHeight;
-  const bool written =
-      suffix == "png" ? plot->savePng(path, width, height) : plot->savePdf(path, width, height);
+  // A slide's shape whatever the panel's (a strip under the canvas on screen): the plot is laid
+  // out at the logical size and drawn kExportScale larger, fonts and lines with it.
+  const int width = static_cast<int>(std::lround(kExportWidth / kExportScale));
+  const int height = static_cast<int>(std::lround(kExportHeight / kExportScale));
+  const bool written = suffix == "png" ? plot->savePng(path, width, height, kExportScale)
+                                       : plot->savePdf(path, width, height);
   if (!written)
     return tr("Could not write the plot to %1: check that the folder exists and is writable")
         .arg(shownPath);

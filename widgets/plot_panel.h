@@ -39,6 +39,12 @@ class PlotPanel : public QWidget {
   /// Shortest time between two replots (ms): 30 Hz is smooth enough for plots and leaves the
   /// frame time to the solver and the canvas.
   static constexpr int kReplotIntervalMs = 33;
+  /// A PNG export's size in pixels: a 16:9 slide, whatever the panel's shape on screen.
+  static constexpr int kExportWidth = 1600;
+  static constexpr int kExportHeight = 900;
+  /// A PNG export lays the plot out at (kExportWidth, kExportHeight) / kExportScale and draws
+  /// it this much larger, so its text is as large on the slide as on a 1280 px screen.
+  static constexpr double kExportScale = 1.25;
 
   /// Plots `document`, which must outlive the panel.
   explicit PlotPanel(const SceneDocument& document, QWidget* parent = nullptr);
@@ -49,8 +55,9 @@ class PlotPanel : public QWidget {
   QCPItemStraightLine* cursorLine(PlotKind kind) const;
   /// Brings the tab of `kind` to the front.
   void showPlot(PlotKind kind);
-  /// Writes one plot to `path` as PNG or PDF, chosen by the suffix. Returns an empty string
-  /// on success, else a sentence that names the path and the problem.
+  /// Writes one plot to `path` as PNG (kExportWidth x kExportHeight pixels) or PDF (the same
+  /// 16:9 shape), chosen by the suffix. Returns an empty string on success, else a sentence
+  /// that names the path and the problem.
   QString exportPlot(PlotKind kind, const QString& path);
   /// Updates the data of every plot from the document at once and replots the visible one,
   /// without waiting for the replot timer (for tests and before an export).

@@ -1,6 +1,9 @@
 #include "status_label.h"
 
+#include <QEvent>
 #include <QFontMetrics>
+#include <QTextDocument>
+#include <QTextLayout>
 
 namespace redlab::gui {
 
@@ -10,8 +13,57 @@ StatusLabel::StatusLabel(int lines, QWidget* parent) : QLabel(parent), lines_(li
 }
 
 void StatusLabel::showText(const QString& text) {
-  setText(text);
+  full_ = text;
   setToolTip(text);
+  fitText();
+}
+
+void StatusLabel::resizeEvent(QResizeEvent* event) {
+  QLabel::resizeEvent(event);
+  fitText();
+}
+
+void StatusLabel::changeEvent(QEvent* event) {
+  QLabel::changeEvent(event);
+  if (event->type() == QEvent::FontChange)
+    fitText();
+}
+
+void StatusLabel::fitText() {
+  const int width = contentsRect().width() - 2 * margin() - indent();
+  QTextDocument document;
+  document.setDefaultFont(font());
+  document.setDocumentMargin(0);
+  if (Qt::mightBeRichText(full_))
+    document.setHtml(full_);
+  else
+    document.setPlainText(full_);
+  const QFontMetrics metrics = fontMetrics();
+  document.setTextWidth(width);
+  if (width <= 0 || document.size().height() <= lines_ * metrics.lineSpacing() + 2) {
+    setTextFormat(Qt::AutoText);
+    setText(full_);
+    return;
+  }
+  // Too long: lay the plain text out in lines of this width, keep `lines_` of them and end
+  // the last with an ellipsis. Rich text loses its bold here, never its words' order.
+  const QString plain = document.toPlainText().simplified();
+  QTextLayout layout(plain, font());
+  layout.beginLayout();
+  QStringList shown;
+  for (int row = 0; row < lines_; ++row) {
+    QTextLine line = layout.createLine();
+    if (!line.isValid())
+      break;
+    line.setLineWidth(width);
+    if (row + 1 == lines_)
+      shown << metrics.elidedText(plain.mid(line.textStart()), Qt::ElideRight, width);
+    else
+      shown << plain.mid(line.textStart(), line.textLength()).trimmed();
+  }
+  layout.endLayout();
+  setTextFormat(Qt::PlainText);
+  setText(shown.join('\n'));
 }
 
 int StatusLabel::height() const {

@@ -36,12 +36,17 @@ class ViewTransform {
   }
   /// Shows the world rectangle [min, max] centred in a viewport of `size` pixels.
   void fit(const Eigen::Vector2d& min, const Eigen::Vector2d& max, const QSizeF& size) {
+    fit(min, max, QRectF(QPointF(0.0, 0.0), size));
+  }
+  /// Shows the world rectangle [min, max] centred in the pixel rectangle `area` (part of the
+  /// viewport, e.g. the part the legend leaves free).
+  void fit(const Eigen::Vector2d& min, const Eigen::Vector2d& max, const QRectF& area) {
     const Eigen::Vector2d extent = (max - min).cwiseMax(Eigen::Vector2d::Constant(1e-3));
-    scale_ = qBound(kMinScale, std::min(size.width() / extent.x(), size.height() / extent.y()),
+    scale_ = qBound(kMinScale, std::min(area.width() / extent.x(), area.height() / extent.y()),
                     kMaxScale);
     const Eigen::Vector2d centre = 0.5 * (min + max);
-    origin_ = QPointF(0.5 * size.width() - scale_ * centre.x(),
-                      0.5 * size.height() + scale_ * centre.y());
+    origin_ =
+        QPointF(area.center().x() - scale_ * centre.x(), area.center().y() + scale_ * centre.y());
   }
 
  private:

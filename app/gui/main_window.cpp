@@ -16,14 +16,16 @@
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTabBar>
 #include <QTabWidget>
-#include <QToolBar>
+#include <QTimer>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <qcustomplot.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <utility>
 
 #include "arm_canvas.h"
@@ -62,6 +64,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   solverPanel_ = new SolverPanel(*document_);
   examples_ = new ExampleBrowser;
   auto* side = new QTabWidget;
+  side->setObjectName("sidePanel");
   // The panel is taller than a projector's 768 lines once every task shows its fields: let it
   // scroll rather than push the window past the screen.
   auto* solverScroll = new QScrollArea;
@@ -70,41 +73,63 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   solverScroll->setFrameShape(QFrame::NoFrame);
   side->addTab(solverScroll, "Solver");
   side->addTab(examples_, "Examples");
-  side->setMinimumWidth(360);  // the weight fields and their labels side by side
+  // No fixed minimum: on a 1024 px screen the panel scrolls sideways rather than pushing the
+  // window past the screen; balanceDocks() gives it the width its tabs need where there is room.
+  side->setMinimumWidth(240);
+  sidePanel_ = side;
 
   auto* sideDock = new QDockWidget("Method and examples");
   sideDock->setObjectName("sideDock");
   sideDock->setWidget(side);
   sideDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::RightDockWidgetArea, sideDock);
+  // The side panel runs the window's full height (its tasks scroll otherwise); the plots sit
+  // under the canvas only.
+  setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+  sideDock_ = sideDock;
 
   plots_ = new PlotPanel(*document_);
-  plots_->setMinimumHeight(200);
+  // Small enough that the canvas keeps half of a 700-line screen in presentation mode.
+  plots_->setMinimumHeight(110);
   auto* plotDock = new QDockWidget("Plots");
   plotDock->setObjectName("plotDock");
   plotDock->setWidget(plots_);
   plotDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::BottomDockWidgetArea, plotDock);
+  plotDock_ = plotDock;
   // The compare table is wide (nine figures per arm): it shares the bottom area with the plots.
   compare_ = new ComparePanel(*document_);
+  compare_->setMinimumHeight(plots_->minimumHeight());  // the two share the bottom area
   auto* compareDock = new QDockWidget("Compare");
   compareDock->setObjectName("compareDock");
   compareDock->setWidget(compare_);
   compareDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::BottomDockWidgetArea, compareDock);
   tabifyDockWidget(plotDock, compareDock);
+  // Their tabs name them: a title bar above would take 25 lines from the canvas on a 700-line
+  // projector (drag a tab to float the panel).
+  for (QDockWidget* dock : {plotDock, compareDock})
+    dock->setTitleBarWidget(new QWidget);
   plotDock->raise();
   compareDock_ = compareDock;
 
   status_ = new StatusLabel(2);
-  hover_ = new QLabel;
+  // What is under the pointer is shown on the canvas itself, at its bottom-right corner (the
+  // scale bar has the left one): a line of its own under the plots cost the canvas 30 lines on
+  // a projector, and the eye is on the canvas while hovering anyway.
+  hover_ = new QLabel(canvas_);
+  hover_->setObjectName("hoverLine");
+  hover_->setAttribute(Qt::WA_TransparentForMouseEvents);
+  hover_->setWordWrap(true);
+  hover_->setStyleSheet(
+      "QLabel { background: rgba(255, 255, 255, 215); border: 1px solid #b0b0b0;"
+      " border-radius: 3px; padding: 2px 6px; color: #202020; }");
+  hover_->hide();
+  canvas_->installEventFilter(this);
   readout_ = new StatusReadout(*document_, *canvas_);
   statusBar()->addWidget(status_, 1);
   statusBar()->addPermanentWidget(readout_, 1);  // both halves wrap when the text is large
-  auto* hoverBar = new QToolBar("Pointer");
-  hoverBar->setObjectName("hoverBar");
-  hoverBar->addWidget(hover_);
-  addToolBar(Qt::BottomToolBarArea, hoverBar);
 
   buildMenus();
   wireCanvas();
@@ -115,8 +140,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   showDocumentStatus();
   resize(1500, 950);
   fitToScreen();
-  resizeDocks({plotDock}, {240}, Qt::Vertical);
-  resizeDocks({sideDock}, {330}, Qt::Horizontal);
+  resizeDocks({plotDock}, {240}, Qt::Vertical);  // balanceDocks() trims it on short screens
   wireInsightPanels();
   // Last: the saved dock layout names docks that the lines above create.
   restoreSettings();
@@ -168,6 +192,7 @@ void MainWindow::buildMenus() {
 
   QMenu* view = menuBar()->addMenu("&View");
   view->addAction("&Fit to scene", canvas_, &ArmCanvas::fitToScene, QKeySequence(Qt::Key_F));
+  view->addMenu(canvas_->legendMenu());
   QAction* pose = view->addAction("&Pose mode (drag links)");
   pose->setCheckable(true);
   pose->setShortcut(QKeySequence(Qt::Key_P));
@@ -197,6 +222,9 @@ void MainWindow::buildMenus() {
     if (on)
       font.setPointSizeF(15.0);
     QApplication::setFont(font);
+    // Larger text makes the tabs wider and the controls taller: re-balance once the new font
+    // has reached the layouts.
+    QTimer::singleShot(0, this, &MainWindow::balanceDocks);
   });
 
   QMenu* help = menuBar()->addMenu("&Help");
@@ -209,7 +237,7 @@ void MainWindow::buildMenus() {
         "Drag the square (limit) and round (buffer) handles of a joint's gauge.\n"
         "Pose mode (P): drag a link to set the posture.\n"
         "Trajectory mode: Plan runs Sec. 2.3 from the current posture; play, step and scrub.\n"
-        "Keys: Space play/pause, Left/Right step, Home reset, F fit, F5 presentation.");
+        "Keys: Space play/pause, Left/Right step, Home reset, F fit, L legend, F5 presentation.");
   });
   help->addAction("Canvas &key", this, &MainWindow::showCanvasKey);
   help->addSeparator();
@@ -238,9 +266,16 @@ void MainWindow::wireCanvas() {
           [this, &d](int joint, const JointLimits& limits) {
             showRequestResult(d.setJointLimits(joint, limits));
           });
-  connect(canvas_, &ArmCanvas::postureRequested, this,
-          [this, &d](const Eigen::VectorXd& q) { showRequestResult(d.setPosture(q)); });
-  connect(canvas_, &ArmCanvas::hoverTextChanged, hover_, &QLabel::setText);
+  connect(canvas_, &ArmCanvas::jointValueRequested, this, [this, &d](int joint, double value) {
+    showRequestResult(d.setJointValue(joint, value));
+  });
+  connect(canvas_, &ArmCanvas::jointHoldRequested, this,
+          [this, &d](int joint) { showRequestResult(d.holdJoint(joint)); });
+  connect(canvas_, &ArmCanvas::jointReleaseRequested, this, [&d] { d.releaseJoint(); });
+  connect(canvas_, &ArmCanvas::hoverTextChanged, this, [this](const QString& text) {
+    hover_->setText(text);
+    placeHoverLine();
+  });
 }
 
 void MainWindow::wirePanels() {
@@ -277,8 +312,8 @@ void MainWindow::wirePanels() {
   connect(controls, &RunControls::planRequested, this,
           [this, &d] { showRequestResult(d.planTrajectory()); });
   connect(controls, &RunControls::planParametersRequested, this,
-          [this, &d](double T, int N, double alpha, Integrator integrator) {
-            showRequestResult(d.setPlan(T, N, alpha, integrator));
+          [controls, &d](double T, int N, double alpha, Integrator integrator) {
+            controls->showResult(d.setPlan(T, N, alpha, integrator));
           });
   connect(controls, &RunControls::cursorRequested, &d, &SceneDocument::setCursor);
 
@@ -287,6 +322,8 @@ void MainWindow::wirePanels() {
   connect(compare_, &ComparePanel::removeVariantRequested, this,
           [this, &d](int index) { showRequestResult(d.removeVariant(index)); });
   connect(examples_, &ExampleBrowser::loadRequested, this, &MainWindow::openScenario);
+  connect(&d, &SceneDocument::sceneChanged, examples_,
+          [this, &d] { examples_->markLoaded(QString::fromStdString(d.scenario().name)); });
   connect(examples_, &ExampleBrowser::openFileRequested, this, [this] {
     const QString path =
         QFileDialog::getOpenFileName(this, "Open scenario", lastDirectory(), "Scenarios (*.json)");
@@ -301,8 +338,12 @@ QString MainWindow::openScenario(const QString& path) {
     rememberLoadedScene();
     canvas_->fitToScene();
     adoptFile(path);
-    if (!document_->ghosts().empty())
-      compareDock_->raise();  // a comparison scenario: show its table
+    if (!document_->ghosts().empty()) {
+      // A comparison is of runs (Sec. 2.3: the same plan for every arm): open it planned, in
+      // trajectory mode, with its table in front.
+      showRequestResult(document_->planTrajectory());
+      compareDock_->raise();
+    }
   }
   return problem;
 }
@@ -312,9 +353,12 @@ void MainWindow::setPresentation(bool on) {
 }
 
 void MainWindow::showRequestResult(const QString& problem) {
-  if (!problem.isEmpty())
-    status_->showText("<span style='color:#b03000'><b>Refused:</b> " + problem.toHtmlEscaped() +
-                      "</span>");
+  if (problem.isEmpty())
+    return;
+  status_->showText("<span style='color:#b03000'><b>Refused:</b> " + problem.toHtmlEscaped() +
+                    "</span>");
+  // Also where the class is looking: a banner on the canvas that fades.
+  canvas_->showBanner("Refused: " + problem);
 }
 
 void MainWindow::showDocumentStatus() {
@@ -331,6 +375,8 @@ namespace {
 constexpr const char* kGeometryKey = "window/geometry";
 constexpr const char* kStateKey = "window/state";
 constexpr const char* kPresentationKey = "view/presentation";
+constexpr const char* kLegendKey = "view/legend";
+constexpr const char* kLegendCornerKey = "view/legendCorner";
 constexpr const char* kLastDirectoryKey = "files/lastDirectory";
 
 QString withSuffix(const QString& path, const QString& suffix) {
@@ -522,6 +568,10 @@ void MainWindow::restoreSettings() {
   fitToScreen();  // a layout saved on a larger screen must not open past this one
   restoreState(settings.value(kStateKey).toByteArray());
   presentation_->setChecked(settings.value(kPresentationKey, false).toBool());
+  canvas_->setLegendVisible(settings.value(kLegendKey, true).toBool());
+  const int corner = settings.value(kLegendCornerKey, int{Qt::TopRightCorner}).toInt();
+  if (corner >= Qt::TopLeftCorner && corner <= Qt::BottomRightCorner)
+    canvas_->setLegendCorner(static_cast<Qt::Corner>(corner));
 }
 
 void MainWindow::fitToScreen() {
@@ -537,11 +587,65 @@ void MainWindow::fitToScreen() {
     move(available.topLeft());
 }
 
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == canvas_ &&
+      (event->type() == QEvent::Resize || event->type() == QEvent::FontChange))
+    placeHoverLine();
+  return QMainWindow::eventFilter(watched, event);
+}
+
+void MainWindow::placeHoverLine() {
+  if (hover_->text().isEmpty()) {
+    hover_->hide();
+    return;
+  }
+  const int margin = 6;
+  const int width = std::min(hover_->sizeHint().width(), canvas_->width() * 3 / 5);
+  const int fitted = hover_->heightForWidth(width);
+  const int height = fitted > 0 ? fitted : hover_->sizeHint().height();
+  // The bottom-right corner (the scale bar has the bottom-left one), or the top-left one when
+  // the legend sits there.
+  QRect place(canvas_->width() - width - margin, canvas_->height() - height - margin, width,
+              height);
+  if (canvas_->legendRect().toAlignedRect().intersects(place))
+    place.moveTopLeft(QPoint(margin, margin));
+  hover_->setGeometry(place);
+  hover_->show();
+  hover_->raise();
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  // After the layout has followed the new size; a user's own drag of a dock's edge is not a
+  // resize of the window and is left alone.
+  QTimer::singleShot(0, this, &MainWindow::balanceDocks);
+}
+
+void MainWindow::balanceDocks() {
+  if (!sidePanel_ || !sideDock_->isVisible() || sideDock_->isFloating())
+    return;
+  // Tabs, plus the frame and the dock's margins around them.
+  const int tabsWidth = sidePanel_->tabBar()->sizeHint().width() + 16;
+  const int sideWidth = std::max(sidePanel_->minimumWidth(), std::min(tabsWidth, width() * 9 / 20));
+  if (std::abs(sideDock_->width() - sideWidth) > 2)
+    resizeDocks({sideDock_}, {sideWidth}, Qt::Horizontal);
+  if (!plotDock_->isVisible() || plotDock_->isFloating())
+    return;
+  const int want = height() / 2;
+  const int missing = want - canvas_->height();
+  if (missing > 0)
+    resizeDocks({plotDock_},
+                {std::max(plotDock_->minimumSizeHint().height(), plotDock_->height() - missing)},
+                Qt::Vertical);
+}
+
 void MainWindow::saveWindowSettings() const {
   QSettings settings;
   settings.setValue(kGeometryKey, saveGeometry());
   settings.setValue(kStateKey, saveState());
   settings.setValue(kPresentationKey, presentation_->isChecked());
+  settings.setValue(kLegendKey, canvas_->legendVisible());
+  settings.setValue(kLegendCornerKey, int{canvas_->legendCorner()});
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -651,6 +755,9 @@ void MainWindow::wireInsightPanels() {
   side->addTab(selfMotion_, "Self-motion");
   connect(selfMotion_, &SelfMotionPanel::postureRequested, this,
           [this](const Eigen::VectorXd& q) { showRequestResult(document_->setPosture(q)); });
+  // One slider drag, one undo step, as for the canvas's drags.
+  connect(selfMotion_, &SelfMotionPanel::dragStarted, undo_, &SceneUndo::beginDrag);
+  connect(selfMotion_, &SelfMotionPanel::dragFinished, undo_, &SceneUndo::endDrag);
 }
 
 }  // namespace redlab::gui

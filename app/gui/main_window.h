@@ -16,6 +16,7 @@
 class QDockWidget;
 class QLabel;
 class QMenu;
+class QTabWidget;
 
 namespace redlab::gui {
 
@@ -91,6 +92,10 @@ class MainWindow : public QMainWindow {
   /// Every way out (File > Quit, Ctrl+Q, the window's close button) ends here: it asks about
   /// unsaved changes, and saves the settings unless the user cancelled.
   void closeEvent(QCloseEvent* event) override;
+  /// A new window size re-balances the docks (see balanceDocks()).
+  void resizeEvent(QResizeEvent* event) override;
+  /// Keeps the hover line in the canvas's bottom-right corner when the canvas changes size.
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void buildMenus();
@@ -122,6 +127,13 @@ class MainWindow : public QMainWindow {
   void restoreSettings();
   /// Shrinks and moves the window so that it fits the screen it opens on.
   void fitToScreen();
+  /// Gives the side panel the width its tabs need (at most 40 % of the window) and the canvas
+  /// at least half the window's height, shrinking the plots down to their minimum. Runs when
+  /// the window opens, changes size, or the presentation font changes.
+  void balanceDocks();
+  /// Sizes the hover line to its text (at most 3/5 of the canvas wide) and puts it in the
+  /// canvas's bottom-right corner; hidden while there is no text.
+  void placeHoverLine();
   void saveWindowSettings() const;
   /// The unsaved-changes question before closing; false when the user keeps the window open
   /// (Cancel, or a Save that did not write the scene).
@@ -140,6 +152,9 @@ class MainWindow : public QMainWindow {
   ComparePanel* compare_{nullptr};
   SelfMotionPanel* selfMotion_{nullptr};
   QDockWidget* compareDock_{nullptr};
+  QDockWidget* sideDock_{nullptr};
+  QDockWidget* plotDock_{nullptr};
+  QTabWidget* sidePanel_{nullptr};
   StatusReadout* readout_{nullptr};
   SvdPanel* svdPanel_{nullptr};
   MatrixInspector* matrixInspector_{nullptr};

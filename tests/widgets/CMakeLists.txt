@@ -14,6 +14,10 @@ add_executable(widget_tests
   shortcuts_test.cpp
   canvas_handles_test.cpp
   quit_and_help_test.cpp
+  run_controls_test.cpp
+  canvas_legend_test.cpp
+  canvas_messages_test.cpp
+  projector_layout_test.cpp
 )
 target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets Qt5::Test GTest::gtest)
 target_precompile_headers(widget_tests PRIVATE ${redlab_test_pch} <QtWidgets>)

@@ -7,6 +7,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
+#include <QMouseEvent>
 #include <QPushButton>
 #include <QSlider>
 #include <QTest>
@@ -14,33 +15,26 @@
 #include "arm_canvas.h"
 #include "canvas_drag.h"
 #include "main_window.h"
+#include "number_field.h"
 #include "redlab/kinematics.h"
 #include "run_controls.h"
 #include "scenario_library.h"
 #include "scene_document.h"
 #include "solver_panel.h"
 #include "status_readout.h"
+#include "window_fixture.h"
 
 namespace redlab::gui {
 namespace {
 
-class MainWindowTest : public ::testing::Test {
+class MainWindowTest : public test::WindowTest {
  protected:
-  void SetUp() override {
-    window_.show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window_));
-    // The tests advance the loop themselves, frame by frame, as the timer would.
-    document().setRunning(false);
-  }
-  SceneDocument& document() { return window_.document(); }
   ArmCanvas& canvas() { return *window_.canvas(); }
   void runFrames(int frames) {
     for (int k = 0; k < frames; ++k)
       document().step();
   }
   void drag(const QPointF& from, const QPointF& to) { test::dragOnWidget(canvas(), from, to); }
-
-  MainWindow window_;
 };
 
 TEST_F(MainWindowTest, DraggingTheTargetMakesTheEndEffectorFollow) {
@@ -116,15 +110,17 @@ TEST_F(MainWindowTest, InvalidTypedParametersAreRefusedInTheField) {
   EXPECT_TRUE(panel.message().isEmpty());
   EXPECT_EQ(document().settings().mainWeights, Eigen::Vector2d(3, 3).eval());
 
-  // lambda: the spin box does not accept a minus sign, so a negative value never arrives.
+  // lambda: a negative entry is refused in the field, which names the range; the document
+  // keeps its lambda.
   ASSERT_TRUE(document().setMethod(Method::DampedLeastSquares).isEmpty());
-  QDoubleSpinBox* lambda = panel.lambdaField();
+  NumberField* lambda = panel.lambdaField();
   lambda->setFocus();
   lambda->selectAll();
   QTest::keyClicks(lambda, "-5");
   QTest::keyClick(lambda, Qt::Key_Return);
   EXPECT_GE(document().settings().lambda, 0.0);
   EXPECT_GE(lambda->value(), 0.0);
+  EXPECT_TRUE(panel.message().contains("≥ 0")) << panel.message().toStdString();
 }
 
 TEST_F(MainWindowTest, Example29PlannedAndPlayedEndsAtTheCorePosture) {
@@ -155,6 +151,29 @@ TEST_F(MainWindowTest, PoseModeDragSetsThePostureByForwardKinematics) {
   const Eigen::Matrix2Xd points = framePoints(document().model(), document().posture());
   const Eigen::Vector2d link = points.col(3) - points.col(2);
   EXPECT_NEAR(std::atan2(link.y(), link.x()), 1.5707963, 0.02);
+}
+
+TEST_F(MainWindowTest, APoseDragHoldsItsJointAgainstTheLiveLoopAndStopsAtTheLimit) {
+  // Classroom issue, item 3: the live loop moved the joint under the cursor.
+  canvas().setPoseMode(true);
+  ASSERT_TRUE(document().setTarget(Eigen::Vector2d(0.7, 0.6)).isEmpty());
+  const QPoint from = (0.5 * (canvas().jointPixel(1) + canvas().jointPixel(2))).toPoint();
+  ASSERT_EQ(canvas().handleAt(from), (CanvasHandle{CanvasHandle::Kind::Link, 1}));
+  QTest::mousePress(&canvas(), Qt::LeftButton, Qt::NoModifier, from);
+  EXPECT_EQ(document().session().heldJoint(), 1);
+  const double held = document().session().livePosture()[1];
+  runFrames(30);
+  EXPECT_EQ(document().session().livePosture()[1], held) << "only the drag moves it";
+  // Swing link 2 to point left, past q_max = pi/2: the drag stops at the limit.
+  const QPoint left = (canvas().jointPixel(1) + QPointF(-80, -10)).toPoint();
+  QMouseEvent move(QEvent::MouseMove, left, canvas().mapToGlobal(left), Qt::NoButton,
+                   Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&canvas(), &move);
+  runFrames(30);
+  EXPECT_DOUBLE_EQ(document().session().livePosture()[1], 1.5707963267948966);
+  QTest::mouseRelease(&canvas(), Qt::LeftButton, Qt::NoModifier, left);
+  EXPECT_EQ(document().session().heldJoint(), -1) << "the release lets go";
+  EXPECT_EQ(jointsOutsideLimits(document().model(), document().session().livePosture()), 0);
 }
 
 TEST_F(MainWindowTest, DraggingABufferHandleChangesTheJointLimits) {

@@ -455,5 +455,40 @@ TEST(PlotPanel, ExportsPngAndPdfAndRefusesAPathItCannotWrite) {
   EXPECT_TRUE(panel.exportPlot(PlotKind::JointPositions, wrongSuffix).contains(wrongSuffix));
 }
 
+// Issue 11, item 11: on screen the panel is a strip under the canvas (1496 x 169 at 1500 px);
+// its export is a slide, laid out at that shape, with text that reads at the back of a room.
+TEST(PlotPanel, ExportsAPngOfASlidesShapeWhateverThePanelsShape) {
+  SceneDocument document;
+  PlotPanel panel(document);
+  panel.resize(1496, 169);
+  panel.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&panel));
+  ASSERT_TRUE(document.setTarget(Eigen::Vector2d(0.7, 0.6)).isEmpty());
+  runFrames(document, 30);
+  panel.showPlot(PlotKind::JointRates);
+  const QCustomPlot* plot = panel.plot(PlotKind::JointRates);
+  const QSize onScreen = plot->size();
+  QTemporaryDir directory;
+  ASSERT_TRUE(directory.isValid());
+  const QString png = directory.filePath("joint-rates.png");
+  ASSERT_EQ(panel.exportPlot(PlotKind::JointRates, png), QString());
+  const QImage image(png);
+  ASSERT_FALSE(image.isNull());
+  EXPECT_EQ(image.size(), QSize(1600, 900));
+  EXPECT_EQ(image.size(), QSize(PlotPanel::kExportWidth, PlotPanel::kExportHeight));
+  // The plot fills the slide: the time axis's label is drawn in its bottom tenth.
+  int inked = 0;
+  for (int y = image.height() * 9 / 10; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x)
+      if (qGray(image.pixel(x, y)) < 128)
+        ++inked;
+  EXPECT_GT(inked, 50);
+  // Text at least 14 px high on the slide: the tick labels, the smallest text, drawn scaled.
+  const int tickPixels = QFontInfo(plot->xAxis->tickLabelFont()).pixelSize();
+  EXPECT_GE(tickPixels * PlotPanel::kExportScale, 14.0) << tickPixels;
+  // The plot on screen keeps its shape.
+  EXPECT_EQ(plot->size(), onScreen);
+}
+
 }  // namespace
 }  // namespace redlab::gui
