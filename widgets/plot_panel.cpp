@@ -171,8 +171,10 @@ QString PlotPanel::exportPlot(PlotKind kind, const QString& path) {
   // out at the logical size and drawn kExportScale larger, fonts and lines with it.
   const int width = static_cast<int>(std::lround(kExportWidth / kExportScale));
   const int height = static_cast<int>(std::lround(kExportHeight / kExportScale));
+  fitToHeight(plot, height);  // the slide has room for the legend and every tick
   const bool written = suffix == "png" ? plot->savePng(path, width, height, kExportScale)
                                        : plot->savePdf(path, width, height);
+  fitToHeight(plot, plot->height());
   if (!written)
     return tr("Could not write the plot to %1: check that the folder exists and is writable")
         .arg(shownPath);
@@ -188,6 +190,24 @@ void PlotPanel::refreshNow() {
   updateCursorLines();
   replotTimer_.stop();
   plots_[tabs_->currentIndex()]->replot();
+}
+
+void PlotPanel::fitToHeight(QCustomPlot* plot, int height) {
+  // A strip of 70 lines under a 700-line projector's canvas (F5) had five overlapping tick
+  // labels and a legend cut off at its second entry: fewer ticks, no time-axis title, and the
+  // legend only where all of it shows.
+  plot->yAxis->ticker()->setTickCount(std::clamp(height / 50, 2, 5));
+  // Under 160 lines the time axis's title would take a third of the height; its unit is the
+  // one every tab shares.
+  plot->xAxis->setLabel(height < 160 ? QString() : tr("Time t (s)"));
+  plot->legend->setVisible(height >= plot->legend->minimumOuterSizeHint().height() + 16);
+}
+
+void PlotPanel::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  for (QCustomPlot* plot : plots_)
+    fitToHeight(plot, tabs_->currentWidget()->height());
+  scheduleReplot();
 }
 
 void PlotPanel::showEvent(QShowEvent* event) {
