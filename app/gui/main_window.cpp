@@ -334,18 +334,25 @@ void MainWindow::wirePanels() {
 
 QString MainWindow::openScenario(const QString& path) {
   const QString problem = document_->loadScenarioFile(path);
-  if (problem.isEmpty()) {
-    rememberLoadedScene();
-    canvas_->fitToScene();
-    adoptFile(path);
-    if (!document_->ghosts().empty()) {
-      // A comparison is of runs (Sec. 2.3: the same plan for every arm): open it planned, in
-      // trajectory mode, with its table in front.
-      showRequestResult(document_->planTrajectory());
-      compareDock_->raise();
-    }
-  }
+  if (problem.isEmpty())
+    showOpenedScene(path);
   return problem;
+}
+
+void MainWindow::showOpenedScene(const QString& path) {
+  rememberLoadedScene();
+  canvas_->fitToScene();
+  adoptFile(path);
+  openComparisonPlanned();
+}
+
+void MainWindow::openComparisonPlanned() {
+  if (document_->ghosts().empty())
+    return;
+  // A comparison is of runs (Sec. 2.3: the same plan for every arm): open it planned, in
+  // trajectory mode, with its table in front.
+  showRequestResult(document_->planTrajectory());
+  compareDock_->raise();
 }
 
 void MainWindow::setPresentation(bool on) {
@@ -445,9 +452,7 @@ bool MainWindow::openRecentFile(const QString& path) {
   // The document reports a file it cannot read in the status line and keeps the scene.
   if (!document_->loadScenarioFile(path).isEmpty())
     return false;
-  rememberLoadedScene();
-  canvas_->fitToScene();
-  adoptFile(path);
+  showOpenedScene(path);
   return true;
 }
 
@@ -707,8 +712,10 @@ QString MainWindow::resetToLoadedScene() {
   stack.beginMacro("Reset to the example");
   const QString problem = document_->loadScenario(loadedScene_.scenario);
   stack.endMacro();
-  if (problem.isEmpty())
+  if (problem.isEmpty()) {
     canvas_->fitToScene();
+    openComparisonPlanned();
+  }
   return problem;
 }
 

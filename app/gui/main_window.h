@@ -140,6 +140,11 @@ class MainWindow : public QMainWindow {
   bool settleUnsavedChanges();
   /// The document now shows a freshly loaded scene: remember it for Reset to the example.
   void rememberLoadedScene();
+  /// After File > Open, Open Recent or the Examples list loaded `path`: remember the scene,
+  /// fit it, adopt the file and open a comparison planned.
+  void showOpenedScene(const QString& path);
+  /// A scene with compare variants is planned and shown in trajectory mode, its table in front.
+  void openComparisonPlanned();
   /// A non-blocking, window-modal information box.
   QMessageBox* showInformation(const QString& name, const QString& title, const QString& text);
 

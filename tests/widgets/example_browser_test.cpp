@@ -13,6 +13,7 @@
 
 #include "example_browser.h"
 #include "main_window.h"
+#include "redlab/scenario.h"
 #include "scenario_library.h"
 #include "scene_document.h"
 #include "scene_undo.h"
@@ -183,6 +184,19 @@ TEST_F(ExamplesInTheWindowTest, ACompareExampleOpensPlannedInTrajectoryMode) {
   // A plain example still opens live.
   ASSERT_TRUE(window_.openScenario(":/scenarios/example-2.9.json").isEmpty());
   EXPECT_EQ(document().mode(), RunMode::Live);
+}
+
+TEST_F(ExamplesInTheWindowTest, ResetAndOpenRecentBringBackAComparisonPlanned) {
+  const QString path = QString::fromStdString(findScenario("compare-pinv-dls"));
+  ASSERT_TRUE(window_.openRecentFile(path));
+  EXPECT_EQ(document().mode(), RunMode::Trajectory);
+  ASSERT_TRUE(document().trajectory().has_value());
+  // Back to live and a moved target: Reset to the example opens the comparison planned again.
+  ASSERT_TRUE(document().setMode(RunMode::Live).isEmpty());
+  ASSERT_TRUE(document().setTarget(document().target() + Eigen::Vector2d(0.1, 0.0)).isEmpty());
+  ASSERT_TRUE(window_.resetToLoadedScene().isEmpty());
+  EXPECT_EQ(document().mode(), RunMode::Trajectory);
+  EXPECT_TRUE(document().trajectory().has_value());
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 #include "canvas_drag.h"
 #include "main_window.h"
 #include "plot_panel.h"
+#include "recent_files.h"
 #include "redlab/scenario.h"
 #include "redlab/trajectory_csv.h"
 #include "scene_document.h"
@@ -70,6 +71,8 @@ class FilesTest : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(files_.isValid());
+    // Other suites open files too: each test here starts with no recent files.
+    QSettings().remove(RecentFiles::kSettingsKey);
     window_ = std::make_unique<MainWindow>();
     window_->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));

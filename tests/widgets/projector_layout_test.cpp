@@ -49,6 +49,8 @@ TEST_P(ProjectorLayout, EverythingFitsAndTheCanvasHasHalfTheHeight) {
   EXPECT_EQ(window.width(), screen.width);
   EXPECT_EQ(window.height(), screen.height);
 
+  RecordProperty("canvas_width", window.canvas()->width());
+  RecordProperty("canvas_height", window.canvas()->height());
   EXPECT_GE(window.canvas()->height(), screen.height / 2)
       << "canvas " << window.canvas()->width() << " x " << window.canvas()->height();
 
