@@ -75,11 +75,14 @@ double segmentRectDistance(const QPointF& a, const QPointF& b, const QRectF& rec
 }
 
 void LabelPlacer::avoidSegment(const QPointF& a, const QPointF& b, double halfWidth) {
-  segments_.push_back({a, b, halfWidth});
+  const QRectF reach =
+      QRectF(a, b).normalized().adjusted(-halfWidth, -halfWidth, halfWidth, halfWidth);
+  segments_.push_back({a, b, halfWidth, reach});
 }
 
 void LabelPlacer::avoidDisc(const QPointF& centre, double radius) {
-  discs_.push_back({centre, radius});
+  const QRectF reach(centre.x() - radius, centre.y() - radius, 2.0 * radius, 2.0 * radius);
+  discs_.push_back({centre, radius, reach});
 }
 
 void LabelPlacer::avoidRect(const QRectF& rect) {
@@ -87,11 +90,14 @@ void LabelPlacer::avoidRect(const QRectF& rect) {
 }
 
 bool LabelPlacer::isClear(const QRectF& rect) const {
+  // A rectangle outside an obstacle's reach box is at least the half width (radius) away from
+  // it: only the others need the exact distance.
   for (const Segment& segment : segments_)
-    if (segmentRectDistance(segment.a, segment.b, rect) < segment.halfWidth)
+    if (segment.reach.intersects(rect) &&
+        segmentRectDistance(segment.a, segment.b, rect) < segment.halfWidth)
       return false;
   for (const Disc& disc : discs_)
-    if (pointRectDistance(disc.centre, rect) < disc.radius)
+    if (disc.reach.intersects(rect) && pointRectDistance(disc.centre, rect) < disc.radius)
       return false;
   for (const QRectF& other : rects_)
     if (other.intersects(rect))

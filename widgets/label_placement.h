@@ -42,14 +42,18 @@ class LabelPlacer {
   QRectF place(const QPointF& anchor, const QSizeF& size, double preferredAngle, double gap);
 
  private:
+  // Each obstacle carries the box within which a candidate can come too near it: the
+  // placement tries some thousand candidates per label, and most are far from most links.
   struct Segment {
     QPointF a;
     QPointF b;
     double halfWidth{0.0};
+    QRectF reach;
   };
   struct Disc {
     QPointF centre;
     double radius{0.0};
+    QRectF reach;
   };
 
   QRectF bounds_;
