@@ -212,7 +212,7 @@ void CanvasPainter::drawPaths() {
     QPainterPath ahead;
     const int cursor = document_.cursor();
     for (int k = 0; k < run.size(); ++k) {
-      const QPointF point = view_.toPixels(run.history.x.col(k).head<2>());
+      const QPointF point = view_.toPixels(run.history.x().col(k).head<2>());
       if (!finitePoint(point))
         continue;
       QPainterPath& path = k <= cursor ? travelled : ahead;
@@ -454,7 +454,7 @@ void CanvasPainter::drawJointRates() {
   const LiveStepResult& step = document_.lastStep();
   Eigen::VectorXd rates;
   if (document_.mode() == RunMode::Trajectory && document_.trajectory())
-    rates = document_.trajectory()->history.jointRates.col(document_.cursor());
+    rates = document_.trajectory()->history.jointRates().col(document_.cursor());
   else
     rates = step.jointRates;
   drawJointArrows(rates, style::kPurple, "dq%1/dt = %2 %3", 30.0);

@@ -119,7 +119,7 @@ double augmentedDeterminant(const RedundancyProblem& problem, const Eigen::Vecto
 }
 
 std::vector<double> augmentedDeterminants(const RedundancyProblem& problem,
-                                          const Eigen::MatrixXd& postures,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& postures,
                                           const Environment& environment) {
   DeterminantProbe probe(problem, environment);
   std::vector<double> values;

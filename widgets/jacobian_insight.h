@@ -56,7 +56,7 @@ double augmentedDeterminant(const RedundancyProblem& problem, const Eigen::Vecto
 /// det(J_a) at every column of `postures` (n x steps, e.g. TrajectoryHistory::q), with one
 /// resolver of method Augmented reused along the run.
 std::vector<double> augmentedDeterminants(const RedundancyProblem& problem,
-                                          const Eigen::MatrixXd& postures,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& postures,
                                           const Environment& environment = {});
 
 }  // namespace redlab::gui

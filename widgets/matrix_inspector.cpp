@@ -140,7 +140,7 @@ Eigen::VectorXd MatrixInspector::shownTaskRate() const {
     case RunMode::Trajectory:
       if (const auto& run = document_.trajectory(); run && run->size() > 0) {
         const int k = std::clamp(document_.cursor(), 0, run->size() - 1);
-        rate = run->history.plannedVelocity.col(k);
+        rate = run->history.plannedVelocity().col(k);
       }
       break;
   }

@@ -437,11 +437,11 @@ void PlotPanel::updateTrajectoryData(int index) {
                    : nullptr;
     const int samples = source ? source->steps() : 0;
     fillGraph(
-        plot->graph(g), samples, [&](int k) { return source->time[k]; },
+        plot->graph(g), samples, [&](int k) { return source->time(k); },
         [&](int k) { return seriesValue(s, *source, k); });
   }
   if (count > 0)
-    plot->xAxis->setRange(history.time[0], history.time[count - 1]);
+    plot->xAxis->setRange(history.time(0), history.time(count - 1));
   fitValueAxis(plot);
 }
 
@@ -451,7 +451,7 @@ void PlotPanel::updateCursorLines() {
   if (visible) {
     const TrajectoryHistory& history = document_.trajectory()->history;
     const int cursor = std::clamp(document_.cursor(), 0, history.steps() - 1);
-    time = history.time[cursor];
+    time = history.time(cursor);
   }
   for (QCPItemStraightLine* line : cursorLines_) {
     line->setVisible(visible);

@@ -12,7 +12,7 @@ double entry(const Eigen::VectorXd& v, int row) {
   return row < v.size() ? v[row] : kNaN;
 }
 
-double entry(const Eigen::MatrixXd& m, int row, int column) {
+double entry(const TrajectoryHistory::ConstRows& m, int row, int column) {
   return row < m.rows() && column < m.cols() ? m(row, column) : kNaN;
 }
 
@@ -38,23 +38,23 @@ double seriesValue(const PlotSeries& series, const TraceSample& sample) {
 double seriesValue(const PlotSeries& series, const TrajectoryHistory& history, int k) {
   switch (series.quantity) {
     case PlotQuantity::JointPosition:
-      return series.scale * entry(history.q, series.row, k);
+      return series.scale * entry(history.q(), series.row, k);
     case PlotQuantity::JointRate:
-      return series.scale * entry(history.jointRates, series.row, k);
+      return series.scale * entry(history.jointRates(), series.row, k);
     case PlotQuantity::Position:
-      return series.scale * entry(history.x, series.row, k);
+      return series.scale * entry(history.x(), series.row, k);
     case PlotQuantity::AchievedVelocity:
-      return series.scale * entry(history.achievedVelocity, series.row, k);
+      return series.scale * entry(history.achievedVelocity(), series.row, k);
     case PlotQuantity::PlannedVelocity:
-      return series.scale * entry(history.plannedVelocity, series.row, k);
+      return series.scale * entry(history.plannedVelocity(), series.row, k);
     case PlotQuantity::PathDeviation:
-      return series.scale * entry(history.pathDeviation, k);
+      return series.scale * entry(history.pathDeviation(), 0, k);
     case PlotQuantity::VelocityError: {
       // Over the position rows only, so that the value is a speed in one unit.
       const double dx =
-          entry(history.achievedVelocity, 0, k) - entry(history.plannedVelocity, 0, k);
+          entry(history.achievedVelocity(), 0, k) - entry(history.plannedVelocity(), 0, k);
       const double dy =
-          entry(history.achievedVelocity, 1, k) - entry(history.plannedVelocity, 1, k);
+          entry(history.achievedVelocity(), 1, k) - entry(history.plannedVelocity(), 1, k);
       return series.scale * std::hypot(dx, dy);
     }
     default:

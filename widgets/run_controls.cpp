@@ -264,7 +264,7 @@ void RunControls::refreshTimeline() {
     timeline_->setRange(0, run.size() - 1);
     timeline_->setValue(document_.cursor());
     time_->setText(QString("t = %1 s  (k = %2)")
-                       .arg(run.history.time[document_.cursor()], 0, 'f', 2)
+                       .arg(run.history.time(document_.cursor()), 0, 'f', 2)
                        .arg(document_.cursor() + 1));
   } else {
     timeline_->setRange(0, 0);

@@ -58,9 +58,9 @@ void StatusReadout::refresh() {
   if (trajectory) {
     const TrajectoryResult& run = *document_.trajectory();
     const int k = document_.cursor();
-    error = (document_.plannedTarget().head<2>() - run.history.x.col(k).head<2>()).norm();
-    if (run.history.singularValues.rows() > 0)
-      smallest = run.history.singularValues.col(k).minCoeff();
+    error = (document_.plannedTarget().head<2>() - run.history.x().col(k).head<2>()).norm();
+    if (run.history.singularValues().rows() > 0)
+      smallest = run.history.singularValues().col(k).minCoeff();
   } else {
     const LiveStepResult& step = document_.lastStep();
     const Eigen::VectorXd& taskError = step.rates.resolution.taskError;

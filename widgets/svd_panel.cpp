@@ -335,13 +335,15 @@ void SvdPanel::updateDeterminantPlot() {
   if (trajectory) {
     const TrajectoryHistory& history = document_.trajectory()->history;
     if (runDeterminantsStale_) {
-      runDeterminants_ = augmentedDeterminants(problem, history.q, document_.obstacles());
+      runDeterminants_ = augmentedDeterminants(problem, history.q(), document_.obstacles());
       runDeterminantsStale_ = false;
     }
-    keys = QVector<double>(history.time.data(), history.time.data() + history.time.size());
+    keys.reserve(history.steps());
+    for (int k = 0; k < history.steps(); ++k)
+      keys << history.time(k);
     values = QVector<double>(runDeterminants_.begin(), runDeterminants_.end());
     const int cursor = std::clamp(document_.cursor(), 0, std::max(0, history.steps() - 1));
-    const double t = history.steps() > 0 ? history.time[cursor] : 0.0;
+    const double t = history.steps() > 0 ? history.time(cursor) : 0.0;
     cursorLine_->point1->setCoords(t, 0.0);
     cursorLine_->point2->setCoords(t, 1.0);
   } else {

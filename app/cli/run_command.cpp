@@ -14,7 +14,6 @@
 #include "cli/scenario_argument.h"
 #include "redlab/integrator_names.h"
 #include "redlab/scenario.h"
-#include "redlab/trajectory_csv.h"
 
 namespace redlab::cli {
 namespace {
@@ -64,10 +63,8 @@ int runRunCommand(const RunOptions& options, std::ostream& out, std::ostream& er
   applyOverrides(options, scenario);
   std::optional<std::ofstream> csv = openCsv(options);
 
-  const RunOutcome outcome = runScenario(std::move(scenario));
+  const RunOutcome outcome = runScenario(std::move(scenario), csv ? &*csv : nullptr);
   if (csv) {
-    writeTrajectoryCsv(outcome.scenario.problem.model, outcome.scenario.problem.space,
-                       outcome.result, *csv);
     csv->close();
     if (!*csv)
       throw InputError("--csv", "writing '" + *options.csv + "' failed");

@@ -34,7 +34,7 @@ OrderedJson checkOptionsJson(const CollisionCheckOptions& options,
 void addCollisions(const RunOutcome& outcome, OrderedJson& report) {
   const RunCollisionSummary& c = outcome.collisions;
   report["collision_check"] = checkOptionsJson(outcome.checkOptions, outcome.scenario.obstacles);
-  report["collisions"] = c.collidingSteps.size();
+  report["collisions"] = c.collidingSteps;
   report["soi_steps"] = outcome.soiSteps;
   OrderedJson touches = OrderedJson::array();
   for (const RunCollisionSummary::Touch& touch : c.touches)
@@ -43,12 +43,13 @@ void addCollisions(const RunOutcome& outcome, OrderedJson& report) {
                        {"link", touch.link + 1},
                        {"obstacle", touch.obstacle + 1}});
   report["touches"] = std::move(touches);
+  // touches lists the first RunCollisionSummary::kTouchesKept episodes; this counts them all.
+  report["touch_count"] = c.touchCount;
   const bool measured = c.minClearanceStep >= 0;
   report["min_clearance"] = measured ? jsonNumber(c.minClearance) : OrderedJson(nullptr);
   report["min_clearance_step"] =
       measured ? OrderedJson(bookStep(c.minClearanceStep)) : OrderedJson(nullptr);
-  report["min_clearance_time"] =
-      measured ? jsonNumber(outcome.result.history.time[c.minClearanceStep]) : OrderedJson(nullptr);
+  report["min_clearance_time"] = measured ? jsonNumber(c.minClearanceTime) : OrderedJson(nullptr);
 }
 
 }  // namespace
@@ -64,9 +65,9 @@ void writeRunJsonReport(const RunOutcome& outcome, std::ostream& out) {
   report["integrator"] = integratorKey(s.plan.integrator);
   report["intervals"] = s.plan.intervals;
   report["period"] = jsonNumber(s.plan.period);
-  report["steps"] = result.size();
+  report["steps"] = result.recordedSteps;
   report["q_final"] = jsonVector(result.finalPosture());
-  report["x_final"] = jsonVector(result.history.x.col(result.size() - 1));
+  report["x_final"] = jsonVector(result.finalTaskPosition());
   report["target"] = jsonVector(s.plan.target);
   report["residual"] = jsonNumber(result.residual);
   report["reach_tolerance"] = jsonNumber(s.plan.reachTolerance);

@@ -1,24 +1,48 @@
 #include "cli/run_outcome.h"
 
+#include <cstdint>
+#include <optional>
 #include <utility>
+
+#include "redlab/trajectory_csv.h"
 
 namespace redlab::cli {
 
-RunOutcome runScenario(Scenario scenario) {
+RunOutcome runScenario(Scenario scenario, std::ostream* csv) {
   RunOutcome outcome;
   outcome.scenario = std::move(scenario);
   const Scenario& s = outcome.scenario;
-  outcome.result = runTrajectory(s);
-  outcome.collisions =
-      checkTrajectory(s.problem.model, outcome.result, s.obstacles, outcome.checkOptions);
-  outcome.soiSteps = stepsInsideSurfaceOfInfluence(s.problem.model, outcome.result, s.obstacles);
-  const TrajectoryHistory& history = outcome.result.history;
-  for (std::size_t i = 0; i < history.taskNames.size(); ++i) {
-    int steps = 0;
-    for (std::uint32_t bits : history.activeTasks)
-      steps += i < 32 && (bits & (1u << i)) != 0;
-    outcome.activeTaskSteps.emplace_back(history.taskNames[i], steps);
-  }
+  const ArmModel& model = s.problem.model;
+  const bool anyObstacle = !s.obstacles.empty();
+  RunCollisionMonitor bodies(model, s.obstacles, outcome.checkOptions);
+  RunCollisionMonitor insideSoi(model, s.obstacles, CollisionCheckOptions::linkLineVersusSoi());
+  std::optional<TrajectoryCsvWriter> writer;
+  if (csv)
+    writer.emplace(model, s.problem.space, *csv);
+  const std::size_t tasks = std::min<std::size_t>(s.problem.tasks.size(), 32);
+  std::vector<int> activeSteps(tasks, 0);
+
+  TrajectoryRecording recording;
+  recording.keepEveryStep = false;
+  recording.onStep = [&](const TrajectoryHistory& history, int column, int index) {
+    if (anyObstacle) {
+      const double time = history.time(column);
+      bodies.add(index, time, history.q().col(column));
+      insideSoi.add(index, time, history.q().col(column));
+    }
+    const std::uint32_t bits = history.activeTaskBits(column);
+    for (std::size_t i = 0; i < tasks; ++i)
+      activeSteps[i] += (bits & (1u << i)) != 0 ? 1 : 0;
+    if (writer)
+      writer->writeRow(history, column);
+    return true;
+  };
+  outcome.result = runTrajectory(s.problem, s.plan, s.obstacles, recording);
+  outcome.collisions = bodies.summary();
+  outcome.soiSteps = insideSoi.summary().collidingSteps;
+  for (std::size_t i = 0; i < s.problem.tasks.size(); ++i)
+    outcome.activeTaskSteps.emplace_back(s.problem.tasks[i]->name(),
+                                         i < tasks ? activeSteps[i] : 0);
   return outcome;
 }
 

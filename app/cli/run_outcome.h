@@ -2,6 +2,7 @@
 /// \file
 /// A finished `run`: the scenario as run, the trajectory and the Box2D verdict on it.
 
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,9 +27,11 @@ struct RunOutcome {
   std::vector<std::pair<std::string, int>> activeTaskSteps{};
 };
 
-/// Runs the scenario and checks every recorded step with Box2D (default options: against the
-/// bodies), and for links inside the surfaces of influence.
-RunOutcome runScenario(Scenario scenario);
+/// Runs the scenario, streaming: each step is checked with Box2D as it comes (default options:
+/// against the bodies), and for links inside the surfaces of influence, and written to `csv`
+/// when given; none is kept, so memory does not grow with N. The result's history holds the
+/// last instant only.
+RunOutcome runScenario(Scenario scenario, std::ostream* csv = nullptr);
 
 /// Steps are reported as the book counts them: k = 1 at t = 0, up to N + 1.
 inline int bookStep(int column) {

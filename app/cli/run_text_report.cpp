@@ -61,11 +61,11 @@ void writeEndPoint(const RunOutcome& outcome, std::ostream& out) {
   const TrajectoryResult& result = outcome.result;
   const std::vector<std::string> taskUnits = taskPositionUnits(s.problem.space);
   writeLabel(out, "Steps");
-  out << result.size() << " recorded (N + 1 = " << s.plan.intervals + 1 << ")\n";
+  out << result.recordedSteps << " recorded (N + 1 = " << s.plan.intervals + 1 << ")\n";
   writeLabel(out, "Final q");
   out << namedValues("q", result.finalPosture(), jointPositionUnits(s.problem.model)) << '\n';
   writeLabel(out, "Final x");
-  out << namedValues("x", result.history.x.col(result.size() - 1), taskUnits) << '\n';
+  out << namedValues("x", result.finalTaskPosition(), taskUnits) << '\n';
   writeLabel(out, "Target");
   out << namedValues("x", s.plan.target, taskUnits) << '\n';
   writeLabel(out, "Residual");
@@ -91,25 +91,26 @@ void writeCollisions(const RunOutcome& outcome, std::ostream& out) {
   }
   out << "Box2D, " << describeCheckOptions(outcome.checkOptions, outcome.scenario.obstacles)
       << '\n';
-  const std::string steps = " of " + std::to_string(result.size()) + " steps";
+  const std::string steps = " of " + std::to_string(result.recordedSteps) + " steps";
   writeLabel(out, "Body contacts");
-  out << c.collidingSteps.size() << steps << " with a link touching an obstacle's body\n";
+  out << c.collidingSteps << steps << " with a link touching an obstacle's body\n";
   for (std::size_t i = 0; i < c.touches.size() && i < kTouchesShown; ++i) {
     const RunCollisionSummary::Touch& touch = c.touches[i];
     writeLabel(out, i == 0 ? "First touches" : "");
     out << "link " << touch.link + 1 << " / obstacle " << touch.obstacle + 1 << " at "
         << atStep(touch.step, touch.time) << '\n';
   }
-  if (c.touches.size() > kTouchesShown) {
+  const std::size_t touchCount = static_cast<std::size_t>(c.touchCount);
+  if (touchCount > kTouchesShown) {
     writeLabel(out, "");
-    out << "... and " << c.touches.size() - kTouchesShown << " more\n";
+    out << "... and " << touchCount - kTouchesShown << " more\n";
   }
   writeLabel(out, "Min clearance");
   if (c.minClearanceStep < 0)
     out << "none (nothing was checked)\n";
   else
     out << formatFixed(c.minClearance) << " m between a link and a body at "
-        << atStep(c.minClearanceStep, result.history.time[c.minClearanceStep]) << '\n';
+        << atStep(c.minClearanceStep, c.minClearanceTime) << '\n';
   writeLabel(out, "Inside the SOI");
   out << outcome.soiSteps << steps
       << " with a link inside a surface of influence r_o (where avoidance acts; not a contact)\n";
@@ -123,7 +124,7 @@ void writeTasksAndWarnings(const RunOutcome& outcome, std::ostream& out) {
     if (i > 0)
       writeLabel(out, "");
     const auto& [name, steps] = outcome.activeTaskSteps[i];
-    out << name << " in " << steps << " of " << outcome.result.size() << " steps\n";
+    out << name << " in " << steps << " of " << outcome.result.recordedSteps << " steps\n";
   }
   const std::vector<std::string>& warnings = outcome.scenario.warnings;
   writeLabel(out, "Warnings");

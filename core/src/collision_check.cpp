@@ -213,50 +213,64 @@ CollisionReport checkCollisions(const ArmModel& model, const Eigen::VectorXd& q,
   return report;
 }
 
+RunCollisionMonitor::RunCollisionMonitor(const ArmModel& model,
+                                         const std::vector<Obstacle>& obstacles,
+                                         CollisionCheckOptions options)
+    : model_(model), obstacles_(obstacles), options_(options), placed_(obstacles) {
+  checkCollisionOptions(options_);
+  const std::size_t pairs = obstacles.size() * static_cast<std::size_t>(model.dof());
+  caches_.resize(pairs);
+  for (b2SimplexCache& cache : caches_)
+    cache.count = 0;
+  wasOverlapping_.assign(pairs, false);
+}
+
+RunCollisionMonitor::~RunCollisionMonitor() = default;
+
+void RunCollisionMonitor::add(int step, double time, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  for (std::size_t o = 0; o < obstacles_.size(); ++o)
+    placed_[o].centre = obstacles_[o].centre + obstacles_[o].velocity * time;
+  q_ = q;
+  framePoints(model_, q_, points_);  // validates q
+  checkPairs(points_, placed_, options_, report_, caches_.data(), summary_.minClearance);
+
+  RunCollisionSummary& s = summary_;
+  if (report_.anyOverlap) {
+    ++s.collidingSteps;
+    if (s.firstCollidingStep < 0)
+      s.firstCollidingStep = step;
+    s.lastCollidingStep = step;
+  }
+  for (std::size_t p = 0; p < report_.pairs.size(); ++p) {
+    const LinkObstacleContact& contact = report_.pairs[p];
+    if (contact.overlapping && !wasOverlapping_[p]) {
+      ++s.touchCount;
+      if (s.touches.size() < RunCollisionSummary::kTouchesKept)
+        s.touches.push_back({step, contact.link, contact.obstacle, time});
+    }
+    wasOverlapping_[p] = contact.overlapping;
+  }
+  if (report_.minClearance < s.minClearance) {
+    s.minClearance = report_.minClearance;
+    s.minClearanceStep = step;
+    s.minClearanceTime = time;
+  }
+}
+
 RunCollisionSummary checkTrajectory(const ArmModel& model, const TrajectoryResult& run,
                                     const std::vector<Obstacle>& obstacles,
                                     const CollisionCheckOptions& options) {
-  checkCollisionOptions(options);
-  std::vector<Obstacle> placed = obstacles;  // the obstacles where they are at the sample time
-  CollisionReport report;
-  Eigen::Matrix2Xd points;
-  std::vector<b2SimplexCache> caches(obstacles.size() * static_cast<std::size_t>(model.dof()));
-  for (b2SimplexCache& cache : caches)
-    cache.count = 0;
-  // Whether each pair (in report order) overlapped at the previous sample.
-  std::vector<bool> wasOverlapping(obstacles.size() * static_cast<std::size_t>(model.dof()), false);
-  RunCollisionSummary summary;
-
-  Eigen::VectorXd q;
-  for (int step = 0; step < run.size(); ++step) {
-    const double time = run.history.time[step];
-    for (std::size_t o = 0; o < obstacles.size(); ++o)
-      placed[o].centre = obstacles[o].centre + obstacles[o].velocity * time;
-    q = run.history.q.col(step);
-    framePoints(model, q, points);  // validates q
-    checkPairs(points, placed, options, report, caches.data(), summary.minClearance);
-
-    if (report.anyOverlap)
-      summary.collidingSteps.push_back(step);
-    for (std::size_t p = 0; p < report.pairs.size(); ++p) {
-      const LinkObstacleContact& contact = report.pairs[p];
-      if (contact.overlapping && !wasOverlapping[p])
-        summary.touches.push_back({step, contact.link, contact.obstacle, time});
-      wasOverlapping[p] = contact.overlapping;
-    }
-    if (report.minClearance < summary.minClearance) {
-      summary.minClearance = report.minClearance;
-      summary.minClearanceStep = step;
-    }
-  }
-  return summary;
+  RunCollisionMonitor monitor(model, obstacles, options);
+  const TrajectoryHistory& history = run.history;
+  for (int step = 0; step < run.size(); ++step)
+    monitor.add(step, history.time(step), history.q().col(step));
+  return monitor.summary();
 }
 
 int stepsInsideSurfaceOfInfluence(const ArmModel& model, const TrajectoryResult& run,
                                   const std::vector<Obstacle>& obstacles) {
-  return static_cast<int>(
-      checkTrajectory(model, run, obstacles, CollisionCheckOptions::linkLineVersusSoi())
-          .collidingSteps.size());
+  return checkTrajectory(model, run, obstacles, CollisionCheckOptions::linkLineVersusSoi())
+      .collidingSteps;
 }
 
 }  // namespace redlab

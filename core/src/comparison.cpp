@@ -27,13 +27,13 @@ ComparisonFigures figuresOf(const std::string& label, const ArmModel& model,
   const TrajectoryHistory& history = run.history;
   if (history.steps() == 0)
     return figures;
-  figures.largestDeviation = history.pathDeviation.maxCoeff();
-  figures.largestJointRate = history.jointRates.cwiseAbs().maxCoeff();
+  figures.largestDeviation = history.pathDeviation().maxCoeff();
+  figures.largestJointRate = history.jointRates().cwiseAbs().maxCoeff();
   for (int k = 0; k < history.steps(); ++k)
-    figures.limitViolations += jointsOutsideLimits(model, history.q.col(k)) > 0 ? 1 : 0;
+    figures.limitViolations += jointsOutsideLimits(model, history.q().col(k)) > 0 ? 1 : 0;
   const RunCollisionSummary collisions = checkTrajectory(model, run, obstacles, options);
   figures.smallestClearance = collisions.minClearance;
-  figures.collidingSteps = static_cast<int>(collisions.collidingSteps.size());
+  figures.collidingSteps = collisions.collidingSteps;
   return figures;
 }
 

@@ -29,38 +29,6 @@ void requireFinite(bool ok, const char* field) {
     throw std::invalid_argument(std::string(field) + " must be finite numbers");
 }
 
-// Sizes every record for `steps` columns without clearing them: the loop writes every
-// column it keeps, so zero-filling some 140 kB first would only cost time. The per-step
-// vectors start as 0 and Ok, which the last column keeps.
-void allocateHistory(TrajectoryHistory& h, int n, int m, int taskRows, int steps) {
-  h.time.resize(steps);
-  h.q.resize(n, steps);
-  h.jointRates.resize(n, steps);
-  h.x.resize(m, steps);
-  h.plannedVelocity.resize(m, steps);
-  h.achievedVelocity.resize(m, steps);
-  h.pathDeviation.resize(steps);
-  h.taskWeights.resize(taskRows, steps);
-  h.singularValues.resize(std::min(m, n), steps);
-  h.activeTasks.assign(static_cast<std::size_t>(steps), 0u);
-  h.status.assign(static_cast<std::size_t>(steps), SolveStatus::Ok);
-}
-
-// Keeps the first `steps` columns of every record (after a failure stopped the run).
-void truncateHistory(TrajectoryHistory& h, int steps) {
-  h.time.conservativeResize(steps);
-  h.q.conservativeResize(Eigen::NoChange, steps);
-  h.jointRates.conservativeResize(Eigen::NoChange, steps);
-  h.x.conservativeResize(Eigen::NoChange, steps);
-  h.plannedVelocity.conservativeResize(Eigen::NoChange, steps);
-  h.achievedVelocity.conservativeResize(Eigen::NoChange, steps);
-  h.pathDeviation.conservativeResize(steps);
-  h.taskWeights.conservativeResize(Eigen::NoChange, steps);
-  h.singularValues.conservativeResize(Eigen::NoChange, steps);
-  h.activeTasks.resize(static_cast<std::size_t>(steps));
-  h.status.resize(static_cast<std::size_t>(steps));
-}
-
 // J_e q-dot into a history column. For the planar position task (m = 2) a fixed row count
 // lets Eigen unroll the product; its general kernel costs more than the product itself.
 void achievedVelocity(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& jointRates,
@@ -77,9 +45,8 @@ void achievedVelocity(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& jo
 // Column c of a history record := values (one entry per row). A plain copy: Eigen's
 // dynamic-size column assignment costs more than the two or three doubles it moves, and the
 // loop stores five such columns per step.
-void storeColumn(Eigen::MatrixXd& record, int c, const Eigen::VectorXd& values) {
-  std::copy_n(values.data(), record.rows(),
-              record.data() + static_cast<std::ptrdiff_t>(c) * record.rows());
+void storeColumn(TrajectoryHistory::Rows record, int c, const Eigen::VectorXd& values) {
+  std::copy_n(values.data(), record.rows(), &record.coeffRef(0, c));
 }
 
 std::uint32_t activeTaskBits(const RateStep& step) {
@@ -117,9 +84,15 @@ void integrateRungeKutta4(const RedundancyProblem& problem, const Environment& e
 
 }  // namespace
 
+TrajectoryHistory::TrajectoryHistory(int n, int m, int steps)
+    : n_(n), m_(m), block_(valuesPerStep(n, m), steps) {}
+
 std::vector<std::string> TrajectoryHistory::activeTaskNames(int k) const {
+  if (k < 0 || k >= steps())
+    throw std::out_of_range("trajectory step " + std::to_string(k) + " is outside 0.." +
+                            std::to_string(steps() - 1));
   std::vector<std::string> names;
-  const std::uint32_t bits = activeTasks.at(static_cast<std::size_t>(k));
+  const std::uint32_t bits = activeTaskBits(k);
   for (std::size_t i = 0; i < taskNames.size() && i < 32; ++i)
     if (bits & (1u << i))
       names.push_back(taskNames[i]);
@@ -132,17 +105,16 @@ TrajectorySample TrajectoryResult::sample(int k) const {
                             std::to_string(size() - 1));
   const TrajectoryHistory& h = history;
   TrajectorySample s;
-  s.time = h.time[k];
-  s.q = h.q.col(k);
-  s.jointRates = h.jointRates.col(k);
-  s.x = h.x.col(k);
-  s.plannedVelocity = h.plannedVelocity.col(k);
-  s.achievedVelocity = h.achievedVelocity.col(k);
-  s.pathDeviation = h.pathDeviation[k];
+  s.time = h.time(k);
+  s.q = h.q().col(k);
+  s.jointRates = h.jointRates().col(k);
+  s.x = h.x().col(k);
+  s.plannedVelocity = h.plannedVelocity().col(k);
+  s.achievedVelocity = h.achievedVelocity().col(k);
+  s.pathDeviation = h.pathDeviation(k);
   s.activeTasks = h.activeTaskNames(k);
-  s.taskWeights = h.taskWeights.col(k);
-  s.singularValues = h.singularValues.col(k);
-  s.status = h.status[static_cast<std::size_t>(k)];
+  s.singularValues = h.singularValues().col(k);
+  s.status = h.status(k);
   return s;
 }
 
@@ -161,18 +133,51 @@ void checkPlan(const RedundancyProblem& problem, const TrajectoryPlan& plan) {
     throw std::invalid_argument("period T must be a number > 0");
   if (plan.intervals <= 0)
     throw std::invalid_argument("intervals N must be > 0");
-  if (!std::isfinite(plan.deceleration) || plan.deceleration <= 0.0)
-    throw std::invalid_argument("deceleration alpha must be a number > 0");
+  if (!std::isfinite(plan.deceleration) || plan.deceleration <= 0.0 ||
+      plan.deceleration > plan.intervals)
+    throw std::invalid_argument("deceleration alpha must be a number > 0 and at most N = " +
+                                std::to_string(plan.intervals) +
+                                " (a larger alpha overshoots the target and diverges)");
   if (!std::isfinite(plan.reachTolerance) || plan.reachTolerance < 0.0)
     throw std::invalid_argument("reach tolerance must be a number >= 0");
 }
 
+namespace {
+
+std::string gigabytes(std::size_t bytes) {
+  std::ostringstream text;
+  text.precision(3);
+  text << static_cast<double>(bytes) / static_cast<double>(std::size_t{1} << 30) << " GiB";
+  return text.str();
+}
+
+}  // namespace
+
+void checkHistoryBudget(const RedundancyProblem& problem, const TrajectoryPlan& plan,
+                        const Environment& environment, std::size_t budgetBytes) {
+  const int n = problem.model.dof();
+  const int m = taskDimension(problem.space);
+  const long long steps = static_cast<long long>(plan.intervals) + 1;
+  const std::size_t bytes = TrajectoryHistory::bytesFor(n, m, steps);
+  if (budgetBytes == 0 || bytes <= budgetBytes)
+    return;
+  std::ostringstream message;
+  message << "a run of N = " << plan.intervals << " intervals with n = " << n << " joints and "
+          << environment.obstacles().size() << " obstacles would keep " << gigabytes(bytes)
+          << " of history, over the budget of " << gigabytes(budgetBytes)
+          << ": lower trajectory.intervals";
+  throw std::invalid_argument(message.str());
+}
+
 TrajectoryResult runTrajectory(const RedundancyProblem& problem, const TrajectoryPlan& plan,
-                               const Environment& environment) {
+                               const Environment& environment,
+                               const TrajectoryRecording& recording) {
   checkPlan(problem, plan);
   const std::string modelProblem = validateArmModel(problem.model);
   if (!modelProblem.empty())
     throw std::invalid_argument(modelProblem);
+  if (recording.keepEveryStep)
+    checkHistoryBudget(problem, plan, environment, recording.historyBudgetBytes);
 
   ResolverSettings settings = problem.settings;
   settings.computeSingularValues = true;  // the history records sigma_i at every step
@@ -185,13 +190,18 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
   const int m = taskDimension(problem.space);
   const int N = plan.intervals;
   const double dt = plan.period / N;
-  const int taskRows = taskRowCount(problem, environment);
+  const bool keep = recording.keepEveryStep;
 
   TrajectoryResult result;
+  result.history = TrajectoryHistory(n, m, keep ? N + 1 : 1);
   TrajectoryHistory& h = result.history;
-  allocateHistory(h, n, m, taskRows, N + 1);
   for (const auto& task : problem.tasks)
     h.taskNames.push_back(task->name());
+  // Hands the finished column to the observer; false when it cancels the run.
+  const auto recorded = [&](int c, int index) {
+    result.recordedSteps = index + 1;
+    return !recording.onStep || recording.onStep(h, c, index);
+  };
 
   Eigen::VectorXd q = plan.initialPosture;
   Eigen::VectorXd x(m);
@@ -200,41 +210,48 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
   const Eigen::Vector2d start = x.head<2>();
   const Eigen::Vector2d goal = plan.target.head<2>();
 
-  int recorded = 0;
+  int c = 0;  // the column being written: k - 1, or 0 when streaming
+  bool stopped = false;
   for (int k = 1; k <= N; ++k) {
-    const int c = k - 1;
+    c = keep ? k - 1 : 0;
+    const double t = (k - 1) * dt;
     // Step 6 of the previous interval, and J_e for step 4 from the same walk along the chain.
     detail::endEffectorJacobianAndPose(model, q, problem.space, step.jacobian, x);
     planned = plan.deceleration * (plan.target - x) / ((N + 1 - k) * dt);  // step 3, Eq. 2.69
     detail::resolveRatesWithJacobian(problem, environment, resolver, q, planned, step);  // step 4
     const Resolution& r = step.resolution;
-    h.time[c] = c * dt;
-    storeColumn(h.q, c, q);
-    storeColumn(h.x, c, x);
-    storeColumn(h.plannedVelocity, c, planned);
-    h.pathDeviation[c] = distanceToSegment(x.head<2>(), start, goal);
+    h.setTime(c, t);
+    storeColumn(h.q(), c, q);
+    storeColumn(h.x(), c, x);
+    storeColumn(h.plannedVelocity(), c, planned);
+    h.setPathDeviation(c, distanceToSegment(x.head<2>(), start, goal));
     // A solver that rejected its input reports no singular values; the column gets zeros.
-    if (r.singularValues.size() == h.singularValues.rows())
-      storeColumn(h.singularValues, c, r.singularValues);
+    if (r.singularValues.size() == h.singularValues().rows())
+      storeColumn(h.singularValues(), c, r.singularValues);
     else
-      h.singularValues.col(c).setZero();
-    if (taskRows > 0)
-      h.taskWeights.col(c) = step.extra.weights;
-    h.activeTasks[static_cast<std::size_t>(c)] = activeTaskBits(step);
-    h.status[static_cast<std::size_t>(c)] = r.status;
-    recorded = k;
+      h.singularValues().col(c).setZero();
+    h.setActiveTaskBits(c, activeTaskBits(step));
+    h.setStatus(c, r.status);
     if (!r.ok()) {
       // The failed step has no rates; its column records where and why the run stopped.
-      h.jointRates.col(c).setZero();
-      h.achievedVelocity.col(c).setZero();
+      h.jointRates().col(c).setZero();
+      h.achievedVelocity().col(c).setZero();
+      recorded(c, k - 1);
       result.failed = true;
       std::ostringstream message;
-      message << "step " << k << " (t = " << c * dt << " s): " << r.message;
+      message << "step " << k << " (t = " << t << " s): " << r.message;
       result.message = message.str();
+      stopped = true;
       break;
     }
-    storeColumn(h.jointRates, c, r.jointRates);
-    achievedVelocity(step.jacobian, r.jointRates, h.achievedVelocity.col(c));
+    storeColumn(h.jointRates(), c, r.jointRates);
+    achievedVelocity(step.jacobian, r.jointRates, h.achievedVelocity().col(c));
+    if (!recorded(c, k - 1)) {
+      result.cancelled = true;
+      result.message = "cancelled at step " + std::to_string(k) + " of " + std::to_string(N + 1);
+      stopped = true;
+      break;
+    }
     // Step 5.
     if (plan.integrator == Integrator::Euler) {
       q += r.jointRates * dt;  // Eq. 2.71
@@ -246,33 +263,37 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
       // history up to the last finite posture instead of throwing from the kinematics.
       result.failed = true;
       std::ostringstream message;
-      message << "step " << k << " (t = " << c * dt << " s): the integration diverged";
+      message << "step " << k << " (t = " << t << " s): the integration diverged";
       result.message = message.str();
+      stopped = true;
       break;
     }
   }
 
-  if (!result.failed) {
+  if (!stopped) {
     // Step 6 for k = N: the posture q_{N+1} the run ends in.
+    c = keep ? N : 0;
     forwardKinematics(model, q, problem.space, x);
-    h.time[N] = plan.period;
-    h.q.col(N) = q;
-    h.x.col(N) = x;
-    h.pathDeviation[N] = distanceToSegment(x.head<2>(), start, goal);
+    h.setTime(c, plan.period);
+    h.q().col(c) = q;
+    h.x().col(c) = x;
+    h.setPathDeviation(c, distanceToSegment(x.head<2>(), start, goal));
     // Nothing is planned or resolved at the last instant.
-    h.jointRates.col(N).setZero();
-    h.plannedVelocity.col(N).setZero();
-    h.achievedVelocity.col(N).setZero();
-    h.taskWeights.col(N).setZero();
+    h.jointRates().col(c).setZero();
+    h.plannedVelocity().col(c).setZero();
+    h.achievedVelocity().col(c).setZero();
+    h.setActiveTaskBits(c, 0u);
+    h.setStatus(c, SolveStatus::Ok);
     endEffectorJacobian(model, q, problem.space, step.jacobian);
-    h.singularValues.col(N) = step.jacobian.jacobiSvd().singularValues();
-    recorded = N + 1;
-  } else {
-    truncateHistory(h, recorded);
+    h.singularValues().col(c) = step.jacobian.jacobiSvd().singularValues();
+    recorded(c, N);  // the run is over; a cancel here changes nothing
   }
-  result.residual = (h.x.col(recorded - 1).head<2>() - goal).norm();
-  result.reachedTarget = !result.failed && result.residual <= plan.reachTolerance;
-  if (!result.failed && !result.reachedTarget) {
+  if (keep)
+    h.truncate(result.recordedSteps);
+  result.residual = (h.x().col(h.steps() - 1).head<2>() - goal).norm();
+  const bool complete = !result.failed && !result.cancelled;
+  result.reachedTarget = complete && result.residual <= plan.reachTolerance;
+  if (complete && !result.reachedTarget) {
     std::ostringstream message;
     message << "the end-effector did not reach the target: residual " << result.residual
             << " m after " << N << " steps";

@@ -1,8 +1,8 @@
 #include "redlab/trajectory_csv.h"
 
 #include <cmath>
-#include <iomanip>
-#include <sstream>
+#include <cstdint>
+#include <cstdio>
 
 namespace redlab {
 namespace {
@@ -17,15 +17,21 @@ std::vector<std::string> taskCoordinateNames(TaskSpace space) {
   return names;
 }
 
-void writeNumber(std::ostream& out, double value) {
-  out << ',';
-  if (std::isfinite(value))
-    out << value;
+// %.12g, what the stream with precision 12 wrote before, into the row's own buffer: a run of
+// 10^6 rows writes each with one call instead of some twenty formatted stream insertions.
+void appendNumber(std::string& row, double value) {
+  row += ',';
+  if (!std::isfinite(value))
+    return;
+  char text[32];
+  const int length = std::snprintf(text, sizeof text, "%.*g", kCsvDigits, value);
+  row.append(text, static_cast<std::size_t>(length));
 }
 
-void writeColumn(std::ostream& out, const Eigen::MatrixXd& history, int k) {
-  for (Eigen::Index i = 0; i < history.rows(); ++i)
-    writeNumber(out, history(i, k));
+template <typename Rows>
+void appendColumn(std::string& row, const Rows& record, int k) {
+  for (Eigen::Index i = 0; i < record.rows(); ++i)
+    appendNumber(row, record(i, k));
 }
 
 std::string joined(const std::vector<std::string>& names, char separator) {
@@ -59,25 +65,41 @@ std::vector<std::string> trajectoryCsvHeader(const ArmModel& arm, TaskSpace spac
   return header;
 }
 
+TrajectoryCsvWriter::TrajectoryCsvWriter(const ArmModel& arm, TaskSpace space, std::ostream& out)
+    : out_(out) {
+  out_ << joined(trajectoryCsvHeader(arm, space), ',') << '\n';
+}
+
+void TrajectoryCsvWriter::writeRow(const TrajectoryHistory& h, int k) {
+  row_.clear();
+  appendNumber(row_, h.time(k));
+  row_.erase(0, 1);  // the first value has no comma before it
+  appendColumn(row_, h.q(), k);
+  appendColumn(row_, h.jointRates(), k);
+  appendColumn(row_, h.x(), k);
+  appendColumn(row_, h.achievedVelocity(), k);
+  appendColumn(row_, h.plannedVelocity(), k);
+  appendNumber(row_, h.pathDeviation(k));
+  row_ += ',';
+  const std::uint32_t bits = h.activeTaskBits(k);
+  bool first = true;
+  for (std::size_t i = 0; i < h.taskNames.size() && i < 32; ++i) {
+    if ((bits & (1u << i)) == 0)
+      continue;
+    if (!first)
+      row_ += '+';
+    row_ += h.taskNames[i];
+    first = false;
+  }
+  row_ += '\n';
+  out_.write(row_.data(), static_cast<std::streamsize>(row_.size()));
+}
+
 void writeTrajectoryCsv(const ArmModel& arm, TaskSpace space, const TrajectoryResult& result,
                         std::ostream& out) {
-  out << joined(trajectoryCsvHeader(arm, space), ',') << '\n';
-
-  const TrajectoryHistory& h = result.history;
-  std::ostringstream rows;  // its own precision, so the caller's stream keeps its format
-  rows << std::setprecision(kCsvDigits);
-  for (int k = 0; k < h.steps(); ++k) {
-    if (std::isfinite(h.time[k]))
-      rows << h.time[k];
-    writeColumn(rows, h.q, k);
-    writeColumn(rows, h.jointRates, k);
-    writeColumn(rows, h.x, k);
-    writeColumn(rows, h.achievedVelocity, k);
-    writeColumn(rows, h.plannedVelocity, k);
-    writeNumber(rows, h.pathDeviation[k]);
-    rows << ',' << joined(h.activeTaskNames(k), '+') << '\n';
-  }
-  out << rows.str();
+  TrajectoryCsvWriter writer(arm, space, out);
+  for (int k = 0; k < result.history.steps(); ++k)
+    writer.writeRow(result.history, k);
 }
 
 }  // namespace redlab

@@ -35,7 +35,7 @@ bool skipUnlessCompleted(benchmark::State& state, const TrajectoryResult& run) {
 }
 
 void keep(const TrajectoryResult& run) {
-  benchmark::DoNotOptimize(run.history.q.data());
+  benchmark::DoNotOptimize(run.history.q().data());
   benchmark::ClobberMemory();
 }
 
@@ -66,10 +66,10 @@ void runAndCheck(benchmark::State& state, const RedundancyProblem& problem,
     return;
   // What the run did, so a change of geometry that switches the task off shows in the table.
   int activeSteps = 0;
-  for (std::uint32_t bits : run.history.activeTasks)
-    activeSteps += bits != 0u;
+  for (int k = 0; k < run.size(); ++k)
+    activeSteps += run.history.activeTaskBits(k) != 0u;
   state.counters["active_steps"] = activeSteps;
-  state.counters["colliding_steps"] = static_cast<double>(collisions.collidingSteps.size());
+  state.counters["colliding_steps"] = collisions.collidingSteps;
   state.counters["reached"] = run.reachedTarget;
 }
 

@@ -262,23 +262,26 @@ TEST(CollisionTrajectory, ReportsEpisodesOfAMovingObstacle) {
   const ArmModel arm = straightArm();
   TrajectoryResult run;
   const int steps = 61;  // t = 0, 0.1, ... 6 s
-  run.history.time = Eigen::VectorXd::LinSpaced(steps, 0.0, 6.0);
-  run.history.q = Eigen::MatrixXd::Zero(2, steps);
+  run.history = TrajectoryHistory(2, 2, steps);
+  for (int k = 0; k < steps; ++k)
+    run.history.setTime(k, 0.1 * k);
+  run.history.q().setZero();
   Obstacle rising = disc(0.25, -0.3, 0.1);
   rising.velocity = Eigen::Vector2d(0.0, 0.1);
   const RunCollisionSummary summary = checkTrajectory(arm, run, {rising});
   ASSERT_TRUE(summary.collided());
   // 1.9 s and 4.1 s are exact contact instants; keep away from them in float.
-  EXPECT_GE(summary.collidingSteps.front(), 19);
-  EXPECT_LE(summary.collidingSteps.front(), 20);
-  EXPECT_GE(summary.collidingSteps.back(), 40);
-  EXPECT_LE(summary.collidingSteps.back(), 41);
+  EXPECT_GE(summary.firstCollidingStep, 19);
+  EXPECT_LE(summary.firstCollidingStep, 20);
+  EXPECT_GE(summary.lastCollidingStep, 40);
+  EXPECT_LE(summary.lastCollidingStep, 41);
   ASSERT_EQ(summary.touches.size(), 1u);  // one episode, one pair
   EXPECT_EQ(summary.touches[0].link, 0);
-  EXPECT_EQ(summary.touches[0].step, summary.collidingSteps.front());
-  EXPECT_DOUBLE_EQ(summary.touches[0].time, run.history.time[summary.touches[0].step]);
+  EXPECT_EQ(summary.touches[0].step, summary.firstCollidingStep);
+  EXPECT_EQ(summary.touchCount, 1);
+  EXPECT_DOUBLE_EQ(summary.touches[0].time, run.history.time(summary.touches[0].step));
   EXPECT_EQ(summary.minClearance, 0.0);
-  EXPECT_EQ(summary.minClearanceStep, summary.collidingSteps.front());
+  EXPECT_EQ(summary.minClearanceStep, summary.firstCollidingStep);
 }
 
 // --- Example 2.9 with and without avoidance -----------------------------------------------
@@ -345,7 +348,7 @@ double closestApproach(const TrajectoryResult& run) {
 
 int firstActiveStep(const TrajectoryResult& run) {
   for (int k = 0; k < run.size(); ++k)
-    if (run.history.activeTasks[k] != 0)
+    if (run.history.activeTaskBits(k) != 0)
       return k;
   return -1;
 }
@@ -356,7 +359,7 @@ TEST(CollisionTrajectory, WithoutAvoidanceLinkTwoSweepsThroughTheObstacle) {
   const TrajectoryResult run = runExample2_9(Method::DampedLeastSquares, nullptr);
   const RunCollisionSummary summary = checkTrajectory(prrArm(), run, {soiAddsThickness()});
   ASSERT_TRUE(summary.collided());
-  EXPECT_EQ(summary.collidingSteps.back(), run.size() - 1);  // it ends inside, too
+  EXPECT_EQ(summary.lastCollidingStep, run.size() - 1);  // it ends inside, too
   EXPECT_EQ(summary.minClearance, 0.0);
   const bool linkTwoTouches =
       std::any_of(summary.touches.begin(), summary.touches.end(),
@@ -381,13 +384,13 @@ TEST(CollisionTrajectory, AvoidanceLetsTheLinksGrazeTheSoiButNotMore) {
     // in as well.
     const RunCollisionSummary tight = checkTrajectory(prrArm(), run, {soiAddsHalfThickness()});
     ASSERT_TRUE(tight.collided());
-    EXPECT_EQ(tight.collidingSteps.back(), run.size() - 1);
+    EXPECT_EQ(tight.lastCollidingStep, run.size() - 1);
     if (clamped) {
       // The true segment distance is the task's own, so contact starts when the task does.
-      EXPECT_EQ(tight.collidingSteps.front(), firstActiveStep(run));
+      EXPECT_EQ(tight.firstCollidingStep, firstActiveStep(run));
     } else {
       // The infinite line comes closer than the segment: the task starts well before contact.
-      EXPECT_GT(tight.collidingSteps.front(), firstActiveStep(run) + 100);
+      EXPECT_GT(tight.firstCollidingStep, firstActiveStep(run) + 100);
     }
 
     // How deep: under 2 mm (1.5 mm clamped, 0.9 mm infinite line), against 143 mm without
@@ -413,7 +416,7 @@ TEST(CollisionTrajectory, Example2_9TouchesNoBodyWithAvoidanceAndTheBodyWithout)
   const std::vector<Obstacle> book = {example2_9Obstacle()};
   const TrajectoryResult avoiding = runWithAvoidance(CriticalPointRule::InfiniteLine);
   const RunCollisionSummary contacts = checkTrajectory(prrArm(), avoiding, book);
-  EXPECT_FALSE(contacts.collided()) << contacts.collidingSteps.size() << " steps";
+  EXPECT_FALSE(contacts.collided()) << contacts.collidingSteps << " steps";
   EXPECT_TRUE(contacts.touches.empty());
   EXPECT_GT(contacts.minClearance, 0.009);
   EXPECT_LT(contacts.minClearance, 0.01);  // the link's axis sits about 1 mm inside r_o
@@ -428,8 +431,7 @@ TEST(CollisionTrajectory, Example2_9TouchesNoBodyWithAvoidanceAndTheBodyWithout)
   ASSERT_FALSE(hits.touches.empty());
   EXPECT_EQ(hits.touches.front().link, 1);
   // Every step with a contact has a link inside the SOI, which encloses the body.
-  EXPECT_GE(stepsInsideSurfaceOfInfluence(prrArm(), plain, book),
-            static_cast<int>(hits.collidingSteps.size()));
+  EXPECT_GE(stepsInsideSurfaceOfInfluence(prrArm(), plain, book), hits.collidingSteps);
 }
 
 // Steps inside the SOI are the steps in which some link segment comes within r_o of the
@@ -442,7 +444,7 @@ TEST(CollisionTrajectory, StepsInsideTheSoiAreThoseWithACriticalPointWithinRo) {
   for (int k = 0; k < run.size(); ++k) {
     bool in = false;
     for (int link = 0; link < 3; ++link) {
-      const double d = criticalPoint(prrArm(), run.history.q.col(k), link, wide).distance;
+      const double d = criticalPoint(prrArm(), run.history.q().col(k), link, wide).distance;
       ASSERT_GT(std::abs(d - wide.radius), kFloat) << "step " << k << " is too close to call";
       in = in || d < wide.radius;
     }
@@ -464,14 +466,20 @@ RunCollisionSummary measureEveryPair(const ArmModel& arm, const TrajectoryResult
   for (int step = 0; step < run.size(); ++step) {
     std::vector<Obstacle> placed = obstacles;
     for (Obstacle& obstacle : placed)
-      obstacle.centre += obstacle.velocity * run.history.time[step];
-    const CollisionReport report = checkCollisions(arm, run.history.q.col(step), placed, options);
-    if (report.anyOverlap)
-      summary.collidingSteps.push_back(step);
+      obstacle.centre += obstacle.velocity * run.history.time(step);
+    const CollisionReport report = checkCollisions(arm, run.history.q().col(step), placed, options);
+    if (report.anyOverlap) {
+      ++summary.collidingSteps;
+      if (summary.firstCollidingStep < 0)
+        summary.firstCollidingStep = step;
+      summary.lastCollidingStep = step;
+    }
     for (std::size_t p = 0; p < report.pairs.size(); ++p) {
       const LinkObstacleContact& pair = report.pairs[p];
-      if (pair.overlapping && !was[p])
-        summary.touches.push_back({step, pair.link, pair.obstacle, run.history.time[step]});
+      if (pair.overlapping && !was[p]) {
+        summary.touches.push_back({step, pair.link, pair.obstacle, run.history.time(step)});
+        ++summary.touchCount;
+      }
       was[p] = pair.overlapping;
     }
     if (report.minClearance < summary.minClearance) {
@@ -484,6 +492,9 @@ RunCollisionSummary measureEveryPair(const ArmModel& arm, const TrajectoryResult
 
 void expectSameSummary(const RunCollisionSummary& pruned, const RunCollisionSummary& full) {
   EXPECT_EQ(pruned.collidingSteps, full.collidingSteps);
+  EXPECT_EQ(pruned.firstCollidingStep, full.firstCollidingStep);
+  EXPECT_EQ(pruned.lastCollidingStep, full.lastCollidingStep);
+  EXPECT_EQ(pruned.touchCount, full.touchCount);
   ASSERT_EQ(pruned.touches.size(), full.touches.size());
   for (std::size_t i = 0; i < full.touches.size(); ++i) {
     EXPECT_EQ(pruned.touches[i].step, full.touches[i].step);

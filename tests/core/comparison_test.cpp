@@ -30,8 +30,8 @@ TEST(Comparison, OneRowPerVariantMatchingItsOwnRun) {
     EXPECT_EQ(rows[i].label, variants[i].label);
     EXPECT_EQ(runs[i].finalPosture(), alone.finalPosture());
     EXPECT_DOUBLE_EQ(rows[i].finalError, alone.residual);
-    EXPECT_DOUBLE_EQ(rows[i].largestDeviation, alone.history.pathDeviation.maxCoeff());
-    EXPECT_DOUBLE_EQ(rows[i].largestJointRate, alone.history.jointRates.cwiseAbs().maxCoeff());
+    EXPECT_DOUBLE_EQ(rows[i].largestDeviation, alone.history.pathDeviation().maxCoeff());
+    EXPECT_DOUBLE_EQ(rows[i].largestJointRate, alone.history.jointRates().cwiseAbs().maxCoeff());
     EXPECT_GT(rows[i].solveMillis, 0.0);
     EXPECT_EQ(rows[i].collidingSteps, 0);
     EXPECT_TRUE(std::isinf(rows[i].smallestClearance)) << "no obstacles";

@@ -51,7 +51,7 @@ TEST(Example2_6, DampedLeastSquaresTrajectory) {
   EXPECT_TRUE(result.reachedTarget);
   EXPECT_DOUBLE_EQ(result.last().time, 10.0);
   // "The path of the end-effector is very close to the planned linear path."
-  EXPECT_LT(result.history.pathDeviation.maxCoeff(), 5e-3);
+  EXPECT_LT(result.history.pathDeviation().maxCoeff(), 5e-3);
 }
 
 TEST(Example2_7, JointLimitsByInequalityConstraints) {
@@ -72,8 +72,8 @@ TEST(Example2_7, JointLimitsByInequalityConstraints) {
   double highest = -1.0;
   bool wasActive = false;
   for (int k = 0; k < result.size(); ++k) {
-    highest = std::max(highest, result.history.q(1, k));
-    wasActive = wasActive || result.history.activeTasks[k] != 0;
+    highest = std::max(highest, result.history.q()(1, k));
+    wasActive = wasActive || result.history.activeTaskBits(k) != 0;
   }
   EXPECT_LT(highest, 0.1);
   EXPECT_GT(highest, 0.08);  // it did enter the buffer
@@ -98,8 +98,8 @@ TEST(Example2_8, JointLimitsByKinematicOptimization) {
   expectPrinted(result.last().q, {0.3116, 0.0193, 0.4821});  // Eq. 2.98
   expectPrinted(result.last().x, {1.2500, 0.2500});
   // "The second joint operates well within its limits."
-  EXPECT_LE(result.history.q.row(1).maxCoeff(), 0.1);
-  EXPECT_GE(result.history.q.row(1).minCoeff(), -0.1);
+  EXPECT_LE(result.history.q().row(1).maxCoeff(), 0.1);
+  EXPECT_GE(result.history.q().row(1).minCoeff(), -0.1);
 }
 
 TEST(Example2_8, TheLiteralRangeBreaksTheLimit) {
@@ -167,7 +167,8 @@ TEST(Example2_9, ClampedCriticalPointKeepsLinkTwoOutsideTheObstacle) {
   obstacle.radius = 0.15;
   double closest = 1e9;
   for (int k = 0; k < result.size(); ++k)
-    closest = std::min(closest, criticalPoint(arm, result.history.q.col(k), 1, obstacle).distance);
+    closest =
+        std::min(closest, criticalPoint(arm, result.history.q().col(k), 1, obstacle).distance);
   EXPECT_GT(closest, 0.1);
 }
 

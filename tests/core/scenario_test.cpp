@@ -94,7 +94,7 @@ struct Excursion {
 };
 
 Excursion jointExcursion(const TrajectoryResult& result, int joint) {
-  return {result.history.q.row(joint).minCoeff(), result.history.q.row(joint).maxCoeff()};
+  return {result.history.q().row(joint).minCoeff(), result.history.q().row(joint).maxCoeff()};
 }
 
 // Smallest distance from the obstacle centre to any guarded link over the run: the link
@@ -105,16 +105,17 @@ double closestGuardedLink(const Scenario& scenario, const TrajectoryResult& resu
   for (int k = 0; k < result.size(); ++k)
     for (int link = 0; link < scenario.problem.model.dof(); ++link)
       if (obstacle.guards(link))
-        closest = std::min(closest, criticalPoint(scenario.problem.model, result.history.q.col(k),
+        closest = std::min(closest, criticalPoint(scenario.problem.model, result.history.q().col(k),
                                                   link, obstacle, CriticalPointRule::ClampToLink)
                                         .distance);
   return closest;
 }
 
 int stepsWithActiveTasks(const TrajectoryResult& result) {
-  return static_cast<int>(std::count_if(result.history.activeTasks.begin(),
-                                        result.history.activeTasks.end(),
-                                        [](std::uint32_t bits) { return bits != 0; }));
+  int steps = 0;
+  for (int k = 0; k < result.size(); ++k)
+    steps += result.history.activeTaskBits(k) != 0 ? 1 : 0;
+  return steps;
 }
 
 TEST(ScenarioProblems, Problem2_6aInequalityConstraintsKeepTheSlideInItsRange) {
@@ -165,7 +166,7 @@ TEST(ScenarioProblems, Problem2_7GuardedLinksKeepClearOfTheObstacle) {
   EXPECT_EQ(stepsInsideSurfaceOfInfluence(scenario.problem.model, result, scenario.obstacles), 0);
   const RunCollisionSummary contacts =
       checkTrajectory(scenario.problem.model, result, scenario.obstacles);
-  EXPECT_FALSE(contacts.collided()) << contacts.collidingSteps.size() << " steps";
+  EXPECT_FALSE(contacts.collided()) << contacts.collidingSteps << " steps";
   EXPECT_GT(contacts.minClearance, 0.01);
 }
 

@@ -72,22 +72,22 @@ std::vector<const QCPGraph*> ghostGraphs(const QCustomPlot* plot, int index) {
 // What the ghost graphs of `kind` hold at sample k of a run, in their order: the quantities of
 // the scene's own graphs, without the planned rates (the same plan for every arm).
 std::vector<double> runValues(PlotKind kind, const TrajectoryHistory& history, int k) {
-  auto column = [](const Eigen::MatrixXd& m, int k) {
+  auto column = [](const TrajectoryHistory::ConstRows& m, int k) {
     return std::vector<double>(m.col(k).data(), m.col(k).data() + m.rows());
   };
   switch (kind) {
     case PlotKind::JointPositions:
-      return column(history.q, k);
+      return column(history.q(), k);
     case PlotKind::JointRates:
-      return column(history.jointRates, k);
+      return column(history.jointRates(), k);
     case PlotKind::Position:
-      return column(history.x, k);
+      return column(history.x(), k);
     case PlotKind::Velocity:
-      return column(history.achievedVelocity, k);
+      return column(history.achievedVelocity(), k);
     case PlotKind::TrackingError: {
       const Eigen::Vector2d velocityError =
-          history.achievedVelocity.col(k).head<2>() - history.plannedVelocity.col(k).head<2>();
-      return {1e3 * history.pathDeviation[k], 1e3 * velocityError.norm()};
+          history.achievedVelocity().col(k).head<2>() - history.plannedVelocity().col(k).head<2>();
+      return {1e3 * history.pathDeviation(k), 1e3 * velocityError.norm()};
     }
   }
   return {};
@@ -136,7 +136,7 @@ void expectGhostCurves(const PlotPanel& panel, int ghost, int samples, Time time
 // The ghost graphs hold the whole of `history`, one point per step.
 void expectRunCurves(const PlotPanel& panel, int ghost, const TrajectoryHistory& history) {
   expectGhostCurves(
-      panel, ghost, history.steps(), [&](int k) { return history.time[k]; },
+      panel, ghost, history.steps(), [&](int k) { return history.time(k); },
       [&](PlotKind kind, int k) { return runValues(kind, history, k); });
 }
 
@@ -241,23 +241,23 @@ TEST(PlotPanel, TrajectoryPlotsShowTheWholeRunWithTheCursor) {
     for (int g = 0; g < plot->graphCount(); ++g)
       EXPECT_EQ(plot->graph(g)->data()->size(), run.size())
           << "plot " << static_cast<int>(kind) << " graph " << g;
-    EXPECT_DOUBLE_EQ(plot->xAxis->range().upper, history.time[run.size() - 1]);
+    EXPECT_DOUBLE_EQ(plot->xAxis->range().upper, history.time(run.size() - 1));
   }
   const int middle = run.size() / 2;
   const QCustomPlot* q = panel.plot(PlotKind::JointPositions);
-  EXPECT_EQ(q->graph(2)->data()->at(middle)->value, history.q(2, middle));
+  EXPECT_EQ(q->graph(2)->data()->at(middle)->value, history.q()(2, middle));
 
   const QCustomPlot* velocity = panel.plot(PlotKind::Velocity);
   ASSERT_EQ(velocity->graphCount(), 4) << "achieved and planned x-dot, y-dot";
-  EXPECT_EQ(velocity->graph(0)->data()->at(middle)->value, history.achievedVelocity(0, middle));
-  EXPECT_EQ(velocity->graph(2)->data()->at(middle)->value, history.plannedVelocity(0, middle));
+  EXPECT_EQ(velocity->graph(0)->data()->at(middle)->value, history.achievedVelocity()(0, middle));
+  EXPECT_EQ(velocity->graph(2)->data()->at(middle)->value, history.plannedVelocity()(0, middle));
   EXPECT_EQ(velocity->graph(2)->pen().style(), Qt::DashLine);
 
   const QCustomPlot* error = panel.plot(PlotKind::TrackingError);
   ASSERT_EQ(error->graphCount(), 2) << "path deviation and velocity error";
-  EXPECT_DOUBLE_EQ(error->graph(0)->data()->at(middle)->value, 1e3 * history.pathDeviation[middle]);
-  const Eigen::Vector2d velocityError = history.achievedVelocity.col(middle).head<2>() -
-                                        history.plannedVelocity.col(middle).head<2>();
+  EXPECT_DOUBLE_EQ(error->graph(0)->data()->at(middle)->value, 1e3 * history.pathDeviation(middle));
+  const Eigen::Vector2d velocityError = history.achievedVelocity().col(middle).head<2>() -
+                                        history.plannedVelocity().col(middle).head<2>();
   EXPECT_NEAR(error->graph(1)->data()->at(middle)->value, 1e3 * velocityError.norm(), 1e-9);
 
   // The cursor line follows the document's cursor at once (no replot needed to move it).
@@ -266,8 +266,8 @@ TEST(PlotPanel, TrajectoryPlotsShowTheWholeRunWithTheCursor) {
   for (PlotKind kind : kAllKinds) {
     const QCPItemStraightLine* line = panel.cursorLine(kind);
     EXPECT_TRUE(line->visible());
-    EXPECT_DOUBLE_EQ(line->point1->coords().x(), history.time[k]);
-    EXPECT_DOUBLE_EQ(line->point2->coords().x(), history.time[k]);
+    EXPECT_DOUBLE_EQ(line->point1->coords().x(), history.time(k));
+    EXPECT_DOUBLE_EQ(line->point2->coords().x(), history.time(k));
     EXPECT_NE(line->point1->coords().y(), line->point2->coords().y()) << "vertical";
   }
 
@@ -350,7 +350,7 @@ TEST(PlotPanel, CompareTrajectoryOverlaysEveryGhostsRun) {
   EXPECT_GT(largest(ownRates), 2.0 * largest(ghostGraphs(rates, 0)));
   // The scene's own graphs still hold the scene's run.
   EXPECT_EQ(panel.plot(PlotKind::JointPositions)->graph(1)->data()->at(own.steps() / 2)->value,
-            own.q(1, own.steps() / 2));
+            own.q()(1, own.steps() / 2));
 }
 
 // Compare mode, live: every ghost records a trace on the scene's clock, which its graphs show;

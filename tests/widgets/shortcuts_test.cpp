@@ -128,13 +128,13 @@ TEST_F(ShortcutsTest, RightAndLeftMoveTheCursorByOneSampleAndHomeRewinds) {
   focusOn(&canvas());
   press(Qt::Key_Right);
   EXPECT_EQ(document().cursor(), 11);
-  EXPECT_EQ(document().posture(), document().trajectory()->history.q.col(11).eval());
+  EXPECT_EQ(document().posture(), document().trajectory()->history.q().col(11).eval());
   press(Qt::Key_Left);
   press(Qt::Key_Left);
   EXPECT_EQ(document().cursor(), 9);
   press(Qt::Key_Home);
   EXPECT_EQ(document().cursor(), 0);
-  EXPECT_EQ(document().posture(), document().trajectory()->history.q.col(0).eval());
+  EXPECT_EQ(document().posture(), document().trajectory()->history.q().col(0).eval());
   EXPECT_FALSE(document().running());
 }
 
@@ -254,7 +254,7 @@ TEST_F(ShortcutsTest, CtrlPPlansTheRunFromTheLivePosture) {
   ASSERT_EQ(document().mode(), RunMode::Trajectory);
   ASSERT_TRUE(document().trajectory().has_value());
   EXPECT_EQ(document().cursor(), 0);
-  EXPECT_EQ(document().trajectory()->history.q.col(0).eval(), start);
+  EXPECT_EQ(document().trajectory()->history.q().col(0).eval(), start);
   EXPECT_FALSE(canvas().poseMode()) << "Ctrl+P is not P";
 }
 

@@ -29,6 +29,7 @@
 /// avoidance task guards) is ignored on purpose, since an unguarded link can hit an obstacle
 /// just as well.
 
+#include <cstddef>
 #include <limits>
 #include <vector>
 
@@ -38,6 +39,9 @@
 #include "redlab/environment.h"
 #include "redlab/tasks/obstacle_task.h"
 #include "redlab/trajectory.h"
+
+// Box2D's warm-start record of a distance query; its header stays inside the .cpp.
+struct b2SimplexCache;
 
 namespace redlab {
 
@@ -98,23 +102,31 @@ struct CollisionReport {
   int closestObstacle{-1};
 };
 
-/// The answer for a recorded run. Step indices are 0-based columns of the run's history
-/// (TrajectoryResult::sample(step)).
+/// The answer for a recorded run. Step indices are 0-based instants of the run (column k - 1
+/// of a kept history). It grows with the number of contact episodes, never with the steps:
+/// a run of 10^7 steps streamed through a RunCollisionMonitor keeps a few numbers.
 struct RunCollisionSummary {
   /// One pair entering contact: the first step of an overlap episode.
   struct Touch {
     int step{0};
     int link{0};
     int obstacle{0};
-    double time{0.0};  ///< history.time[step] (s)
+    double time{0.0};  ///< The instant's time (s)
   };
-  std::vector<int> collidingSteps{};  ///< Samples with at least one overlapping pair.
-  std::vector<Touch> touches{};       ///< In step order; a pair that separates and re-enters
-                                      ///< contact appears once per episode.
-  double minClearance{std::numeric_limits<double>::infinity()};
-  int minClearanceStep{-1};  ///< First sample attaining minClearance (-1 for no samples/pairs).
+  /// Touches kept in `touches`; touchCount counts them all.
+  static constexpr std::size_t kTouchesKept = 1000;
 
-  bool collided() const { return !collidingSteps.empty(); }
+  int collidingSteps{0};       ///< Instants with at least one overlapping pair.
+  int firstCollidingStep{-1};  ///< -1 without any
+  int lastCollidingStep{-1};
+  std::vector<Touch> touches{};  ///< The first kTouchesKept, in step order; a pair that
+                                 ///< separates and re-enters contact appears once per episode.
+  int touchCount{0};             ///< Every episode, including those not kept.
+  double minClearance{std::numeric_limits<double>::infinity()};
+  int minClearanceStep{-1};  ///< First instant attaining minClearance (-1: no instants/pairs).
+  double minClearanceTime{0.0};
+
+  bool collided() const { return collidingSteps > 0; }
 };
 
 /// Throws std::invalid_argument unless the link thickness is a finite number >= 0.
@@ -146,16 +158,45 @@ CollisionReport checkCollisions(const ArmModel& model, const Eigen::VectorXd& q,
                                 const std::vector<Obstacle>& obstacles,
                                 const CollisionCheckOptions& options = {});
 
-/// Checks every sample of a run. A moving obstacle is placed at centre + velocity * t for the
-/// sample's time t (the run starts at t = 0, as runTrajectory() records it), the same
+/// Checks the instants of a run one by one as they come (a streamed run's
+/// TrajectoryRecording::onStep, or a kept history's columns). A moving obstacle is placed at
+/// centre + velocity * t for the instant's time t (the run starts at t = 0), the same
 /// constant-velocity motion the avoidance task's x-dot_o assumes. Pairs whose bounding boxes lie
 /// further apart than the smallest clearance found so far are not handed to Box2D: they can
 /// neither touch nor lower the minimum, so the summary equals that of measuring every pair.
+class RunCollisionMonitor {
+ public:
+  /// Validates the options (see checkCollisionOptions()). Keeps references to `model` and
+  /// `obstacles`, which must outlive the monitor.
+  RunCollisionMonitor(const ArmModel& model, const std::vector<Obstacle>& obstacles,
+                      CollisionCheckOptions options = {});
+  ~RunCollisionMonitor();
+  RunCollisionMonitor(const RunCollisionMonitor&) = delete;
+  RunCollisionMonitor& operator=(const RunCollisionMonitor&) = delete;
+  /// Checks instant `step` (0-based, in increasing order) at time t and posture q. Throws
+  /// std::invalid_argument for a bad posture.
+  void add(int step, double time, const Eigen::Ref<const Eigen::VectorXd>& q);
+  const RunCollisionSummary& summary() const { return summary_; }
+
+ private:
+  const ArmModel& model_;
+  const std::vector<Obstacle>& obstacles_;
+  CollisionCheckOptions options_;
+  std::vector<Obstacle> placed_;  ///< The obstacles where they are at the instant's time.
+  CollisionReport report_;
+  Eigen::Matrix2Xd points_;
+  Eigen::VectorXd q_;
+  std::vector<b2SimplexCache> caches_;  ///< Box2D's warm starts, one per pair
+  std::vector<bool> wasOverlapping_;    ///< Per pair, at the previous instant
+  RunCollisionSummary summary_;
+};
+
+/// Every instant kept in a run's history through a RunCollisionMonitor.
 RunCollisionSummary checkTrajectory(const ArmModel& model, const TrajectoryResult& run,
                                     const std::vector<Obstacle>& obstacles,
                                     const CollisionCheckOptions& options = {});
 
-/// Samples of a run in which some link's line (its axis, the segment Eq. 2.102 measures) is
+/// Instants of a run in which some link's line (its axis, the segment Eq. 2.102 measures) is
 /// inside or on some obstacle's surface of influence r_o: checkTrajectory() with
 /// linkLineVersusSoi(). Being there is no collision; it is where the avoidance task acts.
 int stepsInsideSurfaceOfInfluence(const ArmModel& model, const TrajectoryResult& run,

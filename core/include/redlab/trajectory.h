@@ -3,13 +3,15 @@
 /// Redundancy resolution at the position level by integrating joint rates along a planned
 /// straight-line path (Sec. 2.3, steps 1-7, Eq. 2.67-2.72).
 
-#include <cstdint>
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "redlab/redundancy_problem.h"
+#include "redlab/trajectory_history.h"
 
 namespace redlab {
 
@@ -41,58 +43,67 @@ struct TrajectorySample {
   Eigen::VectorXd achievedVelocity{};  ///< J_e(q_k) q-dot_k
   double pathDeviation{0.0};  ///< Distance of the position from the planned segment x_1 -> x^d
   std::vector<std::string> activeTasks{};
-  Eigen::VectorXd taskWeights{};     ///< diag(W_c) over all stacked task rows
   Eigen::VectorXd singularValues{};  ///< Of J_e(q_k)
   SolveStatus status{SolveStatus::Ok};
 };
 
-/// The whole run, one column per recorded instant k = 1 ... N + 1 (column k - 1). Stored as
-/// matrices so that recording a step costs no allocation.
-struct TrajectoryHistory {
-  Eigen::VectorXd time{};
-  Eigen::MatrixXd q{};                 ///< n x steps
-  Eigen::MatrixXd jointRates{};        ///< n x steps; the last column is zero
-  Eigen::MatrixXd x{};                 ///< m x steps
-  Eigen::MatrixXd plannedVelocity{};   ///< m x steps
-  Eigen::MatrixXd achievedVelocity{};  ///< m x steps
-  Eigen::VectorXd pathDeviation{};     ///< steps
-  Eigen::MatrixXd taskWeights{};       ///< (stacked task rows) x steps
-  Eigen::MatrixXd singularValues{};    ///< min(m, n) x steps
-  /// Bit i set: problem.tasks[i] had an active row (at most 32 tasks are tracked).
-  std::vector<std::uint32_t> activeTasks{};
-  std::vector<SolveStatus> status{};
-  std::vector<std::string> taskNames{};  ///< Names of problem.tasks, for the bits above
-
-  int steps() const { return static_cast<int>(time.size()); }
-  /// Names of the tasks active at column k.
-  std::vector<std::string> activeTaskNames(int k) const;
-};
-
 /// The history of a run and its verdict.
 struct TrajectoryResult {
+  /// Every recorded instant, or only the last one when the run streamed its steps
+  /// (TrajectoryRecording::keepEveryStep = false).
   TrajectoryHistory history{};
+  /// Instants the run recorded, N + 1 for a complete run, whether kept or streamed.
+  int recordedSteps{0};
   bool reachedTarget{false};
-  double residual{0.0};  ///< |x_{N+1} - x^d| over the position components (m)
-  bool failed{false};    ///< The method failed at some step; the run stopped there.
+  double residual{0.0};   ///< |x_{N+1} - x^d| over the position components (m)
+  bool failed{false};     ///< The method failed at some step; the run stopped there.
+  bool cancelled{false};  ///< TrajectoryRecording::onStep asked the run to stop.
   std::string message{};
 
-  /// Number of recorded instants (N + 1 for a complete run).
+  /// Number of instants kept in the history (N + 1 for a complete run kept whole).
   int size() const { return history.steps(); }
   /// Column k (0-based) as a sample; throws std::out_of_range outside 0 ... size() - 1.
   TrajectorySample sample(int k) const;
   TrajectorySample last() const { return sample(size() - 1); }
-  Eigen::VectorXd finalPosture() const { return history.q.col(size() - 1); }
+  Eigen::VectorXd finalPosture() const { return history.q().col(size() - 1); }
+  Eigen::VectorXd finalTaskPosition() const { return history.x().col(size() - 1); }
+};
+
+/// The memory a kept history may take by default (2 GiB): a run that would need more is
+/// refused before it starts, with N, n and the obstacle count in the message.
+constexpr std::size_t kHistoryBudgetBytes = std::size_t{2} << 30;
+
+/// How a run hands out its steps.
+struct TrajectoryRecording {
+  /// Keep every instant in the result's history (the app plays the run back), or only the
+  /// latest, so that memory does not grow with N (the CLI streams each step to its reports).
+  bool keepEveryStep{true};
+  /// Largest kept history in bytes (TrajectoryHistory::bytesFor()); 0 means no limit.
+  std::size_t historyBudgetBytes{kHistoryBudgetBytes};
+  /// Called after each recorded instant with the history, the column just written (always 0
+  /// when streaming) and the instant's 0-based index (k - 1). Returning false cancels the
+  /// run: it stops there with `cancelled` set, keeping what was recorded.
+  std::function<bool(const TrajectoryHistory& history, int column, int index)> onStep{};
 };
 
 /// Throws std::invalid_argument naming the field when the plan does not fit the problem
-/// (sizes, T <= 0, N <= 0, alpha <= 0, non-finite numbers).
+/// (sizes, T <= 0, N <= 0, alpha outside (0, N], non-finite numbers). Why alpha <= N: along
+/// an ideally tracked line Eq. 2.69 multiplies the remaining error by 1 - alpha / j at the step
+/// with j intervals left, so the first step (j = N) already overshoots when alpha > N, and the
+/// product over j grows without bound (docs/methods.md, "The deceleration alpha").
 void checkPlan(const RedundancyProblem& problem, const TrajectoryPlan& plan);
+
+/// Throws std::invalid_argument when keeping every instant of the run would take more than
+/// `budgetBytes` (0: no limit), naming N, n, the obstacle count and the memory.
+void checkHistoryBudget(const RedundancyProblem& problem, const TrajectoryPlan& plan,
+                        const Environment& environment, std::size_t budgetBytes);
 
 /// Runs steps 1-7 of Sec. 2.3 with the problem's method as step 4 among the obstacles of
 /// `environment` (held still for the run) and records every step. A method failure (e.g. a
 /// singular augmented Jacobian) stops the run, keeps the history up to the last good posture
 /// and says so in `message`.
 TrajectoryResult runTrajectory(const RedundancyProblem& problem, const TrajectoryPlan& plan,
-                               const Environment& environment);
+                               const Environment& environment,
+                               const TrajectoryRecording& recording = {});
 
 }  // namespace redlab

@@ -20,9 +20,22 @@ namespace redlab {
 /// path_deviation_m, active_tasks.
 std::vector<std::string> trajectoryCsvHeader(const ArmModel& arm, TaskSpace space);
 
-/// Writes the header and one row per recorded step. active_tasks joins the names of the tasks
-/// with an active row by '+' and is empty when none is. The last row has no interval after
-/// it, so its rates are 0. A value that is not finite is left empty (never "nan").
+/// Writes rows as a run produces them, so that `run --csv` keeps no copy of the trajectory:
+/// the header on construction, then one row per writeRow(). active_tasks joins the names of
+/// the tasks with an active row by '+' and is empty when none is. The last row has no interval
+/// after it, so its rates are 0. A value that is not finite is left empty (never "nan").
+class TrajectoryCsvWriter {
+ public:
+  TrajectoryCsvWriter(const ArmModel& arm, TaskSpace space, std::ostream& out);
+  /// The instant in `column` of the history (a run's TrajectoryRecording::onStep column).
+  void writeRow(const TrajectoryHistory& history, int column);
+
+ private:
+  std::ostream& out_;
+  std::string row_;  ///< Reused for every row: one write per row, no allocation once grown.
+};
+
+/// Writes the header and one row per step kept in the result's history.
 void writeTrajectoryCsv(const ArmModel& arm, TaskSpace space, const TrajectoryResult& result,
                         std::ostream& out);
 

@@ -354,11 +354,11 @@ std::string LabSession::runPlan(bool keepCursor) {
   }
   const bool modeChanges = mode() != RunMode::Trajectory;
   trajectory_ = std::move(result);
-  plannedStart_ = trajectory_->history.x.col(0);
+  plannedStart_ = trajectory_->history.x().col(0);
   plannedTarget_ = plan.target;
   scene_.mode = RunMode::Trajectory;
   cursor_ = keepCursor ? std::min(cursor_, trajectory_->size() - 1) : 0;
-  playbackTime_ = trajectory_->history.time[cursor_];
+  playbackTime_ = trajectory_->history.time(cursor_);
   const TrajectoryResult& run = *trajectory_;
   std::string summary = "Trajectory of " + std::to_string(run.size() - 1) +
                         " steps (T = " + formatNumber(plan.period) +
@@ -383,7 +383,7 @@ void LabSession::setCursor(int sample) {
   if (!trajectory_)
     return;
   showSample(sample);
-  playbackTime_ = trajectory_->history.time[cursor_];
+  playbackTime_ = trajectory_->history.time(cursor_);
 }
 
 void LabSession::showSample(int sample) {
@@ -453,7 +453,7 @@ void LabSession::rebuildWalls() {
 
 void LabSession::refreshDerived() {
   if (mode() == RunMode::Trajectory && trajectory_)
-    shownPosture_ = trajectory_->history.q.col(cursor_);
+    shownPosture_ = trajectory_->history.q().col(cursor_);
   else
     shownPosture_ = scene_.posture;
   if (mode() == RunMode::Rates)
@@ -500,7 +500,7 @@ void LabSession::resolveCursorRates() {
   // The run's own step at this sample, evaluated again: the history keeps only the figures
   // of each step, and none at the last instant, where the tasks' weights are still those of
   // the final posture.
-  cursorRate_ = trajectory_->history.plannedVelocity.col(cursor_);
+  cursorRate_ = trajectory_->history.plannedVelocity().col(cursor_);
   try {
     resolveRates(scenario().problem, obstacles(), resolver_, shownPosture_, cursorRate_,
                  cursorRates_);

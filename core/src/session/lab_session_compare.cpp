@@ -127,7 +127,7 @@ void LabSession::showGhostsAtCursor() {
   for (GhostArm& ghost : ghosts_) {
     if (!ghost.run || ghost.run->size() == 0)
       continue;
-    ghost.posture = ghost.run->history.q.col(std::min(cursor_, ghost.run->size() - 1));
+    ghost.posture = ghost.run->history.q().col(std::min(cursor_, ghost.run->size() - 1));
     checker_.check(model(), ghost.posture, obstacles(), ghost.collisions);
   }
 }

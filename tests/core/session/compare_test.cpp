@@ -42,7 +42,7 @@ TEST(SessionCompare, ShippedPairRowsMatchSeparateRuns) {
   // At the cursor, each ghost shows its own run's posture.
   session.setCursor(500);
   const TrajectoryResult ghostRun = runTrajectory(problems[1], scenario.plan, scenario.obstacles);
-  EXPECT_EQ(session.ghosts()[0].posture, ghostRun.history.q.col(500));
+  EXPECT_EQ(session.ghosts()[0].posture, ghostRun.history.q().col(500));
 }
 
 TEST(SessionCompare, GhostsFollowTheTargetLiveWithTheirOwnMethod) {

@@ -41,12 +41,12 @@ TEST(SessionTrajectory, PlaybackAdvancesInRealTimeAndStopsAtTheEnd) {
   const double dt = session.scenario().plan.period / session.scenario().plan.intervals;
   session.setRunning(true);
   runFrames(session, 60);  // one second at 60 Hz
-  EXPECT_NEAR(session.trajectory()->history.time[session.cursor()], 1.0, dt + 1e-9);
+  EXPECT_NEAR(session.trajectory()->history.time(session.cursor()), 1.0, dt + 1e-9);
   session.stepCursor(-1000000);
   EXPECT_EQ(session.cursor(), 0);
   session.stepCursor(1);
   EXPECT_EQ(session.cursor(), 1);
-  EXPECT_EQ(session.posture(), session.trajectory()->history.q.col(1));
+  EXPECT_EQ(session.posture(), session.trajectory()->history.q().col(1));
   // Past the end the cursor stays on the last sample and the clock stops.
   session.step(1e3);
   EXPECT_EQ(session.cursor(), session.trajectory()->size() - 1);
@@ -78,7 +78,7 @@ TEST(SessionTrajectory, APlanChangeIsKeptForTheNextRunAndANewPostureGoesBackToLi
   EXPECT_EQ(session.trajectory()->size(), 1001) << "a plan change does not re-run by itself";
   ASSERT_TRUE(session.planTrajectory().empty());
   EXPECT_EQ(session.trajectory()->size(), 201);
-  EXPECT_DOUBLE_EQ(session.trajectory()->history.time[200], 5.0);
+  EXPECT_DOUBLE_EQ(session.trajectory()->history.time(200), 5.0);
   ASSERT_NE(session.status().find("Trajectory of 200 steps"), std::string::npos);
   ASSERT_TRUE(session.apply(edit::SetPosture{Eigen::Vector3d(0.1, 0.2, 0.3)}).ok());
   EXPECT_EQ(session.mode(), RunMode::Live);
@@ -98,8 +98,7 @@ TEST(SessionTrajectory, Example27AtTheEndNamesTheActiveTaskWhoseWeightTheMatrice
   // Inside the run the instant on screen is the run's own step.
   session.setCursor(500);
   EXPECT_EQ(activeTaskNames(session.shownRates()), run.history.activeTaskNames(500));
-  EXPECT_LT((session.shownRates().extra.weights - run.history.taskWeights.col(500)).norm(), 1e-12);
-  EXPECT_LT((session.shownRates().resolution.jointRates - run.history.jointRates.col(500)).norm(),
+  EXPECT_LT((session.shownRates().resolution.jointRates - run.history.jointRates().col(500)).norm(),
             1e-12);
   // At t = T.
   session.setCursor(run.size() - 1);
