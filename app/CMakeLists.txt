@@ -1,5 +1,6 @@
 # Command-line front end: a library with the commands (tested directly) and a thin main.
 add_library(redlab_cli STATIC
+  cli/argument_check.cpp
   cli/cli_app.cpp
   cli/examples_command.cpp
   cli/extra_task_option.cpp
@@ -7,6 +8,7 @@ add_library(redlab_cli STATIC
   cli/json_report.cpp
   cli/list_parsing.cpp
   cli/matrix_format.cpp
+  cli/message_text.cpp
   cli/method_matrices.cpp
   cli/methods_command.cpp
   cli/number_parsing.cpp

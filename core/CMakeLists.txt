@@ -9,6 +9,7 @@ add_library(redlab_core STATIC
   src/method_description.cpp
   src/method_matrices.cpp
   src/number_format.cpp
+  src/message_text.cpp
   src/manipulability.cpp
   src/integrator_names.cpp
   src/redundancy_problem.cpp

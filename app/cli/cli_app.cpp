@@ -6,12 +6,16 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/argument_check.h"
 #include "cli/examples_command.h"
 #include "cli/exit_codes.h"
 #include "cli/input_error.h"
+#include "cli/message_text.h"
 #include "cli/methods_command.h"
+#include "cli/number_parsing.h"
 #include "cli/rates_command.h"
 #include "cli/rates_options.h"
+#include "cli/rates_outcome.h"
 #include "cli/run_command.h"
 #include "cli/run_options.h"
 #include "redlab/number_format.h"
@@ -83,12 +87,21 @@ CLI::App* addRatesCommand(CLI::App& app, RatesOptions& options) {
   rates->add_flag("--verbose", options.verbose, "Also print the method's matrices (4 decimals)");
   rates->add_flag("--json", options.json, "Print one JSON object instead of text");
   rates->footer(
-      "Numbers may be written as 0.25, -1e-3, pi, pi/12, -pi/2 or 2*pi/3.\n"
+      "Numbers may be written as 0.25, -1e-3, pi, pi/12, -pi/2 or 2*pi/3; like every number of "
+      "a scenario file, none may exceed " +
+      formatNumber(kLargestInputMagnitude) +
+      " in magnitude.\n"
+      "A joint rate above " +
+      formatNumber(kLargestPlausibleJointRate) +
+      " rad/s or m/s is reported with a warning (on stderr, or in \"warnings\" with --json): "
+      "the posture is (nearly) singular for the method.\n"
       "Exit codes: 0 ok, 2 bad input, 3 the method failed at this posture.");
   return rates;
 }
 
-CLI::App* addRunCommand(CLI::App& app, RunOptions& options) {
+// --steps is read as text and converted by parseWholeNumberFlag() after parsing: CLI11's own
+// integer conversion reads 010 as octal and 0x10 as hex, refuses 1e3 and turns '' into 0.
+CLI::App* addRunCommand(CLI::App& app, RunOptions& options, std::optional<std::string>& steps) {
   CLI::App* run = app.add_subcommand(
       "run", "Run a scenario's whole trajectory (Sec. 2.3) and check every step with Box2D");
   run->add_option("scenario", options.scenario,
@@ -100,10 +113,11 @@ CLI::App* addRunCommand(CLI::App& app, RunOptions& options) {
                 "deviation, active tasks) to FILE");
   addTextOption(*run, "--integrator", integratorChoices("|"), options.integrator,
                 "Replace the scenario's integrator");
-  run->add_option_function<int>(
-         "--steps", [&options](int steps) { options.steps = steps; },
-         "Replace the scenario's number of intervals N")
-      ->type_name("N");
+  addTextOption(*run, "--steps", "N", steps,
+                "Replace the scenario's number of intervals N: a whole number from 1 to " +
+                    std::to_string(kMaxPlanIntervals) +
+                    ", written in decimal as in a file (1000, 1e3 and 1000.0 are the same; 010 "
+                    "is ten; 0x10 and 10.5 are refused)");
   run->footer(
       "The collision check uses Box2D with the default options: capsule links 0.02 m thick "
       "against each obstacle's body (its body_radius, by default r_o - 0.02 m); the report "
@@ -113,16 +127,12 @@ CLI::App* addRunCommand(CLI::App& app, RunOptions& options) {
   return run;
 }
 
-// A one-line message: CLI11 texts are single lines, but nothing may break the promise.
-std::string singleLine(std::string text) {
-  for (char& c : text)
-    if (c == '\n' || c == '\r')
-      c = ' ';
-  return text;
-}
-
+// One line under kMaxMessageLength, whatever the pieces were: the parts that quote input are
+// shortened where they are made, and this is the last guard.
 int reportBadInput(std::ostream& err, const std::string& problem) {
-  err << kProgram << ": " << singleLine(problem) << '\n';
+  const std::string prefix = std::string(kProgram) + ": ";
+  // With the newline, the line stays under kMaxMessageLength.
+  err << prefix << elideMiddle(singleLine(problem), kMaxMessageLength - prefix.size() - 2) << '\n';
   return kExitBadInput;
 }
 
@@ -137,7 +147,8 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     RatesOptions ratesOptions;
     CLI::App* rates = addRatesCommand(app, ratesOptions);
     RunOptions runOptions;
-    CLI::App* run = addRunCommand(app, runOptions);
+    std::optional<std::string> steps;
+    CLI::App* run = addRunCommand(app, runOptions, steps);
     bool examplesJson = false;
     CLI::App* examples = app.add_subcommand(
         "examples", "List the shipped scenarios, by the name 'run' accepts, with their titles");
@@ -148,6 +159,8 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     methods->add_flag("--json", methodsJson, "Print a JSON array");
     app.require_subcommand(0, 1);
 
+    if (const std::optional<std::string> mistake = findArgumentMistake(app, args))
+      return reportBadInput(err, *mistake);
     try {
       // CLI11 consumes its argument vector from the back.
       app.parse(std::vector<std::string>(args.rbegin(), args.rend()));
@@ -156,8 +169,11 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     } catch (const CLI::CallForAllHelp& help) {
       return app.exit(help, out, err);
     } catch (const CLI::ParseError& error) {
-      return reportBadInput(err, std::string(error.what()) + " (see --help)");
+      return reportBadInput(err, describeParseError(app, error));
     }
+    if (steps)
+      runOptions.steps =
+          static_cast<int>(parseWholeNumberFlag("--steps", *steps, 1, kMaxPlanIntervals));
 
     if (rates->parsed())
       return runRatesCommand(ratesOptions, out, err);
@@ -172,14 +188,14 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   } catch (const InputError& error) {
     return reportBadInput(err, error.what());
   } catch (const ScenarioError& error) {
-    // Already "file:line:column: field: problem", like a compiler's diagnostic.
-    return reportBadInput(err, error.what());
+    // "file:line:column: field: problem", like a compiler's diagnostic, each part shortened.
+    return reportBadInput(err, compactScenarioMessage(error));
   } catch (const std::invalid_argument& error) {
     // The core rejects sizes and values the checks above should have caught; it is still the
     // input that is wrong, so it is reported as such.
     return reportBadInput(err, error.what());
   } catch (const std::exception& error) {
-    err << kProgram << ": internal error: " << singleLine(error.what()) << '\n';
+    err << kProgram << ": internal error: " << elideMiddle(singleLine(error.what()), 200) << '\n';
     return kExitInternalError;
   } catch (...) {
     err << kProgram << ": internal error\n";

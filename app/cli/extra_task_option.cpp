@@ -4,6 +4,7 @@
 
 #include "cli/input_error.h"
 #include "cli/list_parsing.h"
+#include "cli/message_text.h"
 #include "redlab/method_description.h"
 #include "redlab/tasks/additional_task.h"
 
@@ -51,8 +52,8 @@ TaskBlock buildExtraTask(const RatesOptions& options, const ArmModel& arm,
   }
   const std::string& name = *options.extra;
   if (name != kOrientation && name != kJoints)
-    throw InputError("--extra", "unknown additional task '" + name + "' (choose " + kOrientation +
-                                    " or " + kJoints + ")");
+    throw InputError("--extra", "unknown additional task " + quoteTyped(name) + " (choose " +
+                                    kOrientation + " or " + kJoints + ")");
   const Eigen::VectorXd desiredRate = rowValues(options.zdot, "--zdot", name, arm, 0.0);
   // Without --wc every row gets the default of W_c that the method descriptions give.
   const double defaultWeight =

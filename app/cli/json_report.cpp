@@ -78,6 +78,8 @@ void writeJsonReport(const RatesRequest& request, const RatesOutcome& outcome, s
   report["singular_values"] = jsonVector(resolution.singularValues);
   report["rank"] = resolution.rank;
   report["condition_number"] = jsonNumber(outcome.analysis.conditionNumber);
+  // Always present, so a script reads one schema whether or not there is something to say.
+  report["warnings"] = outcome.warnings;
   if (request.verbose) {
     json matrices = json::object();
     for (const LabelledMatrix& matrix : verboseMatrices(request, outcome))

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <system_error>
 
+#include "cli/input_error.h"
+#include "cli/message_text.h"
+
 namespace redlab::cli {
 namespace {
 
@@ -45,12 +48,9 @@ NumberParse failure(std::string problem) {
   return NumberParse{std::nullopt, std::move(problem), true};
 }
 
-// Reads "pi" or an unsigned decimal at `pos` and advances past it.
-NumberParse readFactor(std::string_view text, std::size_t& pos) {
-  if (text.substr(pos, 2) == "pi") {
-    pos += 2;
-    return NumberParse{kPi, {}, true};
-  }
+// Reads an unsigned decimal (digits, an optional fraction and exponent) at `pos` and advances
+// past it. Neither "0x" nor a leading zero changes the base: a number is always decimal.
+NumberParse readDecimal(std::string_view text, std::size_t& pos) {
   const std::size_t start = pos;
   std::size_t end = skipDigits(text, pos);
   bool hasDigits = end > start;
@@ -78,6 +78,15 @@ NumberParse readFactor(std::string_view text, std::size_t& pos) {
     return failure(kNotANumber);
   pos = end;
   return NumberParse{value, {}, true};
+}
+
+// Reads "pi" or an unsigned decimal at `pos` and advances past it.
+NumberParse readFactor(std::string_view text, std::size_t& pos) {
+  if (text.substr(pos, 2) == "pi") {
+    pos += 2;
+    return NumberParse{kPi, {}, true};
+  }
+  return readDecimal(text, pos);
 }
 
 }  // namespace
@@ -114,6 +123,40 @@ NumberParse parseNumberExpression(std::string_view text) {
   if (!std::isfinite(value))
     return failure("is out of range");
   return NumberParse{value, {}, true};
+}
+
+NumberParse parseWholeNumber(std::string_view text) {
+  constexpr const char* kNotWhole = "is not a decimal whole number (write e.g. 1000 or 1e3)";
+  text = trimmed(text);
+  if (text.empty())
+    return NumberParse{std::nullopt, "is empty", false};
+  std::size_t pos = 0;
+  const bool negative = text[pos] == '-';
+  if (text[pos] == '+' || text[pos] == '-')
+    ++pos;
+  NumberParse parse = readDecimal(text, pos);
+  if (!parse.value)
+    return parse.problem == kNotANumber ? failure(kNotWhole) : parse;
+  if (pos != text.size())
+    return failure(kNotWhole);
+  const double value = negative ? -*parse.value : *parse.value;
+  if (value != std::floor(value))
+    return failure("is not a whole number");
+  return NumberParse{value, {}, true};
+}
+
+long long parseWholeNumberFlag(const std::string& flag, const std::string& text, long long lower,
+                               long long upper) {
+  const std::string range =
+      "a whole number from " + std::to_string(lower) + " to " + std::to_string(upper);
+  const NumberParse parse = parseWholeNumber(text);
+  if (!parse.value)
+    throw InputError(flag, "must be " + range + ", got " + quoteTyped(text) +
+                               (trimmed(text).empty() ? "" : ", which " + parse.problem));
+  // Compared as doubles: a value beyond the range of long long must not be converted.
+  if (*parse.value < static_cast<double>(lower) || *parse.value > static_cast<double>(upper))
+    throw InputError(flag, "must be " + range + ", got " + quoteTyped(text));
+  return static_cast<long long>(*parse.value);
 }
 
 }  // namespace redlab::cli

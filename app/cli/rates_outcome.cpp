@@ -1,6 +1,41 @@
 #include "cli/rates_outcome.h"
 
+#include <cmath>
+
+#include "cli/rate_units.h"
+#include "redlab/method_description.h"
+#include "redlab/number_format.h"
+
 namespace redlab::cli {
+namespace {
+
+// One warning naming the fastest joint: it says where the trouble is, and one line is enough
+// to send the student to --lambda or another posture.
+void warnAboutImplausibleRates(const RatesRequest& request, RatesOutcome& outcome) {
+  const Eigen::VectorXd& rates = outcome.resolution.jointRates;
+  if (!outcome.resolution.ok() || rates.size() == 0)
+    return;
+  Eigen::Index fastest = 0;
+  const double largest = rates.cwiseAbs().maxCoeff(&fastest);
+  if (!(largest > kLargestPlausibleJointRate))
+    return;
+  const std::vector<std::string> units = jointRateUnits(request.arm);
+  const bool damped = methodInfo(request.settings.method).parameter("lambda") != nullptr;
+  const std::string remedy =
+      damped ? "raise --lambda or move away from it" : "move away from it or use --method dls";
+  outcome.warnings.push_back(
+      "q" + std::to_string(fastest + 1) + "-dot = " + formatNumber(rates[fastest]) + " " +
+      units[static_cast<std::size_t>(fastest)] + " exceeds " +
+      formatNumber(kLargestPlausibleJointRate) +
+      " in magnitude; the posture is (nearly) singular for this method (smallest singular "
+      "value " +
+      formatNumber(outcome.analysis.singularValues.size()
+                       ? outcome.analysis.singularValues.minCoeff()
+                       : 0.0) +
+      "): " + remedy);
+}
+
+}  // namespace
 
 RatesOutcome solveRates(const RatesRequest& request) {
   RatesOutcome outcome;
@@ -23,6 +58,7 @@ RatesOutcome solveRates(const RatesRequest& request) {
     resolution.status = SolveStatus::InvalidInput;
     resolution.message = "the method produced non-finite joint rates";
   }
+  warnAboutImplausibleRates(request, outcome);
   return outcome;
 }
 

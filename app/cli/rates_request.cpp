@@ -9,6 +9,8 @@
 #include "cli/extra_task_option.h"
 #include "cli/input_error.h"
 #include "cli/list_parsing.h"
+#include "cli/message_text.h"
+#include "cli/scenario_argument.h"
 #include "redlab/scenario.h"
 
 namespace redlab::cli {
@@ -28,11 +30,14 @@ ArmChoice armFromOption(const std::string& name) {
   try {
     file = findScenario(name);
   } catch (const ScenarioError& error) {
+    // A directory or a device is not an unknown arm: say what it is (and never open it).
+    if (const std::optional<std::string> problem = notARegularFile(name))
+      throw InputError("--arm", quoteTyped(name) + " " + *problem);
     std::string known;
     for (const std::string& preset : presetArmNames())
       known += (known.empty() ? "" : " or ") + preset;
-    throw InputError("--arm", "unknown arm '" + name + "' (choose " + known +
-                                  " or a scenario): " + error.what());
+    throw InputError("--arm", "unknown arm " + quoteTyped(name) + " (choose " + known +
+                                  " or a scenario): " + error.problem());
   }
   try {
     Scenario scenario = loadScenarioFile(file);
@@ -40,7 +45,7 @@ ArmChoice armFromOption(const std::string& name) {
       scenario.problem.model.name = scenario.name;
     return {scenario.problem.model, scenario.plan.initialPosture};
   } catch (const ScenarioError& error) {
-    throw InputError("--arm", error.what());
+    throw InputError("--arm", compactScenarioMessage(error));
   }
 }
 
@@ -49,7 +54,8 @@ TaskSpace taskSpaceFromOption(const std::string& name) {
     return TaskSpace::Position;
   if (name == "pose")
     return TaskSpace::PositionOrientation;
-  throw InputError("--task", "unknown task space '" + name + "' (choose position or pose)");
+  throw InputError("--task",
+                   "unknown task space " + quoteTyped(name) + " (choose position or pose)");
 }
 
 Method methodFromOption(const std::string& key) {
@@ -58,7 +64,7 @@ Method methodFromOption(const std::string& key) {
   std::string known;
   for (const MethodInfo& info : methodCatalogue())
     known += (known.empty() ? "" : ", ") + std::string(info.key);
-  throw InputError("--method", "unknown method '" + key + "' (choose " + known + ")");
+  throw InputError("--method", "unknown method " + quoteTyped(key) + " (choose " + known + ")");
 }
 
 // The flags of the parameters that only some methods read, in the order they are checked,
@@ -142,7 +148,7 @@ void applyLambda(const RatesOptions& options, ResolverSettings& settings) {
   const MethodParameter& parameter = *methodInfo(settings.method).parameter("lambda");
   if (!withinBound(lambda, parameter.bound))
     throw InputError("--lambda", std::string("must be ") + boundText(parameter.bound) + ", got " +
-                                     *options.lambda);
+                                     quoteTyped(*options.lambda));
   setScalarParameter(settings, parameter.field, lambda);
 }
 
@@ -157,7 +163,7 @@ void requireSquareAugmentedJacobian(const RatesRequest& request, const RatesOpti
       (redundancy == 1 ? " row" : " rows");
   if (!options.extra)
     throw InputError("--extra", needed + " (e.g. --extra orientation)");
-  throw InputError("--extra", needed + "; the " + *options.extra + " task has " +
+  throw InputError("--extra", needed + "; the " + quoteTyped(*options.extra) + " task has " +
                                   std::to_string(request.extra.rows()) + " rows");
 }
 
@@ -198,8 +204,8 @@ void rejectFlagsAsValues(const RatesOptions& options) {
       {"--extra", &options.extra}, {"--zdot", &options.zdot}, {"--v", &options.v}};
   for (const auto& [flag, value] : valued)
     if (*value && value->value().rfind("--", 0) == 0)
-      throw InputError(flag,
-                       "missing value (the next argument is the flag " + value->value() + ")");
+      throw InputError(flag, "missing value (the next argument is the flag " +
+                                 elideMiddle(singleLine(value->value()), 40) + ")");
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "cli/run_text_report.h"
 #include "cli/scenario_argument.h"
 #include "redlab/integrator_names.h"
+#include "redlab/number_format.h"
 #include "redlab/scenario.h"
 
 namespace redlab::cli {
@@ -35,6 +36,11 @@ void applyOverrides(const RunOptions& options, Scenario& scenario) {
                                       std::to_string(kMaxIntervals) + ", got " +
                                       std::to_string(*options.steps));
     scenario.plan.intervals = *options.steps;
+    if (scenario.plan.deceleration > scenario.plan.intervals)
+      throw InputError("--steps", "N = " + std::to_string(scenario.plan.intervals) +
+                                      " is below the scenario's deceleration alpha = " +
+                                      formatNumber(scenario.plan.deceleration) +
+                                      "; Eq. 2.69 needs alpha <= N");
   }
 }
 

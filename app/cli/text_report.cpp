@@ -88,6 +88,8 @@ void writeTextReport(const RatesRequest& request, const RatesOutcome& outcome, s
   if (resolution.ok())
     writeRates(request, resolution, out);
   writeJacobianDiagnosis(outcome, out);
+  for (const std::string& warning : outcome.warnings)
+    err << "redundancy-cli: warning: " << warning << '\n';
   if (!resolution.ok())
     err << "redundancy-cli: " << methodInfo(resolution.method).key << " failed at this posture ("
         << toString(resolution.status) << "): " << resolution.message << '\n';

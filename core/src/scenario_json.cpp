@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 
@@ -32,16 +34,14 @@ std::pair<int, int> lineAndColumn(const std::string& text, std::size_t offset) {
 // The parser quotes the token it stopped at, which may be a whole long string: keep the
 // message readable.
 std::string parserProblem(const std::string& what) {
-  constexpr std::size_t kLongest = 160;
+  constexpr std::size_t kLongest = 140;
   const std::size_t column = what.find("column ");
   const std::size_t colon = what.find(": ", column == std::string::npos ? 0 : column);
   const std::size_t bracket = what.find("] ");
   std::string problem = colon != std::string::npos     ? what.substr(colon + 2)
                         : bracket != std::string::npos ? what.substr(bracket + 2)
                                                        : what;
-  if (problem.size() > kLongest)
-    problem = problem.substr(0, kLongest) + "...";
-  return problem;
+  return elideMiddle(problem, kLongest);
 }
 
 // A SAX pass over the text before the DOM is built. It keeps the path of the value being read,
@@ -84,6 +84,7 @@ class DocumentProbe : public nlohmann::json_sax<Json> {
   }
 
   bool failed() const { return failed_; }
+  bool tooDeep() const { return tooDeep_; }
   std::size_t position() const { return position_; }
   const std::string& problem() const { return problem_; }
   const std::string& errorPath() const { return errorPath_; }
@@ -104,7 +105,14 @@ class DocumentProbe : public nlohmann::json_sax<Json> {
     return true;
   }
 
+  // Returning false stops the parser; parseDocument() then finds the position itself, since
+  // the SAX interface passes one only to parse_error().
   bool open(bool isObject) {
+    if (frames_.size() >= kMaxNesting) {
+      tooDeep_ = true;
+      errorPath_ = path();  // before beginValue(), which would count this element as done
+      return false;
+    }
     beginValue();
     frames_.push_back(Frame{isObject, {}, {}, false, 0});
     return true;
@@ -127,7 +135,10 @@ class DocumentProbe : public nlohmann::json_sax<Json> {
       frames_.back().keyPending = false;
   }
 
+  // Shortened in the middle: the outermost fields say where the trouble starts and the
+  // innermost ones where it is.
   std::string path() const {
+    constexpr std::size_t kLongestPath = 100;
     std::string out;
     for (std::size_t i = 0; i < frames_.size(); ++i) {
       const Frame& frame = frames_[i];
@@ -142,11 +153,12 @@ class DocumentProbe : public nlohmann::json_sax<Json> {
         out += "[" + std::to_string(index) + "]";
       }
     }
-    return out;
+    return elideMiddle(out, kLongestPath);
   }
 
   std::vector<Frame> frames_;
   bool failed_{false};
+  bool tooDeep_{false};
   std::size_t position_{0};
   std::string problem_;
   std::string errorPath_;
@@ -163,23 +175,50 @@ std::string joinKeys(std::initializer_list<const char*> keys) {
   return list;
 }
 
-// Edit distance, for "did you mean" hints; keys are short, so the quadratic cost is nothing.
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> previous(b.size() + 1), current(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j)
-    previous[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    current[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t substitute = previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-      current[j] = std::min({previous[j] + 1, current[j - 1] + 1, substitute});
+// The offset of the first '[' or '{' that opens level kMaxNesting + 1. Called only when the
+// SAX pass stopped there, so everything before it is valid JSON and strings are well formed.
+std::size_t firstTooDeepBracket(const std::string& text) {
+  std::size_t depth = 0;
+  bool inString = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxNesting)
+        return i;
+    } else if (c == ']' || c == '}') {
+      --depth;
     }
-    std::swap(previous, current);
   }
-  return previous[b.size()];
+  return text.size();
 }
 
 }  // namespace
+
+std::string formatGiven(const Json& value) {
+  if (value.is_number_unsigned())
+    return std::to_string(value.get<std::uint64_t>());
+  if (value.is_number_integer())
+    return std::to_string(value.get<std::int64_t>());
+  const double number = value.get<double>();
+  if (!std::isfinite(number))
+    return formatNumber(number);
+  // The fewest significant digits that read back as the same double, so 1e300 stays short
+  // and 0.1 does not become 0.10000000000000001.
+  char text[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, number);
+    if (std::strtod(text, nullptr) == number)
+      break;
+  }
+  return text;
+}
 
 std::string formatNumber(double value) {
   std::ostringstream out;
@@ -198,6 +237,13 @@ Json parseDocument(const std::string& text, const std::string& source) {
     const std::size_t offset = probe.position() > 0 ? probe.position() - 1 : 0;
     const auto [line, column] = lineAndColumn(text, offset);
     throw ScenarioError(source, probe.errorPath(), probe.problem(), line, column);
+  }
+  if (probe.tooDeep()) {
+    const auto [line, column] = lineAndColumn(text, firstTooDeepBracket(text));
+    throw ScenarioError(source, probe.errorPath(),
+                        "arrays and objects are nested more than " + std::to_string(kMaxNesting) +
+                            " levels deep; a scenario needs at most 6",
+                        line, column);
   }
   if (!probe.duplicate().empty())
     throw ScenarioError(source, probe.duplicate(), "given twice; give each field once");
@@ -228,19 +274,20 @@ std::string describeType(const Json& value) {
 std::string printableKey(const std::string& key) {
   constexpr std::size_t kLongest = 40;
   std::string out;
-  for (std::size_t i = 0; i < key.size() && i < kLongest; ++i) {
-    const unsigned char c = static_cast<unsigned char>(key[i]);
-    if (c < 0x20 || c == 0x7f) {
+  // Only the ends survive the shortening, so the middle of a huge key is not even escaped.
+  const std::string shown =
+      key.size() > 4 * kLongest ? key.substr(0, kLongest) + key.substr(key.size() - kLongest) : key;
+  for (const char c : shown) {
+    const unsigned char byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f) {
       char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\x%02x", c);
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
       out += escaped;
     } else {
-      out += static_cast<char>(c);
+      out += c;
     }
   }
-  if (key.size() > kLongest)
-    out += "...";
-  return out;
+  return elideMiddle(out, kLongest);
 }
 
 void Field::fail(const std::string& problem) const {
@@ -326,7 +373,7 @@ double Field::number() const {
     fail("the number is too large to represent");
   if (std::abs(value) > kLargestMagnitude)
     fail("the magnitude must be at most " + formatNumber(kLargestMagnitude) + ", got " +
-         formatNumber(value));
+         formatGiven(*value_));
   return value;
 }
 
@@ -348,10 +395,10 @@ long long Field::integer(long long lower, long long upper) const {
   const double value = number();
   // Compare as doubles before converting: a huge value must not be cast to an integer.
   if (value != std::floor(value))
-    fail("expected a whole number, got " + formatNumber(value));
+    fail("expected a whole number, got " + formatGiven(*value_));
   if (value < static_cast<double>(lower) || value > static_cast<double>(upper))
     fail("must be from " + std::to_string(lower) + " to " + std::to_string(upper) + ", got " +
-         formatNumber(value));
+         formatGiven(*value_));
   return static_cast<long long>(value);
 }
 

@@ -11,17 +11,24 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "redlab/message_text.h"
+
 namespace redlab::scenario_detail {
 
 using Json = nlohmann::json;
 
-/// No number in a scenario may be larger in magnitude. Far beyond any planar exercise, it keeps
-/// the first step of a run finite: squares of weights, gains and lengths stay below 1e72.
-inline constexpr double kLargestMagnitude = 1e12;
+/// No number in a scenario may be larger in magnitude (the CLI's flags share the limit).
+inline constexpr double kLargestMagnitude = kLargestInputMagnitude;
+
+/// The deepest nesting of arrays and objects a document may have. A scenario needs six levels
+/// (compare[0].tasks[0].weights); the cap keeps a hostile file of a million '[' from costing a
+/// million-frame field path in its error message.
+inline constexpr std::size_t kMaxNesting = 32;
 
 /// Parses `text` as strict JSON (no comments). Syntax errors become a ScenarioError with line
 /// and column; a key given twice in one object is an error too, since JSON parsers silently
-/// keep only one of them and a typo-hunting format should not.
+/// keep only one of them and a typo-hunting format should not. Nesting deeper than kMaxNesting
+/// is an error with the position of the first bracket too many.
 Json parseDocument(const std::string& text, const std::string& source);
 
 /// A value inside the document plus its path ("arm.joints[2].limits.lower").
@@ -80,10 +87,16 @@ class Field {
 /// A number as messages print it (shortest form, "inf" for infinity).
 std::string formatNumber(double value);
 
+/// A JSON number as the file gave it, as near as the parsed value allows: an integer with all
+/// its digits (10000001, not 1e+07), anything else in the shortest form that reads back to the
+/// same double.
+std::string formatGiven(const Json& value);
+
 /// "an object", "a string", ... for messages about a value of the wrong type.
 std::string describeType(const Json& value);
 
-/// A key as it may appear in a message: control characters escaped, long keys shortened.
+/// A key (or a token of the text) as it may appear in a message: control characters escaped,
+/// long ones shortened in the middle.
 std::string printableKey(const std::string& key);
 
 }  // namespace redlab::scenario_detail

@@ -234,6 +234,15 @@ void readTrajectory(const Field& field, TrajectoryPlan& plan, WarningList& warni
   if (const auto intervals = field.optionalMember("intervals"))
     plan.intervals = static_cast<int>(intervals->integer(1, kMaxIntervals));
   plan.deceleration = optionalNumberAbove(field, "deceleration", 0.0, plan.deceleration);
+  // Eq. 2.69 overshoots from the first step and diverges for alpha > N (checkPlan(), and
+  // docs/methods.md, "The deceleration alpha").
+  if (plan.deceleration > plan.intervals) {
+    const Field where = field.optionalMember("deceleration") ? *field.optionalMember("deceleration")
+                                                             : *field.optionalMember("intervals");
+    where.fail("alpha = " + formatNumber(plan.deceleration) +
+               " must be at most N = " + std::to_string(plan.intervals) +
+               " (a larger alpha overshoots the target and the run diverges)");
+  }
   if (plan.deceleration < 1.0)
     warnings.add(field.memberPath("deceleration"),
                  "alpha < 1 covers only part of the remaining distance at every step, so the "

@@ -1,12 +1,15 @@
 # Tests of redundancy-cli: the commands through runCli(), and a few runs of the real binary.
 add_executable(cli_tests
+  bad_input_corpus_test.cpp
   cli_commands_test.cpp
   examples_command_test.cpp
   number_parsing_test.cpp
+  parsing_rules_test.cpp
   rates_bad_input_test.cpp
   rates_book_examples_test.cpp
   run_bad_input_test.cpp
   run_command_test.cpp
+  scenario_reader_limits_test.cpp
 )
 target_link_libraries(cli_tests PRIVATE redlab_cli redlab_test_support nlohmann_json::nlohmann_json
   GTest::gtest_main)

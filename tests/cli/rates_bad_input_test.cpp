@@ -85,7 +85,7 @@ std::vector<BadInput> badInputs() {
       {"RepeatedFlag", withGoodPosture({"--q", "0,0,0"}), "--q", ""},
       {"StrayPositional", withGoodPosture({"0.5"}), "0.5", "not expected"},
       {"NoCommand", {}, "rates", "command is required"},
-      {"UnknownCommand", {"solve"}, "solve", "not expected"},
+      {"UnknownCommand", {"solve"}, "solve", "unknown command"},
   };
 }
 

@@ -9,3 +9,10 @@ add_executable(scenario_fuzzer scenario_fuzzer.cpp)
 target_link_libraries(scenario_fuzzer PRIVATE redlab::core)
 target_compile_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+
+# The command line of redundancy-cli: runCli() from the redlab_cli library, fed argument
+# vectors (the input split at NUL bytes and newlines).
+add_executable(cli_args_fuzzer cli_args_fuzzer.cpp)
+target_link_libraries(cli_args_fuzzer PRIVATE redlab_cli)
+target_compile_options(cli_args_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(cli_args_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
