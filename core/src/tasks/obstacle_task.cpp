@@ -58,8 +58,10 @@ CriticalPoint criticalPointFromFrames(const ArmModel& model, const Eigen::Vector
   CriticalPoint cp;
   cp.link = link;
   cp.projection = e.dot(obstacle.centre - start);  // Eq. 2.100
+  // A prismatic link with l_i + q_i < 0 reaches back from its joint along -e: the physical
+  // segment is [min(0, L), max(0, L)] in the coordinate along e, whatever the sign of L.
   cp.alongLink = rule == CriticalPointRule::ClampToLink
-                     ? std::clamp(cp.projection, 0.0, std::max(length, 0.0))
+                     ? std::clamp(cp.projection, std::min(length, 0.0), std::max(length, 0.0))
                      : cp.projection;
   cp.point = start + cp.alongLink * e;  // Eq. 2.101
   const Eigen::Vector2d offset = cp.point - obstacle.centre;
@@ -152,9 +154,11 @@ void ObstacleAvoidanceTask::evaluate(const ArmModel& model, const Eigen::VectorX
         if (!cp.active)
           continue;
         const int row = static_cast<int>(o) * n + link;
-        // A point clamped to the link's far end moves with the link's extension too.
-        const bool atFarEnd = rule_ == CriticalPointRule::ClampToLink && cp.alongLink > 0.0 &&
-                              cp.alongLink >= currentLength(model, q, link);
+        // A point clamped to the link's far end moves with the link's extension too (at
+        // L < 0 the far end lies behind the joint).
+        const double length = currentLength(model, q, link);
+        const bool atFarEnd = rule_ == CriticalPointRule::ClampToLink && length != 0.0 &&
+                              (length > 0.0 ? cp.alongLink >= length : cp.alongLink <= length);
         writeAvoidanceRow(model, frames, cp, atFarEnd, block.jacobian, row);  // Eq. 2.109-2.110
         // z = -d, so a separating rate d-dot = k_r (r_o - d) enters with a minus sign.
         block.desiredRate[row] = -cp.direction.dot(obstacle.velocity)  // Eq. 2.106

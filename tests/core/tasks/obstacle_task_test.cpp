@@ -106,6 +106,43 @@ TEST(ObstacleTask, PointClampedToTheFarEndOfAPrismaticLinkMovesWithItsExtension)
   EXPECT_NE(block.jacobian(0, 0), 0.0);
 }
 
+// Issue 12, item 11: a prismatic link whose length l_i + q_i is negative reaches back from its
+// joint; the clamp rule used [0, L] as if L >= 0, so it pinned the critical point to the joint
+// and never saw an obstacle beside the physical segment (an outside check found 0 active steps
+// where the segment was inside r_o for 211).
+TEST(ObstacleTask, APrismaticLinkOfNegativeLengthIsClampedToItsPhysicalSegment) {
+  const ArmModel arm = prrArm();  // l1 = 0: link 1 is the segment from the base to (q1, 0)
+  const Eigen::VectorXd q = Eigen::Vector3d(-0.3, 0.9, 0.3);
+  Obstacle beside;
+  beside.centre = Eigen::Vector2d(-0.15, 0.05);  // 5 cm above the middle of the segment
+  beside.radius = 0.1;
+  beside.links = {0};
+  const CriticalPoint cp = criticalPoint(arm, q, 0, beside);
+  EXPECT_NEAR(cp.alongLink, -0.15, 1e-12);
+  EXPECT_NEAR(cp.distance, 0.05, 1e-12);
+  EXPECT_TRUE(cp.active);
+
+  // Beyond the far end, behind the base: clamped to L = -0.3, and that point moves with q1, so
+  // the row is minus the gradient of the distance including the q1 column.
+  Obstacle behind = beside;
+  behind.centre = Eigen::Vector2d(-0.36, -0.04);
+  const CriticalPoint end = criticalPoint(arm, q, 0, behind);
+  EXPECT_NEAR(end.alongLink, -0.3, 1e-12);
+  ASSERT_TRUE(end.active);
+  TaskBlock block;
+  const std::vector<Obstacle> obstacles{behind};
+  ObstacleAvoidanceTask(1000.0).evaluate(arm, q, obstacles, block);
+  ASSERT_GT(block.weights[0], 0.0);
+  const Eigen::MatrixXd gradient = centralDifference(
+      [&](const Eigen::VectorXd& at) {
+        return Eigen::VectorXd::Constant(1, criticalPoint(arm, at, 0, behind).distance);
+      },
+      q, 1e-7);
+  EXPECT_LT((block.jacobian.row(0) + gradient.row(0)).cwiseAbs().maxCoeff(), 1e-6)
+      << block.jacobian.row(0) << " vs " << -gradient.row(0);
+  EXPECT_NE(block.jacobian(0, 0), 0.0);
+}
+
 TEST(ObstacleTask, DesiredRateCancelsTheObstaclesApproachAndPushesOut) {
   std::mt19937 rng(4242);
   const ArmModel arm = randomArm(11, 5);
