@@ -107,10 +107,12 @@ CLI::App* addRunCommand(CLI::App& app, RunOptions& options, std::optional<std::s
   run->add_option("scenario", options.scenario,
                   "Scenario name (see 'examples', e.g. example-2.6) or path to a .json file")
       ->required();
-  run->add_flag("--json", options.json, "Print one JSON object instead of the summary");
+  run->add_flag("--json", options.json,
+                "Print one JSON object instead of the summary (an array of them, the scene's "
+                "first, for a file with compare variants)");
   addTextOption(*run, "--csv", "FILE", options.csv,
                 "Write one row per recorded step (t, q, q-dot, x, x-dot, planned x-dot, path "
-                "deviation, active tasks) to FILE");
+                "deviation, active tasks) to FILE, as the run goes (the scene's own run)");
   addTextOption(*run, "--integrator", integratorChoices("|"), options.integrator,
                 "Replace the scenario's integrator");
   addTextOption(*run, "--steps", "N", steps,
@@ -121,9 +123,10 @@ CLI::App* addRunCommand(CLI::App& app, RunOptions& options, std::optional<std::s
   run->footer(
       "The collision check uses Box2D with the default options: capsule links 0.02 m thick "
       "against each obstacle's body (its body_radius, by default r_o - 0.02 m); the report "
-      "also counts the steps with a link inside a surface of influence r_o.\n"
+      "also counts the steps with a link inside a surface of influence r_o. A file with compare "
+      "variants runs each of them on the same plan and reports them one after the other.\n"
       "Exit codes: 0 ok (also when the target is not reached; the report says so), 2 bad "
-      "input, 3 the method failed during the run.");
+      "input, 3 the method failed during the run (the scene's or a variant's).");
   return run;
 }
 

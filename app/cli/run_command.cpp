@@ -69,21 +69,29 @@ int runRunCommand(const RunOptions& options, std::ostream& out, std::ostream& er
   applyOverrides(options, scenario);
   std::optional<std::ofstream> csv = openCsv(options);
 
-  const RunOutcome outcome = runScenario(std::move(scenario), csv ? &*csv : nullptr);
+  const std::vector<RunOutcome> outcomes =
+      runScenarioAndVariants(std::move(scenario), csv ? &*csv : nullptr);
   if (csv) {
     csv->close();
     if (!*csv)
       throw InputError("--csv", "writing '" + *options.csv + "' failed");
   }
   if (options.json)
-    writeRunJsonReport(outcome, out);
+    writeRunJsonReports(outcomes, out);
   else
-    writeRunTextReport(outcome, out);
-  if (outcome.result.failed) {
-    err << "redundancy-cli: the method failed; the run stopped at " << outcome.result.message
-        << '\n';
-    return kExitMethodFailed;
+    writeRunTextReports(outcomes, out);
+  // Exit 3 when any run failed, the scene's or a variant's; stderr says which.
+  bool anyFailed = false;
+  for (const RunOutcome& outcome : outcomes) {
+    if (!outcome.refused.empty() || !outcome.result.failed)
+      continue;
+    anyFailed = true;
+    err << "redundancy-cli: "
+        << (outcome.variant.empty() ? "the method" : "variant '" + outcome.variant + "'")
+        << " failed; the run stopped at " << outcome.result.message << '\n';
   }
+  if (anyFailed)
+    return kExitMethodFailed;
   return kExitOk;
 }
 

@@ -52,9 +52,7 @@ void addCollisions(const RunOutcome& outcome, OrderedJson& report) {
   report["min_clearance_time"] = measured ? jsonNumber(c.minClearanceTime) : OrderedJson(nullptr);
 }
 
-}  // namespace
-
-void writeRunJsonReport(const RunOutcome& outcome, std::ostream& out) {
+OrderedJson runReport(const RunOutcome& outcome) {
   const Scenario& s = outcome.scenario;
   const TrajectoryResult& result = outcome.result;
   OrderedJson report;
@@ -80,7 +78,33 @@ void writeRunJsonReport(const RunOutcome& outcome, std::ostream& out) {
     active[name] = steps;
   report["active_task_steps"] = std::move(active);
   report["warnings"] = s.warnings;
-  out << report.dump(2) << '\n';
+  return report;
+}
+
+}  // namespace
+
+void writeRunJsonReport(const RunOutcome& outcome, std::ostream& out) {
+  out << runReport(outcome).dump(2) << '\n';
+}
+
+void writeRunJsonReports(const std::vector<RunOutcome>& outcomes, std::ostream& out) {
+  if (outcomes.size() == 1) {
+    writeRunJsonReport(outcomes.front(), out);
+    return;
+  }
+  OrderedJson runs = OrderedJson::array();
+  for (const RunOutcome& outcome : outcomes) {
+    if (!outcome.refused.empty()) {
+      runs.push_back({{"variant", outcome.variant}, {"refused", outcome.refused}});
+      continue;
+    }
+    OrderedJson report;
+    report["variant"] =
+        outcome.variant.empty() ? OrderedJson(nullptr) : OrderedJson(outcome.variant);
+    report.update(runReport(outcome));
+    runs.push_back(std::move(report));
+  }
+  out << runs.dump(2) << '\n';
 }
 
 }  // namespace redlab::cli

@@ -3,6 +3,7 @@
 /// The machine-readable report of `run --json`: exactly one JSON object.
 
 #include <ostream>
+#include <vector>
 
 #include "cli/run_outcome.h"
 
@@ -15,5 +16,10 @@ namespace redlab::cli {
 /// book's k (1 at t = 0); links and obstacles count from 1. Numbers that are not finite (a
 /// clearance without obstacles) are null.
 void writeRunJsonReport(const RunOutcome& outcome, std::ostream& out);
+
+/// One object as above when the file has no compare variants; else an array of such objects,
+/// the scene's first, each with "variant" (null for the scene, else the label); a variant that
+/// could not run at all is {"variant": label, "refused": reason}.
+void writeRunJsonReports(const std::vector<RunOutcome>& outcomes, std::ostream& out);
 
 }  // namespace redlab::cli

@@ -1,7 +1,9 @@
 #include "cli/run_outcome.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <utility>
 
 #include "redlab/trajectory_csv.h"
@@ -33,6 +35,8 @@ RunOutcome runScenario(Scenario scenario, std::ostream* csv) {
     const std::uint32_t bits = history.activeTaskBits(column);
     for (std::size_t i = 0; i < tasks; ++i)
       activeSteps[i] += (bits & (1u << i)) != 0 ? 1 : 0;
+    outcome.largestJointRate =
+        std::max(outcome.largestJointRate, history.jointRates().col(column).cwiseAbs().maxCoeff());
     if (writer)
       writer->writeRow(history, column);
     return true;
@@ -44,6 +48,33 @@ RunOutcome runScenario(Scenario scenario, std::ostream* csv) {
     outcome.activeTaskSteps.emplace_back(s.problem.tasks[i]->name(),
                                          i < tasks ? activeSteps[i] : 0);
   return outcome;
+}
+
+std::vector<RunOutcome> runScenarioAndVariants(Scenario scenario, std::ostream* csv) {
+  std::vector<ScenarioVariant> variants = std::move(scenario.variants);
+  scenario.variants.clear();
+  std::vector<RunOutcome> outcomes;
+  outcomes.reserve(variants.size() + 1);
+  // Each variant runs on the scene's plan and obstacles, as compare mode in the app does.
+  std::vector<Scenario> variantScenarios;
+  for (const ScenarioVariant& variant : variants) {
+    Scenario copy = scenario;
+    copy.problem = variantProblem(scenario, variant);
+    copy.warnings.clear();  // the file's warnings are the scene's report's
+    variantScenarios.push_back(std::move(copy));
+  }
+  outcomes.push_back(runScenario(std::move(scenario), csv));
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    try {
+      outcomes.push_back(runScenario(std::move(variantScenarios[i])));
+    } catch (const std::invalid_argument& error) {
+      RunOutcome refused;
+      refused.refused = error.what();
+      outcomes.push_back(std::move(refused));
+    }
+    outcomes.back().variant = variants[i].label;
+  }
+  return outcomes;
 }
 
 }  // namespace redlab::cli

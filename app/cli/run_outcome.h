@@ -16,6 +16,11 @@ namespace redlab::cli {
 
 struct RunOutcome {
   Scenario scenario{};  ///< With the command line's overrides (--steps, --integrator) applied.
+  /// The compare variant's label, or empty for the scenario's own method.
+  std::string variant{};
+  /// Why the variant could not run at all (e.g. the augmented method without n - m task rows);
+  /// empty when it ran. A refused outcome has no result.
+  std::string refused{};
   TrajectoryResult result{};
   CollisionCheckOptions checkOptions{};
   /// Box2D against the obstacles' bodies: the contacts.
@@ -25,6 +30,8 @@ struct RunOutcome {
   int soiSteps{0};
   /// Every additional task with the number of recorded steps in which it had an active row.
   std::vector<std::pair<std::string, int>> activeTaskSteps{};
+  /// Largest |q-dot_i| over the run (rad/s or m/s), for the side-by-side line of compare files.
+  double largestJointRate{0.0};
 };
 
 /// Runs the scenario, streaming: each step is checked with Box2D as it comes (default options:
@@ -32,6 +39,10 @@ struct RunOutcome {
 /// when given; none is kept, so memory does not grow with N. The result's history holds the
 /// last instant only.
 RunOutcome runScenario(Scenario scenario, std::ostream* csv = nullptr);
+
+/// The scenario's own run (with the CSV, when given) and then one run per compare variant of
+/// the file (`"compare"`), each streamed as runScenario() does.
+std::vector<RunOutcome> runScenarioAndVariants(Scenario scenario, std::ostream* csv = nullptr);
 
 /// Steps are reported as the book counts them: k = 1 at t = 0, up to N + 1.
 inline int bookStep(int column) {

@@ -163,4 +163,39 @@ void writeRunTextReport(const RunOutcome& outcome, std::ostream& out) {
   writeTasksAndWarnings(outcome, out);
 }
 
+void writeRunTextReports(const std::vector<RunOutcome>& outcomes, std::ostream& out) {
+  if (outcomes.empty())
+    return;
+  writeRunTextReport(outcomes.front(), out);
+  if (outcomes.size() == 1)
+    return;
+  const std::size_t variants = outcomes.size() - 1;
+  for (std::size_t i = 1; i < outcomes.size(); ++i) {
+    const RunOutcome& outcome = outcomes[i];
+    out << "\nVariant " << i << " of " << variants << ": " << outcome.variant << '\n';
+    if (!outcome.refused.empty()) {
+      writeLabel(out, "Refused");
+      out << outcome.refused << '\n';
+      continue;
+    }
+    writeRunTextReport(outcome, out);
+  }
+  // Side by side, the figures a lecture compares the methods by.
+  out << "\nCompared (final error, largest |q-dot_i|, body contacts):\n";
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    const RunOutcome& outcome = outcomes[i];
+    writeLabel(out, i == 0 ? "Scene" : "Variant " + std::to_string(i));
+    if (!outcome.refused.empty()) {
+      out << outcome.variant << ": refused\n";
+      continue;
+    }
+    const std::string label =
+        i == 0 ? std::string(methodInfo(outcome.scenario.problem.settings.method).key)
+               : outcome.variant;
+    out << label << ": " << formatNumber(outcome.result.residual) << " m, "
+        << formatNumber(outcome.largestJointRate) << ", " << outcome.collisions.collidingSteps
+        << (outcome.result.failed ? " (the method failed)" : "") << '\n';
+  }
+}
+
 }  // namespace redlab::cli

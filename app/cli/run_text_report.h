@@ -13,6 +13,10 @@ namespace redlab::cli {
 
 void writeRunTextReport(const RunOutcome& outcome, std::ostream& out);
 
+/// The scene's report, then one per compare variant under a heading ("Variant 1 of 2: DLS
+/// lambda 0.1"), then one line per run side by side. With no variants, writeRunTextReport().
+void writeRunTextReports(const std::vector<RunOutcome>& outcomes, std::ostream& out);
+
 /// One line saying what the collision check builds, e.g. "capsule links 0.02 m thick against
 /// each obstacle's body (obstacle 1: 0.13 m, by default from r_o = 0.15 m)".
 std::string describeCheckOptions(const CollisionCheckOptions& options,

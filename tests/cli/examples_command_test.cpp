@@ -44,7 +44,12 @@ TEST(ExamplesCommand, JsonNamesRunAccepts) {
     // and then its report says so.
     const CliRun ran = runCliArgs({"run", list[i]["name"].get<std::string>(), "--json"});
     ASSERT_TRUE(ran.exitCode == 0 || ran.exitCode == 3) << list[i]["name"] << "\n" << ran.err;
-    EXPECT_EQ(nlohmann::json::parse(ran.out)["failed"].get<bool>(), ran.exitCode == 3);
+    // A compare file reports every run, the scene's first (an array); exit 3 means some failed.
+    const nlohmann::json report = nlohmann::json::parse(ran.out);
+    bool anyFailed = false;
+    for (const nlohmann::json& one : report.is_array() ? report : nlohmann::json::array({report}))
+      anyFailed = anyFailed || one.value("failed", false);
+    EXPECT_EQ(anyFailed, ran.exitCode == 3) << list[i]["name"];
   }
 }
 

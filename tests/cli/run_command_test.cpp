@@ -221,6 +221,41 @@ TEST(RunCommand, CsvHasAHeaderAndOneRowPerStep) {
     EXPECT_NEAR(std::stod(last[1 + i]), report["q_final"][i].get<double>(), 1e-9);
 }
 
+// Issue 12, item 12: a compare file's variants were ignored without a word. Each now runs on
+// the scene's plan, as in the app's compare mode, and is reported; its final posture is the
+// core's run of the variant's problem.
+TEST(RunCommand, ACompareFileRunsAndReportsEveryVariant) {
+  const Scenario scenario = loadScenarioFile(findScenario("compare-pinv-dls"));
+  ASSERT_EQ(scenario.variants.size(), 2u);
+
+  const CliRun text = runCliLine("run compare-pinv-dls");
+  EXPECT_EQ(text.exitCode, 0) << text.err;
+  for (std::size_t i = 0; i < scenario.variants.size(); ++i) {
+    const std::string heading =
+        "Variant " + std::to_string(i + 1) + " of 2: " + scenario.variants[i].label;
+    EXPECT_NE(text.out.find(heading), std::string::npos) << heading << "\n" << text.out;
+  }
+  EXPECT_NE(text.out.find("Compared (final error"), std::string::npos) << text.out;
+
+  const nlohmann::json runs = runJson({"run", "compare-pinv-dls", "--json"});
+  ASSERT_TRUE(runs.is_array()) << runs.dump();
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_TRUE(runs[0]["variant"].is_null());
+  EXPECT_EQ(runs[0]["method"], "pinv");
+  for (std::size_t i = 0; i < scenario.variants.size(); ++i) {
+    const nlohmann::json& report = runs[i + 1];
+    EXPECT_EQ(report["variant"], scenario.variants[i].label);
+    const TrajectoryResult alone = runTrajectory(variantProblem(scenario, scenario.variants[i]),
+                                                 scenario.plan, scenario.obstacles);
+    for (int j = 0; j < 3; ++j)
+      EXPECT_NEAR(report["q_final"][j].get<double>(), alone.finalPosture()[j], 1e-12);
+    EXPECT_EQ(report["reached"], alone.reachedTarget);
+  }
+  // The damped variants keep the joint rates far below the pseudo-inverse's near the
+  // singularity: the lesson of the file, now visible from the command line.
+  EXPECT_NE(runs[1]["method"], runs[0]["method"]);
+}
+
 TEST(RunCommand, StepsAndIntegratorReplaceTheFilesPlan) {
   const TempDirectory directory;
   const std::string csv = directory.file("short.csv");
