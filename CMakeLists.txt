@@ -9,6 +9,19 @@ option(REDLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(REDLAB_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 # libFuzzer targets (tests/fuzz); clang only. scripts/lab fuzz sets this with REDLAB_SANITIZE.
 option(REDLAB_BUILD_FUZZERS "Build the libFuzzer targets (needs clang++)" OFF)
+# Unity batches for the core and the test programs: their files instantiate the same Eigen
+# decompositions and GoogleTest templates again and again, and a batch of files compiles them
+# once, which takes minutes off a clean build (CI builds them twice). Files must therefore not
+# define the same names in anonymous namespaces; configuring with REDLAB_UNITY_BATCH=0 (one
+# batch per target) shows any clash at once.
+option(REDLAB_UNITY "Compile the core and the tests in unity batches" ON)
+set(REDLAB_UNITY_BATCH 8 CACHE STRING "Files per unity batch (0: one batch per target)")
+function(redlab_unity target)
+  if(REDLAB_UNITY)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON
+                                               UNITY_BUILD_BATCH_SIZE ${REDLAB_UNITY_BATCH})
+  endif()
+endfunction()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -53,3 +53,4 @@ set_target_properties(redlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Scenario files are found by name in the source tree's resources/ (REDLAB_SCENARIOS overrides).
 target_compile_definitions(redlab_core PRIVATE
   REDLAB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")
+redlab_unity(redlab_core)

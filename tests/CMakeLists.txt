@@ -50,6 +50,7 @@ target_link_libraries(core_tests PRIVATE redlab_test_support GTest::gtest_main)
 # per file takes minutes off a clean build (CI builds the tests twice: gcc, then clang + ASan).
 set(redlab_test_pch <gtest/gtest.h> <Eigen/Core> <Eigen/Dense> <string> <vector>)
 target_precompile_headers(core_tests PRIVATE ${redlab_test_pch})
+redlab_unity(core_tests)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 # Replaces the global operator new to count allocations, so it is a program of its own.

@@ -220,12 +220,6 @@ std::string formatGiven(const Json& value) {
   return text;
 }
 
-std::string formatNumber(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 Json parseDocument(const std::string& text, const std::string& source) {
   // The SAX pass sees every failure with its position, including the number overflow (1e999)
   // that the DOM parser reports as out_of_range without one.

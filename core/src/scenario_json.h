@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "redlab/message_text.h"
+#include "redlab/number_format.h"
 
 namespace redlab::scenario_detail {
 
@@ -83,9 +84,6 @@ class Field {
   std::string path_;
   const std::string* source_;
 };
-
-/// A number as messages print it (shortest form, "inf" for infinity).
-std::string formatNumber(double value);
 
 /// A JSON number as the file gave it, as near as the parsed value allows: an integer with all
 /// its digits (10000001, not 1e+07), anything else in the shortest form that reads back to the

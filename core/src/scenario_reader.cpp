@@ -16,7 +16,6 @@ namespace redlab {
 namespace {
 
 using scenario_detail::Field;
-using scenario_detail::formatNumber;
 using scenario_detail::NameTable;
 using scenario_detail::printableKey;
 
@@ -41,10 +40,10 @@ constexpr double kSmallestRange = 1e-6;
 constexpr double kReachMargin = 1e-9;
 
 // Defaults of optional fields, as documented in docs/scenario-format.md.
-constexpr double kDefaultOrientationWeight = 1.0;
-constexpr double kDefaultW0 = 50.0;                // Example 2.7
-constexpr double kDefaultObstacleWeight = 1000.0;  // Example 2.9
-constexpr double kDefaultNormOrder = 6.0;          // Sec. 2.4.1.2: "p = 6 is sufficient"
+constexpr double kFileOrientationWeight = 1.0;
+constexpr double kDefaultW0 = 50.0;             // Example 2.7
+constexpr double kFileObstacleWeight = 1000.0;  // Example 2.9's, when a file gives none
+constexpr double kDefaultNormOrder = 6.0;       // Sec. 2.4.1.2: "p = 6 is sufficient"
 
 class WarningList {
  public:
@@ -292,7 +291,7 @@ ScenarioTask readTask(const Field& field, int n) {
     case ScenarioTask::Type::Orientation:
       field.allowOnly({"type", "rate", "weight"});
       task.rate = optionalNumber(field, "rate", 0.0);
-      task.weight = optionalNumberAtLeast(field, "weight", 0.0, kDefaultOrientationWeight);
+      task.weight = optionalNumberAtLeast(field, "weight", 0.0, kFileOrientationWeight);
       break;
     case ScenarioTask::Type::JointPositions:
       field.allowOnly({"type", "rates", "weights"});
@@ -308,7 +307,7 @@ ScenarioTask readTask(const Field& field, int n) {
       break;
     case ScenarioTask::Type::Obstacles:
       field.allowOnly({"type", "weight", "critical_point", "recovery_gain"});
-      task.weight = optionalNumberAbove(field, "weight", 0.0, kDefaultObstacleWeight);
+      task.weight = optionalNumberAbove(field, "weight", 0.0, kFileObstacleWeight);
       task.recoveryGain = optionalNumberAtLeast(field, "recovery_gain", 0.0, 0.0);
       if (const auto rule = field.optionalMember("critical_point"))
         task.criticalPoint =

@@ -14,6 +14,7 @@ add_executable(cli_tests
 target_link_libraries(cli_tests PRIVATE redlab_cli redlab_test_support nlohmann_json::nlohmann_json
   GTest::gtest_main)
 target_precompile_headers(cli_tests PRIVATE ${redlab_test_pch})
+redlab_unity(cli_tests)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
 function(add_cli_binary_test name expected_exit expected_output arguments)

@@ -15,13 +15,14 @@
 #include "redlab/solvers/pseudo_inverse.h"
 #include "redlab/solvers/row_rank_pseudo_inverse.h"
 #include "redlab/tasks/additional_task.h"
+#include "sample_arms.h"
 
 namespace redlab {
 namespace {
 
 // Half a unit in the fourth decimal: a value printed as 0.4466 lies in [0.44655, 0.44665].
-constexpr double kPrinted = 5e-5 + 1e-12;
-constexpr double kPi = 3.14159265358979323846;
+using samples::kPi;
+using samples::kPrinted;
 
 void expectMatrixPrinted(const Eigen::MatrixXd& actual, const Eigen::MatrixXd& printed) {
   ASSERT_EQ(actual.rows(), printed.rows());

@@ -4,13 +4,12 @@
 
 #include "redlab/comparison.h"
 #include "redlab/scenario.h"
+#include "shipped_scenarios.h"
 
 namespace redlab {
 namespace {
 
-Scenario shipped(const std::string& name) {
-  return loadScenarioFile(findScenario(name));
-}
+using samples::shipped;
 
 TEST(Comparison, OneRowPerVariantMatchingItsOwnRun) {
   // Examples 2.7 and 2.8 on the plan of Example 2.7: the two joint-limit methods of Sec. 2.4.1.

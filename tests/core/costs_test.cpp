@@ -17,6 +17,7 @@
 #include "matrix_assertions.h"
 #include "redlab/costs.h"
 #include "sample_arms.h"
+#include "solver_checks.h"
 
 namespace redlab {
 namespace {
@@ -26,7 +27,7 @@ using samples::matricesNear;
 using samples::maxAbs;
 using samples::randomVector;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using checks::kNaN;
 
 /// Random centres in [-1, 1], ranges in [0.1, 2]; with `withGain` a random K in [0.2, 2] with
 /// every fourth joint switched off (K_ii = 0), else no K (all ones).
@@ -246,9 +247,7 @@ PNormJointRangeCost example2_8Cost() {
   return PNormJointRangeCost(weights, 2.0);
 }
 
-Eigen::VectorXd posture(double q1, double q2, double q3) {
-  return Eigen::Vector3d(q1, q2, q3);
-}
+using samples::posture;
 
 TEST(Example2_8, CostIsEq2_91) {
   const PNormJointRangeCost cost = example2_8Cost();

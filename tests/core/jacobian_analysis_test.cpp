@@ -15,6 +15,7 @@
 #include "redlab/jacobian_analysis.h"
 #include "redlab/kinematics.h"
 #include "sample_arms.h"
+#include "solver_checks.h"
 
 namespace redlab {
 namespace {
@@ -37,9 +38,7 @@ std::string describe(const PostureSample& sample) {
   return sample.label + (sample.space == TaskSpace::Position ? ", position" : ", pose");
 }
 
-Eigen::MatrixXd identity(Eigen::Index size) {
-  return Eigen::MatrixXd::Identity(size, size);
-}
+using checks::identity;
 
 // --- Rank, range and null space -------------------------------------------------------------
 

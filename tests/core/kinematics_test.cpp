@@ -51,11 +51,7 @@ Eigen::Vector2d direction(double angle) {
   return {std::cos(angle), std::sin(angle)};
 }
 
-Eigen::VectorXd posture(double q1, double q2, double q3) {
-  Eigen::VectorXd q(3);
-  q << q1, q2, q3;
-  return q;
-}
+using samples::posture;
 
 /// The postures the chapter uses for the PRR arm, and a few more.
 std::vector<Eigen::VectorXd> prrPostures() {

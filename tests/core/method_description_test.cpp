@@ -20,6 +20,7 @@
 #include "redlab/tasks/task_block.h"
 #include "redlab/velocity_resolver.h"
 #include "sample_arms.h"
+#include "solver_checks.h"
 
 namespace redlab {
 namespace {
@@ -38,16 +39,7 @@ struct PrrStep {
   }
 };
 
-// phi = q2 + q3 held at z-dot = pi/12 (Example 2.3), built by hand so that the test does not
-// depend on the task classes.
-TaskBlock orientationTask() {
-  TaskBlock block;
-  block.name = "orientation";
-  block.jacobian = Eigen::RowVector3d(0.0, 1.0, 1.0);
-  block.desiredRate = Eigen::VectorXd::Constant(1, samples::kPi / 12);
-  block.weights = Eigen::VectorXd::Ones(1);
-  return block;
-}
+using checks::orientationTask;
 
 std::set<std::string> parameterKeys(Method method) {
   std::set<std::string> keys;

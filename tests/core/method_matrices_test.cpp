@@ -22,6 +22,7 @@
 #include "redlab/tasks/task_block.h"
 #include "redlab/velocity_resolver.h"
 #include "sample_arms.h"
+#include "solver_checks.h"
 
 namespace redlab {
 namespace {
@@ -33,16 +34,7 @@ constexpr double kTight = 1e-12;
 const Eigen::Vector3d kPosture(0.25, samples::kPi / 12, samples::kPi / 3);
 const Eigen::Vector2d kTaskRate(0.5, 0.0);
 
-// phi = q2 + q3 at z-dot = pi/12 (Example 2.3), built by hand so that the test does not
-// depend on the task classes.
-TaskBlock orientationTask() {
-  TaskBlock block;
-  block.name = "orientation";
-  block.jacobian = Eigen::RowVector3d(0.0, 1.0, 1.0);
-  block.desiredRate = Eigen::VectorXd::Constant(1, samples::kPi / 12);
-  block.weights = Eigen::VectorXd::Ones(1);
-  return block;
-}
+using checks::orientationTask;
 
 // One step of the PRR arm resolved with `settings` (matrices kept) and listed.
 struct ListedStep {
@@ -84,9 +76,7 @@ ResolverSettings methodSettings(Method method) {
   return settings;
 }
 
-Eigen::MatrixXd identity(Eigen::Index n) {
-  return Eigen::MatrixXd::Identity(n, n);
-}
+using checks::identity;
 
 using Keys = std::vector<std::string>;
 

@@ -11,11 +11,12 @@
 #include "redlab/tasks/joint_limit_task.h"
 #include "redlab/tasks/obstacle_task.h"
 #include "redlab/trajectory.h"
+#include "sample_arms.h"
 
 namespace redlab {
 namespace {
 
-constexpr double kPrinted = 5e-5 + 1e-12;
+using samples::kPrinted;
 
 void expectPrinted(const Eigen::VectorXd& actual, std::initializer_list<double> printed) {
   ASSERT_EQ(actual.size(), static_cast<Eigen::Index>(printed.size()));

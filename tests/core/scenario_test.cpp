@@ -23,11 +23,9 @@
 namespace redlab {
 namespace {
 
-constexpr double kPrinted = 5e-5 + 1e-12;  // "to 4 decimals"
+using samples::kPrinted;  // "to 4 decimals"
 
-Scenario shipped(const std::string& name) {
-  return loadScenarioFile(findScenario(name));
-}
+using samples::shipped;
 
 void expectPrinted(const Eigen::VectorXd& actual, const std::vector<double>& printed) {
   ASSERT_EQ(actual.size(), static_cast<Eigen::Index>(printed.size()));

@@ -14,13 +14,12 @@
 #include "redlab/trajectory.h"
 #include "redlab/trajectory_csv.h"
 #include "sample_arms.h"
+#include "shipped_scenarios.h"
 
 namespace redlab {
 namespace {
 
-Scenario shipped(const std::string& name) {
-  return loadScenarioFile(findScenario(name));
-}
+using samples::shipped;
 
 std::string refusal(const RedundancyProblem& problem, const TrajectoryPlan& plan,
                     const Environment& environment = {}, TrajectoryRecording recording = {}) {

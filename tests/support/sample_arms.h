@@ -33,6 +33,13 @@ inline constexpr double kMaxSlide = 0.5;
 /// Share of prismatic joints in randomArm().
 inline constexpr double kPrismaticShare = 0.35;
 inline constexpr double kPi = 3.14159265358979323846;
+/// A posture of a three-joint arm, (q1, q2, q3).
+inline Eigen::VectorXd posture(double q1, double q2, double q3) {
+  return Eigen::Vector3d(q1, q2, q3);
+}
+
+/// The book prints 4 decimals: a printed value is met when within half a unit of the last.
+inline constexpr double kPrinted = 5e-5 + 1e-12;
 
 /// A number drawn uniformly from [lower, upper). Built on the raw 32-bit output of std::mt19937
 /// (fully specified by the standard) rather than std::uniform_real_distribution (whose algorithm

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "redlab/scenario.h"
+
 namespace redlab::samples {
 
 inline const std::vector<std::string> kShippedScenarios = {
@@ -18,5 +20,10 @@ inline const std::vector<std::string> kShippedScenarios = {
     "example-2.8",          "example-2.9",
     "problem-2.6a",         "problem-2.6b",
     "problem-2.7"};
+
+/// A shipped scenario by name, loaded as the app and the CLI load it.
+inline Scenario shipped(const std::string& name) {
+  return loadScenarioFile(findScenario(name));
+}
 
 }  // namespace redlab::samples

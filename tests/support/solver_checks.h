@@ -25,6 +25,7 @@
 namespace redlab::checks {
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// max(1, max |a_ij|): the scale relative tolerances are taken against.
 inline double scaleOf(const Eigen::MatrixXd& a) {
@@ -40,6 +41,17 @@ inline Eigen::MatrixXd identity(Eigen::Index n) {
 inline Eigen::MatrixXd dampedInverse(const Eigen::MatrixXd& j, double lambda) {
   const Eigen::MatrixXd normal = j.transpose() * j + lambda * lambda * identity(j.cols());
   return normal.partialPivLu().solve(j.transpose());
+}
+
+/// phi = q2 + q3 of the PRR arm at z-dot = pi/12 (Example 2.3), built by hand so that a test
+/// does not depend on the task classes.
+inline TaskBlock orientationTask() {
+  TaskBlock block;
+  block.name = "orientation";
+  block.jacobian = Eigen::RowVector3d(0.0, 1.0, 1.0);
+  block.desiredRate = Eigen::VectorXd::Constant(1, samples::kPi / 12);
+  block.weights = Eigen::VectorXd::Ones(1);
+  return block;
 }
 
 /// A block of `rows` random task rows; with `someInactive` every third row has weight zero.

@@ -1,11 +1,12 @@
 #include "redlab/session/lab_defaults.h"
 
+#include "math_constants.h"
 #include "redlab/kinematics.h"
 
 namespace redlab {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 // The p-norm cost's range for a joint without two-sided limits: wide enough that its gradient
 // is negligible, so only limited joints are pushed toward the middle of their range.
 constexpr double kUnlimitedCostRange = 1e3;

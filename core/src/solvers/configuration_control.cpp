@@ -28,7 +28,7 @@ constexpr double kConditionLimit = 1e-12;
 // Margin between the guaranteed bound on the condition number and the limit above, which
 // covers the rounding of the bound and of Eigen's estimate.
 constexpr double kConditionBoundMargin = 10.0;
-constexpr const char* kSingularMessage =
+constexpr const char* kSingularNormalMatrix =
     "J_e^T W_e J_e + J_c^T W_c J_c + W_v is singular; give W_v positive entries to damp it";
 
 }  // namespace
@@ -102,7 +102,7 @@ void ConfigurationControlSolver::solve(const Eigen::MatrixXd& jacobian,
     useTaskSpace = false;
   const bool solved = useTaskSpace ? solveTaskSpace(result) : solveJointSpace(result, n);
   if (!solved) {
-    detail::markFailed(result, SolveStatus::SingularMatrix, kSingularMessage, n, m);
+    detail::markFailed(result, SolveStatus::SingularMatrix, kSingularNormalMatrix, n, m);
     result.extraError.setZero(extra.rows());
     return;
   }

@@ -12,7 +12,7 @@ namespace {
 
 // Below this reciprocal condition number J J^T counts as singular when lambda = 0.
 constexpr double kUndampedConditionLimit = 1e-12;
-constexpr const char* kSingularMessage =
+constexpr const char* kSingularDampedMatrix =
     "J J^T + lambda^2 I is singular: lambda = 0 at a singular posture";
 
 // q-dot = J^T multiplier and, with keepMatrices, J^T (J J^T + l^2 I)^-1 for a J of M rows.
@@ -134,7 +134,7 @@ void DampedLeastSquaresSolver::solve(const Eigen::MatrixXd& jacobian,
       solved = solveGeneral(jacobian, taskRate, result);
   }
   if (!solved) {
-    detail::markFailed(result, SolveStatus::SingularMatrix, kSingularMessage, n, m);
+    detail::markFailed(result, SolveStatus::SingularMatrix, kSingularDampedMatrix, n, m);
     result.metSingularity = true;
     return;
   }

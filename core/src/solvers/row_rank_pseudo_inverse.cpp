@@ -7,7 +7,7 @@ namespace redlab {
 
 namespace {
 
-constexpr const char* kSingularMessage =
+constexpr const char* kSingularRowMatrix =
     "J J^T is singular (J_e has lost row rank); Eq. 2.18 does not apply here, use the SVD "
     "pseudo-inverse or damped least squares";
 
@@ -93,7 +93,7 @@ void RowRankPseudoInverseSolver::solve(const Eigen::MatrixXd& jacobian,
       solved = solveGeneral(jacobian, taskRate, result);
   }
   if (!solved) {
-    detail::markFailed(result, SolveStatus::SingularMatrix, kSingularMessage, n, m);
+    detail::markFailed(result, SolveStatus::SingularMatrix, kSingularRowMatrix, n, m);
     result.metSingularity = true;
     return;
   }

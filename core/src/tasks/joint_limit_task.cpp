@@ -1,4 +1,5 @@
 #include "redlab/tasks/joint_limit_task.h"
+#include "math_constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +8,7 @@
 namespace redlab {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 }
 
 double jointLimitWeight(double q, const JointLimits& limits, double w0) {

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "redlab/kinematics.h"
+#include "sample_arms.h"
 #include "session_helpers.h"
 
 namespace redlab {
@@ -15,7 +16,7 @@ namespace {
 using testing::runFrames;
 using testing::tipDistance;
 
-constexpr double kPi = 3.14159265358979323846;
+using samples::kPi;
 
 TEST(SessionPoseDrag, AHeldJointMovesOnlyByTheDragWhileTheOthersTrack) {
   LabSession session;

@@ -21,6 +21,7 @@
 #include "redlab/tasks/joint_limit_task.h"
 #include "redlab/tasks/task_block.h"
 #include "sample_arms.h"
+#include "solver_checks.h"
 
 namespace redlab {
 namespace {
@@ -28,7 +29,7 @@ namespace {
 using samples::kPi;
 using samples::matricesNear;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using checks::kInf;
 
 JointLimits limits(double lower, double upper, double buffer) {
   JointLimits l;

@@ -15,14 +15,15 @@
 #include "matrix_assertions.h"
 #include "redlab/tasks/task_block.h"
 #include "sample_arms.h"
+#include "solver_checks.h"
 
 namespace redlab {
 namespace {
 
 using samples::matricesNear;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using checks::kInf;
+using checks::kNaN;
 constexpr int kCols = 5;
 /// The checks' messages name the block, so that a user knows which task is at fault.
 constexpr char kName[] = "my task";
