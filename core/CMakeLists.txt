@@ -29,6 +29,7 @@ add_library(redlab_core STATIC
   src/session/lab_session_compare.cpp
   src/session/lab_session_status.cpp
   src/session/live_trace.cpp
+  src/session/plan_job.cpp
   src/session/scene_edit.cpp
   src/session/scene_editor.cpp
   src/solvers/solver_support.cpp

@@ -9,6 +9,7 @@
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSlider>
 #include <QStyle>
@@ -101,7 +102,7 @@ RunControls::RunControls(const SceneDocument& document, QWidget* parent)
   period_->setToolTip(
       QString("T: duration of the run (Sec. 2.3, step 1).\n%1").arg(period_->rangeMessage()));
   intervals_ = new NumberField("N", wholeBetween(1, kMaxPlanIntervals));
-  intervals_->setWidthInDigits(7);
+  intervals_->setWidthInDigits(8);  // N = 10^7, the largest a file may say, has 8
   intervals_->setSingleStep(100);
   intervals_->setToolTip(
       QString("N: number of intervals, Δt = T/N.\n%1").arg(intervals_->rangeMessage()));
@@ -135,6 +136,24 @@ RunControls::RunControls(const SceneDocument& document, QWidget* parent)
   message_->setStyleSheet("QLabel { color: #b03000; font-weight: bold; }");
   message_->hide();
   outer_->addWidget(message_);
+
+  planningRow_ = new QWidget;
+  auto* planningLayout = new QHBoxLayout(planningRow_);
+  planningLayout->setContentsMargins(0, 0, 0, 0);
+  progress_ = new QProgressBar;
+  progress_->setFormat("Planning: %v of %m steps (%p%)");
+  progress_->setToolTip(
+      "The plan runs beside the window: the live loop and the canvas go on meanwhile");
+  cancel_ = new QPushButton("Cancel");
+  cancel_->setToolTip("Stop planning; the scene stays as it is");
+  planningLayout->addWidget(progress_, 1);
+  planningLayout->addWidget(cancel_);
+  planningRow_->hide();
+  outer_->addWidget(planningRow_);
+  progressTimer_.setInterval(kProgressIntervalMs);
+  connect(&progressTimer_, &QTimer::timeout, this, &RunControls::refreshProgress);
+  connect(cancel_, &QPushButton::clicked, this, &RunControls::cancelPlanningRequested);
+  connect(&document_, &SceneDocument::planningChanged, this, &RunControls::refreshPlanning);
 
   replan_.setSingleShot(true);
   replan_.setInterval(kReplanDelayMs);
@@ -181,6 +200,26 @@ RunControls::RunControls(const SceneDocument& document, QWidget* parent)
   refresh();
 }
 
+void RunControls::refreshPlanning() {
+  const bool planning = document_.planning();
+  if (planning == !planningRow_->isHidden())
+    return;
+  planningRow_->setVisible(planning);
+  if (planning) {
+    refreshProgress();
+    progressTimer_.start();
+  } else {
+    progressTimer_.stop();
+  }
+  updateGeometry();  // the controls grow by a row while planning
+}
+
+void RunControls::refreshProgress() {
+  // A QProgressBar counts in int: 5 arms of 10^7 + 1 steps still fit.
+  progress_->setRange(0, static_cast<int>(std::max<long long>(1, document_.planStepsTotal())));
+  progress_->setValue(static_cast<int>(document_.planStepsDone()));
+}
+
 void RunControls::refresh() {
   refreshing_ = true;
   const bool trajectory = document_.mode() == RunMode::Trajectory;
@@ -210,7 +249,8 @@ bool RunControls::planIsStale() const {
 }
 
 bool RunControls::replansByItself() const {
-  // A run of 10^7 steps takes a minute on the GUI thread: that waits for a click.
+  // A run of 10^7 steps takes many seconds and gigabytes, even beside the window: a keystroke
+  // does not start one, a click does.
   return document_.mode() == RunMode::Trajectory && planIsStale() &&
          document_.scenario().plan.intervals <= kMaxAutoReplanIntervals;
 }
@@ -228,7 +268,7 @@ void RunControls::refreshStaleness() {
       document_.scenario().plan.intervals <= kMaxAutoReplanIntervals
           ? QString("It re-plans %1 ms after an edit in trajectory mode; click to plan now.")
                 .arg(kReplanDelayMs)
-          : QString("Above N = %1 it waits for a click on Plan (a long run holds the window).")
+          : QString("Above N = %1 it waits for a click on Plan (a long run takes a while).")
                 .arg(kMaxAutoReplanIntervals);
   plan_->setToolTip(stale ? planned + when : QString(kPlanTip));
 }
@@ -310,8 +350,9 @@ QSize RunControls::minimumSizeHint() const {
   const QSize plan = planFields_->minimumSizeHint();
   int height = twoRows() ? transport.height() + rows_->spacing() + plan.height()
                          : std::max(transport.height(), plan.height());
-  if (!message_->isHidden())
-    height += outer_->spacing() + message_->minimumSizeHint().height();
+  for (const QWidget* row : std::initializer_list<const QWidget*>{message_, planningRow_})
+    if (!row->isHidden())
+      height += outer_->spacing() + row->minimumSizeHint().height();
   return QSize(std::max(transport.width(), plan.width()) + margins.left() + margins.right(),
                height + margins.top() + margins.bottom());
 }

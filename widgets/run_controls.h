@@ -14,6 +14,9 @@
 /// The controls sit in one row when the window is wide enough and fold the plan fields into
 /// a second row when it is not (presentation mode's large text on a projector), so they never
 /// force the window wider than the screen.
+///
+/// While a long plan runs on the document's worker thread, a row under the controls shows its
+/// progress (read from the document ten times a second, not per step) and a Cancel button.
 
 #include <QWidget>
 
@@ -24,6 +27,7 @@
 class QBoxLayout;
 class QComboBox;
 class QLabel;
+class QProgressBar;
 class QPushButton;
 class QSlider;
 class QToolButton;
@@ -45,13 +49,19 @@ class RunControls : public QWidget {
   NumberField* intervalsField() const { return intervals_; }
   NumberField* decelerationField() const { return deceleration_; }
   QComboBox* integratorBox() const { return integrator_; }
+  /// Steps planned of the plan in flight; shown only while planning.
+  QProgressBar* planProgress() const { return progress_; }
+  /// Stops the plan in flight; shown only while planning.
+  QPushButton* cancelPlanButton() const { return cancel_; }
+  /// How often the progress bar reads the document's step counter.
+  static constexpr int kProgressIntervalMs = 100;
   /// Delay between a valid plan edit and the re-plan it starts in trajectory mode.
   static constexpr int kReplanDelayMs = 300;
   /// True while the run on screen was planned with other T, N, alpha or integrator than the
   /// fields show (between an edit and its re-plan, or after a re-plan that failed).
   bool planIsStale() const;
   /// True when an edit should re-plan after the pause: trajectory mode, a stale plan and an N
-  /// small enough to plan without holding the window (kMaxAutoReplanIntervals).
+  /// small enough to plan in a moment (kMaxAutoReplanIntervals).
   bool replansByItself() const;
   /// Shows the answer to a plan request: empty clears the red line, else it says why.
   void showResult(const QString& problem);
@@ -69,6 +79,7 @@ class RunControls : public QWidget {
   void stepRequested(int delta);  ///< Samples (trajectory) or frames (live, +1 only)
   void resetRequested();
   void planRequested();
+  void cancelPlanningRequested();  ///< The Cancel beside the planning progress bar
   void planParametersRequested(double period, int intervals, double deceleration,
                                redlab::Integrator integrator);
   void cursorRequested(int sample);
@@ -87,6 +98,9 @@ class RunControls : public QWidget {
   void emitPlan(NumberField* field, double value);
   void emitIntegrator();
   void showRefusal(const QString& message);
+  /// Shows or hides the progress row with the document's planning().
+  void refreshPlanning();
+  void refreshProgress();
 
   const SceneDocument& document_;
   bool refreshing_{false};
@@ -112,7 +126,11 @@ class RunControls : public QWidget {
   NumberField* deceleration_{nullptr};
   QComboBox* integrator_{nullptr};
   QPushButton* plan_{nullptr};
-  QLabel* message_{nullptr};  ///< Why an entry was refused, in red under the controls.
+  QLabel* message_{nullptr};       ///< Why an entry was refused, in red under the controls.
+  QWidget* planningRow_{nullptr};  ///< The progress bar and Cancel, while planning.
+  QProgressBar* progress_{nullptr};
+  QPushButton* cancel_{nullptr};
+  QTimer progressTimer_;
 };
 
 }  // namespace redlab::gui

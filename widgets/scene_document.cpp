@@ -2,8 +2,10 @@
 
 #include <QMetaMethod>
 
+#include <atomic>
 #include <cmath>
 #include <exception>
+#include <thread>
 #include <utility>
 
 #include "scenario_library.h"
@@ -17,11 +19,91 @@ int timerInterval(const LiveStepOptions& options) {
 
 }  // namespace
 
+struct SceneDocument::Worker {
+  std::atomic<bool> cancel{false};
+  std::atomic<long long> stepsDone{0};
+  /// Cancel was the user's (cancelPlanning()), not a newer job's; read on the GUI thread only.
+  bool cancelledByUser{false};
+  std::thread thread;
+};
+
 SceneDocument::SceneDocument(QObject* parent) : QObject(parent) {
   timer_.setTimerType(Qt::PreciseTimer);
   timer_.setInterval(timerInterval(session_.liveOptions()));
   connect(&timer_, &QTimer::timeout, this, &SceneDocument::step);
   beforeLastEdit_ = session_.snapshot();
+  session_.setPlanRunner([this](PlanJob job) { handOut(std::move(job)); }, kStepsPlannedInTheCall);
+}
+
+SceneDocument::~SceneDocument() {
+  if (!worker_)
+    return;
+  worker_->cancel.store(true);
+  worker_->thread.join();
+  // The worker's queued call, if it was posted, dies with this object's posted events.
+}
+
+long long SceneDocument::planStepsDone() const {
+  // While a newer job waits for the cancelled one to stop, the count is the newer job's: 0.
+  if (!worker_ || nextJob_ || !session_.planning())
+    return 0;
+  return worker_->stepsDone.load(std::memory_order_relaxed);
+}
+
+void SceneDocument::cancelPlanning() {
+  if (!worker_ || !session_.planning())
+    return;
+  worker_->cancelledByUser = true;
+  worker_->cancel.store(true);
+}
+
+void SceneDocument::handOut(PlanJob job) {
+  if (worker_) {
+    // One job at a time: the one in flight was planned for an older scene.
+    worker_->cancel.store(true);
+    nextJob_ = std::move(job);
+    return;
+  }
+  startWorker(std::move(job));
+}
+
+void SceneDocument::startWorker(PlanJob job) {
+  worker_ = std::make_unique<Worker>();
+  Worker* worker = worker_.get();
+  worker->thread = std::thread([this, worker, job = std::move(job)] {
+    // The outcome travels in a shared pointer: the queued functor is copied, the run is not.
+    auto outcome =
+        std::make_shared<PlanOutcome>(runPlanJob(job, &worker->cancel, &worker->stepsDone));
+    QMetaObject::invokeMethod(
+        this, [this, outcome] { workerFinished(std::move(*outcome)); }, Qt::QueuedConnection);
+  });
+}
+
+void SceneDocument::workerFinished(PlanOutcome outcome) {
+  const bool cancelledByUser = worker_->cancelledByUser;
+  worker_->thread.join();
+  worker_.reset();
+  if (cancelledByUser) {
+    nextJob_.reset();
+    session_.cancelPlanning();
+  } else {
+    // An outcome of an older scene is dropped by the session, which knows the generations.
+    session_.acceptPlan(std::move(outcome));
+    if (nextJob_) {
+      PlanJob next = std::move(*nextJob_);
+      nextJob_.reset();
+      startWorker(std::move(next));
+    }
+  }
+  publish();
+}
+
+void SceneDocument::dropUnwantedWork() {
+  if (session_.planning())
+    return;
+  nextJob_.reset();
+  if (worker_)
+    worker_->cancel.store(true);
 }
 
 QString SceneDocument::request(const SceneEdit& edit) {
@@ -118,6 +200,8 @@ void SceneDocument::reset() {
 
 void SceneDocument::publish() {
   const unsigned changes = session_.takeChanges();
+  if (changes & kPlanningChanged)
+    dropUnwantedWork();
   if (session_.running() != timer_.isActive()) {
     if (session_.running())
       timer_.start();
@@ -138,6 +222,8 @@ void SceneDocument::publish() {
     emit frameChanged();
   if (changes & kStatusChanged)
     emit statusChanged();
+  if (changes & kPlanningChanged)
+    emit planningChanged(session_.planning());
   if (changes & kRunningChanged)
     emit runningChanged(session_.running());
 }

@@ -9,11 +9,17 @@
 /// through signals wired by MainWindow) and redraw from the signals. Every request either
 /// applies completely or leaves the scene untouched and returns a message that names the field
 /// and the problem.
+///
+/// A long plan (Example 2.9 with N up to 10^7) runs on a worker thread: the session hands the
+/// job over (LabSession::setPlanRunner), the window goes on, and the outcome comes back to the
+/// GUI thread through a queued call. One job runs at a time; a newer one cancels it and starts
+/// when it has ended. The worker touches only its copy of the job and two atomics.
 
 #include <QObject>
 #include <QString>
 #include <QTimer>
 
+#include <memory>
 #include <optional>
 
 #include <Eigen/Core>
@@ -41,7 +47,13 @@ class SceneDocument : public QObject {
   static constexpr int kMaxIntervals = kMaxLabIntervals;
   static constexpr double kLinkThickness = kLabLinkThickness;
 
+  /// Plans of fewer steps than this (over all arms, PlanJob::totalSteps()) run inside the
+  /// call: they take a fraction of a second, need no thread, and are there when it returns.
+  static constexpr long long kStepsPlannedInTheCall = 200'000;
+
   explicit SceneDocument(QObject* parent = nullptr);
+  /// Cancels a plan in flight and waits for its thread: none outlives the document.
+  ~SceneDocument() override;
 
   static CollisionCheckOptions collisionOptions() { return labCollisionOptions(); }
   static Scenario defaultScenario() { return defaultLabScenario(); }
@@ -81,6 +93,12 @@ class SceneDocument : public QObject {
   Eigen::VectorXd jointLimitWeights() const { return session_.jointLimitWeights(); }
   const SceneSnapshot& snapshot() const { return session_.snapshot(); }
   Scenario currentScenario() const { return session_.currentScenario(); }
+  /// True while a plan runs on the worker thread (LabSession::planning()).
+  bool planning() const { return session_.planning(); }
+  /// Steps the plan in flight has recorded so far, over all its arms (0 when none).
+  long long planStepsDone() const;
+  /// Steps the plan in flight will record in all (0 when none).
+  long long planStepsTotal() const { return session_.planningSteps(); }
   /// The scene as it was just before the last edit that edited() reported (for undo); kept
   /// only while something is connected to edited().
   const SceneSnapshot& beforeLastEdit() const { return beforeLastEdit_; }
@@ -156,7 +174,13 @@ class SceneDocument : public QObject {
   void setRunning(bool running);
   /// One frame (the timer's, or a test's).
   void step();
+  /// Plans Sec. 2.3; a long plan returns at once with planning() true, and its run (or why
+  /// there is none) arrives later with trajectoryChanged() and statusChanged().
   QString planTrajectory();
+  /// Asks the plan in flight to stop; the status then says "Planning cancelled" and no run is
+  /// installed. It only raises the worker's flag: the session hears of it when the worker has
+  /// stopped (on the GUI thread). Nothing while not planning.
+  void cancelPlanning();
   void setCursor(int sample);
   void stepCursor(int delta);
   /// Back to the start: the cursor to 0 in trajectory mode, the scenario's initial posture live.
@@ -177,13 +201,28 @@ class SceneDocument : public QObject {
   void modeChanged(RunMode mode);
   void runningChanged(bool running);
   void statusChanged();
+  /// A plan started or ended on the worker thread (planning()).
+  void planningChanged(bool planning);
 
  private:
   /// Emits the signals for what the session reports changed, in a fixed order, and keeps the
   /// timer in step with the session's clock.
   void publish();
   QString reported(const EditOutcome& outcome, SceneSnapshot before);
+  /// The session's plan runner: starts the job, or queues it behind the one in flight, which
+  /// it cancels.
+  void handOut(PlanJob job);
+  void startWorker(PlanJob job);
+  /// On the GUI thread, once the worker has produced `outcome`.
+  void workerFinished(PlanOutcome outcome);
+  /// Stops work the session no longer awaits (its scene changed and nothing replaced it).
+  void dropUnwantedWork();
 
+  /// The job on the worker thread, its flags and its thread; defined in the .cpp.
+  struct Worker;
+  std::unique_ptr<Worker> worker_;
+  /// The job to start when the cancelled one in flight has ended.
+  std::optional<PlanJob> nextJob_;
   LabSession session_;
   SceneSnapshot beforeLastEdit_;
   QTimer timer_;

@@ -41,7 +41,8 @@ std::vector<ComparisonFigures> compareVariants(const std::vector<ComparisonVaria
                                                const TrajectoryPlan& plan,
                                                const std::vector<Obstacle>& obstacles,
                                                const CollisionCheckOptions& options,
-                                               std::vector<TrajectoryResult>* runs) {
+                                               std::vector<TrajectoryResult>* runs,
+                                               const TrajectoryRecording& recording) {
   std::vector<ComparisonFigures> rows;
   rows.reserve(variants.size());
   if (runs)
@@ -50,7 +51,7 @@ std::vector<ComparisonFigures> compareVariants(const std::vector<ComparisonVaria
     const auto start = std::chrono::steady_clock::now();
     TrajectoryResult run;
     try {
-      run = runTrajectory(variant.problem, plan, obstacles);
+      run = runTrajectory(variant.problem, plan, obstacles, recording);
     } catch (const std::invalid_argument& error) {
       // A variant that does not fit the plan (e.g. the augmented method without n - m task
       // rows) is a row of its own that says why; the other variants still run.
@@ -59,10 +60,22 @@ std::vector<ComparisonFigures> compareVariants(const std::vector<ComparisonVaria
     }
     const double millis =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    rows.push_back(figuresOf(variant.label, variant.problem.model, run, obstacles, options));
+    const bool cancelled = run.cancelled;
+    if (cancelled) {
+      // Not checked: whoever cancelled wants none of the figures, and the Box2D check of a
+      // partial run of up to 10^7 steps would keep them waiting.
+      ComparisonFigures row;
+      row.label = variant.label;
+      row.message = run.message;
+      rows.push_back(std::move(row));
+    } else {
+      rows.push_back(figuresOf(variant.label, variant.problem.model, run, obstacles, options));
+    }
     rows.back().solveMillis = millis;
     if (runs)
       runs->push_back(std::move(run));
+    if (cancelled)
+      break;
   }
   return rows;
 }

@@ -43,11 +43,14 @@ ComparisonFigures figuresOf(const std::string& label, const ArmModel& model,
 /// runs themselves in `runs` when given. The default options check the links against the
 /// obstacles' bodies, as the app and the CLI do. A variant runTrajectory() refuses (sizes that do
 /// not fit) gets a failed row with the reason and an empty run; the others still run.
+/// `recording` is handed to every run (its onStep sees the steps of each in turn); a run it
+/// cancels ends the comparison there: the rows and runs stop with that cancelled one.
 std::vector<ComparisonFigures> compareVariants(const std::vector<ComparisonVariant>& variants,
                                                const TrajectoryPlan& plan,
                                                const std::vector<Obstacle>& obstacles,
                                                const CollisionCheckOptions& options = {},
-                                               std::vector<TrajectoryResult>* runs = nullptr);
+                                               std::vector<TrajectoryResult>* runs = nullptr,
+                                               const TrajectoryRecording& recording = {});
 
 /// Joints outside their limits at posture q (ignores buffers; one-sided limits count one side).
 int jointsOutsideLimits(const ArmModel& model, const Eigen::VectorXd& q);

@@ -82,6 +82,9 @@ EditOutcome LabSession::apply(const SceneEdit& edit) {
       reportUnusableScene(outcome.error);
     return outcome;
   }
+  // Whatever was being planned was planned for the scene before this edit.
+  const bool wasPlanning = planning_;
+  invalidatePlanning();
   if (effects.replaced) {
     sceneReplaced();
     std::string message = "Loaded " + scenario().title;
@@ -94,7 +97,7 @@ EditOutcome LabSession::apply(const SceneEdit& edit) {
     setStatus(message, failed);
     return outcome;
   }
-  afterEdit(effects);
+  afterEdit(effects, wasPlanning);
   return outcome;
 }
 
@@ -118,7 +121,7 @@ void LabSession::sceneReplaced() {
   emitFrame();
 }
 
-void LabSession::afterEdit(const EditEffects& effects) {
+void LabSession::afterEdit(const EditEffects& effects, bool replanAwaited) {
   if (effects.structure) {
     resolver_.setSettings(withDiagnostics(settings()));
     lastStep_.status = SolveStatus::Ok;
@@ -128,8 +131,13 @@ void LabSession::afterEdit(const EditEffects& effects) {
   }
   if (effects.obstacleList)
     changes_ |= kSceneChanged;
+  const bool keepCursor = mode() == RunMode::Trajectory && trajectory_.has_value();
   if (effects.plan) {
     changes_ |= kSceneChanged;
+    // A shown run waits for Plan (or the run controls' pause) after a plan edit, but a run
+    // being planned was asked for: it is planned again, with the new T, N, alpha.
+    if (replanAwaited)
+      runPlan(keepCursor);
     return;
   }
   if (effects.variants || effects.posture) {
@@ -145,8 +153,10 @@ void LabSession::afterEdit(const EditEffects& effects) {
     // The ghosts run the edited scene too (new limits, tasks), from where they are.
     rebuildGhosts(true);
   }
-  if (mode() == RunMode::Trajectory && trajectory_) {
-    runPlan(true);
+  // A new posture means the user took the arm live; any other edit re-runs the run on screen,
+  // or the one being planned, for the edited scene.
+  if ((mode() == RunMode::Trajectory && trajectory_) || (replanAwaited && !effects.posture)) {
+    runPlan(keepCursor);
     return;
   }
   emitFrame();
@@ -162,7 +172,9 @@ std::string LabSession::restore(const SceneSnapshot& snapshot) {
     return error.what();
   }
   const bool rerun =
-      mode() == RunMode::Trajectory && trajectory_ && snapshot.mode == RunMode::Trajectory;
+      (mode() == RunMode::Trajectory && trajectory_ && snapshot.mode == RunMode::Trajectory) ||
+      planning_;
+  invalidatePlanning();
   scene_ = std::move(candidate);
   if (scene_.mode == RunMode::Trajectory)
     scene_.mode = RunMode::Live;
@@ -204,7 +216,9 @@ std::string LabSession::setMode(RunMode mode) {
   if (mode == scene_.mode)
     return {};
   if (mode == RunMode::Trajectory && !trajectory_)
-    return planTrajectory();
+    return planning_ ? std::string() : planTrajectory();  // a run on its way switches itself
+  if (mode != RunMode::Trajectory)
+    invalidatePlanning();  // a run landing now would take the scene back to trajectory mode
   if (scene_.mode == RunMode::Rates) {
     // Leaving rates mode: the arm starts at rest on its current end-effector position.
     scene_.target = forwardKinematics(model(), scene_.posture, scenario().problem.space);
@@ -313,56 +327,100 @@ std::string LabSession::planTrajectory() {
 }
 
 std::string LabSession::runPlan(bool keepCursor) {
-  TrajectoryPlan plan = scenario().plan;
-  plan.initialPosture = scene_.posture;
-  plan.target = scene_.target;
-  TrajectoryResult result;
+  invalidatePlanning();  // an older job in flight is superseded by this one
+  PlanJob job = preparePlan(keepCursor);
+  if (!planRunner_ || job.totalSteps() < handOverFromSteps_)
+    return acceptPlan(runPlanJob(job));
   try {
-    if (ghosts_.empty()) {
-      result = runTrajectory(scenario().problem, plan, obstacles());
-    } else {
-      // The scene's run and every ghost's come from the same comparison the CLI and the
-      // tests use, so the table's figures are the core's.
-      std::vector<ComparisonVariant> variants;
-      variants.push_back(
-          {std::string("scene: ") + methodInfo(settings().method).key, scenario().problem});
-      for (const GhostArm& ghost : ghosts_)
-        variants.push_back({ghost.label, ghost.problem});
-      std::vector<TrajectoryResult> runs;
-      const std::vector<ComparisonFigures> rows =
-          compareVariants(variants, plan, obstacles(), labCollisionOptions(), &runs);
-      if (runs.front().size() == 0)
-        throw std::invalid_argument(rows.front().message);
-      result = std::move(runs.front());
-      mainFigures_ = rows.front();
-      for (std::size_t i = 0; i < ghosts_.size(); ++i) {
-        ghosts_[i].figures = rows[i + 1];
-        if (runs[i + 1].size() > 0)
-          ghosts_[i].run = std::move(runs[i + 1]);
-        else
-          ghosts_[i].run.reset();
-      }
-      changes_ |= kComparisonChanged;
-    }
+    // The checks that need no run answer at once, as they do for a run made in the call.
+    checkPlan(job.problem, job.plan);
+    checkHistoryBudget(job.problem, job.plan, job.obstacles, kHistoryBudgetBytes);
   } catch (const std::exception& error) {
     setStatus(std::string("No trajectory: ") + error.what(), true);
     return error.what();
   }
-  if (result.size() == 0) {
+  planning_ = true;
+  planningSteps_ = job.totalSteps();
+  changes_ |= kPlanningChanged;
+  setStatus("Planning " + std::to_string(planningSteps_) + " steps...", false);
+  statusDescribesPlanning_ = true;
+  planRunner_(std::move(job));
+  return {};
+}
+
+void LabSession::setPlanRunner(std::function<void(PlanJob)> runner, long long handOverFromSteps) {
+  planRunner_ = std::move(runner);
+  handOverFromSteps_ = handOverFromSteps;
+}
+
+PlanJob LabSession::preparePlan(bool keepCursor) const {
+  PlanJob job;
+  job.problem = scenario().problem;
+  job.plan = scenario().plan;
+  job.plan.initialPosture = scene_.posture;
+  job.plan.target = scene_.target;
+  job.obstacles = obstacles();
+  if (!ghosts_.empty()) {
+    // The scene's run and every ghost's come from the same comparison the CLI and the tests
+    // use, so the table's figures are the core's.
+    job.variants.push_back(
+        {std::string("scene: ") + methodInfo(settings().method).key, scenario().problem});
+    for (const GhostArm& ghost : ghosts_)
+      job.variants.push_back({ghost.label, ghost.problem});
+  }
+  job.collisionOptions = labCollisionOptions();
+  job.keepCursor = keepCursor;
+  job.generation = planGeneration_;
+  return job;
+}
+
+std::string LabSession::acceptPlan(PlanOutcome outcome) {
+  if (outcome.generation != planGeneration_)
+    return "the scene changed while the run was planned: that run was dropped";
+  if (planning_) {
+    planning_ = false;
+    changes_ |= kPlanningChanged;
+  }
+  if (outcome.cancelled) {
+    setStatus("Planning cancelled", false);
+    return "planning cancelled";
+  }
+  if (!outcome.error.empty()) {
+    setStatus("No trajectory: " + outcome.error, true);
+    return outcome.error;
+  }
+  if (outcome.run.size() == 0) {
     setStatus("No trajectory: the method failed at the first step", true);
     return "the method failed at the first step";
   }
+  if (!outcome.rows.empty()) {
+    // The job had the scene's variant first, then one per ghost, as the ghosts are now: the
+    // generation would have changed with them.
+    if (outcome.rows.size() != ghosts_.size() + 1 ||
+        outcome.variantRuns.size() != outcome.rows.size())
+      return "the compare variants changed while the run was planned: that run was dropped";
+    mainFigures_ = outcome.rows.front();
+    for (std::size_t i = 0; i < ghosts_.size(); ++i) {
+      ghosts_[i].figures = outcome.rows[i + 1];
+      if (outcome.variantRuns[i + 1].size() > 0)
+        ghosts_[i].run = std::move(outcome.variantRuns[i + 1]);
+      else
+        ghosts_[i].run.reset();
+    }
+    changes_ |= kComparisonChanged;
+  }
+  const TrajectoryPlan& plan = outcome.plan;
   const bool modeChanges = mode() != RunMode::Trajectory;
-  trajectory_ = std::move(result);
+  trajectory_ = std::move(outcome.run);
   plannedStart_ = trajectory_->history.x().col(0);
   plannedTarget_ = plan.target;
   scene_.mode = RunMode::Trajectory;
-  cursor_ = keepCursor ? std::min(cursor_, trajectory_->size() - 1) : 0;
+  cursor_ = outcome.keepCursor ? std::min(cursor_, trajectory_->size() - 1) : 0;
   playbackTime_ = trajectory_->history.time(cursor_);
   const TrajectoryResult& run = *trajectory_;
   std::string summary = "Trajectory of " + std::to_string(run.size() - 1) +
                         " steps (T = " + formatNumber(plan.period) +
-                        " s, N = " + std::to_string(plan.intervals) +
+                        ", N = " + std::to_string(plan.intervals) +
                         ", alpha = " + formatNumber(plan.deceleration) + "): ";
   if (run.failed)
     summary += "the method failed: " + run.message;
@@ -377,6 +435,23 @@ std::string LabSession::runPlan(bool keepCursor) {
   if (modeChanges)
     changes_ |= kModeChanged;
   return {};
+}
+
+void LabSession::cancelPlanning() {
+  if (!planning_)
+    return;
+  invalidatePlanning();
+  setStatus("Planning cancelled", false);
+}
+
+void LabSession::invalidatePlanning() {
+  ++planGeneration_;
+  if (!planning_)
+    return;
+  planning_ = false;
+  changes_ |= kPlanningChanged;
+  if (statusDescribesPlanning_)
+    setStatus(std::string(), false);
 }
 
 void LabSession::setCursor(int sample) {
@@ -437,6 +512,7 @@ void LabSession::setStatus(std::string message, bool error) {
   status_ = std::move(message);
   statusIsError_ = error;
   statusDescribesRun_ = false;
+  statusDescribesPlanning_ = false;
   changes_ |= kStatusChanged;
 }
 

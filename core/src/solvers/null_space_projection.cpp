@@ -24,8 +24,7 @@ void NullSpaceProjectionSolver::applyInverse(const Eigen::MatrixXd& jacobian,
     out.noalias() = jacobian.transpose() * scratchM_;
     return;
   }
-  const int rank = static_cast<int>(
-      (svd_.singularValues().array() > tolerance_).count());
+  const int rank = static_cast<int>((svd_.singularValues().array() > tolerance_).count());
   scratchM_.resize(rank);
   scratchM_.noalias() = svd_.matrixU().leftCols(rank).transpose() * y;
   scratchM_.array() /= svd_.singularValues().head(rank).array();
@@ -43,10 +42,11 @@ void NullSpaceProjectionSolver::solve(const Eigen::MatrixXd& jacobian,
     throw std::invalid_argument("the secondary vector v has " + std::to_string(secondary.size()) +
                                 " entries, the arm has " + std::to_string(n) + " joints");
   detail::beginSolve(result, true);
-  if (detail::rejectNonFinite(jacobian, taskRate, result)) return;
+  if (detail::rejectNonFinite(jacobian, taskRate, result))
+    return;
   if (!secondary.allFinite()) {
-    detail::markFailed(result, SolveStatus::InvalidInput, "the secondary vector v is not finite",
-                       n, m);
+    detail::markFailed(result, SolveStatus::InvalidInput, "the secondary vector v is not finite", n,
+                       m);
     return;
   }
 

@@ -9,7 +9,15 @@
 /// A front end changes the scene only through apply() (one SceneEdit at a time), moves the
 /// clock with step(), and draws from the const queries. After any call, takeChanges() says
 /// which parts of the picture changed, so the Qt document can turn them into signals.
+///
+/// Planning can leave the session: with a plan runner (setPlanRunner()), a long run is handed
+/// out as a PlanJob (plan_job.h) for a worker thread, the session goes on (live mode, edits)
+/// and the front end brings the outcome back with acceptPlan(). Every change that would make
+/// the outcome describe another scene bumps a generation number, and an outcome of an older
+/// generation is dropped. Without a runner every plan runs at once, inside the call.
 
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,6 +33,7 @@
 #include "redlab/scenario.h"
 #include "redlab/session/ghost_arm.h"
 #include "redlab/session/live_trace.h"
+#include "redlab/session/plan_job.h"
 #include "redlab/session/scene_edit.h"
 #include "redlab/session/scene_editor.h"
 #include "redlab/session/session_types.h"
@@ -39,9 +48,10 @@ enum SessionChange : unsigned {
   kTrajectoryChanged = 1u << 2,  ///< A run was planned or dropped.
   kComparisonChanged = 1u << 3,  ///< Ghosts added, removed or restarted.
   kCursorChanged = 1u << 4,      ///< cursor()
-  kFrameChanged = 1u << 5,    ///< Posture, target, collisions, traces (every frame while running).
-  kStatusChanged = 1u << 6,   ///< status()
-  kRunningChanged = 1u << 7,  ///< running()
+  kFrameChanged = 1u << 5,     ///< Posture, target, collisions, traces (every frame while running).
+  kStatusChanged = 1u << 6,    ///< status()
+  kRunningChanged = 1u << 7,   ///< running()
+  kPlanningChanged = 1u << 8,  ///< planning()
 };
 
 class LabSession {
@@ -148,7 +158,8 @@ class LabSession {
   /// A dt that is not a number > 0 does nothing.
   void step(double dt);
   /// Plans and runs Sec. 2.3 from the live posture to the target with the scenario's T, N and
-  /// alpha; switches to trajectory mode with the cursor at the start.
+  /// alpha; switches to trajectory mode with the cursor at the start. A job the plan runner
+  /// takes returns at once (empty) with planning() true; the run lands with acceptPlan().
   std::string planTrajectory();
   void setCursor(int sample);
   /// Moves the cursor by `delta` samples, clamped to the run.
@@ -157,12 +168,36 @@ class LabSession {
   /// initial posture and target (the edit ResetScene), with the traces emptied.
   EditOutcome reset();
 
+  // ---- Planning off the caller's thread ------------------------------------------------
+  /// Hands every plan of at least `handOverFromSteps` steps (PlanJob::totalSteps()) to
+  /// `runner` instead of running it inside the call; smaller ones still run at once, with no
+  /// hand-over to pay for. The runner must see to it that acceptPlan() is called later, on the
+  /// session's thread, with runPlanJob()'s outcome (or that cancelPlanning() is). An empty
+  /// runner (the default) runs every plan at once.
+  void setPlanRunner(std::function<void(PlanJob)> runner, long long handOverFromSteps = 0);
+  /// True while a handed-out job of the current scene is awaited.
+  bool planning() const { return planning_; }
+  /// Steps of the awaited job (0 when none), what a progress bar counts to.
+  long long planningSteps() const { return planning_ ? planningSteps_ : 0; }
+  /// Copies what a run from the live posture to the target needs, tagged with the current
+  /// generation. Changes nothing; planTrajectory() is the usual way to a run.
+  PlanJob preparePlan(bool keepCursor) const;
+  /// Installs a job's outcome as the run on screen (trajectory mode, the summary in the status
+  /// line), or its failure in the status line, and returns why there is no run, or empty. An
+  /// outcome of an older generation (the scene changed meanwhile) is dropped and only says so;
+  /// a cancelled one installs nothing and leaves "Planning cancelled".
+  std::string acceptPlan(PlanOutcome outcome);
+  /// Stops waiting for the job handed out: its outcome will be dropped, nothing is installed,
+  /// and the status says "Planning cancelled". Nothing while not planning.
+  void cancelPlanning();
+
   /// The changes since the last call (SessionChange bits), and clears them.
   unsigned takeChanges() { return std::exchange(changes_, 0u); }
 
  private:
   void sceneReplaced();
-  void afterEdit(const EditEffects& effects);
+  /// `replanAwaited`: a job was awaited when the edit came, and is to be planned again.
+  void afterEdit(const EditEffects& effects, bool replanAwaited);
   void setStatus(std::string message, bool error);
   /// Which joint is outside its range and whether anything brings it back; empty when none.
   std::string outsideRangeMessage() const;
@@ -193,6 +228,8 @@ class LabSession {
   void emitFrame();
   void showSample(int sample);
   std::string runPlan(bool keepCursor);
+  /// Makes any outcome in flight stale; a job awaited no longer is (its status goes).
+  void invalidatePlanning();
   /// The live step's resolver settings: the scene's, with singular values for the readout.
   static ResolverSettings withDiagnostics(ResolverSettings settings);
 
@@ -220,7 +257,14 @@ class LabSession {
   bool running_{false};
   std::string status_;
   bool statusIsError_{false};
-  bool statusDescribesRun_{false};  ///< The status is the summary of the run on screen.
+  bool statusDescribesRun_{false};       ///< The status is the summary of the run on screen.
+  bool statusDescribesPlanning_{false};  ///< The status says a job is being planned.
+  std::function<void(PlanJob)> planRunner_;
+  long long handOverFromSteps_{0};
+  /// Bumped by every change that makes a planned outcome describe another scene.
+  std::uint64_t planGeneration_{0};
+  bool planning_{false};
+  long long planningSteps_{0};
   FrameTiming timing_;
   int heldJoint_{-1};
   // The stuck watch (updateStuck): where the tip was when it last moved, and since when.
