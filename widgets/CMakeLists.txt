@@ -8,10 +8,12 @@ add_library(redlab_widgets STATIC
   scene_document.cpp
   plot_series.cpp
   plot_panel.cpp
+  series_decimation.cpp
   example_browser.cpp
   arm_canvas.cpp
   canvas_handles.cpp
   canvas_painter.cpp
+  canvas_path_cache.cpp
   label_placement.cpp
   joint_gauge.cpp
   number_list.cpp

@@ -73,6 +73,7 @@ ArmCanvas::ArmCanvas(const SceneDocument& document, QWidget* parent)
   setMinimumSize(320, 240);
   setAttribute(Qt::WA_OpaquePaintEvent);
   connect(&document_, &SceneDocument::frameChanged, this, qOverload<>(&QWidget::update));
+  connect(&document_, &SceneDocument::trajectoryChanged, this, [this] { pathCache_.invalidate(); });
   connect(&document_, &SceneDocument::sceneChanged, this, qOverload<>(&QWidget::update));
   connect(&document_, &SceneDocument::sceneChanged, this, &ArmCanvas::refreshHover);
   connect(&document_, &SceneDocument::modeChanged, this, &ArmCanvas::refreshHover);
@@ -362,7 +363,7 @@ void ArmCanvas::paintEvent(QPaintEvent*) {
   if (!fitted_)
     fitToScene();
   QPainter painter(this);
-  CanvasPainter layers(painter, view_, document_, style::sizes(presentation_), size());
+  CanvasPainter layers(painter, view_, document_, style::sizes(presentation_), size(), &pathCache_);
   CanvasOverlays shown = overlays_;
   shown.legend = overlays_.legend && !draggingLegend_;
   layers.drawAll(hovered_, shown);

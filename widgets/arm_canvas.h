@@ -27,6 +27,7 @@
 #include <Eigen/Core>
 
 #include "canvas_handle.h"
+#include "canvas_path_cache.h"
 #include "canvas_style.h"
 #include "redlab/arm_model.h"
 #include "view_transform.h"
@@ -156,6 +157,7 @@ class ArmCanvas : public QWidget {
 
   const SceneDocument& document_;
   ViewTransform view_;
+  CanvasPathCache pathCache_;  ///< The run's thinned path, kept between paints
   bool fitted_{false};
   /// The view is the one fitToScene() chose (no pan or zoom since): a change of the legend
   /// fits again, so that the legend stays clear of the scene.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "joint_gauge.h"
@@ -20,6 +21,14 @@ namespace redlab::gui {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// A polyline in pixels; a single point as a dot (a zero-length round-capped line), as the run's
+// first step looks with the cursor at its start.
+void drawPixelPolyline(QPainter& painter, std::vector<QPointF> points) {
+  if (points.size() == 1)
+    points.push_back(points.front());
+  if (!points.empty())
+    painter.drawPolyline(points.data(), static_cast<int>(points.size()));
+}
 
 // A "nice" grid spacing (1, 2 or 5 times a power of ten metres) near `approx`.
 double niceStep(double approx) {
@@ -90,8 +99,13 @@ const std::vector<LegendEntry>& legendEntries(RunMode mode) {
 
 CanvasPainter::CanvasPainter(QPainter& painter, const ViewTransform& view,
                              const SceneDocument& document, const style::Sizes& sizes,
-                             QSize viewport)
-    : p_(painter), view_(view), document_(document), sizes_(sizes), viewport_(viewport) {}
+                             QSize viewport, CanvasPathCache* pathCache)
+    : p_(painter),
+      view_(view),
+      document_(document),
+      sizes_(sizes),
+      viewport_(viewport),
+      pathCache_(pathCache) {}
 
 void CanvasPainter::drawAll(const CanvasHandle& hovered, const CanvasOverlays& overlays) {
   p_.setRenderHint(QPainter::Antialiasing, true);
@@ -208,26 +222,32 @@ void CanvasPainter::drawPaths() {
     p_.setPen(QPen(style::kBlack, 1.5, Qt::DashLine));
     p_.drawLine(view_.toPixels(document_.plannedStart().head<2>()),
                 view_.toPixels(document_.plannedTarget().head<2>()));
-    QPainterPath travelled;
-    QPainterPath ahead;
-    const int cursor = document_.cursor();
-    for (int k = 0; k < run.size(); ++k) {
-      const QPointF point = view_.toPixels(run.history.x().col(k).head<2>());
-      if (!finitePoint(point))
-        continue;
-      QPainterPath& path = k <= cursor ? travelled : ahead;
-      if (path.elementCount() == 0)
-        path.moveTo(k == cursor + 1 && travelled.elementCount() > 0 ? travelled.currentPosition()
-                                                                    : point);
-      path.lineTo(point);
+    // Thinned in pixels (series_decimation.h): a run of 10^6 steps draws the few thousand
+    // points its pixels can show. Split at the cursor, whose own point ends the path travelled
+    // and starts the path ahead, so that the two join.
+    CanvasPathCache uncached;  // a painter without a cache (an image export) thins once
+    const ThinnedPath& path = (pathCache_ ? *pathCache_ : uncached).path(run.history, view_);
+    const int cursor = std::clamp(document_.cursor(), 0, std::max(run.size() - 1, 0));
+    const auto split =
+        std::upper_bound(path.samples.begin(), path.samples.end(), cursor) - path.samples.begin();
+    std::vector<QPointF> travelled(path.points.begin(), path.points.begin() + split);
+    std::vector<QPointF> ahead;
+    if (run.size() > 0) {
+      const QPointF atCursor = view_.toPixels(run.history.x().col(cursor).head<2>());
+      if (finitePoint(atCursor)) {
+        travelled.push_back(atCursor);
+        ahead.push_back(atCursor);
+      }
     }
+    ahead.insert(ahead.end(), path.points.begin() + split, path.points.end());
     p_.setBrush(Qt::NoBrush);
     QColor faint = style::kGreen;
     faint.setAlpha(90);
     p_.setPen(QPen(faint, width, Qt::DotLine, Qt::RoundCap));
-    p_.drawPath(ahead);
+    if (ahead.size() >= 2)
+      drawPixelPolyline(p_, std::move(ahead));
     p_.setPen(QPen(style::kGreen, width, Qt::SolidLine, Qt::RoundCap));
-    p_.drawPath(travelled);
+    drawPixelPolyline(p_, std::move(travelled));
     return;
   }
   // Live: the path actually travelled over the trace window, and the line to the target.

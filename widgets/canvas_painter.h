@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "arm_canvas.h"
+#include "canvas_path_cache.h"
 #include "canvas_style.h"
 #include "label_placement.h"
 #include "redlab/session/session_types.h"
@@ -23,8 +24,10 @@ class SceneDocument;
 
 class CanvasPainter {
  public:
+  /// `pathCache` keeps the thinned path of the run between paints (the canvas's own); without
+  /// one the path is thinned at every paint.
   CanvasPainter(QPainter& painter, const ViewTransform& view, const SceneDocument& document,
-                const style::Sizes& sizes, QSize viewport);
+                const style::Sizes& sizes, QSize viewport, CanvasPathCache* pathCache = nullptr);
 
   /// Everything, back to front.
   void drawAll(const CanvasHandle& hovered, const CanvasOverlays& overlays);
@@ -86,6 +89,7 @@ class CanvasPainter {
   const SceneDocument& document_;
   style::Sizes sizes_;
   QSize viewport_;
+  CanvasPathCache* pathCache_;  ///< The canvas's, or nullptr
   QRectF legendBox_{};
   std::optional<LabelPlacer> labels_;
   std::vector<QRectF> placedLabels_;

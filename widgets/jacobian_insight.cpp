@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "redlab/jacobian_analysis.h"
 
@@ -126,6 +127,21 @@ std::vector<double> augmentedDeterminants(const RedundancyProblem& problem,
   values.reserve(postures.cols());
   for (Eigen::Index k = 0; k < postures.cols(); ++k)
     values.push_back(probe.at(postures.col(k)));
+  return values;
+}
+
+std::vector<double> augmentedDeterminants(const RedundancyProblem& problem,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& postures,
+                                          const std::vector<int>& columns,
+                                          const Environment& environment) {
+  DeterminantProbe probe(problem, environment);
+  std::vector<double> values;
+  values.reserve(columns.size());
+  for (int column : columns) {
+    if (column < 0 || column >= postures.cols())
+      throw std::out_of_range("augmentedDeterminants: no posture column " + std::to_string(column));
+    values.push_back(probe.at(postures.col(column)));
+  }
   return values;
 }
 

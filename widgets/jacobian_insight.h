@@ -59,4 +59,12 @@ std::vector<double> augmentedDeterminants(const RedundancyProblem& problem,
                                           const Eigen::Ref<const Eigen::MatrixXd>& postures,
                                           const Environment& environment = {});
 
+/// det(J_a) at the columns `columns` of `postures` only, in that order (a plot of a long run
+/// needs no more postures than it has pixels). Throws std::out_of_range for a column that
+/// `postures` does not have.
+std::vector<double> augmentedDeterminants(const RedundancyProblem& problem,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& postures,
+                                          const std::vector<int>& columns,
+                                          const Environment& environment = {});
+
 }  // namespace redlab::gui

@@ -10,8 +10,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "canvas_style.h"
+#include "series_decimation.h"
 
 namespace redlab::gui {
 namespace {
@@ -115,6 +117,26 @@ PlotPanel::PlotPanel(const SceneDocument& document, QWidget* parent)
     plots_[i] = plot;
     cursorLines_[i] = line;
     tabs_->addTab(plot, titles[i]);
+
+    // A zoom or pan of a planned run shows a time range the curves were not decimated for.
+    connect(plot->xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
+            [this, i](const QCPRange&) {
+              if (settingTimeRange_ || !showsTrajectory())
+                return;
+              resample_[i] = true;
+              scheduleReplot();
+            });
+    // The axis rect's width is known only once a replot has laid the plot out: a wider plot
+    // (a resize, a legend hidden) needs more points, a much narrower one far fewer.
+    connect(plot, &QCustomPlot::afterLayout, this, [this, i] {
+      if (stale_[i] || !showsTrajectory())
+        return;
+      const int columns = pixelColumns(i);
+      if (columns > decimatedColumns_[i] || 2 * columns < decimatedColumns_[i]) {
+        resample_[i] = true;
+        scheduleReplot();
+      }
+    });
   }
 
   // One single-shot timer coalesces every change (frames, cursor moves, edits) into at most
@@ -165,6 +187,10 @@ QString PlotPanel::exportPlot(PlotKind kind, const QString& path) {
         .arg(shownPath);
   if (stale_[index])
     updateData(index);
+  // The slide is wider than the plot on screen: its curves are decimated for the slide's width
+  // (and again for the screen's after the export).
+  if (showsTrajectory())
+    resampleTrajectoryData(index, kExportWidth);
   updateCursorLines();
   QCustomPlot* plot = plots_[index];
   // A slide's shape whatever the panel's (a strip under the canvas on screen): the plot is laid
@@ -175,6 +201,10 @@ QString PlotPanel::exportPlot(PlotKind kind, const QString& path) {
   const bool written = suffix == "png" ? plot->savePng(path, width, height, kExportScale)
                                        : plot->savePdf(path, width, height);
   fitToHeight(plot, plot->height());
+  if (showsTrajectory()) {
+    resample_[index] = true;
+    scheduleReplot();
+  }
   if (!written)
     return tr("Could not write the plot to %1: check that the folder exists and is writable")
         .arg(shownPath);
@@ -350,6 +380,8 @@ void PlotPanel::replotVisible() {
   const int index = tabs_->currentIndex();
   if (stale_[index])
     updateData(index);
+  else if (resample_[index] && showsTrajectory())
+    resampleTrajectoryData(index);
   plots_[index]->replot();
 }
 
@@ -363,6 +395,46 @@ void PlotPanel::updateData(int index) {
   else
     updateLiveData(index);
   stale_[index] = false;
+}
+
+double PlotPanel::cursorValue(PlotKind kind, int graph) const {
+  const int index = static_cast<int>(kind);
+  if (!showsTrajectory() || graph < 0 || graph >= static_cast<int>(series_[index].size()))
+    return std::numeric_limits<double>::quiet_NaN();
+  const PlotSeries& series = series_[index][graph];
+  const TrajectoryHistory* run = runOf(series);
+  // A ghost's run shares the plan's time grid; one that stopped early has no sample here.
+  const int cursor = std::max(document_.cursor(), 0);
+  if (run == nullptr || cursor >= run->steps())
+    return std::numeric_limits<double>::quiet_NaN();
+  return seriesValue(series, *run, cursor);
+}
+
+const TrajectoryHistory* PlotPanel::runOf(const PlotSeries& series) const {
+  if (!showsTrajectory())
+    return nullptr;
+  if (series.ghost < 0)
+    return &document_.trajectory()->history;
+  // A ghost whose method could not run at all has no run, and so no curve.
+  const std::vector<GhostArm>& ghosts = document_.ghosts();
+  return series.ghost < static_cast<int>(ghosts.size()) && ghosts[series.ghost].run
+             ? &ghosts[series.ghost].run->history
+             : nullptr;
+}
+
+int PlotPanel::pixelColumns(int index) const {
+  const QCustomPlot* plot = plots_[index];
+  // Before its first replot a plot's axis rect has no width yet: the widget's is an upper bound.
+  const int logical = plot->axisRect()->width() > 0 ? plot->axisRect()->width() : plot->width();
+  // Too few columns would show a coarse curve until the first layout corrects them.
+  constexpr int kFewestColumns = 200;
+  return std::max(kFewestColumns, static_cast<int>(std::ceil(logical * plot->devicePixelRatioF())));
+}
+
+void PlotPanel::setTimeRange(int index, double lower, double upper) {
+  settingTimeRange_ = true;
+  plots_[index]->xAxis->setRange(lower, upper);
+  settingTimeRange_ = false;
 }
 
 namespace {
@@ -423,26 +495,55 @@ void PlotPanel::updateLiveData(int index) {
 
 void PlotPanel::updateTrajectoryData(int index) {
   const TrajectoryHistory& history = document_.trajectory()->history;
-  const std::vector<GhostArm>& ghosts = document_.ghosts();
   const int count = history.steps();
-  QCustomPlot* plot = plots_[index];
-  const std::vector<PlotSeries>& series = series_[index];
-  for (int g = 0; g < static_cast<int>(series.size()); ++g) {
-    const PlotSeries& s = series[g];
-    // A ghost whose method could not run at all has no run, and so no curve.
-    const TrajectoryHistory* source = &history;
-    if (s.ghost >= 0)
-      source = s.ghost < static_cast<int>(ghosts.size()) && ghosts[s.ghost].run
-                   ? &ghosts[s.ghost].run->history
-                   : nullptr;
-    const int samples = source ? source->steps() : 0;
-    fillGraph(
-        plot->graph(g), samples, [&](int k) { return source->time(k); },
-        [&](int k) { return seriesValue(s, *source, k); });
-  }
   if (count > 0)
-    plot->xAxis->setRange(history.time(0), history.time(count - 1));
-  fitValueAxis(plot);
+    setTimeRange(index, history.time(0), history.time(count - 1));
+  resampleTrajectoryData(index);
+  fitValueAxis(plots_[index]);
+}
+
+void PlotPanel::resampleTrajectoryData(int index, int columns) {
+  QCustomPlot* plot = plots_[index];
+  if (columns <= 0)
+    columns = pixelColumns(index);
+  const QCPRange shown = plot->xAxis->range();
+  // Zoomed in, the curves are decimated over three times the shown range, so that a pan by up
+  // to a plot's width still has curves to show before the next replot decimates again.
+  const double span = shown.size();
+  const PixelColumns window{shown.lower - span, shown.upper + span, 3 * columns};
+  // The graphs of one run (the scene's, or a ghost's) are decimated in one pass over its
+  // history, which at 10^6 steps is read from memory once rather than once per curve.
+  const std::vector<PlotSeries>& series = series_[index];
+  std::vector<bool> done(series.size(), false);
+  for (int first = 0; first < static_cast<int>(series.size()); ++first) {
+    if (done[first])
+      continue;
+    const TrajectoryHistory* source = runOf(series[first]);
+    std::vector<int> graphs;
+    for (int g = first; g < static_cast<int>(series.size()); ++g) {
+      if (!done[g] && runOf(series[g]) == source) {
+        graphs.push_back(g);
+        done[g] = true;
+      }
+    }
+    const int samples = source ? source->steps() : 0;
+    const std::vector<DecimatedSeries> curves = decimateSeriesSharingKeys(
+        samples, static_cast<int>(graphs.size()), [&](int k) { return source->time(k); },
+        [&](int k, double* values) {
+          for (std::size_t i = 0; i < graphs.size(); ++i)
+            values[i] = seriesValue(series[graphs[i]], *source, k);
+        },
+        window);
+    for (std::size_t i = 0; i < graphs.size(); ++i) {
+      const DecimatedSeries& points = curves[i];
+      QVector<QCPGraphData> data(points.size());
+      for (int k = 0; k < points.size(); ++k)
+        data[k] = QCPGraphData(points.keys[k], points.values[k]);
+      plot->graph(graphs[i])->data()->set(data, true);
+    }
+  }
+  decimatedColumns_[index] = columns;
+  resample_[index] = false;
 }
 
 void PlotPanel::updateCursorLines() {

@@ -9,6 +9,12 @@
 ///
 /// The panel only reads the document. Its replots are coalesced by one timer (at most 30 Hz)
 /// and only the visible tab is redrawn, so a running live loop never replots per frame.
+///
+/// A planned run is drawn decimated (series_decimation.h): at most kPointsPerPixelColumn points
+/// per pixel column of the plot, every column's extremes kept, so that a run of 10^6 steps
+/// replots in milliseconds and looks as it would with every sample. The curves are decimated
+/// again when the plot changes width or the time axis is zoomed or panned; the cursor line and
+/// cursorValue() read the run's history itself.
 
 #include <QString>
 #include <QTimer>
@@ -62,6 +68,10 @@ class PlotPanel : public QWidget {
   /// Updates the data of every plot from the document at once and replots the visible one,
   /// without waiting for the replot timer (for tests and before an export).
   void refreshNow();
+  /// The value that graph `graph` of the plot of `kind` shows at the timeline cursor, read from
+  /// the run's history (not from the decimated points drawn). NaN outside trajectory mode,
+  /// for a graph that does not exist, and where that graph's run has no sample at the cursor.
+  double cursorValue(PlotKind kind, int graph) const;
 
  protected:
   void showEvent(QShowEvent* event) override;
@@ -94,7 +104,17 @@ class PlotPanel : public QWidget {
   void replotVisible();
   void updateData(int index);
   void updateLiveData(int index);
+  /// A new run: the whole of it on the time axis, the value axis fitted, the curves decimated.
   void updateTrajectoryData(int index);
+  /// The same run over the time axis as it now is (zoomed, panned or resized): the curves
+  /// decimated again for `columns` pixel columns (0: the plot's own width), the axes kept.
+  void resampleTrajectoryData(int index, int columns = 0);
+  /// Sets the time axis without taking it for a zoom by the user.
+  void setTimeRange(int index, double lower, double upper);
+  /// The pixel columns of a plot's axis rect (device pixels), what its curves are decimated for.
+  int pixelColumns(int index) const;
+  /// The planned run that `series` reads (the scene's, or its ghost's), or null if it has none.
+  const TrajectoryHistory* runOf(const PlotSeries& series) const;
   void updateCursorLines();
   bool showsTrajectory() const;
 
@@ -106,6 +126,12 @@ class PlotPanel : public QWidget {
   std::array<std::vector<PlotSeries>, kPlotCount> series_{};
   /// A plot whose data no longer matches the document; refreshed when it is next shown.
   std::array<bool, kPlotCount> stale_{};
+  /// A plot whose decimated curves no longer suit its width or time range (the run is the same).
+  std::array<bool, kPlotCount> resample_{};
+  /// The pixel columns each plot's curves were last decimated for.
+  std::array<int, kPlotCount> decimatedColumns_{};
+  /// True while the panel itself sets a time axis (not a zoom or pan by the user).
+  bool settingTimeRange_{false};
   Layout layout_{};
   QTimer replotTimer_;
 };

@@ -17,6 +17,7 @@
 #include "redlab/kinematics.h"
 #include "redlab/manipulability.h"
 #include "redlab/number_format.h"
+#include "series_decimation.h"
 
 namespace redlab::gui {
 namespace {
@@ -335,11 +336,19 @@ void SvdPanel::updateDeterminantPlot() {
   if (trajectory) {
     const TrajectoryHistory& history = document_.trajectory()->history;
     if (runDeterminantsStale_) {
-      runDeterminants_ = augmentedDeterminants(problem, history.q(), document_.obstacles());
+      // Each det(J_a) is a resolver call, too slow for every step of a run of 10^6. The curve
+      // is only drawn, so a long run takes evenly spaced postures, kDeterminantsPerPixel per
+      // pixel of the plot (with a floor for a plot not yet laid out): every k-th step, so an
+      // extreme between two of them is not guaranteed to be drawn (a zero crossing narrower than
+      // k steps can be missed). A run of fewer steps is computed at every one.
+      const int pixels = std::max(determinantPlot_->width(), 400);
+      runDeterminantColumns_ = evenlySpacedIndices(history.steps(), kDeterminantsPerPixel * pixels);
+      runDeterminants_ = augmentedDeterminants(problem, history.q(), runDeterminantColumns_,
+                                               document_.obstacles());
       runDeterminantsStale_ = false;
     }
-    keys.reserve(history.steps());
-    for (int k = 0; k < history.steps(); ++k)
+    keys.reserve(static_cast<int>(runDeterminantColumns_.size()));
+    for (int k : runDeterminantColumns_)
       keys << history.time(k);
     values = QVector<double>(runDeterminants_.begin(), runDeterminants_.end());
     const int cursor = std::clamp(document_.cursor(), 0, std::max(0, history.steps() - 1));

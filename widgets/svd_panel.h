@@ -34,6 +34,8 @@ class SvdPanel : public QWidget {
   static constexpr int kRefreshIntervalMs = 33;
   /// Samples of each curve of Eq. 2.48.
   static constexpr int kCurveSamples = 400;
+  /// Postures of a planned run at which det(J_a) is computed, per pixel of the plot's width.
+  static constexpr int kDeterminantsPerPixel = 4;
 
   /// Shows `document`, which must outlive the panel.
   explicit SvdPanel(const SceneDocument& document, QWidget* parent = nullptr);
@@ -88,7 +90,9 @@ class SvdPanel : public QWidget {
   std::deque<DeterminantSample> liveDeterminants_{};
   Eigen::VectorXd lastRecordedPosture_{};
   int ratesCount_{0};
-  /// det(J_a) at every sample of the shown trajectory; recomputed when the run changes.
+  /// The samples of the shown trajectory where det(J_a) is computed (every one of a short run,
+  /// evenly spaced ones of a long run), and det(J_a) there; recomputed when the run changes.
+  std::vector<int> runDeterminantColumns_{};
   std::vector<double> runDeterminants_{};
   bool runDeterminantsStale_{true};
   QTimer refreshTimer_;

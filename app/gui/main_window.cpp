@@ -309,6 +309,7 @@ void MainWindow::wirePanels() {
       d.step();
   });
   connect(controls, &RunControls::resetRequested, &d, &SceneDocument::reset);
+  connect(controls, &RunControls::cancelPlanningRequested, &d, &SceneDocument::cancelPlanning);
   connect(controls, &RunControls::planRequested, this,
           [this, &d] { showRequestResult(d.planTrajectory()); });
   connect(controls, &RunControls::planParametersRequested, this,
@@ -522,6 +523,17 @@ bool MainWindow::reportWrite(const QString& title, const QString& problem, const
   rememberDirectory(path);
   status_->showText(done + " " + QDir::toNativeSeparators(path).toHtmlEscaped());
   return true;
+}
+
+QMessageBox* MainWindow::showCommandLineProblem(const QString& problem) {
+  auto* box = new QMessageBox(
+      QMessageBox::Warning, "Redundancy Lab",
+      "Not everything the command line asked for could be done:", QMessageBox::Ok, this);
+  box->setObjectName("commandLineProblem");
+  box->setInformativeText(problem);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();  // window-modal without a nested event loop, as showFileProblem()
+  return box;
 }
 
 void MainWindow::showFileProblem(const QString& title, const QString& problem) {

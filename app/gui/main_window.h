@@ -56,6 +56,10 @@ class MainWindow : public QMainWindow {
   QString openScenario(const QString& path);
   /// Presentation mode: larger lines and labels on the canvas, larger fonts in the panels.
   void setPresentation(bool on);
+  /// What the command line asked for and could not get (a scenario that cannot be read, a bad
+  /// --at), in a non-blocking warning box named "commandLineProblem" over the window, which
+  /// opens anyway: started from a desktop, nobody reads stderr.
+  QMessageBox* showCommandLineProblem(const QString& problem);
 
   // ---- Files, undo and settings (the File and Edit menus call these after their dialogs) --
   SceneUndo& undo() const { return *undo_; }

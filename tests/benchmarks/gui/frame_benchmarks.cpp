@@ -16,6 +16,7 @@
 #include "canvas_painter.h"
 #include "plot_panel.h"
 #include "redlab/kinematics.h"
+#include "redlab/scenario.h"
 #include "sample_scenes.h"
 #include "scene_document.h"
 
@@ -157,6 +158,112 @@ void BM_WholeFrame(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_WholeFrame)->Unit(benchmark::kMillisecond);
+
+// Example 2.9 planned with N = 10^6 intervals and shown in trajectory mode: the case where
+// drawing every sample of the run made a frame take 670 ms.
+constexpr int kLongRunIntervals = 1000000;
+
+void planLongRun(SceneDocument& document) {
+  Scenario scenario = loadScenarioFile(findScenario("example-2.9"));
+  scenario.plan.intervals = kLongRunIntervals;
+  if (!document.loadScenario(scenario).isEmpty() ||
+      !document.setMode(RunMode::Trajectory).isEmpty() || !document.planTrajectory().isEmpty())
+    std::abort();
+  // A plan this long runs on a worker thread and lands through the event loop.
+  while (document.planning())
+    QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 100);
+  if (!document.trajectory())
+    std::abort();
+}
+
+// Shows the panel at the window's plot size, so that its curves are decimated for the width
+// they have on screen (a hidden plot has no layout, and so no width, yet).
+void showLaidOut(PlotPanel& plots) {
+  plots.resize(1400, 260);
+  plots.show();
+  QApplication::processEvents();
+  plots.refreshNow();  // lays the visible plot out
+  plots.refreshNow();  // and decimates every plot for that width
+}
+
+// One frame of playback of the long run: the cursor moves one step, the canvas repaints (arm,
+// the path travelled and the path ahead) and the visible plot replots with its cursor line.
+void BM_LongRunFrame(benchmark::State& state) {
+  SceneDocument document;
+  planLongRun(document);
+  ArmCanvas canvas(document);
+  canvas.resize(1150, 640);
+  PlotPanel plots(document);
+  showLaidOut(plots);
+  QImage canvasImage(canvas.size(), QImage::Format_ARGB32_Premultiplied);
+  QImage plotImage(plots.size(), QImage::Format_ARGB32_Premultiplied);
+  const int steps = document.trajectory()->history.steps();
+  int cursor = steps / 2;
+  for (auto _ : state) {
+    document.setCursor(cursor++ % steps);
+    canvas.render(&canvasImage);
+    plots.plot(PlotKind::JointPositions)->replot();
+    plots.render(&plotImage);
+    benchmark::DoNotOptimize(canvasImage.constBits());
+    benchmark::DoNotOptimize(plotImage.constBits());
+  }
+  state.counters["steps"] = steps;
+}
+BENCHMARK(BM_LongRunFrame)->Unit(benchmark::kMillisecond);
+
+// The frame's parts: the canvas's path layer alone (the travelled path and the path ahead,
+// thinned from 10^6 points), and the visible plot's replot with the cursor moved.
+void BM_LongRunPaths(benchmark::State& state) {
+  SceneDocument document;
+  planLongRun(document);
+  ViewTransform view;
+  view.fit(Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(2.5, 2.0), QSizeF(1150, 640));
+  QImage image(1150, 640, QImage::Format_ARGB32_Premultiplied);
+  const int steps = document.trajectory()->history.steps();
+  int cursor = steps / 2;
+  CanvasPathCache cache;  // the canvas's own: thinned once, then reused while the cursor moves
+  for (auto _ : state) {
+    document.setCursor(cursor++ % steps);
+    QPainter painter(&image);
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    CanvasPainter layers(painter, view, document, style::sizes(false), image.size(), &cache);
+    layers.drawPaths();
+  }
+}
+BENCHMARK(BM_LongRunPaths)->Unit(benchmark::kMillisecond);
+
+void BM_LongRunPlotReplot(benchmark::State& state) {
+  SceneDocument document;
+  planLongRun(document);
+  PlotPanel plots(document);
+  showLaidOut(plots);
+  QImage image(plots.size(), QImage::Format_ARGB32_Premultiplied);
+  const int steps = document.trajectory()->history.steps();
+  int cursor = steps / 2;
+  for (auto _ : state) {
+    document.setCursor(cursor++ % steps);
+    plots.plot(PlotKind::JointPositions)->replot();
+    plots.render(&image);
+    benchmark::DoNotOptimize(image.constBits());
+  }
+}
+BENCHMARK(BM_LongRunPlotReplot)->Unit(benchmark::kMillisecond);
+
+// What a new plan, a resize or a zoom costs on top of a frame: every plot's data taken again
+// from the long run's history.
+void BM_LongRunPlotRefill(benchmark::State& state) {
+  SceneDocument document;
+  planLongRun(document);
+  PlotPanel plots(document);
+  showLaidOut(plots);
+  for (auto _ : state)
+    plots.refreshNow();
+  int points = 0;
+  for (int g = 0; g < plots.plot(PlotKind::JointPositions)->graphCount(); ++g)
+    points = std::max(points, plots.plot(PlotKind::JointPositions)->graph(g)->dataCount());
+  state.counters["points_per_graph"] = points;
+}
+BENCHMARK(BM_LongRunPlotRefill)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace redlab::gui
