@@ -146,13 +146,25 @@ std::string describeCheckOptions(const CollisionCheckOptions& options,
   if (options.obstacleDisc == ObstacleDisc::SurfaceOfInfluence)
     return text + "discs of radius r_o (each obstacle's surface of influence)";
   text += "each obstacle's body";
-  for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    const Obstacle& obstacle = obstacles[i];
+  const auto clause = [](const Obstacle& obstacle) {
+    return formatNumber(obstacle.effectiveBodyRadius()) + " m, " +
+           (obstacle.bodyRadius ? std::string("its body_radius")
+                                : "by default from r_o = " + formatNumber(obstacle.radius) + " m");
+  };
+  // Many obstacles of one kind in one clause, so that a scene of 64 keeps the line short.
+  const bool alike = obstacles.size() > 1 &&
+                     std::all_of(obstacles.begin(), obstacles.end(), [&](const Obstacle& o) {
+                       return clause(o) == clause(obstacles.front());
+                     });
+  if (alike)
+    return text + " (all " + std::to_string(obstacles.size()) + ": " + clause(obstacles.front()) +
+           ")";
+  constexpr std::size_t kListed = 5;
+  for (std::size_t i = 0; i < obstacles.size() && i < kListed; ++i)
     text += (i == 0 ? " (" : "; ") + std::string("obstacle ") + std::to_string(i + 1) + ": " +
-            formatNumber(obstacle.effectiveBodyRadius()) + " m, " +
-            (obstacle.bodyRadius ? "its body_radius" : "by default from r_o = ") +
-            (obstacle.bodyRadius ? std::string() : formatNumber(obstacle.radius) + " m");
-  }
+            clause(obstacles[i]);
+  if (obstacles.size() > kListed)
+    text += "; and " + std::to_string(obstacles.size() - kListed) + " more";
   return obstacles.empty() ? text : text + ")";
 }
 

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/run_text_report.h"
 #include "cli_runner.h"
 #include "redlab/scenario.h"
 #include "temp_directory.h"
@@ -254,6 +255,22 @@ TEST(RunCommand, ACompareFileRunsAndReportsEveryVariant) {
   // The damped variants keep the joint rates far below the pseudo-inverse's near the
   // singularity: the lesson of the file, now visible from the command line.
   EXPECT_NE(runs[1]["method"], runs[0]["method"]);
+}
+
+// A scene of many obstacles keeps the collision-check line short: one clause for obstacles
+// that are alike, else the first five and a count.
+TEST(RunCommand, TheCheckLineOfManyObstaclesStaysShort) {
+  Obstacle small;
+  small.radius = 0.1;
+  const std::vector<Obstacle> alike(64, small);
+  const std::string line = describeCheckOptions({}, alike);
+  EXPECT_NE(line.find("(all 64: 0.08 m, by default from r_o = 0.1 m)"), std::string::npos) << line;
+  std::vector<Obstacle> mixed = alike;
+  mixed[3].bodyRadius = 0.05;
+  const std::string listed = describeCheckOptions({}, mixed);
+  EXPECT_NE(listed.find("obstacle 4: 0.05 m, its body_radius"), std::string::npos) << listed;
+  EXPECT_NE(listed.find("and 59 more"), std::string::npos) << listed;
+  EXPECT_LT(listed.size(), 400u);
 }
 
 TEST(RunCommand, StepsAndIntegratorReplaceTheFilesPlan) {
