@@ -5,12 +5,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/cli_app.h"
 #include "cli/message_text.h"
 
 namespace redlab::cli {
 namespace {
 
-constexpr const char* kProgram = "redundancy-cli";
 // A suggestion only for a near miss: "rate" or "rtes" for rates, not "solve" for run.
 constexpr std::size_t kFarthestSuggestion = 2;
 

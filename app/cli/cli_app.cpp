@@ -25,8 +25,6 @@
 namespace redlab::cli {
 namespace {
 
-constexpr const char* kProgram = "redundancy-cli";
-
 // Lists stay text for buildRatesRequest(); recording presence separately lets it tell an
 // absent flag from an empty value.
 void addTextOption(CLI::App& command, const std::string& name, const std::string& typeName,

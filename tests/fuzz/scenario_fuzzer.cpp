@@ -8,6 +8,7 @@
 // without an exception. Later steps are not run: whether an integration with absurd but
 // finite gains diverges is a property of the numbers, not of the reader.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -30,6 +31,8 @@ void checkUsable(const redlab::Scenario& scenario) {
 
   redlab::TrajectoryPlan shortPlan = scenario.plan;
   shortPlan.intervals = 1;
+  // One interval admits alpha <= 1 only (checkPlan(): a larger alpha diverges).
+  shortPlan.deceleration = std::min(shortPlan.deceleration, 1.0);
   redlab::runTrajectory(scenario.problem, shortPlan, scenario.obstacles);
 }
 
