@@ -70,8 +70,9 @@ TEST_F(CanvasLegendTest, FitKeepsTheArmAndTheTargetClearOfTheLegendInEveryCorner
   // The projector's shapes: F5 at 1280 x 800 leaves a wide, low canvas; 1024 x 700 a small one.
   const QSize sizes[] = {{900, 290}, {700, 300}, {620, 560}, {1100, 430}};
   for (int scene = 0; scene < 2; ++scene) {
-    if (scene == 1)
+    if (scene == 1) {
       ASSERT_TRUE(document_.loadScenarioFile(":/scenarios/example-2.9.json").isEmpty());
+    }
     for (const QSize& size : sizes)
       for (bool presentation : {false, true})
         for (Qt::Corner corner : kCorners) {
@@ -201,8 +202,9 @@ void expectLabelsClearOfTheArm(const ArmCanvas& canvas, const SceneDocument& doc
           << where << ": a label covers joint " << joint + 1;
     }
     for (const QRectF& other : labels)
-      if (&other != &label)
+      if (&other != &label) {
         EXPECT_FALSE(other.intersects(label)) << where << ": two labels overlap";
+      }
   }
 }
 
