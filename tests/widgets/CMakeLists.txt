@@ -24,6 +24,7 @@ add_executable(widget_tests
 )
 target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets Qt5::Test GTest::gtest)
 target_precompile_headers(widget_tests PRIVATE ${redlab_test_pch} <QtWidgets>)
+redlab_unity(widget_tests)
 gtest_discover_tests(widget_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 

@@ -13,6 +13,7 @@
 
 #include <cmath>
 
+#include "../support/sample_arms.h"
 #include "arm_canvas.h"
 #include "canvas_drag.h"
 #include "canvas_style.h"
@@ -24,7 +25,7 @@
 namespace redlab::gui {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using samples::kPi;
 const Qt::Corner kCorners[] = {Qt::TopLeftCorner, Qt::TopRightCorner, Qt::BottomLeftCorner,
                                Qt::BottomRightCorner};
 

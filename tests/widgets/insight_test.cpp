@@ -30,7 +30,7 @@
 namespace redlab::gui {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using samples::kPi;
 
 void loadExample(SceneDocument& document, const QString& name) {
   const QString problem = document.loadScenarioFile(":/scenarios/" + name + ".json");

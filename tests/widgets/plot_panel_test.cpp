@@ -28,7 +28,7 @@ namespace {
 constexpr PlotKind kAllKinds[] = {PlotKind::JointPositions, PlotKind::JointRates,
                                   PlotKind::Position, PlotKind::Velocity, PlotKind::TrackingError};
 
-void runFrames(SceneDocument& document, int frames) {
+void advanceFrames(SceneDocument& document, int frames) {
   for (int k = 0; k < frames; ++k)
     document.step();
 }
@@ -161,7 +161,7 @@ TEST(PlotPanel, LivePlotsHoldTheDocumentsTrace) {
   ASSERT_TRUE(document.setTaskEnabled(SceneTask::Obstacles, false).isEmpty());
   ASSERT_TRUE(document.setTarget(Eigen::Vector2d(0.7, 0.6)).isEmpty());
   constexpr int kFrames = 25;
-  runFrames(document, kFrames);
+  advanceFrames(document, kFrames);
   panel.refreshNow();
 
   const LiveTrace& trace = document.trace();
@@ -208,7 +208,7 @@ TEST(PlotPanel, ReplotsAreCoalescedAndOnlyTheVisibleTabIsDrawn) {
   QSignalSpy shown(panel.plot(PlotKind::JointPositions), &QCustomPlot::afterReplot);
   QSignalSpy hidden(panel.plot(PlotKind::JointRates), &QCustomPlot::afterReplot);
   ASSERT_TRUE(document.setTarget(Eigen::Vector2d(0.7, 0.6)).isEmpty());
-  runFrames(document, 100);
+  advanceFrames(document, 100);
   EXPECT_EQ(shown.count(), 0) << "no synchronous replot per frame";
   QTest::qWait(4 * PlotPanel::kReplotIntervalMs);
   EXPECT_GE(shown.count(), 1);
@@ -296,7 +296,7 @@ TEST(PlotPanel, GraphsFollowTheArmWhenAnotherScenarioIsLoaded) {
   EXPECT_EQ(rates->graphCount(), 4);
   EXPECT_EQ(graphNames(position), QStringList({"x (m)", "y (m)", "\u03c6 (rad)"}));
   EXPECT_TRUE(position->yAxis->label().contains("rad"));
-  runFrames(document, 5);
+  advanceFrames(document, 5);
   panel.refreshNow();
   for (int g = 0; g < q->graphCount(); ++g)
     EXPECT_EQ(q->graph(g)->data()->size(), 5);
@@ -361,7 +361,7 @@ TEST(PlotPanel, CompareLiveOverlaysEveryGhostsTrace) {
   ASSERT_TRUE(document.loadScenario(readScenario(":/scenarios/compare-pinv-dls.json")).isEmpty());
   ASSERT_EQ(document.mode(), RunMode::Live);
   constexpr int kFrames = 40;
-  runFrames(document, kFrames);
+  advanceFrames(document, kFrames);
   panel.refreshNow();
   for (int ghost = 0; ghost < 2; ++ghost) {
     const LiveTrace& trace = document.ghosts()[ghost].trace;
@@ -374,7 +374,7 @@ TEST(PlotPanel, CompareLiveOverlaysEveryGhostsTrace) {
 
   // Past kTraceSeconds every arm keeps the same window.
   const int frames = static_cast<int>(1.5 * SceneDocument::kTraceSeconds * 60.0);
-  runFrames(document, frames);
+  advanceFrames(document, frames);
   panel.refreshNow();
   const LiveTrace& trace = document.ghosts()[1].trace;
   EXPECT_EQ(trace.size(), document.trace().size());
@@ -394,7 +394,7 @@ TEST(PlotPanel, RemovingAVariantRemovesItsGraphs) {
   SceneDocument document;
   PlotPanel panel(document);
   ASSERT_TRUE(document.loadScenario(readScenario(":/scenarios/compare-pinv-dls.json")).isEmpty());
-  runFrames(document, 10);
+  advanceFrames(document, 10);
   ASSERT_TRUE(document.planTrajectory().isEmpty());
   panel.refreshNow();
   const QCustomPlot* q = panel.plot(PlotKind::JointPositions);
@@ -431,7 +431,7 @@ TEST(PlotPanel, ExportsPngAndPdfAndRefusesAPathItCannotWrite) {
   SceneDocument document;
   PlotPanel panel(document);
   ASSERT_TRUE(document.setTarget(Eigen::Vector2d(0.7, 0.6)).isEmpty());
-  runFrames(document, 30);
+  advanceFrames(document, 30);
   QTemporaryDir directory;
   ASSERT_TRUE(directory.isValid());
 
@@ -464,7 +464,7 @@ TEST(PlotPanel, ExportsAPngOfASlidesShapeWhateverThePanelsShape) {
   panel.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&panel));
   ASSERT_TRUE(document.setTarget(Eigen::Vector2d(0.7, 0.6)).isEmpty());
-  runFrames(document, 30);
+  advanceFrames(document, 30);
   panel.showPlot(PlotKind::JointRates);
   const QCustomPlot* plot = panel.plot(PlotKind::JointRates);
   const QSize onScreen = plot->size();
