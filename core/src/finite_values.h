@@ -16,6 +16,15 @@ namespace redlab::detail {
 inline bool allFiniteValues(const double* values, Eigen::Index count) {
   constexpr std::uint64_t kExponentBits = 0x7ff0000000000000ULL;
   std::uint64_t nonFinite = 0;
+  if (count <= 4) {
+    // A posture or task rate of the book's arms: x * 0 is NaN exactly for NaN and infinity
+    // and +-0 otherwise, so two instructions per entry, where the vector loop below would
+    // spend more on its set-up than on the entries.
+    double probe = 0.0;
+    for (Eigen::Index i = 0; i < count; ++i)
+      probe += values[i] * 0.0;
+    return probe == 0.0;
+  }
   for (Eigen::Index i = 0; i < count; ++i) {
     std::uint64_t bits;
     std::memcpy(&bits, values + i, sizeof bits);

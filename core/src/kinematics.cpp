@@ -18,14 +18,24 @@ void checkLink(const ArmModel& model, int link) {
                                 std::to_string(model.dof() - 1));
 }
 
+// The messages are built out of line, so that the check itself stays a few instructions that
+// the kinematics below inline: they run it at every step of a run.
+[[noreturn]] void throwPostureSizeMismatch(const ArmModel& model, Eigen::Index size) {
+  throw std::invalid_argument("posture has " + std::to_string(size) + " entries, the arm has " +
+                              std::to_string(model.dof()) + " joints");
+}
+
+[[noreturn]] void throwNonFinitePosture() {
+  throw std::invalid_argument("posture contains NaN or infinite values");
+}
+
 }  // namespace
 
 void checkPosture(const ArmModel& model, const Eigen::VectorXd& q) {
   if (q.size() != model.dof())
-    throw std::invalid_argument("posture has " + std::to_string(q.size()) +
-                                " entries, the arm has " + std::to_string(model.dof()) + " joints");
+    throwPostureSizeMismatch(model, q.size());
   if (!detail::allFiniteValues(q))
-    throw std::invalid_argument("posture contains NaN or infinite values");
+    throwNonFinitePosture();
 }
 
 void framePoints(const ArmModel& model, const Eigen::VectorXd& q, Eigen::Matrix2Xd& points) {
@@ -93,36 +103,52 @@ Eigen::VectorXd forwardKinematics(const ArmModel& model, const Eigen::VectorXd& 
 namespace {
 
 // J_e at q; the walk that builds it also ends at the tip, so the pose comes for free. The
-// callers check q.
+// callers check q. The walk of walkChain() is written out here: every step of a run builds
+// J_e, and for a few joints the generic visitor's per-frame tests and the dynamic matrix's
+// indexing cost as much as the arithmetic.
 void jacobianAndTip(const ArmModel& model, const Eigen::VectorXd& q, TaskSpace space,
                     Eigen::MatrixXd& jacobian, Eigen::Vector3d& tip) {
   const int n = model.dof();
-  const int m = taskDimension(space);
-  jacobian.resize(m, n);
-  // Column j starts at j * m (column-major). Every step of a run builds J_e, and for a few
-  // joints the indexing of the dynamic matrix costs as much as the arithmetic.
-  double* columns = jacobian.data();
+  const Eigen::Index m = taskDimension(space);
+  if (jacobian.rows() != m || jacobian.cols() != n)
+    jacobian.resize(m, n);
   const Joint* joints = model.joints.data();
-  // First pass stores each joint's position (revolute) or axis (prismatic) in the column;
-  // the tip position is only known at the end, so revolute columns are finished afterwards:
-  // column j of a revolute joint is z x (p_tip - p_j) = [-(y_tip - y_j), x_tip - x_j].
-  detail::walkChain(model, q, [&](int i, double px, double py, double angle, double c, double s) {
-    if (i == n) {
-      tip << px, py, angle;
-      return;
+  const double* angles = q.data();
+  // First pass: column j (at j * m, column-major) gets joint j's position (revolute) or its
+  // axis (prismatic). The tip is only known at the end, so revolute columns are finished
+  // afterwards: column j of a revolute joint is z x (p_tip - p_j) = [-(y_tip - y_j), x_tip - x_j].
+  double* column = jacobian.data();
+  double angle = 0.0;
+  double c = 1.0;
+  double s = 0.0;
+  double x = 0.0;
+  double y = 0.0;
+  for (int i = 0; i < n; ++i, column += m) {
+    double advance = joints[i].length;
+    if (joints[i].type == JointType::Revolute) {
+      angle += angles[i];
+      c = std::cos(angle);
+      s = std::sin(angle);
+      column[0] = x;
+      column[1] = y;
+    } else {
+      advance += angles[i];
+      column[0] = c;
+      column[1] = s;
     }
-    const bool revolute = joints[i].type == JointType::Revolute;
-    double* column = columns + static_cast<std::ptrdiff_t>(i) * m;
-    column[0] = revolute ? px : c;
-    column[1] = revolute ? py : s;
-  });
-  for (int j = 0; j < n; ++j) {
+    x += advance * c;
+    y += advance * s;
+  }
+  tip[0] = x;
+  tip[1] = y;
+  tip[2] = angle;
+  column = jacobian.data();
+  for (int j = 0; j < n; ++j, column += m) {
     const bool revolute = joints[j].type == JointType::Revolute;
-    double* column = columns + static_cast<std::ptrdiff_t>(j) * m;
     if (revolute) {
-      const double px = column[0];
-      column[0] = -(tip.y() - column[1]);
-      column[1] = tip.x() - px;
+      const double jointX = column[0];
+      column[0] = column[1] - y;
+      column[1] = x - jointX;
     }
     if (m == 3)
       column[2] = revolute ? 1.0 : 0.0;

@@ -29,16 +29,18 @@ void requireFinite(bool ok, const char* field) {
     throw std::invalid_argument(std::string(field) + " must be finite numbers");
 }
 
-// J_e q-dot into a history column. For the planar position task (m = 2) a fixed row count
-// lets Eigen unroll the product; its general kernel costs more than the product itself.
+// J_e q-dot into a history column, as plain loops over the column-major entries: for two or
+// three rows and a few joints even Eigen's fixed-row product into a Ref costs several times
+// the arithmetic, and a run forms it at every step.
 void achievedVelocity(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& jointRates,
                       Eigen::Ref<Eigen::VectorXd> column) {
-  if (jacobian.rows() == 2) {
-    const Eigen::Map<const Eigen::Matrix<double, 2, Eigen::Dynamic>> rows(jacobian.data(), 2,
-                                                                          jacobian.cols());
-    column.noalias() = rows * jointRates;
-  } else {
-    column.noalias() = jacobian * jointRates;
+  const Eigen::Index m = jacobian.rows();
+  const double* entries = jacobian.data();
+  for (Eigen::Index r = 0; r < m; ++r) {
+    double sum = 0.0;
+    for (Eigen::Index j = 0; j < jacobian.cols(); ++j)
+      sum += entries[j * m + r] * jointRates[j];
+    column[r] = sum;
   }
 }
 

@@ -68,7 +68,10 @@ void takeCommon(VelocitySolution& from, Resolution& to) {
   takeVector(from.jointRates, to.jointRates);
   takeVector(from.taskError, to.taskError);
   takeVector(from.singularValues, to.singularValues);
-  to.message = from.message;  // empty on success; swapping would hand over unreserved storage
+  // Empty on success (and then not copied: a run hands over a result at every step);
+  // swapping would hand over unreserved storage.
+  if (!from.message.empty() || !to.message.empty())
+    to.message = from.message;
   to.rank = from.rank;
   to.metSingularity = from.metSingularity;
   to.status = from.status;

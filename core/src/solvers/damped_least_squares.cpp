@@ -35,21 +35,8 @@ bool solveSmall(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate
                 bool keepMatrices, Eigen::MatrixXd& conditionWorkspace,
                 DampedLeastSquaresResult& result) {
   using Square = Eigen::Matrix<double, M, M>;
-  using Vector = Eigen::Matrix<double, M, 1>;
   const Square gram = detail::shiftedRowGram<M>(jacobian, lambda * lambda);
   Square gramInverse;
-  if constexpr (M == 2) {
-    // With lambda > 0 the eigenvalues are at least lambda^2, so the matrix is positive
-    // definite, and for 2 x 2 the adjugate inverse is as accurate as a Cholesky solve while it
-    // needs one division instead of two square roots and two divisions.
-    if (lambda > 0.0) {
-      if (!detail::invertSpd2x2(gram, gramInverse))
-        return false;
-      const Vector multiplier = gramInverse * Eigen::Map<const Vector>(taskRate.data());
-      finishSmall<M>(jacobian, multiplier, keepMatrices ? &gramInverse : nullptr, result);
-      return true;
-    }
-  }
   detail::SmallCholesky<M> cholesky;
   if (!cholesky.compute(gram))
     return false;
@@ -60,6 +47,64 @@ bool solveSmall(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate
     gramInverse = cholesky.inverse();
   finishSmall<M>(jacobian, cholesky.solve(taskRate), keepMatrices ? &gramInverse : nullptr, result);
   return true;
+}
+
+// The planar position task (n >= 2) with lambda > 0, which every step of a run of the book's
+// examples solves, in one pass with J viewed as 2 x N (N = 3, the book's arms, unrolls completely;
+// other joint counts take Eigen::Dynamic with the same code): J J^T, the singular values when
+// asked, the 2 x 2 inverse, q-dot and the task error. As separate dynamic-size calls these
+// cost twice the arithmetic.
+enum class TwoRowOutcome {
+  Solved,
+  Singular,  // only through overflow: the matrix is positive definite for lambda > 0
+  // J or x-dot may hold NaN or infinity (or squares overflowed): the caller looks closer.
+  MaybeNotFinite,
+};
+
+template <int N>
+TwoRowOutcome solveTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                           const DampedLeastSquaresOptions& options,
+                           DampedLeastSquaresResult& result) {
+  const Eigen::Index n = jacobian.cols();
+  const detail::TwoRowMap<N> rows(jacobian.data(), 2, n);
+  double a = 0.0;
+  double b = 0.0;
+  double c = 0.0;
+  for (Eigen::Index j = 0; j < rows.cols(); ++j) {  // a compile-time count for a fixed N
+    a += rows(0, j) * rows(0, j);
+    b += rows(0, j) * rows(1, j);
+    c += rows(1, j) * rows(1, j);
+  }
+  // A NaN or an infinity anywhere in J reaches a or c, so two tests replace a scan of every
+  // entry before the solve.
+  if (!std::isfinite(a + c) || !std::isfinite(taskRate[0] + taskRate[1]))
+    return TwoRowOutcome::MaybeNotFinite;
+  if (options.computeSingularValues) {
+    result.singularValues.resize(2);
+    double& largest = result.singularValues[0];
+    double& smallest = result.singularValues[1];
+    detail::twoRowSingularValues(rows, a, b, c, largest, smallest);
+    result.rank = detail::twoRowRank(largest, smallest, n);
+    result.metSingularity = result.rank < 2;
+  }
+  const double shift = options.lambda * options.lambda;
+  Eigen::Matrix2d gram;
+  gram << a + shift, b, b, c + shift;
+  Eigen::Matrix2d gramInverse;
+  if (!detail::invertSpd2x2(gram, gramInverse))
+    return TwoRowOutcome::Singular;
+  const Eigen::Vector2d rate(taskRate[0], taskRate[1]);
+  const Eigen::Vector2d multiplier = gramInverse * rate;
+  result.jointRates.resize(n);
+  Eigen::Map<Eigen::Matrix<double, N, 1>> jointRates(result.jointRates.data(), n);
+  jointRates.noalias() = rows.transpose() * multiplier;
+  result.taskError.resize(2);
+  Eigen::Map<Eigen::Vector2d>(result.taskError.data()) = rows * jointRates - rate;
+  if (options.keepMatrices) {
+    result.dampedInverse.resize(n, 2);
+    result.dampedInverse.noalias() = rows.transpose() * gramInverse;
+  }
+  return TwoRowOutcome::Solved;
 }
 
 }  // namespace
@@ -112,10 +157,22 @@ void DampedLeastSquaresSolver::solve(const Eigen::MatrixXd& jacobian,
                                      DampedLeastSquaresResult& result) {
   detail::checkMainTask(jacobian, taskRate);
   detail::beginSolve(result, options_.computeSingularValues);
-  if (detail::rejectNonFinite(jacobian, taskRate, result))
-    return;
   const int m = static_cast<int>(jacobian.rows());
   const int n = static_cast<int>(jacobian.cols());
+  if (m == 2 && n >= 2 && options_.lambda > 0.0) {
+    const TwoRowOutcome outcome =
+        n == 3 ? solveTwoRows<3>(jacobian, taskRate, options_, result)
+               : solveTwoRows<Eigen::Dynamic>(jacobian, taskRate, options_, result);
+    if (outcome == TwoRowOutcome::Singular) {
+      detail::markFailed(result, SolveStatus::SingularMatrix, kSingularDampedMatrix, n, m);
+      result.metSingularity = true;
+    }
+    // Finite entries whose squares overflowed take the general path below.
+    if (outcome != TwoRowOutcome::MaybeNotFinite)
+      return;
+  }
+  if (detail::rejectNonFinite(jacobian, taskRate, result))
+    return;
   if (options_.computeSingularValues)
     detail::computeSingularValues(probe_, jacobian, result);
 

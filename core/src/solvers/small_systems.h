@@ -3,7 +3,9 @@
 // systems of configuration control; internal to the core library. For these sizes Eigen's
 // dynamic-size products and factorisations spend most of their time dispatching.
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Core>
 
@@ -103,6 +105,49 @@ inline bool invertSpd2x2(const Eigen::Matrix2d& gram, Eigen::Matrix2d& inverse) 
   inverse(1, 1) = gram(0, 0) * scale;
   inverse(0, 1) = inverse(1, 0) = -offDiagonal * scale;
   return true;
+}
+
+/// A J of two rows viewed with N columns known at compile time (N = 3: the book's arms) or
+/// Eigen::Dynamic. With N fixed Eigen unrolls every product over the columns as well.
+template <int N>
+using TwoRowMap = Eigen::Map<const Eigen::Matrix<double, 2, N>>;
+
+/// Singular values sigma_max >= sigma_min of a J with two rows and at least two columns, in
+/// closed form from the entries a = |r1|^2, b = r1 . r2, c = |r2|^2 of G = J J^T (r1, r2 the
+/// rows). The larger, sigma_max^2 = (a + c) / 2 + |((a - c) / 2, b)|, adds two non-negative
+/// terms; the smaller is taken as sqrt(det G) / sigma_max with det G = a |r2 - (b / a) r1|^2,
+/// not ac - b^2, which would cancel near a singularity: so both keep the accuracy of an SVD.
+/// At these sizes JacobiSVD spends most of its time in its QR preconditioner, and a trajectory
+/// asks for the values at every step.
+template <int N>
+void twoRowSingularValues(const TwoRowMap<N>& rows, double a, double b, double c, double& largest,
+                          double& smallest) {
+  if (!(a > 0.0)) {
+    largest = std::sqrt(c);
+    smallest = 0.0;
+    return;
+  }
+  const double ratio = b / a;
+  // |r2 - (b / a) r1|^2 as a plain loop: a fixed N unrolls it, and for a handful of dynamic
+  // columns Eigen's reductions cost more than the arithmetic.
+  double residual = 0.0;
+  for (Eigen::Index j = 0; j < rows.cols(); ++j) {
+    const double d = rows(1, j) - ratio * rows(0, j);
+    residual += d * d;
+  }
+  const double half = 0.5 * (a - c);
+  // No hypot: glibc's is slow here, and |J| stays far below the overflow of its squares.
+  largest = std::sqrt(0.5 * (a + c) + std::sqrt(half * half + b * b));
+  smallest = std::sqrt(a * residual) / largest;
+}
+
+/// Rank of a J with two rows and `cols` columns from its two singular values, with the
+/// default tolerance max(m, n) sigma_max eps (defaultRankTolerance()), inline: a run counts it
+/// at every step.
+inline int twoRowRank(double largest, double smallest, Eigen::Index cols) {
+  const double tolerance = static_cast<double>(std::max<Eigen::Index>(2, cols)) * largest *
+                           std::numeric_limits<double>::epsilon();
+  return (largest > tolerance ? 1 : 0) + (smallest > tolerance ? 1 : 0);
 }
 
 /// Estimated 1 / cond_1(G) of a small matrix factored by `cholesky`.

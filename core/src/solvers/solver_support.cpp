@@ -28,13 +28,12 @@ const char* toString(SolveStatus status) {
 
 namespace detail {
 
-void checkMainTask(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate) {
+void throwMainTaskMismatch(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate) {
   if (jacobian.rows() == 0 || jacobian.cols() == 0)
     throw std::invalid_argument("the Jacobian is empty");
-  if (taskRate.size() != jacobian.rows())
-    throw std::invalid_argument("the task rate has " + std::to_string(taskRate.size()) +
-                                " entries, the Jacobian has " + std::to_string(jacobian.rows()) +
-                                " rows");
+  throw std::invalid_argument("the task rate has " + std::to_string(taskRate.size()) +
+                              " entries, the Jacobian has " + std::to_string(jacobian.rows()) +
+                              " rows");
 }
 
 void markFailed(VelocitySolution& result, SolveStatus status, const char* message, int n, int m) {
@@ -123,14 +122,8 @@ void setRankFromSingularValues(VelocitySolution& result, int rows, int cols, dou
 
 namespace {
 
-// Singular values of a J with two rows and at least two columns, descending, in closed form:
-// they are the square roots of the eigenvalues of G = J J^T = [a b; b c]. The larger,
-// sigma_max^2 = (a + c) / 2 + |((a - c) / 2, b)|, adds two non-negative terms; the smaller is
-// taken as sqrt(det G) / sigma_max with det G = a |r2 - (b / a) r1|^2 (r1, r2 the rows), not
-// ac - b^2, which would cancel near a singularity: so both keep the accuracy of an SVD. At
-// these sizes JacobiSVD spends most of its time in its QR preconditioner, and a trajectory
-// asks for the values at every step.
-void twoRowSingularValues(const Eigen::MatrixXd& jacobian, Eigen::VectorXd& values) {
+// Singular values of a J with two rows, descending, in closed form (twoRowSingularValues()).
+void closedFormSingularValues(const Eigen::MatrixXd& jacobian, Eigen::VectorXd& values) {
   // Plain loops over the column-major entries (row 0 at even, row 1 at odd offsets): for a
   // handful of columns Eigen's dynamic-size reductions cost more than the arithmetic.
   const double* entries = jacobian.data();
@@ -146,23 +139,7 @@ void twoRowSingularValues(const Eigen::MatrixXd& jacobian, Eigen::VectorXd& valu
     c += bottom * bottom;
   }
   values.resize(2);
-  if (!(a > 0.0)) {
-    values[0] = std::sqrt(c);
-    values[1] = 0.0;
-    return;
-  }
-  const double ratio = b / a;
-  double residual = 0.0;  // |r2 - (b / a) r1|^2
-  for (Eigen::Index j = 0; j < cols; ++j) {
-    const double d = entries[2 * j + 1] - ratio * entries[2 * j];
-    residual += d * d;
-  }
-  const double determinant = a * residual;
-  const double half = 0.5 * (a - c);
-  // No hypot: glibc's is slow here, and |J| stays far below the overflow of its squares.
-  const double largest = std::sqrt(0.5 * (a + c) + std::sqrt(half * half + b * b));
-  values[0] = largest;
-  values[1] = std::sqrt(determinant) / largest;
+  twoRowSingularValues(TwoRowMap<Eigen::Dynamic>(entries, 2, cols), a, b, c, values[0], values[1]);
 }
 
 }  // namespace
@@ -170,7 +147,7 @@ void twoRowSingularValues(const Eigen::MatrixXd& jacobian, Eigen::VectorXd& valu
 void computeSingularValues(Eigen::JacobiSVD<Eigen::MatrixXd>& svd, const Eigen::MatrixXd& jacobian,
                            VelocitySolution& result) {
   if (jacobian.rows() == 2 && jacobian.cols() >= 2) {
-    twoRowSingularValues(jacobian, result.singularValues);
+    closedFormSingularValues(jacobian, result.singularValues);
   } else {
     svd.compute(jacobian, 0);
     result.singularValues = svd.singularValues();

@@ -11,8 +11,16 @@
 
 namespace redlab::detail {
 
+/// Throws the std::invalid_argument that checkMainTask() reports; out of line, so that the
+/// check every solve starts with stays inline and small.
+[[noreturn]] void throwMainTaskMismatch(const Eigen::MatrixXd& jacobian,
+                                        const Eigen::VectorXd& taskRate);
+
 /// Throws std::invalid_argument unless x-dot has one entry per row of J and J is not empty.
-void checkMainTask(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate);
+inline void checkMainTask(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate) {
+  if (jacobian.rows() == 0 || jacobian.cols() == 0 || taskRate.size() != jacobian.rows())
+    throwMainTaskMismatch(jacobian, taskRate);
+}
 
 /// Marks `result` as failed: zero rates of size n, zero task error of size m, the message.
 /// The message is copied into the storage beginSolve() reserved, so failing does not allocate.

@@ -182,5 +182,47 @@ TEST(DiagnosticSingularValues, TwoRowClosedFormMatchesTheSvd) {
   EXPECT_EQ(result.rank, 1);
 }
 
+// The planar position task takes a one-pass path that tests finiteness through the sums of
+// squares instead of scanning the entries; every position of a NaN or an infinity must still
+// be caught, and finite entries whose squares overflow must not be mistaken for NaN input.
+TEST(DampedLeastSquaresSolver, TwoRowPathCatchesEveryNonFiniteEntry) {
+  std::mt19937 rng(77);
+  DampedLeastSquaresOptions options;
+  options.computeSingularValues = true;
+  DampedLeastSquaresSolver solver(options);
+  DampedLeastSquaresResult result;
+  const double infinity = std::numeric_limits<double>::infinity();
+  for (int n : {3, 7}) {
+    const Eigen::MatrixXd clean = randomMatrix(rng, 2, n);
+    const Eigen::VectorXd rate = randomVector(rng, 2);
+    for (double bad : {std::numeric_limits<double>::quiet_NaN(), infinity, -infinity}) {
+      for (Eigen::Index k = 0; k < clean.size(); ++k) {
+        Eigen::MatrixXd jacobian = clean;
+        jacobian(k) = bad;
+        solver.solve(jacobian, rate, result);
+        EXPECT_TRUE(failedWithZeros(result, SolveStatus::InvalidInput, n, 2))
+            << "n = " << n << ", entry " << k << " = " << bad;
+      }
+      for (Eigen::Index k = 0; k < 2; ++k) {
+        Eigen::VectorXd badRate = rate;
+        badRate[k] = bad;
+        solver.solve(clean, badRate, result);
+        EXPECT_TRUE(failedWithZeros(result, SolveStatus::InvalidInput, n, 2))
+            << "n = " << n << ", rate entry " << k << " = " << bad;
+      }
+    }
+    // +inf and -inf in the two rate entries cancel to NaN in their sum: still caught.
+    solver.solve(clean, Eigen::Vector2d(infinity, -infinity), result);
+    EXPECT_TRUE(failedWithZeros(result, SolveStatus::InvalidInput, n, 2));
+    // Finite, but J J^T overflows: not invalid input, a singular damped matrix.
+    solver.solve(1e200 * clean, rate, result);
+    EXPECT_TRUE(failedWithZeros(result, SolveStatus::SingularMatrix, n, 2)) << "n = " << n;
+    // Back to a clean input, the solver answers again.
+    solver.solve(clean, rate, result);
+    ASSERT_TRUE(result.ok()) << result.message;
+    EXPECT_TRUE(matricesNear(result.jointRates, dampedInverse(clean, 0.1) * rate, 1e-12));
+  }
+}
+
 }  // namespace
 }  // namespace redlab
