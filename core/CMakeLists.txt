@@ -24,6 +24,7 @@ add_library(redlab_core STATIC
   src/scenario_reader.cpp
   src/scenario_writer.cpp
   src/collision_check.cpp
+  src/session/arm_editing.cpp
   src/session/lab_defaults.cpp
   src/session/lab_session.cpp
   src/session/lab_session_compare.cpp

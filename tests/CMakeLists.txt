@@ -44,6 +44,7 @@ add_executable(core_tests
   core/session/pose_drag_test.cpp
   core/session/live_trap_test.cpp
   core/session/plan_job_test.cpp
+  core/session/arm_editing_test.cpp
   core/trajectory_recording_test.cpp
 )
 target_link_libraries(core_tests PRIVATE redlab_test_support GTest::gtest_main)

@@ -141,6 +141,8 @@ class SceneDocument : public QObject {
   QString setJointLimits(int joint, const std::optional<JointLimits>& limits) {
     return request(edit::SetJointLimits{joint, limits});
   }
+  /// The arm editor's arm: joints added, removed or changed (scenarioWithArm()).
+  QString setArm(const ArmModel& arm) { return request(edit::SetArm{arm}); }
   QString setMethod(Method method) { return request(edit::SetMethod{method}); }
   QString setSettings(const ResolverSettings& settings) {
     return request(edit::SetSettings{settings});

@@ -84,4 +84,21 @@ ScenarioCost costFromLimits(const ArmModel& model, double p, double stepGain) {
   return cost;
 }
 
+namespace {
+
+bool sameEntries(const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+  return u.size() == v.size() && (u.size() == 0 || u == v);
+}
+
+}  // namespace
+
+bool costFollowsLimits(const ScenarioCost& cost, const ArmModel& model) {
+  if (cost.type != ScenarioCost::Type::PNorm)
+    return false;
+  const ScenarioCost derived = costFromLimits(model, cost.p, cost.stepGain);
+  return cost.p == derived.p && sameEntries(cost.centre, derived.centre) &&
+         sameEntries(cost.range, derived.range) && sameEntries(cost.gain, derived.gain) &&
+         cost.stepGain == derived.stepGain;
+}
+
 }  // namespace redlab

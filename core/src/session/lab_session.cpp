@@ -97,6 +97,12 @@ EditOutcome LabSession::apply(const SceneEdit& edit) {
     setStatus(message, failed);
     return outcome;
   }
+  if (effects.arm) {
+    // Joint gauges, plots, ghosts and the solvers are all sized by the joints.
+    sceneReplaced();
+    setStatus("Arm: " + std::to_string(model().dof()) + " joints; plan a run to try it", false);
+    return outcome;
+  }
   afterEdit(effects, wasPlanning);
   return outcome;
 }

@@ -19,6 +19,7 @@ struct EditNamer {
   std::string operator()(const edit::AddObstacle&) const { return "Add obstacle"; }
   std::string operator()(const edit::RemoveObstacle&) const { return "Remove obstacle"; }
   std::string operator()(const edit::SetJointLimits&) const { return "Change joint limits"; }
+  std::string operator()(const edit::SetArm&) const { return "Edit arm"; }
   std::string operator()(const edit::SetMethod&) const { return "Change method"; }
   std::string operator()(const edit::SetSettings&) const { return "Change method parameters"; }
   std::string operator()(const edit::SetTaskEnabled&) const { return "Switch task"; }

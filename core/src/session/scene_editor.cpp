@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "redlab/number_format.h"
+#include "redlab/session/arm_editing.h"
 #include "redlab/session/lab_defaults.h"
 #include "redlab/velocity_resolver.h"
 
@@ -39,20 +40,8 @@ bool anyTwoSidedLimit(const ArmModel& model) {
   return false;
 }
 
-bool sameCost(const ScenarioCost& a, const ScenarioCost& b) {
-  auto same = [](const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
-    return u.size() == v.size() && (u.size() == 0 || u == v);
-  };
-  return a.type == b.type && a.p == b.p && same(a.centre, b.centre) && same(a.range, b.range) &&
-         same(a.gain, b.gain) && a.stepGain == b.stepGain;
-}
-
-// A cost the app derived from the limits follows them; one read from a file keeps its numbers.
-// Which one it is shows in the numbers themselves, so nothing has to remember it.
 bool costFollowsLimits(const Scenario& scenario) {
-  const std::optional<ScenarioCost>& cost = scenario.cost;
-  return cost && cost->type == ScenarioCost::Type::PNorm &&
-         sameCost(*cost, costFromLimits(scenario.problem.model, cost->p, cost->stepGain));
+  return scenario.cost && costFollowsLimits(*scenario.cost, scenario.problem.model);
 }
 
 std::string obstacleField(int index) {
@@ -231,6 +220,21 @@ struct EditVisitor {
     if (follows)
       scenario().cost = costFromLimits(model(), scenario().cost->p, scenario().cost->stepGain);
     return rebuild();
+  }
+
+  bool operator()(const edit::SetArm& e) {
+    Scenario candidate;
+    try {
+      candidate = scenarioWithArm(scenario(), e.arm);
+      checkPlan(candidate.problem, candidate.plan);
+      VelocityResolver probe(candidate.problem.settings);
+    } catch (const std::exception& problem) {
+      return fail(problem.what());
+    }
+    scene.posture = postureForArm(scene.posture, candidate.problem.model);
+    scene.scenario = std::move(candidate);
+    effects.arm = true;
+    return true;
   }
 
   bool setSettings(const ResolverSettings& settings) {

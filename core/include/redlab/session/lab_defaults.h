@@ -47,4 +47,10 @@ CollisionCheckOptions labCollisionOptions();
 /// is negligible.
 ScenarioCost costFromLimits(const ArmModel& model, double p, double stepGain);
 
+/// Whether `cost` is the p-norm cost costFromLimits() derives from the model's limits (with
+/// the cost's own p and step gain). A cost the app derived follows the limits when they change;
+/// one read from a file keeps its numbers. Which one it is shows in the numbers themselves, so
+/// nothing has to remember it.
+bool costFollowsLimits(const ScenarioCost& cost, const ArmModel& model);
+
 }  // namespace redlab

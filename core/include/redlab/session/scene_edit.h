@@ -69,6 +69,12 @@ struct SetJointLimits {
   int joint{0};
   std::optional<JointLimits> limits{};
 };
+/// Replaces the arm (the arm editor: joint types, lengths, limits, buffers, joints added or
+/// removed). Everything sized by the joint count follows (scenarioWithArm(), arm_editing.h);
+/// the live posture keeps the joints that remain.
+struct SetArm {
+  ArmModel arm{};
+};
 /// A new method; joint-limit avoidance changes form with it (Sec. 2.4.1).
 struct SetMethod {
   Method method{Method::DampedLeastSquares};
@@ -121,10 +127,10 @@ using SceneEdit =
     std::variant<edit::LoadScene, edit::MoveTarget, edit::TurnTarget, edit::SetTaskRate,
                  edit::SetPosture, edit::SetJointValue, edit::MoveObstacle, edit::ResizeObstacle,
                  edit::SetObstacleVelocity, edit::AddObstacle, edit::RemoveObstacle,
-                 edit::SetJointLimits, edit::SetMethod, edit::SetSettings, edit::SetTaskEnabled,
-                 edit::SetTaskWeight, edit::SetCriticalPointRule, edit::SetRecoveryGain,
-                 edit::SetCostParameters, edit::SetPlan, edit::AddVariant, edit::RemoveVariant,
-                 edit::ResetScene>;
+                 edit::SetJointLimits, edit::SetArm, edit::SetMethod, edit::SetSettings,
+                 edit::SetTaskEnabled, edit::SetTaskWeight, edit::SetCriticalPointRule,
+                 edit::SetRecoveryGain, edit::SetCostParameters, edit::SetPlan, edit::AddVariant,
+                 edit::RemoveVariant, edit::ResetScene>;
 
 /// The name of the edit for the undo menu ("Move obstacle", "Change method").
 std::string editName(const SceneEdit& edit);

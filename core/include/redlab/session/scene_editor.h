@@ -14,6 +14,7 @@ namespace redlab {
 /// What an applied edit touched.
 struct EditEffects {
   bool replaced{false};      ///< A new scene: everything starts again.
+  bool arm{false};           ///< A new arm: everything sized by the joints starts again.
   bool structure{false};     ///< Method, parameters, tasks, cost or limits: rebuild the solvers.
   bool obstacleList{false};  ///< Obstacles added or removed.
   bool posture{false};       ///< A new live posture: every arm starts again from it.

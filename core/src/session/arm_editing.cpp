@@ -1,0 +1,201 @@
+#include "redlab/session/arm_editing.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <stdexcept>
+
+#include "math_constants.h"
+#include "redlab/kinematics.h"
+#include "redlab/session/lab_defaults.h"
+
+namespace redlab {
+namespace {
+
+using detail::kPi;
+
+Joint revolute(double length, double lower, double upper, double buffer) {
+  return Joint{JointType::Revolute, length, JointLimits{lower, upper, buffer}};
+}
+
+// The preset's posture and the target as the tip at a second posture, so that the target is
+// reachable by construction.
+ArmPreset makePreset(std::string key, std::string title, ArmModel arm, Eigen::VectorXd posture,
+                     const Eigen::VectorXd& goalPosture) {
+  arm.name = key;
+  const Eigen::Vector2d target = forwardKinematics(arm, goalPosture, TaskSpace::Position);
+  return ArmPreset{std::move(key), std::move(title), std::move(arm), std::move(posture), target};
+}
+
+std::vector<ArmPreset> buildPresets() {
+  std::vector<ArmPreset> presets;
+  ArmModel prr = prrArm();
+  prr.joints[0].limits = JointLimits{-0.5, 1.0, 0.05};
+  prr.joints[1].limits = JointLimits{-kPi / 2, kPi / 2, 0.2};
+  prr.joints[2].limits = JointLimits{-2.6, 2.6, 0.3};
+  presets.push_back(makePreset("PRR", "PRR arm of Example 2.1", prr,
+                               Eigen::Vector3d(0.25, kPi / 12, kPi / 3),
+                               Eigen::Vector3d(0.6, -0.2, 0.9)));
+  ArmModel rrp = rrpArm();
+  rrp.joints[0].limits = JointLimits{-kPi, kPi, 0.2};
+  rrp.joints[1].limits = JointLimits{-2.6, 2.6, 0.3};
+  rrp.joints[2].limits = JointLimits{-0.4, 0.4, 0.05};
+  presets.push_back(makePreset("RRP", "RRP arm of Problem 2.1", rrp,
+                               Eigen::Vector3d(kPi / 6, kPi / 3, 0.0),
+                               Eigen::Vector3d(0.1, 1.2, 0.2)));
+  ArmModel threeR;
+  threeR.joints = {revolute(0.5, -kPi, kPi, 0.2), revolute(0.4, -2.6, 2.6, 0.3),
+                   revolute(0.3, -2.6, 2.6, 0.3)};
+  presets.push_back(makePreset("3R", "3R arm", threeR, Eigen::Vector3d(0.3, 0.6, 0.6),
+                               Eigen::Vector3d(-0.2, 1.0, 0.8)));
+  ArmModel fourR;
+  fourR.joints = {revolute(0.4, -kPi, kPi, 0.2), revolute(0.35, -2.4, 2.4, 0.3),
+                  revolute(0.3, -2.4, 2.4, 0.3), revolute(0.25, -2.4, 2.4, 0.3)};
+  presets.push_back(makePreset("4R", "4R arm", fourR, Eigen::Vector4d(0.2, 0.4, 0.4, 0.4),
+                               Eigen::Vector4d(-0.3, 0.9, 0.6, 0.5)));
+  ArmModel snake;
+  for (int i = 0; i < 7; ++i)
+    snake.joints.push_back(revolute(0.2, -2.0, 2.0, 0.25));
+  snake.joints[0].limits = JointLimits{-kPi, kPi, 0.2};
+  Eigen::VectorXd start = Eigen::VectorXd::Constant(7, 0.25);
+  start[0] = 0.0;
+  Eigen::VectorXd goal = Eigen::VectorXd::Constant(7, 0.45);
+  goal[0] = -0.4;
+  presets.push_back(makePreset("7R", "7R snake, equal links", snake, start, goal));
+  return presets;
+}
+
+// `v` with n entries: the first ones kept, `fill` for new ones. An empty vector stands for the
+// default of every entry and stays empty.
+Eigen::VectorXd resized(const Eigen::VectorXd& v, int n, double fill) {
+  if (v.size() == 0)
+    return v;
+  Eigen::VectorXd out = Eigen::VectorXd::Constant(n, fill);
+  const Eigen::Index keep = std::min<Eigen::Index>(n, v.size());
+  out.head(keep) = v.head(keep);
+  return out;
+}
+
+void fitSettings(ResolverSettings& settings, int n) {
+  settings.dampingWeights = resized(settings.dampingWeights, n, kDefaultDampingWeight);
+}
+
+void fitTasks(std::vector<ScenarioTask>& tasks, int n) {
+  for (ScenarioTask& task : tasks) {
+    if (task.type != ScenarioTask::Type::JointPositions)
+      continue;
+    task.rates = resized(task.rates, n, 0.0);
+    task.weights = resized(task.weights, n, 1.0);
+  }
+}
+
+// A cost derived from the limits is derived again; one with its own numbers keeps them for
+// the joints that remain, and a new joint gets the range the derived cost gives a joint
+// without limits (costFromLimits()), so that it barely pulls.
+void fitCost(std::optional<ScenarioCost>& cost, const ArmModel& from, const ArmModel& to) {
+  if (!cost)
+    return;
+  if (costFollowsLimits(*cost, from)) {
+    cost = costFromLimits(to, cost->p, cost->stepGain);
+    return;
+  }
+  const ScenarioCost derived = costFromLimits(to, cost->p, cost->stepGain);
+  const int n = to.dof();
+  const Eigen::Index kept = std::min<Eigen::Index>(n, cost->centre.size());
+  Eigen::VectorXd centre = derived.centre;
+  Eigen::VectorXd range = derived.range;
+  centre.head(kept) = cost->centre.head(kept);
+  range.head(kept) = cost->range.head(std::min<Eigen::Index>(kept, cost->range.size()));
+  cost->centre = centre;
+  cost->range = range;
+  cost->gain = resized(cost->gain, n, 1.0);
+}
+
+std::string lowerCase(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+}  // namespace
+
+const std::vector<ArmPreset>& armPresets() {
+  static const std::vector<ArmPreset> presets = buildPresets();
+  return presets;
+}
+
+Scenario newScenario(const ArmPreset& preset) {
+  Scenario scenario;
+  scenario.name = "new-" + lowerCase(preset.key);
+  scenario.title = preset.title + ", new scene";
+  scenario.description =
+      "A new scene on the " + preset.title +
+      ": drag the target, change the arm in the Arm tab, add obstacles, then plan a run.";
+  scenario.problem.model = preset.arm;
+  scenario.problem.space = TaskSpace::Position;
+  scenario.problem.settings.method = Method::DampedLeastSquares;
+  scenario.problem.settings.lambda = 0.1;
+  scenario.plan.initialPosture = preset.posture;
+  scenario.plan.target = preset.target;
+  scenario.plan.period = 10.0;
+  scenario.plan.intervals = 1000;
+  scenario.plan.deceleration = 2.0;
+  scenario.plan.integrator = Integrator::Euler;
+  rebuildScenarioProblem(scenario);
+  return scenario;
+}
+
+Eigen::VectorXd postureForArm(const Eigen::VectorXd& q, const ArmModel& arm) {
+  const int n = arm.dof();
+  Eigen::VectorXd fitted(n);
+  for (int i = 0; i < n; ++i) {
+    const std::optional<JointLimits>& limits = arm.joints[i].limits;
+    double value = i < q.size() ? q[i] : 0.0;
+    if (limits) {
+      if (i >= q.size() && limits->twoSided() && (value < limits->lower || value > limits->upper))
+        value = limits->centre();
+      value = std::clamp(value, limits->lower, limits->upper);
+    }
+    fitted[i] = value;
+  }
+  return fitted;
+}
+
+Scenario scenarioWithArm(const Scenario& scenario, const ArmModel& arm) {
+  const std::string problem = validateArmModel(arm);
+  if (!problem.empty())
+    throw std::invalid_argument(problem);
+  if (arm.dof() < 1)
+    throw std::invalid_argument("the arm needs at least one joint");
+  const int n = arm.dof();
+  const ArmModel& before = scenario.problem.model;
+  Scenario adapted = scenario;
+  adapted.problem.model = arm;
+  adapted.plan.initialPosture = postureForArm(scenario.plan.initialPosture, arm);
+  fitSettings(adapted.problem.settings, n);
+  fitTasks(adapted.tasks, n);
+  fitCost(adapted.cost, before, arm);
+  if (adapted.velocity)
+    adapted.velocity->secondary = resized(adapted.velocity->secondary, n, 0.0);
+  for (ScenarioVariant& variant : adapted.variants) {
+    fitSettings(variant.settings, n);
+    if (variant.tasks)
+      fitTasks(*variant.tasks, n);
+    fitCost(variant.cost, before, arm);
+  }
+  for (Obstacle& obstacle : adapted.obstacles) {
+    if (obstacle.links.empty())
+      continue;  // it guards every link, whatever their number
+    std::vector<int>& links = obstacle.links;
+    links.erase(std::remove_if(links.begin(), links.end(), [n](int link) { return link >= n; }),
+                links.end());
+    // An obstacle that guarded only links that are gone guards the last link, rather than
+    // falling back to every link, which an empty list means.
+    if (links.empty())
+      links.push_back(n - 1);
+  }
+  rebuildScenarioProblem(adapted);
+  return adapted;
+}
+
+}  // namespace redlab
