@@ -28,6 +28,7 @@ add_library(redlab_widgets STATIC
   status_label.cpp
   compare_panel.cpp
   self_motion_panel.cpp
+  arm_editor_panel.cpp
   scene_undo.cpp
   scene_files.cpp
   recent_files.cpp

@@ -29,12 +29,15 @@
 #include <utility>
 
 #include "arm_canvas.h"
+#include "arm_editor_panel.h"
+#include "compact_tab_style.h"
 #include "compare_panel.h"
 #include "example_browser.h"
 #include "help_texts.h"
 #include "matrix_inspector.h"
 #include "plot_panel.h"
 #include "recent_files.h"
+#include "redlab/session/arm_editing.h"
 #include "run_controls.h"
 #include "scene_document.h"
 #include "scene_files.h"
@@ -76,6 +79,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // No fixed minimum: on a 1024 px screen the panel scrolls sideways rather than pushing the
   // window past the screen; balanceDocks() gives it the width its tabs need where there is room.
   side->setMinimumWidth(240);
+  // Six tabs fit a 1280 px screen without scroll arrows only with a narrower padding than the
+  // style's (a style sheet would do it too, but it stops the presentation font from reaching
+  // the panels).
+  auto* compactTabs = new CompactTabStyle;
+  compactTabs->setParent(side);
+  side->tabBar()->setStyle(compactTabs);
   sidePanel_ = side;
 
   auto* sideDock = new QDockWidget("Method and examples");
@@ -152,6 +161,16 @@ MainWindow::~MainWindow() = default;
 
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu("&File");
+  QMenu* fresh = file->addMenu("&New");
+  fresh->setObjectName("newSceneMenu");
+  for (const ArmPreset& preset : armPresets()) {
+    const QString key = QString::fromStdString(preset.key);
+    QAction* action = fresh->addAction(QString::fromStdString(preset.title), this,
+                                       [this, key] { showRequestResult(newScene(key)); });
+    action->setObjectName("new-" + key);
+    if (preset.key == "PRR")
+      action->setShortcut(QKeySequence::New);
+  }
   file->addAction(
       "&Open scenario…", this,
       [this] {
@@ -166,6 +185,9 @@ void MainWindow::buildMenus() {
   // Through close(), not QApplication::quit(): closeEvent() asks about unsaved changes and
   // saves the settings, whichever way the user leaves.
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
+
+  QMenu* arm = menuBar()->addMenu("&Arm");
+  arm->addAction("&Edit arm…", this, &MainWindow::showArmEditor);
 
   QMenu* run = menuBar()->addMenu("&Run");
   run->addAction(
@@ -331,6 +353,31 @@ void MainWindow::wirePanels() {
     if (!path.isEmpty())
       openScenario(path);
   });
+}
+
+QString MainWindow::newScene(const QString& key) {
+  for (const ArmPreset& preset : armPresets()) {
+    if (QString::fromStdString(preset.key) != key)
+      continue;
+    const QString problem = document_->loadScenario(newScenario(preset));
+    if (!problem.isEmpty())
+      return problem;
+    rememberLoadedScene();
+    canvas_->fitToScene();
+    // Not written anywhere yet: Save asks for a file.
+    currentFile_.clear();
+    updateTitle();
+    return QString();
+  }
+  return "no preset arm named " + key;
+}
+
+void MainWindow::showArmEditor() {
+  if (armEditor_ == nullptr)
+    return;
+  sideDock_->show();
+  sideDock_->raise();
+  sidePanel_->setCurrentWidget(armEditor_);
 }
 
 QString MainWindow::openScenario(const QString& path) {
@@ -772,6 +819,10 @@ void MainWindow::wireInsightPanels() {
   side->addTab(matrixInspector_, "Matrices");
   selfMotion_ = new SelfMotionPanel(*document_);
   side->addTab(selfMotion_, "Self-motion");
+  armEditor_ = new ArmEditorPanel(*document_);
+  side->insertTab(side->indexOf(examples_), armEditor_, "Arm");
+  connect(armEditor_, &ArmEditorPanel::armRequested, this,
+          [this](const ArmModel& arm) { armEditor_->showResult(document_->setArm(arm)); });
   connect(selfMotion_, &SelfMotionPanel::postureRequested, this,
           [this](const Eigen::VectorXd& q) { showRequestResult(document_->setPosture(q)); });
   // One slider drag, one undo step, as for the canvas's drags.

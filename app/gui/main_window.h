@@ -23,6 +23,7 @@ namespace redlab::gui {
 class StatusLabel;
 
 class ArmCanvas;
+class ArmEditorPanel;
 class ComparePanel;
 class SelfMotionPanel;
 class ExampleBrowser;
@@ -51,9 +52,14 @@ class MainWindow : public QMainWindow {
   ExampleBrowser* exampleBrowser() const { return examples_; }
   ComparePanel* comparePanel() const { return compare_; }
   SelfMotionPanel* selfMotionPanel() const { return selfMotion_; }
+  ArmEditorPanel* armEditor() const { return armEditor_; }
   StatusReadout* readout() const { return readout_; }
   /// Loads a scenario (resource or file) as the browser and File > Open do.
   QString openScenario(const QString& path);
+  /// File > New: a new scene on the preset arm `key` (armPresets()), unsaved, as one undo step.
+  QString newScene(const QString& key);
+  /// Arm > Edit arm: brings the side panel's Arm tab to the front.
+  void showArmEditor();
   /// Presentation mode: larger lines and labels on the canvas, larger fonts in the panels.
   void setPresentation(bool on);
   /// What the command line asked for and could not get (a scenario that cannot be read, a bad
@@ -160,6 +166,7 @@ class MainWindow : public QMainWindow {
   ExampleBrowser* examples_{nullptr};
   ComparePanel* compare_{nullptr};
   SelfMotionPanel* selfMotion_{nullptr};
+  ArmEditorPanel* armEditor_{nullptr};
   QDockWidget* compareDock_{nullptr};
   QDockWidget* sideDock_{nullptr};
   QDockWidget* plotDock_{nullptr};

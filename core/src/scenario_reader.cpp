@@ -22,7 +22,7 @@ using scenario_detail::printableKey;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // Bounds that keep a mistyped or hostile file from asking for absurd work; none is near what a
 // planar exercise needs.
-constexpr std::size_t kMaxJoints = 32;
+constexpr std::size_t kMaxJoints = kMaxArmJoints;
 constexpr long long kMaxIntervals = kMaxPlanIntervals;
 constexpr std::size_t kMaxObstacles = 64;
 constexpr std::size_t kMaxTasks = 16;

@@ -31,6 +31,8 @@ inline constexpr double kMinPlanPeriod = 1e-6;
 /// takes about a minute and 1.3 GB (Example 2.6 on a 2-core machine): the app re-plans by
 /// itself only up to kMaxAutoReplanIntervals and waits for Plan beyond.
 inline constexpr int kMaxPlanIntervals = 10'000'000;
+/// Largest number of joints an arm may have (the file format and the arm editor).
+inline constexpr int kMaxArmJoints = 32;
 /// The largest N the app re-plans at after an edit without a click (about 0.1 s, 14 MB).
 inline constexpr int kMaxAutoReplanIntervals = 100'000;
 /// The largest p of the p-norm cost (Eq. 2.88): |y|^p overflows long before p = 1000, and

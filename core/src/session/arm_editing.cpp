@@ -165,8 +165,9 @@ Scenario scenarioWithArm(const Scenario& scenario, const ArmModel& arm) {
   const std::string problem = validateArmModel(arm);
   if (!problem.empty())
     throw std::invalid_argument(problem);
-  if (arm.dof() < 1)
-    throw std::invalid_argument("the arm needs at least one joint");
+  if (arm.dof() > kMaxArmJoints)
+    throw std::invalid_argument("the arm has " + std::to_string(arm.dof()) + " joints, at most " +
+                                std::to_string(kMaxArmJoints) + " are allowed");
   const int n = arm.dof();
   const ArmModel& before = scenario.problem.model;
   Scenario adapted = scenario;
