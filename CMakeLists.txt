@@ -52,6 +52,10 @@ if(REDLAB_BUILD_GUI)
   find_package(QCustomPlot REQUIRED)
 endif()
 
+# Install directories (bin/, share/, include/, lib/) as Debian and the GNU standards lay them out;
+# the core needs them for finding its installed scenarios.
+include(GNUInstallDirs)
+
 add_subdirectory(core)
 if(REDLAB_BUILD_GUI)
   add_subdirectory(widgets)

@@ -1,6 +1,8 @@
-# The Qt-free core: arm model, kinematics, velocity solvers, additional tasks, costs.
+# The Qt-free core: arm model, kinematics, velocity solvers, additional tasks, costs. Static, also
+# when installed for other projects (cmake/install.cmake says why).
 add_library(redlab_core STATIC
   src/arm_model.cpp
+  src/executable_path.cpp
   src/environment.cpp
   src/kinematics.cpp
   src/jacobian_analysis.cpp
@@ -46,12 +48,25 @@ add_library(redlab_core STATIC
 )
 add_library(redlab::core ALIAS redlab_core)
 target_include_directories(redlab_core
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# Box2D and the JSON parser stay behind the core's headers (collision_check.h, scenario.h).
-target_link_libraries(redlab_core PUBLIC Eigen3::Eigen PRIVATE box2d::box2d nlohmann_json::nlohmann_json)
-set_target_properties(redlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# Scenario files are found by name in the source tree's resources/ (REDLAB_SCENARIOS overrides).
+# Box2D and the JSON parser stay behind the core's headers (collision_check.h, scenario.h). A
+# static library hands its private libraries on to whoever links it; the JSON parser is only
+# headers, so the installed core does not ask a consumer for it.
+target_link_libraries(redlab_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE box2d::box2d $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+# Installed as libredlab-core.a and imported as RedundancyLab::core.
+set_target_properties(redlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON
+                                             OUTPUT_NAME redlab-core EXPORT_NAME core)
+# Scenario files are found by name: an installed program looks in the data directory beside its
+# bin/ (relative, so that a moved prefix still works), a program in the build tree in the
+# source tree's resources/; REDLAB_SCENARIOS adds directories (scenario.h).
+file(RELATIVE_PATH redlab_installed_scenarios "${CMAKE_INSTALL_FULL_BINDIR}"
+     "${CMAKE_INSTALL_FULL_DATADIR}/redundancy-lab/scenarios")
 target_compile_definitions(redlab_core PRIVATE
-  REDLAB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")
+  REDLAB_INSTALLED_SCENARIO_DIR="${redlab_installed_scenarios}"
+  REDLAB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios"
+  REDLAB_BUILD_DIR="${PROJECT_BINARY_DIR}")
 redlab_unity(redlab_core)

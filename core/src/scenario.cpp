@@ -14,12 +14,21 @@
 #include <set>
 #include <sstream>
 
+#include "executable_path.h"
 #include "redlab/costs.h"
 #include "redlab/tasks/additional_task.h"
 #include "redlab/tasks/joint_limit_task.h"
 
+// The build defines all three (core/CMakeLists.txt); these stand-ins only let the file compile
+// alone. The first is relative to the directory of the installed executable.
+#ifndef REDLAB_INSTALLED_SCENARIO_DIR
+#define REDLAB_INSTALLED_SCENARIO_DIR "../share/redundancy-lab/scenarios"
+#endif
 #ifndef REDLAB_SCENARIO_DIR
 #define REDLAB_SCENARIO_DIR "resources/scenarios"
+#endif
+#ifndef REDLAB_BUILD_DIR
+#define REDLAB_BUILD_DIR ""
 #endif
 
 namespace redlab {
@@ -144,6 +153,16 @@ Scenario loadScenarioFile(const std::string& path) {
 
 std::vector<std::string> scenarioSearchPaths() {
   std::vector<std::string> paths;
+  // An installed copy reads the scenarios installed with it, found from its own location so
+  // that a moved prefix keeps working; a build tree has no such directory.
+  const fs::path executable = detail::executablePath();
+  if (!executable.empty()) {
+    const fs::path installed =
+        (executable.parent_path() / REDLAB_INSTALLED_SCENARIO_DIR).lexically_normal();
+    std::error_code error;
+    if (fs::is_directory(installed, error))
+      paths.push_back(installed.string());
+  }
   if (const char* variable = std::getenv("REDLAB_SCENARIOS")) {
     std::stringstream list(variable);
     std::string directory;
@@ -152,7 +171,11 @@ std::vector<std::string> scenarioSearchPaths() {
         paths.push_back(directory);
     return paths;
   }
-  paths.push_back(REDLAB_SCENARIO_DIR);
+  // The checkout's files only for programs inside the build tree (the tests, a developer's
+  // run); an installed copy must not depend on a source tree that may be gone or changed.
+  // Where the system does not name the executable, the checkout is the only guess left.
+  if (executable.empty() || detail::isWithin(executable, REDLAB_BUILD_DIR))
+    paths.push_back(REDLAB_SCENARIO_DIR);
   return paths;
 }
 
@@ -190,6 +213,8 @@ std::string findScenario(const std::string& nameOrPath) {
   std::string looked;
   for (const std::string& directory : directories)
     looked += (looked.empty() ? "" : ", ") + directory;
+  if (looked.empty())
+    looked = "no directory";
   throw ScenarioError(nameOrPath, "",
                       bareName ? "no such scenario; looked in " + looked +
                                      " (set REDLAB_SCENARIOS to search other directories)"

@@ -159,9 +159,10 @@ TrajectoryResult runTrajectory(const Scenario& scenario);
 /// rebuildScenarioProblem() does.
 RedundancyProblem variantProblem(const Scenario& scenario, const ScenarioVariant& variant);
 
-/// Directories searched for scenarios by name, in order. If the environment variable
-/// REDLAB_SCENARIOS is set, its colon-separated directories replace the built-in list, which
-/// is the source tree's resources/scenarios.
+/// Directories searched for scenarios by name, in order: share/redundancy-lab/scenarios beside
+/// the running executable's bin/ (an installed copy, wherever its prefix was moved), then the
+/// colon-separated directories of the environment variable REDLAB_SCENARIOS if it is set, else
+/// the source tree's resources/scenarios when the executable lies inside the build tree.
 std::vector<std::string> scenarioSearchPaths();
 
 /// Every *.json file in the search directories, sorted by name within each directory; a name
