@@ -1,0 +1,29 @@
+// Plans a shipped scenario with the installed core and checks the run, so that the headers,
+// the static library and what it links (Box2D for the collision check, the JSON parser
+// compiled into it) are all exercised from outside the project.
+//   consumer <scenario.json>   exit 0 when the run reaches its target without a collision
+
+#include <cstdio>
+#include <exception>
+
+#include "redlab/collision_check.h"
+#include "redlab/scenario.h"
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: consumer <scenario.json>\n");
+    return 2;
+  }
+  try {
+    const redlab::Scenario scenario = redlab::loadScenarioFile(argv[1]);
+    const redlab::TrajectoryResult run = redlab::runTrajectory(scenario);
+    const redlab::RunCollisionSummary collisions =
+        redlab::checkTrajectory(scenario.problem.model, run, scenario.obstacles);
+    std::printf("%s: %d steps, residual %.3g m, %s\n", scenario.name.c_str(), run.recordedSteps,
+                run.residual, collisions.collided() ? "collided" : "no collision");
+    return run.reachedTarget && !run.failed && !collisions.collided() ? 0 : 1;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "consumer: %s\n", error.what());
+    return 1;
+  }
+}
