@@ -15,6 +15,7 @@ add_library(redlab_core STATIC
   src/redundancy_problem.cpp
   src/trajectory.cpp
   src/trajectory_csv.cpp
+  src/trajectory_path.cpp
   src/live_step.cpp
   src/comparison.cpp
   src/obstacle_motion.cpp

@@ -45,6 +45,8 @@ add_executable(core_tests
   core/session/live_trap_test.cpp
   core/session/plan_job_test.cpp
   core/trajectory_recording_test.cpp
+  core/trajectory_path_test.cpp
+  core/scenario_path_test.cpp
 )
 target_link_libraries(core_tests PRIVATE redlab_test_support GTest::gtest_main)
 # Every test file parses GoogleTest and Eigen; parsing them once per program instead of once

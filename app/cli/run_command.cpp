@@ -36,7 +36,13 @@ void applyOverrides(const RunOptions& options, Scenario& scenario) {
                                       std::to_string(kMaxIntervals) + ", got " +
                                       std::to_string(*options.steps));
     scenario.plan.intervals = *options.steps;
-    if (scenario.plan.deceleration > scenario.plan.intervals)
+    const TrajectoryPath& path = scenario.plan.path;
+    if (path.type == PathType::Circle && scenario.plan.intervals % path.cycles != 0)
+      throw InputError("--steps", "N = " + std::to_string(scenario.plan.intervals) +
+                                      " must be a multiple of the circle's cycles K = " +
+                                      std::to_string(path.cycles));
+    // Along a path alpha is not used.
+    if (path.type == PathType::Line && scenario.plan.deceleration > scenario.plan.intervals)
       throw InputError("--steps", "N = " + std::to_string(scenario.plan.intervals) +
                                       " is below the scenario's deceleration alpha = " +
                                       formatNumber(scenario.plan.deceleration) +

@@ -66,12 +66,30 @@ OrderedJson runReport(const RunOutcome& outcome) {
   report["steps"] = result.recordedSteps;
   report["q_final"] = jsonVector(result.finalPosture());
   report["x_final"] = jsonVector(result.finalTaskPosition());
-  report["target"] = jsonVector(s.plan.target);
+  const bool alongPath = s.plan.path.type != PathType::Line;
+  // Along a path the run ends at the path's end point, which the report shows as the target.
+  report["target"] =
+      alongPath ? jsonVector(Eigen::VectorXd(result.goal)) : jsonVector(s.plan.target);
   report["residual"] = jsonNumber(result.residual);
   report["reach_tolerance"] = jsonNumber(s.plan.reachTolerance);
   report["reached"] = result.reachedTarget;
   report["failed"] = result.failed;
   report["message"] = outcomeMessage(result);
+  if (alongPath) {
+    report["path"] = pathTypeKey(s.plan.path.type);
+    report["path_gain"] = jsonNumber(s.plan.pathGain);
+    report["max_path_error"] = jsonNumber(outcome.maxPathError);
+  }
+  if (s.plan.path.type == PathType::Circle) {
+    OrderedJson postures = OrderedJson::array();
+    for (const Eigen::VectorXd& q : outcome.cyclePostures)
+      postures.push_back(jsonVector(q));
+    report["cycle_postures"] = std::move(postures);
+    OrderedJson drift = OrderedJson::array();
+    for (double value : outcome.cycleDrift)
+      drift.push_back(jsonNumber(value));
+    report["cycle_drift"] = std::move(drift);
+  }
   addCollisions(outcome, report);
   OrderedJson active = OrderedJson::object();
   for (const auto& [name, steps] : outcome.activeTaskSteps)

@@ -24,9 +24,21 @@ RunOutcome runScenario(Scenario scenario, std::ostream* csv) {
   const std::size_t tasks = std::min<std::size_t>(s.problem.tasks.size(), 32);
   std::vector<int> activeSteps(tasks, 0);
 
+  // Along a circle every cycle ends on a step (N is a multiple of K): record q there.
+  const TrajectoryPath& path = s.plan.path;
+  const bool alongPath = path.type != PathType::Line;
+  const int cycleSteps =
+      path.type == PathType::Circle ? s.plan.intervals / std::max(path.cycles, 1) : 0;
+
   TrajectoryRecording recording;
   recording.keepEveryStep = false;
   recording.onStep = [&](const TrajectoryHistory& history, int column, int index) {
+    if (alongPath)
+      outcome.maxPathError = std::max(outcome.maxPathError, history.pathDeviation(column));
+    if (cycleSteps > 0 && index > 0 && index % cycleSteps == 0) {
+      outcome.cyclePostures.push_back(history.q().col(column));
+      outcome.cycleDrift.push_back((history.q().col(column) - s.plan.initialPosture).norm());
+    }
     if (anyObstacle) {
       const double time = history.time(column);
       bodies.add(index, time, history.q().col(column));

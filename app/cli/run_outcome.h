@@ -32,6 +32,12 @@ struct RunOutcome {
   std::vector<std::pair<std::string, int>> activeTaskSteps{};
   /// Largest |q-dot_i| over the run (rad/s or m/s), for the side-by-side line of compare files.
   double largestJointRate{0.0};
+  /// A path other than a line: the largest |x_k - x_d(t_k)| over the recorded steps (m).
+  double maxPathError{0.0};
+  /// A circle: q at the end of each cycle the run completed (step k = c N / K + 1) ...
+  std::vector<Eigen::VectorXd> cyclePostures{};
+  /// ... and there |q - q_1| (joint units as they are): how far the joints failed to return.
+  std::vector<double> cycleDrift{};
 };
 
 /// Runs the scenario, streaming: each step is checked with Box2D as it comes (default options:

@@ -51,9 +51,47 @@ void writeSetup(const RunOutcome& outcome, std::ostream& out) {
   writeLabel(out, "Method");
   out << info.key << ": " << info.title << ", " << info.equations << '\n';
   writeLabel(out, "Plan");
+  const TrajectoryPath& path = s.plan.path;
+  if (path.type == PathType::Line) {
+    out << "T = " << formatNumber(s.plan.period) << " s, N = " << s.plan.intervals
+        << ", alpha = " << formatNumber(s.plan.deceleration) << ", "
+        << integratorKey(s.plan.integrator) << " integration\n";
+    return;
+  }
+  // Along a path alpha is not used; K_p is.
   out << "T = " << formatNumber(s.plan.period) << " s, N = " << s.plan.intervals
-      << ", alpha = " << formatNumber(s.plan.deceleration) << ", "
-      << integratorKey(s.plan.integrator) << " integration\n";
+      << ", K_p = " << formatNumber(s.plan.pathGain) << " 1/s, " << integratorKey(s.plan.integrator)
+      << " integration\n";
+  writeLabel(out, "Path");
+  if (path.type == PathType::Polyline)
+    out << "polyline through " << path.points.size()
+        << (path.points.size() == 1 ? " point" : " points") << " after x_1\n";
+  else
+    out << "circle around (" << formatNumber(path.centre.x()) << ", "
+        << formatNumber(path.centre.y()) << ") m, " << path.cycles
+        << (path.cycles == 1 ? " cycle " : " cycles ") << circleDirectionKey(path.direction)
+        << '\n';
+}
+
+// Along a path: how closely it was followed and, on a circle, how far the joints drifted.
+void writePathFigures(const RunOutcome& outcome, std::ostream& out) {
+  const Scenario& s = outcome.scenario;
+  if (s.plan.path.type == PathType::Line)
+    return;
+  writeLabel(out, "Max path error");
+  out << formatNumber(outcome.maxPathError) << " m (max |x_k - x_d(t_k)|)\n";
+  if (s.plan.path.type != PathType::Circle)
+    return;
+  const std::vector<std::string> units = jointPositionUnits(s.problem.model);
+  for (std::size_t c = 0; c < outcome.cyclePostures.size(); ++c) {
+    writeLabel(out, c == 0 ? "Cycle ends" : "");
+    out << "cycle " << c + 1 << ": drift " << formatNumber(outcome.cycleDrift[c]) << ", "
+        << namedValues("q", outcome.cyclePostures[c], units) << '\n';
+  }
+  if (outcome.cyclePostures.empty()) {
+    writeLabel(out, "Cycle ends");
+    out << "none (the run stopped before the first cycle ended)\n";
+  }
 }
 
 void writeEndPoint(const RunOutcome& outcome, std::ostream& out) {
@@ -67,7 +105,10 @@ void writeEndPoint(const RunOutcome& outcome, std::ostream& out) {
   writeLabel(out, "Final x");
   out << namedValues("x", result.finalTaskPosition(), taskUnits) << '\n';
   writeLabel(out, "Target");
-  out << namedValues("x", s.plan.target, taskUnits) << '\n';
+  if (s.plan.path.type == PathType::Line)
+    out << namedValues("x", s.plan.target, taskUnits) << '\n';
+  else
+    out << namedValues("x", Eigen::VectorXd(result.goal), taskUnits) << " (the path's end point)\n";
   writeLabel(out, "Residual");
   out << formatNumber(result.residual) << " m (|x - x^d| over x1, x2; tolerance "
       << formatNumber(s.plan.reachTolerance) << " m)\n";
@@ -171,6 +212,7 @@ std::string describeCheckOptions(const CollisionCheckOptions& options,
 void writeRunTextReport(const RunOutcome& outcome, std::ostream& out) {
   writeSetup(outcome, out);
   writeEndPoint(outcome, out);
+  writePathFigures(outcome, out);
   writeCollisions(outcome, out);
   writeTasksAndWarnings(outcome, out);
 }
@@ -205,8 +247,11 @@ void writeRunTextReports(const std::vector<RunOutcome>& outcomes, std::ostream& 
         i == 0 ? std::string(methodInfo(outcome.scenario.problem.settings.method).key)
                : outcome.variant;
     out << label << ": " << formatNumber(outcome.result.residual) << " m, "
-        << formatNumber(outcome.largestJointRate) << ", " << outcome.collisions.collidingSteps
-        << (outcome.result.failed ? " (the method failed)" : "") << '\n';
+        << formatNumber(outcome.largestJointRate) << ", " << outcome.collisions.collidingSteps;
+    if (!outcome.cycleDrift.empty())
+      out << ", drift after cycle " << outcome.cycleDrift.size() << ": "
+          << formatNumber(outcome.cycleDrift.back());
+    out << (outcome.result.failed ? " (the method failed)" : "") << '\n';
   }
 }
 

@@ -52,7 +52,7 @@ std::shared_ptr<const AdditionalTask> makeTask(const ScenarioTask& task) {
     case ScenarioTask::Type::Orientation:
       return std::make_shared<OrientationTask>(task.rate, task.weight);
     case ScenarioTask::Type::JointPositions:
-      return std::make_shared<JointPositionTask>(task.rates, task.weights);
+      return std::make_shared<JointPositionTask>(task.rates, task.weights, task.joints);
     case ScenarioTask::Type::JointLimits:
       return std::make_shared<JointLimitTask>(task.w0, task.recoveryGain);
     case ScenarioTask::Type::Obstacles:

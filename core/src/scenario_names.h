@@ -12,6 +12,7 @@
 #include "redlab/scenario.h"
 #include "redlab/tasks/obstacle_task.h"
 #include "redlab/trajectory.h"
+#include "redlab/trajectory_path.h"
 
 namespace redlab::scenario_detail {
 
@@ -27,6 +28,21 @@ using NameTable = std::vector<Named<Value>>;
 inline const NameTable<JointType>& jointTypeNames() {
   static const NameTable<JointType> table = {{JointType::Revolute, "R"},
                                              {JointType::Prismatic, "P"}};
+  return table;
+}
+
+inline const NameTable<PathType>& pathTypeNames() {
+  static const NameTable<PathType> table = {{PathType::Line, pathTypeKey(PathType::Line)},
+                                            {PathType::Polyline, pathTypeKey(PathType::Polyline)},
+                                            {PathType::Circle, pathTypeKey(PathType::Circle)}};
+  return table;
+}
+
+inline const NameTable<CircleDirection>& circleDirectionNames() {
+  using Direction = CircleDirection;
+  static const NameTable<Direction> table = {
+      {Direction::CounterClockwise, circleDirectionKey(Direction::CounterClockwise)},
+      {Direction::Clockwise, circleDirectionKey(Direction::Clockwise)}};
   return table;
 }
 

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "redlab/kinematics.h"
 #include "redlab/scenario.h"
+#include "redlab/trajectory_path.h"
 #include "scenario_json.h"
 #include "scenario_names.h"
 
@@ -30,6 +32,10 @@ constexpr std::size_t kMaxTasks = 16;
 // "two to four methods" beside the scene's own); a fifth would look like the first.
 constexpr std::size_t kMaxVariants = 4;
 constexpr std::size_t kMaxNameLength = 64;
+// A drawn path is simplified to at most 64 points; a file may give more, within reason.
+constexpr std::size_t kMaxPathPoints = 1024;
+// More cycles than this would make each cycle a handful of steps even at the largest N.
+constexpr long long kMaxPathCycles = 10'000;
 constexpr double kMaxNormOrder = kMaxCostNormOrder;
 // Lower bounds for the two quantities the algorithm divides by (dt = T / N in Eq. 2.69, Delta q
 // in Eq. 2.85-2.89), so no quotient overflows.
@@ -222,8 +228,76 @@ void checkReachable(const Field& targetField, const ArmModel& arm, const Eigen::
 
 // -- trajectory and method ----------------------------------------------------------------
 
+// The shape of the path; what depends on the start x_1 is checked by checkPathStart().
+TrajectoryPath readPath(const Field& field, const ArmModel& arm) {
+  field.requireObject();
+  TrajectoryPath path;
+  path.type = readChoice(field.member("type"), scenario_detail::pathTypeNames(), "path type");
+  switch (path.type) {
+    case PathType::Line:
+      field.allowOnly({"type"});
+      break;
+    case PathType::Polyline: {
+      field.allowOnly({"type", "points"});
+      const Field points = field.member("points");
+      if (points.json().is_array() && points.json().empty())
+        points.fail("a polyline needs at least one point after the start x_1 = f(q_1)");
+      for (const Field& point : points.elements(1, kMaxPathPoints, "[x, y] in m")) {
+        const Eigen::VectorXd p = point.vector(2, "x, y in m");
+        checkReachable(point, arm, p);
+        path.points.emplace_back(p[0], p[1]);
+      }
+      break;
+    }
+    case PathType::Circle: {
+      field.allowOnly({"type", "centre", "cycles", "direction"});
+      const Eigen::VectorXd centre = field.member("centre").vector(2, "x, y in m");
+      path.centre = Eigen::Vector2d(centre[0], centre[1]);
+      if (const auto cycles = field.optionalMember("cycles"))
+        path.cycles = static_cast<int>(cycles->integer(1, kMaxPathCycles));
+      if (const auto direction = field.optionalMember("direction"))
+        path.direction =
+            readChoice(*direction, scenario_detail::circleDirectionNames(), "direction");
+      break;
+    }
+  }
+  return path;
+}
+
+// The checks of a path that need the start x_1 = f(q_1) and the plan's N; sets the plan's
+// target to the path's end point, which the reports show.
+void checkPathStart(const Field& root, Scenario& scenario) {
+  TrajectoryPlan& plan = scenario.plan;
+  const ArmModel& arm = scenario.problem.model;
+  const Field path = root.member("path");
+  if (scenario.problem.space != TaskSpace::Position)
+    path.fail("a polyline or circle needs \"task_space\": \"position\" (m = 2)");
+  const std::string modelProblem = validateArmModel(arm);
+  if (!modelProblem.empty())
+    root.member("arm").fail(modelProblem);
+  const Eigen::Vector2d start =
+      forwardKinematics(arm, plan.initialPosture, TaskSpace::Position).head<2>();
+  if (const auto issue = findPathIssue(plan.path, start, plan.intervals))
+    throw ScenarioError(scenario.source, issue->field, issue->problem);
+  const PathReference reference(plan.path, start, plan.period);
+  if (plan.path.type == PathType::Circle) {
+    // The circle's farthest and nearest points from the base must be within reach.
+    const double radius = (start - plan.path.centre).norm();
+    const double centreDistance = plan.path.centre.norm();
+    const Field centre = path.member("centre");
+    const Eigen::Vector2d towards = centreDistance > 0.0
+                                        ? Eigen::Vector2d(plan.path.centre / centreDistance)
+                                        : Eigen::Vector2d::UnitX();
+    checkReachable(centre, arm, Eigen::VectorXd((centreDistance + radius) * towards));
+    checkReachable(centre, arm, Eigen::VectorXd(std::abs(centreDistance - radius) * towards));
+  }
+  plan.target = reference.end();
+}
+
 void readTrajectory(const Field& field, TrajectoryPlan& plan, WarningList& warnings) {
-  field.allowOnly({"period", "intervals", "deceleration", "integrator", "reach_tolerance"});
+  field.allowOnly(
+      {"period", "intervals", "deceleration", "integrator", "reach_tolerance", "path_gain"});
+  const bool line = plan.path.type == PathType::Line;
   if (const auto period = field.optionalMember("period")) {
     plan.period = period->numberAbove(0.0);
     if (plan.period < kShortestPeriod)
@@ -235,20 +309,25 @@ void readTrajectory(const Field& field, TrajectoryPlan& plan, WarningList& warni
   plan.deceleration = optionalNumberAbove(field, "deceleration", 0.0, plan.deceleration);
   // Eq. 2.69 overshoots from the first step and diverges for alpha > N (checkPlan(), and
   // docs/methods.md, "The deceleration alpha").
-  if (plan.deceleration > plan.intervals) {
+  if (line && plan.deceleration > plan.intervals) {
     const Field where = field.optionalMember("deceleration") ? *field.optionalMember("deceleration")
                                                              : *field.optionalMember("intervals");
     where.fail("alpha = " + formatNumber(plan.deceleration) +
                " must be at most N = " + std::to_string(plan.intervals) +
                " (a larger alpha overshoots the target and the run diverges)");
   }
-  if (plan.deceleration < 1.0)
+  if (line && plan.deceleration < 1.0)
     warnings.add(field.memberPath("deceleration"),
                  "alpha < 1 covers only part of the remaining distance at every step, so the "
                  "run ends short of the target (the book asks for alpha > 1)");
   if (const auto integrator = field.optionalMember("integrator"))
     plan.integrator = readChoice(*integrator, scenario_detail::integratorNames(), "integrator");
   plan.reachTolerance = optionalNumberAtLeast(field, "reach_tolerance", 0.0, plan.reachTolerance);
+  if (const auto gain = field.optionalMember("path_gain")) {
+    plan.pathGain = gain->numberAbove(0.0);
+    if (plan.pathGain > kMaxPathGain)
+      gain->fail("must be at most 1e6 (1/s), got " + formatNumber(plan.pathGain));
+  }
 }
 
 std::string methodKeys() {
@@ -283,6 +362,22 @@ ResolverSettings readMethod(const Field& field, int n, int m) {
 
 // -- tasks, cost, obstacles ---------------------------------------------------------------
 
+// A non-empty list of distinct joint or link numbers, 1 ... n in the file, returned 0-based.
+// `absent` says what leaving the field out means ("to guard every link").
+std::vector<int> readNumberList(const Field& field, int n, const std::string& what,
+                                const std::string& absent) {
+  if (field.json().is_array() && field.json().empty())
+    field.fail("list at least one " + what + ", or leave the field out " + absent);
+  std::vector<int> numbers;
+  for (const Field& entry : field.elements(1, static_cast<std::size_t>(n))) {
+    const int number = static_cast<int>(entry.integer(1, n)) - 1;  // 1-based in the file
+    if (std::find(numbers.begin(), numbers.end(), number) != numbers.end())
+      entry.fail(what + " " + std::to_string(number + 1) + " is listed twice");
+    numbers.push_back(number);
+  }
+  return numbers;
+}
+
 ScenarioTask readTask(const Field& field, int n) {
   field.requireObject();
   ScenarioTask task;
@@ -293,13 +388,18 @@ ScenarioTask readTask(const Field& field, int n) {
       task.rate = optionalNumber(field, "rate", 0.0);
       task.weight = optionalNumberAtLeast(field, "weight", 0.0, kFileOrientationWeight);
       break;
-    case ScenarioTask::Type::JointPositions:
-      field.allowOnly({"type", "rates", "weights"});
+    case ScenarioTask::Type::JointPositions: {
+      field.allowOnly({"type", "joints", "rates", "weights"});
+      if (const auto joints = field.optionalMember("joints"))
+        task.joints = readNumberList(*joints, n, "joint", "to hold every joint");
+      const int rows = task.joints.empty() ? n : static_cast<int>(task.joints.size());
+      const char* entries = task.joints.empty() ? "one per joint" : "one per listed joint";
       if (const auto rates = field.optionalMember("rates"))
-        task.rates = rates->vector(n, "one per joint");
+        task.rates = rates->vector(rows, entries);
       if (const auto weights = field.optionalMember("weights"))
-        task.weights = weights->vectorAtLeast(n, 0.0, /*strict=*/false, "one per joint");
+        task.weights = weights->vectorAtLeast(rows, 0.0, /*strict=*/false, entries);
       break;
+    }
     case ScenarioTask::Type::JointLimits:
       field.allowOnly({"type", "w0", "recovery_gain"});
       task.w0 = optionalNumberAbove(field, "w0", 0.0, kDefaultW0);
@@ -361,16 +461,8 @@ Obstacle readObstacle(const Field& field, int n) {
   }
   if (const auto velocity = field.optionalMember("velocity"))
     obstacle.velocity = velocity->vector(2, "x, y in m/s");
-  if (const auto links = field.optionalMember("links")) {
-    if (links->json().is_array() && links->json().empty())
-      links->fail("list at least one link, or leave the field out to guard every link");
-    for (const Field& entry : links->elements(1, static_cast<std::size_t>(n))) {
-      const int link = static_cast<int>(entry.integer(1, n)) - 1;  // 1-based in the file
-      if (std::find(obstacle.links.begin(), obstacle.links.end(), link) != obstacle.links.end())
-        entry.fail("link " + std::to_string(link + 1) + " is listed twice");
-      obstacle.links.push_back(link);
-    }
-  }
+  if (const auto links = field.optionalMember("links"))
+    obstacle.links = readNumberList(*links, n, "link", "to guard every link");
   return obstacle;
 }
 
@@ -381,6 +473,7 @@ int taskRows(const ScenarioTask& task, int n, std::size_t obstacleCount) {
     case ScenarioTask::Type::Orientation:
       return 1;
     case ScenarioTask::Type::JointPositions:
+      return task.joints.empty() ? n : static_cast<int>(task.joints.size());
     case ScenarioTask::Type::JointLimits:
       return n;
     case ScenarioTask::Type::Obstacles:
@@ -465,8 +558,8 @@ Scenario parseScenario(const std::string& text, const std::string& sourceName) {
   if (!document.is_object())
     root.fail("a scenario is a JSON object, got " + scenario_detail::describeType(document));
   root.allowOnly({"version", "name", "title", "description", "arm", "task_space", "initial_posture",
-                  "target", "trajectory", "velocity", "method", "tasks", "cost", "obstacles",
-                  "compare"});
+                  "target", "path", "trajectory", "velocity", "method", "tasks", "cost",
+                  "obstacles", "compare"});
   readVersion(root.member("version"));
 
   Scenario scenario;
@@ -485,11 +578,20 @@ Scenario parseScenario(const std::string& text, const std::string& sourceName) {
 
   TrajectoryPlan& plan = scenario.plan;
   plan.initialPosture = root.member("initial_posture").vector(n, "one per joint");
-  const Field target = root.member("target");
-  plan.target = target.vector(m, m == 2 ? "x1, x2 in m" : "x1, x2 in m and the orientation in rad");
-  checkReachable(target, problem.model, plan.target);
+  if (const auto path = root.optionalMember("path"))
+    plan.path = readPath(*path, problem.model);
+  if (plan.path.type == PathType::Line) {
+    const Field target = root.member("target");
+    plan.target =
+        target.vector(m, m == 2 ? "x1, x2 in m" : "x1, x2 in m and the orientation in rad");
+    checkReachable(target, problem.model, plan.target);
+  } else if (root.optionalMember("target")) {
+    warnings.add("target", "ignored: a run along the path ends at the path's end point");
+  }
   if (const auto trajectory = root.optionalMember("trajectory"))
     readTrajectory(*trajectory, plan, warnings);
+  if (plan.path.type != PathType::Line)
+    checkPathStart(root, scenario);
 
   if (const auto velocity = root.optionalMember("velocity")) {
     velocity->allowOnly({"task_rate", "secondary"});

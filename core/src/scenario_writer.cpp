@@ -64,11 +64,34 @@ Json armJson(const ArmModel& arm) {
 }
 
 Json trajectoryJson(const TrajectoryPlan& plan) {
-  return {{"period", plan.period},
-          {"intervals", plan.intervals},
-          {"deceleration", plan.deceleration},
-          {"integrator", keyOf(scenario_detail::integratorNames(), plan.integrator)},
-          {"reach_tolerance", plan.reachTolerance}};
+  Json trajectory = {{"period", plan.period},
+                     {"intervals", plan.intervals},
+                     {"deceleration", plan.deceleration},
+                     {"integrator", keyOf(scenario_detail::integratorNames(), plan.integrator)},
+                     {"reach_tolerance", plan.reachTolerance}};
+  // A line does not use K_p; its files stay as they were unless someone set one.
+  if (plan.path.type != PathType::Line || plan.pathGain != TrajectoryPlan{}.pathGain)
+    trajectory["path_gain"] = plan.pathGain;
+  return trajectory;
+}
+
+Json pointJson(const Eigen::Vector2d& point) {
+  return Json::array({point.x(), point.y()});
+}
+
+Json pathJson(const TrajectoryPath& path) {
+  Json entry = {{"type", keyOf(scenario_detail::pathTypeNames(), path.type)}};
+  if (path.type == PathType::Polyline) {
+    Json points = Json::array();
+    for (const Eigen::Vector2d& point : path.points)
+      points.push_back(pointJson(point));
+    entry["points"] = std::move(points);
+  } else if (path.type == PathType::Circle) {
+    entry["centre"] = pointJson(path.centre);
+    entry["cycles"] = path.cycles;
+    entry["direction"] = keyOf(scenario_detail::circleDirectionNames(), path.direction);
+  }
+  return entry;
 }
 
 Json methodJson(const ResolverSettings& settings) {
@@ -92,6 +115,12 @@ Json taskJson(const ScenarioTask& task) {
       entry["weight"] = task.weight;
       break;
     case ScenarioTask::Type::JointPositions:
+      if (!task.joints.empty()) {
+        Json joints = Json::array();
+        for (int joint : task.joints)
+          joints.push_back(joint + 1);  // 1-based in the file
+        entry["joints"] = std::move(joints);
+      }
       if (task.rates.size() > 0)
         entry["rates"] = vectorJson(task.rates);
       if (task.weights.size() > 0)
@@ -146,10 +175,14 @@ Json scenarioJson(const Scenario& scenario) {
                    {"description", scenario.description},
                    {"arm", armJson(scenario.problem.model)},
                    {"task_space", keyOf(scenario_detail::taskSpaceNames(), scenario.problem.space)},
-                   {"initial_posture", vectorJson(scenario.plan.initialPosture)},
-                   {"target", vectorJson(scenario.plan.target)},
-                   {"trajectory", trajectoryJson(scenario.plan)},
-                   {"method", methodJson(scenario.problem.settings)}};
+                   {"initial_posture", vectorJson(scenario.plan.initialPosture)}};
+  // Along a path the target is its end point, derived on reading; a line needs its target.
+  if (scenario.plan.path.type == PathType::Line)
+    document["target"] = vectorJson(scenario.plan.target);
+  else
+    document["path"] = pathJson(scenario.plan.path);
+  document["trajectory"] = trajectoryJson(scenario.plan);
+  document["method"] = methodJson(scenario.problem.settings);
   if (scenario.velocity) {
     Json velocity = {{"task_rate", vectorJson(scenario.velocity->taskRate)}};
     if (scenario.velocity->secondary.size() > 0)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -57,25 +58,46 @@ std::uint32_t activeTaskBits(const RateStep& step) {
   return bits;
 }
 
-// One classical RK4 step of q-dot = g(q) with the planned x-dot_k held over the interval; g is
-// the problem's method. A failure in an intermediate stage falls back to the Euler step, which
-// is already known to be good.
+// A path other than a line as step 3 sees it: v = x-dot_d(t) + K_p (x_d(t) - f(q)).
+struct PathTracking {
+  const PathReference& reference;
+  double gain;
+  // x_d(t), x-dot_d(t) and the planned rate for the position x at time t.
+  void plan(double t, const Eigen::Ref<const Eigen::Vector2d>& x, Eigen::Vector2d& desired,
+            Eigen::VectorXd& planned) const {
+    Eigen::Vector2d velocity;
+    reference.evaluate(t, desired, velocity);
+    planned = velocity + gain * (desired - x);
+  }
+};
+
+// One classical RK4 step of q-dot = g(t, q); g is the problem's method. Along a line the
+// planned x-dot_k is held over the interval (Eq. 2.69 has no time of its own); along another
+// path each stage plans from its own time t_k + h and its own posture. A failure in an
+// intermediate stage falls back to the Euler step, which is already known to be good.
 void integrateRungeKutta4(const RedundancyProblem& problem, const Environment& environment,
                           VelocityResolver& resolver, RateStep& stage,
-                          const Eigen::VectorXd& planned, double dt, const Eigen::VectorXd& k1,
-                          Eigen::VectorXd& q) {
-  auto rate = [&](const Eigen::VectorXd& at, Eigen::VectorXd& out) {
+                          const Eigen::VectorXd& planned, const PathTracking* path, double t,
+                          double dt, const Eigen::VectorXd& k1, Eigen::VectorXd& q) {
+  Eigen::VectorXd stagePlanned = planned;
+  Eigen::VectorXd stageX;
+  Eigen::Vector2d desired;
+  auto rate = [&](double h, const Eigen::VectorXd& at, Eigen::VectorXd& out) {
     if (!at.allFinite())
       return false;
-    resolveRates(problem, environment, resolver, at, planned, stage);
+    if (path) {
+      forwardKinematics(problem.model, at, problem.space, stageX);
+      path->plan(t + h, stageX.head<2>(), desired, stagePlanned);
+    }
+    resolveRates(problem, environment, resolver, at, stagePlanned, stage);
     if (!stage.resolution.ok())
       return false;
     out = stage.resolution.jointRates;
     return true;
   };
   Eigen::VectorXd k2, k3, k4;
-  const bool good =
-      rate(q + 0.5 * dt * k1, k2) && rate(q + 0.5 * dt * k2, k3) && rate(q + dt * k3, k4);
+  const bool good = rate(0.5 * dt, q + 0.5 * dt * k1, k2) &&
+                    rate(0.5 * dt, q + 0.5 * dt * k2, k3) && rate(dt, q + dt * k3, k4);
   if (good)
     q += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   else
@@ -118,6 +140,27 @@ TrajectorySample TrajectoryResult::sample(int k) const {
   return s;
 }
 
+namespace {
+
+// The path-specific half of checkPlan(), once the sizes are known to fit.
+void checkPathPlan(const RedundancyProblem& problem, const TrajectoryPlan& plan) {
+  if (problem.space != TaskSpace::Position)
+    throw std::invalid_argument(
+        "path: a polyline or circle needs the position task (m = 2); a pose task has no path "
+        "for its orientation");
+  if (!std::isfinite(plan.pathGain) || plan.pathGain <= 0.0 || plan.pathGain > kMaxPathGain)
+    throw std::invalid_argument("trajectory.path_gain must be a number > 0 and at most 1e6 (1/s)");
+  const std::string modelProblem = validateArmModel(problem.model);
+  if (!modelProblem.empty())
+    throw std::invalid_argument(modelProblem);
+  const Eigen::Vector2d start =
+      forwardKinematics(problem.model, plan.initialPosture, TaskSpace::Position).head<2>();
+  if (const auto issue = findPathIssue(plan.path, start, plan.intervals))
+    throw std::invalid_argument(issue->field + ": " + issue->problem);
+}
+
+}  // namespace
+
 void checkPlan(const RedundancyProblem& problem, const TrajectoryPlan& plan) {
   const int n = problem.model.dof();
   const int m = taskDimension(problem.space);
@@ -133,11 +176,14 @@ void checkPlan(const RedundancyProblem& problem, const TrajectoryPlan& plan) {
     throw std::invalid_argument("period T must be a number > 0");
   if (plan.intervals <= 0)
     throw std::invalid_argument("intervals N must be > 0");
+  const bool line = plan.path.type == PathType::Line;
   if (!std::isfinite(plan.deceleration) || plan.deceleration <= 0.0 ||
-      plan.deceleration > plan.intervals)
+      (line && plan.deceleration > plan.intervals))
     throw std::invalid_argument("deceleration alpha must be a number > 0 and at most N = " +
                                 std::to_string(plan.intervals) +
                                 " (a larger alpha overshoots the target and diverges)");
+  if (!line)
+    checkPathPlan(problem, plan);
   if (!std::isfinite(plan.reachTolerance) || plan.reachTolerance < 0.0)
     throw std::invalid_argument("reach tolerance must be a number >= 0");
 }
@@ -208,7 +254,17 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
   Eigen::VectorXd planned(m);
   forwardKinematics(model, q, problem.space, x);
   const Eigen::Vector2d start = x.head<2>();
-  const Eigen::Vector2d goal = plan.target.head<2>();
+  // A path other than a line plans from x_d(t) (issue 13); a line keeps Eq. 2.69 as it was.
+  std::optional<PathReference> reference;
+  if (plan.path.type != PathType::Line)
+    reference.emplace(plan.path, start, plan.period);
+  std::optional<PathTracking> tracking;
+  if (reference)
+    tracking.emplace(PathTracking{*reference, plan.pathGain});
+  const Eigen::Vector2d goal =
+      reference ? reference->end() : Eigen::Vector2d(plan.target.head<2>());
+  result.goal = goal;
+  Eigen::Vector2d desired;
 
   int c = 0;  // the column being written: k - 1, or 0 when streaming
   bool stopped = false;
@@ -217,14 +273,18 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
     const double t = (k - 1) * dt;
     // Step 6 of the previous interval, and J_e for step 4 from the same walk along the chain.
     detail::endEffectorJacobianAndPose(model, q, problem.space, step.jacobian, x);
-    planned = plan.deceleration * (plan.target - x) / ((N + 1 - k) * dt);  // step 3, Eq. 2.69
+    if (tracking)
+      tracking->plan(t, x.head<2>(), desired, planned);  // step 3 along a path
+    else
+      planned = plan.deceleration * (plan.target - x) / ((N + 1 - k) * dt);  // step 3, Eq. 2.69
     detail::resolveRatesWithJacobian(problem, environment, resolver, q, planned, step);  // step 4
     const Resolution& r = step.resolution;
     h.setTime(c, t);
     storeColumn(h.q(), c, q);
     storeColumn(h.x(), c, x);
     storeColumn(h.plannedVelocity(), c, planned);
-    h.setPathDeviation(c, distanceToSegment(x.head<2>(), start, goal));
+    h.setPathDeviation(
+        c, tracking ? (x.head<2>() - desired).norm() : distanceToSegment(x.head<2>(), start, goal));
     // A solver that rejected its input reports no singular values; the column gets zeros.
     if (r.singularValues.size() == h.singularValues().rows())
       storeColumn(h.singularValues(), c, r.singularValues);
@@ -256,7 +316,8 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
     if (plan.integrator == Integrator::Euler) {
       q += r.jointRates * dt;  // Eq. 2.71
     } else {
-      integrateRungeKutta4(problem, environment, resolver, stage, planned, dt, r.jointRates, q);
+      integrateRungeKutta4(problem, environment, resolver, stage, planned,
+                           tracking ? &*tracking : nullptr, t, dt, r.jointRates, q);
     }
     if (!detail::allFiniteValues(q)) {
       // Legal but extreme parameters (huge gains) can make the rates blow up; stop with the
@@ -277,7 +338,8 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
     h.setTime(c, plan.period);
     h.q().col(c) = q;
     h.x().col(c) = x;
-    h.setPathDeviation(c, distanceToSegment(x.head<2>(), start, goal));
+    h.setPathDeviation(c, reference ? (x.head<2>() - reference->position(plan.period)).norm()
+                                    : distanceToSegment(x.head<2>(), start, goal));
     // Nothing is planned or resolved at the last instant.
     h.jointRates().col(c).setZero();
     h.plannedVelocity().col(c).setZero();

@@ -9,6 +9,7 @@ add_executable(cli_tests
   rates_book_examples_test.cpp
   run_bad_input_test.cpp
   run_command_test.cpp
+  run_path_test.cpp
   scenario_reader_limits_test.cpp
 )
 target_link_libraries(cli_tests PRIVATE redlab_cli redlab_test_support nlohmann_json::nlohmann_json

@@ -10,16 +10,26 @@
 
 namespace redlab::samples {
 
-inline const std::vector<std::string> kShippedScenarios = {
-    "compare-joint-limits", "compare-obstacle-avoidance",
-    "compare-pinv-dls",     "example-2.2a",
-    "example-2.2b",         "example-2.3",
-    "example-2.4a",         "example-2.4b",
-    "example-2.5a",         "example-2.5b",
-    "example-2.6",          "example-2.7",
-    "example-2.8",          "example-2.9",
-    "problem-2.6a",         "problem-2.6b",
-    "problem-2.7"};
+inline const std::vector<std::string> kShippedScenarios = {"compare-joint-limits",
+                                                           "compare-obstacle-avoidance",
+                                                           "compare-pinv-dls",
+                                                           "cyclic-repeatability",
+                                                           "draw-a-path",
+                                                           "example-2.2a",
+                                                           "example-2.2b",
+                                                           "example-2.3",
+                                                           "example-2.4a",
+                                                           "example-2.4b",
+                                                           "example-2.5a",
+                                                           "example-2.5b",
+                                                           "example-2.6",
+                                                           "example-2.7",
+                                                           "example-2.8",
+                                                           "example-2.9",
+                                                           "polyline-around-obstacle",
+                                                           "problem-2.6a",
+                                                           "problem-2.6b",
+                                                           "problem-2.7"};
 
 /// A shipped scenario by name, loaded as the app and the CLI load it.
 inline Scenario shipped(const std::string& name) {

@@ -68,9 +68,11 @@ struct ScenarioTask {
   Type type{Type::Orientation};
   double rate{0.0};           ///< Orientation: desired rate of phi (rad/s).
   double weight{1.0};         ///< Orientation and obstacles: the row weight W_c.
-  Eigen::VectorXd rates{};    ///< Joint positions: z-dot^d (n entries; empty: zeros).
-  Eigen::VectorXd weights{};  ///< Joint positions: diag(W_c) (n entries; empty: ones).
-  double w0{50.0};            ///< Joint limits: W_0 of Eq. 2.74.
+  Eigen::VectorXd rates{};    ///< Joint positions: z-dot^d (one per row; empty: zeros).
+  Eigen::VectorXd weights{};  ///< Joint positions: diag(W_c) (one per row; empty: ones).
+  /// Joint positions: the held joints, 0-based here and 1-based in the file; empty: all n.
+  std::vector<int> joints{};
+  double w0{50.0};  ///< Joint limits: W_0 of Eq. 2.74.
   CriticalPointRule criticalPoint{CriticalPointRule::ClampToLink};  ///< Obstacles.
   /// Obstacles: k_r (1/s) that pushes a link back out; joint limits: k_q (1/s) that brings a
   /// joint back inside its range. 0: the book's task.

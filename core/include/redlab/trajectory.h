@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// Redundancy resolution at the position level by integrating joint rates along a planned
-/// straight-line path (Sec. 2.3, steps 1-7, Eq. 2.67-2.72).
+/// straight-line path (Sec. 2.3, steps 1-7, Eq. 2.67-2.72), or along a polyline or circle
+/// (trajectory_path.h) tracked with x-dot_d + K_p (x_d - x).
 
 #include <cstddef>
 #include <functional>
@@ -12,6 +13,7 @@
 
 #include "redlab/redundancy_problem.h"
 #include "redlab/trajectory_history.h"
+#include "redlab/trajectory_path.h"
 
 namespace redlab {
 
@@ -29,6 +31,11 @@ struct TrajectoryPlan {
   int intervals{1000};               ///< N
   double deceleration{2.0};          ///< alpha of Eq. 2.69 (> 0; the book uses 2 and 3)
   Integrator integrator{Integrator::Euler};
+  /// The end-effector path; a line (the default) plans with Eq. 2.69 towards `target`, any
+  /// other path plans x-dot_d(t_k) + pathGain (x_d(t_k) - x_k) and ignores `target` and alpha.
+  TrajectoryPath path{};
+  /// K_p (1/s) of a path other than a line: how fast a position error is pulled back.
+  double pathGain{10.0};
   /// The run reports that it reached the target when |x_{N+1} - x^d| is at most this (m).
   double reachTolerance{1e-4};
 };
@@ -41,7 +48,9 @@ struct TrajectorySample {
   Eigen::VectorXd x{};                 ///< x_k = f(q_k)
   Eigen::VectorXd plannedVelocity{};   ///< x-dot_k of Eq. 2.69
   Eigen::VectorXd achievedVelocity{};  ///< J_e(q_k) q-dot_k
-  double pathDeviation{0.0};  ///< Distance of the position from the planned segment x_1 -> x^d
+  /// Line: distance of the position from the planned segment x_1 -> x^d; other paths:
+  /// |x_k - x_d(t_k)|.
+  double pathDeviation{0.0};
   std::vector<std::string> activeTasks{};
   Eigen::VectorXd singularValues{};  ///< Of J_e(q_k)
   SolveStatus status{SolveStatus::Ok};
@@ -55,7 +64,9 @@ struct TrajectoryResult {
   /// Instants the run recorded, N + 1 for a complete run, whether kept or streamed.
   int recordedSteps{0};
   bool reachedTarget{false};
-  double residual{0.0};   ///< |x_{N+1} - x^d| over the position components (m)
+  double residual{0.0};  ///< |x_{N+1} - goal| over the position components (m)
+  /// Where the run was to end: x^d for a line, x_d(T) for another path (its end point).
+  Eigen::Vector2d goal{Eigen::Vector2d::Zero()};
   bool failed{false};     ///< The method failed at some step; the run stopped there.
   bool cancelled{false};  ///< TrajectoryRecording::onStep asked the run to stop.
   std::string message{};
@@ -87,10 +98,11 @@ struct TrajectoryRecording {
 };
 
 /// Throws std::invalid_argument naming the field when the plan does not fit the problem
-/// (sizes, T <= 0, N <= 0, alpha outside (0, N], non-finite numbers). Why alpha <= N: along
-/// an ideally tracked line Eq. 2.69 multiplies the remaining error by 1 - alpha / j at the step
-/// with j intervals left, so the first step (j = N) already overshoots when alpha > N, and the
-/// product over j grows without bound (docs/methods.md, "The deceleration alpha").
+/// (sizes, T <= 0, N <= 0, alpha outside (0, N] for a line, non-finite numbers; for another
+/// path a pose task, findPathIssue() at the problem's x_1, K_p outside (0, kMaxPathGain]). Why
+/// alpha <= N: along an ideally tracked line Eq. 2.69 multiplies the remaining error by 1 - alpha /
+/// j at the step with j intervals left, so the first step (j = N) already overshoots when alpha >
+/// N, and the product over j grows without bound (docs/methods.md, "The deceleration alpha").
 void checkPlan(const RedundancyProblem& problem, const TrajectoryPlan& plan);
 
 /// Throws std::invalid_argument when keeping every instant of the run would take more than

@@ -16,8 +16,9 @@ namespace redlab {
 
 /// The column names, units in their suffix: t_s, q<i>_rad|m, qdot<i>_rad_s|m_s, x_m, y_m
 /// [, phi_rad], xdot_m_s, ydot_m_s [, phidot_rad_s] (achieved, J_e q-dot),
-/// planned_xdot_m_s, planned_ydot_m_s [, planned_phidot_rad_s] (Eq. 2.69),
-/// path_deviation_m, active_tasks.
+/// planned_xdot_m_s, planned_ydot_m_s [, planned_phidot_rad_s] (Eq. 2.69, or along a path
+/// x-dot_d + K_p (x_d - x)), path_deviation_m (from the segment x_1 -> x^d, or along a path
+/// |x_k - x_d(t_k)|), active_tasks.
 std::vector<std::string> trajectoryCsvHeader(const ArmModel& arm, TaskSpace space);
 
 /// Writes rows as a run produces them, so that `run --csv` keeps no copy of the trajectory:

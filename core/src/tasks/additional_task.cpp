@@ -1,7 +1,10 @@
 #include "redlab/tasks/additional_task.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace redlab {
@@ -26,25 +29,47 @@ void OrientationTask::evaluate(const ArmModel& model, const Eigen::VectorXd&, co
   block.weights[0] = weight_;
 }
 
-JointPositionTask::JointPositionTask(Eigen::VectorXd desiredRates, Eigen::VectorXd weights)
-    : desiredRates_(std::move(desiredRates)), weights_(std::move(weights)) {
+JointPositionTask::JointPositionTask(Eigen::VectorXd desiredRates, Eigen::VectorXd weights,
+                                     std::vector<int> joints)
+    : desiredRates_(std::move(desiredRates)),
+      weights_(std::move(weights)),
+      joints_(std::move(joints)) {
   if (!desiredRates_.allFinite())
     throw std::invalid_argument("joint rates are not finite");
   if (!weights_.allFinite() || (weights_.array() < 0.0).any())
     throw std::invalid_argument("joint weights must be finite numbers >= 0");
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    if (joints_[i] < 0)
+      throw std::invalid_argument("joint position task: joint indices must be >= 0");
+    if (std::find(joints_.begin(), joints_.begin() + static_cast<std::ptrdiff_t>(i), joints_[i]) !=
+        joints_.begin() + static_cast<std::ptrdiff_t>(i))
+      throw std::invalid_argument("joint position task: joint " + std::to_string(joints_[i] + 1) +
+                                  " is listed twice");
+  }
 }
 
 void JointPositionTask::evaluate(const ArmModel& model, const Eigen::VectorXd&, const Environment&,
                                  TaskBlock& block) const {
   const int n = model.dof();
-  if ((desiredRates_.size() != 0 && desiredRates_.size() != n) ||
-      (weights_.size() != 0 && weights_.size() != n))
-    throw std::invalid_argument("joint position task: rates and weights need " + std::to_string(n) +
-                                " entries");
-  if (block.rows() != n || block.jacobian.cols() != n)
-    block.resize(n, n);
+  const int rows = joints_.empty() ? n : static_cast<int>(joints_.size());
+  if ((desiredRates_.size() != 0 && desiredRates_.size() != rows) ||
+      (weights_.size() != 0 && weights_.size() != rows))
+    throw std::invalid_argument("joint position task: rates and weights need " +
+                                std::to_string(rows) + " entries");
+  for (int joint : joints_)
+    if (joint >= n)
+      throw std::invalid_argument("joint position task: joint " + std::to_string(joint + 1) +
+                                  " is beyond the arm's " + std::to_string(n));
+  if (block.rows() != rows || block.jacobian.cols() != n)
+    block.resize(rows, n);
   block.name = name();
-  block.jacobian.setIdentity();
+  if (joints_.empty()) {
+    block.jacobian.setIdentity();
+  } else {
+    block.jacobian.setZero();
+    for (int r = 0; r < rows; ++r)
+      block.jacobian(r, joints_[static_cast<std::size_t>(r)]) = 1.0;
+  }
   if (desiredRates_.size())
     block.desiredRate = desiredRates_;
   else

@@ -98,5 +98,35 @@ TEST(JointPositionTask, ReusesABlockOfTheRightSize) {
   EXPECT_TRUE(samples::allZero(block.desiredRate));
 }
 
+TEST(JointPositionTask, HoldsOnlyTheListedJointsOneRowEach) {
+  const ArmModel arm = samples::randomArm(63, 5);
+  const Eigen::VectorXd q = samples::randomPosture(arm, 63u);
+  const JointPositionTask task(Eigen::Vector2d(0.3, -0.1), Eigen::Vector2d(2.0, 0.5), {3, 0});
+  EXPECT_EQ(task.rowCount(arm, Environment{}), 2);
+  TaskBlock block;
+  task.evaluate(arm, q, Environment{}, block);
+  // Row r of J_c is row joints[r] of I, so J_c q-dot picks those joints' rates in that order.
+  Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(2, 5);
+  expected(0, 3) = 1.0;
+  expected(1, 0) = 1.0;
+  EXPECT_TRUE(matricesNear(block.jacobian, expected, 0.0));
+  EXPECT_TRUE(matricesNear(block.desiredRate, Eigen::Vector2d(0.3, -0.1), 0.0));
+  EXPECT_TRUE(matricesNear(block.weights, Eigen::Vector2d(2.0, 0.5), 0.0));
+  EXPECT_NO_THROW(checkTaskBlock(block, 5));
+}
+
+TEST(JointPositionTask, RefusesRepeatedNegativeOrMissingJointsAndRowsOfTheWrongSize) {
+  EXPECT_THROW(JointPositionTask({}, {}, {1, 1}), std::invalid_argument);
+  EXPECT_THROW(JointPositionTask({}, {}, {-1}), std::invalid_argument);
+  const ArmModel arm = prrArm();
+  TaskBlock block;
+  EXPECT_THROW(JointPositionTask({}, {}, {3}).evaluate(arm, Eigen::Vector3d::Zero(), {}, block),
+               std::invalid_argument);
+  // With one listed joint the rates have one entry, not n.
+  EXPECT_THROW(JointPositionTask(Eigen::Vector3d::Zero(), {}, {1})
+                   .evaluate(arm, Eigen::Vector3d::Zero(), {}, block),
+               std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace redlab

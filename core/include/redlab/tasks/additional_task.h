@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -45,20 +46,27 @@ class OrientationTask final : public AdditionalTask {
   double weight_;
 };
 
-/// The joint positions themselves as a task, z = q, J_c = I (Eq. 2.75-2.76). Desired rates
-/// default to zero (Eq. 2.77) and the weights to one; both are per joint.
+/// The joint positions themselves as a task, z = q, J_c = I (Eq. 2.75-2.76), or only chosen
+/// joints, z = (q_i, ...), J_c = the rows i of I: holding one joint of a 3-joint arm gives the
+/// augmented Jacobian (Eq. 2.36) its n - m = 1 row. Desired rates default to zero (Eq. 2.77)
+/// and the weights to one; both have one entry per row.
 class JointPositionTask final : public AdditionalTask {
  public:
-  /// Empty vectors select zero rates and unit weights; otherwise they must have n entries.
-  JointPositionTask(Eigen::VectorXd desiredRates = {}, Eigen::VectorXd weights = {});
+  /// Empty vectors select zero rates and unit weights; otherwise they must have one entry per
+  /// row. `joints` lists the held joints (0-based, distinct); empty means every joint.
+  JointPositionTask(Eigen::VectorXd desiredRates = {}, Eigen::VectorXd weights = {},
+                    std::vector<int> joints = {});
   std::string name() const override { return "joint positions"; }
-  int rowCount(const ArmModel& model, const Environment&) const override { return model.dof(); }
+  int rowCount(const ArmModel& model, const Environment&) const override {
+    return joints_.empty() ? model.dof() : static_cast<int>(joints_.size());
+  }
   void evaluate(const ArmModel& model, const Eigen::VectorXd& q, const Environment& environment,
                 TaskBlock& block) const override;
 
  private:
   Eigen::VectorXd desiredRates_;
   Eigen::VectorXd weights_;
+  std::vector<int> joints_;
 };
 
 }  // namespace redlab
