@@ -47,6 +47,7 @@ add_executable(core_tests
   core/trajectory_recording_test.cpp
   core/trajectory_path_test.cpp
   core/scenario_path_test.cpp
+  core/workspace_map_test.cpp
 )
 target_link_libraries(core_tests PRIVATE redlab_test_support GTest::gtest_main)
 # Every test file parses GoogleTest and Eigen; parsing them once per program instead of once
