@@ -63,7 +63,7 @@ struct ChainState {
 };
 
 // The state after `joint` at value q (the joint's own contribution to J included).
-ChainState advance(const ChainState& in, const Joint& joint, double q) {
+ChainState chainAfter(const ChainState& in, const Joint& joint, double q) {
   ChainState out = in;
   if (joint.type == JointType::Revolute) {
     const Eigen::Vector2d& p = in.position;
@@ -182,7 +182,7 @@ int stepCount(const JointRange& range, double lever, double step) {
   return static_cast<int>(std::ceil(span * lever / step)) + 1;
 }
 
-bool cancelled(const std::atomic<bool>* cancel) {
+bool stopRequested(const std::atomic<bool>* cancel) {
   return cancel && cancel->load(std::memory_order_relaxed);
 }
 
@@ -217,10 +217,11 @@ struct Marks {
   std::vector<std::uint8_t> reachable{};
   std::vector<std::uint8_t> singular{};
 
+  // Rings as wide as an output cell: a cell centre then reads the ring of its own radius.
   Marks(bool inPolar, int cells, double r) : polar(inPolar), reach(r) {
     columns = polar ? 4 * cells : cells;
-    rows = cells;
-    radial = polar ? r / cells : 2.0 * r / cells;
+    rows = polar ? (cells + 1) / 2 : cells;
+    radial = 2.0 * r / cells;
     angular = 2.0 * kPi / columns;
     reachable.assign(static_cast<std::size_t>(columns) * rows, 0);
     singular.assign(reachable.size(), 0);
@@ -319,7 +320,7 @@ WorkspaceMap computeWorkspaceMap(const ArmModel& arm, const WorkspaceMapOptions&
   ChainState base;
   std::size_t first = 0;
   if (rotating) {
-    base = advance(base, arm.joints.front(), 0.0);
+    base = chainAfter(base, arm.joints.front(), 0.0);
     first = 1;
   }
   std::vector<const Joint*> chain;
@@ -335,7 +336,7 @@ WorkspaceMap computeWorkspaceMap(const ArmModel& arm, const WorkspaceMapOptions&
 
   Marks marks(rotating, options.cells, reach);
   // The largest tip move between marked points: half a ring or cell, so none is skipped.
-  const double step = 0.5 * std::min(marks.radial, map.cellSize);
+  const double step = 0.5 * marks.radial;
   const double threshold = options.singularityThreshold;
   const auto mark = [&](const ChainState& state, double x, double y) {
     const int c = marks.slot(x, y);
@@ -350,7 +351,7 @@ WorkspaceMap computeWorkspaceMap(const ArmModel& arm, const WorkspaceMapOptions&
   // The last joint swept from `s`: an arc (R) or a segment (P), walked by a fixed rotation or
   // translation per step instead of a sine and cosine each.
   const auto sweepLast = [&](const ChainState& s, const Joint& joint, const JointRange& range) {
-    const ChainState at = advance(s, joint, range.lower);
+    const ChainState at = chainAfter(s, joint, range.lower);
     const int steps = joint.type == JointType::Revolute ? stepCount(range, joint.length, step)
                                                         : stepCount(range, 1.0, step);
     const double delta = steps > 1 ? (range.upper - range.lower) / (steps - 1) : 0.0;
@@ -378,11 +379,11 @@ WorkspaceMap computeWorkspaceMap(const ArmModel& arm, const WorkspaceMapOptions&
   const std::vector<std::vector<double>> postures =
       outerPostures(outer, outerRanges, options.samples);
   for (const std::vector<double>& posture : postures) {
-    if (cancelled(cancel))
+    if (stopRequested(cancel))
       return WorkspaceMap{};
     ChainState s = base;
     for (std::size_t j = 0; j < outer.size(); ++j)
-      s = advance(s, *outer[j], posture[j]);
+      s = chainAfter(s, *outer[j], posture[j]);
     if (tail == 0) {
       mark(s, s.position.x(), s.position.y());
     } else if (tail == 1) {
@@ -397,9 +398,9 @@ WorkspaceMap computeWorkspaceMap(const ArmModel& arm, const WorkspaceMapOptions&
       const int steps = stepCount(middleRange, lever, step);
       const double delta = steps > 1 ? (middleRange.upper - middleRange.lower) / (steps - 1) : 0.0;
       for (int i = 0; i < steps; ++i) {
-        if ((i & 63) == 0 && cancelled(cancel))
+        if ((i & 63) == 0 && stopRequested(cancel))
           return WorkspaceMap{};
-        const ChainState m = advance(s, middle, middleRange.lower + i * delta);
+        const ChainState m = chainAfter(s, middle, middleRange.lower + i * delta);
         sweepLast(m, last, chainRanges.back());
       }
     }
@@ -411,7 +412,7 @@ WorkspaceMap computeWorkspaceMap(const ArmModel& arm, const WorkspaceMapOptions&
     map.complete = true;
     return map;
   }
-  if (cancelled(cancel))
+  if (stopRequested(cancel))
     return WorkspaceMap{};
   // Joint 1's sweep over its range, ring by ring, then the output cells read at their centres.
   const JointRange& turn = ranges.front();
@@ -428,7 +429,7 @@ WorkspaceMap computeWorkspaceMap(const ArmModel& arm, const WorkspaceMapOptions&
   map.reachable.assign(static_cast<std::size_t>(map.cells) * map.cells, 0);
   map.singular.assign(map.reachable.size(), 0);
   for (int j = 0; j < map.cells; ++j) {
-    if (cancelled(cancel))
+    if (stopRequested(cancel))
       return WorkspaceMap{};
     for (int i = 0; i < map.cells; ++i) {
       const Eigen::Vector2d p = map.cellCentre(i, j);

@@ -13,6 +13,7 @@ add_executable(redlab_benchmarks
   control_cycle_benchmarks.cpp
   trajectory_benchmarks.cpp
   session_benchmarks.cpp
+  path_benchmarks.cpp
 )
 # The sample arms, problems and scenes come from tests/support/, shared with the tests (the
 # GoogleTest assertions live apart, in matrix_assertions.h, so the benchmarks need no gtest).

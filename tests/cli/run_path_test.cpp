@@ -27,7 +27,7 @@ nlohmann::json pathRunJson(const std::vector<std::string>& args) {
   return nlohmann::json::parse(run.out);
 }
 
-double distance(const nlohmann::json& a, const Eigen::VectorXd& b) {
+double reportDistance(const nlohmann::json& a, const Eigen::VectorXd& b) {
   double sum = 0.0;
   for (Eigen::Index i = 0; i < b.size(); ++i)
     sum += std::pow(a[static_cast<std::size_t>(i)].get<double>() - b[i], 2);
@@ -50,14 +50,15 @@ TEST(RunPath, ACircleReportsOnePostureAndOneDriftPerCycle) {
     EXPECT_GT(run["max_path_error"].get<double>(), 0.0);
     EXPECT_LT(run["max_path_error"].get<double>(), 1e-3);
     // The circle ends where it started: the report's target is x_1.
-    EXPECT_LT(distance(run["target"], start), 1e-12);
+    EXPECT_LT(reportDistance(run["target"], start), 1e-12);
     const nlohmann::json& postures = run["cycle_postures"];
     const nlohmann::json& drift = run["cycle_drift"];
     ASSERT_EQ(postures.size(), static_cast<std::size_t>(cycles));
     ASSERT_EQ(drift.size(), static_cast<std::size_t>(cycles));
     for (int c = 0; c < cycles; ++c) {
       ASSERT_EQ(postures[c].size(), static_cast<std::size_t>(n));
-      EXPECT_NEAR(drift[c].get<double>(), distance(postures[c], scene.plan.initialPosture), 1e-15);
+      EXPECT_NEAR(drift[c].get<double>(), reportDistance(postures[c], scene.plan.initialPosture),
+                  1e-15);
     }
     // The last cycle ends at step N + 1, the final posture.
     EXPECT_EQ(postures.back(), run["q_final"]);
@@ -89,7 +90,8 @@ TEST(RunPath, ThePolylinesDeviationColumnIsTheDistanceFromXdAndPeaksAtMaxPathErr
   EXPECT_FALSE(report.contains("cycle_drift"));
   EXPECT_TRUE(report["reached"].get<bool>());
   const Scenario scene = loadScenarioFile(findScenario("draw-a-path"));
-  EXPECT_LT(distance(report["target"], Eigen::VectorXd(scene.plan.path.points.back())), 1e-15);
+  EXPECT_LT(reportDistance(report["target"], Eigen::VectorXd(scene.plan.path.points.back())),
+            1e-15);
 
   std::ifstream file(csv);
   std::string line;

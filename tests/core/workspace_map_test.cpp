@@ -33,7 +33,7 @@ ArmModel revoluteArm(const std::vector<double>& lengths,
   return arm;
 }
 
-JointLimits range(double lower, double upper) {
+JointLimits limitsOf(double lower, double upper) {
   JointLimits limits;
   limits.lower = lower;
   limits.upper = upper;
@@ -143,7 +143,8 @@ bool threeLinkReaches(const std::vector<double>& l, const std::vector<JointLimit
 
 TEST(WorkspaceMap, ThreeLinksWithLimitsMatchAMonteCarloArea) {
   const std::vector<double> lengths{1.0, 0.7, 0.5};
-  const std::vector<JointLimits> limits{range(-1.0, 2.0), range(-2.0, 2.0), range(-1.5, 1.0)};
+  const std::vector<JointLimits> limits{limitsOf(-1.0, 2.0), limitsOf(-2.0, 2.0),
+                                        limitsOf(-1.5, 1.0)};
   const ArmModel arm = revoluteArm(lengths, {limits[0], limits[1], limits[2]});
   const WorkspaceMap map = computeWorkspaceMap(arm);
   ASSERT_TRUE(map.complete);
@@ -184,8 +185,8 @@ TEST(WorkspaceMap, ThreeLinksWithLimitsMatchAMonteCarloArea) {
 }
 
 TEST(WorkspaceMap, IsDeterministicAndCanBeCancelled) {
-  const ArmModel arm = revoluteArm(std::vector<double>(5, 0.3),
-                                   {range(-1, 1), range(-2, 2), std::nullopt, range(-1, 2)});
+  const ArmModel arm = revoluteArm(std::vector<double>(5, 0.3), {limitsOf(-1, 1), limitsOf(-2, 2),
+                                                                 std::nullopt, limitsOf(-1, 2)});
   WorkspaceMapOptions options;
   options.cells = 64;
   const WorkspaceMap a = computeWorkspaceMap(arm, options);
@@ -204,7 +205,7 @@ TEST(WorkspaceMap, IsDeterministicAndCanBeCancelled) {
 TEST(WorkspaceMap, APrismaticArmUsesItsSlideLimits) {
   // The PRR preset's slide has no limits: the map takes the documented travel.
   ArmModel arm = *presetArm("PRR");
-  arm.joints[0].limits = range(-0.5, 0.5);
+  arm.joints[0].limits = limitsOf(-0.5, 0.5);
   WorkspaceMapOptions options;
   options.cells = 128;
   const WorkspaceMap map = computeWorkspaceMap(arm, options);
