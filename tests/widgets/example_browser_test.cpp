@@ -11,6 +11,7 @@
 
 #include <QUndoStack>
 
+#include "../support/shipped_scenarios.h"
 #include "example_browser.h"
 #include "main_window.h"
 #include "redlab/scenario.h"
@@ -45,8 +46,9 @@ class ExampleBrowserTest : public ::testing::Test {
 
 TEST_F(ExampleBrowserTest, ListsTheBuiltInExamplesByTitle) {
   const std::vector<ExampleEntry> examples = builtInExamples();
-  ASSERT_EQ(examples.size(), 17u);
-  ASSERT_EQ(browser_.list()->count(), 17);
+  // Every shipped scenario is built in (resources/scenarios.qrc).
+  ASSERT_EQ(examples.size(), samples::kShippedScenarios.size());
+  ASSERT_EQ(browser_.list()->count(), static_cast<int>(samples::kShippedScenarios.size()));
   for (int row = 0; row < 7; ++row) {
     EXPECT_EQ(browser_.list()->item(row)->text(), examples[row].title);
     EXPECT_EQ(browser_.list()->item(row)->toolTip(), examples[row].name);

@@ -8,6 +8,7 @@
 
 #include <fstream>
 
+#include "../support/shipped_scenarios.h"
 #include "redlab/kinematics.h"
 #include "scenario_library.h"
 #include "scene_document.h"
@@ -87,7 +88,7 @@ TEST(SceneDocument, BadFileLeavesTheSceneUntouched) {
 
 TEST(SceneDocument, EveryBuiltInExampleLoads) {
   const std::vector<ExampleEntry> examples = builtInExamples();
-  EXPECT_EQ(examples.size(), 17u);
+  EXPECT_EQ(examples.size(), samples::kShippedScenarios.size());
   SceneDocument document;
   for (const ExampleEntry& entry : examples) {
     SCOPED_TRACE(entry.name.toStdString());
