@@ -266,7 +266,7 @@ TrajectoryPath readPath(const Field& field, const ArmModel& arm) {
 
 // The checks of a path that need the start x_1 = f(q_1) and the plan's N; sets the plan's
 // target to the path's end point, which the reports show.
-void checkPathStart(const Field& root, Scenario& scenario) {
+void checkPathStart(const Field& root, Scenario& scenario, WarningList& warnings) {
   TrajectoryPlan& plan = scenario.plan;
   const ArmModel& arm = scenario.problem.model;
   const Field path = root.member("path");
@@ -292,6 +292,14 @@ void checkPathStart(const Field& root, Scenario& scenario) {
     checkReachable(centre, arm, Eigen::VectorXd(std::abs(centreDistance - radius) * towards));
   }
   plan.target = reference.end();
+  // Euler multiplies the tracking error by 1 - K_p dt at every step, so from K_p dt = 2 on it
+  // grows instead of decaying.
+  const double gainStep = plan.pathGain * plan.period / plan.intervals;
+  if (gainStep >= 2.0)
+    warnings.add("trajectory.path_gain",
+                 "K_p dt = " + formatNumber(gainStep) +
+                     " is 2 or more: with Euler the path error grows from step to step; raise "
+                     "trajectory.intervals or lower path_gain");
 }
 
 void readTrajectory(const Field& field, TrajectoryPlan& plan, WarningList& warnings) {
@@ -591,7 +599,7 @@ Scenario parseScenario(const std::string& text, const std::string& sourceName) {
   if (const auto trajectory = root.optionalMember("trajectory"))
     readTrajectory(*trajectory, plan, warnings);
   if (plan.path.type != PathType::Line)
-    checkPathStart(root, scenario);
+    checkPathStart(root, scenario, warnings);
 
   if (const auto velocity = root.optionalMember("velocity")) {
     velocity->allowOnly({"task_rate", "secondary"});

@@ -128,8 +128,15 @@ TEST(ScenarioPath, BadPathsNameTheirField) {
 TEST(ScenarioPath, AlphaIsNotCheckedAlongAPath) {
   // alpha > N refuses a line, but a path does not use alpha.
   const Scenario s = parseScenario(
-      scene(kCircle + R"(, "trajectory": {"intervals": 4, "deceleration": 9})"), "<test>");
+      scene(kCircle + R"(, "trajectory": {"intervals": 4, "deceleration": 9, "path_gain": 0.1})"),
+      "<test>");
   EXPECT_TRUE(s.warnings.empty());
+  // With K_p = 10 the same four steps of 2.5 s would overshoot more every step.
+  const Scenario coarse =
+      parseScenario(scene(kCircle + R"(, "trajectory": {"intervals": 4})"), "<test>");
+  ASSERT_EQ(coarse.warnings.size(), 1u);
+  EXPECT_EQ(coarse.warnings[0].rfind("trajectory.path_gain: K_p dt = 25 ", 0), 0u)
+      << coarse.warnings[0];
   EXPECT_EQ(rejectedField(scene(R"("target": [1, 1], "trajectory": {"intervals": 4,
              "deceleration": 9})")),
             "trajectory.deceleration");

@@ -26,10 +26,12 @@ enum class Integrator {
 /// The plan of steps 1-2: where to go, in how long, in how many intervals.
 struct TrajectoryPlan {
   Eigen::VectorXd initialPosture{};  ///< q_1
-  Eigen::VectorXd target{};          ///< x^d (m entries of the problem's task space)
-  double period{10.0};               ///< T (s)
-  int intervals{1000};               ///< N
-  double deceleration{2.0};          ///< alpha of Eq. 2.69 (> 0; the book uses 2 and 3)
+  /// x^d (m entries of the problem's task space). A path other than a line does not use it
+  /// (the scenario reader sets it to the path's end point, which the reports show).
+  Eigen::VectorXd target{};
+  double period{10.0};       ///< T (s)
+  int intervals{1000};       ///< N
+  double deceleration{2.0};  ///< alpha of Eq. 2.69 (> 0; the book uses 2 and 3)
   Integrator integrator{Integrator::Euler};
   /// The end-effector path; a line (the default) plans with Eq. 2.69 towards `target`, any
   /// other path plans x-dot_d(t_k) + pathGain (x_d(t_k) - x_k) and ignores `target` and alpha.
