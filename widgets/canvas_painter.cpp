@@ -218,10 +218,28 @@ void CanvasPainter::drawPaths() {
   const double width = sizes_.path;
   if (document_.mode() == RunMode::Trajectory && document_.trajectory()) {
     const TrajectoryResult& run = *document_.trajectory();
-    // The planned straight line x_1 -> x^d (Eq. 2.67).
+    const LabSession& session = document_.session();
     p_.setPen(QPen(style::kBlack, 1.5, Qt::DashLine));
-    p_.drawLine(view_.toPixels(document_.plannedStart().head<2>()),
-                view_.toPixels(document_.plannedTarget().head<2>()));
+    if (session.plannedPath().empty()) {
+      // The planned straight line x_1 -> x^d (Eq. 2.67).
+      p_.drawLine(view_.toPixels(document_.plannedStart().head<2>()),
+                  view_.toPixels(document_.plannedTarget().head<2>()));
+    } else {
+      // A polyline or circle: the path x_d(t) the run tracks, and where x_d is at the cursor.
+      QPolygonF planned;
+      for (const Eigen::Vector2d& point : session.plannedPath())
+        planned << view_.toPixels(point);
+      p_.setBrush(Qt::NoBrush);
+      p_.drawPolyline(planned);
+      drawCycleGhosts(session.cyclePostures());
+      if (const std::optional<Eigen::Vector2d> desired = session.desiredPositionAtCursor()) {
+        const QPointF at = view_.toPixels(*desired);
+        p_.setPen(QPen(style::kBlack, 1.5));
+        p_.setBrush(QColor(255, 255, 255));
+        p_.drawPolygon(QPolygonF(
+            {at + QPointF(0, -6), at + QPointF(6, 0), at + QPointF(0, 6), at + QPointF(-6, 0)}));
+      }
+    }
     // Thinned in pixels (series_decimation.h): a run of 10^6 steps draws the few thousand
     // points its pixels can show. Split at the cursor, whose own point ends the path travelled
     // and starts the path ahead, so that the two join.
@@ -398,6 +416,23 @@ void CanvasPainter::drawArm() {
   p_.drawEllipse(tip, 0.6 * r, 0.6 * r);
   p_.setBrush(Qt::NoBrush);
   p_.drawEllipse(tip, 1.3 * r, 1.3 * r);
+}
+
+void CanvasPainter::drawCycleGhosts(const std::vector<Eigen::VectorXd>& postures) {
+  // Faint: the lesson is in how far apart they are, not in the arms themselves.
+  const ArmModel& model = document_.model();
+  p_.setBrush(Qt::NoBrush);
+  p_.setPen(QPen(QColor(120, 120, 120, 110), 0.4 * sizes_.link, Qt::SolidLine, Qt::RoundCap,
+                 Qt::RoundJoin));
+  for (const Eigen::VectorXd& q : postures) {
+    if (q.size() != model.dof() || !q.allFinite())
+      continue;
+    const Eigen::Matrix2Xd points = framePoints(model, q);
+    QPolygonF arm;
+    for (int k = 0; k < points.cols(); ++k)
+      arm << view_.toPixels(points.col(k));
+    p_.drawPolyline(arm);
+  }
 }
 
 void CanvasPainter::drawGhosts() {

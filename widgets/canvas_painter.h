@@ -38,6 +38,9 @@ class CanvasPainter {
   void drawPaths();
   void drawLimitGauges(const CanvasHandle& hovered);
   void drawArm();
+  /// A circle run's posture at the end of each cycle, as faint arms (the drift of Klein and
+  /// Huang's repeatability lesson).
+  void drawCycleGhosts(const std::vector<Eigen::VectorXd>& postures);
   /// Compare mode: the variants' arms, thinner, dashed, one colour each.
   void drawGhosts();
   void drawCriticalPoints();

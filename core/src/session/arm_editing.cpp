@@ -80,10 +80,44 @@ void fitSettings(ResolverSettings& settings, int n) {
   settings.dampingWeights = resized(settings.dampingWeights, n, kDefaultDampingWeight);
 }
 
+// The rows of a joint-position task that holds chosen joints: those that still exist, with
+// their rate and weight. A task left without a joint holds the last one (an empty list would
+// mean every joint).
+void keepExistingJoints(ScenarioTask& task, int n) {
+  std::vector<int> joints;
+  std::vector<double> rates;
+  std::vector<double> weights;
+  for (std::size_t row = 0; row < task.joints.size(); ++row) {
+    if (task.joints[row] >= n)
+      continue;
+    joints.push_back(task.joints[row]);
+    if (task.rates.size() > 0)
+      rates.push_back(task.rates[static_cast<Eigen::Index>(row)]);
+    if (task.weights.size() > 0)
+      weights.push_back(task.weights[static_cast<Eigen::Index>(row)]);
+  }
+  if (joints.empty()) {
+    joints.push_back(n - 1);
+    if (task.rates.size() > 0)
+      rates.push_back(0.0);
+    if (task.weights.size() > 0)
+      weights.push_back(1.0);
+  }
+  task.joints = joints;
+  if (task.rates.size() > 0)
+    task.rates = Eigen::Map<const Eigen::VectorXd>(rates.data(), Eigen::Index(rates.size()));
+  if (task.weights.size() > 0)
+    task.weights = Eigen::Map<const Eigen::VectorXd>(weights.data(), Eigen::Index(weights.size()));
+}
+
 void fitTasks(std::vector<ScenarioTask>& tasks, int n) {
   for (ScenarioTask& task : tasks) {
     if (task.type != ScenarioTask::Type::JointPositions)
       continue;
+    if (!task.joints.empty()) {
+      keepExistingJoints(task, n);
+      continue;
+    }
     task.rates = resized(task.rates, n, 0.0);
     task.weights = resized(task.weights, n, 1.0);
   }

@@ -419,21 +419,32 @@ std::string LabSession::acceptPlan(PlanOutcome outcome) {
   const bool modeChanges = mode() != RunMode::Trajectory;
   trajectory_ = std::move(outcome.run);
   plannedStart_ = trajectory_->history.x().col(0);
-  plannedTarget_ = plan.target;
+  describePlannedPath(plan, trajectory_->goal);
   scene_.mode = RunMode::Trajectory;
   cursor_ = outcome.keepCursor ? std::min(cursor_, trajectory_->size() - 1) : 0;
   playbackTime_ = trajectory_->history.time(cursor_);
   const TrajectoryResult& run = *trajectory_;
+  const bool line = plan.path.type == PathType::Line;
   std::string summary = "Trajectory of " + std::to_string(run.size() - 1) +
                         " steps (T = " + formatNumber(plan.period) +
                         ", N = " + std::to_string(plan.intervals) +
-                        ", alpha = " + formatNumber(plan.deceleration) + "): ";
+                        (line ? ", alpha = " + formatNumber(plan.deceleration)
+                              : std::string(", ") + pathTypeKey(plan.path.type) +
+                                    ", K_p = " + formatNumber(plan.pathGain)) +
+                        "): ";
   if (run.failed)
     summary += "the method failed: " + run.message;
   else if (run.reachedTarget)
     summary += "reached the target, residual " + formatFixed(1e3 * run.residual, 3) + " mm";
   else
     summary += "did NOT reach the target, residual " + formatFixed(1e3 * run.residual, 1) + " mm";
+  const std::vector<Eigen::VectorXd> cycles = cyclePostures();
+  if (!cycles.empty()) {
+    // The lesson of a closed path: does q come back after each cycle?
+    summary += "; drift |q - q_1| per cycle:";
+    for (const Eigen::VectorXd& q : cycles)
+      summary += " " + formatNumber((q - trajectory_->history.q().col(0)).norm());
+  }
   setStatus(summary, run.failed || !run.reachedTarget);
   statusDescribesRun_ = true;
   refreshDerived();
@@ -604,6 +615,9 @@ void LabSession::clearTraces() {
 void LabSession::dropTrajectory() {
   const bool had = trajectory_.has_value();
   trajectory_.reset();
+  plannedPath_.clear();
+  plannedReference_.reset();
+  plannedCycles_ = 0;
   cursor_ = 0;
   playbackTime_ = 0.0;
   if (had)
@@ -618,6 +632,49 @@ void LabSession::emitFrame() {
   if (mode() == RunMode::Rates || (mode() == RunMode::Live && !running_))
     refreshDerived();
   changes_ |= kFrameChanged;
+}
+
+void LabSession::describePlannedPath(const TrajectoryPlan& plan, const Eigen::Vector2d& goal) {
+  plannedPath_.clear();
+  plannedReference_.reset();
+  plannedCycles_ = 0;
+  if (plan.path.type == PathType::Line) {
+    plannedTarget_ = plan.target;
+    return;
+  }
+  plannedTarget_ = goal;
+  const Eigen::Vector2d start = plannedStart_.head<2>();
+  plannedReference_.emplace(plan.path, start, plan.period);
+  if (plan.path.type == PathType::Polyline) {
+    plannedPath_.push_back(start);
+    plannedPath_.insert(plannedPath_.end(), plan.path.points.begin(), plan.path.points.end());
+    return;
+  }
+  plannedCycles_ = plan.path.cycles;
+  // One loop of the circle is enough to draw all K of them.
+  constexpr int kDegrees = 360;
+  for (int degree = 0; degree <= kDegrees; ++degree)
+    plannedPath_.push_back(
+        plannedReference_->position(plan.period * degree / (kDegrees * plannedCycles_)));
+}
+
+std::optional<Eigen::Vector2d> LabSession::desiredPositionAtCursor() const {
+  if (!plannedReference_ || !trajectory_)
+    return std::nullopt;
+  return plannedReference_->position(trajectory_->history.time(cursor_));
+}
+
+std::vector<Eigen::VectorXd> LabSession::cyclePostures() const {
+  std::vector<Eigen::VectorXd> postures;
+  if (plannedCycles_ < 1 || !trajectory_)
+    return postures;
+  const int steps = trajectory_->size();  // N + 1 recorded samples when the run completed
+  const int intervals = steps - 1;
+  if (trajectory_->failed || trajectory_->cancelled || intervals % plannedCycles_ != 0)
+    return postures;
+  for (int c = 1; c <= plannedCycles_; ++c)
+    postures.push_back(trajectory_->history.q().col(c * intervals / plannedCycles_));
+  return postures;
 }
 
 }  // namespace redlab

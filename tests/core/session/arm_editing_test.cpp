@@ -155,5 +155,65 @@ TEST(ArmEditing, TheSessionTakesAnArmAsOneEditAndRefusesABrokenOne) {
   EXPECT_EQ(session.posture().size(), 3);
 }
 
+// The cyclic-repeatability scene holds one chosen joint with a joint-position task: a shorter
+// arm keeps the joints that remain, a longer one leaves the list alone.
+TEST(ArmEditing, AJointPositionTaskOnChosenJointsKeepsThoseThatRemain) {
+  Scenario scene = shippedScenario("cyclic-repeatability");
+  ScenarioTask hold;
+  hold.type = ScenarioTask::Type::JointPositions;
+  hold.joints = {0, 2};
+  hold.rates = Eigen::Vector2d(0.0, 0.1);
+  hold.weights = Eigen::Vector2d(1.0, 2.0);
+  scene.tasks = {hold};
+  rebuildScenarioProblem(scene);
+  ArmModel shorter = scene.problem.model;
+  shorter.joints.pop_back();
+  const Scenario cut = scenarioWithArm(scene, shorter);
+  ASSERT_EQ(cut.tasks.size(), 1u);
+  EXPECT_EQ(cut.tasks[0].joints, std::vector<int>{0});
+  EXPECT_EQ(cut.tasks[0].rates, Eigen::VectorXd::Zero(1));
+  EXPECT_EQ(cut.tasks[0].weights, Eigen::VectorXd::Ones(1));
+  ArmModel longer = scene.problem.model;
+  longer.joints.push_back(Joint{JointType::Revolute, 0.1, std::nullopt});
+  EXPECT_EQ(scenarioWithArm(scene, longer).tasks[0].joints, (std::vector<int>{0, 2}));
+}
+
+// A planned circle shows its path, x_d at the cursor and the posture at each cycle's end; the
+// status reports the drift per cycle, which grows for the pseudo-inverse (Klein and Huang).
+TEST(SessionPaths, ACircleRunShowsItsPathMarkerAndCycleDrift) {
+  LabSession session;
+  ASSERT_TRUE(session.apply(edit::LoadScene{shippedScenario("cyclic-repeatability")}).ok());
+  ASSERT_EQ(session.planTrajectory(), "");
+  ASSERT_TRUE(session.trajectory().has_value());
+  const TrajectoryPlan& plan = session.scenario().plan;
+  ASSERT_EQ(plan.path.type, PathType::Circle);
+  const std::vector<Eigen::Vector2d>& drawn = session.plannedPath();
+  ASSERT_EQ(drawn.size(), 361u);
+  const double radius = (drawn.front() - plan.path.centre).norm();
+  for (const Eigen::Vector2d& point : drawn)
+    EXPECT_NEAR((point - plan.path.centre).norm(), radius, 1e-12);
+  EXPECT_LT((drawn.front() - drawn.back()).norm(), 1e-12) << "one closed loop";
+  session.setCursor(0);
+  ASSERT_TRUE(session.desiredPositionAtCursor().has_value());
+  EXPECT_LT((*session.desiredPositionAtCursor() - drawn.front()).norm(), 1e-12);
+  const std::vector<Eigen::VectorXd> ends = session.cyclePostures();
+  ASSERT_EQ(static_cast<int>(ends.size()), plan.path.cycles);
+  const Eigen::VectorXd q1 = session.trajectory()->history.q().col(0);
+  double previous = 0.0;
+  for (const Eigen::VectorXd& q : ends) {
+    const double drift = (q - q1).norm();
+    EXPECT_GT(drift, previous) << "the pseudo-inverse's drift grows cycle after cycle";
+    previous = drift;
+  }
+  EXPECT_NE(session.status().find("drift |q - q_1| per cycle"), std::string::npos)
+      << session.status();
+  // Back on a line scene, nothing of the path is left.
+  ASSERT_TRUE(session.apply(edit::LoadScene{shippedScenario("example-2.6")}).ok());
+  ASSERT_EQ(session.planTrajectory(), "");
+  EXPECT_TRUE(session.plannedPath().empty());
+  EXPECT_FALSE(session.desiredPositionAtCursor().has_value());
+  EXPECT_TRUE(session.cyclePostures().empty());
+}
+
 }  // namespace
 }  // namespace redlab

@@ -109,6 +109,13 @@ class LabSession {
   /// Straight-line plan of the trajectory: start x_1 and the target it was planned to.
   const Eigen::VectorXd& plannedStart() const { return plannedStart_; }
   const Eigen::VectorXd& plannedTarget() const { return plannedTarget_; }
+  /// The planned run's path other than a line, as points to draw (the polyline's vertices, a
+  /// circle at every degree); empty for a line, which plannedStart() and plannedTarget() give.
+  const std::vector<Eigen::Vector2d>& plannedPath() const { return plannedPath_; }
+  /// x_d(t) of the planned path at the cursor's time; nullopt for a line.
+  std::optional<Eigen::Vector2d> desiredPositionAtCursor() const;
+  /// A circle run: q at the end of each cycle (k = c N / K + 1), for ghost arms; else empty.
+  std::vector<Eigen::VectorXd> cyclePostures() const;
   int cursor() const { return cursor_; }
   const std::string& status() const { return status_; }
   bool statusIsError() const { return statusIsError_; }
@@ -227,6 +234,9 @@ class LabSession {
   void dropTrajectory();
   void emitFrame();
   void showSample(int sample);
+  /// plannedTarget_, plannedPath_, plannedReference_ and plannedCycles_ for the run of `plan`
+  /// (plannedStart_ set), whose end point is `goal`.
+  void describePlannedPath(const TrajectoryPlan& plan, const Eigen::Vector2d& goal);
   std::string runPlan(bool keepCursor);
   /// Makes any outcome in flight stale; a job awaited no longer is (its status goes).
   void invalidatePlanning();
@@ -252,6 +262,9 @@ class LabSession {
   std::optional<TrajectoryResult> trajectory_;
   Eigen::VectorXd plannedStart_;
   Eigen::VectorXd plannedTarget_;
+  std::vector<Eigen::Vector2d> plannedPath_;
+  std::optional<PathReference> plannedReference_;  ///< Of the planned run's path, if not a line.
+  int plannedCycles_{0};                           ///< K of a planned circle, else 0.
   int cursor_{0};
   double playbackTime_{0.0};
   bool running_{false};
