@@ -39,6 +39,12 @@ add_library(redlab_core STATIC
   src/solvers/augmented_jacobian.cpp
   src/solvers/damped_least_squares.cpp
   src/solvers/configuration_control.cpp
+  src/solvers/svd_inverse.cpp
+  src/solvers/task_priority.cpp
+  src/solvers/singularity_robust_priority.cpp
+  src/solvers/weighted_least_norm.cpp
+  src/solvers/selectively_damped.cpp
+  src/solvers/saturation_in_null_space.cpp
   src/tasks/task_block.cpp
   src/tasks/additional_task.cpp
   src/tasks/joint_limit_task.cpp

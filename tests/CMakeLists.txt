@@ -17,6 +17,12 @@ add_executable(core_tests
   core/solvers/damped_least_squares_test.cpp
   core/solvers/configuration_control_test.cpp
   core/solvers/velocity_resolver_test.cpp
+  core/solvers/task_priority_test.cpp
+  core/solvers/singularity_robust_priority_test.cpp
+  core/solvers/weighted_least_norm_test.cpp
+  core/solvers/selectively_damped_test.cpp
+  core/solvers/saturation_in_null_space_test.cpp
+  core/solvers/beyond_resolver_test.cpp
   core/tasks/joint_limit_weight_test.cpp
   core/tasks/task_block_test.cpp
   core/tasks/orientation_task_test.cpp

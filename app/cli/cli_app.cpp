@@ -67,7 +67,18 @@ CLI::App* addRatesCommand(CLI::App& app, RatesOptions& options) {
                     parameterDefault(Method::DampedLeastSquares, ParameterField::Lambda) +
                     "; nullspace: default " +
                     parameterDefault(Method::NullSpace, ParameterField::NullSpaceLambda) +
-                    ", >0 selects Eq. 2.96)");
+                    ", >0 selects Eq. 2.96; priority and srpriority: default " +
+                    parameterDefault(Method::TaskPriority, ParameterField::PriorityLambda) +
+                    "; priority with --extra joints gives a rounding-dependent answer at 0, "
+                    "so use lambda > 0 there)");
+  addTextOption(*rates, "--gamma-max", "NUMBER", options.gammaMax,
+                "sdls: bound gamma_max > 0 on max |q-dot_j| (default " +
+                    parameterDefault(Method::SelectivelyDamped, ParameterField::GammaMax) +
+                    ", i.e. pi/4)");
+  addTextOption(*rates, "--qdot-max", "LIST", options.qdotMax,
+                "sns: joint-rate bounds, n entries > 0, -qdot_max <= q-dot <= qdot_max (default " +
+                    parameterDefault(Method::SaturationInNullSpace, ParameterField::RateBounds) +
+                    " each)");
   addTextOption(*rates, "--we", "LIST", options.we,
                 "config: diag(W_e), m entries > 0 (default ones)");
   addTextOption(*rates, "--wc", "LIST", options.wc,

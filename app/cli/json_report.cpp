@@ -41,6 +41,12 @@ json problemJson(const RatesRequest& request) {
     problem["v"] =
         jsonVector(request.secondary.size() ? request.secondary : Eigen::VectorXd::Zero(n).eval());
   }
+  if (methodInfo(settings.method).reads(ParameterField::PriorityLambda))
+    problem["lambda"] = jsonNumber(settings.priorityLambda);
+  if (settings.method == Method::SelectivelyDamped)
+    problem["gamma_max"] = jsonNumber(settings.gammaMax);
+  if (settings.method == Method::SaturationInNullSpace)
+    problem["qdot_max"] = jsonVector(settings.rateBounds);
   if (settings.method == Method::ConfigurationControl) {
     problem["W_e"] = jsonVector(settings.mainWeights);
     problem["W_v"] = jsonVector(settings.dampingWeights);
@@ -50,6 +56,37 @@ json problemJson(const RatesRequest& request) {
                         {"zdot", jsonVector(request.extra.desiredRate)},
                         {"W_c", jsonVector(request.extra.weights)}};
   return problem;
+}
+
+// What the methods beyond the chapter report besides q-dot; joints count from 1 as printed.
+void addBeyondDiagnosis(const Resolution& resolution, json& report) {
+  const bool ok = resolution.ok();
+  switch (resolution.method) {
+    case Method::TaskPriority:
+    case Method::SingularityRobustPriority:
+      report["secondary_rows"] = resolution.secondaryRows;
+      report["secondary_rank"] = ok ? json(resolution.secondaryRank) : json(nullptr);
+      break;
+    case Method::WeightedLeastNorm:
+      report["weights"] = ratesOrNull(resolution, resolution.jointWeights);
+      report["limit_gradient"] = ratesOrNull(resolution, resolution.limitGradient);
+      break;
+    case Method::SelectivelyDamped:
+      report["direction_bounds"] = ratesOrNull(resolution, resolution.directionBounds);
+      break;
+    case Method::SaturationInNullSpace: {
+      report["task_scale"] = ok ? jsonNumber(resolution.taskScale) : json(nullptr);
+      json saturated = json::array();
+      for (int joint : resolution.saturatedJoints)
+        saturated.push_back(joint + 1);
+      report["saturated_joints"] = std::move(saturated);
+      report["qdot_lower"] = ratesOrNull(resolution, resolution.rateLower);
+      report["qdot_upper"] = ratesOrNull(resolution, resolution.rateUpper);
+      break;
+    }
+    default:
+      break;
+  }
 }
 
 }  // namespace
@@ -75,6 +112,7 @@ void writeJsonReport(const RatesRequest& request, const RatesOutcome& outcome, s
   }
   if (resolution.method == Method::Augmented)
     report["determinant"] = jsonNumber(resolution.determinant);
+  addBeyondDiagnosis(resolution, report);
   report["singular_values"] = jsonVector(resolution.singularValues);
   report["rank"] = resolution.rank;
   report["condition_number"] = jsonNumber(outcome.analysis.conditionNumber);

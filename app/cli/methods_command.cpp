@@ -23,8 +23,18 @@ int runMethodsCommand(bool json, std::ostream& out) {
   const std::vector<MethodInfo>& catalogue = methodCatalogue();
   if (json) {
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
-    for (const MethodInfo& info : catalogue)
-      list.push_back({{"key", info.key}, {"title", info.title}, {"equations", info.equations}});
+    for (const MethodInfo& info : catalogue) {
+      nlohmann::ordered_json entry = {
+          {"key", info.key}, {"title", info.title}, {"equations", info.equations}};
+      nlohmann::ordered_json parameters = nlohmann::ordered_json::array();
+      for (const MethodParameter& parameter : info.parameters)
+        parameters.push_back(parameter.key);
+      entry["parameters"] = std::move(parameters);
+      // The methods beyond the chapter name the paper their form comes from.
+      if (info.reference[0] != '\0')
+        entry["reference"] = info.reference;
+      list.push_back(std::move(entry));
+    }
     out << list.dump(2) << '\n';
     return kExitOk;
   }
@@ -34,9 +44,13 @@ int runMethodsCommand(bool json, std::ostream& out) {
     keyWidth = std::max(keyWidth, std::strlen(info.key));
     titleWidth = std::max(titleWidth, std::strlen(info.title));
   }
-  for (const MethodInfo& info : catalogue)
+  for (const MethodInfo& info : catalogue) {
     out << padRight(info.key, keyWidth) << "  " << padRight(info.title, titleWidth) << "  "
-        << info.equations << '\n';
+        << info.equations;
+    if (info.reference[0] != '\0')
+      out << "  (" << info.reference << ")";
+    out << '\n';
+  }
   return kExitOk;
 }
 

@@ -42,6 +42,8 @@ RatesOutcome solveRates(const RatesRequest& request) {
   outcome.jacobian = endEffectorJacobian(request.arm, request.q, request.taskSpace);
   outcome.analysis = analyzeJacobian(outcome.jacobian, request.settings.rankTolerance);
   VelocityResolver resolver(request.settings);
+  // One call has no previous step: wln counts every |dH/dq| as growing, sns has no dt.
+  resolver.beginStep(request.arm, request.q, 0.0);
   resolver.resolve(outcome.jacobian, request.taskRate, request.extra, request.secondary,
                    outcome.resolution);
 

@@ -77,6 +77,8 @@ struct ParameterFlag {
 
 constexpr ParameterFlag kParameterFlags[] = {
     {"lambda", "a damping factor", &RatesOptions::lambda},
+    {"gamma-max", "a bound gamma_max", &RatesOptions::gammaMax},
+    {"qdot-max", "joint-rate bounds", &RatesOptions::qdotMax},
     {"we", "W_e", &RatesOptions::we},
     {"wv", "W_v", &RatesOptions::wv},
     {"wc", "W_c", &RatesOptions::wc},
@@ -152,6 +154,18 @@ void applyLambda(const RatesOptions& options, ResolverSettings& settings) {
   setScalarParameter(settings, parameter.field, lambda);
 }
 
+// --gamma-max of sdls, > 0 as its description says.
+void applyGammaMax(const RatesOptions& options, ResolverSettings& settings) {
+  if (!options.gammaMax)
+    return;
+  const double gamma = parseNumber("--gamma-max", *options.gammaMax);
+  const MethodParameter& parameter = *methodInfo(settings.method).parameter("gamma-max");
+  if (!withinBound(gamma, parameter.bound))
+    throw InputError("--gamma-max", std::string("must be ") + boundText(parameter.bound) +
+                                        ", got " + quoteTyped(*options.gammaMax));
+  setScalarParameter(settings, parameter.field, gamma);
+}
+
 // The augmented Jacobian J_a = [J_e; J_c] must be square (Eq. 2.36).
 void requireSquareAugmentedJacobian(const RatesRequest& request, const RatesOptions& options) {
   const int redundancy = degreeOfRedundancy(request.arm, request.taskSpace);
@@ -193,15 +207,25 @@ void applyWeights(const RatesOptions& options, RatesRequest& request) {
     request.settings.mainWeights = weightList(options.we, *we, request);
   if (const MethodParameter* wv = info.parameter(ParameterField::DampingWeights))
     request.settings.dampingWeights = weightList(options.wv, *wv, request);
+  if (const MethodParameter* bounds = info.parameter(ParameterField::RateBounds))
+    request.settings.rateBounds = weightList(options.qdotMax, *bounds, request);
 }
 
 // CLI11 hands an option the next argument even when that is another flag ("--lambda --json"),
 // so that negative numbers get through; a value that is a flag means the value was forgotten.
 void rejectFlagsAsValues(const RatesOptions& options) {
   const std::pair<const char*, const std::optional<std::string>*> valued[] = {
-      {"--q", &options.q},         {"--xdot", &options.xdot}, {"--lambda", &options.lambda},
-      {"--we", &options.we},       {"--wc", &options.wc},     {"--wv", &options.wv},
-      {"--extra", &options.extra}, {"--zdot", &options.zdot}, {"--v", &options.v}};
+      {"--q", &options.q},
+      {"--xdot", &options.xdot},
+      {"--lambda", &options.lambda},
+      {"--we", &options.we},
+      {"--wc", &options.wc},
+      {"--wv", &options.wv},
+      {"--extra", &options.extra},
+      {"--zdot", &options.zdot},
+      {"--v", &options.v},
+      {"--gamma-max", &options.gammaMax},
+      {"--qdot-max", &options.qdotMax}};
   for (const auto& [flag, value] : valued)
     if (*value && value->value().rfind("--", 0) == 0)
       throw InputError(flag, "missing value (the next argument is the flag " +
@@ -227,6 +251,7 @@ RatesRequest buildRatesRequest(const RatesOptions& options) {
   request.taskRate =
       taskList("--xdot", requiredOption(options.xdot, "--xdot", example), request.taskSpace);
   applyLambda(options, request.settings);
+  applyGammaMax(options, request.settings);
   request.extra = buildExtraTask(options, request.arm, request.q);
   if (methodInfo(request.settings.method).needsRedundancyRows)
     requireSquareAugmentedJacobian(request, options);

@@ -32,6 +32,12 @@ void writeProblem(const RatesRequest& request, std::ostream& out) {
     out << "lambda = " << formatNumber(settings.nullSpaceLambda)
         << (settings.nullSpaceLambda > 0.0 ? " (damped inverse, Eq. 2.96)" : " (exact J_e^+)")
         << '\n';
+  if (methodInfo(settings.method).reads(ParameterField::PriorityLambda))
+    out << "lambda = " << formatNumber(settings.priorityLambda) << '\n';
+  if (settings.method == Method::SelectivelyDamped)
+    out << "gamma_max = " << formatNumber(settings.gammaMax) << '\n';
+  if (settings.method == Method::SaturationInNullSpace)
+    out << "qdot_max = " << formatList(settings.rateBounds) << '\n';
   if (settings.method == Method::ConfigurationControl) {
     out << "W_e = " << diagonalText(settings.mainWeights);
     if (request.extra.rows() > 0)
@@ -67,8 +73,50 @@ void writeRates(const RatesRequest& request, const Resolution& resolution, std::
   }
 }
 
+std::string jointList(const std::vector<int>& joints) {
+  std::string text;
+  for (int joint : joints)
+    text += (text.empty() ? "" : ", ") + std::to_string(joint + 1);
+  return text.empty() ? "none" : text;
+}
+
+// What the methods beyond the chapter report besides q-dot.
+void writeBeyondDiagnosis(const Resolution& resolution, std::ostream& out) {
+  switch (resolution.method) {
+    case Method::TaskPriority:
+      if (resolution.secondaryRows > 0)
+        out << "J_c P: rank " << resolution.secondaryRank << " of " << resolution.secondaryRows
+            << " rows"
+            << (resolution.secondaryRank == resolution.secondaryRows
+                    ? " (the secondary task is met)\n"
+                    : " (algorithmic singularity: the secondary task is met only in part)\n");
+      break;
+    case Method::SingularityRobustPriority:
+      if (resolution.secondaryRows > 0)
+        out << "J_c: rank " << resolution.secondaryRank << " of " << resolution.secondaryRows
+            << " rows\n";
+      break;
+    case Method::WeightedLeastNorm:
+      out << "W = " << diagonalText(resolution.jointWeights)
+          << ", dH/dq = " << formatList(resolution.limitGradient) << '\n';
+      break;
+    case Method::SelectivelyDamped:
+      out << "gamma_i = " << formatList(resolution.directionBounds) << '\n';
+      break;
+    case Method::SaturationInNullSpace:
+      out << "Task scale s = " << formatNumber(resolution.taskScale)
+          << (resolution.taskScale < 1.0 ? " (the task was slowed to respect the bounds)" : "")
+          << ", saturated joints: " << jointList(resolution.saturatedJoints) << '\n';
+      break;
+    default:
+      break;
+  }
+}
+
 void writeJacobianDiagnosis(const RatesOutcome& outcome, std::ostream& out) {
   const Resolution& resolution = outcome.resolution;
+  if (resolution.ok())
+    writeBeyondDiagnosis(resolution, out);
   if (resolution.method == Method::Augmented)
     out << "det(J_a) = " << formatFixed(resolution.determinant) << '\n';
   out << "J_e: rank " << resolution.rank << ", singular values "

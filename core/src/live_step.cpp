@@ -51,6 +51,9 @@ void liveStep(const RedundancyProblem& problem, const Environment& environment,
   if (m == 3 && std::abs(result.plannedVelocity[2]) > options.maxAngularSpeed)
     result.plannedVelocity[2] = std::copysign(options.maxAngularSpeed, result.plannedVelocity[2]);
 
+  // wln's weights and the sns box come from the frame's start posture, as in a run.
+  if (methodInfo(resolver.settings().method).usesJointLimits)
+    resolver.beginStep(problem.model, q, options.timeStep);
   resolveRatesHolding(problem, environment, resolver, q, result.plannedVelocity, heldJoint,
                       result.rates);
   const Resolution& resolution = result.rates.resolution;

@@ -70,6 +70,39 @@ std::vector<MethodInfo> buildCatalogue() {
                                        "2.59",
                                        "diag(W_v) of Eq. 2.59: one number >= 0 per joint"};
 
+  const MethodParameter priorityLambda{
+      "lambda",
+      "λ",
+      ParameterField::PriorityLambda,
+      ParameterSize::Scalar,
+      unset.priorityLambda,
+      ValueBound::NonNegative,
+      "Nakamura 1987",
+      "lambda of the damped inverse (J_c P)_lambda; 0 uses (J_c P)^+ (with --extra joints use "
+      "lambda > 0: J_c P = P is rank-deficient and the undamped answer depends on rounding)"};
+  // srpriority's lambda is the same field, applied to both of its inverses.
+  MethodParameter robustLambda = priorityLambda;
+  robustLambda.equation = "Chiaverini 1997";
+  robustLambda.help =
+      "lambda of both damped inverses J_lambda and (J_c)_lambda; 0 uses the pseudo-inverses";
+  const MethodParameter gammaMax{"gamma-max",
+                                 "γ_max",
+                                 ParameterField::GammaMax,
+                                 ParameterSize::Scalar,
+                                 unset.gammaMax,
+                                 ValueBound::Positive,
+                                 "Buss and Kim 2005",
+                                 "Bound gamma_max on max |q-dot_j|, joint units per second"};
+  const MethodParameter rateBounds{
+      "qdot-max",
+      "q̇_max",
+      ParameterField::RateBounds,
+      ParameterSize::PerJoint,
+      kDefaultRateBound,
+      ValueBound::Positive,
+      "Flacco 2015",
+      "Symmetric joint-rate bounds -qdot_max <= q-dot <= qdot_max: one number > 0 per joint"};
+
   return {
       {Method::PseudoInverse,
        "pinv",
@@ -119,6 +152,56 @@ std::vector<MethodInfo> buildCatalogue() {
        true,
        false,
        false},
+      {Method::TaskPriority,
+       "priority",
+       "Task priority",
+       "q̇ = J⁺ẋ + (J_c P)_λ (ż − J_c J⁺ẋ), P = I − J⁺J",
+       {priorityLambda},
+       true,
+       false,
+       false,
+       false,
+       "Nakamura, Hanafusa and Yoshikawa (1987)"},
+      {Method::SingularityRobustPriority,
+       "srpriority",
+       "Singularity-robust task priority",
+       "q̇ = J_λ ẋ + P (J_c)_λ ż, P = I − J⁺J",
+       {robustLambda},
+       true,
+       false,
+       false,
+       false,
+       "Chiaverini (1997)"},
+      {Method::WeightedLeastNorm,
+       "wln",
+       "Weighted least norm (joint limits)",
+       "q̇ = W⁻¹Jᵀ(J W⁻¹ Jᵀ)⁻¹ ẋ, w_i = 1 + |∂H/∂q_i| while it grows",
+       {},
+       false,
+       false,
+       false,
+       true,
+       "Chan and Dubey (1995)"},
+      {Method::SelectivelyDamped,
+       "sdls",
+       "Selectively damped least squares",
+       "q̇ = clamp(Σ_i clamp((u_iᵀẋ/σ_i) v_i, γ_i), γ_max), γ_i = γ_max min(1, 1/M_i)",
+       {gammaMax},
+       false,
+       false,
+       false,
+       false,
+       "Buss and Kim (2005)"},
+      {Method::SaturationInNullSpace,
+       "sns",
+       "Saturation in the null space",
+       "q̇ = q̇_N + (J W)⁺(s ẋ − J q̇_N), lo ≤ q̇ ≤ hi",
+       {rateBounds},
+       false,
+       false,
+       false,
+       true,
+       "Flacco, De Luca and Khatib (2015)"},
   };
 }
 
@@ -191,6 +274,12 @@ void setScalarParameter(ResolverSettings& settings, ParameterField field, double
     case ParameterField::NullSpaceLambda:
       settings.nullSpaceLambda = value;
       return;
+    case ParameterField::PriorityLambda:
+      settings.priorityLambda = value;
+      return;
+    case ParameterField::GammaMax:
+      settings.gammaMax = value;
+      return;
     default:
       throw std::invalid_argument("not a scalar parameter of ResolverSettings");
   }
@@ -202,6 +291,10 @@ double scalarParameter(const ResolverSettings& settings, ParameterField field) {
       return settings.lambda;
     case ParameterField::NullSpaceLambda:
       return settings.nullSpaceLambda;
+    case ParameterField::PriorityLambda:
+      return settings.priorityLambda;
+    case ParameterField::GammaMax:
+      return settings.gammaMax;
     default:
       throw std::invalid_argument("not a scalar parameter of ResolverSettings");
   }

@@ -49,6 +49,9 @@ constexpr const char* kProjectorEquation = "2.20";
 
 // "Eq. 2.15-2.17" of the method catalogue without its "Eq. ", for the q-dot entry.
 std::string methodEquations(const MethodInfo& info) {
+  // The methods beyond the chapter have no equation number; their paper stands for it.
+  if (info.reference[0] != '\0')
+    return info.reference;
   std::string equations = info.equations;
   const std::string prefix = "Eq. ";
   if (equations.rfind(prefix, 0) == 0)
@@ -103,6 +106,53 @@ void addConfigurationMatrices(const Resolution& resolution, bool hasExtra, Matri
            "2.59", resolution.inverse, MatrixRole::Method);
 }
 
+// J^+ (or J_lambda), J_c P and its inverse (priority), or (J_c)_lambda (srpriority).
+void addPriorityMatrices(const ResolverSettings& settings, const Resolution& resolution,
+                         bool hasExtra, MatrixList& list) {
+  const bool damped = settings.priorityLambda > 0.0;
+  if (settings.method == Method::SingularityRobustPriority && damped)
+    list.add("damped_inverse", {"J_λ", "J_\\lambda", "J_lambda"}, "Chiaverini 1997",
+             resolution.inverse, MatrixRole::Method, MatrixShape::Matrix, "damped");
+  else
+    list.add("pseudo_inverse", kPseudoInverse, "2.16", resolution.inverse, MatrixRole::Method);
+  if (!hasExtra)
+    return;
+  if (settings.method == Method::TaskPriority) {
+    list.add("projected_task", {"J_c P", "J_c P", "J_c P"}, "Nakamura 1987",
+             resolution.projectedTask, MatrixRole::Method, MatrixShape::Matrix,
+             "rank " + std::to_string(resolution.secondaryRank));
+    list.add("projected_inverse",
+             damped ? Names{"(J_c P)_λ", "(J_c P)_\\lambda", "(J_c P)_lambda"}
+                    : Names{"(J_c P)⁺", "(J_c P)^{+}", "(J_c P)^+"},
+             "Nakamura 1987", resolution.projectedInverse, MatrixRole::Method, MatrixShape::Matrix,
+             damped ? "damped" : "");
+  } else {
+    list.add("secondary_inverse",
+             damped ? Names{"(J_c)_λ", "(J_c)_\\lambda", "(J_c)_lambda"}
+                    : Names{"J_c⁺", "J_c^{+}", "J_c^+"},
+             "Chiaverini 1997", resolution.projectedInverse, MatrixRole::Method,
+             MatrixShape::Matrix, damped ? "damped" : "");
+  }
+}
+
+// W (1 free, 0 saturated), the box, (J W)^+ and the task scale s of SNS.
+void addSaturationMatrices(const Resolution& resolution, MatrixList& list) {
+  std::string saturated;
+  for (int joint : resolution.saturatedJoints)
+    saturated += (saturated.empty() ? "saturated: " : ", ") + std::to_string(joint + 1);
+  list.add("W", {"W", "W", "W"}, "Flacco 2015", resolution.selection, MatrixRole::Method,
+           MatrixShape::Diagonal, saturated.empty() ? "no joint saturated" : saturated);
+  list.add("rate_lower", {"q̇_lo", "\\dot{q}_{lo}", "q-dot lo"}, "Flacco 2015", resolution.rateLower,
+           MatrixRole::Method, MatrixShape::Vector);
+  list.add("rate_upper", {"q̇_hi", "\\dot{q}_{hi}", "q-dot hi"}, "Flacco 2015", resolution.rateUpper,
+           MatrixRole::Method, MatrixShape::Vector);
+  list.add("weighted_inverse", {"(J_e W)⁺", "(J_e W)^{+}", "(J_e W)^+"}, "Flacco 2015",
+           resolution.inverse, MatrixRole::Method);
+  list.add("task_scale", {"s", "s", "s"}, "Flacco 2015",
+           Eigen::MatrixXd::Constant(1, 1, resolution.taskScale), MatrixRole::Method,
+           MatrixShape::Matrix, resolution.taskScale < 1.0 ? "task slowed" : "");
+}
+
 // The matrices the method forms, named as in the book.
 void addMethodMatrices(const ResolverSettings& settings, const Resolution& resolution,
                        const Eigen::MatrixXd& jacobian, bool hasExtra, MatrixList& list) {
@@ -145,6 +195,30 @@ void addMethodMatrices(const ResolverSettings& settings, const Resolution& resol
     case Method::ConfigurationControl:
       addConfigurationMatrices(resolution, hasExtra, list);
       break;
+    case Method::TaskPriority:
+    case Method::SingularityRobustPriority:
+      addPriorityMatrices(settings, resolution, hasExtra, list);
+      break;
+    case Method::WeightedLeastNorm:
+      list.add("W", {"W", "W", "W"}, "Chan 1995", resolution.jointWeights, MatrixRole::Method,
+               MatrixShape::Diagonal, "1 + |∂H/∂q_i| while it grows");
+      list.add("limit_gradient", {"∂H/∂q", "\\partial H / \\partial q", "dH/dq"}, "Chan 1995",
+               resolution.limitGradient, MatrixRole::Method, MatrixShape::Vector);
+      list.add("weighted_inverse",
+               {"W⁻¹J_eᵀ(J_e W⁻¹J_eᵀ)⁻¹", "W^{-1} J_e^T (J_e W^{-1} J_e^T)^{-1}",
+                "W^-1 J_e^T (J_e W^-1 J_e^T)^-1"},
+               "Chan 1995", inverse, MatrixRole::Method);
+      break;
+    case Method::SelectivelyDamped:
+      list.add("sigma", {"Σ", "\\Sigma", "sigma"}, "", sigmaMatrix(jacobian, resolution),
+               MatrixRole::Factor);
+      list.add("direction_bounds", {"γ_i", "\\gamma_i", "gamma_i"}, "Buss 2005",
+               resolution.directionBounds, MatrixRole::Method, MatrixShape::Vector,
+               "bound of each singular direction");
+      break;
+    case Method::SaturationInNullSpace:
+      addSaturationMatrices(resolution, list);
+      break;
   }
 }
 
@@ -154,6 +228,13 @@ void addMethodMatrices(const ResolverSettings& settings, const Resolution& resol
 void addProjector(const ResolverSettings& settings, const Eigen::MatrixXd& jacobian,
                   const Resolution& resolution, MatrixList& list) {
   const Eigen::Index n = jacobian.cols();
+  const bool ownProjector = settings.method == Method::TaskPriority ||
+                            settings.method == Method::SingularityRobustPriority;
+  if (ownProjector && resolution.projector.rows() == n) {
+    list.add("projector", {"P = I − J_e⁺J_e", "P = I - J_e^{+} J_e", "P = I - J_e^+ J_e"},
+             kProjectorEquation, resolution.projector, MatrixRole::Method);
+    return;
+  }
   if (settings.method == Method::NullSpace && resolution.projector.rows() == n) {
     const bool damped = settings.nullSpaceLambda > 0.0;
     const Names names =

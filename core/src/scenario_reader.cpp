@@ -259,8 +259,8 @@ std::string methodKeys() {
 }
 
 ResolverSettings readMethod(const Field& field, int n, int m) {
-  field.allowOnly(
-      {"name", "lambda", "null_space_lambda", "rank_tolerance", "main_weights", "damping_weights"});
+  field.allowOnly({"name", "lambda", "null_space_lambda", "rank_tolerance", "main_weights",
+                   "damping_weights", "gamma_max", "qdot_max"});
   ResolverSettings settings;
   const Field name = field.member("name");
   const auto method = methodFromKey(name.string());
@@ -268,7 +268,14 @@ ResolverSettings readMethod(const Field& field, int n, int m) {
     name.fail("unknown method \"" + printableKey(name.string()) + "\"; expected one of " +
               methodKeys());
   settings.method = *method;
-  settings.lambda = optionalNumberAtLeast(field, "lambda", 0.0, settings.lambda);
+  // The task-priority methods keep their own lambda, whose default (0) differs from dls's.
+  if (methodInfo(settings.method).reads(ParameterField::PriorityLambda))
+    settings.priorityLambda = optionalNumberAtLeast(field, "lambda", 0.0, settings.priorityLambda);
+  else
+    settings.lambda = optionalNumberAtLeast(field, "lambda", 0.0, settings.lambda);
+  settings.gammaMax = optionalNumberAbove(field, "gamma_max", 0.0, settings.gammaMax);
+  if (const auto bounds = field.optionalMember("qdot_max"))
+    settings.rateBounds = bounds->vectorAtLeast(n, 0.0, /*strict=*/true, "one per joint");
   settings.nullSpaceLambda =
       optionalNumberAtLeast(field, "null_space_lambda", 0.0, settings.nullSpaceLambda);
   settings.rankTolerance =
@@ -390,7 +397,7 @@ int taskRows(const ScenarioTask& task, int n, std::size_t obstacleCount) {
 }
 
 bool usesTasks(Method method) {
-  return method == Method::Augmented || method == Method::ConfigurationControl;
+  return methodInfo(method).usesTasks;
 }
 
 void checkTasksAgainstMethod(const Field& root, const Scenario& scenario, int n, int m,

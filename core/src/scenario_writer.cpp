@@ -72,9 +72,15 @@ Json trajectoryJson(const TrajectoryPlan& plan) {
 }
 
 Json methodJson(const ResolverSettings& settings) {
-  Json method = {{"name", methodInfo(settings.method).key},
-                 {"lambda", settings.lambda},
+  const MethodInfo& info = methodInfo(settings.method);
+  Json method = {{"name", info.key},
+                 {"lambda", info.reads(ParameterField::PriorityLambda) ? settings.priorityLambda
+                                                                       : settings.lambda},
                  {"null_space_lambda", settings.nullSpaceLambda}};
+  if (info.reads(ParameterField::GammaMax))
+    method["gamma_max"] = settings.gammaMax;
+  if (settings.rateBounds.size() > 0)
+    method["qdot_max"] = vectorJson(settings.rateBounds);
   if (settings.rankTolerance >= 0.0)
     method["rank_tolerance"] = settings.rankTolerance;
   if (settings.mainWeights.size() > 0)

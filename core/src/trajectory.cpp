@@ -218,6 +218,7 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
     // Step 6 of the previous interval, and J_e for step 4 from the same walk along the chain.
     detail::endEffectorJacobianAndPose(model, q, problem.space, step.jacobian, x);
     planned = plan.deceleration * (plan.target - x) / ((N + 1 - k) * dt);  // step 3, Eq. 2.69
+    resolver.beginStep(model, q, dt);  // wln's weights and the sns box, once per step
     detail::resolveRatesWithJacobian(problem, environment, resolver, q, planned, step);  // step 4
     const Resolution& r = step.resolution;
     h.setTime(c, t);

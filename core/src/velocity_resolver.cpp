@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "solvers/solver_support.h"
 
@@ -34,19 +35,80 @@ void VelocityResolver::setSettings(const ResolverSettings& settings) {
   AugmentedJacobianOptions augmented;
   augmented.computeSingularValues = settings.computeSingularValues;
   augmented.keepMatrices = settings.keepMatrices;
+  TaskPriorityOptions priority;
+  priority.lambda = settings.priorityLambda;
+  priority.rankTolerance = settings.rankTolerance;
+  priority.keepMatrices = settings.keepMatrices;
+  SingularityRobustPriorityOptions srPriority;
+  srPriority.lambda = settings.priorityLambda;
+  srPriority.rankTolerance = settings.rankTolerance;
+  srPriority.keepMatrices = settings.keepMatrices;
+  WeightedLeastNormOptions wln;
+  wln.rankTolerance = settings.rankTolerance;
+  wln.keepMatrices = settings.keepMatrices;
+  SelectivelyDampedOptions sdls;
+  sdls.gammaMax = settings.gammaMax;
+  sdls.rankTolerance = settings.rankTolerance;
+  SaturationInNullSpaceOptions sns;
+  sns.rankTolerance = settings.rankTolerance;
+  sns.keepMatrices = settings.keepMatrices;
+  if (settings.rateBounds.size() > 0 &&
+      (!settings.rateBounds.allFinite() || (settings.rateBounds.array() <= 0.0).any()))
+    throw std::invalid_argument("qdot_max of sns must hold finite numbers > 0");
 
   // Validate everything before changing anything, so a bad value leaves the old settings:
   // the constructors throw exactly where setOptions() would.
   DampedLeastSquaresSolver{dls};
   NullSpaceProjectionSolver{nullSpace};
   ConfigurationControlSolver{config};
+  TaskPrioritySolver{priority};
+  SingularityRobustPrioritySolver{srPriority};
+  SelectivelyDampedSolver{sdls};
   dls_.setOptions(dls);
   nullSpace_.setOptions(nullSpace);
   config_.setOptions(config);
   pinv_.setOptions(pinv);
   rowRank_.setOptions(rowRank);
   augmented_.setOptions(augmented);
+  priority_.setOptions(priority);
+  srPriority_.setOptions(srPriority);
+  wln_.setOptions(wln);
+  sdls_.setOptions(sdls);
+  sns_.setOptions(sns);
+  // Another method's step state (wln's weights, the sns box) means nothing to the new one.
+  if (settings.method != settings_.method)
+    restartSteps();
   settings_ = settings;
+}
+
+void VelocityResolver::beginStep(const ArmModel& model, const Eigen::VectorXd& q, double timeStep) {
+  const int n = model.dof();
+  if (q.size() != n)
+    throw std::invalid_argument("the posture has " + std::to_string(q.size()) +
+                                " entries, the arm has " + std::to_string(n) + " joints");
+  if (settings_.method == Method::WeightedLeastNorm) {
+    computeJointLimitWeights(model, q, hasPrevious_ ? &previousMagnitude_ : nullptr, limitWeights_);
+    if (limitWeights_.ok()) {
+      previousMagnitude_ = limitWeights_.gradient.cwiseAbs();
+      hasPrevious_ = true;
+    }
+  } else if (settings_.method == Method::SaturationInNullSpace) {
+    if (settings_.rateBounds.size() != 0 && settings_.rateBounds.size() != n)
+      throw std::invalid_argument("qdot_max has " + std::to_string(settings_.rateBounds.size()) +
+                                  " entries; sns needs one per joint (" + std::to_string(n) + ")");
+    const Eigen::VectorXd bounds = settings_.rateBounds.size() == n
+                                       ? settings_.rateBounds
+                                       : Eigen::VectorXd::Constant(n, kDefaultRateBound);
+    computeRateBox(model, q, bounds, timeStep, rateLower_, rateUpper_);
+  }
+  hasPosture_ = true;
+}
+
+void VelocityResolver::restartSteps() {
+  hasPosture_ = false;
+  hasPrevious_ = false;
+  previousMagnitude_.resize(0);
+  limitWeights_ = JointLimitWeights{};
 }
 
 namespace {
@@ -82,6 +144,10 @@ void VelocityResolver::resolve(const Eigen::MatrixXd& jacobian, const Eigen::Vec
   out.method = settings_.method;
   out.determinant = 0.0;
   out.activeTaskRows = 0;
+  out.secondaryRank = -1;
+  out.secondaryRows = 0;
+  out.taskScale = 1.0;
+  out.saturatedJoints.clear();
   // The split of q-dot is only the null-space method's; other methods clear it (a no-op once
   // it is empty, so warmed-up solves do not allocate).
   if (settings_.method != Method::NullSpace) {
@@ -144,6 +210,40 @@ void VelocityResolver::resolve(const Eigen::MatrixXd& jacobian, const Eigen::Vec
         out.inverse = configResult_.normalInverse;
       }
       break;
+    case Method::TaskPriority:
+      priority_.solve(jacobian, taskRate, extra, priorityResult_);
+      takeCommon(priorityResult_, out);
+      out.secondaryRank = priorityResult_.secondaryRank;
+      out.secondaryRows = priorityResult_.secondaryRows;
+      if (settings_.keepMatrices) {
+        out.inverse = priorityResult_.pseudoInverse;
+        out.projector = priorityResult_.projector;
+        out.projectedTask = priorityResult_.projectedTask;
+        out.projectedInverse = priorityResult_.projectedInverse;
+      }
+      break;
+    case Method::SingularityRobustPriority:
+      srPriority_.solve(jacobian, taskRate, extra, srPriorityResult_);
+      takeCommon(srPriorityResult_, out);
+      out.secondaryRank = srPriorityResult_.secondaryRank;
+      out.secondaryRows = srPriorityResult_.secondaryRows;
+      if (settings_.keepMatrices) {
+        out.inverse = srPriorityResult_.dampedInverse;
+        out.projector = srPriorityResult_.projector;
+        out.projectedInverse = srPriorityResult_.secondaryInverse;
+      }
+      break;
+    case Method::WeightedLeastNorm:
+      resolveWeightedLeastNorm(jacobian, taskRate, out);
+      break;
+    case Method::SelectivelyDamped:
+      sdls_.solve(jacobian, taskRate, sdlsResult_);
+      takeCommon(sdlsResult_, out);
+      out.directionBounds = sdlsResult_.directionBounds;
+      break;
+    case Method::SaturationInNullSpace:
+      resolveSaturation(jacobian, taskRate, out);
+      break;
   }
   // Every method is judged on the additional task too, so methods can be compared.
   if (extra.rows() > 0) {
@@ -155,6 +255,55 @@ void VelocityResolver::resolve(const Eigen::MatrixXd& jacobian, const Eigen::Vec
     detail::computeExtraError(extra, out.jointRates, out.extraError);
   } else {
     out.extraError.resize(0);
+  }
+}
+
+void VelocityResolver::resolveWeightedLeastNorm(const Eigen::MatrixXd& jacobian,
+                                                const Eigen::VectorXd& taskRate, Resolution& out) {
+  const int n = static_cast<int>(jacobian.cols());
+  if (hasPosture_ && !limitWeights_.ok()) {
+    detail::checkMainTask(jacobian, taskRate);
+    detail::beginSolve(wlnResult_, false);
+    detail::markFailed(wlnResult_, SolveStatus::InvalidInput, limitWeights_.message.c_str(), n,
+                       static_cast<int>(jacobian.rows()));
+    takeCommon(wlnResult_, out);
+    out.jointWeights.resize(0);
+    out.limitGradient.resize(0);
+    return;
+  }
+  static const Eigen::VectorXd kUnitWeights;
+  const bool weighted = hasPosture_ && limitWeights_.weights.size() == n;
+  wln_.solve(jacobian, taskRate, weighted ? limitWeights_.weights : kUnitWeights, wlnResult_);
+  takeCommon(wlnResult_, out);
+  out.jointWeights = wlnResult_.weights;
+  if (weighted)
+    out.limitGradient = limitWeights_.gradient;
+  else
+    out.limitGradient.setZero(n);
+  if (settings_.keepMatrices)
+    out.inverse = wlnResult_.weightedInverse;
+}
+
+void VelocityResolver::resolveSaturation(const Eigen::MatrixXd& jacobian,
+                                         const Eigen::VectorXd& taskRate, Resolution& out) {
+  const int n = static_cast<int>(jacobian.cols());
+  if (!hasPosture_ || rateLower_.size() != n) {
+    // No posture yet: the rate bounds alone, as `rates` uses them.
+    if (settings_.rateBounds.size() == n)
+      rateUpper_ = settings_.rateBounds;
+    else
+      rateUpper_.setConstant(n, kDefaultRateBound);
+    rateLower_ = -rateUpper_;
+  }
+  sns_.solve(jacobian, taskRate, rateLower_, rateUpper_, snsResult_);
+  takeCommon(snsResult_, out);
+  out.taskScale = snsResult_.taskScale;
+  out.saturatedJoints = snsResult_.saturatedJoints;
+  out.rateLower = snsResult_.lower;
+  out.rateUpper = snsResult_.upper;
+  if (settings_.keepMatrices) {
+    out.inverse = snsResult_.weightedInverse;
+    out.selection = snsResult_.selection;
   }
 }
 

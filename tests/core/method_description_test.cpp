@@ -25,9 +25,17 @@
 namespace redlab {
 namespace {
 
-const std::vector<Method> kAllMethods = {Method::PseudoInverse,      Method::RowRank,
-                                         Method::NullSpace,          Method::Augmented,
-                                         Method::DampedLeastSquares, Method::ConfigurationControl};
+const std::vector<Method> kAllMethods = {Method::PseudoInverse,
+                                         Method::RowRank,
+                                         Method::NullSpace,
+                                         Method::Augmented,
+                                         Method::DampedLeastSquares,
+                                         Method::ConfigurationControl,
+                                         Method::TaskPriority,
+                                         Method::SingularityRobustPriority,
+                                         Method::WeightedLeastNorm,
+                                         Method::SelectivelyDamped,
+                                         Method::SaturationInNullSpace};
 
 // The PRR arm of Example 2.1 at the posture of Example 2.2 (a), moving along x.
 struct PrrStep {
@@ -56,7 +64,11 @@ TEST(MethodDescription, EveryMethodHasOneFoundByItsKey) {
     SCOPED_TRACE(info.key);
     EXPECT_EQ(info.method, method);
     EXPECT_FALSE(std::string(info.title).empty());
-    EXPECT_EQ(std::string(info.equations).rfind("Eq. 2.", 0), 0u) << info.equations;
+    // The chapter's methods cite its equations; the later ones give their form and paper.
+    if (std::string(info.reference).empty())
+      EXPECT_EQ(std::string(info.equations).rfind("Eq. 2.", 0), 0u) << info.equations;
+    else
+      EXPECT_EQ(std::string(info.equations).rfind("q̇ = ", 0), 0u) << info.equations;
     EXPECT_EQ(methodFromKey(info.key), method);
     keys.insert(info.key);
   }
@@ -72,7 +84,13 @@ TEST(MethodDescription, ParametersAreCompleteAndTheirDefaultsAllowed) {
       SCOPED_TRACE(std::string(info.key) + " " + parameter.key);
       EXPECT_FALSE(std::string(parameter.key).empty());
       EXPECT_FALSE(std::string(parameter.label).empty());
-      EXPECT_EQ(std::string(parameter.equation).rfind("2.", 0), 0u) << parameter.equation;
+      // The book's equation, or for the methods beyond the chapter the paper.
+      if (std::string(info.reference).empty())
+        EXPECT_EQ(std::string(parameter.equation).rfind("2.", 0), 0u) << parameter.equation;
+      else
+        EXPECT_NE(std::string(info.reference).find(std::string(parameter.equation).substr(0, 4)),
+                  std::string::npos)
+            << parameter.equation;
       EXPECT_FALSE(std::string(parameter.help).empty());
       EXPECT_TRUE(withinBound(parameter.defaultValue, parameter.bound));
       EXPECT_EQ(info.parameter(parameter.key), &parameter);
@@ -93,6 +111,15 @@ TEST(MethodDescription, EachMethodReadsWhatItsSolverReads) {
   EXPECT_EQ(parameterKeys(Method::Augmented), Keys{});
   EXPECT_EQ(parameterKeys(Method::DampedLeastSquares), Keys{"lambda"});
   EXPECT_EQ(parameterKeys(Method::ConfigurationControl), (Keys{"we", "wc", "wv"}));
+  EXPECT_EQ(parameterKeys(Method::TaskPriority), Keys{"lambda"});
+  EXPECT_EQ(parameterKeys(Method::SingularityRobustPriority), Keys{"lambda"});
+  EXPECT_EQ(parameterKeys(Method::WeightedLeastNorm), Keys{});
+  EXPECT_EQ(parameterKeys(Method::SelectivelyDamped), Keys{"gamma-max"});
+  EXPECT_EQ(parameterKeys(Method::SaturationInNullSpace), Keys{"qdot-max"});
+  // Both priority methods default to lambda = 0 (undamped), unlike dls.
+  EXPECT_EQ(methodInfo(Method::TaskPriority).parameter("lambda")->defaultValue, 0.0);
+  EXPECT_EQ(methodInfo(Method::SaturationInNullSpace).parameter("qdot-max")->size,
+            ParameterSize::PerJoint);
   // The two lambdas share a flag but not a field: 0 means "exact" only for the null space.
   EXPECT_EQ(methodInfo(Method::DampedLeastSquares).parameter("lambda")->field,
             ParameterField::Lambda);
@@ -110,8 +137,12 @@ TEST(MethodDescription, EachMethodReadsWhatItsSolverReads) {
 TEST(MethodDescription, TasksAndSecondaryVectorsAreReadByTheRightMethods) {
   for (const MethodInfo& info : methodCatalogue()) {
     SCOPED_TRACE(info.key);
-    EXPECT_EQ(info.usesTasks,
-              info.method == Method::ConfigurationControl || info.method == Method::Augmented);
+    EXPECT_EQ(info.usesTasks, info.method == Method::ConfigurationControl ||
+                                  info.method == Method::Augmented ||
+                                  info.method == Method::TaskPriority ||
+                                  info.method == Method::SingularityRobustPriority);
+    EXPECT_EQ(info.usesJointLimits, info.method == Method::WeightedLeastNorm ||
+                                        info.method == Method::SaturationInNullSpace);
     EXPECT_EQ(info.needsRedundancyRows, info.method == Method::Augmented);
     EXPECT_EQ(info.usesSecondaryVector, info.method == Method::NullSpace);
     EXPECT_EQ(info.usesSecondaryVector, info.reads(ParameterField::SecondaryVector));

@@ -18,6 +18,7 @@
 #include "redlab/scenario.h"
 #include "redlab/tasks/obstacle_task.h"
 #include "redlab/trajectory.h"
+#include "sample_arms.h"
 #include "shipped_scenarios.h"
 
 namespace redlab {

@@ -23,6 +23,12 @@ enum class Method {
   Augmented,             ///< Eq. 2.33-2.36
   DampedLeastSquares,    ///< Eq. 2.47
   ConfigurationControl,  ///< Eq. 2.59
+  // Beyond chapter 2 (docs/methods.md, "Beyond chapter 2").
+  TaskPriority,               ///< Nakamura, Hanafusa and Yoshikawa (1987)
+  SingularityRobustPriority,  ///< Chiaverini (1997)
+  WeightedLeastNorm,          ///< Chan and Dubey (1995)
+  SelectivelyDamped,          ///< Buss and Kim (2005)
+  SaturationInNullSpace,      ///< Flacco, De Luca and Khatib (2015)
 };
 
 /// Where the value of a method parameter is kept.
@@ -37,6 +43,10 @@ enum class ParameterField {
   /// The `secondary` argument of VelocityResolver::resolve(), v of Eq. 2.19: it changes with
   /// the posture (v = -k grad Phi, Eq. 2.21), so it is not a setting either.
   SecondaryVector,
+  /// ResolverSettings::priorityLambda, the lambda of the task-priority methods.
+  PriorityLambda,
+  GammaMax,    ///< ResolverSettings::gammaMax, the rate bound of sdls.
+  RateBounds,  ///< ResolverSettings::rateBounds, the symmetric q-dot bounds of sns.
 };
 
 /// How many numbers a parameter has.
@@ -67,7 +77,7 @@ struct MethodParameter {
   ParameterSize size;    ///< How many entries.
   double defaultValue;   ///< Of every entry, as the method applies it to an empty field.
   ValueBound bound;      ///< Allowed values of every entry.
-  const char* equation;  ///< The book's equation that uses it, e.g. "2.47".
+  const char* equation;  ///< The book's equation that uses it, e.g. "2.47" (or the paper).
   const char* help;      ///< One line on what it does.
 };
 
@@ -76,7 +86,7 @@ struct MethodInfo {
   Method method;
   const char* key;        ///< Command-line name: pinv, rowrank, nullspace, augmented, dls, config.
   const char* title;      ///< Human title.
-  const char* equations;  ///< The book's equation numbers, "Eq. 2.15-2.17".
+  const char* equations;  ///< The book's equation numbers, "Eq. 2.15-2.17", or the form used.
   std::vector<MethodParameter> parameters;  ///< In the order front ends list them.
   /// Resolves the additional tasks (J_c, z-dot^d) together with the main task; the other
   /// methods only evaluate them, to report their error.
@@ -85,6 +95,10 @@ struct MethodInfo {
   bool needsRedundancyRows;
   /// Reads a secondary vector v, e.g. the gradient of a cost (v = -k grad Phi, Eq. 2.21).
   bool usesSecondaryVector;
+  /// Reads the posture and the arm's joint limits (VelocityResolver::beginStep()).
+  bool usesJointLimits{false};
+  /// The paper the method comes from, for the methods beyond the chapter; else empty.
+  const char* reference{""};
 
   /// The parameter with `key`, or nullptr when the method does not read it.
   const MethodParameter* parameter(const std::string& key) const;
@@ -100,10 +114,10 @@ const MethodInfo& methodInfo(Method method);
 /// Looks a method up by its key (case-sensitive). Empty when unknown.
 std::optional<Method> methodFromKey(const std::string& key);
 
-/// Writes a scalar parameter (ParameterField::Lambda or NullSpaceLambda) into `settings`.
-/// Throws std::invalid_argument for the other fields.
+/// Writes a scalar parameter (ParameterField::Lambda, NullSpaceLambda, PriorityLambda or
+/// GammaMax) into `settings`. Throws std::invalid_argument for the other fields.
 void setScalarParameter(ResolverSettings& settings, ParameterField field, double value);
-/// Reads a scalar parameter (ParameterField::Lambda or NullSpaceLambda) from `settings`.
+/// Reads a scalar parameter (the fields setScalarParameter() takes) from `settings`.
 /// Throws std::invalid_argument for the other fields.
 double scalarParameter(const ResolverSettings& settings, ParameterField field);
 

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "redlab/arm_model.h"
 #include "redlab/method_description.h"
 #include "redlab/solvers/augmented_jacobian.h"
 #include "redlab/solvers/configuration_control.h"
@@ -16,9 +17,17 @@
 #include "redlab/solvers/null_space_projection.h"
 #include "redlab/solvers/pseudo_inverse.h"
 #include "redlab/solvers/row_rank_pseudo_inverse.h"
+#include "redlab/solvers/saturation_in_null_space.h"
+#include "redlab/solvers/selectively_damped.h"
+#include "redlab/solvers/singularity_robust_priority.h"
+#include "redlab/solvers/task_priority.h"
+#include "redlab/solvers/weighted_least_norm.h"
 #include "redlab/tasks/task_block.h"
 
 namespace redlab {
+
+/// The qdot_max of every joint when sns is given none, in joint units per second.
+inline constexpr double kDefaultRateBound = 1.0;
 
 /// Parameters of every method in one place; each method reads the fields it needs.
 struct ResolverSettings {
@@ -31,6 +40,11 @@ struct ResolverSettings {
   Eigen::VectorXd mainWeights{};  ///< diag(W_e) for configuration control; empty: ones.
   Eigen::VectorXd
       dampingWeights{};  ///< diag(W_v) for configuration control; empty: kDefaultDampingWeight.
+  /// The lambda of priority (damps (J_c P)^-1 only) and srpriority (both inverses).
+  double priorityLambda{0.0};
+  double gammaMax{kDefaultGammaMax};  ///< Bound on max |q-dot_j| of sdls.
+  /// Symmetric joint-rate bounds qdot_max of sns, n entries > 0; empty: kDefaultRateBound.
+  Eigen::VectorXd rateBounds{};
   bool computeSingularValues{false};  ///< Ask every method for the singular values of J_e.
   bool keepMatrices{false};           ///< Keep the method's matrices for display.
 };
@@ -43,13 +57,26 @@ struct Resolution : VelocitySolution {
   Eigen::VectorXd homogeneousRate{};  ///< Null-space method: (I - J^+ J) v.
   double determinant{0.0};            ///< Augmented Jacobian: det(J_a).
   int activeTaskRows{0};              ///< Configuration control: rows with weight > 0.
+  /// priority: rank of J_c P; srpriority: rank of J_c; -1 for the other methods.
+  int secondaryRank{-1};
+  int secondaryRows{0};                ///< priority, srpriority: active rows of J_c.
+  double taskScale{1.0};               ///< sns: J q-dot = s x-dot.
+  std::vector<int> saturatedJoints{};  ///< sns: 0-based, in the order saturated.
+  Eigen::VectorXd rateLower{};         ///< sns: the box lo <= q-dot <= hi used.
+  Eigen::VectorXd rateUpper{};
+  Eigen::VectorXd jointWeights{};     ///< wln: diag(W).
+  Eigen::VectorXd limitGradient{};    ///< wln: dH/dq.
+  Eigen::VectorXd directionBounds{};  ///< sdls: gamma_i per singular value.
   // With keepMatrices:
   Eigen::MatrixXd inverse{};    ///< J^+ (pinv, rowrank, nullspace), damped inverse, J_a^-1.
   Eigen::MatrixXd augmented{};  ///< J_a.
   Eigen::MatrixXd projector{};  ///< I - J^+ J (null-space method).
   Eigen::MatrixXd u{};          ///< SVD factors (pinv).
   Eigen::MatrixXd v{};
-  Eigen::MatrixXd normalMatrix{};  ///< Configuration control: the matrix of Eq. 2.59.
+  Eigen::MatrixXd normalMatrix{};      ///< Configuration control: the matrix of Eq. 2.59.
+  Eigen::MatrixXd projectedTask{};     ///< priority: J_c P.
+  Eigen::MatrixXd projectedInverse{};  ///< priority: (J_c P)_lambda; srpriority: (J_c)_lambda.
+  Eigen::VectorXd selection{};         ///< sns: diag(W), 1 free, 0 saturated.
 };
 
 /// Dispatches to the solver the settings name; keeps one workspace per method.
@@ -69,7 +96,22 @@ class VelocityResolver {
   Resolution resolve(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
                      const TaskBlock& extra = {}, const Eigen::VectorXd& secondary = {});
 
+  /// Hands the methods that read the posture (wln, sns) the start of a step: q, the arm's
+  /// limits and the step's length (0: none, as in `rates`). wln sets its weights from q and
+  /// the previous call's |dH/dq|; sns sets its box. Every resolve() until the next call uses
+  /// them, so an RK4 step keeps the weights of its start posture. Without a call wln uses
+  /// W = I and sns +-qdot_max. Throws std::invalid_argument when qdot_max or q has the wrong
+  /// size for the arm. Other methods ignore it.
+  void beginStep(const ArmModel& model, const Eigen::VectorXd& q, double timeStep);
+  /// Forgets the previous step (wln's gradient), as at the start of a new run.
+  void restartSteps();
+
  private:
+  void resolveWeightedLeastNorm(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                                Resolution& out);
+  void resolveSaturation(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                         Resolution& out);
+
   ResolverSettings settings_;
   PseudoInverseSolver pinv_;
   RowRankPseudoInverseSolver rowRank_;
@@ -77,12 +119,28 @@ class VelocityResolver {
   AugmentedJacobianSolver augmented_;
   DampedLeastSquaresSolver dls_;
   ConfigurationControlSolver config_;
+  TaskPrioritySolver priority_;
+  SingularityRobustPrioritySolver srPriority_;
+  WeightedLeastNormSolver wln_;
+  SelectivelyDampedSolver sdls_;
+  SaturationInNullSpaceSolver sns_;
   PseudoInverseResult pinvResult_;
   RowRankResult rowRankResult_;
   NullSpaceProjectionResult nullSpaceResult_;
   AugmentedJacobianResult augmentedResult_;
   DampedLeastSquaresResult dlsResult_;
   ConfigurationControlResult configResult_;
+  TaskPriorityResult priorityResult_;
+  SingularityRobustPriorityResult srPriorityResult_;
+  WeightedLeastNormResult wlnResult_;
+  SelectivelyDampedResult sdlsResult_;
+  SaturationInNullSpaceResult snsResult_;
+  // The step state beginStep() sets.
+  bool hasPosture_{false};
+  JointLimitWeights limitWeights_;
+  Eigen::VectorXd previousMagnitude_;
+  bool hasPrevious_{false};
+  Eigen::VectorXd rateLower_, rateUpper_;
   Eigen::VectorXd zeroSecondary_;
 };
 

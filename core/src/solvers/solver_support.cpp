@@ -107,6 +107,52 @@ void computeTaskError(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& ta
   }
 }
 
+void selectActiveRows(const TaskBlock& extra, int cols, Eigen::MatrixXd& jacobian,
+                      Eigen::VectorXd& rate) {
+  const int active = extra.rows() > 0 ? extra.activeRows() : 0;
+  jacobian.resize(active, cols);
+  rate.resize(active);
+  int row = 0;
+  for (int i = 0; i < extra.rows(); ++i) {
+    if (!(extra.weights[i] > 0.0))
+      continue;
+    jacobian.row(row) = extra.jacobian.row(i);
+    rate[row] = extra.desiredRate[i];
+    ++row;
+  }
+}
+
+bool beginPrioritySolve(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                        const TaskBlock& extra, VelocitySolution& result,
+                        Eigen::MatrixXd& activeJacobian, Eigen::VectorXd& activeRate) {
+  checkMainTask(jacobian, taskRate);
+  const int n = static_cast<int>(jacobian.cols());
+  if (extra.rows() > 0)
+    checkTaskBlock(extra, n);
+  beginSolve(result, true);
+  if (rejectNonFinite(jacobian, taskRate, result))
+    return false;
+  selectActiveRows(extra, n, activeJacobian, activeRate);
+  if (allFiniteValues(activeRate))
+    return true;
+  markFailed(result, SolveStatus::InvalidInput, "the rate of the additional task is not finite", n,
+             static_cast<int>(jacobian.rows()));
+  return false;
+}
+
+void factorForResult(SvdInverse& svd, const Eigen::MatrixXd& matrix, double tolerance,
+                     VelocitySolution& result) {
+  svd.compute(matrix, tolerance);
+  result.singularValues = svd.singularValues();
+  result.rank = svd.rank();
+  result.metSingularity = svd.rank() < std::min(matrix.rows(), matrix.cols());
+}
+
+void checkLambda(double lambda, const char* what) {
+  if (!std::isfinite(lambda) || lambda < 0.0)
+    throw std::invalid_argument(std::string(what) + " must be a finite number >= 0");
+}
+
 void setRankFromSingularValues(VelocitySolution& result, int rows, int cols, double tolerance,
                                double* usedTolerance) {
   const double tol =

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/SVD>
 
+#include "redlab/solvers/svd_inverse.h"
 #include "redlab/solvers/velocity_solution.h"
 #include "redlab/tasks/task_block.h"
 
@@ -29,6 +30,26 @@ void computeTaskError(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& ta
 /// J_c q-dot - z-dot^d of an additional task into `extraError`.
 void computeExtraError(const TaskBlock& extra, const Eigen::VectorXd& jointRates,
                        Eigen::VectorXd& extraError);
+
+/// The rows of `extra` with a positive weight into (`jacobian`, `rate`): the secondary task of
+/// the task-priority methods, which do not use the weights otherwise. Zero rows for none.
+void selectActiveRows(const TaskBlock& extra, int cols, Eigen::MatrixXd& jacobian,
+                      Eigen::VectorXd& rate);
+
+/// The common start of the task-priority solvers: checks sizes (throws), resets `result`,
+/// rejects non-finite input, and takes the active rows of `extra`. False when `result` has
+/// been marked failed.
+bool beginPrioritySolve(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                        const TaskBlock& extra, VelocitySolution& result,
+                        Eigen::MatrixXd& activeJacobian, Eigen::VectorXd& activeRate);
+
+/// Factors `matrix` (J_e, or J_e scaled by weights) into `svd` and reports its singular
+/// values, rank and metSingularity in `result`, as the methods beyond chapter 2 all do.
+void factorForResult(SvdInverse& svd, const Eigen::MatrixXd& matrix, double tolerance,
+                     VelocitySolution& result);
+
+/// Throws std::invalid_argument unless `lambda` is finite and >= 0; `what` names it.
+void checkLambda(double lambda, const char* what);
 
 /// Counts singular values above `tolerance` (negative: the default tolerance) into
 /// result.rank and sets result.metSingularity.

@@ -65,6 +65,8 @@ Inputs randomInputs(std::mt19937& rng, Method method, const Eigen::MatrixXd& jac
     in.extra = randomTaskBlock(rng, 3, n, true);
   if (method == Method::NullSpace)
     in.secondary = randomVector(rng, n);
+  if (method == Method::TaskPriority || method == Method::SingularityRobustPriority)
+    in.extra = randomTaskBlock(rng, 1, n, false);
   return in;
 }
 
@@ -106,6 +108,43 @@ VelocitySolution solveDirectly(const ResolverSettings& settings, const Inputs& i
       options.dampingWeights = settings.dampingWeights;
       options.computeSingularValues = settings.computeSingularValues;
       return ConfigurationControlSolver(options).solve(in.jacobian, in.taskRate, in.extra);
+    }
+    case Method::TaskPriority: {
+      TaskPriorityOptions options;
+      options.lambda = settings.priorityLambda;
+      options.rankTolerance = settings.rankTolerance;
+      TaskPriorityResult result;
+      TaskPrioritySolver(options).solve(in.jacobian, in.taskRate, in.extra, result);
+      return result;
+    }
+    case Method::SingularityRobustPriority: {
+      SingularityRobustPriorityOptions options;
+      options.lambda = settings.priorityLambda;
+      options.rankTolerance = settings.rankTolerance;
+      SingularityRobustPriorityResult result;
+      SingularityRobustPrioritySolver(options).solve(in.jacobian, in.taskRate, in.extra, result);
+      return result;
+    }
+    case Method::WeightedLeastNorm: {
+      // Without beginStep() the resolver has no posture, so W = I.
+      WeightedLeastNormResult result;
+      WeightedLeastNormSolver{}.solve(in.jacobian, in.taskRate, Eigen::VectorXd(), result);
+      return result;
+    }
+    case Method::SelectivelyDamped: {
+      SelectivelyDampedOptions options;
+      options.gammaMax = settings.gammaMax;
+      options.rankTolerance = settings.rankTolerance;
+      SelectivelyDampedResult result;
+      SelectivelyDampedSolver(options).solve(in.jacobian, in.taskRate, result);
+      return result;
+    }
+    case Method::SaturationInNullSpace: {
+      const Eigen::VectorXd bounds =
+          Eigen::VectorXd::Constant(in.jacobian.cols(), kDefaultRateBound);
+      SaturationInNullSpaceResult result;
+      SaturationInNullSpaceSolver{}.solve(in.jacobian, in.taskRate, -bounds, bounds, result);
+      return result;
     }
   }
   throw std::logic_error("unknown method");
@@ -343,6 +382,22 @@ TEST(VelocityResolver, KeptMatricesAreEachMethodsMatrices) {
           EXPECT_TRUE(matricesNear(out.inverse * normal, identity(n), 1e-8));
           break;
         }
+        case Method::TaskPriority:
+        case Method::SingularityRobustPriority:
+          EXPECT_TRUE(matricesNear(out.inverse, pinv, 1e-10 * pinvScale));
+          EXPECT_TRUE(matricesNear(out.projector, identity(n) - pinv * j, 1e-9));
+          break;
+        case Method::WeightedLeastNorm:  // W = I without a posture
+          EXPECT_TRUE(matricesNear(out.inverse, pinv, 1e-10 * pinvScale));
+          break;
+        case Method::SelectivelyDamped:  // forms no matrix beyond the SVD
+          EXPECT_EQ(out.directionBounds.size(), std::min(j.rows(), n));
+          break;
+        case Method::SaturationInNullSpace:
+          ASSERT_EQ(out.selection.size(), n);
+          for (int joint : out.saturatedJoints)
+            EXPECT_EQ(out.selection[joint], 0.0);
+          break;
       }
     }
   }
@@ -382,7 +437,7 @@ TEST(VelocityResolver, AFailedSetSettingsLeavesEverySolverAsItWas) {
 }
 
 TEST(MethodCatalogue, KeysRoundTrip) {
-  ASSERT_EQ(methodCatalogue().size(), 6u);
+  ASSERT_EQ(methodCatalogue().size(), 11u);
   for (const MethodInfo& info : methodCatalogue()) {
     ASSERT_TRUE(methodFromKey(info.key).has_value()) << info.key;
     EXPECT_EQ(*methodFromKey(info.key), info.method);
