@@ -11,15 +11,17 @@
 namespace redlab::samples {
 
 inline const std::vector<std::string> kShippedScenarios = {
-    "compare-joint-limits", "compare-obstacle-avoidance",
-    "compare-pinv-dls",     "example-2.2a",
-    "example-2.2b",         "example-2.3",
-    "example-2.4a",         "example-2.4b",
-    "example-2.5a",         "example-2.5b",
-    "example-2.6",          "example-2.7",
-    "example-2.8",          "example-2.9",
-    "problem-2.6a",         "problem-2.6b",
-    "problem-2.7"};
+    "compare-joint-limits",  "compare-obstacle-avoidance",
+    "compare-pinv-dls",      "compare-priority-obstacle",
+    "compare-sdls-dls",      "compare-sns-dls",
+    "compare-task-priority", "compare-wln-joint-limits",
+    "example-2.2a",          "example-2.2b",
+    "example-2.3",           "example-2.4a",
+    "example-2.4b",          "example-2.5a",
+    "example-2.5b",          "example-2.6",
+    "example-2.7",           "example-2.8",
+    "example-2.9",           "problem-2.6a",
+    "problem-2.6b",          "problem-2.7"};
 
 /// A shipped scenario by name, loaded as the app and the CLI load it.
 inline Scenario shipped(const std::string& name) {
