@@ -92,10 +92,19 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
   form_->addRow("W_e", mainWeights_);
   dampingWeights_ = makeParameterList(ParameterField::DampingWeights);
   form_->addRow("W_v", dampingWeights_);
+  priorityLambda_ = makeParameterField(ParameterField::PriorityLambda, "λ (priority)");
+  form_->addRow("λ (priority)", priorityLambda_);
+  gammaMax_ = makeParameterField(ParameterField::GammaMax, "γ_max");
+  form_->addRow("γ_max", gammaMax_);
+  rateBounds_ = makeParameterList(ParameterField::RateBounds);
+  form_->addRow("q̇_max", rateBounds_);
   parameterFields_ = {{ParameterField::Lambda, lambda_},
                       {ParameterField::NullSpaceLambda, nullSpaceLambda_},
                       {ParameterField::MainWeights, mainWeights_},
-                      {ParameterField::DampingWeights, dampingWeights_}};
+                      {ParameterField::DampingWeights, dampingWeights_},
+                      {ParameterField::PriorityLambda, priorityLambda_},
+                      {ParameterField::GammaMax, gammaMax_},
+                      {ParameterField::RateBounds, rateBounds_}};
   layout->addWidget(methodGroup);
 
   auto* taskGroup = new QGroupBox("Additional tasks");
@@ -179,6 +188,15 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
     settings.nullSpaceLambda = value;
     emit settingsRequested(settings);
   });
+  for (const auto& [field, widget] : {std::pair{ParameterField::PriorityLambda, priorityLambda_},
+                                      std::pair{ParameterField::GammaMax, gammaMax_}})
+    connectField(widget, [this, field = field](double value) {
+      ResolverSettings settings = document_.settings();
+      setScalarParameter(settings, field, value);
+      emit settingsRequested(settings);
+    });
+  connect(rateBounds_, &QLineEdit::editingFinished, this,
+          [this] { emitVectorSetting(rateBounds_, ParameterField::RateBounds); });
   connect(mainWeights_, &QLineEdit::editingFinished, this,
           [this] { emitVectorSetting(mainWeights_, ParameterField::MainWeights); });
   connect(dampingWeights_, &QLineEdit::editingFinished, this,
@@ -274,6 +292,11 @@ void SolverPanel::refresh() {
   method_->setCurrentIndex(method_->findData(static_cast<int>(method)));
   lambda_->setValue(scalarParameter(settings, ParameterField::Lambda));
   nullSpaceLambda_->setValue(scalarParameter(settings, ParameterField::NullSpaceLambda));
+  priorityLambda_->setValue(scalarParameter(settings, ParameterField::PriorityLambda));
+  gammaMax_->setValue(scalarParameter(settings, ParameterField::GammaMax));
+  rateBounds_->setText(formatNumberList(shownList(
+      settings.rateBounds, parameterSize(ParameterSize::PerJoint), ParameterField::RateBounds)));
+  rateBounds_->setStyleSheet({});
   for (const auto& [field, widget] : parameterFields_)
     setRowVisible(widget, info.reads(field));
   mainWeights_->setText(formatNumberList(shownList(settings.mainWeights,
@@ -350,6 +373,8 @@ void SolverPanel::emitVectorSetting(QLineEdit* field, ParameterField parameterFi
   ResolverSettings settings = document_.settings();
   if (parameterField == ParameterField::MainWeights)
     settings.mainWeights = parsed.values;
+  else if (parameterField == ParameterField::RateBounds)
+    settings.rateBounds = parsed.values;
   else
     settings.dampingWeights = parsed.values;
   emit settingsRequested(settings);

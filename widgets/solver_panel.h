@@ -75,6 +75,10 @@ class SolverPanel : public QWidget {
   NumberField* nullSpaceLambda_{nullptr};
   QLineEdit* mainWeights_{nullptr};
   QLineEdit* dampingWeights_{nullptr};
+  // The parameters of the methods beyond chapter 2.
+  NumberField* priorityLambda_{nullptr};
+  NumberField* gammaMax_{nullptr};
+  QLineEdit* rateBounds_{nullptr};
   /// The field of each method parameter, shown when the method's description reads it.
   std::vector<std::pair<ParameterField, QWidget*>> parameterFields_{};
   QCheckBox* orientation_{nullptr};

@@ -12,6 +12,11 @@
 #include "redlab/solvers/null_space_projection.h"
 #include "redlab/solvers/pseudo_inverse.h"
 #include "redlab/solvers/row_rank_pseudo_inverse.h"
+#include "redlab/solvers/saturation_in_null_space.h"
+#include "redlab/solvers/selectively_damped.h"
+#include "redlab/solvers/singularity_robust_priority.h"
+#include "redlab/solvers/task_priority.h"
+#include "redlab/solvers/weighted_least_norm.h"
 #include "redlab/tasks/additional_task.h"
 #include "sample_arms.h"
 
@@ -111,6 +116,110 @@ BENCHMARK(BM_NullSpace)->Apply(jointCounts);
 BENCHMARK(BM_Augmented)->Apply(jointCounts);
 BENCHMARK(BM_DampedLeastSquares)->Apply(jointCounts);
 BENCHMARK(BM_ConfigurationControl)->Apply(jointCounts);
+
+// -- Beyond chapter 2: each method at n = 3 and n = 20, to set beside BM_DampedLeastSquares
+// at the same n. SNS is timed twice: with bounds the pseudo-inverse already keeps (one pass)
+// and with bounds so tight that joints saturate until J W loses rank (its worst case).
+
+// One secondary row, as the orientation or an obstacle task gives.
+TaskBlock oneSecondaryRow(int n) {
+  TaskBlock block;
+  block.jacobian = Eigen::MatrixXd::Zero(1, n);
+  block.jacobian(0, n - 1) = 1.0;
+  block.jacobian(0, n - 2) = 1.0;
+  block.desiredRate = Eigen::VectorXd::Constant(1, 0.2);
+  block.weights = Eigen::VectorXd::Ones(1);
+  return block;
+}
+
+// Both task-priority methods with lambda = 0.05 and one secondary row.
+template <typename Solver, typename Options, typename Result>
+void runPriority(benchmark::State& state) {
+  const int n = jointCount(state);
+  const SampleProblem problem = sampleProblem(n);
+  const TaskBlock extra = oneSecondaryRow(n);
+  Options options;
+  options.lambda = 0.05;
+  Solver solver(options);
+  Result result;
+  for (auto _ : state) {
+    solver.solve(problem.jacobian, problem.taskRate, extra, result);
+    keep(result);
+  }
+  skipUnlessSolved(state, result);
+}
+
+void BM_TaskPriority(benchmark::State& state) {
+  runPriority<TaskPrioritySolver, TaskPriorityOptions, TaskPriorityResult>(state);
+}
+
+void BM_SingularityRobustPriority(benchmark::State& state) {
+  runPriority<SingularityRobustPrioritySolver, SingularityRobustPriorityOptions,
+              SingularityRobustPriorityResult>(state);
+}
+
+void BM_WeightedLeastNorm(benchmark::State& state) {
+  const int n = jointCount(state);
+  SampleProblem problem = sampleProblem(n);
+  for (Joint& joint : problem.arm.joints)
+    joint.limits = JointLimits{-4.0, 4.0, 0.0};
+  WeightedLeastNormSolver solver;
+  WeightedLeastNormResult result;
+  JointLimitWeights weights;
+  for (auto _ : state) {
+    // The per-step cost includes forming W from the posture.
+    computeJointLimitWeights(problem.arm, problem.q, nullptr, weights);
+    solver.solve(problem.jacobian, problem.taskRate, weights.weights, result);
+    keep(result);
+  }
+  skipUnlessSolved(state, result);
+}
+
+void BM_SelectivelyDamped(benchmark::State& state) {
+  const SampleProblem problem = sampleProblem(jointCount(state));
+  SelectivelyDampedSolver solver;
+  SelectivelyDampedResult result;
+  for (auto _ : state) {
+    solver.solve(problem.jacobian, problem.taskRate, result);
+    keep(result);
+  }
+  skipUnlessSolved(state, result);
+}
+
+void runSaturation(benchmark::State& state, double bound) {
+  const int n = jointCount(state);
+  const SampleProblem problem = sampleProblem(n);
+  const Eigen::VectorXd upper = Eigen::VectorXd::Constant(n, bound);
+  const Eigen::VectorXd lower = -upper;
+  SaturationInNullSpaceSolver solver;
+  SaturationInNullSpaceResult result;
+  for (auto _ : state) {
+    solver.solve(problem.jacobian, problem.taskRate, lower, upper, result);
+    keep(result);
+  }
+  state.counters["passes"] = result.iterations;
+  state.counters["saturated"] = static_cast<double>(result.saturatedJoints.size());
+  skipUnlessSolved(state, result);
+}
+
+void BM_SaturationInNullSpace(benchmark::State& state) {
+  runSaturation(state, 100.0);  // the pseudo-inverse fits: one pass
+}
+
+void BM_SaturationInNullSpaceWorstCase(benchmark::State& state) {
+  runSaturation(state, 1e-4);  // every pass saturates one more joint until J W loses rank
+}
+
+void beyondJointCounts(benchmark::internal::Benchmark* benchmark) {
+  benchmark->ArgName("n")->Arg(3)->Arg(20);
+}
+
+BENCHMARK(BM_TaskPriority)->Apply(beyondJointCounts);
+BENCHMARK(BM_SingularityRobustPriority)->Apply(beyondJointCounts);
+BENCHMARK(BM_WeightedLeastNorm)->Apply(beyondJointCounts);
+BENCHMARK(BM_SelectivelyDamped)->Apply(beyondJointCounts);
+BENCHMARK(BM_SaturationInNullSpace)->Apply(beyondJointCounts);
+BENCHMARK(BM_SaturationInNullSpaceWorstCase)->Apply(beyondJointCounts);
 
 }  // namespace
 }  // namespace redlab::bench

@@ -45,8 +45,8 @@ class ExampleBrowserTest : public ::testing::Test {
 
 TEST_F(ExampleBrowserTest, ListsTheBuiltInExamplesByTitle) {
   const std::vector<ExampleEntry> examples = builtInExamples();
-  ASSERT_EQ(examples.size(), 17u);
-  ASSERT_EQ(browser_.list()->count(), 17);
+  ASSERT_EQ(examples.size(), 22u);  // the book's 17 and five compare scenes beyond it
+  ASSERT_EQ(browser_.list()->count(), 22);
   for (int row = 0; row < 7; ++row) {
     EXPECT_EQ(browser_.list()->item(row)->text(), examples[row].title);
     EXPECT_EQ(browser_.list()->item(row)->toolTip(), examples[row].name);

@@ -87,7 +87,7 @@ TEST(SceneDocument, BadFileLeavesTheSceneUntouched) {
 
 TEST(SceneDocument, EveryBuiltInExampleLoads) {
   const std::vector<ExampleEntry> examples = builtInExamples();
-  EXPECT_EQ(examples.size(), 17u);
+  EXPECT_EQ(examples.size(), 22u);  // the book's 17 and five compare scenes beyond it
   SceneDocument document;
   for (const ExampleEntry& entry : examples) {
     SCOPED_TRACE(entry.name.toStdString());

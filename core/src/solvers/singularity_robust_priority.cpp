@@ -31,18 +31,18 @@ void SingularityRobustPrioritySolver::solve(const Eigen::MatrixXd& jacobian,
 
   const int k = static_cast<int>(activeJacobian_.rows());
   result.secondaryRows = k;
-  main_.nullProjector(projector_);
   if (k > 0) {
     secondary_.compute(activeJacobian_, options_.rankTolerance);
     result.secondaryRank = secondary_.rank();
     secondary_.apply(activeRate_, options_.lambda, secondaryRate_);
-    result.jointRates.noalias() += projector_ * secondaryRate_;
+    main_.projectOntoNullSpace(secondaryRate_);  // P (J_c)_lambda z-dot
+    result.jointRates += secondaryRate_;
   }
   detail::computeTaskError(jacobian, taskRate, result);
 
   if (options_.keepMatrices) {
     main_.inverse(options_.lambda, result.dampedInverse);
-    result.projector = projector_;
+    main_.nullProjector(result.projector);
     if (k > 0)
       secondary_.inverse(options_.lambda, result.secondaryInverse);
     else

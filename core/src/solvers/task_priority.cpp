@@ -46,10 +46,11 @@ void TaskPrioritySolver::solve(const Eigen::MatrixXd& jacobian, const Eigen::Vec
 
   const int k = static_cast<int>(activeJacobian_.rows());
   result.secondaryRows = k;
-  main_.nullProjector(projector_);
   if (k > 0) {
-    // The secondary task acts only through P: (J_c P)_lambda (z-dot - J_c J^+ x-dot).
-    projectedTask_.noalias() = activeJacobian_ * projector_;
+    // The secondary task acts only through P: (J_c P)_lambda (z-dot - J_c J^+ x-dot). J_c P =
+    // J_c - (J_c v_i) v_i^T over the kept directions, without the n x n projector.
+    projectedTask_ = activeJacobian_;
+    main_.projectRows(projectedTask_);
     secondary_.compute(projectedTask_, projectedTolerance(activeJacobian_, options_.rankTolerance));
     result.secondaryRank = secondary_.rank();
     result.secondaryFullRank = secondary_.rank() == k;
@@ -62,7 +63,7 @@ void TaskPrioritySolver::solve(const Eigen::MatrixXd& jacobian, const Eigen::Vec
 
   if (options_.keepMatrices) {
     main_.inverse(0.0, result.pseudoInverse);
-    result.projector = projector_;
+    main_.nullProjector(result.projector);
     result.projectedTask = k > 0 ? projectedTask_ : Eigen::MatrixXd(0, n);
     if (k > 0)
       secondary_.inverse(options_.lambda, result.projectedInverse);

@@ -68,7 +68,7 @@ TEST(SaturationInNullSpace, IsThePseudoInverseWhenItFits) {
   EXPECT_EQ(result.taskScale, 1.0);
   EXPECT_TRUE(result.saturatedJoints.empty());
   const PseudoInverseResult pinv = PseudoInverseSolver{}.solve(problem.jacobian, problem.taskRate);
-  EXPECT_TRUE(matricesNear(result.jointRates, pinv.jointRates, 0.0));
+  EXPECT_TRUE(matricesNear(result.jointRates, pinv.jointRates, 1e-14));
 }
 
 TEST(SaturationInNullSpace, HandCheckedPrrSlowsTheTaskWithTwoJointsSaturated) {

@@ -53,7 +53,6 @@ class SingularityRobustPrioritySolver {
   SvdInverse secondary_;
   Eigen::MatrixXd activeJacobian_;
   Eigen::VectorXd activeRate_;
-  Eigen::MatrixXd projector_;
   Eigen::VectorXd secondaryRate_;
 };
 

@@ -60,7 +60,6 @@ class TaskPrioritySolver {
   SvdInverse secondary_;            // of J_c P
   Eigen::MatrixXd activeJacobian_;  // the rows of J_c with weight > 0
   Eigen::VectorXd activeRate_;
-  Eigen::MatrixXd projector_;
   Eigen::MatrixXd projectedTask_;
   Eigen::VectorXd residual_;
   Eigen::VectorXd correction_;
