@@ -44,7 +44,8 @@ class NullSpaceProjectionSolver {
   /// `secondary` is v (n entries). Throws std::invalid_argument when sizes disagree.
   void solve(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
              const Eigen::VectorXd& secondary, NullSpaceProjectionResult& result);
-  NullSpaceProjectionResult solve(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+  NullSpaceProjectionResult solve(const Eigen::MatrixXd& jacobian,
+                                  const Eigen::VectorXd& taskRate,
                                   const Eigen::VectorXd& secondary);
 
  private:
