@@ -14,7 +14,7 @@ namespace {
 // A rate this close to its bound is within it (the 1e-12), and an a_i this small
 // cannot be scaled into the box.
 constexpr double kBoxTolerance = 1e-12;
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kNoBound = std::numeric_limits<double>::infinity();
 
 bool withinBox(const Eigen::VectorXd& rate, const Eigen::VectorXd& lower,
                const Eigen::VectorXd& upper) {
@@ -114,8 +114,8 @@ void SaturationInNullSpaceSolver::solve(const Eigen::MatrixXd& jacobian,
     }
     // q-dot(s) = b + s a for the free joints; the saturated ones have a_i = 0 exactly.
     svd_.apply(taskRate, 0.0, taskPart_);
-    double scaleMax = kInfinity;
-    double scaleMin = -kInfinity;
+    double scaleMax = kNoBound;
+    double scaleMin = -kNoBound;
     int critical = -1;
     bool blocked = false;
     for (int i = 0; i < n; ++i) {

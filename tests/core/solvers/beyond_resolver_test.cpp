@@ -100,7 +100,7 @@ TEST(BeyondResolver, RefusesBadSettings) {
   EXPECT_THROW(resolver.beginStep(prrArm(), samples::posture(0, 0, 0), 0.1), std::invalid_argument);
 }
 
-RedundancyProblem limitedPrr(Method method) {
+RedundancyProblem limitedPrrProblem(Method method) {
   RedundancyProblem problem;
   problem.model = prrArm();
   problem.model.joints[0].limits = JointLimits{-0.2, 0.6, 0.0};
@@ -111,7 +111,7 @@ RedundancyProblem limitedPrr(Method method) {
 
 TEST(BeyondResolver, AnSnsRunKeepsEveryRateAndPositionInsideItsBounds) {
   for (Integrator integrator : {Integrator::Euler, Integrator::RungeKutta4}) {
-    RedundancyProblem problem = limitedPrr(Method::SaturationInNullSpace);
+    RedundancyProblem problem = limitedPrrProblem(Method::SaturationInNullSpace);
     problem.settings.rateBounds = Eigen::Vector3d(0.08, 0.3, 0.3);
     TrajectoryPlan plan;
     plan.initialPosture = samples::posture(0.25, samples::kPi / 12, samples::kPi / 3);
@@ -136,7 +136,7 @@ TEST(BeyondResolver, AnSnsRunKeepsEveryRateAndPositionInsideItsBounds) {
 }
 
 TEST(BeyondResolver, AWlnRunKeepsClearOfTheLimitsAndStopsNamingAJointStartedAtOne) {
-  RedundancyProblem problem = limitedPrr(Method::WeightedLeastNorm);
+  RedundancyProblem problem = limitedPrrProblem(Method::WeightedLeastNorm);
   TrajectoryPlan plan;
   plan.initialPosture = samples::posture(0.25, samples::kPi / 12, samples::kPi / 3);
   plan.target = Eigen::Vector2d(1.0, 0.2);
