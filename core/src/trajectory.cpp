@@ -279,6 +279,7 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
       tracking->plan(t, x.head<2>(), desired, planned);  // step 3 along a path
     else
       planned = plan.deceleration * (plan.target - x) / ((N + 1 - k) * dt);  // step 3, Eq. 2.69
+    resolver.beginStep(model, q, dt);  // wln's weights and the sns box, once per step
     detail::resolveRatesWithJacobian(problem, environment, resolver, q, planned, step);  // step 4
     const Resolution& r = step.resolution;
     h.setTime(c, t);
