@@ -29,13 +29,20 @@ void checkLink(const ArmModel& model, int link) {
   throw std::invalid_argument("posture contains NaN or infinite values");
 }
 
-}  // namespace
-
-void checkPosture(const ArmModel& model, const Eigen::VectorXd& q) {
+// checkPosture() for the functions below: forced inline, since a run builds J_e at every step
+// and a call for three comparisons costs as much as they do.
+[[gnu::always_inline]] inline void checkPostureHere(const ArmModel& model,
+                                                    const Eigen::VectorXd& q) {
   if (q.size() != model.dof())
     throwPostureSizeMismatch(model, q.size());
   if (!detail::allFiniteValues(q))
     throwNonFinitePosture();
+}
+
+}  // namespace
+
+void checkPosture(const ArmModel& model, const Eigen::VectorXd& q) {
+  checkPostureHere(model, q);
 }
 
 void framePoints(const ArmModel& model, const Eigen::VectorXd& q, Eigen::Matrix2Xd& points) {
@@ -159,7 +166,7 @@ void jacobianAndTip(const ArmModel& model, const Eigen::VectorXd& q, TaskSpace s
 
 void endEffectorJacobian(const ArmModel& model, const Eigen::VectorXd& q, TaskSpace space,
                          Eigen::MatrixXd& jacobian) {
-  checkPosture(model, q);
+  checkPostureHere(model, q);
   Eigen::Vector3d tip;
   jacobianAndTip(model, q, space, jacobian, tip);
 }

@@ -8,6 +8,7 @@
 #include "math_constants.h"
 #include "redlab/kinematics.h"
 #include "redlab/session/lab_defaults.h"
+#include "redlab/velocity_resolver.h"
 
 namespace redlab {
 namespace {
@@ -78,6 +79,7 @@ Eigen::VectorXd resized(const Eigen::VectorXd& v, int n, double fill) {
 
 void fitSettings(ResolverSettings& settings, int n) {
   settings.dampingWeights = resized(settings.dampingWeights, n, kDefaultDampingWeight);
+  settings.rateBounds = resized(settings.rateBounds, n, kDefaultRateBound);
 }
 
 // The rows of a joint-position task that holds chosen joints: those that still exist, with

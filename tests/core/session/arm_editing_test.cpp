@@ -81,6 +81,7 @@ TEST(ArmEditing, EverythingSizedByTheJointsFollowsTheNewCount) {
   ScenarioVariant variant;
   variant.label = "cc";
   variant.settings = scene.problem.settings;
+  variant.settings.rateBounds = Eigen::Vector3d(0.4, 0.5, 0.6);  // sns's, one per joint
   scene.variants.push_back(variant);
   rebuildScenarioProblem(scene);
 
@@ -92,6 +93,8 @@ TEST(ArmEditing, EverythingSizedByTheJointsFollowsTheNewCount) {
   EXPECT_EQ(adapted.problem.settings.dampingWeights.size(), 4);
   EXPECT_DOUBLE_EQ(adapted.problem.settings.dampingWeights[3], kDefaultDampingWeight);
   EXPECT_EQ(adapted.variants[0].settings.dampingWeights.size(), 4);
+  EXPECT_EQ(adapted.variants[0].settings.rateBounds.size(), 4);
+  EXPECT_DOUBLE_EQ(adapted.variants[0].settings.rateBounds[3], kDefaultRateBound);
   ASSERT_TRUE(adapted.cost.has_value());
   EXPECT_TRUE(costFollowsLimits(*adapted.cost, longer)) << "a derived cost is derived again";
   EXPECT_EQ(adapted.obstacles[0].links, std::vector<int>{2});
