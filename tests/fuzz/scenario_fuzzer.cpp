@@ -31,6 +31,8 @@ void checkUsable(const redlab::Scenario& scenario) {
 
   redlab::TrajectoryPlan shortPlan = scenario.plan;
   shortPlan.intervals = 1;
+  // A circle's N must be a multiple of its cycles: one interval of one cycle of the same path.
+  shortPlan.path.cycles = 1;
   // One interval admits alpha <= 1 only (checkPlan(): a larger alpha diverges).
   shortPlan.deceleration = std::min(shortPlan.deceleration, 1.0);
   redlab::runTrajectory(scenario.problem, shortPlan, scenario.obstacles);
