@@ -8,6 +8,7 @@ add_library(redlab_widgets STATIC
   scene_document.cpp
   plot_series.cpp
   plot_panel.cpp
+  plot_style.cpp
   series_decimation.cpp
   example_browser.cpp
   arm_canvas.cpp
@@ -34,6 +35,7 @@ add_library(redlab_widgets STATIC
   recent_files.cpp
   ${PROJECT_SOURCE_DIR}/resources/scenarios.qrc
 )
+redlab_unity(redlab_widgets)
 target_include_directories(redlab_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(redlab_widgets PUBLIC redlab::core Qt5::Widgets Qt5::PrintSupport
   QCustomPlot::QCustomPlot)

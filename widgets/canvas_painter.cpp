@@ -13,6 +13,7 @@
 
 #include "joint_gauge.h"
 #include "label_placement.h"
+#include "math_constants.h"
 #include "redlab/kinematics.h"
 #include "redlab/tasks/obstacle_task.h"
 #include "scene_document.h"
@@ -20,7 +21,6 @@
 namespace redlab::gui {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // A polyline in pixels; a single point as a dot (a zero-length round-capped line), as the run's
 // first step looks with the cursor at its start.
 void drawPixelPolyline(QPainter& painter, std::vector<QPointF> points) {

@@ -6,12 +6,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "math_constants.h"
 #include "redlab/jacobian_analysis.h"
 
 namespace redlab::gui {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Margins around what the gain plot must show, so that markers do not sit on the frame.
 constexpr double kSigmaHeadroom = 1.15;
 constexpr double kGainHeadroom = 1.25;

@@ -2,12 +2,10 @@
 
 #include <cmath>
 
+#include "math_constants.h"
 #include "redlab/kinematics.h"
 
 namespace redlab::gui {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
 
 JointGauge::JointGauge(const ArmModel& model, const Eigen::VectorXd& q, int joint,
                        const ViewTransform& view)

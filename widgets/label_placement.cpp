@@ -5,10 +5,11 @@
 #include <limits>
 #include <optional>
 
+#include "math_constants.h"
+
 namespace redlab::gui {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // The search: rings kRingStep pixels apart out to kSearchReach beyond the gap, each tried in
 // kDirections directions.
 constexpr double kRingStep = 8.0;

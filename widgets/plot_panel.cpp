@@ -13,16 +13,15 @@
 #include <limits>
 
 #include "canvas_style.h"
+#include "plot_style.h"
 #include "series_decimation.h"
 
 namespace redlab::gui {
 namespace {
 
 constexpr double kMillimetres = 1000.0;
-constexpr double kPenWidth = 2.5;
 // Point sizes chosen so that a plot stays legible on a projector at the back of a classroom.
-constexpr int kTickFontPoints = 13;
-constexpr int kLabelFontPoints = 14;
+constexpr int kPlotTickPoints = 13;
 constexpr int kLegendFontPoints = 13;
 
 // The canvas's Okabe-Ito colours (distinguishable with every common colour-vision
@@ -58,16 +57,6 @@ QString jointUnits(const std::vector<JointType>& joints, const QString& perTime)
   return units.join(", ");
 }
 
-void styleAxis(QCPAxis* axis, const QString& label) {
-  QFont tickFont = axis->tickLabelFont();
-  tickFont.setPointSize(kTickFontPoints);
-  axis->setTickLabelFont(tickFont);
-  QFont labelFont = axis->labelFont();
-  labelFont.setPointSize(kLabelFontPoints);
-  axis->setLabelFont(labelFont);
-  axis->setLabel(label);
-}
-
 }  // namespace
 
 bool PlotPanel::Layout::operator==(const Layout& other) const {
@@ -92,8 +81,8 @@ PlotPanel::PlotPanel(const SceneDocument& document, QWidget* parent)
     // One polyline per graph instead of a segment per sample: with 20 joints x 600 samples
     // per live window this keeps a replot within a frame (tests/benchmarks/gui).
     plot->setPlottingHint(QCP::phFastPolylines, true);
-    styleAxis(plot->xAxis, tr("Time t (s)"));
-    styleAxis(plot->yAxis, QString());
+    styleAxis(plot->xAxis, tr("Time t (s)"), kPlotTickPoints);
+    styleAxis(plot->yAxis, QString(), kPlotTickPoints);
     // The legend sits right of the axes so that it never hides a curve, at the top of a
     // column whose empty element below takes the spare height (else the entries spread out).
     plot->legend->setVisible(true);
@@ -267,7 +256,7 @@ void PlotPanel::rebuildGraphs(const Layout& layout) {
     const int index = static_cast<int>(kind);
     QCPGraph* graph = plots_[index]->addGraph();
     graph->setName(name);
-    graph->setPen(QPen(paletteColour(colour), kPenWidth, style));
+    graph->setPen(QPen(paletteColour(colour), kCurvePenWidth, style));
     series_[index].push_back(series);
   };
 
@@ -329,7 +318,7 @@ void PlotPanel::addGhostGraphs(const std::vector<QString>& labels) {
     const int ownGraphs = static_cast<int>(series_[i].size());
     for (int ghost = 0; ghost < static_cast<int>(labels.size()); ++ghost) {
       // The canvas's colour and dash of this ghost, so that arm and curves read as one.
-      const QPen pen(style::ghostColour(ghost), kPenWidth, style::ghostLine(ghost));
+      const QPen pen(style::ghostColour(ghost), kCurvePenWidth, style::ghostLine(ghost));
       bool named = false;
       for (int g = 0; g < ownGraphs; ++g) {
         PlotSeries series = series_[i][g];

@@ -14,7 +14,7 @@
 namespace redlab::gui {
 namespace {
 
-QString formatNumber(double value, int decimals) {
+QString formatReadout(double value, int decimals) {
   return std::isfinite(value) ? QString::number(value, 'f', decimals) : QString("–");
 }
 
@@ -77,10 +77,10 @@ void StatusReadout::refresh() {
   for (const std::string& name : activeTaskNames(document_.session().shownRates()))
     active << QString::fromStdString(name);
   if (document_.mode() == RunMode::Rates)
-    parts << QString("|J dq/dt − ẋ| %1 mm/s").arg(formatNumber(1e3 * error, 2));
+    parts << QString("|J dq/dt − ẋ| %1 mm/s").arg(formatReadout(1e3 * error, 2));
   else
-    parts << QString("error %1 mm").arg(formatNumber(1e3 * error, 2));
-  parts << QString("σ<sub>min</sub> %1").arg(formatNumber(smallest, 4));
+    parts << QString("error %1 mm").arg(formatReadout(1e3 * error, 2));
+  parts << QString("σ<sub>min</sub> %1").arg(formatReadout(smallest, 4));
   parts << QString("active: %1").arg(active.isEmpty() ? QString("none") : active.join(", "));
   const CollisionReport& report = document_.collisions();
   int touching = 0;
@@ -93,13 +93,13 @@ void StatusReadout::refresh() {
                  .arg(touching)
                  .arg(touching == 1 ? "" : "s");
   else
-    parts << QString("clearance %1 mm").arg(formatNumber(1e3 * report.minClearance, 1));
+    parts << QString("clearance %1 mm").arg(formatReadout(1e3 * report.minClearance, 1));
   const FrameTiming& timing = document_.timing();
   parts << QString("solver %1 µs, Box2D %2 µs, paint %3 ms")
-               .arg(formatNumber(timing.solverMicros, 0))
-               .arg(formatNumber(timing.collisionMicros, 0))
-               .arg(formatNumber(canvas_.lastPaintMillis(), 1));
-  parts << QString("%1 fps").arg(formatNumber(framesPerSecond_, 0));
+               .arg(formatReadout(timing.solverMicros, 0))
+               .arg(formatReadout(timing.collisionMicros, 0))
+               .arg(formatReadout(canvas_.lastPaintMillis(), 1));
+  parts << QString("%1 fps").arg(formatReadout(framesPerSecond_, 0));
   label_->showText(parts.join("  ·  "));
 }
 

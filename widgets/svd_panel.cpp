@@ -14,6 +14,7 @@
 #include <limits>
 
 #include "jacobian_insight.h"
+#include "plot_style.h"
 #include "redlab/kinematics.h"
 #include "redlab/manipulability.h"
 #include "redlab/number_format.h"
@@ -22,10 +23,8 @@
 namespace redlab::gui {
 namespace {
 
-constexpr double kPenWidth = 2.5;
 // Point sizes for a side panel that still reads on a projector.
-constexpr int kTickFontPoints = 11;
-constexpr int kLabelFontPoints = 12;
+constexpr int kSvdTickPoints = 11;
 constexpr int kNumberFontPoints = 12;
 constexpr int kNoteFontPoints = 10;
 constexpr int kGainPlotHeight = 280;
@@ -47,20 +46,10 @@ QString number(double value) {
   return QString::fromStdString(formatFixed(value));
 }
 
-void styleAxis(QCPAxis* axis, const QString& label) {
-  QFont ticks = axis->tickLabelFont();
-  ticks.setPointSize(kTickFontPoints);
-  axis->setTickLabelFont(ticks);
-  QFont title = axis->labelFont();
-  title.setPointSize(kLabelFontPoints);
-  axis->setLabelFont(title);
-  axis->setLabel(label);
-}
-
 QCPGraph* addCurve(QCustomPlot* plot, const QColor& colour, Qt::PenStyle style,
                    const QString& name) {
   QCPGraph* graph = plot->addGraph();
-  graph->setPen(QPen(colour, kPenWidth, style));
+  graph->setPen(QPen(colour, kCurvePenWidth, style));
   graph->setName(name);
   return graph;
 }
@@ -118,15 +107,15 @@ SvdPanel::SvdPanel(const SceneDocument& document, QWidget* parent)
 
   gainPlot_ = new QCustomPlot(content);
   gainPlot_->setMinimumHeight(kGainPlotHeight);
-  styleAxis(gainPlot_->xAxis, tr("Singular value σ"));
-  styleAxis(gainPlot_->yAxis, tr("Gain (Eq. 2.48)"));
+  styleAxis(gainPlot_->xAxis, tr("Singular value σ"), kSvdTickPoints);
+  styleAxis(gainPlot_->yAxis, tr("Gain (Eq. 2.48)"), kSvdTickPoints);
   exactCurve_ = addCurve(gainPlot_, kBlue, Qt::DashLine, tr("1/σ (pseudo-inverse)"));
   dampedCurve_ = addCurve(gainPlot_, kVermillion, Qt::SolidLine, tr("σ/(σ²+λ²) (damped)"));
   exactMarks_ = addMarks(gainPlot_, kBlue, QCPScatterStyle::ssCircle);
   dampedMarks_ = addMarks(gainPlot_, kVermillion, QCPScatterStyle::ssDiamond);
   gainPlot_->legend->setVisible(true);
   QFont legendFont = gainPlot_->legend->font();
-  legendFont.setPointSize(kTickFontPoints);
+  legendFont.setPointSize(kSvdTickPoints);
   gainPlot_->legend->setFont(legendFont);
   // Top right stays empty: 1/sigma falls to the right and the damped curve peaks at lambda.
   gainPlot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
@@ -134,7 +123,7 @@ SvdPanel::SvdPanel(const SceneDocument& document, QWidget* parent)
 
   determinantPlot_ = new QCustomPlot(content);
   determinantPlot_->setMinimumHeight(kDeterminantPlotHeight);
-  styleAxis(determinantPlot_->yAxis, tr("det(J_a)"));
+  styleAxis(determinantPlot_->yAxis, tr("det(J_a)"), kSvdTickPoints);
   determinantCurve_ = addCurve(determinantPlot_, kGreen, Qt::SolidLine, tr("det(J_a)"));
   // The zero line is what the reader looks for: a crossing is an algorithmic singularity.
   auto* zero = new QCPItemStraightLine(determinantPlot_);
@@ -362,9 +351,10 @@ void SvdPanel::updateDeterminantPlot() {
     }
   }
   cursorLine_->setVisible(trajectory);
-  styleAxis(determinantPlot_->xAxis, document_.mode() == RunMode::Rates
-                                         ? tr("Posture number (rates mode)")
-                                         : tr("Time t (s)"));
+  styleAxis(
+      determinantPlot_->xAxis,
+      document_.mode() == RunMode::Rates ? tr("Posture number (rates mode)") : tr("Time t (s)"),
+      kSvdTickPoints);
   determinantCurve_->setData(keys, values, true);
   determinantPlot_->rescaleAxes();
   // Keep zero in view: the distance from the zero line is the point of the plot.
