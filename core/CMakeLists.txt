@@ -18,6 +18,7 @@ add_library(redlab_core STATIC
   src/trajectory.cpp
   src/trajectory_csv.cpp
   src/trajectory_path.cpp
+  src/path_simplification.cpp
   src/workspace_map.cpp
   src/live_step.cpp
   src/comparison.cpp

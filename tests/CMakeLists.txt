@@ -51,6 +51,7 @@ add_executable(core_tests
   core/session/live_trap_test.cpp
   core/session/plan_job_test.cpp
   core/session/arm_editing_test.cpp
+  core/session/path_editing_test.cpp
   core/trajectory_recording_test.cpp
   core/trajectory_path_test.cpp
   core/scenario_path_test.cpp

@@ -212,18 +212,35 @@ double minimumReach(const ArmModel& arm) {
   return std::max(0.0, 2.0 * longest - arm.totalLength());
 }
 
-void checkReachable(const Field& targetField, const ArmModel& arm, const Eigen::VectorXd& target) {
-  const double distance = std::hypot(target[0], target[1]);
+// Why `point` is out of the arm's reach (empty: it is within reach).
+std::string reachProblem(const ArmModel& arm, const Eigen::Vector2d& point) {
+  const double distance = point.norm();
   const double farthest = maximumReach(arm);
   if (distance > farthest + kReachMargin)
-    targetField.fail("the point is " + formatNumber(distance) +
-                     " m from the base, beyond the arm's reach of " + formatNumber(farthest) +
-                     " m (link lengths plus the prismatic joints' limits)");
+    return "the point is " + formatNumber(distance) +
+           " m from the base, beyond the arm's reach of " + formatNumber(farthest) +
+           " m (link lengths plus the prismatic joints' limits)";
   const double nearest = minimumReach(arm);
   if (distance < nearest - kReachMargin)
-    targetField.fail("the point is " + formatNumber(distance) +
-                     " m from the base, inside the circle of radius " + formatNumber(nearest) +
-                     " m that this revolute arm cannot fold into");
+    return "the point is " + formatNumber(distance) +
+           " m from the base, inside the circle of radius " + formatNumber(nearest) +
+           " m that this revolute arm cannot fold into";
+  return {};
+}
+
+void checkReachable(const Field& targetField, const ArmModel& arm, const Eigen::VectorXd& target) {
+  const std::string problem = reachProblem(arm, Eigen::Vector2d(target[0], target[1]));
+  if (!problem.empty())
+    targetField.fail(problem);
+}
+
+// The points of a circle nearest to and farthest from the base, which must both be in reach.
+std::pair<Eigen::Vector2d, Eigen::Vector2d> circleExtremes(const Eigen::Vector2d& centre,
+                                                           double radius) {
+  const double centreDistance = centre.norm();
+  const Eigen::Vector2d towards =
+      centreDistance > 0.0 ? Eigen::Vector2d(centre / centreDistance) : Eigen::Vector2d::UnitX();
+  return {std::abs(centreDistance - radius) * towards, (centreDistance + radius) * towards};
 }
 
 // -- trajectory and method ----------------------------------------------------------------
@@ -282,14 +299,11 @@ void checkPathStart(const Field& root, Scenario& scenario, WarningList& warnings
   const PathReference reference(plan.path, start, plan.period);
   if (plan.path.type == PathType::Circle) {
     // The circle's farthest and nearest points from the base must be within reach.
-    const double radius = (start - plan.path.centre).norm();
-    const double centreDistance = plan.path.centre.norm();
+    const auto [nearest, farthest] =
+        circleExtremes(plan.path.centre, (start - plan.path.centre).norm());
     const Field centre = path.member("centre");
-    const Eigen::Vector2d towards = centreDistance > 0.0
-                                        ? Eigen::Vector2d(plan.path.centre / centreDistance)
-                                        : Eigen::Vector2d::UnitX();
-    checkReachable(centre, arm, Eigen::VectorXd((centreDistance + radius) * towards));
-    checkReachable(centre, arm, Eigen::VectorXd(std::abs(centreDistance - radius) * towards));
+    checkReachable(centre, arm, Eigen::VectorXd(farthest));
+    checkReachable(centre, arm, Eigen::VectorXd(nearest));
   }
   plan.target = reference.end();
   // Euler multiplies the tracking error by 1 - K_p dt at every step, so from K_p dt = 2 on it
@@ -654,6 +668,39 @@ Scenario parseScenario(const std::string& text, const std::string& sourceName) {
   crossCheck(root, scenario, n, m, warnings);
   rebuildScenarioProblem(scenario);
   return scenario;
+}
+
+std::optional<PathIssue> findScenarioPathIssue(const Scenario& scenario, const TrajectoryPath& path,
+                                               const Eigen::VectorXd& posture) {
+  if (path.type == PathType::Line)
+    return std::nullopt;
+  const ArmModel& arm = scenario.problem.model;
+  if (scenario.problem.space != TaskSpace::Position)
+    return PathIssue{"path",
+                     "a polyline or circle needs the position task alone (m = 2): "
+                     "switch the orientation task off"};
+  if (path.points.size() > kMaxPathPoints)
+    return PathIssue{"path.points", "at most " + std::to_string(kMaxPathPoints) + " points"};
+  for (std::size_t i = 0; path.type == PathType::Polyline && i < path.points.size(); ++i) {
+    const std::string problem = reachProblem(arm, path.points[i]);
+    if (!problem.empty())
+      return PathIssue{"path.points[" + std::to_string(i) + "]", problem};
+  }
+  if (path.type == PathType::Circle && (path.cycles < 1 || path.cycles > kMaxPathCycles))
+    return PathIssue{"path.cycles",
+                     "must be a whole number from 1 to " + std::to_string(kMaxPathCycles)};
+  const Eigen::Vector2d start = forwardKinematics(arm, posture, TaskSpace::Position).head<2>();
+  if (auto issue = findPathIssue(path, start, scenario.plan.intervals))
+    return issue;
+  if (path.type == PathType::Circle) {
+    const auto [nearest, farthest] = circleExtremes(path.centre, (start - path.centre).norm());
+    for (const Eigen::Vector2d& point : {farthest, nearest}) {
+      const std::string problem = reachProblem(arm, point);
+      if (!problem.empty())
+        return PathIssue{"path.centre", "the circle leaves the reach: " + problem};
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace redlab

@@ -10,20 +10,11 @@
 #include "finite_values.h"
 #include "kinematics_detail.h"
 #include "redundancy_problem_detail.h"
+#include "segment_distance.h"
 
 namespace redlab {
 
 namespace {
-
-// Distance of point p from the segment a -> b (the planned straight-line path).
-double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                         const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double lengthSquared = ab.squaredNorm();
-  const double t =
-      lengthSquared > 0.0 ? std::clamp((p - a).dot(ab) / lengthSquared, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
 
 void requireFinite(bool ok, const char* field) {
   if (!ok)
@@ -286,8 +277,8 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
     storeColumn(h.q(), c, q);
     storeColumn(h.x(), c, x);
     storeColumn(h.plannedVelocity(), c, planned);
-    h.setPathDeviation(
-        c, tracking ? (x.head<2>() - desired).norm() : distanceToSegment(x.head<2>(), start, goal));
+    h.setPathDeviation(c, tracking ? (x.head<2>() - desired).norm()
+                                   : detail::distanceToSegment(x.head<2>(), start, goal));
     // A solver that rejected its input reports no singular values; the column gets zeros.
     if (r.singularValues.size() == h.singularValues().rows())
       storeColumn(h.singularValues(), c, r.singularValues);
@@ -342,7 +333,7 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
     h.q().col(c) = q;
     h.x().col(c) = x;
     h.setPathDeviation(c, reference ? (x.head<2>() - reference->position(plan.period)).norm()
-                                    : distanceToSegment(x.head<2>(), start, goal));
+                                    : detail::distanceToSegment(x.head<2>(), start, goal));
     // Nothing is planned or resolved at the last instant.
     h.jointRates().col(c).setZero();
     h.plannedVelocity().col(c).setZero();

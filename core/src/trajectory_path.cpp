@@ -157,4 +157,33 @@ double PathReference::length() const {
   return 0.0;
 }
 
+std::vector<Eigen::Vector2d> pathOutline(const TrajectoryPath& path, const Eigen::Vector2d& start) {
+  std::vector<Eigen::Vector2d> outline;
+  switch (path.type) {
+    case PathType::Line:
+      break;
+    case PathType::Polyline:
+      outline.push_back(start);
+      outline.insert(outline.end(), path.points.begin(), path.points.end());
+      break;
+    case PathType::Circle: {
+      const Eigen::Vector2d arm = start - path.centre;
+      const double radius = arm.norm();
+      if (!(radius > 0.0)) {
+        outline.push_back(start);
+        break;
+      }
+      const double startAngle = std::atan2(arm.y(), arm.x());
+      const double sign = path.direction == CircleDirection::Clockwise ? -1.0 : 1.0;
+      constexpr int kDegrees = 360;
+      for (int degree = 0; degree <= kDegrees; ++degree) {
+        const double angle = startAngle + sign * 2.0 * detail::kPi * degree / kDegrees;
+        outline.push_back(path.centre + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+      }
+      break;
+    }
+  }
+  return outline;
+}
+
 }  // namespace redlab

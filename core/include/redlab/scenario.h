@@ -137,6 +137,13 @@ struct Scenario {
 /// "<editor>") heads every error message. Throws ScenarioError.
 Scenario parseScenario(const std::string& text, const std::string& sourceName);
 
+/// What keeps `path`, run from the posture `posture`, from being this scenario's path: what
+/// the reader would say of it in a file (the field, e.g. `path.points[3]`, and the problem), or
+/// nullopt for a path a saved scene reads back. A line is always fine. The app checks a drawn
+/// or dragged path with it, so that the scene it saves loads again.
+std::optional<PathIssue> findScenarioPathIssue(const Scenario& scenario, const TrajectoryPath& path,
+                                               const Eigen::VectorXd& posture);
+
 /// Reads and parses a file. Throws ScenarioError (also when the file cannot be read).
 Scenario loadScenarioFile(const std::string& path);
 

@@ -56,6 +56,11 @@ struct PathIssue {
 std::optional<PathIssue> findPathIssue(const TrajectoryPath& path, const Eigen::Vector2d& start,
                                        int intervals);
 
+/// The path's shape as points to draw, from its start x_1: a polyline's vertices (x_1 first), a
+/// circle at every degree of one loop (all K loops are the same), nothing for a line (its end
+/// is the target). A circle of zero radius is the one point x_1.
+std::vector<Eigen::Vector2d> pathOutline(const TrajectoryPath& path, const Eigen::Vector2d& start);
+
 /// x_d(t) and x-dot_d(t) of a path started at x_1 with period T; a line has none (use
 /// Eq. 2.69). Construct only for a path findPathIssue() accepts.
 class PathReference {

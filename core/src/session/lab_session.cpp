@@ -135,7 +135,7 @@ void LabSession::afterEdit(const EditEffects& effects, bool replanAwaited) {
       setStatus(std::string(), false);
     changes_ |= kSceneChanged;
   }
-  if (effects.obstacleList)
+  if (effects.obstacleList || effects.path)
     changes_ |= kSceneChanged;
   const bool keepCursor = mode() == RunMode::Trajectory && trajectory_.has_value();
   if (effects.plan) {
@@ -432,9 +432,15 @@ std::string LabSession::acceptPlan(PlanOutcome outcome) {
                               : std::string(", ") + pathTypeKey(plan.path.type) +
                                     ", K_p = " + formatNumber(plan.pathGain)) +
                         "): ";
-  if (run.failed)
+  if (run.failed) {
     summary += "the method failed: " + run.message;
-  else if (run.reachedTarget)
+  } else if (!line && run.size() > 0) {
+    // A path is followed with a lag of about |x-dot_d| / K_p: the end is not the lesson, the
+    // largest distance from x_d(t) is.
+    summary += "largest path error " +
+               formatFixed(1e3 * run.history.pathDeviation().maxCoeff(), 1) + " mm, ended " +
+               formatFixed(1e3 * run.residual, 1) + " mm from the path's end";
+  } else if (run.reachedTarget)
     summary += "reached the target, residual " + formatFixed(1e3 * run.residual, 3) + " mm";
   else
     summary += "did NOT reach the target, residual " + formatFixed(1e3 * run.residual, 1) + " mm";
@@ -445,7 +451,7 @@ std::string LabSession::acceptPlan(PlanOutcome outcome) {
     for (const Eigen::VectorXd& q : cycles)
       summary += " " + formatNumber((q - trajectory_->history.q().col(0)).norm());
   }
-  setStatus(summary, run.failed || !run.reachedTarget);
+  setStatus(summary, run.failed || (line && !run.reachedTarget));
   statusDescribesRun_ = true;
   refreshDerived();
   changes_ |= kTrajectoryChanged | kCursorChanged | kFrameChanged;
@@ -645,17 +651,15 @@ void LabSession::describePlannedPath(const TrajectoryPlan& plan, const Eigen::Ve
   plannedTarget_ = goal;
   const Eigen::Vector2d start = plannedStart_.head<2>();
   plannedReference_.emplace(plan.path, start, plan.period);
-  if (plan.path.type == PathType::Polyline) {
-    plannedPath_.push_back(start);
-    plannedPath_.insert(plannedPath_.end(), plan.path.points.begin(), plan.path.points.end());
-    return;
-  }
-  plannedCycles_ = plan.path.cycles;
-  // One loop of the circle is enough to draw all K of them.
-  constexpr int kDegrees = 360;
-  for (int degree = 0; degree <= kDegrees; ++degree)
-    plannedPath_.push_back(
-        plannedReference_->position(plan.period * degree / (kDegrees * plannedCycles_)));
+  plannedPath_ = pathOutline(plan.path, start);
+  if (plan.path.type == PathType::Circle)
+    plannedCycles_ = plan.path.cycles;
+}
+
+Eigen::Vector2d LabSession::pathStart() const {
+  if (trajectory_)
+    return plannedStart_.head<2>();
+  return forwardKinematics(model(), scene_.posture, TaskSpace::Position).head<2>();
 }
 
 std::optional<Eigen::Vector2d> LabSession::desiredPositionAtCursor() const {

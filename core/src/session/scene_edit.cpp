@@ -30,6 +30,7 @@ struct EditNamer {
   std::string operator()(const edit::SetRecoveryGain&) const { return "Change task parameters"; }
   std::string operator()(const edit::SetCostParameters&) const { return "Change cost"; }
   std::string operator()(const edit::SetPlan&) const { return "Change plan"; }
+  std::string operator()(const edit::SetPath&) const { return "Change path"; }
   std::string operator()(const edit::AddVariant&) const { return "Add compared method"; }
   std::string operator()(const edit::RemoveVariant&) const { return "Remove compared method"; }
   std::string operator()(const edit::ResetScene&) const { return "Reset scene"; }

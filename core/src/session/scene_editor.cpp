@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 
+#include "redlab/kinematics.h"
 #include "redlab/number_format.h"
 #include "redlab/session/arm_editing.h"
 #include "redlab/session/lab_defaults.h"
@@ -363,6 +364,21 @@ struct EditVisitor {
     plan.deceleration = e.deceleration;
     plan.integrator = e.integrator;
     effects.plan = true;
+    return true;
+  }
+
+  bool operator()(const edit::SetPath& e) {
+    if (const std::optional<PathIssue> issue =
+            findScenarioPathIssue(scenario(), e.path, scene.posture))
+      return fail(issue->field + ": " + issue->problem);
+    scenario().plan.path = e.path;
+    if (e.path.type != PathType::Line) {
+      // As on reading a file: the target shown is where the path ends.
+      const Eigen::Vector2d start =
+          forwardKinematics(model(), scene.posture, TaskSpace::Position).head<2>();
+      scene.target.head<2>() = PathReference(e.path, start, scenario().plan.period).end();
+    }
+    effects.path = true;
     return true;
   }
 

@@ -112,6 +112,9 @@ class LabSession {
   /// The planned run's path other than a line, as points to draw (the polyline's vertices, a
   /// circle at every degree); empty for a line, which plannedStart() and plannedTarget() give.
   const std::vector<Eigen::Vector2d>& plannedPath() const { return plannedPath_; }
+  /// Where the scene's path starts, x_1 = f(q_1): the shown run's start, or without a run the
+  /// live posture's end-effector position, where a run would start.
+  Eigen::Vector2d pathStart() const;
   /// x_d(t) of the planned path at the cursor's time; nullopt for a line.
   std::optional<Eigen::Vector2d> desiredPositionAtCursor() const;
   /// A circle run: q at the end of each cycle (k = c N / K + 1), for ghost arms; else empty.

@@ -111,6 +111,12 @@ struct SetPlan {
   double deceleration{2.0};
   Integrator integrator{Integrator::Euler};
 };
+/// The path of the planned run: the straight line, a polyline (drawn, or a vertex dragged) or
+/// a circle (its centre dragged). Checked as a file's path would be (findScenarioPathIssue()),
+/// from the live posture, where a run starts; a shown run is run again along it.
+struct SetPath {
+  TrajectoryPath path{};
+};
 /// Compare mode: the scene's current method and parameters as one more variant.
 struct AddVariant {
   std::string label{};  ///< Empty: the method's key.
@@ -129,8 +135,8 @@ using SceneEdit =
                  edit::SetObstacleVelocity, edit::AddObstacle, edit::RemoveObstacle,
                  edit::SetJointLimits, edit::SetArm, edit::SetMethod, edit::SetSettings,
                  edit::SetTaskEnabled, edit::SetTaskWeight, edit::SetCriticalPointRule,
-                 edit::SetRecoveryGain, edit::SetCostParameters, edit::SetPlan, edit::AddVariant,
-                 edit::RemoveVariant, edit::ResetScene>;
+                 edit::SetRecoveryGain, edit::SetCostParameters, edit::SetPlan, edit::SetPath,
+                 edit::AddVariant, edit::RemoveVariant, edit::ResetScene>;
 
 /// The name of the edit for the undo menu ("Move obstacle", "Change method").
 std::string editName(const SceneEdit& edit);

@@ -20,6 +20,7 @@ struct EditEffects {
   bool posture{false};       ///< A new live posture: every arm starts again from it.
   bool variants{false};      ///< Compare variants added or removed.
   bool plan{false};          ///< T, N, alpha or the integrator (a shown run is not re-run).
+  bool path{false};          ///< The path of the run (a shown run is run again along it).
 };
 
 /// Applies `edit` to `scene`. On failure returns false, sets `error` (naming the field) and
