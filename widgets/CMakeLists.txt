@@ -13,7 +13,9 @@ add_library(redlab_widgets STATIC
   example_browser.cpp
   arm_canvas.cpp
   canvas_handles.cpp
+  path_handles.cpp
   canvas_painter.cpp
+  canvas_path_painting.cpp
   canvas_path_cache.cpp
   label_placement.cpp
   joint_gauge.cpp

@@ -22,6 +22,7 @@
 #include "canvas_painter.h"
 #include "number_list.h"
 #include "redlab/kinematics.h"
+#include "redlab/path_simplification.h"
 #include "scene_document.h"
 
 namespace redlab::gui {
@@ -61,6 +62,10 @@ class CanvasSignals final : public CanvasRequests {
   }
   void holdJoint(int joint) override { emit canvas_.jointHoldRequested(joint); }
   void releaseJoint() override { emit canvas_.jointReleaseRequested(); }
+  void setPath(const TrajectoryPath& path) override { emit canvas_.pathRequested(path); }
+  void setLinkLength(int joint, double length) override {
+    emit canvas_.linkLengthRequested(joint, length);
+  }
 
  private:
   ArmCanvas& canvas_;
@@ -345,7 +350,7 @@ std::unique_ptr<DragHandle> ArmCanvas::pickAt(const QPointF& pixel) const {
   // The legend is drawn over the scene: what it covers cannot be grabbed through it.
   if (legendRect().contains(pixel))
     return nullptr;
-  return pickHandle(buildCanvasHandles({document_, view_}, poseMode_), pixel);
+  return pickHandle(buildCanvasHandles({document_, view_}, poseMode_, overlays_.armEditing), pixel);
 }
 
 CanvasHandle ArmCanvas::handleAt(const QPointF& pixel) const {
@@ -354,7 +359,46 @@ CanvasHandle ArmCanvas::handleAt(const QPointF& pixel) const {
 }
 
 Qt::CursorShape ArmCanvas::idleCursor() const {
+  if (drawingPath_)
+    return Qt::CrossCursor;
   return poseMode_ ? Qt::OpenHandCursor : Qt::ArrowCursor;
+}
+
+void ArmCanvas::setArmEditing(bool on) {
+  if (overlays_.armEditing == on)
+    return;
+  overlays_.armEditing = on;
+  refreshHover();
+  update();
+}
+
+void ArmCanvas::setDrawingPath(bool on) {
+  if (drawingPath_ == on)
+    return;
+  drawingPath_ = on;
+  stroke_.clear();
+  setCursor(idleCursor());
+  if (on)
+    emit hoverTextChanged("Draw a path: press and drag from near the end-effector; Esc: cancel");
+  update();
+  emit drawingPathChanged(on);
+}
+
+void ArmCanvas::finishStroke() {
+  std::vector<Eigen::Vector2d> stroke = std::move(stroke_);
+  stroke_.clear();
+  setDrawingPath(false);
+  // Thinned to what a pixel and a half can tell apart on screen, at most 64 points.
+  std::vector<Eigen::Vector2d> points =
+      simplifyStroke(stroke, kMaxDrawnPathPoints, view_.toWorld(1.5));
+  if (points.size() < 2) {
+    showBanner("Draw a path: press, then drag the mouse before you let go");
+    return;
+  }
+  TrajectoryPath path;
+  path.type = PathType::Polyline;
+  path.points = std::move(points);
+  emit pathRequested(path);
 }
 
 void ArmCanvas::paintEvent(QPaintEvent*) {
@@ -369,6 +413,8 @@ void ArmCanvas::paintEvent(QPaintEvent*) {
   layers.drawAll(hovered_, shown);
   if (overlays_.legend && draggingLegend_)
     layers.drawLegendIn(legendRect());
+  if (!stroke_.empty())
+    layers.drawStroke(stroke_);
   if (!bannerText_.isEmpty())
     layers.drawBanner(bannerRect(), bannerText_, bannerOpacity_);
   jointLabels_ = layers.placedLabels();
@@ -383,6 +429,10 @@ void ArmCanvas::mousePressEvent(QMouseEvent* event) {
   }
   if (event->button() != Qt::LeftButton)
     return;
+  if (drawingPath_) {
+    stroke_ = {view_.toWorld(event->localPos())};
+    return;
+  }
   if (legendRect().contains(event->localPos())) {
     // The legend is carried to another corner; where it is dropped decides which.
     legendTopLeft_ = legendRect().topLeft();
@@ -403,6 +453,14 @@ void ArmCanvas::mousePressEvent(QMouseEvent* event) {
 
 void ArmCanvas::mouseMoveEvent(QMouseEvent* event) {
   const QPointF pixel = event->localPos();
+  if (drawingPath_) {
+    // A point per two pixels of travel: enough for the thinning, few for a long stroke.
+    if (!stroke_.empty() && view_.toPixels((view_.toWorld(pixel) - stroke_.back()).norm()) >= 2.0) {
+      stroke_.push_back(view_.toWorld(pixel));
+      update();
+    }
+    return;
+  }
   if (draggingLegend_) {
     legendTopLeft_ = pixel - legendGrip_;
     update();
@@ -436,6 +494,13 @@ void ArmCanvas::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void ArmCanvas::mouseReleaseEvent(QMouseEvent* event) {
+  if (drawingPath_) {
+    if (event->button() == Qt::LeftButton && !stroke_.empty()) {
+      stroke_.push_back(view_.toWorld(event->localPos()));
+      finishStroke();
+    }
+    return;
+  }
   if (draggingLegend_) {
     const QPointF centre = legendRect().center();
     draggingLegend_ = false;
@@ -484,6 +549,10 @@ void ArmCanvas::wheelEvent(QWheelEvent* event) {
 }
 
 void ArmCanvas::keyPressEvent(QKeyEvent* event) {
+  if (event->key() == Qt::Key_Escape && drawingPath_) {
+    setDrawingPath(false);
+    return;
+  }
   if (event->key() == Qt::Key_F) {
     fitToScene();
     return;

@@ -30,6 +30,7 @@
 #include "canvas_path_cache.h"
 #include "canvas_style.h"
 #include "redlab/arm_model.h"
+#include "redlab/trajectory_path.h"
 #include "view_transform.h"
 
 class QAction;
@@ -62,6 +63,15 @@ class ArmCanvas : public QWidget {
   void setShowNullSpace(bool on);
   /// Larger lines and labels for a projector.
   void setPresentation(bool on);
+  /// The arm is being edited (its tab is shown): the links' far ends become handles of their
+  /// lengths, and take a press before anything else there.
+  void setArmEditing(bool on);
+  bool armEditing() const { return overlays_.armEditing; }
+  /// Path > Draw: the next press-drag-release draws a path (then thinned to at most
+  /// kMaxDrawnPathPoints points and sent as pathRequested()); Esc gives up. Ends by itself
+  /// after the stroke, with drawingPathChanged(false).
+  void setDrawingPath(bool on);
+  bool drawingPath() const { return drawingPath_; }
   /// Shows the whole scene: the arm's reach, the target and the obstacles, clear of the legend.
   void fitToScene();
 
@@ -118,6 +128,11 @@ class ArmCanvas : public QWidget {
   void jointValueRequested(int joint, double value);
   void jointHoldRequested(int joint);
   void jointReleaseRequested();
+  /// A path drawn, or a path point or the circle dragged (trajectory mode).
+  void pathRequested(const redlab::TrajectoryPath& path);
+  /// Arm editing: link `joint`'s fixed length l_i (m).
+  void linkLengthRequested(int joint, double length);
+  void drawingPathChanged(bool on);
   /// A drag began or ended: lets an undo stack merge one drag into one edit.
   void dragStarted();
   void dragFinished();
@@ -151,6 +166,8 @@ class ArmCanvas : public QWidget {
   /// The hover line and the hovered handle for the scene as it now is (after a new scene or
   /// mode: the old text would describe what is no longer there).
   void refreshHover();
+  /// The stroke drawn becomes a polyline path (or a banner says why not).
+  void finishStroke();
   /// A failing method or another error in the document's status: the banner shows it once.
   void showStatusError();
   void buildLegendMenu();
@@ -172,6 +189,9 @@ class ArmCanvas : public QWidget {
   std::unique_ptr<CanvasSignals> requests_;
   bool panning_{false};
   QPointF lastMouse_{};
+  bool drawingPath_{false};
+  /// The path being drawn, world points as the mouse gave them (empty: no stroke under way).
+  std::vector<Eigen::Vector2d> stroke_;
   double lastPaintMillis_{0.0};
   std::vector<QRectF> jointLabels_;
 

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "redlab/arm_model.h"
+#include "redlab/trajectory_path.h"
 
 namespace redlab::gui {
 
@@ -33,8 +34,12 @@ struct CanvasHandle {
     LimitUpper,
     BufferLower,
     BufferUpper,
-    Link,      ///< Pose mode: the link after joint `index`
-    TaskRate,  ///< Rates mode: the tip of the x-dot arrow at the end-effector
+    Link,          ///< Pose mode: the link after joint `index`
+    TaskRate,      ///< Rates mode: the tip of the x-dot arrow at the end-effector
+    PathVertex,    ///< Trajectory mode: polyline point `index` (0-based, after x_1)
+    CircleCentre,  ///< Trajectory mode: the circle path's centre
+    CircleRadius,  ///< Trajectory mode: the circle's point opposite x_1
+    LinkLength,    ///< Arm editing: the far end of link `index`
   };
   Kind kind{Kind::None};
   int index{-1};  ///< Obstacle or joint index (0-based)
@@ -61,6 +66,10 @@ class CanvasRequests {
   /// releaseJoint().
   virtual void holdJoint(int joint) = 0;
   virtual void releaseJoint() = 0;
+  /// Trajectory mode: the scene's path (a vertex or the circle dragged).
+  virtual void setPath(const TrajectoryPath& path) = 0;
+  /// Arm editing: the fixed length l_i of one link (0-based).
+  virtual void setLinkLength(int joint, double length) = 0;
 };
 
 /// What a handle reads: the scene and the map from metres to pixels. Both must outlive it.

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "joint_gauge.h"
+#include "path_handles.h"
 #include "redlab/kinematics.h"
 #include "scene_document.h"
 #include "view_transform.h"
@@ -34,10 +35,24 @@ QString jointUnit(const ArmModel& model, int joint) {
 
 }  // namespace
 
-HandleList buildCanvasHandles(const HandleContext& context, bool poseMode) {
+HandleList buildCanvasHandles(const HandleContext& context, bool poseMode, bool armEditing) {
   const SceneDocument& document = context.document;
   const ArmModel& model = document.model();
   HandleList handles;
+  if (armEditing)
+    for (int link = model.dof() - 1; link >= 0; --link)
+      handles.push_back(std::make_unique<LinkLengthHandle>(context, link));
+  const TrajectoryPath& path = document.scenario().plan.path;
+  if (document.mode() == RunMode::Trajectory) {
+    // Before the target: a polyline's last point is where the target is drawn.
+    for (int i = static_cast<int>(path.points.size()) - 1;
+         path.type == PathType::Polyline && i >= 0; --i)
+      handles.push_back(std::make_unique<PathVertexHandle>(context, i));
+    if (path.type == PathType::Circle) {
+      handles.push_back(std::make_unique<CircleCentreHandle>(context));
+      handles.push_back(std::make_unique<CircleRadiusHandle>(context));
+    }
+  }
   if (document.mode() == RunMode::Rates)
     handles.push_back(std::make_unique<TaskRateHandle>(context));
   else

@@ -21,10 +21,12 @@ namespace redlab::gui {
 
 using HandleList = std::vector<std::unique_ptr<DragHandle>>;
 
-/// Every handle of the scene as it stands, in the order a press prefers them: the target (or in
-/// rates mode the x-dot arrow), each joint's limit squares and buffer circles, in pose mode the
-/// links from the tip down, then the obstacles from the last added down (ring before body).
-HandleList buildCanvasHandles(const HandleContext& context, bool poseMode);
+/// Every handle of the scene as it stands, in the order a press prefers them: while the arm is
+/// edited the links' far ends, in trajectory mode the path's points (or the circle's centre and
+/// far point), the target (or in rates mode the x-dot arrow), each joint's limit squares and
+/// buffer circles, in pose mode the links from the tip down, then the obstacles from the last
+/// added down (ring before body).
+HandleList buildCanvasHandles(const HandleContext& context, bool poseMode, bool armEditing = false);
 
 /// The handle a press at `pixel` grabs, taken out of `handles`: the first one in reach, unless it
 /// belongs to a cluster (DragHandle::cluster(), the joint gauges' handles): then the nearest of

@@ -80,7 +80,7 @@ const std::vector<LegendEntry>& legendEntries(RunMode mode) {
   static const std::vector<LegendEntry> live = {
       {style::kVermillion, Qt::SolidLine, "target x^d"},
       {style::kGreen, Qt::SolidLine, "path travelled"},
-      {style::kBlack, Qt::DashLine, "planned straight line"},
+      {style::kBlack, Qt::DashLine, "planned path x_d(t)"},
       {style::kSkyBlue, Qt::DashLine, "surface of influence"},
       {style::kOrange, Qt::SolidLine, "critical point, avoidance direction"},
       {style::kBuffer, Qt::SolidLine, "limit buffer (red: weight W_0)"},
@@ -115,10 +115,12 @@ void CanvasPainter::drawAll(const CanvasHandle& hovered, const CanvasOverlays& o
     legendBox_ = legendRect(document_.mode(), p_.font(), viewport_, overlays.legendCorner);
   drawGrid();
   drawObstacles();
-  drawPaths();
+  drawPaths(hovered);
   drawLimitGauges(hovered);
   drawGhosts();
   drawArm();
+  if (overlays.armEditing)
+    drawLinkLengthHandles(hovered);
   drawCriticalPoints();
   if (overlays.manipulability)
     drawManipulability();
@@ -212,25 +214,22 @@ void CanvasPainter::drawObstacles() {
   }
 }
 
-void CanvasPainter::drawPaths() {
+void CanvasPainter::drawPaths(const CanvasHandle& hovered) {
   if (document_.mode() == RunMode::Rates)
     return;  // the arm stands still
   const double width = sizes_.path;
+  if (document_.mode() == RunMode::Trajectory)
+    drawScenePath(hovered);
   if (document_.mode() == RunMode::Trajectory && document_.trajectory()) {
     const TrajectoryResult& run = *document_.trajectory();
     const LabSession& session = document_.session();
-    p_.setPen(QPen(style::kBlack, 1.5, Qt::DashLine));
     if (session.plannedPath().empty()) {
       // The planned straight line x_1 -> x^d (Eq. 2.67).
+      p_.setPen(QPen(style::kBlack, 1.5, Qt::DashLine));
       p_.drawLine(view_.toPixels(document_.plannedStart().head<2>()),
                   view_.toPixels(document_.plannedTarget().head<2>()));
     } else {
-      // A polyline or circle: the path x_d(t) the run tracks, and where x_d is at the cursor.
-      QPolygonF planned;
-      for (const Eigen::Vector2d& point : session.plannedPath())
-        planned << view_.toPixels(point);
-      p_.setBrush(Qt::NoBrush);
-      p_.drawPolyline(planned);
+      // A polyline or circle (drawn by drawScenePath): where x_d is at the cursor.
       drawCycleGhosts(session.cyclePostures());
       if (const std::optional<Eigen::Vector2d> desired = session.desiredPositionAtCursor()) {
         const QPointF at = view_.toPixels(*desired);

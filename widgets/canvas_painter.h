@@ -35,7 +35,16 @@ class CanvasPainter {
   void drawGrid();
   void drawScaleBar();
   void drawObstacles();
-  void drawPaths();
+  /// The run's path (planned, travelled, ahead) or in live mode the trace; in trajectory mode
+  /// also the scene's path with its handles (drawScenePath).
+  void drawPaths(const CanvasHandle& hovered = {});
+  /// Trajectory mode, a path other than the line: its outline from x_1 (dashed) and its
+  /// handles, the polyline's points or the circle's centre and far point.
+  void drawScenePath(const CanvasHandle& hovered);
+  /// While the arm is edited: a square at each link's far end, the handle of its length.
+  void drawLinkLengthHandles(const CanvasHandle& hovered);
+  /// A path being drawn with the mouse (world points), before it is thinned.
+  void drawStroke(const std::vector<Eigen::Vector2d>& stroke);
   void drawLimitGauges(const CanvasHandle& hovered);
   void drawArm();
   /// A circle run's posture at the end of each cycle, as faint arms (the drift of Klein and

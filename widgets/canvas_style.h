@@ -64,6 +64,7 @@ struct CanvasOverlays {
   bool manipulability{false};  ///< the velocity ellipse at the end-effector
   bool nullSpace{false};       ///< a unit null-space direction on the joints
   bool legend{true};           ///< the key to the colours and lines
+  bool armEditing{false};      ///< the links' length handles (the Arm tab is shown)
   /// The corner the legend sits in.
   Qt::Corner legendCorner{Qt::TopRightCorner};
 };

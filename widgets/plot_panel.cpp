@@ -14,6 +14,7 @@
 
 #include "canvas_style.h"
 #include "plot_style.h"
+#include "redlab/method_description.h"
 #include "series_decimation.h"
 
 namespace redlab::gui {
@@ -61,7 +62,8 @@ QString jointUnits(const std::vector<JointType>& joints, const QString& perTime)
 
 bool PlotPanel::Layout::operator==(const Layout& other) const {
   return joints == other.joints && taskDimension == other.taskDimension &&
-         trajectory == other.trajectory && ghosts == other.ghosts;
+         trajectory == other.trajectory && ghosts == other.ghosts && cyclic == other.cyclic &&
+         rateBounds == other.rateBounds;
 }
 
 PlotPanel::PlotPanel(const SceneDocument& document, QWidget* parent)
@@ -243,6 +245,11 @@ PlotPanel::Layout PlotPanel::currentLayout() const {
   layout.trajectory = showsTrajectory();
   for (const GhostArm& ghost : document_.ghosts())
     layout.ghosts.push_back(QString::fromStdString(ghost.label));
+  layout.cyclic = layout.trajectory && document_.scenario().plan.path.type == PathType::Circle;
+  const ResolverSettings& settings = document_.scenario().problem.settings;
+  if (methodInfo(settings.method).reads(ParameterField::RateBounds))
+    layout.rateBounds.assign(settings.rateBounds.data(),
+                             settings.rateBounds.data() + settings.rateBounds.size());
   return layout;
 }
 
@@ -273,7 +280,13 @@ void PlotPanel::rebuildGraphs(const Layout& layout) {
     addGraph(PlotKind::JointRates, {PlotQuantity::JointRate, j},
              QString("dq%1/dt (%2/s)").arg(j + 1).arg(unit), j);
   }
+  if (layout.cyclic)
+    // Touches 0 at every cycle's end when the method is repeatable; what it touches instead
+    // is the drift of that cycle (Klein and Huang).
+    addGraph(PlotKind::JointPositions, {PlotQuantity::JointDrift, 0}, tr("|q − q₁| drift"), joints,
+             Qt::DashDotLine);
   plot(PlotKind::JointPositions)->yAxis->setLabel(tr("q (%1)").arg(jointUnits(layout.joints, "")));
+  addRateBoundGraphs(layout);
   plot(PlotKind::JointRates)
       ->yAxis->setLabel(tr("dq/dt (%1)").arg(jointUnits(layout.joints, "/s")));
 
@@ -312,6 +325,33 @@ void PlotPanel::rebuildGraphs(const Layout& layout) {
   markAllStale();
 }
 
+void PlotPanel::addRateBoundGraphs(const Layout& layout) {
+  const std::vector<double>& bounds = layout.rateBounds;
+  if (bounds.empty())
+    return;
+  QCustomPlot* rates = plot(PlotKind::JointRates);
+  auto& series = series_[static_cast<int>(PlotKind::JointRates)];
+  // One bound for every joint (the usual case) is one pair of grey lines; else each joint's
+  // pair in its colour.
+  const bool shared = std::all_of(bounds.begin(), bounds.end(),
+                                  [&](double bound) { return bound == bounds.front(); });
+  const int pairs = shared ? 1 : static_cast<int>(bounds.size());
+  for (int j = 0; j < pairs; ++j) {
+    const QColor colour = shared ? QColor(90, 90, 90) : paletteColour(j);
+    for (double sign : {1.0, -1.0}) {
+      QCPGraph* graph = rates->addGraph();
+      graph->setPen(QPen(colour, 1.5, Qt::DotLine));
+      PlotSeries level{PlotQuantity::Level, j};
+      level.level = sign * bounds[j];
+      series.push_back(level);
+      if (j == 0 && sign > 0.0)
+        graph->setName(shared ? tr("± rate bound (sns)") : tr("± rate bounds (sns)"));
+      else
+        graph->removeFromLegend();
+    }
+  }
+}
+
 void PlotPanel::addGhostGraphs(const std::vector<QString>& labels) {
   for (int i = 0; i < kPlotCount; ++i) {
     QCustomPlot* plot = plots_[i];
@@ -324,7 +364,8 @@ void PlotPanel::addGhostGraphs(const std::vector<QString>& labels) {
         PlotSeries series = series_[i][g];
         // A ghost's planned rate (Eq. 2.69, from its own x) is left out: in the ghost's dash it
         // would look like its achieved rate, and the error plot shows the gap between the two.
-        if (series.quantity == PlotQuantity::PlannedVelocity)
+        if (series.quantity == PlotQuantity::PlannedVelocity ||
+            series.quantity == PlotQuantity::Level)
           continue;
         series.ghost = ghost;
         QCPGraph* graph = plot->addGraph();

@@ -87,12 +87,18 @@ class PlotPanel : public QWidget {
     int taskDimension{0};
     bool trajectory{false};
     std::vector<QString> ghosts{};  ///< Labels of the compare-mode ghosts, in their order.
+    /// A planned run along a circle: the joint plot adds |q - q_1|, the drift per cycle.
+    bool cyclic{false};
+    /// The method's joint-rate bounds (sns), drawn on the rate plot; empty for other methods.
+    std::vector<double> rateBounds{};
     bool operator==(const Layout& other) const;
   };
 
   Layout currentLayout() const;
   /// Recreates the graphs of every plot for `layout` (names, units, pens).
   void rebuildGraphs(const Layout& layout);
+  /// The rate plot's horizontal lines at +-q-dot_max of a method with rate bounds (sns).
+  void addRateBoundGraphs(const Layout& layout);
   /// Appends to every plot the ghosts' copies of the scene's graphs, in each ghost's style.
   void addGhostGraphs(const std::vector<QString>& labels);
   /// Rebuilds the graphs if the layout changed, then marks every plot stale.

@@ -30,6 +30,8 @@ double seriesValue(const PlotSeries& series, const TraceSample& sample) {
       return series.scale * entry(sample.velocity, series.row);
     case PlotQuantity::DistanceToTarget:
       return series.scale * sample.trackingError;
+    case PlotQuantity::Level:
+      return series.level;
     default:
       return kNaN;  // A quantity of planned runs only.
   }
@@ -57,6 +59,14 @@ double seriesValue(const PlotSeries& series, const TrajectoryHistory& history, i
           entry(history.achievedVelocity(), 1, k) - entry(history.plannedVelocity(), 1, k);
       return series.scale * std::hypot(dx, dy);
     }
+    case PlotQuantity::JointDrift: {
+      const auto q = history.q();
+      if (k >= q.cols())
+        return kNaN;
+      return series.scale * (q.col(k) - q.col(0)).norm();
+    }
+    case PlotQuantity::Level:
+      return series.level;
     default:
       return kNaN;  // A quantity of the live loop only.
   }

@@ -19,6 +19,8 @@ enum class PlotQuantity {
   DistanceToTarget,  ///< Live trace only.
   PathDeviation,     ///< Planned runs only.
   VelocityError,     ///< Planned runs only: |x-dot - x-dot planned| over the position rows.
+  JointDrift,        ///< Planned runs only: |q_k - q_1| over all joints (joint units as they are).
+  Level,             ///< A constant (PlotSeries::level), as a horizontal line: a rate bound.
 };
 
 /// One graph: a quantity, its row (joint or task coordinate), a unit factor and the arm.
@@ -27,6 +29,7 @@ struct PlotSeries {
   int row{0};
   double scale{1.0};  ///< 1000 for the errors, plotted in mm and mm/s.
   int ghost{-1};      ///< Index into SceneDocument::ghosts(), or -1 for the scene's own arm.
+  double level{0.0};  ///< PlotQuantity::Level: the value at every sample.
 };
 
 /// The series' value in one live-trace sample; NaN for a quantity the trace does not hold or

@@ -106,6 +106,21 @@ void SceneDocument::dropUnwantedWork() {
     worker_->cancel.store(true);
 }
 
+QString SceneDocument::setLinkLength(int joint, double length) {
+  ArmModel arm = model();
+  if (joint < 0 || joint >= arm.dof())
+    return QString("link %1: no such link").arg(joint + 1);
+  arm.joints[joint].length = length;
+  return setArm(arm);
+}
+
+QString SceneDocument::setPath(const TrajectoryPath& path) {
+  const QString refused = request(edit::SetPath{path});
+  if (!refused.isEmpty() || mode() == RunMode::Trajectory || path.type == PathType::Line)
+    return refused;
+  return planTrajectory();
+}
+
 QString SceneDocument::request(const SceneEdit& edit) {
   // The scene before the edit is kept for whoever records edits (the undo stack); without a
   // listener, a drag copies no scenario per mouse move.

@@ -143,6 +143,11 @@ class SceneDocument : public QObject {
   }
   /// The arm editor's arm: joints added, removed or changed (scenarioWithArm()).
   QString setArm(const ArmModel& arm) { return request(edit::SetArm{arm}); }
+  /// The fixed length of one link (0-based), the rest of the arm as it is.
+  QString setLinkLength(int joint, double length);
+  /// The run's path; from live or rates mode the app then plans it, since a path is only
+  /// followed by a planned run.
+  QString setPath(const TrajectoryPath& path);
   QString setMethod(Method method) { return request(edit::SetMethod{method}); }
   QString setSettings(const ResolverSettings& settings) {
     return request(edit::SetSettings{settings});

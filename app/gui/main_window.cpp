@@ -188,6 +188,7 @@ void MainWindow::buildMenus() {
 
   QMenu* arm = menuBar()->addMenu("&Arm");
   arm->addAction("&Edit arm…", this, &MainWindow::showArmEditor);
+  buildPathMenu();
 
   QMenu* run = menuBar()->addMenu("&Run");
   run->addAction(
@@ -259,6 +260,10 @@ void MainWindow::buildMenus() {
         "Drag the square (limit) and round (buffer) handles of a joint's gauge.\n"
         "Pose mode (P): drag a link to set the posture.\n"
         "Trajectory mode: Plan runs Sec. 2.3 from the current posture; play, step and scrub.\n"
+        "Path menu: draw a path with the mouse (D) or take a circle around the target; in "
+        "trajectory mode drag the path's dots (a circle's centre cross and far dot).\n"
+        "Arm tab: edit the joints; with the tab in front, drag a link's square end to set its "
+        "length.\n"
         "Keys: Space play/pause, Left/Right step, Home reset, F fit, L legend, F5 presentation.");
   });
   help->addAction("Canvas &key", this, &MainWindow::showCanvasKey);
@@ -266,8 +271,71 @@ void MainWindow::buildMenus() {
   help->addAction("&About Redundancy Lab", this, &MainWindow::showAbout);
 }
 
+void MainWindow::buildPathMenu() {
+  QMenu* path = menuBar()->addMenu("Pat&h");
+  path->setObjectName("pathMenu");
+  QAction* draw = path->addAction("&Draw with the mouse");
+  draw->setObjectName("path-draw");
+  draw->setCheckable(true);
+  draw->setShortcut(QKeySequence(Qt::Key_D));
+  draw->setToolTip("Press and drag on the canvas; the run then follows the path (Esc: cancel)");
+  connect(draw, &QAction::toggled, canvas_, &ArmCanvas::setDrawingPath);
+  connect(canvas_, &ArmCanvas::drawingPathChanged, draw, &QAction::setChecked);
+  path->addAction("&Straight line to the target", this,
+                  [this] { showRequestResult(document_->setPath(TrajectoryPath{})); })
+      ->setObjectName("path-line");
+  path->addAction("&Circle around the target", this,
+                  [this] {
+                    TrajectoryPath circle;
+                    circle.type = PathType::Circle;
+                    circle.centre = document_->target().head<2>();
+                    const TrajectoryPath& current = document_->scenario().plan.path;
+                    if (current.type == PathType::Circle) {
+                      circle.cycles = current.cycles;
+                      circle.direction = current.direction;
+                    }
+                    showRequestResult(document_->setPath(circle));
+                  })
+      ->setObjectName("path-circle");
+  QMenu* cycles = path->addMenu("Circle c&ycles");
+  for (int k : {1, 2, 3, 5}) {
+    cycles
+        ->addAction(QString::number(k), this,
+                    [this, k] {
+                      TrajectoryPath circle = document_->scenario().plan.path;
+                      if (circle.type != PathType::Circle) {
+                        showRequestResult(
+                            "cycles: the path is not a circle (Path > Circle around the target)");
+                        return;
+                      }
+                      circle.cycles = k;
+                      showRequestResult(document_->setPath(circle));
+                    })
+        ->setObjectName(QString("path-cycles-%1").arg(k));
+  }
+  path->addAction("Reverse the circle's direction", this,
+                  [this] {
+                    TrajectoryPath circle = document_->scenario().plan.path;
+                    if (circle.type != PathType::Circle) {
+                      showRequestResult(
+                          "direction: the path is not a circle (Path > Circle around the target)");
+                      return;
+                    }
+                    circle.direction = circle.direction == CircleDirection::Clockwise
+                                           ? CircleDirection::CounterClockwise
+                                           : CircleDirection::Clockwise;
+                    showRequestResult(document_->setPath(circle));
+                  })
+      ->setObjectName("path-reverse");
+}
+
 void MainWindow::wireCanvas() {
   SceneDocument& d = *document_;
+  connect(canvas_, &ArmCanvas::pathRequested, this,
+          [this, &d](const TrajectoryPath& path) { showRequestResult(d.setPath(path)); });
+  connect(canvas_, &ArmCanvas::linkLengthRequested, this, [this, &d](int joint, double length) {
+    showRequestResult(d.setLinkLength(joint, length));
+  });
   connect(canvas_, &ArmCanvas::targetDragRequested, this,
           [this, &d](const Eigen::Vector2d& p) { showRequestResult(d.setTarget(p)); });
   connect(canvas_, &ArmCanvas::taskRateRequested, this,
@@ -821,6 +889,9 @@ void MainWindow::wireInsightPanels() {
   side->addTab(selfMotion_, "Self-motion");
   armEditor_ = new ArmEditorPanel(*document_);
   side->insertTab(side->indexOf(examples_), armEditor_, "Arm");
+  // With the Arm tab in front the links' ends on the canvas edit their lengths.
+  connect(side, &QTabWidget::currentChanged, this,
+          [this, side] { canvas_->setArmEditing(side->currentWidget() == armEditor_); });
   connect(armEditor_, &ArmEditorPanel::armRequested, this,
           [this](const ArmModel& arm) { armEditor_->showResult(document_->setArm(arm)); });
   connect(selfMotion_, &SelfMotionPanel::postureRequested, this,

@@ -109,6 +109,8 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildMenus();
+  /// Path: draw one with the mouse, the straight line, a circle around the target, its cycles.
+  void buildPathMenu();
   void wireCanvas();
   void wirePanels();
   /// Adds the "SVD" and "Matrices" tabs (SvdPanel, MatrixInspector) to the side dock.

@@ -41,8 +41,12 @@ struct RecordedRequests final : CanvasRequests {
   }
   void holdJoint(int joint) override { heldJoint = joint; }
   void releaseJoint() override { heldJoint = -1; }
+  void setPath(const TrajectoryPath& value) override { path = value; }
+  void setLinkLength(int joint, double length) override { linkLength = {joint, length}; }
 
   std::optional<Eigen::Vector2d> target;
+  std::optional<TrajectoryPath> path;
+  std::optional<std::pair<int, double>> linkLength;
   std::optional<Eigen::Vector2d> taskRate;
   std::optional<Eigen::Vector2d> obstacleCentre;
   std::optional<double> radius;
