@@ -29,6 +29,7 @@ add_library(redlab_widgets STATIC
   compare_panel.cpp
   self_motion_panel.cpp
   arm_editor_panel.cpp
+  workspace_overlay.cpp
   scene_undo.cpp
   scene_files.cpp
   recent_files.cpp

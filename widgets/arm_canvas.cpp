@@ -23,6 +23,7 @@
 #include "number_list.h"
 #include "redlab/kinematics.h"
 #include "scene_document.h"
+#include "workspace_overlay.h"
 
 namespace redlab::gui {
 namespace {
@@ -89,6 +90,9 @@ ArmCanvas::ArmCanvas(const SceneDocument& document, QWidget* parent)
     update();
   });
   buildLegendMenu();
+  workspace_ = new WorkspaceOverlay(document_, this);
+  overlays_.workspace = workspace_;
+  connect(workspace_, &WorkspaceOverlay::changed, this, qOverload<>(&QWidget::update));
 }
 
 ArmCanvas::~ArmCanvas() = default;
@@ -111,6 +115,14 @@ void ArmCanvas::setShowManipulability(bool on) {
 
 void ArmCanvas::setShowNullSpace(bool on) {
   overlays_.nullSpace = on;
+  update();
+}
+
+void ArmCanvas::setShowWorkspace(bool reachable, bool singular) {
+  workspace_->setShown(reachable, singular);
+  // The legend gained or lost rows: a fit view is fitted again clear of it.
+  if (viewIsFit_)
+    fitToScene();
   update();
 }
 
@@ -195,8 +207,8 @@ QFont ArmCanvas::canvasFont() const {
 QRectF ArmCanvas::legendRect() const {
   if (!overlays_.legend)
     return {};
-  const QRectF box =
-      CanvasPainter::legendRect(document_.mode(), canvasFont(), size(), overlays_.legendCorner);
+  const QRectF box = CanvasPainter::legendRect(document_.mode(), canvasFont(), size(),
+                                               overlays_.legendCorner, workspace_);
   return draggingLegend_ ? QRectF(legendTopLeft_, box.size()) : box;
 }
 
@@ -368,7 +380,7 @@ void ArmCanvas::paintEvent(QPaintEvent*) {
   shown.legend = overlays_.legend && !draggingLegend_;
   layers.drawAll(hovered_, shown);
   if (overlays_.legend && draggingLegend_)
-    layers.drawLegendIn(legendRect());
+    layers.drawLegendIn(legendRect(), workspace_);
   if (!bannerText_.isEmpty())
     layers.drawBanner(bannerRect(), bannerText_, bannerOpacity_);
   jointLabels_ = layers.placedLabels();
@@ -530,6 +542,7 @@ void ArmCanvas::contextMenuEvent(QContextMenuEvent* event) {
 }
 
 void ArmCanvas::resizeEvent(QResizeEvent*) {
+  workspace_->setCanvasSize(size());
   if (!fitted_)
     return;
   fitToScene();

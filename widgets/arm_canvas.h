@@ -40,6 +40,7 @@ namespace redlab::gui {
 
 class SceneDocument;
 class CanvasSignals;
+class WorkspaceOverlay;
 
 class ArmCanvas : public QWidget {
   Q_OBJECT
@@ -60,6 +61,10 @@ class ArmCanvas : public QWidget {
   void setShowManipulability(bool on);
   /// Draw a unit null-space direction of J_e on the joints.
   void setShowNullSpace(bool on);
+  /// Shade the reachable workspace and the near-singular points under the arm (View menu).
+  void setShowWorkspace(bool reachable, bool singular);
+  /// The shading's computation and images (workspace_overlay.h); owned by the canvas.
+  const WorkspaceOverlay& workspace() const { return *workspace_; }
   /// Larger lines and labels for a projector.
   void setPresentation(bool on);
   /// Shows the whole scene: the arm's reach, the target and the obstacles, clear of the legend.
@@ -164,6 +169,7 @@ class ArmCanvas : public QWidget {
   bool viewIsFit_{false};
   bool poseMode_{false};
   CanvasOverlays overlays_{};
+  WorkspaceOverlay* workspace_{nullptr};
   bool presentation_{false};
   CanvasHandle hovered_{};
   /// The handle in hand between press and release (null otherwise).

@@ -16,6 +16,7 @@
 #include "redlab/kinematics.h"
 #include "redlab/tasks/obstacle_task.h"
 #include "scene_document.h"
+#include "workspace_overlay.h"
 
 namespace redlab::gui {
 namespace {
@@ -73,10 +74,11 @@ struct LegendEntry {
   QColor colour;
   Qt::PenStyle style;
   QString text;
+  QBrush swatch{Qt::NoBrush};  ///< A filled box instead of the line (an area's shading)
 };
 
 // The legend's lines: rates mode shows x-dot and what was achieved, the others the paths.
-const std::vector<LegendEntry>& legendEntries(RunMode mode) {
+const std::vector<LegendEntry>& modeLegendEntries(RunMode mode) {
   static const std::vector<LegendEntry> live = {
       {style::kVermillion, Qt::SolidLine, "target x^d"},
       {style::kGreen, Qt::SolidLine, "path travelled"},
@@ -93,6 +95,15 @@ const std::vector<LegendEntry>& legendEntries(RunMode mode) {
       {style::kBuffer, Qt::SolidLine, "limit buffer (red: weight W_0)"},
   };
   return mode == RunMode::Rates ? velocity : live;
+}
+
+// The mode's lines, then the workspace shading's swatches when shown.
+std::vector<LegendEntry> legendEntries(RunMode mode, const WorkspaceOverlay* workspace) {
+  std::vector<LegendEntry> entries = modeLegendEntries(mode);
+  if (workspace)
+    for (const WorkspaceLegendRow& row : workspace->legendRows())
+      entries.push_back({style::kBlack, Qt::SolidLine, row.text, row.swatch});
+  return entries;
 }
 
 }  // namespace
@@ -112,8 +123,11 @@ void CanvasPainter::drawAll(const CanvasHandle& hovered, const CanvasOverlays& o
   p_.fillRect(QRect(QPoint(0, 0), viewport_), style::kBackground);
   p_.setFont(canvasFont(p_.font(), sizes_));
   if (overlays.legend)
-    legendBox_ = legendRect(document_.mode(), p_.font(), viewport_, overlays.legendCorner);
+    legendBox_ = legendRect(document_.mode(), p_.font(), viewport_, overlays.legendCorner,
+                            overlays.workspace);
   drawGrid();
+  if (overlays.workspace)
+    overlays.workspace->paint(p_, view_, viewport_);
   drawObstacles();
   drawPaths();
   drawLimitGauges(hovered);
@@ -132,7 +146,7 @@ void CanvasPainter::drawAll(const CanvasHandle& hovered, const CanvasOverlays& o
     drawTarget(hovered.kind == CanvasHandle::Kind::Target);
   drawScaleBar();
   if (overlays.legend)
-    drawLegendIn(legendBox_);
+    drawLegendIn(legendBox_, overlays.workspace);
 }
 
 void CanvasPainter::drawGrid() {
@@ -710,9 +724,9 @@ QFont CanvasPainter::canvasFont(const QFont& base, const style::Sizes& sizes) {
   return font;
 }
 
-QRectF CanvasPainter::legendRect(RunMode mode, const QFont& font, QSize viewport,
-                                 Qt::Corner corner) {
-  const std::vector<LegendEntry>& entries = legendEntries(mode);
+QRectF CanvasPainter::legendRect(RunMode mode, const QFont& font, QSize viewport, Qt::Corner corner,
+                                 const WorkspaceOverlay* workspace) {
+  const std::vector<LegendEntry> entries = legendEntries(mode, workspace);
   const QFontMetricsF metrics(font);
   double widest = 0;
   for (const LegendEntry& entry : entries)
@@ -731,8 +745,8 @@ void CanvasPainter::drawLegend(Qt::Corner corner) {
   drawLegendIn(legendRect(document_.mode(), p_.font(), viewport_, corner));
 }
 
-void CanvasPainter::drawLegendIn(const QRectF& box) {
-  const std::vector<LegendEntry>& entries = legendEntries(document_.mode());
+void CanvasPainter::drawLegendIn(const QRectF& box, const WorkspaceOverlay* workspace) {
+  const std::vector<LegendEntry> entries = legendEntries(document_.mode(), workspace);
   const QFontMetricsF metrics(p_.font());
   const double lineHeight = metrics.height() + 4;
   p_.setPen(QPen(QColor(200, 200, 200), 1.0));
@@ -740,8 +754,14 @@ void CanvasPainter::drawLegendIn(const QRectF& box) {
   p_.drawRoundedRect(box, 6, 6);
   double y = box.top() + 5 + lineHeight / 2;
   for (const LegendEntry& entry : entries) {
-    p_.setPen(QPen(entry.colour, 4.0, entry.style, Qt::FlatCap));
-    p_.drawLine(QPointF(box.left() + 8, y), QPointF(box.left() + 32, y));
+    if (entry.swatch.style() == Qt::NoBrush) {
+      p_.setPen(QPen(entry.colour, 4.0, entry.style, Qt::FlatCap));
+      p_.drawLine(QPointF(box.left() + 8, y), QPointF(box.left() + 32, y));
+    } else {
+      p_.setPen(QPen(QColor(170, 170, 170), 1.0));
+      p_.setBrush(entry.swatch);
+      p_.drawRect(QRectF(box.left() + 8, y - 0.3 * lineHeight, 24, 0.6 * lineHeight));
+    }
     p_.setPen(style::kBlack);
     p_.drawText(QPointF(box.left() + 38, y + metrics.ascent() / 2 - 2), entry.text);
     y += lineHeight;

@@ -54,15 +54,18 @@ class CanvasPainter {
   void drawTaskRate(bool hovered);
   /// The legend in `corner` of the viewport.
   void drawLegend(Qt::Corner corner = Qt::TopRightCorner);
-  /// The legend in the box `box` (the canvas's while it is dragged).
-  void drawLegendIn(const QRectF& box);
+  /// The legend in the box `box` (the canvas's while it is dragged), with the rows of
+  /// `workspace` when given.
+  void drawLegendIn(const QRectF& box, const WorkspaceOverlay* workspace = nullptr);
   /// An error over the canvas in `box` (bannerRect()), `opacity` 1 (opaque) to 0.
   void drawBanner(const QRectF& box, const QString& text, double opacity);
 
   /// The canvas's text: `base` at the pixel size of `sizes`.
   static QFont canvasFont(const QFont& base, const style::Sizes& sizes);
-  /// Where drawAll() puts the legend of `mode` in `corner`, the text in `font`.
-  static QRectF legendRect(RunMode mode, const QFont& font, QSize viewport, Qt::Corner corner);
+  /// Where drawAll() puts the legend of `mode` in `corner`, the text in `font`, with the rows
+  /// of `workspace` when given.
+  static QRectF legendRect(RunMode mode, const QFont& font, QSize viewport, Qt::Corner corner,
+                           const WorkspaceOverlay* workspace = nullptr);
   /// Where an error banner with `text` goes: at the top or the bottom, across the middle or
   /// beside what it must not cover (`keepOut`: the legend, the scale bar), wherever it hides
   /// least of the `links` (points along them) and of the `marks` (joints, tip, target: each

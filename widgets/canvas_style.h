@@ -58,6 +58,8 @@ inline Sizes sizes(bool presentation) {
 
 namespace redlab::gui {
 
+class WorkspaceOverlay;
+
 /// What the canvas draws besides the scene itself (View menu).
 struct CanvasOverlays {
   bool rates{true};            ///< q-dot as arrows with their values
@@ -66,6 +68,8 @@ struct CanvasOverlays {
   bool legend{true};           ///< the key to the colours and lines
   /// The corner the legend sits in.
   Qt::Corner legendCorner{Qt::TopRightCorner};
+  /// The workspace and singularity shading under the arm, with its legend rows (or none).
+  const WorkspaceOverlay* workspace{nullptr};
 };
 
 }  // namespace redlab::gui

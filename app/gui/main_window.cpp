@@ -47,6 +47,7 @@
 #include "status_label.h"
 #include "status_readout.h"
 #include "svd_panel.h"
+#include "workspace_overlay.h"
 
 namespace redlab::gui {
 
@@ -231,6 +232,20 @@ void MainWindow::buildMenus() {
   nullSpace->setCheckable(true);
   nullSpace->setShortcut(QKeySequence(Qt::Key_N));
   connect(nullSpace, &QAction::toggled, canvas_, &ArmCanvas::setShowNullSpace);
+  QAction* workspace = view->addAction("&Workspace (reachable area)");
+  workspace->setObjectName("viewWorkspace");
+  workspace->setCheckable(true);
+  workspace->setShortcut(QKeySequence(Qt::Key_W));
+  QAction* singular = view->addAction(
+      QString("&Singularities (σ_min of J_e < %1 m)").arg(WorkspaceOverlay::kSingularityThreshold));
+  singular->setObjectName("viewSingularities");
+  singular->setCheckable(true);
+  singular->setShortcut(QKeySequence(Qt::Key_S));
+  const auto showShading = [this, workspace, singular] {
+    canvas_->setShowWorkspace(workspace->isChecked(), singular->isChecked());
+  };
+  connect(workspace, &QAction::toggled, this, showShading);
+  connect(singular, &QAction::toggled, this, showShading);
   presentation_ = view->addAction("P&resentation (large lines and text)");
   presentation_->setCheckable(true);
   presentation_->setShortcut(QKeySequence(Qt::Key_F5));
@@ -259,7 +274,8 @@ void MainWindow::buildMenus() {
         "Drag the square (limit) and round (buffer) handles of a joint's gauge.\n"
         "Pose mode (P): drag a link to set the posture.\n"
         "Trajectory mode: Plan runs Sec. 2.3 from the current posture; play, step and scrub.\n"
-        "Keys: Space play/pause, Left/Right step, Home reset, F fit, L legend, F5 presentation.");
+        "Keys: Space play/pause, Left/Right step, Home reset, F fit, L legend, F5 presentation,\n"
+        "W workspace, S singularities (computed in the background after an arm edit).");
   });
   help->addAction("Canvas &key", this, &MainWindow::showCanvasKey);
   help->addSeparator();
