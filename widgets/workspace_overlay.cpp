@@ -26,11 +26,13 @@ QColor withAlpha(QColor colour, int alpha) {
 // The reachable fill: light enough that the grid, the paths and the arm read through it, dark
 // enough to see on a projector's washed-out white.
 const QColor kReachableFill = withAlpha(style::kSkyBlue, 72);
-// The singular hatch: stripes of this period and width (pixels) over a faint tint.
+// The singular hatch: stripes of this period and width (pixels) over a tint. The tint is
+// strong enough on its own for a band a cell or two wide (a stretched arm's rim), where few
+// stripes fall, to read as a continuous line.
 constexpr int kHatchPeriod = 10;
 constexpr int kHatchWidth = 3;
-const QColor kHatchStripe = withAlpha(style::kVermillion, 200);
-const QColor kHatchTint = withAlpha(style::kVermillion, 40);
+const QColor kHatchStripe = withAlpha(style::kVermillion, 230);
+const QColor kHatchTint = withAlpha(style::kVermillion, 110);
 // The computing note sits this far right of the scale bar.
 constexpr double kNoteGap = 12.0;
 constexpr double kNotePadding = 5.0;
@@ -135,9 +137,11 @@ void WorkspaceOverlay::setShown(bool reachable, bool singular) {
 
 int WorkspaceOverlay::cellsFor(const QSize& size) {
   const int longest = std::max(size.width(), size.height());
-  if (longest < 800)
+  // A 7R map takes about 0.13 s of CPU at 256 cells and 0.55 s at 512 (quadratic in the
+  // cells): the finer grids only where the canvas is large enough to show them.
+  if (longest < 1000)
     return 256;
-  return longest < 1200 ? 384 : 512;
+  return longest < 1500 ? 384 : 512;
 }
 
 void WorkspaceOverlay::setCanvasSize(const QSize& size) {

@@ -63,8 +63,9 @@ class WorkspaceOverlay : public QObject {
 
   /// The canvas's size in pixels, from which the cells per side follow (cellsFor()).
   void setCanvasSize(const QSize& size);
-  /// Cells per side for a canvas of `size` pixels: 256, 384 or 512, a cell about 2-3 pixels
-  /// where the fitted arm's reach disc fills most of the canvas.
+  /// Cells per side for a canvas of `size` pixels: 256, 384 or 512 from its longer side (below
+  /// 1000 px, below 1500 px, else), a cell at most about 2-3 pixels where the reach disc fills
+  /// the canvas.
   static int cellsFor(const QSize& size);
   int cells() const { return cells_; }
 

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include <Eigen/SVD>
 
@@ -350,9 +351,25 @@ TEST_F(WorkspaceViewTest, AFreeSlideIsNamedInTheLegend) {
 }
 
 TEST(WorkspaceOverlayCells, FollowTheCanvasSize) {
-  EXPECT_EQ(WorkspaceOverlay::cellsFor(QSize(640, 480)), 256);
-  EXPECT_EQ(WorkspaceOverlay::cellsFor(QSize(900, 600)), 384);
-  EXPECT_EQ(WorkspaceOverlay::cellsFor(QSize(1600, 900)), 512);
+  SceneDocument document;
+  document.setRunning(false);
+  ArmCanvas canvas(document);
+  canvas.resize(640, 480);
+  canvas.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&canvas));
+  canvas.setShowWorkspace(true, false);
+  const WorkspaceOverlay& overlay = canvas.workspace();
+  // From the longer side: below 1000 px, below 1500 px, and larger.
+  for (const auto& [size, cells] :
+       {std::pair{QSize(640, 480), 256}, std::pair{QSize(1200, 700), 384},
+        std::pair{QSize(1600, 900), 512}, std::pair{QSize(480, 960), 256}}) {
+    canvas.resize(size);
+    QTRY_COMPARE(canvas.size(), size);
+    EXPECT_EQ(overlay.cells(), cells);
+    QTRY_VERIFY_WITH_TIMEOUT(!overlay.computing(), kWorkerTimeoutMs);
+    EXPECT_EQ(overlay.map().cells, cells) << "a map at the new size";
+    EXPECT_EQ(overlay.reachableImage().width(), cells);
+  }
 }
 
 TEST(WorkspaceViewClose, ClosingTheWindowDuringAComputationNeitherHangsNorCrashes) {
