@@ -234,6 +234,29 @@ void WorkspaceOverlay::workerFinished(std::shared_ptr<Result> result) {
   emit changed();
 }
 
+QImage WorkspaceOverlay::shadingLayer(const QRectF& square, const QRect& visible) const {
+  if (visible.isEmpty())
+    return {};
+  QImage image(visible.size(), QImage::Format_ARGB32_Premultiplied);
+  image.fill(Qt::transparent);
+  QPainter layer(&image);
+  layer.translate(-visible.topLeft());
+  if (showSingular_) {
+    // The hatch is laid in screen pixels (stripes the same width at any zoom): the singular
+    // cells are drawn as a mask, and the hatch kept where the mask is.
+    layer.drawImage(square, singularMask_);
+    layer.setCompositionMode(QPainter::CompositionMode_SourceIn);
+    layer.fillRect(visible, QBrush(hatchTile()));
+  }
+  if (showReachable_) {
+    // Under the hatch, smoothed: the disc's edge is not a staircase of cells.
+    layer.setCompositionMode(QPainter::CompositionMode_DestinationOver);
+    layer.setRenderHint(QPainter::SmoothPixmapTransform, true);
+    layer.drawImage(square, reachableImage_);
+  }
+  return image;
+}
+
 void WorkspaceOverlay::paint(QPainter& painter, const ViewTransform& view,
                              const QSize& size) const {
   if (!shown())
@@ -242,36 +265,20 @@ void WorkspaceOverlay::paint(QPainter& painter, const ViewTransform& view,
     const double side = map_.cellSize * map_.cells;
     const QPointF topLeft = view.toPixels(map_.origin + Eigen::Vector2d(0.0, side));
     const QRectF square(topLeft, QSizeF(view.toPixels(side), view.toPixels(side)));
-    if (showReachable_) {
-      painter.save();
-      painter.setRenderHint(QPainter::SmoothPixmapTransform, true);
-      painter.drawImage(square, reachableImage_);
-      painter.restore();
+    const QRect visible = square.toAlignedRect().intersected(QRect(QPoint(0, 0), size));
+    const int layers = (showReachable_ ? 1 : 0) | (showSingular_ ? 2 : 0);
+    // A live run repaints every frame with the same view: the scaled shading is kept, and
+    // drawn again only after a pan, a zoom, a new map or a toggle.
+    if (layerStamp_ != installed_ || layerMapRect_ != square || layerVisible_ != visible ||
+        layerKinds_ != layers) {
+      layerStamp_ = installed_;
+      layerMapRect_ = square;
+      layerVisible_ = visible;
+      layerKinds_ = layers;
+      layer_ = shadingLayer(square, visible);
     }
-    if (showSingular_) {
-      // The hatch is laid in screen pixels (stripes the same width at any zoom): the singular
-      // cells are drawn as a mask into a layer of the visible part of the map, and the hatch
-      // kept where the mask is. The layer is kept until the map or the view changes.
-      const QRect visible = square.toAlignedRect().intersected(QRect(QPoint(0, 0), size));
-      if (hatchStamp_ != installed_ || hatchMapRect_ != square || hatchVisible_ != visible) {
-        hatchStamp_ = installed_;
-        hatchMapRect_ = square;
-        hatchVisible_ = visible;
-        hatchLayer_ = QImage();
-        if (!visible.isEmpty()) {
-          hatchLayer_ = QImage(visible.size(), QImage::Format_ARGB32_Premultiplied);
-          hatchLayer_.fill(Qt::transparent);
-          QPainter layer(&hatchLayer_);
-          layer.translate(-visible.topLeft());
-          layer.drawImage(square, singularMask_);
-          layer.setCompositionMode(QPainter::CompositionMode_SourceIn);
-          layer.setBrushOrigin(QPointF(0.0, 0.0));
-          layer.fillRect(visible, QBrush(hatchTile()));
-        }
-      }
-      if (!hatchLayer_.isNull())
-        painter.drawImage(visible.topLeft(), hatchLayer_);
-    }
+    if (!layer_.isNull())
+      painter.drawImage(visible.topLeft(), layer_);
   }
   const QString note =
       problem_.isEmpty() ? (computing() ? QString(kComputingNote) : QString()) : problem_;

@@ -107,6 +107,8 @@ class WorkspaceOverlay : public QObject {
   /// On the GUI thread, once the worker has produced `result`.
   void workerFinished(std::shared_ptr<Result> result);
   Key currentKey() const;
+  /// The fill and the hatch as shown, for the map drawn on `square` (pixels), cut to `visible`.
+  QImage shadingLayer(const QRectF& square, const QRect& visible) const;
 
   const SceneDocument& document_;
   bool showReachable_{false};
@@ -123,12 +125,13 @@ class WorkspaceOverlay : public QObject {
   std::optional<Key> nextKey_;
   int installed_{0};
   int dropped_{0};
-  /// The hatch laid over the singular cells at the last paint, in viewport pixels, and what it
-  /// was drawn for (a pan or zoom redraws it; a plain repaint does not).
-  mutable QImage hatchLayer_;
-  mutable QRectF hatchMapRect_;
-  mutable QRect hatchVisible_;
-  mutable int hatchStamp_{-1};
+  /// The shading of the last paint in viewport pixels (the visible part of the map), and what
+  /// it was drawn for (a pan or zoom redraws it; a plain repaint does not).
+  mutable QImage layer_;
+  mutable QRectF layerMapRect_;
+  mutable QRect layerVisible_;
+  mutable int layerStamp_{-1};
+  mutable int layerKinds_{0};
 };
 
 }  // namespace redlab::gui

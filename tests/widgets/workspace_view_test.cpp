@@ -24,6 +24,7 @@
 #include "main_window.h"
 #include "redlab/kinematics.h"
 #include "scene_document.h"
+#include "scene_undo.h"
 #include "window_fixture.h"
 #include "workspace_overlay.h"
 
@@ -183,6 +184,12 @@ TEST_F(WorkspaceViewTest, AnArmEditRecomputesAndATwoLinkArmShadesItsAnnulus) {
   EXPECT_TRUE(tintedAt({0.0, -0.5 * (inner + outer)}));
   EXPECT_FALSE(tintedAt({0.5 * inner, 0.0}));
   EXPECT_FALSE(tintedAt({0.0, outer + 0.05}));
+
+  // Undo brings the old arm back, and its map with it.
+  window_.undo().stack().undo();
+  EXPECT_TRUE(overlay().computing());
+  waitForMap();
+  EXPECT_EQ(overlay().reachableImage(), first);
 }
 
 TEST_F(WorkspaceViewTest, OnlyWhatTheMapDependsOnRecomputesIt) {
