@@ -8,6 +8,7 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QImage>
+#include <QLineEdit>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QTest>
@@ -355,6 +356,33 @@ TEST_F(WorkspaceViewTest, AFreeSlideIsNamedInTheLegend) {
   waitForMap();
   ASSERT_EQ(overlay().legendRows().size(), 1u);
   EXPECT_TRUE(overlay().legendRows().front().text.contains("free slides"));
+}
+
+TEST_F(WorkspaceViewTest, WAndSToggleTheViewsFromTheKeyboard) {
+  // Through Qt's shortcut map to the focused canvas of the active window, as a keyboard would;
+  // a text field with focus keeps the letters.
+  QApplication::setActiveWindow(&window_);
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&window_));
+  ArmCanvas* canvas = window_.canvas();
+  canvas->setFocus(Qt::OtherFocusReason);
+  ASSERT_EQ(QApplication::focusWidget(), canvas);
+  QTest::keyClick(canvas, Qt::Key_W);
+  EXPECT_TRUE(overlay().showsReachable());
+  EXPECT_TRUE(workspaceAction()->isChecked());
+  QTest::keyClick(canvas, Qt::Key_S);
+  EXPECT_TRUE(overlay().showsSingular());
+  QTest::keyClick(canvas, Qt::Key_W);
+  EXPECT_FALSE(overlay().showsReachable());
+  EXPECT_TRUE(overlay().showsSingular());
+  waitForMap();
+
+  QLineEdit field(&window_);
+  field.show();
+  field.setFocus(Qt::OtherFocusReason);
+  ASSERT_EQ(QApplication::focusWidget(), &field);
+  QTest::keyClick(&field, Qt::Key_S);
+  EXPECT_EQ(field.text(), "s");
+  EXPECT_TRUE(overlay().showsSingular()) << "the letter went into the field, not the menu";
 }
 
 TEST(WorkspaceOverlayCells, FollowTheCanvasSize) {
