@@ -153,7 +153,8 @@ void WorkspaceOverlay::setCanvasSize(const QSize& size) {
 }
 
 bool WorkspaceOverlay::computing() const {
-  return worker_ != nullptr;
+  // A cancelled computation with nothing queued behind it brings no map.
+  return worker_ && (nextKey_ || !worker_->cancel.load());
 }
 
 WorkspaceOverlay::Key WorkspaceOverlay::currentKey() const {
@@ -166,11 +167,11 @@ void WorkspaceOverlay::refresh() {
   Key key = currentKey();
   if (mapKey_ && *mapKey_ == key) {
     // Back to the kept arm (an undo during a computation): what runs is for another one.
-    if (worker_)
-      worker_->cancel.store(true);
     if (nextKey_)
       ++dropped_;
     nextKey_.reset();
+    if (worker_ && !worker_->cancel.exchange(true))
+      emit changed();  // the note goes: nothing is awaited any more
     return;
   }
   if (!worker_) {

@@ -69,7 +69,8 @@ class WorkspaceOverlay : public QObject {
   static int cellsFor(const QSize& size);
   int cells() const { return cells_; }
 
-  /// A computation for the current arm runs (the previous image is drawn meanwhile).
+  /// A map is on its way: a computation runs, or a newer one waits for a cancelled one to end
+  /// (the previous image is drawn meanwhile).
   bool computing() const;
   /// The last finished map (complete = false before the first one).
   const WorkspaceMap& map() const { return map_; }

@@ -246,6 +246,24 @@ TEST_F(WorkspaceViewTest, ANewerEditCancelsTheOlderComputation) {
   EXPECT_TRUE(overlay().map().complete);
 }
 
+TEST_F(WorkspaceViewTest, BackToTheKeptArmCancelsWithoutWaiting) {
+  workspaceAction()->trigger();
+  waitForMap();
+  const QImage kept = overlay().reachableImage();
+  const int maps = overlay().installedMaps();
+  const int dropped = overlay().droppedComputations();
+  ArmModel arm = document().model();
+  arm.joints.back().length += 0.2;
+  ASSERT_EQ(document().setArm(arm), "");
+  ASSERT_TRUE(overlay().computing());
+  // Undo before the computation ends: the kept map is the arm's again, nothing is awaited.
+  window_.undo().stack().undo();
+  EXPECT_FALSE(overlay().computing());
+  QTRY_COMPARE_WITH_TIMEOUT(overlay().droppedComputations(), dropped + 1, kWorkerTimeoutMs);
+  EXPECT_EQ(overlay().installedMaps(), maps);
+  EXPECT_EQ(overlay().reachableImage(), kept);
+}
+
 TEST_F(WorkspaceViewTest, SingularitiesAreHatchedWhereSigmaMinIsBelowTheThreshold) {
   // Short links: the bands where sigma_min < 0.05 m are several cells wide (with 0.6 and
   // 0.35 m they would be about one).
