@@ -553,6 +553,8 @@ QString ArmCanvas::hoverText(const DragHandle* handle, const QPointF& pixel) con
   QString text = QString("x = %1 m, y = %2 m").arg(world.x(), 0, 'f', 3).arg(world.y(), 0, 'f', 3);
   if (handle != nullptr)
     text += handle->describe();
+  if (const QString place = workspace_->describe(world); !place.isEmpty())
+    text += "  |  " + place;
   return text;
 }
 

@@ -315,4 +315,17 @@ std::vector<WorkspaceLegendRow> WorkspaceOverlay::legendRows() const {
   return rows;
 }
 
+QString WorkspaceOverlay::describe(const Eigen::Vector2d& p) const {
+  if (!shown() || !map_.complete)
+    return {};
+  const int cell = map_.cellAt(p);
+  const bool reachable = cell >= 0 && map_.reachable[static_cast<std::size_t>(cell)];
+  if (showSingular_ && reachable && map_.singular[static_cast<std::size_t>(cell)])
+    return QString("near-singular: some posture reaching it has σ_min(J_e) < %1 m")
+        .arg(kSingularityThreshold, 0, 'g', 3);
+  if (!showReachable_)
+    return {};
+  return reachable ? QString("reachable within the limits") : QString("out of reach");
+}
+
 }  // namespace redlab::gui

@@ -87,6 +87,9 @@ class WorkspaceOverlay : public QObject {
   void paint(QPainter& painter, const ViewTransform& view, const QSize& size) const;
   /// The legend's rows for what is shown (none while hidden).
   std::vector<WorkspaceLegendRow> legendRows() const;
+  /// For the canvas's hover line: what the shown map says of the world point `p` ("out of
+  /// reach", "reachable", "near-singular ..."), or empty while hidden or without a map.
+  QString describe(const Eigen::Vector2d& p) const;
 
  signals:
   /// A new map was installed, or the shading or the note changed: the canvas repaints.

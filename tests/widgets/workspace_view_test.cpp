@@ -11,6 +11,7 @@
 #include <QLineEdit>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QSignalSpy>
 #include <QTest>
 
 #include <algorithm>
@@ -186,6 +187,23 @@ TEST_F(WorkspaceViewTest, AnArmEditRecomputesAndATwoLinkArmShadesItsAnnulus) {
   EXPECT_FALSE(tintedAt({0.5 * inner, 0.0}));
   EXPECT_FALSE(tintedAt({0.0, outer + 0.05}));
 
+  // The hover line says it too, away from every handle.
+  ArmCanvas* canvas = window_.canvas();
+  const auto hoverAt = [&](const Eigen::Vector2d& p) {
+    QSignalSpy hover(canvas, &ArmCanvas::hoverTextChanged);
+    const QPointF pixel = canvas->view().toPixels(p);
+    QMouseEvent move(QEvent::MouseMove, pixel, canvas->mapToGlobal(pixel.toPoint()), Qt::NoButton,
+                     Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(canvas, &move);
+    return hover.isEmpty() ? QString() : hover.last().at(0).toString();
+  };
+  const Eigen::Vector2d awayFromTheArm =
+      -0.5 * (inner + outer) *
+      framePoints(document().model(), document().posture()).col(2).normalized();
+  EXPECT_TRUE(hoverAt(awayFromTheArm).contains("reachable within the limits"))
+      << hoverAt(awayFromTheArm).toStdString();
+  EXPECT_TRUE(hoverAt(Eigen::Vector2d(0.0, outer + 0.05)).contains("out of reach"));
+
   // Undo brings the old arm back, and its map with it.
   window_.undo().stack().undo();
   EXPECT_TRUE(overlay().computing());
@@ -335,6 +353,9 @@ TEST_F(WorkspaceViewTest, SingularitiesAreHatchedWhereSigmaMinIsBelowTheThreshol
     const QColor c =
         paintedOverlay(overlay(), view, size).pixelColor(view.toPixels(centre).toPoint());
     EXPECT_EQ(c.red() > c.blue() + 20, k == shownSingular) << c.name().toStdString();
+    // The hover line's words: only the singular view is on, so a clear cell gets none.
+    EXPECT_EQ(overlay().describe(centre).contains("near-singular"), k == shownSingular);
+    EXPECT_EQ(overlay().describe(centre).isEmpty(), k == shownClear);
   }
   // The legend names the threshold.
   bool named = false;
