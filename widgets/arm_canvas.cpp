@@ -24,6 +24,7 @@
 #include "redlab/kinematics.h"
 #include "redlab/path_simplification.h"
 #include "scene_document.h"
+#include "workspace_overlay.h"
 
 namespace redlab::gui {
 namespace {
@@ -94,6 +95,9 @@ ArmCanvas::ArmCanvas(const SceneDocument& document, QWidget* parent)
     update();
   });
   buildLegendMenu();
+  workspace_ = new WorkspaceOverlay(document_, this);
+  overlays_.workspace = workspace_;
+  connect(workspace_, &WorkspaceOverlay::changed, this, qOverload<>(&QWidget::update));
 }
 
 ArmCanvas::~ArmCanvas() = default;
@@ -116,6 +120,14 @@ void ArmCanvas::setShowManipulability(bool on) {
 
 void ArmCanvas::setShowNullSpace(bool on) {
   overlays_.nullSpace = on;
+  update();
+}
+
+void ArmCanvas::setShowWorkspace(bool reachable, bool singular) {
+  workspace_->setShown(reachable, singular);
+  // The legend gained or lost rows: a fit view is fitted again clear of it.
+  if (viewIsFit_)
+    fitToScene();
   update();
 }
 
@@ -200,8 +212,8 @@ QFont ArmCanvas::canvasFont() const {
 QRectF ArmCanvas::legendRect() const {
   if (!overlays_.legend)
     return {};
-  const QRectF box =
-      CanvasPainter::legendRect(document_.mode(), canvasFont(), size(), overlays_.legendCorner);
+  const QRectF box = CanvasPainter::legendRect(document_.mode(), canvasFont(), size(),
+                                               overlays_.legendCorner, workspace_);
   return draggingLegend_ ? QRectF(legendTopLeft_, box.size()) : box;
 }
 
@@ -412,7 +424,7 @@ void ArmCanvas::paintEvent(QPaintEvent*) {
   shown.legend = overlays_.legend && !draggingLegend_;
   layers.drawAll(hovered_, shown);
   if (overlays_.legend && draggingLegend_)
-    layers.drawLegendIn(legendRect());
+    layers.drawLegendIn(legendRect(), workspace_);
   if (!stroke_.empty())
     layers.drawStroke(stroke_);
   if (!bannerText_.isEmpty())
@@ -599,6 +611,7 @@ void ArmCanvas::contextMenuEvent(QContextMenuEvent* event) {
 }
 
 void ArmCanvas::resizeEvent(QResizeEvent*) {
+  workspace_->setCanvasSize(size());
   if (!fitted_)
     return;
   fitToScene();
@@ -609,6 +622,8 @@ QString ArmCanvas::hoverText(const DragHandle* handle, const QPointF& pixel) con
   QString text = QString("x = %1 m, y = %2 m").arg(world.x(), 0, 'f', 3).arg(world.y(), 0, 'f', 3);
   if (handle != nullptr)
     text += handle->describe();
+  if (const QString place = workspace_->describe(world); !place.isEmpty())
+    text += "  |  " + place;
   return text;
 }
 
