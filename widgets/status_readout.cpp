@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "arm_canvas.h"
 #include "scene_document.h"
@@ -53,12 +54,18 @@ void StatusReadout::refresh() {
   parts << QString("<b>%1</b>").arg(methodInfo(document_.settings().method).key);
   const bool trajectory = document_.mode() == RunMode::Trajectory && document_.trajectory();
   double error = 0.0;
+  bool pathError = false;
   double smallest = std::numeric_limits<double>::quiet_NaN();
   QStringList active;
   if (trajectory) {
     const TrajectoryResult& run = *document_.trajectory();
     const int k = document_.cursor();
-    error = (document_.plannedTarget().head<2>() - run.history.x().col(k).head<2>()).norm();
+    // Along a path the error that matters is the distance from x_d(t), not from its end.
+    const std::optional<Eigen::Vector2d> desired = document_.session().desiredPositionAtCursor();
+    pathError = desired.has_value();
+    error = ((desired ? *desired : Eigen::Vector2d(document_.plannedTarget().head<2>())) -
+             run.history.x().col(k).head<2>())
+                .norm();
     if (run.history.singularValues().rows() > 0)
       smallest = run.history.singularValues().col(k).minCoeff();
   } else {
@@ -79,7 +86,8 @@ void StatusReadout::refresh() {
   if (document_.mode() == RunMode::Rates)
     parts << QString("|J dq/dt − ẋ| %1 mm/s").arg(formatReadout(1e3 * error, 2));
   else
-    parts << QString("error %1 mm").arg(formatReadout(1e3 * error, 2));
+    parts << QString(pathError ? "|x − x_d(t)| %1 mm" : "error %1 mm")
+                 .arg(formatReadout(1e3 * error, 2));
   parts << QString("σ<sub>min</sub> %1").arg(formatReadout(smallest, 4));
   parts << QString("active: %1").arg(active.isEmpty() ? QString("none") : active.join(", "));
   const CollisionReport& report = document_.collisions();
