@@ -34,6 +34,8 @@ constexpr double kZoomStep = 1.15;
 constexpr double kLegendGap = 8.0;
 // A strip beside the legend narrower than this is no place for the scene.
 constexpr double kSmallestFitArea = 60.0;
+// A drawn stroke ending this close (pixels) to the path's start x_1 is closed onto it.
+constexpr double kCloseStrokePixels = 12.0;
 }  // namespace
 
 /// The handles' requests as the canvas's signals, which MainWindow wires to the document.
@@ -407,6 +409,11 @@ void ArmCanvas::finishStroke() {
     showBanner("Draw a path: press, then drag the mouse before you let go");
     return;
   }
+  // A stroke that ends where the path starts closes it exactly: the run then asks the
+  // repeatability question (does q come back?), as a circle does.
+  const Eigen::Vector2d start = document_.session().pathStart();
+  if (view_.toPixels((points.back() - start).norm()) <= kCloseStrokePixels)
+    points.back() = start;
   TrajectoryPath path;
   path.type = PathType::Polyline;
   path.points = std::move(points);

@@ -245,7 +245,7 @@ PlotPanel::Layout PlotPanel::currentLayout() const {
   layout.trajectory = showsTrajectory();
   for (const GhostArm& ghost : document_.ghosts())
     layout.ghosts.push_back(QString::fromStdString(ghost.label));
-  layout.cyclic = layout.trajectory && document_.scenario().plan.path.type == PathType::Circle;
+  layout.cyclic = layout.trajectory && document_.scenario().plan.path.type != PathType::Line;
   const ResolverSettings& settings = document_.scenario().problem.settings;
   if (methodInfo(settings.method).reads(ParameterField::RateBounds))
     layout.rateBounds.assign(settings.rateBounds.data(),
@@ -281,8 +281,8 @@ void PlotPanel::rebuildGraphs(const Layout& layout) {
              QString("dq%1/dt (%2/s)").arg(j + 1).arg(unit), j);
   }
   if (layout.cyclic)
-    // Touches 0 at every cycle's end when the method is repeatable; what it touches instead
-    // is the drift of that cycle (Klein and Huang).
+    // On a closed path it touches 0 at every cycle's end when the method is repeatable; what
+    // it touches instead is the drift of that cycle (Klein and Huang).
     addGraph(PlotKind::JointPositions, {PlotQuantity::JointDrift, 0}, tr("|q − q₁| drift"), joints,
              Qt::DashDotLine);
   plot(PlotKind::JointPositions)->yAxis->setLabel(tr("q (%1)").arg(jointUnits(layout.joints, "")));

@@ -87,7 +87,8 @@ class PlotPanel : public QWidget {
     int taskDimension{0};
     bool trajectory{false};
     std::vector<QString> ghosts{};  ///< Labels of the compare-mode ghosts, in their order.
-    /// A planned run along a circle: the joint plot adds |q - q_1|, the drift per cycle.
+    /// A planned run along a path (polyline or circle): the joint plot adds |q - q_1|, the
+    /// drift once the path closes.
     bool cyclic{false};
     /// The method's joint-rate bounds (sns), drawn on the rate plot; empty for other methods.
     std::vector<double> rateBounds{};

@@ -444,6 +444,12 @@ std::string LabSession::acceptPlan(PlanOutcome outcome) {
     summary += "reached the target, residual " + formatFixed(1e3 * run.residual, 3) + " mm";
   else
     summary += "did NOT reach the target, residual " + formatFixed(1e3 * run.residual, 1) + " mm";
+  if (plan.path.type == PathType::Polyline && !run.failed && run.size() > 0 &&
+      (plan.path.points.back() - plannedStart_.head<2>()).norm() <= kClosedPathGap) {
+    // A closed polyline is one cycle: the same question as a circle's.
+    summary += "; closed path: drift |q(T) - q_1| " +
+               formatNumber((run.finalPosture() - run.history.q().col(0)).norm());
+  }
   const std::vector<Eigen::VectorXd> cycles = cyclePostures();
   if (!cycles.empty()) {
     // The lesson of a closed path: does q come back after each cycle?

@@ -117,6 +117,13 @@ TEST(PathEdit, APolylineIsRunAlongAndSavedWithTheScene) {
   EXPECT_EQ(reread.plan.path.type, PathType::Polyline);
   ASSERT_EQ(reread.plan.path.points.size(), 2u);
   EXPECT_EQ(reread.plan.path.points[1], Eigen::Vector2d(0.7, 0.9));
+  // Closed back onto x_1, the path is one cycle and the status gives the drift of q.
+  ASSERT_TRUE(session.apply(edit::SetPath{through({{0.9, 0.6}, {0.7, 0.9}, start})}).ok());
+  const std::size_t drift = session.status().find("closed path: drift |q(T) - q_1| ");
+  ASSERT_NE(drift, std::string::npos) << session.status();
+  const double expected =
+      (session.trajectory()->finalPosture() - session.trajectory()->history.q().col(0)).norm();
+  EXPECT_NEAR(std::stod(session.status().substr(drift + 32)), expected, 1e-4 * (1.0 + expected));
   // And back to the straight line.
   ASSERT_TRUE(session.apply(edit::SetPath{TrajectoryPath{}}).ok());
   EXPECT_TRUE(session.plannedPath().empty());

@@ -117,6 +117,9 @@ class LabSession {
   Eigen::Vector2d pathStart() const;
   /// x_d(t) of the planned path at the cursor's time; nullopt for a line.
   std::optional<Eigen::Vector2d> desiredPositionAtCursor() const;
+  /// A polyline whose last point is this close to its start x_1 (m) is closed: its run's status
+  /// gives the drift |q(T) - q_1|, as a circle's gives one per cycle.
+  static constexpr double kClosedPathGap = 1e-6;
   /// A circle run: q at the end of each cycle (k = c N / K + 1), for ghost arms; else empty.
   std::vector<Eigen::VectorXd> cyclePostures() const;
   int cursor() const { return cursor_; }
