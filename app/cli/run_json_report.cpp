@@ -52,6 +52,17 @@ void addCollisions(const RunOutcome& outcome, OrderedJson& report) {
   report["min_clearance_time"] = measured ? jsonNumber(c.minClearanceTime) : OrderedJson(nullptr);
 }
 
+// sns: how much the joint-rate box slowed the task and which joints it held.
+void addSaturation(const SaturationTally& tally, OrderedJson& report) {
+  report["min_task_scale"] = jsonNumber(tally.minTaskScale);
+  report["scaled_steps"] = tally.scaledSteps;
+  OrderedJson joints = OrderedJson::array();
+  for (std::size_t i = 0; i < tally.saturatedSteps.size(); ++i)
+    if (tally.saturatedSteps[i] > 0)
+      joints.push_back({{"joint", i + 1}, {"steps", tally.saturatedSteps[i]}});
+  report["saturated_joints"] = std::move(joints);
+}
+
 OrderedJson runReport(const RunOutcome& outcome) {
   const Scenario& s = outcome.scenario;
   const TrajectoryResult& result = outcome.result;
@@ -90,6 +101,8 @@ OrderedJson runReport(const RunOutcome& outcome) {
       drift.push_back(jsonNumber(value));
     report["cycle_drift"] = std::move(drift);
   }
+  if (outcome.saturation)
+    addSaturation(*outcome.saturation, report);
   addCollisions(outcome, report);
   OrderedJson active = OrderedJson::object();
   for (const auto& [name, steps] : outcome.activeTaskSteps)

@@ -30,9 +30,14 @@ RunOutcome runScenario(Scenario scenario, std::ostream* csv) {
   const int cycleSteps =
       path.type == PathType::Circle ? s.plan.intervals / std::max(path.cycles, 1) : 0;
 
+  if (recordsSaturation(s.problem))
+    outcome.saturation.emplace().saturatedSteps.assign(static_cast<std::size_t>(model.dof()), 0);
+
   TrajectoryRecording recording;
   recording.keepEveryStep = false;
   recording.onStep = [&](const TrajectoryHistory& history, int column, int index) {
+    if (outcome.saturation)
+      outcome.saturation->add(history, column);
     if (alongPath)
       outcome.maxPathError = std::max(outcome.maxPathError, history.pathDeviation(column));
     if (cycleSteps > 0 && index > 0 && index % cycleSteps == 0) {

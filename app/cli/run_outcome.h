@@ -2,6 +2,7 @@
 /// \file
 /// A finished `run`: the scenario as run, the trajectory and the Box2D verdict on it.
 
+#include <optional>
 #include <ostream>
 #include <string>
 #include <utility>
@@ -38,6 +39,8 @@ struct RunOutcome {
   std::vector<Eigen::VectorXd> cyclePostures{};
   /// ... and there |q - q_1| (joint units as they are): how far the joints failed to return.
   std::vector<double> cycleDrift{};
+  /// sns only (recordsSaturation()): the task scale and saturated joints over the steps.
+  std::optional<SaturationTally> saturation{};
 };
 
 /// Runs the scenario, streaming: each step is checked with Box2D as it comes (default options:

@@ -122,6 +122,27 @@ void writeEndPoint(const RunOutcome& outcome, std::ostream& out) {
         << " m from the target after " << s.plan.intervals << " steps\n";
 }
 
+// sns: the task scale over the run and the joints its box held.
+void writeSaturation(const RunOutcome& outcome, std::ostream& out) {
+  if (!outcome.saturation)
+    return;
+  const SaturationTally& tally = *outcome.saturation;
+  writeLabel(out, "Task scale");
+  out << "min s = " << formatNumber(tally.minTaskScale) << "; " << tally.scaledSteps << " of "
+      << outcome.result.recordedSteps << " steps slowed (s < 1, J q-dot = s x-dot)\n";
+  writeLabel(out, "Saturated");
+  bool any = false;
+  for (std::size_t i = 0; i < tally.saturatedSteps.size(); ++i) {
+    const int steps = tally.saturatedSteps[i];
+    if (steps == 0)
+      continue;
+    out << (any ? ", " : "") << "q" << i + 1 << " in " << steps
+        << (steps == 1 ? " step" : " steps");
+    any = true;
+  }
+  out << (any ? "" : "none (every rate stayed inside its bound)") << '\n';
+}
+
 void writeCollisions(const RunOutcome& outcome, std::ostream& out) {
   const RunCollisionSummary& c = outcome.collisions;
   const TrajectoryResult& result = outcome.result;
@@ -213,6 +234,7 @@ void writeRunTextReport(const RunOutcome& outcome, std::ostream& out) {
   writeSetup(outcome, out);
   writeEndPoint(outcome, out);
   writePathFigures(outcome, out);
+  writeSaturation(outcome, out);
   writeCollisions(outcome, out);
   writeTasksAndWarnings(outcome, out);
 }

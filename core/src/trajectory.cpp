@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -50,6 +51,15 @@ void achievedVelocity(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& jo
 // loop stores five such columns per step.
 void storeColumn(TrajectoryHistory::Rows record, int c, const Eigen::VectorXd& values) {
   std::copy_n(values.data(), record.rows(), &record.coeffRef(0, c));
+}
+
+// sns's saturated joints as bits of the history (the arm has at most kMaxArmJoints = 32).
+std::uint32_t saturatedJointBits(const Resolution& resolution) {
+  std::uint32_t bits = 0;
+  for (int joint : resolution.saturatedJoints)
+    if (joint >= 0 && joint < 32)
+      bits |= 1u << joint;
+  return bits;
 }
 
 std::uint32_t activeTaskBits(const RateStep& step) {
@@ -108,8 +118,11 @@ void integrateRungeKutta4(const RedundancyProblem& problem, const Environment& e
 
 }  // namespace
 
-TrajectoryHistory::TrajectoryHistory(int n, int m, int steps)
-    : n_(n), m_(m), block_(valuesPerStep(n, m), steps) {}
+TrajectoryHistory::TrajectoryHistory(int n, int m, int steps, bool recordsSaturation)
+    : n_(n),
+      m_(m),
+      recordsSaturation_(recordsSaturation),
+      block_(valuesPerStep(n, m, recordsSaturation), steps) {}
 
 std::vector<std::string> TrajectoryHistory::activeTaskNames(int k) const {
   if (k < 0 || k >= steps())
@@ -121,6 +134,25 @@ std::vector<std::string> TrajectoryHistory::activeTaskNames(int k) const {
     if (bits & (1u << i))
       names.push_back(taskNames[i]);
   return names;
+}
+
+void SaturationTally::add(const TrajectoryHistory& history, int k) {
+  if (!history.recordsSaturation())
+    return;
+  saturatedSteps.resize(static_cast<std::size_t>(history.dof()), 0);
+  const double scale = history.taskScale(k);
+  minTaskScale = std::min(minTaskScale, scale);
+  scaledSteps += scale < 1.0 ? 1 : 0;
+  const std::uint32_t bits = history.saturatedJointBits(k);
+  for (std::size_t i = 0; i < saturatedSteps.size() && i < 32; ++i)
+    saturatedSteps[i] += (bits & (1u << i)) != 0 ? 1 : 0;
+}
+
+SaturationTally tallySaturation(const TrajectoryHistory& history) {
+  SaturationTally tally;
+  for (int k = 0; k < history.steps(); ++k)
+    tally.add(history, k);
+  return tally;
 }
 
 TrajectorySample TrajectoryResult::sample(int k) const {
@@ -139,6 +171,11 @@ TrajectorySample TrajectoryResult::sample(int k) const {
   s.activeTasks = h.activeTaskNames(k);
   s.singularValues = h.singularValues().col(k);
   s.status = h.status(k);
+  s.taskScale = h.taskScale(k);
+  const std::uint32_t saturated = h.saturatedJointBits(k);
+  for (int i = 0; i < h.dof() && i < 32; ++i)
+    if (saturated & (1u << i))
+      s.saturatedJoints.push_back(i);
   return s;
 }
 
@@ -201,12 +238,16 @@ std::string gigabytes(std::size_t bytes) {
 
 }  // namespace
 
+bool recordsSaturation(const RedundancyProblem& problem) {
+  return problem.settings.method == Method::SaturationInNullSpace;
+}
+
 void checkHistoryBudget(const RedundancyProblem& problem, const TrajectoryPlan& plan,
                         const Environment& environment, std::size_t budgetBytes) {
   const int n = problem.model.dof();
   const int m = taskDimension(problem.space);
   const long long steps = static_cast<long long>(plan.intervals) + 1;
-  const std::size_t bytes = TrajectoryHistory::bytesFor(n, m, steps);
+  const std::size_t bytes = TrajectoryHistory::bytesFor(n, m, steps, recordsSaturation(problem));
   if (budgetBytes == 0 || bytes <= budgetBytes)
     return;
   std::ostringstream message;
@@ -241,7 +282,7 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
   const bool keep = recording.keepEveryStep;
 
   TrajectoryResult result;
-  result.history = TrajectoryHistory(n, m, keep ? N + 1 : 1);
+  result.history = TrajectoryHistory(n, m, keep ? N + 1 : 1, recordsSaturation(problem));
   TrajectoryHistory& h = result.history;
   for (const auto& task : problem.tasks)
     h.taskNames.push_back(task->name());
@@ -295,6 +336,8 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
       h.singularValues().col(c).setZero();
     h.setActiveTaskBits(c, activeTaskBits(step));
     h.setStatus(c, r.status);
+    // With RK4 the step's record is its first stage, the one the Euler fallback uses too.
+    h.setSaturation(c, r.taskScale, saturatedJointBits(r));
     if (!r.ok()) {
       // The failed step has no rates; its column records where and why the run stopped.
       h.jointRates().col(c).setZero();
@@ -349,6 +392,7 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
     h.achievedVelocity().col(c).setZero();
     h.setActiveTaskBits(c, 0u);
     h.setStatus(c, SolveStatus::Ok);
+    h.setSaturation(c, 1.0, 0u);
     endEffectorJacobian(model, q, problem.space, step.jacobian);
     h.singularValues().col(c) = step.jacobian.jacobiSvd().singularValues();
     recorded(c, N);  // the run is over; a cancel here changes nothing

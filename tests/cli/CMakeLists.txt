@@ -12,6 +12,7 @@ add_executable(cli_tests
   run_path_test.cpp
   scenario_reader_limits_test.cpp
   beyond_methods_test.cpp
+  run_saturation_report_test.cpp
 )
 target_link_libraries(cli_tests PRIVATE redlab_cli redlab_test_support nlohmann_json::nlohmann_json
   GTest::gtest_main)

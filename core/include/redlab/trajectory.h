@@ -56,6 +56,10 @@ struct TrajectorySample {
   std::vector<std::string> activeTasks{};
   Eigen::VectorXd singularValues{};  ///< Of J_e(q_k)
   SolveStatus status{SolveStatus::Ok};
+  /// sns: the task scale s of the step (J_e q-dot = s x-dot); 1 for every other method and
+  /// at the last instant, where nothing is resolved.
+  double taskScale{1.0};
+  std::vector<int> saturatedJoints{};  ///< sns: joints held at a bound (0-based, ascending)
 };
 
 /// The history of a run and its verdict.
@@ -106,6 +110,10 @@ struct TrajectoryRecording {
 /// j at the step with j intervals left, so the first step (j = N) already overshoots when alpha >
 /// N, and the product over j grows without bound (docs/methods.md, "The deceleration alpha").
 void checkPlan(const RedundancyProblem& problem, const TrajectoryPlan& plan);
+
+/// True when a run of the problem records sns's task scale and saturated joints per step
+/// (TrajectoryHistory::recordsSaturation()): only the sns method has them.
+bool recordsSaturation(const RedundancyProblem& problem);
 
 /// Throws std::invalid_argument when keeping every instant of the run would take more than
 /// `budgetBytes` (0: no limit), naming N, n, the obstacle count and the memory.

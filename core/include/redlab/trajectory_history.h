@@ -8,6 +8,9 @@
 /// what a report, a plot or the CSV shows is kept per step: the task weights W_c (one entry per
 /// link-obstacle pair, which made the history grow with N * n * obstacles) are not, since the
 /// app resolves them again at the cursor (LabSession::shownRates()).
+///
+/// A run of sns also keeps, per step, its task scale s and the set of joints it saturated (two
+/// more rows); the other methods have no such figures, so their histories do not carry them.
 
 #include <algorithm>
 #include <cstddef>
@@ -28,15 +31,19 @@ class TrajectoryHistory {
 
   TrajectoryHistory() : block_(valuesPerStep(0, 0), 0) {}
   /// Room for `steps` instants of an n-joint arm in an m-dimensional task space; the values are
-  /// unset (the run writes every column it keeps).
-  TrajectoryHistory(int n, int m, int steps);
+  /// unset (the run writes every column it keeps). `recordsSaturation` adds sns's task scale
+  /// and saturated joints (n <= 32, one bit each).
+  TrajectoryHistory(int n, int m, int steps, bool recordsSaturation = false);
 
   /// Doubles per recorded instant: t, q, q-dot, x, the planned and the achieved x-dot, the
-  /// path deviation, min(m, n) singular values, the active-task bits and the solve status.
-  static int valuesPerStep(int n, int m) { return 2 * n + 3 * m + std::min(m, n) + 4; }
+  /// path deviation, min(m, n) singular values, the active-task bits and the solve status; with
+  /// `recordsSaturation` also the task scale and the saturated-joint bits.
+  static int valuesPerStep(int n, int m, bool recordsSaturation = false) {
+    return 2 * n + 3 * m + std::min(m, n) + 4 + (recordsSaturation ? 2 : 0);
+  }
   /// Bytes a history of `steps` instants takes.
-  static std::size_t bytesFor(int n, int m, long long steps) {
-    return static_cast<std::size_t>(valuesPerStep(n, m)) * sizeof(double) *
+  static std::size_t bytesFor(int n, int m, long long steps, bool recordsSaturation = false) {
+    return static_cast<std::size_t>(valuesPerStep(n, m, recordsSaturation)) * sizeof(double) *
            static_cast<std::size_t>(steps);
   }
 
@@ -68,6 +75,14 @@ class TrajectoryHistory {
     return static_cast<std::uint32_t>(block_(bitsRow(), k));
   }
   SolveStatus status(int k) const { return static_cast<SolveStatus>(block_(statusRow(), k)); }
+  /// True for a run of sns: the columns hold its task scale and saturated joints.
+  bool recordsSaturation() const { return recordsSaturation_; }
+  /// sns's task scale s at column k (J q-dot = s x-dot); 1 when the history has none.
+  double taskScale(int k) const { return recordsSaturation_ ? block_(scaleRow(), k) : 1.0; }
+  /// Bit i set: sns held joint i (0-based) at a bound at column k; 0 when the history has none.
+  std::uint32_t saturatedJointBits(int k) const {
+    return recordsSaturation_ ? static_cast<std::uint32_t>(block_(saturationRow(), k)) : 0u;
+  }
   /// Names of the tasks active at column k.
   std::vector<std::string> activeTaskNames(int k) const;
 
@@ -76,6 +91,13 @@ class TrajectoryHistory {
   void setActiveTaskBits(int k, std::uint32_t bits) { block_(bitsRow(), k) = bits; }
   void setStatus(int k, SolveStatus status) {
     block_(statusRow(), k) = static_cast<double>(static_cast<int>(status));
+  }
+  /// Records sns's figures at column k; ignored when the history does not record them.
+  void setSaturation(int k, double taskScale, std::uint32_t saturatedBits) {
+    if (!recordsSaturation_)
+      return;
+    block_(scaleRow(), k) = taskScale;
+    block_(saturationRow(), k) = saturatedBits;
   }
   /// Keeps the first `steps` columns (after a failure stopped the run).
   void truncate(int steps) { block_.conservativeResize(Eigen::NoChange, steps); }
@@ -94,10 +116,28 @@ class TrajectoryHistory {
   int sigmaCount() const { return std::min(m_, n_); }
   int bitsRow() const { return sigmaRow() + sigmaCount(); }
   int statusRow() const { return bitsRow() + 1; }
+  int scaleRow() const { return statusRow() + 1; }
+  int saturationRow() const { return statusRow() + 2; }
 
   int n_{0};
   int m_{0};
-  Eigen::MatrixXd block_{};  ///< valuesPerStep(n, m) x steps
+  bool recordsSaturation_{false};
+  Eigen::MatrixXd block_{};  ///< valuesPerStep(n, m, recordsSaturation_) x steps
 };
+
+/// sns's figures of a run, summed one recorded column at a time, so that a streamed run (the
+/// CLI) and a kept one (the app) report the same numbers.
+struct SaturationTally {
+  double minTaskScale{1.0};  ///< Smallest task scale s seen (1: the task was never slowed).
+  int scaledSteps{0};        ///< Columns with s < 1.
+  /// For each joint (0-based), the columns in which it was saturated; empty until add().
+  std::vector<int> saturatedSteps{};
+
+  /// Adds column k of a history that records saturation (others add nothing).
+  void add(const TrajectoryHistory& history, int k);
+};
+
+/// The tally over every column the history keeps.
+SaturationTally tallySaturation(const TrajectoryHistory& history);
 
 }  // namespace redlab

@@ -438,6 +438,12 @@ std::string LabSession::acceptPlan(PlanOutcome outcome) {
     summary += "reached the target, residual " + formatFixed(1e3 * run.residual, 3) + " mm";
   else
     summary += "did NOT reach the target, residual " + formatFixed(1e3 * run.residual, 1) + " mm";
+  if (run.history.recordsSaturation()) {
+    // sns: a scale below 1 slowed the task to keep the joint rates in their box.
+    const SaturationTally tally = tallySaturation(run.history);
+    summary += "; task scale s >= " + formatFixed(tally.minTaskScale, 3) + " (" +
+               std::to_string(tally.scaledSteps) + " steps slowed)";
+  }
   const std::vector<Eigen::VectorXd> cycles = cyclePostures();
   if (!cycles.empty()) {
     // The lesson of a closed path: does q come back after each cycle?
