@@ -42,6 +42,15 @@ std::string methodKeys() {
   return keys;
 }
 
+// "augmented, config, ...": the methods that resolve an additional task (--extra, --zdot).
+std::string taskMethodKeys() {
+  std::string keys;
+  for (const MethodInfo& info : methodCatalogue())
+    if (info.usesTasks)
+      keys += (keys.empty() ? "" : ", ") + std::string(info.key);
+  return keys;
+}
+
 // The default of a method's parameter as the help states it, from the method's description.
 std::string parameterDefault(Method method, ParameterField field) {
   return formatNumber(methodInfo(method).parameter(field)->defaultValue);
@@ -87,10 +96,12 @@ CLI::App* addRatesCommand(CLI::App& app, RatesOptions& options) {
                 "config: diag(W_v), n entries >= 0 (default " +
                     parameterDefault(Method::ConfigurationControl, ParameterField::DampingWeights) +
                     ")");
-  addTextOption(*rates, "--extra", "TASK", options.extra,
-                "Additional task: orientation (Example 2.3) or joints (z = q)");
-  addTextOption(*rates, "--zdot", "LIST", options.zdot,
-                "Desired rate of the additional task (default zeros), e.g. pi/12");
+  addTextOption(
+      *rates, "--extra", "TASK", options.extra,
+      taskMethodKeys() + ": additional task, orientation (Example 2.3) or joints (z = q)");
+  addTextOption(
+      *rates, "--zdot", "LIST", options.zdot,
+      taskMethodKeys() + ": desired rate of the additional task (default zeros), e.g. pi/12");
   addTextOption(*rates, "--v", "LIST", options.v,
                 "nullspace: secondary vector v, n entries (default zeros)");
   rates->add_flag("--verbose", options.verbose, "Also print the method's matrices (4 decimals)");

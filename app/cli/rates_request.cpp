@@ -85,32 +85,40 @@ constexpr ParameterFlag kParameterFlags[] = {
     {"v", "a secondary vector v", &RatesOptions::v},
 };
 
-// The keys of the methods that read a parameter, in alphabetical order, as a reader scans a
-// short list.
-std::vector<std::string> methodsReading(const std::string& key) {
+// "(only a and b do)": the keys of the methods `reads` accepts, in alphabetical order, as a
+// reader scans a short list.
+template <typename Reads>
+std::string onlyMethodsReading(Reads reads) {
   std::vector<std::string> keys;
   for (const MethodInfo& info : methodCatalogue())
-    if (info.parameter(key))
+    if (reads(info))
       keys.push_back(info.key);
   std::sort(keys.begin(), keys.end());
-  return keys;
+  std::string text;
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    text += (i == 0 ? "" : " and ") + keys[i];
+  return " (only " + text + (keys.size() == 1 ? " does)" : " do)");
 }
 
 // A parameter only some methods read is an error for the others: silently ignoring it would
-// let a student believe it changed the answer.
+// let a student believe it changed the answer. The same holds for the additional task: a
+// method that does not resolve it (MethodInfo::usesTasks) would only report its error.
 void rejectUnusedFlags(const RatesOptions& options, Method method) {
   const MethodInfo& info = methodInfo(method);
   for (const ParameterFlag& flag : kParameterFlags) {
     if (!(options.*flag.value) || info.parameter(flag.key))
       continue;
-    const std::vector<std::string> users = methodsReading(flag.key);
-    std::string userKeys;
-    for (std::size_t i = 0; i < users.size(); ++i)
-      userKeys += (i == 0 ? "" : " and ") + users[i];
     throw InputError(std::string("--") + flag.key,
                      std::string("--method ") + info.key + " does not use " + flag.what +
-                         " (only " + userKeys + (users.size() == 1 ? " does)" : " do)"));
+                         onlyMethodsReading([&](const MethodInfo& other) {
+                           return other.parameter(flag.key) != nullptr;
+                         }));
   }
+  if (info.usesTasks || (!options.extra && !options.zdot))
+    return;
+  throw InputError(options.extra ? "--extra" : "--zdot",
+                   std::string("--method ") + info.key + " does not use an additional task" +
+                       onlyMethodsReading([](const MethodInfo& other) { return other.usesTasks; }));
 }
 
 const std::string& requiredOption(const std::optional<std::string>& value, const std::string& flag,

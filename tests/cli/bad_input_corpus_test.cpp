@@ -170,7 +170,7 @@ std::vector<CorpusCase> corpus() {
        goodRates({"--method", "nullspace", "--v", "1e200,0,0"}),
        {"--v", "magnitude"}},
       {"HugeZdot",
-       goodRates({"--extra", "orientation", "--zdot", "-1e100"}),
+       goodRates({"--method", "config", "--extra", "orientation", "--zdot", "-1e100"}),
        {"--zdot", "magnitude"}},
       {"HugeTaskWeight",
        goodRates({"--method", "config", "--extra", "orientation", "--wc", "1e20"}),
