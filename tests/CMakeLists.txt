@@ -38,6 +38,7 @@ add_executable(core_tests
   core/self_motion_test.cpp
   core/method_description_test.cpp
   core/method_matrices_test.cpp
+  core/sdls_direction_damping_test.cpp
   core/number_format_test.cpp
   core/manipulability_test.cpp
   core/integrator_names_test.cpp

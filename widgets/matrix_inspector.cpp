@@ -148,6 +148,30 @@ Eigen::VectorXd MatrixInspector::shownTaskRate() const {
   return rate.size() == m ? rate : Eigen::VectorXd::Zero(m);
 }
 
+void MatrixInspector::beginShownStep() {
+  const ArmModel& model = document_.scenario().problem.model;
+  const Eigen::VectorXd& q = document_.posture();
+  // Only wln and sns read the step; their state must not carry over from the last refresh.
+  resolver_.restartSteps();
+  if (!methodInfo(resolver_.settings().method).usesJointLimits || q.size() != model.dof())
+    return;
+  switch (document_.mode()) {
+    case RunMode::Rates:
+      resolver_.beginStep(model, q, 0.0);  // no step length, as `rates` has none
+      return;
+    case RunMode::Live:
+      resolver_.beginStep(model, q, document_.liveOptions().timeStep);
+      return;
+    case RunMode::Trajectory:
+      break;
+  }
+  if (const auto& run = document_.trajectory(); run && run->size() > 0)
+    beginRecordedStep(resolver_, model, run->history,
+                      std::clamp(document_.cursor(), 0, run->size() - 1));
+  else
+    resolver_.beginStep(model, q, 0.0);
+}
+
 void MatrixInspector::refresh() {
   const RedundancyProblem& problem = document_.scenario().problem;
   ResolverSettings settings = problem.settings;
@@ -173,6 +197,7 @@ void MatrixInspector::refresh() {
   try {
     resolver_.setSettings(settings);
     if (document_.mode() == RunMode::Live) {
+      beginShownStep();
       // The posture on screen is the one after the last step: its own J_e and tasks.
       resolveRates(problem, document_.obstacles(), resolver_, document_.posture(), taskRate, step_);
     } else {
@@ -183,6 +208,7 @@ void MatrixInspector::refresh() {
       step_.blocks = shown.blocks;
       step_.extra = shown.extra;
       step_.secondary = shown.secondary;
+      beginShownStep();
       resolver_.resolve(step_.jacobian, taskRate, step_.extra, step_.secondary, step_.resolution);
     }
     matrices_ = stepMatrices(problem, step_, document_.posture(), taskRate, rateEquation, rateNote);

@@ -7,7 +7,10 @@
 /// I - J_e^+ J_e (Eq. 2.20), the stacked additional tasks J_c and z-dot_d (Eq. 2.33, 2.56),
 /// the weights diag(W_e), diag(W_c), diag(W_v) of configuration control (Eq. 2.55-2.59), x-dot
 /// and q-dot, split for the null-space method into J^+ x-dot (Eq. 2.15) and (I - J^+ J) v
-/// (Eq. 2.19-2.21). Two buttons copy everything shown as plain text or LaTeX.
+/// (Eq. 2.19-2.21). Beyond the chapter: J^+, P, J_c P and its inverse (priority, srpriority),
+/// W and dH/dq (wln), the box, W with the saturated joints and the task scale s (sns), sigma_i,
+/// gamma_i and the damping of each singular direction (sdls). Two buttons copy everything
+/// shown as plain text or LaTeX.
 ///
 /// The inspector reads the document and resolves the step again with its own resolver (with
 /// keepMatrices), so it never changes the scene. It shows the live step, the rates of rates
@@ -59,6 +62,10 @@ class MatrixInspector : public QWidget {
   /// The x-dot of the step on screen: the live step's command, rates mode's x-dot, or the
   /// planned x-dot of the trajectory sample at the cursor.
   Eigen::VectorXd shownTaskRate() const;
+  /// Gives the methods that read the posture (wln, sns) the step on screen as it was taken:
+  /// in a run, step k after step k - 1 with the run's dt; live, the frame's dt; in rates
+  /// mode no step length, as `redundancy-cli rates`.
+  void beginShownStep();
   void rebuildView();
 
   const SceneDocument& document_;

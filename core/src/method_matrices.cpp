@@ -1,5 +1,6 @@
 #include "redlab/method_matrices.h"
 
+#include <cmath>
 #include <utility>
 
 #include <Eigen/SVD>
@@ -153,9 +154,50 @@ void addSaturationMatrices(const Resolution& resolution, MatrixList& list) {
            MatrixShape::Matrix, resolution.taskScale < 1.0 ? "task slowed" : "");
 }
 
+// How much sdls damped each singular direction: |phi_i| / |(alpha_i / sigma_i) v_i| in the
+// max norm, 1 where the share was within gamma_i, 0 for a direction below the rank tolerance
+// (gamma_i = 0, skipped). The solver keeps only gamma_i, so the shares are formed again from
+// the SVD of J_e; a share's sign, which the SVD leaves open, does not change its size.
+Eigen::VectorXd directionDamping(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                                 const Eigen::VectorXd& bounds) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd& sigma = svd.singularValues();
+  Eigen::VectorXd damping = Eigen::VectorXd::Zero(bounds.size());
+  for (Eigen::Index i = 0; i < bounds.size() && i < sigma.size(); ++i) {
+    if (!(bounds[i] > 0.0) || !(sigma[i] > 0.0))
+      continue;
+    const double share = (std::abs(svd.matrixU().col(i).dot(taskRate)) / sigma[i]) *
+                         svd.matrixV().col(i).cwiseAbs().maxCoeff();
+    damping[i] = share <= bounds[i] ? 1.0 : bounds[i] / share;
+  }
+  return damping;
+}
+
+// sigma_i, gamma_i and, when x-dot is known, the damping of each singular direction of sdls.
+void addSelectiveDamping(const Resolution& resolution, const Eigen::MatrixXd& jacobian,
+                         const Eigen::VectorXd& taskRate, MatrixList& list) {
+  list.add("sigma", {"Σ", "\\Sigma", "sigma"}, "", sigmaMatrix(jacobian, resolution),
+           MatrixRole::Factor);
+  list.add("singular_values", {"σ_i", "\\sigma_i", "sigma_i"}, "Buss 2005",
+           resolution.singularValues, MatrixRole::Method, MatrixShape::Vector, "of J_e");
+  list.add("direction_bounds", {"γ_i", "\\gamma_i", "gamma_i"}, "Buss 2005",
+           resolution.directionBounds, MatrixRole::Method, MatrixShape::Vector,
+           "bound of each singular direction");
+  if (taskRate.size() != jacobian.rows() || resolution.directionBounds.size() == 0)
+    return;
+  list.add("direction_damping",
+           {"|φ_i| / |(u_iᵀẋ/σ_i) v_i|",
+            "\\|\\phi_i\\|_\\infty / \\|(u_i^T \\dot{x} / \\sigma_i) v_i\\|_\\infty",
+            "|phi_i| / |(u_i^T x-dot / sigma_i) v_i|"},
+           "Buss 2005", directionDamping(jacobian, taskRate, resolution.directionBounds),
+           MatrixRole::Method, MatrixShape::Vector,
+           "damping of each singular direction: 1 undamped, below 1 held to γ_i, 0 skipped");
+}
+
 // The matrices the method forms, named as in the book.
 void addMethodMatrices(const ResolverSettings& settings, const Resolution& resolution,
-                       const Eigen::MatrixXd& jacobian, bool hasExtra, MatrixList& list) {
+                       const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                       bool hasExtra, MatrixList& list) {
   const Eigen::MatrixXd& inverse = resolution.inverse;
   switch (settings.method) {
     case Method::PseudoInverse:
@@ -210,11 +252,7 @@ void addMethodMatrices(const ResolverSettings& settings, const Resolution& resol
                "Chan 1995", inverse, MatrixRole::Method);
       break;
     case Method::SelectivelyDamped:
-      list.add("sigma", {"Σ", "\\Sigma", "sigma"}, "", sigmaMatrix(jacobian, resolution),
-               MatrixRole::Factor);
-      list.add("direction_bounds", {"γ_i", "\\gamma_i", "gamma_i"}, "Buss 2005",
-               resolution.directionBounds, MatrixRole::Method, MatrixShape::Vector,
-               "bound of each singular direction");
+      addSelectiveDamping(resolution, jacobian, taskRate, list);
       break;
     case Method::SaturationInNullSpace:
       addSaturationMatrices(resolution, list);
@@ -309,7 +347,7 @@ std::vector<LabelledMatrix> methodMatrices(const ResolverSettings& settings,
     list.add("J_c", {"J_c", "J_c", "J_c"}, taskEquation, extra.jacobian, MatrixRole::Method,
              MatrixShape::Matrix, "stacked tasks");
   addWeights(info, settings, jacobian, extra, list);
-  addMethodMatrices(settings, resolution, jacobian, hasExtra, list);
+  addMethodMatrices(settings, resolution, jacobian, inputs.taskRate, hasExtra, list);
   addProjector(settings, jacobian, resolution, list);
   addGivenRates(info, extra, inputs, taskEquation, list);
   if (settings.method == Method::NullSpace)

@@ -238,6 +238,21 @@ std::string gigabytes(std::size_t bytes) {
 
 }  // namespace
 
+void beginRecordedStep(VelocityResolver& resolver, const ArmModel& model,
+                       const TrajectoryHistory& history, int k) {
+  if (k < 0 || k >= history.steps())
+    throw std::out_of_range("trajectory step " + std::to_string(k) + " is outside 0.." +
+                            std::to_string(history.steps() - 1));
+  if (!methodInfo(resolver.settings().method).usesJointLimits)
+    return;
+  // The run's own dt; a history of one instant has none, as in `rates`.
+  const double dt = history.steps() > 1 ? history.time(1) - history.time(0) : 0.0;
+  resolver.restartSteps();
+  if (k > 0)
+    resolver.beginStep(model, history.q().col(k - 1), dt);
+  resolver.beginStep(model, history.q().col(k), dt);
+}
+
 bool recordsSaturation(const RedundancyProblem& problem) {
   return problem.settings.method == Method::SaturationInNullSpace;
 }

@@ -10,7 +10,10 @@
 /// J_e^T (J_e J_e^T)^-1 (Eq. 2.18), the damped inverse (Eq. 2.47, 2.96), J_a and J_a^-1
 /// (Eq. 2.35-2.36), the matrix of Eq. 2.59 and its inverse; the null-space projector
 /// I - J_e^+ J_e (Eq. 2.20); x-dot, z-dot_d and v; for the null-space method q-dot's two
-/// parts J^+ x-dot (Eq. 2.15) and (I - J^+ J) v (Eq. 2.19-2.21); q-dot.
+/// parts J^+ x-dot (Eq. 2.15) and (I - J^+ J) v (Eq. 2.19-2.21); q-dot. Beyond the chapter:
+/// J^+, P, J_c P and (J_c P)_lambda (priority), J_lambda, P and (J_c)_lambda (srpriority), W,
+/// dH/dq and the weighted inverse (wln), sigma_i, gamma_i and, given x-dot, the damping of each
+/// singular direction (sdls), the box, W with its saturated joints, (J W)^+ and s (sns).
 
 #include <string>
 #include <vector>

@@ -111,6 +111,14 @@ struct TrajectoryRecording {
 /// N, and the product over j grows without bound (docs/methods.md, "The deceleration alpha").
 void checkPlan(const RedundancyProblem& problem, const TrajectoryPlan& plan);
 
+/// Readies `resolver` (set to the run's method) to solve column k of a kept run again as the
+/// run solved it: the methods that read the posture (wln, sns) get step k after step k - 1,
+/// so that wln compares |dH/dq| with the previous step's and the sns box holds the position
+/// limits over the run's dt. Other methods are left as they are. Throws std::out_of_range
+/// outside 0 ... steps - 1.
+void beginRecordedStep(VelocityResolver& resolver, const ArmModel& model,
+                       const TrajectoryHistory& history, int k);
+
 /// True when a run of the problem records sns's task scale and saturated joints per step
 /// (TrajectoryHistory::recordsSaturation()): only the sns method has them.
 bool recordsSaturation(const RedundancyProblem& problem);

@@ -573,6 +573,11 @@ void LabSession::resolveShownRates() {
   lastStep_.plannedVelocity = scene_.taskRate;
   lastStep_.rateScale = 1.0;
   try {
+    // wln's weights and the sns box at the posture shown, with no step length, as `rates`.
+    if (methodInfo(settings().method).usesJointLimits) {
+      resolver_.restartSteps();
+      resolver_.beginStep(model(), shownPosture_, 0.0);
+    }
     resolveRates(scenario().problem, obstacles(), resolver_, shownPosture_, scene_.taskRate,
                  lastStep_.rates);
     lastStep_.status = lastStep_.rates.resolution.status;
@@ -601,6 +606,8 @@ void LabSession::resolveCursorRates() {
   // the final posture.
   cursorRate_ = trajectory_->history.plannedVelocity().col(cursor_);
   try {
+    // wln and sns read the step: the run's own step at the cursor, not the last one solved.
+    beginRecordedStep(resolver_, model(), trajectory_->history, cursor_);
     resolveRates(scenario().problem, obstacles(), resolver_, shownPosture_, cursorRate_,
                  cursorRates_);
   } catch (const std::invalid_argument& error) {
