@@ -6,6 +6,7 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QRegularExpression>
 #include <QVBoxLayout>
 
 #include <stdexcept>
@@ -69,6 +70,20 @@ Eigen::VectorXd shownList(const Eigen::VectorXd& values, int size, ParameterFiel
 
 }  // namespace
 
+QString readableRates(const QString& text) {
+  // The subscript, when there is one, stays on q: q̇_N is the rate of q_N.
+  static const QRegularExpression dotted(QString::fromUtf8("q\\x{0307}(_[A-Za-z0-9]+)?"));
+  QString readable = text;
+  return readable.replace(dotted, "dq\\1/dt");
+}
+
+QString formulaLine(const MethodInfo& info) {
+  const QString equations = readableRates(QString::fromUtf8(info.equations));
+  if (info.reference[0] == '\0')
+    return equations;
+  return QString("%1 (%2)").arg(equations, QString::fromUtf8(info.reference));
+}
+
 SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
     : QWidget(parent), document_(document) {
   auto* layout = new QVBoxLayout(this);
@@ -97,7 +112,7 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
   gammaMax_ = makeParameterField(ParameterField::GammaMax, "γ_max");
   form_->addRow("γ_max", gammaMax_);
   rateBounds_ = makeParameterList(ParameterField::RateBounds);
-  form_->addRow("q̇_max", rateBounds_);
+  form_->addRow("max |dq/dt|", rateBounds_);
   parameterFields_ = {{ParameterField::Lambda, lambda_},
                       {ParameterField::NullSpaceLambda, nullSpaceLambda_},
                       {ParameterField::MainWeights, mainWeights_},
@@ -337,7 +352,7 @@ void SolverPanel::refresh() {
                                  "\n%1 does not use additional tasks: "
                                  "they are only evaluated.")
                                  .arg(info.title);
-  equations_->setText(QString("%1%2").arg(info.equations).arg(note));
+  equations_->setText(formulaLine(info) + note);
   gain_->setValue(document_.liveOptions().gain);
   maxSpeed_->setValue(document_.liveOptions().maxSpeed);
   refreshing_ = false;
@@ -366,7 +381,8 @@ void SolverPanel::emitVectorSetting(QLineEdit* field, ParameterField parameterFi
                                                  parameter.bound == ValueBound::Positive);
   if (!parsed.problem.isEmpty()) {
     field->setStyleSheet("QLineEdit { border: 2px solid #d55e00; }");
-    showResult(QString("%1: %2").arg(parameter.label, parsed.problem));
+    showResult(
+        QString("%1: %2").arg(readableRates(QString::fromUtf8(parameter.label)), parsed.problem));
     return;
   }
   field->setStyleSheet({});

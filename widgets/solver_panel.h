@@ -27,6 +27,13 @@ namespace redlab::gui {
 
 class NumberField;
 
+/// `text` with every q̇ (q and a combining dot above, which many fonts do not draw) written
+/// as the app writes joint rates elsewhere: q̇ as dq/dt, a subscripted q̇_N as dq_N/dt.
+QString readableRates(const QString& text);
+/// The formula line the panel shows for `info`: its equations as readableRates() writes them,
+/// with the paper of a method beyond the chapter after them.
+QString formulaLine(const MethodInfo& info);
+
 class SolverPanel : public QWidget {
   Q_OBJECT
 
@@ -43,6 +50,8 @@ class SolverPanel : public QWidget {
   QLineEdit* mainWeightsField() const { return mainWeights_; }
   QLineEdit* dampingWeightsField() const { return dampingWeights_; }
   QCheckBox* taskBox(SceneTask task) const;
+  /// The formula line under the method menu.
+  QLabel* equationsLabel() const { return equations_; }
 
  signals:
   void methodRequested(redlab::Method method);
