@@ -24,6 +24,7 @@ add_executable(widget_tests
   arm_editor_test.cpp
   beyond_inspector_test.cpp
   solver_formula_test.cpp
+  compare_scenes_test.cpp
 )
 target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets Qt5::Test GTest::gtest)
 target_precompile_headers(widget_tests PRIVATE ${redlab_test_pch} <QtWidgets>)
