@@ -52,6 +52,7 @@ add_executable(core_tests
   core/session/live_trap_test.cpp
   core/session/plan_job_test.cpp
   core/session/arm_editing_test.cpp
+  core/session/run_summary_scale_test.cpp
   core/trajectory_recording_test.cpp
   core/trajectory_saturation_test.cpp
   core/trajectory_path_test.cpp
