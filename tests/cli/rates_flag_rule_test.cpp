@@ -16,7 +16,7 @@
 namespace redlab::cli::testing {
 namespace {
 
-const std::string kPosture = "--arm PRR --q 0.25,pi/12,pi/3 --xdot 0.5,0";
+const std::string kFlagRulePosture = "--arm PRR --q 0.25,pi/12,pi/3 --xdot 0.5,0";
 
 struct FlagRule {
   std::string flag;
@@ -45,7 +45,7 @@ bool reads(const FlagRule& rule, const std::string& method) {
 // augmented method its one task row, and --zdot the task it is the rate of.
 std::string lineFor(const std::string& method, const FlagRule& rule) {
   std::string line =
-      "rates --method " + method + " " + kPosture + " " + rule.flag + " " + rule.value;
+      "rates --method " + method + " " + kFlagRulePosture + " " + rule.flag + " " + rule.value;
   const bool taskGiven = rule.flag == "--extra";
   if (!taskGiven && (method == "augmented" || (rule.flag == "--zdot" && reads(rule, method))))
     line += " --extra orientation";
@@ -87,21 +87,22 @@ TEST(RatesFlagRule, TheChaptersTaskMethodsStillResolveTheExtraTask) {
   // Example 2.3 (augmented) and 2.5 (config) read --extra and --zdot as before: the extra task
   // is met, e_c = 0 for the augmented method.
   const CliRun augmented = runCliLine(
-      "rates " + kPosture + " --method augmented --extra orientation --zdot pi/12 --json");
+      "rates " + kFlagRulePosture + " --method augmented --extra orientation --zdot pi/12 --json");
   ASSERT_EQ(augmented.exitCode, 0) << augmented.err;
   const nlohmann::json report = nlohmann::json::parse(augmented.out);
   ASSERT_TRUE(report["extra_error"].is_array()) << report;
   EXPECT_NEAR(report["extra_error"][0].get<double>(), 0.0, 1e-12);
 
-  const CliRun config = runCliLine(
-      "rates " + kPosture + " --method config --extra joints --zdot 0,0,0 --wc 0,1,1 --json");
+  const CliRun config =
+      runCliLine("rates " + kFlagRulePosture +
+                 " --method config --extra joints --zdot 0,0,0 --wc 0,1,1 --json");
   ASSERT_EQ(config.exitCode, 0) << config.err;
   EXPECT_EQ(nlohmann::json::parse(config.out)["extra_error"].size(), 3u);
 }
 
 TEST(RatesFlagRule, ZdotWithoutExtraStillAsksForTheTask) {
   // A method that reads the additional task but was given no task: the old hint stays.
-  const CliRun run = runCliLine("rates " + kPosture + " --method config --zdot pi/12");
+  const CliRun run = runCliLine("rates " + kFlagRulePosture + " --method config --zdot pi/12");
   EXPECT_EQ(run.exitCode, 2);
   EXPECT_NE(run.err.find("--zdot"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("--extra orientation"), std::string::npos) << run.err;
