@@ -38,6 +38,7 @@ add_executable(core_tests
   core/self_motion_test.cpp
   core/method_description_test.cpp
   core/method_matrices_test.cpp
+  core/sdls_direction_damping_test.cpp
   core/number_format_test.cpp
   core/manipulability_test.cpp
   core/integrator_names_test.cpp
@@ -52,7 +53,9 @@ add_executable(core_tests
   core/session/plan_job_test.cpp
   core/session/arm_editing_test.cpp
   core/session/path_editing_test.cpp
+  core/session/run_summary_scale_test.cpp
   core/trajectory_recording_test.cpp
+  core/trajectory_saturation_test.cpp
   core/trajectory_path_test.cpp
   core/scenario_path_test.cpp
   core/workspace_map_test.cpp

@@ -450,6 +450,12 @@ std::string LabSession::acceptPlan(PlanOutcome outcome) {
     summary += "; closed path: drift |q(T) - q_1| " +
                formatNumber((run.finalPosture() - run.history.q().col(0)).norm());
   }
+  if (run.history.recordsSaturation()) {
+    // sns: a scale below 1 slowed the task to keep the joint rates in their box.
+    const SaturationTally tally = tallySaturation(run.history);
+    summary += "; task scale s >= " + formatFixed(tally.minTaskScale, 3) + " (" +
+               std::to_string(tally.scaledSteps) + " steps slowed)";
+  }
   const std::vector<Eigen::VectorXd> cycles = cyclePostures();
   if (!cycles.empty()) {
     // The lesson of a closed path: does q come back after each cycle?
@@ -579,6 +585,11 @@ void LabSession::resolveShownRates() {
   lastStep_.plannedVelocity = scene_.taskRate;
   lastStep_.rateScale = 1.0;
   try {
+    // wln's weights and the sns box at the posture shown, with no step length, as `rates`.
+    if (methodInfo(settings().method).usesJointLimits) {
+      resolver_.restartSteps();
+      resolver_.beginStep(model(), shownPosture_, 0.0);
+    }
     resolveRates(scenario().problem, obstacles(), resolver_, shownPosture_, scene_.taskRate,
                  lastStep_.rates);
     lastStep_.status = lastStep_.rates.resolution.status;
@@ -607,6 +618,8 @@ void LabSession::resolveCursorRates() {
   // the final posture.
   cursorRate_ = trajectory_->history.plannedVelocity().col(cursor_);
   try {
+    // wln and sns read the step: the run's own step at the cursor, not the last one solved.
+    beginRecordedStep(resolver_, model(), trajectory_->history, cursor_);
     resolveRates(scenario().problem, obstacles(), resolver_, shownPosture_, cursorRate_,
                  cursorRates_);
   } catch (const std::invalid_argument& error) {
