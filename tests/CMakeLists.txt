@@ -23,6 +23,7 @@ add_executable(core_tests
   core/solvers/selectively_damped_test.cpp
   core/solvers/saturation_in_null_space_test.cpp
   core/solvers/beyond_resolver_test.cpp
+  core/solvers/beyond_two_row_path_test.cpp
   core/tasks/joint_limit_weight_test.cpp
   core/tasks/task_block_test.cpp
   core/tasks/orientation_task_test.cpp

@@ -32,6 +32,11 @@
 #include "redlab/solvers/null_space_projection.h"
 #include "redlab/solvers/pseudo_inverse.h"
 #include "redlab/solvers/row_rank_pseudo_inverse.h"
+#include "redlab/solvers/saturation_in_null_space.h"
+#include "redlab/solvers/selectively_damped.h"
+#include "redlab/solvers/singularity_robust_priority.h"
+#include "redlab/solvers/task_priority.h"
+#include "redlab/solvers/weighted_least_norm.h"
 #include "redlab/tasks/additional_task.h"
 #include "redlab/tasks/obstacle_task.h"
 #include "redlab/velocity_resolver.h"
@@ -370,6 +375,70 @@ TEST_P(WarmSolve, ConfigurationControlInBothForms) {
     ConfigurationControlResult result;
     expectNoAllocationsAfterWarmUp([&] { solver.solve(p.jacobian, p.taskRate, *extra, result); });
     EXPECT_TRUE(result.ok()) << result.message;
+  }
+}
+
+// The methods beyond chapter 2, with one secondary row (the orientation) where they take one,
+// undamped and damped, as a run of the book's arms solves them at every step.
+template <typename Solver, typename Options, typename Result>
+void expectPriorityMethodAllocatesNothing(const Problem& p) {
+  for (double lambda : {0.0, 0.05}) {
+    Options options;
+    options.lambda = lambda;
+    Solver solver(options);
+    Result result;
+    expectNoAllocationsAfterWarmUp(
+        [&] { solver.solve(p.jacobian, p.taskRate, p.orientation, result); });
+    EXPECT_TRUE(result.ok()) << result.message;
+  }
+}
+
+TEST_P(WarmSolve, TaskPriority) {
+  expectPriorityMethodAllocatesNothing<TaskPrioritySolver, TaskPriorityOptions, TaskPriorityResult>(
+      p);
+}
+
+TEST_P(WarmSolve, SingularityRobustPriority) {
+  expectPriorityMethodAllocatesNothing<SingularityRobustPrioritySolver,
+                                       SingularityRobustPriorityOptions,
+                                       SingularityRobustPriorityResult>(p);
+}
+
+// The weights are formed from the posture at every step too.
+TEST_P(WarmSolve, WeightedLeastNormWithItsWeights) {
+  ArmModel limited = p.arm;
+  for (Joint& joint : limited.joints)
+    joint.limits = JointLimits{-100.0, 100.0, 0.0};
+  JointLimitWeights weights;
+  WeightedLeastNormSolver solver;
+  WeightedLeastNormResult result;
+  expectNoAllocationsAfterWarmUp([&] {
+    computeJointLimitWeights(limited, p.q, nullptr, weights);
+    solver.solve(p.jacobian, p.taskRate, weights.weights, result);
+  });
+  EXPECT_TRUE(weights.ok()) << weights.message;
+  EXPECT_TRUE(result.ok()) << result.message;
+}
+
+TEST_P(WarmSolve, SelectivelyDamped) {
+  SelectivelyDampedSolver solver;
+  SelectivelyDampedResult result;
+  expectNoAllocationsAfterWarmUp([&] { solver.solve(p.jacobian, p.taskRate, result); });
+  EXPECT_TRUE(result.ok()) << result.message;
+}
+
+// Wide bounds take one pass; tight ones saturate joints until J W loses rank (its worst case).
+TEST_P(WarmSolve, SaturationInNullSpaceOnePassAndWorstCase) {
+  const int n = static_cast<int>(p.jacobian.cols());
+  for (double bound : {100.0, 1e-4}) {
+    const Eigen::VectorXd upper = Eigen::VectorXd::Constant(n, bound);
+    const Eigen::VectorXd lower = -upper;
+    SaturationInNullSpaceSolver solver;
+    SaturationInNullSpaceResult result;
+    expectNoAllocationsAfterWarmUp(
+        [&] { solver.solve(p.jacobian, p.taskRate, lower, upper, result); });
+    EXPECT_TRUE(result.ok()) << result.message;
+    EXPECT_EQ(result.iterations > 1, bound < 1.0);
   }
 }
 

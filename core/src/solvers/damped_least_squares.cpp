@@ -70,11 +70,7 @@ TwoRowOutcome solveTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorX
   double a = 0.0;
   double b = 0.0;
   double c = 0.0;
-  for (Eigen::Index j = 0; j < rows.cols(); ++j) {  // a compile-time count for a fixed N
-    a += rows(0, j) * rows(0, j);
-    b += rows(0, j) * rows(1, j);
-    c += rows(1, j) * rows(1, j);
-  }
+  detail::twoRowGram(rows, a, b, c);
   // A NaN or an infinity anywhere in J reaches a or c, so two tests replace a scan of every
   // entry before the solve.
   if (!std::isfinite(a + c) || !std::isfinite(taskRate[0] + taskRate[1]))

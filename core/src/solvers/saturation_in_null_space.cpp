@@ -7,6 +7,7 @@
 #include <string>
 
 #include "solvers/solver_support.h"
+#include "solvers/two_row_inverse.h"
 
 namespace redlab {
 namespace {
@@ -27,6 +28,66 @@ bool withinBox(const Eigen::VectorXd& rate, const Eigen::VectorXd& lower,
 double violation(double rate, double lower, double upper) {
   return std::max({0.0, lower - rate, rate - upper});
 }
+
+// (J W)^+ through SvdInverse, for any J.
+class SvdSaturationFactor {
+ public:
+  SvdSaturationFactor(SvdInverse& svd, double tolerance) : svd_(svd), tolerance_(tolerance) {}
+
+  bool compute(const Eigen::MatrixXd& weighted) {
+    svd_.compute(weighted, tolerance_);
+    return true;
+  }
+  bool report(const Eigen::MatrixXd& weighted, VelocitySolution& result) {
+    detail::factorForResult(svd_, weighted, tolerance_, result);
+    return true;
+  }
+  int rank() const { return svd_.rank(); }
+  void apply(const Eigen::VectorXd& b, Eigen::VectorXd& out) const { svd_.apply(b, 0.0, out); }
+
+ private:
+  SvdInverse& svd_;
+  double tolerance_;
+};
+
+// (J W)^+ = (J W)^T (U diag(1 / sigma^2) U^T) for a J of two rows, from TwoRowInverse. It reads
+// the J W it was computed from, so that matrix must stay unchanged until the next compute().
+template <int N>
+class TwoRowSaturationFactor {
+ public:
+  explicit TwoRowSaturationFactor(double tolerance) : tolerance_(tolerance) {}
+
+  bool compute(const Eigen::MatrixXd& weighted) {
+    weighted_ = &weighted;
+    if (!factor_.factor(rows(), tolerance_))
+      return false;
+    inverseGram_ = factor_.inverseGram(0.0);
+    return true;
+  }
+  bool report(const Eigen::MatrixXd& weighted, VelocitySolution& result) {
+    if (!compute(weighted))
+      return false;
+    factor_.report(result);
+    return true;
+  }
+  int rank() const { return factor_.rank(); }
+  void apply(const Eigen::VectorXd& b, Eigen::VectorXd& out) const {
+    const Eigen::Index n = weighted_->cols();
+    out.resize(n);
+    detail::FixedVectorMap<N>(out.data(), n).noalias() =
+        rows().transpose() * (inverseGram_ * Eigen::Vector2d(b[0], b[1]));
+  }
+
+ private:
+  detail::TwoRowMap<N> rows() const {
+    return detail::TwoRowMap<N>(weighted_->data(), 2, weighted_->cols());
+  }
+
+  detail::TwoRowInverse<N> factor_;
+  Eigen::Matrix2d inverseGram_{Eigen::Matrix2d::Zero()};
+  const Eigen::MatrixXd* weighted_{nullptr};
+  double tolerance_;
+};
 
 }  // namespace
 
@@ -54,41 +115,29 @@ void computeRateBox(const ArmModel& model, const Eigen::VectorXd& q,
 SaturationInNullSpaceSolver::SaturationInNullSpaceSolver(SaturationInNullSpaceOptions options)
     : options_(options) {}
 
-void SaturationInNullSpaceSolver::rateFor(const Eigen::MatrixXd& jacobian,
+template <typename Factor>
+void SaturationInNullSpaceSolver::rateFor(const Factor& factor, const Eigen::MatrixXd& jacobian,
                                           const Eigen::VectorXd& taskRate, double scale,
                                           const Eigen::VectorXd& selection,
                                           const Eigen::VectorXd& nullRate, Eigen::VectorXd& out) {
   residual_ = scale * taskRate;
   residual_.noalias() -= jacobian * nullRate;
-  svd_.apply(residual_, 0.0, rest_);
+  factor.apply(residual_, rest_);
   out = nullRate;
   for (int i = 0; i < out.size(); ++i)
     if (selection[i] > 0.0)
       out[i] += rest_[i];
 }
 
-void SaturationInNullSpaceSolver::solve(const Eigen::MatrixXd& jacobian,
-                                        const Eigen::VectorXd& taskRate,
-                                        const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
-                                        SaturationInNullSpaceResult& result) {
-  detail::checkMainTask(jacobian, taskRate);
+template <typename Factor>
+bool SaturationInNullSpaceSolver::saturate(Factor& factor, const Eigen::MatrixXd& jacobian,
+                                           const Eigen::VectorXd& taskRate,
+                                           const Eigen::VectorXd& lower,
+                                           const Eigen::VectorXd& upper,
+                                           SaturationInNullSpaceResult& result) {
   const int n = static_cast<int>(jacobian.cols());
   const int m = static_cast<int>(jacobian.rows());
-  if (lower.size() != n || upper.size() != n)
-    throw std::invalid_argument("sns needs one rate bound per joint (" + std::to_string(n) + ")");
-  detail::beginSolve(result, true);
-  result.taskScale = 1.0;
-  result.saturatedJoints.clear();
   result.iterations = 0;
-  result.lower = lower;
-  result.upper = upper;
-  if (detail::rejectNonFinite(jacobian, taskRate, result))
-    return;
-  if (lower.hasNaN() || upper.hasNaN()) {
-    detail::markFailed(result, SolveStatus::InvalidInput, "the sns rate bounds are NaN", n, m);
-    return;
-  }
-
   selection_.setOnes(n);
   nullRate_.setZero(n);
   saturated_.clear();
@@ -98,22 +147,21 @@ void SaturationInNullSpaceSolver::solve(const Eigen::MatrixXd& jacobian,
   bestSaturated_.clear();
 
   weighted_ = jacobian;
-  detail::factorForResult(svd_, weighted_, options_.rankTolerance, result);
+  if (!factor.report(weighted_, result))
+    return false;
 
-  bool done = false;
   // Every pass saturates one more joint, and with all n saturated J W = 0 has rank 0 < m.
-  while (!done) {
+  for (;;) {
     ++result.iterations;
-    rateFor(jacobian, taskRate, 1.0, selection_, nullRate_, rate_);
+    rateFor(factor, jacobian, taskRate, 1.0, selection_, nullRate_, rate_);
     if (withinBox(rate_, lower, upper)) {
       result.jointRates = rate_;
       result.taskScale = 1.0;
       result.saturatedJoints = saturated_;
-      done = true;
-      break;
+      return true;
     }
     // q-dot(s) = b + s a for the free joints; the saturated ones have a_i = 0 exactly.
-    svd_.apply(taskRate, 0.0, taskPart_);
+    factor.apply(taskRate, taskPart_);
     double scaleMax = kNoBound;
     double scaleMin = -kNoBound;
     int critical = -1;
@@ -159,17 +207,65 @@ void SaturationInNullSpaceSolver::solve(const Eigen::MatrixXd& jacobian,
     selection_[critical] = 0.0;
     nullRate_[critical] = rate_[critical] > upper[critical] ? upper[critical] : lower[critical];
     saturated_.push_back(critical);
-    weighted_ = jacobian * selection_.asDiagonal();
-    svd_.compute(weighted_, options_.rankTolerance);
-    if (svd_.rank() < m) {
-      weighted_ = jacobian * bestSelection_.asDiagonal();
-      svd_.compute(weighted_, options_.rankTolerance);
+    // J W with W = diag(selection): the saturated columns of J set to zero.
+    weighted_.col(critical).setZero();
+    if (!factor.compute(weighted_))
+      return false;
+    if (factor.rank() < m) {
+      weighted_ = jacobian;
+      for (int i = 0; i < n; ++i)
+        if (bestSelection_[i] == 0.0)
+          weighted_.col(i).setZero();
+      if (!factor.compute(weighted_))
+        return false;
       selection_ = bestSelection_;
-      rateFor(jacobian, taskRate, bestScale, bestSelection_, bestNullRate_, result.jointRates);
+      rateFor(factor, jacobian, taskRate, bestScale, bestSelection_, bestNullRate_,
+              result.jointRates);
       result.taskScale = bestScale;
       result.saturatedJoints = bestSaturated_;
-      done = true;
+      return true;
     }
+  }
+}
+
+void SaturationInNullSpaceSolver::solve(const Eigen::MatrixXd& jacobian,
+                                        const Eigen::VectorXd& taskRate,
+                                        const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                                        SaturationInNullSpaceResult& result) {
+  detail::checkMainTask(jacobian, taskRate);
+  const int n = static_cast<int>(jacobian.cols());
+  const int m = static_cast<int>(jacobian.rows());
+  if (lower.size() != n || upper.size() != n)
+    throw std::invalid_argument("sns needs one rate bound per joint (" + std::to_string(n) + ")");
+  detail::beginSolve(result, true);
+  result.taskScale = 1.0;
+  result.saturatedJoints.clear();
+  result.iterations = 0;
+  result.lower = lower;
+  result.upper = upper;
+  const bool boundsNaN = lower.hasNaN() || upper.hasNaN();
+  const double tolerance = options_.rankTolerance;
+  bool solved = false;
+  // The closed form tests J and x-dot itself (its sums are not finite otherwise).
+  if (m == 2 && n >= 2 && !options_.keepMatrices && !boundsNaN &&
+      std::isfinite(taskRate[0] + taskRate[1])) {
+    if (n == 3) {
+      TwoRowSaturationFactor<3> factor(tolerance);
+      solved = saturate(factor, jacobian, taskRate, lower, upper, result);
+    } else {
+      TwoRowSaturationFactor<Eigen::Dynamic> factor(tolerance);
+      solved = saturate(factor, jacobian, taskRate, lower, upper, result);
+    }
+  }
+  if (!solved) {
+    if (detail::rejectNonFinite(jacobian, taskRate, result))
+      return;
+    if (boundsNaN) {
+      detail::markFailed(result, SolveStatus::InvalidInput, "the sns rate bounds are NaN", n, m);
+      return;
+    }
+    SvdSaturationFactor factor(svd_, tolerance);
+    saturate(factor, jacobian, taskRate, lower, upper, result);
   }
   detail::computeTaskError(jacobian, taskRate, result);
   if (options_.keepMatrices) {

@@ -4,17 +4,62 @@
 #include <stdexcept>
 
 #include "solvers/solver_support.h"
+#include "solvers/two_row_inverse.h"
 
 namespace redlab {
 namespace {
 
 // clamp(w, d) of Buss and Kim: w itself when max_j |w_j| <= d, else w scaled to that bound.
 // True when it scaled.
-bool clampToMaxAbs(Eigen::VectorXd& w, double bound) {
+template <typename Vector>
+bool clampToMaxAbs(Vector& w, double bound) {
   const double largest = w.size() > 0 ? w.cwiseAbs().maxCoeff() : 0.0;
   if (largest <= bound)
     return false;
   w *= bound / largest;
+  return true;
+}
+
+// The planar position task (m = 2) in fixed-size arithmetic from the closed-form factor of J:
+// v_i = J^T u_i / sigma_i, formed into `share` one direction at a time, and rho_j into
+// `columnNorms`. False when J is declined by TwoRowInverse or J or x-dot is not finite; then
+// nothing in `result` may be used.
+template <int N>
+bool solveSelectiveTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                           const SelectivelyDampedOptions& options, Eigen::VectorXd& columnNorms,
+                           Eigen::VectorXd& share, SelectivelyDampedResult& result) {
+  const Eigen::Index n = jacobian.cols();
+  const detail::TwoRowMap<N> rows(jacobian.data(), 2, n);
+  detail::TwoRowInverse<N> factor;
+  if (!std::isfinite(taskRate[0] + taskRate[1]) || !factor.factor(rows, options.rankTolerance))
+    return false;
+  factor.report(result);
+  result.directionBounds.setZero(2);
+  result.jointMotionRatios.setZero(2);
+  columnNorms.resize(n);
+  detail::FixedVectorMap<N> norms(columnNorms.data(), n);
+  norms = rows.colwise().norm().transpose();
+  share.resize(n);
+  detail::FixedVectorMap<N> direction(share.data(), n);
+  result.jointRates.resize(n);
+  detail::FixedVectorMap<N> rates(result.jointRates.data(), n);
+  rates.setZero();
+  const Eigen::Vector2d rate(taskRate[0], taskRate[1]);
+  for (int i = 0; i < factor.rank(); ++i) {
+    const double sigma = i == 0 ? factor.largest() : factor.smallest();
+    const double alpha = factor.u().col(i).dot(rate);
+    direction.noalias() = rows.transpose() * factor.u().col(i);
+    direction /= sigma;  // v_i
+    const double ratio = direction.cwiseAbs().dot(norms) / sigma;
+    const double bound = options.gammaMax * std::min(1.0, 1.0 / ratio);
+    direction *= alpha / sigma;
+    clampToMaxAbs(direction, bound);
+    rates += direction;
+    result.directionBounds[i] = bound;
+    result.jointMotionRatios[i] = ratio;
+  }
+  result.clampedTotal = clampToMaxAbs(rates, options.gammaMax);
+  detail::twoRowTaskError(rows, taskRate, result);
   return true;
 }
 
@@ -37,6 +82,14 @@ void SelectivelyDampedSolver::solve(const Eigen::MatrixXd& jacobian,
   const int n = static_cast<int>(jacobian.cols());
   detail::beginSolve(result, true);
   result.clampedTotal = false;
+  if (jacobian.rows() == 2 && n >= 2) {
+    const bool solved = n == 3 ? solveSelectiveTwoRows<3>(jacobian, taskRate, options_,
+                                                          columnNorms_, share_, result)
+                               : solveSelectiveTwoRows<Eigen::Dynamic>(
+                                     jacobian, taskRate, options_, columnNorms_, share_, result);
+    if (solved)
+      return;
+  }
   if (detail::rejectNonFinite(jacobian, taskRate, result))
     return;
   detail::factorForResult(svd_, jacobian, options_.rankTolerance, result);

@@ -112,6 +112,17 @@ inline bool invertSpd2x2(const Eigen::Matrix2d& gram, Eigen::Matrix2d& inverse) 
 template <int N>
 using TwoRowMap = Eigen::Map<const Eigen::Matrix<double, 2, N>>;
 
+/// The entries a = |r1|^2, b = r1 . r2, c = |r2|^2 of G = J J^T for a J of two rows r1, r2,
+/// in one pass over the columns (a compile-time count for a fixed N).
+template <int N>
+void twoRowGram(const TwoRowMap<N>& rows, double& a, double& b, double& c) {
+  for (Eigen::Index j = 0; j < rows.cols(); ++j) {
+    a += rows(0, j) * rows(0, j);
+    b += rows(0, j) * rows(1, j);
+    c += rows(1, j) * rows(1, j);
+  }
+}
+
 /// Singular values sigma_max >= sigma_min of a J with two rows and at least two columns, in
 /// closed form from the entries a = |r1|^2, b = r1 . r2, c = |r2|^2 of G = J J^T (r1, r2 the
 /// rows). The larger, sigma_max^2 = (a + c) / 2 + |((a - c) / 2, b)|, adds two non-negative

@@ -139,6 +139,26 @@ bool beginPrioritySolve(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& 
   return false;
 }
 
+int beginTwoRowPrioritySolve(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                             const TaskBlock& extra, VelocitySolution& result) {
+  checkMainTask(jacobian, taskRate);
+  const int n = static_cast<int>(jacobian.cols());
+  if (extra.rows() > 0)
+    checkTaskBlock(extra, n);
+  beginSolve(result, true);
+  if (jacobian.rows() != 2 || n < 2)
+    return -2;
+  int row = -1;
+  for (int i = 0; i < extra.rows(); ++i) {
+    if (!(extra.weights[i] > 0.0))
+      continue;
+    if (row >= 0)
+      return -2;
+    row = i;
+  }
+  return row;
+}
+
 void factorForResult(SvdInverse& svd, const Eigen::MatrixXd& matrix, double tolerance,
                      VelocitySolution& result) {
   svd.compute(matrix, tolerance);

@@ -51,6 +51,14 @@ bool beginPrioritySolve(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& 
                         const TaskBlock& extra, VelocitySolution& result,
                         Eigen::MatrixXd& activeJacobian, Eigen::VectorXd& activeRate);
 
+/// The start of a task-priority solve that may take the closed form for two rows: checks sizes
+/// (throws) and resets `result`, without the finiteness scans and the copy of the active rows
+/// that beginPrioritySolve() makes (the fast path tests finiteness on the sums it forms).
+/// Returns the index of the one row of `extra` with a positive weight, -1 when no row has one,
+/// and -2 when more rows have one or J has not two rows and two columns or more.
+int beginTwoRowPrioritySolve(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                             const TaskBlock& extra, VelocitySolution& result);
+
 /// Factors `matrix` (J_e, or J_e scaled by weights) into `svd` and reports its singular
 /// values, rank and metSingularity in `result`, as the methods beyond chapter 2 all do.
 void factorForResult(SvdInverse& svd, const Eigen::MatrixXd& matrix, double tolerance,

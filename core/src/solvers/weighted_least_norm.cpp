@@ -1,12 +1,46 @@
 #include "redlab/solvers/weighted_least_norm.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "solvers/solver_support.h"
+#include "solvers/two_row_inverse.h"
 
 namespace redlab {
+namespace {
+
+constexpr double kLargestWeight = std::numeric_limits<double>::max();
+
+// The planar position task (m = 2) in fixed-size arithmetic: J' = J W^-1/2 into `scaled`,
+// then q-dot = W^-1/2 J'^T (U diag(1 / sigma^2) U^T x-dot) from the closed-form factor of J'.
+// False when J' is declined by TwoRowInverse or J or x-dot is not finite (a NaN in J reaches
+// J'); then nothing in `result` may be used.
+template <int N>
+bool solveWeightedTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                          const Eigen::VectorXd& scale, double tolerance, Eigen::MatrixXd& scaled,
+                          WeightedLeastNormResult& result) {
+  const Eigen::Index n = jacobian.cols();
+  const Eigen::Map<const Eigen::Matrix<double, N, 1>> columnScale(scale.data(), n);
+  scaled.resize(2, n);
+  Eigen::Map<Eigen::Matrix<double, 2, N>>(scaled.data(), 2, n) =
+      detail::TwoRowMap<N>(jacobian.data(), 2, n) * columnScale.asDiagonal();
+  const detail::TwoRowMap<N> rows(scaled.data(), 2, n);
+  detail::TwoRowInverse<N> factor;
+  if (!std::isfinite(taskRate[0] + taskRate[1]) || !factor.factor(rows, tolerance))
+    return false;
+  factor.report(result);
+  result.jointRates.resize(n);
+  detail::FixedVectorMap<N> rates(result.jointRates.data(), n);
+  rates.noalias() =
+      rows.transpose() * (factor.inverseGram(0.0) * Eigen::Vector2d(taskRate[0], taskRate[1]));
+  rates.array() *= columnScale.array();
+  detail::twoRowTaskError(detail::TwoRowMap<N>(jacobian.data(), 2, n), taskRate, result);
+  return true;
+}
+
+}  // namespace
 
 void computeJointLimitWeights(const ArmModel& model, const Eigen::VectorXd& q,
                               const Eigen::VectorXd* previousMagnitude, JointLimitWeights& out) {
@@ -57,13 +91,27 @@ void WeightedLeastNormSolver::solve(const Eigen::MatrixXd& jacobian,
     throw std::invalid_argument("wln needs one weight per joint, got " +
                                 std::to_string(weights.size()));
   detail::beginSolve(result, true);
-  if (detail::rejectNonFinite(jacobian, taskRate, result))
-    return;
   if (weights.size() == 0)
     result.weights.setOnes(n);
   else
     result.weights = weights;
-  if (!result.weights.allFinite() || (result.weights.array() <= 0.0).any()) {
+  // Finite and > 0 in one comparison each, which NaN fails too.
+  bool weightsValid = true;
+  for (int i = 0; i < n; ++i)
+    weightsValid &= result.weights[i] > 0.0 && result.weights[i] <= kLargestWeight;
+  if (m == 2 && n >= 2 && !options_.keepMatrices && weightsValid) {
+    scale_ = result.weights.cwiseSqrt().cwiseInverse();
+    const double tolerance = options_.rankTolerance;
+    const bool solved =
+        n == 3 ? solveWeightedTwoRows<3>(jacobian, taskRate, scale_, tolerance, scaled_, result)
+               : solveWeightedTwoRows<Eigen::Dynamic>(jacobian, taskRate, scale_, tolerance,
+                                                      scaled_, result);
+    if (solved)
+      return;
+  }
+  if (detail::rejectNonFinite(jacobian, taskRate, result))
+    return;
+  if (!weightsValid) {
     detail::markFailed(result, SolveStatus::InvalidInput, "the wln weights are not finite and > 0",
                        n, m);
     return;

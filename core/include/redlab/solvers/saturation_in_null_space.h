@@ -62,9 +62,16 @@ class SaturationInNullSpaceSolver {
  private:
   // q-dot = q-dot_N + (J W)^+ (scale x-dot - J q-dot_N), with the saturated rows of (J W)^+
   // exactly zero so that a saturated joint keeps its bound to the bit.
-  void rateFor(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate, double scale,
-               const Eigen::VectorXd& selection, const Eigen::VectorXd& nullRate,
-               Eigen::VectorXd& out);
+  template <typename Factor>
+  void rateFor(const Factor& factor, const Eigen::MatrixXd& jacobian,
+               const Eigen::VectorXd& taskRate, double scale, const Eigen::VectorXd& selection,
+               const Eigen::VectorXd& nullRate, Eigen::VectorXd& out);
+  // The saturation loop with `factor` as (J W)^+: the SVD in general, a closed form for two
+  // rows. False when the factor declines a J W (then solve() runs the loop again with the SVD).
+  template <typename Factor>
+  bool saturate(Factor& factor, const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                SaturationInNullSpaceResult& result);
 
   SaturationInNullSpaceOptions options_;
   SvdInverse svd_;

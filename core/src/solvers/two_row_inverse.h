@@ -1,0 +1,158 @@
+#pragma once
+// The pseudo-inverse and the damped inverse of a J with two rows (every planar position task)
+// in closed form, for the methods beyond chapter 2; internal to the core library. SvdInverse
+// gives the same inverses for any matrix, but for m = 2 its dynamic-size factors and the n x 2
+// matrix V cost several times the arithmetic the methods need.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Core>
+
+#include "redlab/solvers/svd_inverse.h"
+#include "redlab/solvers/velocity_solution.h"
+#include "redlab/tasks/task_block.h"
+#include "solvers/small_systems.h"
+
+namespace redlab::detail {
+
+/// J = U diag(sigma) V^T for a J of two rows and at least two columns, from the closed-form
+/// eigen-decomposition of G = J J^T, without forming V. Since v_i = J^T u_i / sigma_i, every
+/// inverse of the methods is J^T times a 2 x 2 matrix: A_lambda = J^T U diag(g) U^T with
+/// g_i = 1 / (sigma_i^2 + lambda^2), and A^+ the same with g_i = 1 / sigma_i^2 over the
+/// directions above the rank tolerance (0 for the others). The sum over the two directions is
+/// the one SvdInverse::apply() forms, grouped differently, so it agrees with it to rounding.
+///
+/// The singular values come from twoRowSingularValues(), accurate to rounding also near rank
+/// loss. A J that keeps both directions although sigma_min < kConditionLimit sigma_max is
+/// declined, and the caller takes its SVD path: the rounding of J^T (U diag(g) U^T x) grows as
+/// (sigma_max / sigma_min)^2 (2e-12 at the limit, measured as J q-dot - x-dot), and below the
+/// limit the answers stay those of SvdInverse exactly. A dropped direction (sigma_2 at or below
+/// the tolerance, e.g. Example 2.2 (b)) is fine: u_1 is then determined to rounding.
+template <int N>
+class TwoRowInverse {
+ public:
+  using Rows = TwoRowMap<N>;
+
+  /// sigma_min / sigma_max below which a J of rank 2 is declined: SvdInverse's own limit.
+  static constexpr double kConditionLimit = SvdInverse::kClosedFormConditionLimit;
+
+  /// Factors J (viewed by `rows`); a negative `tolerance` selects the default one,
+  /// max(m, n) sigma_max epsilon. False when J is declined (see above) or its squared entries
+  /// are not finite, in which case nothing of the factor may be used.
+  bool factor(const Rows& rows, double tolerance) {
+    double a = 0.0;
+    double b = 0.0;
+    double c = 0.0;
+    twoRowGram(rows, a, b, c);
+    // A NaN or infinity anywhere in J reaches a or c (b may then be NaN too).
+    if (!std::isfinite(a + c))
+      return false;
+    twoRowSingularValues(rows, a, b, c, sigma_[0], sigma_[1]);
+    tolerance_ = tolerance >= 0.0 ? tolerance
+                                  : static_cast<double>(std::max<Eigen::Index>(2, rows.cols())) *
+                                        sigma_[0] * std::numeric_limits<double>::epsilon();
+    rank_ = (sigma_[0] > tolerance_ ? 1 : 0) + (sigma_[1] > tolerance_ ? 1 : 0);
+    if (sigma_[1] > tolerance_ && sigma_[1] < kConditionLimit * sigma_[0])
+      return false;
+    // The eigenvector of the larger eigenvalue from whichever row of G - sigma_max^2 I is
+    // longer, so that neither cancels; any unit vector when G is a multiple of I.
+    const double large = sigma_[0] * sigma_[0];
+    Eigen::Vector2d first(b, large - a);
+    const Eigen::Vector2d other(large - c, b);
+    if (other.squaredNorm() > first.squaredNorm())
+      first = other;
+    const double length = first.norm();
+    if (length > 0.0)
+      first /= length;
+    else
+      first = a >= c ? Eigen::Vector2d(1.0, 0.0) : Eigen::Vector2d(0.0, 1.0);
+    u_.col(0) = first;
+    u_.col(1) = Eigen::Vector2d(-first[1], first[0]);
+    return true;
+  }
+
+  double largest() const { return sigma_[0]; }
+  double smallest() const { return sigma_[1]; }
+  int rank() const { return rank_; }
+  double tolerance() const { return tolerance_; }
+  /// The left singular vectors u_1, u_2 as columns.
+  const Eigen::Matrix2d& u() const { return u_; }
+
+  /// U diag(g) U^T, so that A_lambda b = J^T (U diag(g) U^T b): lambda > 0 damps both
+  /// directions, lambda = 0 keeps those above the tolerance (the pseudo-inverse).
+  Eigen::Matrix2d inverseGram(double lambda) const {
+    Eigen::Matrix2d result = Eigen::Matrix2d::Zero();
+    for (int i = 0; i < 2; ++i) {
+      const double gain = lambda > 0.0 ? 1.0 / (sigma_[i] * sigma_[i] + lambda * lambda)
+                          : i < rank_  ? 1.0 / (sigma_[i] * sigma_[i])
+                                       : 0.0;
+      result.noalias() += gain * u_.col(i) * u_.col(i).transpose();
+    }
+    return result;
+  }
+
+  /// Singular values, rank and metSingularity of J into `result`, as factorForResult() does.
+  void report(VelocitySolution& result) const {
+    result.singularValues.resize(2);
+    result.singularValues[0] = sigma_[0];
+    result.singularValues[1] = sigma_[1];
+    result.rank = rank_;
+    result.metSingularity = rank_ < 2;
+  }
+
+ private:
+  Eigen::Matrix2d u_{Eigen::Matrix2d::Identity()};
+  double sigma_[2]{0.0, 0.0};
+  int rank_{0};
+  double tolerance_{0.0};
+};
+
+/// A vector of n entries viewed with N known at compile time (or Eigen::Dynamic), so that the
+/// fast paths write into result storage without a temporary.
+template <int N>
+using FixedVectorMap = Eigen::Map<Eigen::Matrix<double, N, 1>>;
+
+/// Row `row` of J_c as an n-vector in place (a stride of k entries between columns), so that
+/// the fast paths need no copy of the active row.
+template <int N>
+using TaskRowMap = Eigen::Map<const Eigen::Matrix<double, N, 1>, 0, Eigen::InnerStride<>>;
+
+template <int N>
+TaskRowMap<N> taskRow(const TaskBlock& extra, int row) {
+  return TaskRowMap<N>(extra.jacobian.data() + row, extra.jacobian.cols(),
+                       Eigen::InnerStride<>(extra.jacobian.rows()));
+}
+
+/// The start both task-priority fast paths share: factors J (false when it is declined or
+/// x-dot or the secondary rate `secondaryRate` is not finite), reports it, and sets
+/// `particularRate` and result.jointRates to J_lambda x-dot (lambda = 0: J^+ x-dot).
+template <int N>
+bool beginPriorityTwoRows(const TwoRowMap<N>& rows, const Eigen::VectorXd& taskRate,
+                          double secondaryRate, double tolerance, double lambda,
+                          TwoRowInverse<N>& main, Eigen::VectorXd& particularRate,
+                          VelocitySolution& result) {
+  if (!std::isfinite(taskRate[0] + taskRate[1] + secondaryRate) || !main.factor(rows, tolerance))
+    return false;
+  main.report(result);
+  const Eigen::Index n = rows.cols();
+  particularRate.resize(n);
+  FixedVectorMap<N> particular(particularRate.data(), n);
+  particular.noalias() =
+      rows.transpose() * (main.inverseGram(lambda) * Eigen::Vector2d(taskRate[0], taskRate[1]));
+  result.jointRates = particularRate;
+  return true;
+}
+
+/// e = J q-dot - x-dot for a J of two rows, with q-dot already in result.jointRates.
+template <int N>
+void twoRowTaskError(const TwoRowMap<N>& rows, const Eigen::VectorXd& taskRate,
+                     VelocitySolution& result) {
+  const Eigen::Map<const Eigen::Matrix<double, N, 1>> rates(result.jointRates.data(), rows.cols());
+  result.taskError.resize(2);
+  Eigen::Map<Eigen::Vector2d>(result.taskError.data()) =
+      rows * rates - Eigen::Vector2d(taskRate[0], taskRate[1]);
+}
+
+}  // namespace redlab::detail
