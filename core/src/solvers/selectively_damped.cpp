@@ -45,10 +45,11 @@ bool solveSelectiveTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorX
   detail::FixedVectorMap<N> rates(result.jointRates.data(), n);
   rates.setZero();
   const Eigen::Vector2d rate(taskRate[0], taskRate[1]);
+  const Eigen::Matrix2d u = factor.leftVectors();
   for (int i = 0; i < factor.rank(); ++i) {
     const double sigma = i == 0 ? factor.largest() : factor.smallest();
-    const double alpha = factor.u().col(i).dot(rate);
-    direction.noalias() = rows.transpose() * factor.u().col(i);
+    const double alpha = u.col(i).dot(rate);
+    direction.noalias() = rows.transpose() * u.col(i);
     direction /= sigma;  // v_i
     const double ratio = direction.cwiseAbs().dot(norms) / sigma;
     const double bound = options.gammaMax * std::min(1.0, 1.0 / ratio);

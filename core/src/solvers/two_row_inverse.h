@@ -18,9 +18,9 @@
 namespace redlab::detail {
 
 /// J = U diag(sigma) V^T for a J of two rows and at least two columns, from the closed-form
-/// eigen-decomposition of G = J J^T, without forming V. Since v_i = J^T u_i / sigma_i, every
-/// inverse of the methods is J^T times a 2 x 2 matrix: A_lambda = J^T U diag(g) U^T with
-/// g_i = 1 / (sigma_i^2 + lambda^2), and A^+ the same with g_i = 1 / sigma_i^2 over the
+/// eigen-decomposition of G = J J^T, without forming V (and U only on request). Since v_i = J^T u_i
+/// / sigma_i, every inverse of the methods is J^T times a 2 x 2 matrix: A_lambda = J^T U diag(g)
+/// U^T with g_i = 1 / (sigma_i^2 + lambda^2), and A^+ the same with g_i = 1 / sigma_i^2 over the
 /// directions above the rank tolerance (0 for the others). The sum over the two directions is
 /// the one SvdInverse::apply() forms, grouped differently, so it agrees with it to rounding.
 ///
@@ -56,20 +56,9 @@ class TwoRowInverse {
     rank_ = (sigma_[0] > tolerance_ ? 1 : 0) + (sigma_[1] > tolerance_ ? 1 : 0);
     if (sigma_[1] > tolerance_ && sigma_[1] < kConditionLimit * sigma_[0])
       return false;
-    // The eigenvector of the larger eigenvalue from whichever row of G - sigma_max^2 I is
-    // longer, so that neither cancels; any unit vector when G is a multiple of I.
-    const double large = sigma_[0] * sigma_[0];
-    Eigen::Vector2d first(b, large - a);
-    const Eigen::Vector2d other(large - c, b);
-    if (other.squaredNorm() > first.squaredNorm())
-      first = other;
-    const double length = first.norm();
-    if (length > 0.0)
-      first /= length;
-    else
-      first = a >= c ? Eigen::Vector2d(1.0, 0.0) : Eigen::Vector2d(0.0, 1.0);
-    u_.col(0) = first;
-    u_.col(1) = Eigen::Vector2d(-first[1], first[0]);
+    a_ = a;
+    b_ = b;
+    c_ = c;
     return true;
   }
 
@@ -77,18 +66,43 @@ class TwoRowInverse {
   double smallest() const { return sigma_[1]; }
   int rank() const { return rank_; }
   double tolerance() const { return tolerance_; }
-  /// The left singular vectors u_1, u_2 as columns.
-  const Eigen::Matrix2d& u() const { return u_; }
+  /// The left singular vectors u_1, u_2 as columns, formed on request: the inverses need them
+  /// only where J has lost rank.
+  Eigen::Matrix2d leftVectors() const {
+    // The eigenvector of the larger eigenvalue from whichever row of G - sigma_max^2 I is
+    // longer, so that neither cancels; any unit vector when G is a multiple of I.
+    const double large = sigma_[0] * sigma_[0];
+    Eigen::Vector2d first(b_, large - a_);
+    const Eigen::Vector2d other(large - c_, b_);
+    if (other.squaredNorm() > first.squaredNorm())
+      first = other;
+    const double length = first.norm();
+    if (length > 0.0)
+      first /= length;
+    else
+      first = a_ >= c_ ? Eigen::Vector2d(1.0, 0.0) : Eigen::Vector2d(0.0, 1.0);
+    Eigen::Matrix2d u;
+    u << first[0], -first[1], first[1], first[0];
+    return u;
+  }
 
   /// U diag(g) U^T, so that A_lambda b = J^T (U diag(g) U^T b): lambda > 0 damps both
-  /// directions, lambda = 0 keeps those above the tolerance (the pseudo-inverse).
+  /// directions, lambda = 0 keeps those above the tolerance (the pseudo-inverse). Where both
+  /// directions count it is (G + lambda^2 I)^-1, formed from the adjugate and the determinant
+  /// (sigma_1^2 + lambda^2)(sigma_2^2 + lambda^2), a product without cancellation: no
+  /// eigenvectors and one division.
   Eigen::Matrix2d inverseGram(double lambda) const {
-    Eigen::Matrix2d result = Eigen::Matrix2d::Zero();
-    for (int i = 0; i < 2; ++i) {
-      const double gain = lambda > 0.0 ? 1.0 / (sigma_[i] * sigma_[i] + lambda * lambda)
-                          : i < rank_  ? 1.0 / (sigma_[i] * sigma_[i])
-                                       : 0.0;
-      result.noalias() += gain * u_.col(i) * u_.col(i).transpose();
+    Eigen::Matrix2d result;
+    if (lambda > 0.0 || rank_ == 2) {
+      const double shift = lambda * lambda;
+      const double scale =
+          1.0 / ((sigma_[0] * sigma_[0] + shift) * (sigma_[1] * sigma_[1] + shift));
+      result << (c_ + shift) * scale, -b_ * scale, -b_ * scale, (a_ + shift) * scale;
+    } else if (rank_ == 1) {
+      const Eigen::Vector2d first = leftVectors().col(0);
+      result.noalias() = first * first.transpose() / (sigma_[0] * sigma_[0]);
+    } else {
+      result.setZero();
     }
     return result;
   }
@@ -103,7 +117,9 @@ class TwoRowInverse {
   }
 
  private:
-  Eigen::Matrix2d u_{Eigen::Matrix2d::Identity()};
+  double a_{0.0};  // G = [a b; b c]
+  double b_{0.0};
+  double c_{0.0};
   double sigma_[2]{0.0, 0.0};
   int rank_{0};
   double tolerance_{0.0};
