@@ -28,13 +28,22 @@ bool solveRobustTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& 
   if (!detail::beginPriorityTwoRows(rows, taskRate, secondaryRate, options.rankTolerance,
                                     options.lambda, main, result.particularRate, result))
     return false;
-  const Eigen::Map<const Eigen::Matrix<double, N, 1>> particular(result.particularRate.data(), n);
   detail::FixedVectorMap<N> rates(result.jointRates.data(), n);
   result.secondaryRows = row >= 0 ? 1 : 0;
   result.secondaryRank = 0;
   if (row >= 0) {
     const detail::TaskRowMap<N> secondary = detail::taskRow<N>(extra, row);
-    const double squared = secondary.squaredNorm();
+    // One pass over the (strided) row for |c|^2 and J c^T, one to add P (along c^T): for these
+    // lengths the passes, not the arithmetic, are the cost.
+    double squared = 0.0;
+    double onRows0 = 0.0;
+    double onRows1 = 0.0;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double entry = secondary[j];
+      squared += entry * entry;
+      onRows0 += rows(0, j) * entry;
+      onRows1 += rows(1, j) * entry;
+    }
     // The `pinv` tolerance of one row: max(1, n) |c| epsilon.
     const double tolerance =
         options.rankTolerance >= 0.0
@@ -47,9 +56,9 @@ bool solveRobustTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& 
                                                     : 0.0;
     const double along = gain * secondaryRate;
     // P (along c^T) = along (c^T - J^T W (J c^T)), W = U diag(1 / sigma^2) U^T undamped.
-    const Eigen::Vector2d back = main.inverseGram(0.0) * (rows * secondary) * along;
-    rates += along * secondary;
-    rates.noalias() -= rows.transpose() * back;
+    const Eigen::Vector2d back = main.inverseGram(0.0) * Eigen::Vector2d(onRows0, onRows1) * along;
+    for (Eigen::Index j = 0; j < n; ++j)
+      rates[j] += along * secondary[j] - (rows(0, j) * back[0] + rows(1, j) * back[1]);
   }
   detail::twoRowTaskError(rows, taskRate, result);
   return true;

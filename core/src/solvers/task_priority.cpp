@@ -47,21 +47,38 @@ bool solvePriorityTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd
     const detail::TaskRowMap<N> secondary = detail::taskRow<N>(extra, row);
     projected.resize(n);
     detail::FixedVectorMap<N> reduced(projected.data(), n);
-    reduced = secondary;
-    reduced.noalias() -= rows.transpose() * (main.inverseGram(0.0) * (rows * secondary));
-    const double squared = reduced.squaredNorm();
+    // One pass over the (strided) row for J c^T, |c|^2 and c J^+ x-dot, one for r and |r|^2:
+    // for these lengths the passes, not the arithmetic, are the cost.
+    double along0 = 0.0;
+    double along1 = 0.0;
+    double squaredRow = 0.0;
+    double onParticular = 0.0;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double entry = secondary[j];
+      reduced[j] = entry;
+      along0 += rows(0, j) * entry;
+      along1 += rows(1, j) * entry;
+      squaredRow += entry * entry;
+      onParticular += entry * particular[j];
+    }
+    const Eigen::Vector2d back = main.inverseGram(0.0) * Eigen::Vector2d(along0, along1);
+    double squared = 0.0;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      reduced[j] -= rows(0, j) * back[0] + rows(1, j) * back[1];
+      squared += reduced[j] * reduced[j];
+    }
     // projectedTolerance() of the one row: max(1, n) |c| epsilon.
-    const double tolerance =
-        options.rankTolerance >= 0.0
-            ? options.rankTolerance
-            : static_cast<double>(n) * secondary.norm() * std::numeric_limits<double>::epsilon();
+    const double tolerance = options.rankTolerance >= 0.0
+                                 ? options.rankTolerance
+                                 : static_cast<double>(n) * std::sqrt(squaredRow) *
+                                       std::numeric_limits<double>::epsilon();
     result.secondaryRank = std::sqrt(squared) > tolerance ? 1 : 0;
     result.secondaryFullRank = result.secondaryRank == 1;
     const double lambda = options.lambda;
     const double gain = lambda > 0.0                ? 1.0 / (squared + lambda * lambda)
                         : result.secondaryRank == 1 ? 1.0 / squared
                                                     : 0.0;
-    rates += (gain * (secondaryRate - secondary.dot(particular))) * reduced;
+    rates += (gain * (secondaryRate - onParticular)) * reduced;
   }
   detail::twoRowTaskError(rows, taskRate, result);
   return true;
