@@ -130,6 +130,16 @@ void twoRowGram(const TwoRowMap<N>& rows, double& a, double& b, double& c) {
 /// not ac - b^2, which would cancel near a singularity: so both keep the accuracy of an SVD.
 /// At these sizes JacobiSVD spends most of its time in its QR preconditioner, and a trajectory
 /// asks for the values at every step.
+/// The two values from a, b, c and `residual` = |r2 - (b / a) r1|^2 (a > 0), for callers that
+/// form the residual themselves (with column weights, say).
+inline void twoRowSingularValuesFromResidual(double a, double b, double c, double residual,
+                                             double& largest, double& smallest) {
+  const double half = 0.5 * (a - c);
+  // No hypot: glibc's is slow here, and |J| stays far below the overflow of its squares.
+  largest = std::sqrt(0.5 * (a + c) + std::sqrt(half * half + b * b));
+  smallest = std::sqrt(a * residual) / largest;
+}
+
 template <int N>
 void twoRowSingularValues(const TwoRowMap<N>& rows, double a, double b, double c, double& largest,
                           double& smallest) {
@@ -146,10 +156,7 @@ void twoRowSingularValues(const TwoRowMap<N>& rows, double a, double b, double c
     const double d = rows(1, j) - ratio * rows(0, j);
     residual += d * d;
   }
-  const double half = 0.5 * (a - c);
-  // No hypot: glibc's is slow here, and |J| stays far below the overflow of its squares.
-  largest = std::sqrt(0.5 * (a + c) + std::sqrt(half * half + b * b));
-  smallest = std::sqrt(a * residual) / largest;
+  twoRowSingularValuesFromResidual(a, b, c, residual, largest, smallest);
 }
 
 /// Rank of a J with two rows and `cols` columns from its two singular values, with the

@@ -50,16 +50,35 @@ class TwoRowInverse {
     if (!std::isfinite(a + c))
       return false;
     twoRowSingularValues(rows, a, b, c, sigma_[0], sigma_[1]);
-    tolerance_ = tolerance >= 0.0 ? tolerance
-                                  : static_cast<double>(std::max<Eigen::Index>(2, rows.cols())) *
-                                        sigma_[0] * std::numeric_limits<double>::epsilon();
-    rank_ = (sigma_[0] > tolerance_ ? 1 : 0) + (sigma_[1] > tolerance_ ? 1 : 0);
-    if (sigma_[1] > tolerance_ && sigma_[1] < kConditionLimit * sigma_[0])
+    return finish(a, b, c, rows.cols(), tolerance);
+  }
+
+  /// Factors J D for the diagonal D = diag(sqrt(scales_j)) without forming it or a square
+  /// root: G = J D^2 J^T sums the columns weighted by `scales` (n entries > 0).
+  bool factorScaled(const Rows& rows, const double* scales, double tolerance) {
+    double a = 0.0;
+    double b = 0.0;
+    double c = 0.0;
+    for (Eigen::Index j = 0; j < rows.cols(); ++j) {
+      a += rows(0, j) * rows(0, j) * scales[j];
+      b += rows(0, j) * rows(1, j) * scales[j];
+      c += rows(1, j) * rows(1, j) * scales[j];
+    }
+    if (!std::isfinite(a + c))
       return false;
-    a_ = a;
-    b_ = b;
-    c_ = c;
-    return true;
+    if (a > 0.0) {
+      const double ratio = b / a;
+      double residual = 0.0;
+      for (Eigen::Index j = 0; j < rows.cols(); ++j) {
+        const double d = rows(1, j) - ratio * rows(0, j);
+        residual += d * d * scales[j];
+      }
+      twoRowSingularValuesFromResidual(a, b, c, residual, sigma_[0], sigma_[1]);
+    } else {
+      sigma_[0] = std::sqrt(c);
+      sigma_[1] = 0.0;
+    }
+    return finish(a, b, c, rows.cols(), tolerance);
   }
 
   double largest() const { return sigma_[0]; }
@@ -117,6 +136,20 @@ class TwoRowInverse {
   }
 
  private:
+  // The tolerance, the rank and the decision from the singular values of G = [a b; b c].
+  bool finish(double a, double b, double c, Eigen::Index cols, double tolerance) {
+    tolerance_ = tolerance >= 0.0 ? tolerance
+                                  : static_cast<double>(std::max<Eigen::Index>(2, cols)) *
+                                        sigma_[0] * std::numeric_limits<double>::epsilon();
+    rank_ = (sigma_[0] > tolerance_ ? 1 : 0) + (sigma_[1] > tolerance_ ? 1 : 0);
+    if (sigma_[1] > tolerance_ && sigma_[1] < kConditionLimit * sigma_[0])
+      return false;
+    a_ = a;
+    b_ = b;
+    c_ = c;
+    return true;
+  }
+
   double a_{0.0};  // G = [a b; b c]
   double b_{0.0};
   double c_{0.0};

@@ -13,30 +13,31 @@ namespace {
 
 constexpr double kLargestWeight = std::numeric_limits<double>::max();
 
-// The planar position task (m = 2) in fixed-size arithmetic: J' = J W^-1/2 into `scaled`,
-// then q-dot = W^-1/2 J'^T (U diag(1 / sigma^2) U^T x-dot) from the closed-form factor of J'.
-// False when J' is declined by TwoRowInverse or J or x-dot is not finite (a NaN in J reaches
-// J'); then nothing in `result` may be used.
+// The planar position task (m = 2) in fixed-size arithmetic, without a square root: J' = J
+// W^-1/2 is factored through G = J W^-1 J^T (the columns weighted by 1 / w_j, into
+// `inverseWeights`), and q-dot = W^-1/2 J'^T (G^-1 x-dot) = W^-1 J^T (G^-1 x-dot). False when
+// J' is declined by TwoRowInverse or J or x-dot is not finite (a NaN in J reaches G); then
+// nothing in `result` may be used.
 template <int N>
 bool solveWeightedTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
-                          const Eigen::VectorXd& scale, double tolerance, Eigen::MatrixXd& scaled,
+                          double tolerance, Eigen::VectorXd& inverseWeights,
                           WeightedLeastNormResult& result) {
   const Eigen::Index n = jacobian.cols();
-  const Eigen::Map<const Eigen::Matrix<double, N, 1>> columnScale(scale.data(), n);
-  scaled.resize(2, n);
-  Eigen::Map<Eigen::Matrix<double, 2, N>>(scaled.data(), 2, n) =
-      detail::TwoRowMap<N>(jacobian.data(), 2, n) * columnScale.asDiagonal();
-  const detail::TwoRowMap<N> rows(scaled.data(), 2, n);
+  inverseWeights.resize(n);
+  detail::FixedVectorMap<N> scales(inverseWeights.data(), n);
+  scales = Eigen::Map<const Eigen::Matrix<double, N, 1>>(result.weights.data(), n).cwiseInverse();
+  const detail::TwoRowMap<N> rows(jacobian.data(), 2, n);
   detail::TwoRowInverse<N> factor;
-  if (!std::isfinite(taskRate[0] + taskRate[1]) || !factor.factor(rows, tolerance))
+  if (!std::isfinite(taskRate[0] + taskRate[1]) ||
+      !factor.factorScaled(rows, inverseWeights.data(), tolerance))
     return false;
   factor.report(result);
+  const Eigen::Vector2d back = factor.inverseGram(0.0) * Eigen::Vector2d(taskRate[0], taskRate[1]);
   result.jointRates.resize(n);
   detail::FixedVectorMap<N> rates(result.jointRates.data(), n);
-  rates.noalias() =
-      rows.transpose() * (factor.inverseGram(0.0) * Eigen::Vector2d(taskRate[0], taskRate[1]));
-  rates.array() *= columnScale.array();
-  detail::twoRowTaskError(detail::TwoRowMap<N>(jacobian.data(), 2, n), taskRate, result);
+  rates.noalias() = rows.transpose() * back;
+  rates.array() *= scales.array();
+  detail::twoRowTaskError(rows, taskRate, result);
   return true;
 }
 
@@ -100,12 +101,11 @@ void WeightedLeastNormSolver::solve(const Eigen::MatrixXd& jacobian,
   for (int i = 0; i < n; ++i)
     weightsValid &= result.weights[i] > 0.0 && result.weights[i] <= kLargestWeight;
   if (m == 2 && n >= 2 && !options_.keepMatrices && weightsValid) {
-    scale_ = result.weights.cwiseSqrt().cwiseInverse();
     const double tolerance = options_.rankTolerance;
     const bool solved =
-        n == 3 ? solveWeightedTwoRows<3>(jacobian, taskRate, scale_, tolerance, scaled_, result)
-               : solveWeightedTwoRows<Eigen::Dynamic>(jacobian, taskRate, scale_, tolerance,
-                                                      scaled_, result);
+        n == 3
+            ? solveWeightedTwoRows<3>(jacobian, taskRate, tolerance, scale_, result)
+            : solveWeightedTwoRows<Eigen::Dynamic>(jacobian, taskRate, tolerance, scale_, result);
     if (solved)
       return;
   }

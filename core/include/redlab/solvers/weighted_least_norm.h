@@ -66,7 +66,7 @@ class WeightedLeastNormSolver {
   WeightedLeastNormOptions options_;
   SvdInverse svd_;
   Eigen::MatrixXd scaled_;  // J W^-1/2
-  Eigen::VectorXd scale_;   // diag(W^-1/2)
+  Eigen::VectorXd scale_;   // diag(W^-1/2); on the two-row path diag(W^-1)
 };
 
 }  // namespace redlab
