@@ -112,6 +112,17 @@ inline bool invertSpd2x2(const Eigen::Matrix2d& gram, Eigen::Matrix2d& inverse) 
 template <int N>
 using TwoRowMap = Eigen::Map<const Eigen::Matrix<double, 2, N>>;
 
+/// The entries a = |r1|^2, b = r1 . r2, c = |r2|^2 of G = J J^T for a J of two rows r1, r2,
+/// in one pass over the columns (a compile-time count for a fixed N).
+template <int N>
+void twoRowGram(const TwoRowMap<N>& rows, double& a, double& b, double& c) {
+  for (Eigen::Index j = 0; j < rows.cols(); ++j) {
+    a += rows(0, j) * rows(0, j);
+    b += rows(0, j) * rows(1, j);
+    c += rows(1, j) * rows(1, j);
+  }
+}
+
 /// Singular values sigma_max >= sigma_min of a J with two rows and at least two columns, in
 /// closed form from the entries a = |r1|^2, b = r1 . r2, c = |r2|^2 of G = J J^T (r1, r2 the
 /// rows). The larger, sigma_max^2 = (a + c) / 2 + |((a - c) / 2, b)|, adds two non-negative
@@ -119,6 +130,16 @@ using TwoRowMap = Eigen::Map<const Eigen::Matrix<double, 2, N>>;
 /// not ac - b^2, which would cancel near a singularity: so both keep the accuracy of an SVD.
 /// At these sizes JacobiSVD spends most of its time in its QR preconditioner, and a trajectory
 /// asks for the values at every step.
+/// The two values from a, b, c and `residual` = |r2 - (b / a) r1|^2 (a > 0), for callers that
+/// form the residual themselves (with column weights, say).
+inline void twoRowSingularValuesFromResidual(double a, double b, double c, double residual,
+                                             double& largest, double& smallest) {
+  const double half = 0.5 * (a - c);
+  // No hypot: glibc's is slow here, and |J| stays far below the overflow of its squares.
+  largest = std::sqrt(0.5 * (a + c) + std::sqrt(half * half + b * b));
+  smallest = std::sqrt(a * residual) / largest;
+}
+
 template <int N>
 void twoRowSingularValues(const TwoRowMap<N>& rows, double a, double b, double c, double& largest,
                           double& smallest) {
@@ -135,10 +156,7 @@ void twoRowSingularValues(const TwoRowMap<N>& rows, double a, double b, double c
     const double d = rows(1, j) - ratio * rows(0, j);
     residual += d * d;
   }
-  const double half = 0.5 * (a - c);
-  // No hypot: glibc's is slow here, and |J| stays far below the overflow of its squares.
-  largest = std::sqrt(0.5 * (a + c) + std::sqrt(half * half + b * b));
-  smallest = std::sqrt(a * residual) / largest;
+  twoRowSingularValuesFromResidual(a, b, c, residual, largest, smallest);
 }
 
 /// Rank of a J with two rows and `cols` columns from its two singular values, with the

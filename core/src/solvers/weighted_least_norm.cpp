@@ -1,12 +1,47 @@
 #include "redlab/solvers/weighted_least_norm.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "solvers/solver_support.h"
+#include "solvers/two_row_inverse.h"
 
 namespace redlab {
+namespace {
+
+constexpr double kLargestWeight = std::numeric_limits<double>::max();
+
+// The planar position task (m = 2) in fixed-size arithmetic, without a square root: J' = J
+// W^-1/2 is factored through G = J W^-1 J^T (the columns weighted by 1 / w_j, into
+// `inverseWeights`), and q-dot = W^-1/2 J'^T (G^-1 x-dot) = W^-1 J^T (G^-1 x-dot). False when
+// J' is declined by TwoRowInverse or J or x-dot is not finite (a NaN in J reaches G); then
+// nothing in `result` may be used.
+template <int N>
+bool solveWeightedTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                          double tolerance, Eigen::VectorXd& inverseWeights,
+                          WeightedLeastNormResult& result) {
+  const Eigen::Index n = jacobian.cols();
+  inverseWeights.resize(n);
+  detail::FixedVectorMap<N> scales(inverseWeights.data(), n);
+  scales = Eigen::Map<const Eigen::Matrix<double, N, 1>>(result.weights.data(), n).cwiseInverse();
+  const detail::TwoRowMap<N> rows(jacobian.data(), 2, n);
+  detail::TwoRowInverse<N> factor;
+  if (!std::isfinite(taskRate[0] + taskRate[1]) ||
+      !factor.factorScaled(rows, inverseWeights.data(), tolerance))
+    return false;
+  factor.report(result);
+  const Eigen::Vector2d back = factor.inverseGram(0.0) * Eigen::Vector2d(taskRate[0], taskRate[1]);
+  result.jointRates.resize(n);
+  detail::FixedVectorMap<N> rates(result.jointRates.data(), n);
+  rates.noalias() = rows.transpose() * back;
+  rates.array() *= scales.array();
+  detail::twoRowTaskError(rows, taskRate, result);
+  return true;
+}
+
+}  // namespace
 
 void computeJointLimitWeights(const ArmModel& model, const Eigen::VectorXd& q,
                               const Eigen::VectorXd* previousMagnitude, JointLimitWeights& out) {
@@ -57,13 +92,26 @@ void WeightedLeastNormSolver::solve(const Eigen::MatrixXd& jacobian,
     throw std::invalid_argument("wln needs one weight per joint, got " +
                                 std::to_string(weights.size()));
   detail::beginSolve(result, true);
-  if (detail::rejectNonFinite(jacobian, taskRate, result))
-    return;
   if (weights.size() == 0)
     result.weights.setOnes(n);
   else
     result.weights = weights;
-  if (!result.weights.allFinite() || (result.weights.array() <= 0.0).any()) {
+  // Finite and > 0 in one comparison each, which NaN fails too.
+  bool weightsValid = true;
+  for (int i = 0; i < n; ++i)
+    weightsValid &= result.weights[i] > 0.0 && result.weights[i] <= kLargestWeight;
+  if (m == 2 && n >= 2 && !options_.keepMatrices && weightsValid) {
+    const double tolerance = options_.rankTolerance;
+    const bool solved =
+        n == 3
+            ? solveWeightedTwoRows<3>(jacobian, taskRate, tolerance, scale_, result)
+            : solveWeightedTwoRows<Eigen::Dynamic>(jacobian, taskRate, tolerance, scale_, result);
+    if (solved)
+      return;
+  }
+  if (detail::rejectNonFinite(jacobian, taskRate, result))
+    return;
+  if (!weightsValid) {
     detail::markFailed(result, SolveStatus::InvalidInput, "the wln weights are not finite and > 0",
                        n, m);
     return;
