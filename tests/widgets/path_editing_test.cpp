@@ -28,14 +28,14 @@ namespace {
 using test::dragOnWidget;
 using test::WindowTest;
 
-constexpr int kPlanTimeoutMs = 20000;
+constexpr int kPathRunTimeoutMs = 20000;
 
-QAction* action(const QWidget& window, const char* name) {
+QAction* namedAction(const QWidget& window, const char* name) {
   return window.findChild<QAction*>(name);
 }
 
 bool plannedAlong(const SceneDocument& document) {
-  return QTest::qWaitFor([&] { return !document.planning(); }, kPlanTimeoutMs) &&
+  return QTest::qWaitFor([&] { return !document.planning(); }, kPathRunTimeoutMs) &&
          document.trajectory().has_value();
 }
 
@@ -57,7 +57,7 @@ void drawStroke(ArmCanvas& canvas, const QPointF& from, double width) {
 TEST_F(WindowTest, ADrawnPathIsThinnedPlannedAndUndoneInOneStep) {
   ArmCanvas& canvas = *window_.canvas();
   const int steps = window_.undo().stack().count();
-  QAction* draw = action(window_, "path-draw");
+  QAction* draw = namedAction(window_, "path-draw");
   ASSERT_NE(draw, nullptr);
   draw->trigger();
   ASSERT_TRUE(canvas.drawingPath());
@@ -81,10 +81,10 @@ TEST_F(WindowTest, ADrawnPathIsThinnedPlannedAndUndoneInOneStep) {
 
 TEST_F(WindowTest, EscapeGivesUpDrawingAndAClickIsNoPath) {
   ArmCanvas& canvas = *window_.canvas();
-  action(window_, "path-draw")->trigger();
+  namedAction(window_, "path-draw")->trigger();
   QTest::keyClick(&canvas, Qt::Key_Escape);
   EXPECT_FALSE(canvas.drawingPath());
-  action(window_, "path-draw")->trigger();
+  namedAction(window_, "path-draw")->trigger();
   const QPoint middle(canvas.width() / 2, canvas.height() / 2);
   QTest::mouseClick(&canvas, Qt::LeftButton, Qt::NoModifier, middle);
   EXPECT_FALSE(canvas.drawingPath());
@@ -133,7 +133,7 @@ TEST_F(WindowTest, ACircleAroundTheTargetIsResizedByItsFarPointAndShowsItsDrift)
   EXPECT_NEAR((start - grown.centre).norm(), radius + 0.025, canvas.view().toWorld(1.5));
   ASSERT_TRUE(plannedAlong(document()));
   // Two cycles: the joint plot has the drift curve, 0 at the start.
-  action(window_, "path-cycles-2")->trigger();
+  namedAction(window_, "path-cycles-2")->trigger();
   ASSERT_TRUE(plannedAlong(document()));
   EXPECT_EQ(document().scenario().plan.path.cycles, 2);
   PlotPanel& plots = *window_.plotPanel();
@@ -145,7 +145,7 @@ TEST_F(WindowTest, ACircleAroundTheTargetIsResizedByItsFarPointAndShowsItsDrift)
   ASSERT_GT(joints->graph(driftGraph)->data()->size(), 2);
   EXPECT_DOUBLE_EQ(joints->graph(driftGraph)->data()->begin()->value, 0.0);
   // Circle around the target from a line: centred on the target.
-  action(window_, "path-line")->trigger();
+  namedAction(window_, "path-line")->trigger();
   EXPECT_EQ(document().scenario().plan.path.type, PathType::Line);
 }
 
