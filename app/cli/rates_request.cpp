@@ -85,7 +85,7 @@ constexpr ParameterFlag kParameterFlags[] = {
     {"v", "a secondary vector v", &RatesOptions::v},
 };
 
-// "(only a and b do)": the keys of the methods `reads` accepts, in alphabetical order, as a
+// "(only a, b and c do)": the keys of the methods `reads` accepts, in alphabetical order, as a
 // reader scans a short list.
 template <typename Reads>
 std::string onlyMethodsReading(Reads reads) {
@@ -96,7 +96,7 @@ std::string onlyMethodsReading(Reads reads) {
   std::sort(keys.begin(), keys.end());
   std::string text;
   for (std::size_t i = 0; i < keys.size(); ++i)
-    text += (i == 0 ? "" : " and ") + keys[i];
+    text += (i == 0 ? "" : i + 1 == keys.size() ? " and " : ", ") + keys[i];
   return " (only " + text + (keys.size() == 1 ? " does)" : " do)");
 }
 
