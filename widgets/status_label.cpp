@@ -48,6 +48,9 @@ void StatusLabel::fitText() {
   // Too long: lay the plain text out in lines of this width, keep `lines_` of them and end
   // the last with an ellipsis. Rich text loses its bold here, never its words' order.
   const QString plain = document.toPlainText().simplified();
+  // A character's width to spare: QLabel wraps again where a line it is given is a hair
+  // wider than it measures, and a third line would show cut in half (seen in F5).
+  const int lineWidth = width - metrics.averageCharWidth();
   QTextLayout layout(plain, font());
   layout.beginLayout();
   QStringList shown;
@@ -55,9 +58,9 @@ void StatusLabel::fitText() {
     QTextLine line = layout.createLine();
     if (!line.isValid())
       break;
-    line.setLineWidth(width);
+    line.setLineWidth(lineWidth);
     if (row + 1 == lines_)
-      shown << metrics.elidedText(plain.mid(line.textStart()), Qt::ElideRight, width);
+      shown << metrics.elidedText(plain.mid(line.textStart()), Qt::ElideRight, lineWidth);
     else
       shown << plain.mid(line.textStart(), line.textLength()).trimmed();
   }
