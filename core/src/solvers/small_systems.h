@@ -123,40 +123,53 @@ void twoRowGram(const TwoRowMap<N>& rows, double& a, double& b, double& c) {
   }
 }
 
-/// Singular values sigma_max >= sigma_min of a J with two rows and at least two columns, in
-/// closed form from the entries a = |r1|^2, b = r1 . r2, c = |r2|^2 of G = J J^T (r1, r2 the
-/// rows). The larger, sigma_max^2 = (a + c) / 2 + |((a - c) / 2, b)|, adds two non-negative
-/// terms; the smaller is taken as sqrt(det G) / sigma_max with det G = a |r2 - (b / a) r1|^2,
-/// not ac - b^2, which would cancel near a singularity: so both keep the accuracy of an SVD.
-/// At these sizes JacobiSVD spends most of its time in its QR preconditioner, and a trajectory
-/// asks for the values at every step.
-/// The two values from a, b, c and `residual` = |r2 - (b / a) r1|^2 (a > 0), for callers that
-/// form the residual themselves (with column weights, say).
-inline void twoRowSingularValuesFromResidual(double a, double b, double c, double residual,
-                                             double& largest, double& smallest) {
-  const double half = 0.5 * (a - c);
-  // No hypot: glibc's is slow here, and |J| stays far below the overflow of its squares.
-  largest = std::sqrt(0.5 * (a + c) + std::sqrt(half * half + b * b));
-  smallest = std::sqrt(a * residual) / largest;
-}
-
+/// det G = a c - b^2 of G = J J^T for a J of two rows r1, r2, with a = |r1|^2, b = r1 . r2,
+/// c = |r2|^2. Formed directly it cancels as the rows turn parallel, so it is taken directly only
+/// where the cancellation is bounded: det >= a c / 16 keeps its relative rounding within 32 n
+/// epsilon (b carries n epsilon sqrt(a c) from its sum), the same order as the second pass below.
+/// Nearer a singularity it is a |r2 - (b / a) r1|^2, which keeps the accuracy of an SVD however
+/// close the rows come: that costs a second pass over the columns, which a trajectory away from
+/// singularities never pays. `scales` (n entries > 0, or null) weights the columns as in
+/// J D^2 J^T, when a, b and c were formed with the same weights.
 template <int N>
-void twoRowSingularValues(const TwoRowMap<N>& rows, double a, double b, double c, double& largest,
-                          double& smallest) {
-  if (!(a > 0.0)) {
-    largest = std::sqrt(c);
-    smallest = 0.0;
-    return;
-  }
+double twoRowGramDeterminant(const TwoRowMap<N>& rows, double a, double b, double c,
+                             const double* scales = nullptr) {
+  const double product = a * c;
+  const double direct = product - b * b;
+  if (direct >= 0.0625 * product && product <= std::numeric_limits<double>::max())
+    return direct;
+  if (!(a > 0.0))
+    return 0.0;
   const double ratio = b / a;
-  // |r2 - (b / a) r1|^2 as a plain loop: a fixed N unrolls it, and for a handful of dynamic
-  // columns Eigen's reductions cost more than the arithmetic.
+  // A plain loop: a fixed N unrolls it, and for a handful of dynamic columns Eigen's
+  // reductions cost more than the arithmetic.
   double residual = 0.0;
   for (Eigen::Index j = 0; j < rows.cols(); ++j) {
     const double d = rows(1, j) - ratio * rows(0, j);
-    residual += d * d;
+    residual += scales ? d * d * scales[j] : d * d;
   }
-  twoRowSingularValuesFromResidual(a, b, c, residual, largest, smallest);
+  return a * residual;
+}
+
+/// sigma_max^2 of G = [a b; b c]: (a + c) / 2 + |((a - c) / 2, b)|, two non-negative terms.
+inline double twoRowLargestSquared(double a, double b, double c) {
+  const double half = 0.5 * (a - c);
+  // No hypot: glibc's is slow here, and |J| stays far below the overflow of its squares.
+  return 0.5 * (a + c) + std::sqrt(half * half + b * b);
+}
+
+/// Singular values sigma_max >= sigma_min of a J with two rows and at least two columns, in
+/// closed form from a, b, c (see twoRowGramDeterminant()): sigma_min^2 = det G / sigma_max^2,
+/// which keeps the accuracy of an SVD also near rank loss because det G does. At these sizes
+/// JacobiSVD spends most of its time in its QR preconditioner, and a trajectory asks for the
+/// values at every step.
+template <int N>
+void twoRowSingularValues(const TwoRowMap<N>& rows, double a, double b, double c, double& largest,
+                          double& smallest) {
+  const double largestSquared = twoRowLargestSquared(a, b, c);
+  const double determinant = twoRowGramDeterminant(rows, a, b, c);
+  largest = std::sqrt(largestSquared);
+  smallest = largestSquared > 0.0 ? std::sqrt(determinant / largestSquared) : 0.0;
 }
 
 /// Rank of a J with two rows and `cols` columns from its two singular values, with the

@@ -24,12 +24,13 @@ namespace redlab::detail {
 /// directions above the rank tolerance (0 for the others). The sum over the two directions is
 /// the one SvdInverse::apply() forms, grouped differently, so it agrees with it to rounding.
 ///
-/// The singular values come from twoRowSingularValues(), accurate to rounding also near rank
-/// loss. A J that keeps both directions although sigma_min < kConditionLimit sigma_max is
-/// declined, and the caller takes its SVD path: the rounding of J^T (U diag(g) U^T x) grows as
-/// (sigma_max / sigma_min)^2 (2e-12 at the limit, measured as J q-dot - x-dot), and below the
-/// limit the answers stay those of SvdInverse exactly. A dropped direction (sigma_2 at or below
-/// the tolerance, e.g. Example 2.2 (b)) is fine: u_1 is then determined to rounding.
+/// The singular values come from det G and sigma_max^2 as in twoRowSingularValues(), accurate
+/// to rounding also near rank loss. A J that keeps both directions although sigma_min <
+/// kConditionLimit sigma_max is declined, and the caller takes its SVD path: the rounding of J^T (U
+/// diag(g) U^T x) grows as (sigma_max / sigma_min)^2 (2e-12 at the limit, measured as J q-dot -
+/// x-dot), and below the limit the answers stay those of SvdInverse exactly. A dropped direction
+/// (sigma_2 at or below the tolerance, e.g. Example 2.2 (b)) is fine: u_1 is then determined to
+/// rounding.
 template <int N>
 class TwoRowInverse {
  public:
@@ -46,11 +47,7 @@ class TwoRowInverse {
     double b = 0.0;
     double c = 0.0;
     twoRowGram(rows, a, b, c);
-    // A NaN or infinity anywhere in J reaches a or c (b may then be NaN too).
-    if (!std::isfinite(a + c))
-      return false;
-    twoRowSingularValues(rows, a, b, c, sigma_[0], sigma_[1]);
-    return finish(a, b, c, rows.cols(), tolerance);
+    return factorGram(rows, a, b, c, tolerance);
   }
 
   /// Factors J D for the diagonal D = diag(sqrt(scales_j)) without forming it or a square
@@ -64,21 +61,28 @@ class TwoRowInverse {
       b += rows(0, j) * rows(1, j) * scales[j];
       c += rows(1, j) * rows(1, j) * scales[j];
     }
+    return factorGram(rows, a, b, c, tolerance, scales);
+  }
+
+  /// Factors J from G = [a b; b c], which the caller formed (with `scales` as in factorScaled(),
+  /// or null), in the same pass as its own sums over the columns.
+  bool factorGram(const Rows& rows, double a, double b, double c, double tolerance,
+                  const double* scales = nullptr) {
+    // A NaN or infinity anywhere in J reaches a or c (b may then be NaN too).
     if (!std::isfinite(a + c))
       return false;
-    if (a > 0.0) {
-      const double ratio = b / a;
-      double residual = 0.0;
-      for (Eigen::Index j = 0; j < rows.cols(); ++j) {
-        const double d = rows(1, j) - ratio * rows(0, j);
-        residual += d * d * scales[j];
-      }
-      twoRowSingularValuesFromResidual(a, b, c, residual, sigma_[0], sigma_[1]);
-    } else {
-      sigma_[0] = std::sqrt(c);
-      sigma_[1] = 0.0;
-    }
-    return finish(a, b, c, rows.cols(), tolerance);
+    a_ = a;
+    b_ = b;
+    c_ = c;
+    largestSquared_ = twoRowLargestSquared(a, b, c);
+    determinant_ = twoRowGramDeterminant(rows, a, b, c, scales);
+    sigma_[0] = std::sqrt(largestSquared_);
+    sigma_[1] = largestSquared_ > 0.0 ? std::sqrt(determinant_ / largestSquared_) : 0.0;
+    const double relativeTolerance = static_cast<double>(std::max<Eigen::Index>(2, rows.cols())) *
+                                     std::numeric_limits<double>::epsilon();
+    tolerance_ = tolerance >= 0.0 ? tolerance : relativeTolerance * sigma_[0];
+    rank_ = (sigma_[0] > tolerance_ ? 1 : 0) + (sigma_[1] > tolerance_ ? 1 : 0);
+    return !(sigma_[1] > tolerance_ && sigma_[1] < kConditionLimit * sigma_[0]);
   }
 
   double largest() const { return sigma_[0]; }
@@ -90,7 +94,7 @@ class TwoRowInverse {
   Eigen::Matrix2d leftVectors() const {
     // The eigenvector of the larger eigenvalue from whichever row of G - sigma_max^2 I is
     // longer, so that neither cancels; any unit vector when G is a multiple of I.
-    const double large = sigma_[0] * sigma_[0];
+    const double large = largestSquared_;
     Eigen::Vector2d first(b_, large - a_);
     const Eigen::Vector2d other(large - c_, b_);
     if (other.squaredNorm() > first.squaredNorm())
@@ -113,13 +117,14 @@ class TwoRowInverse {
   Eigen::Matrix2d inverseGram(double lambda) const {
     Eigen::Matrix2d result;
     if (lambda > 0.0 || rank_ == 2) {
+      // (sigma_1^2 + l^2)(sigma_2^2 + l^2) = det G + l^2 (trace G + l^2): sums of non-negative
+      // terms, and no square root on the way from J to q-dot.
       const double shift = lambda * lambda;
-      const double scale =
-          1.0 / ((sigma_[0] * sigma_[0] + shift) * (sigma_[1] * sigma_[1] + shift));
+      const double scale = 1.0 / (determinant_ + shift * (a_ + c_ + shift));
       result << (c_ + shift) * scale, -b_ * scale, -b_ * scale, (a_ + shift) * scale;
     } else if (rank_ == 1) {
       const Eigen::Vector2d first = leftVectors().col(0);
-      result.noalias() = first * first.transpose() / (sigma_[0] * sigma_[0]);
+      result.noalias() = first * first.transpose() / largestSquared_;
     } else {
       result.setZero();
     }
@@ -136,23 +141,11 @@ class TwoRowInverse {
   }
 
  private:
-  // The tolerance, the rank and the decision from the singular values of G = [a b; b c].
-  bool finish(double a, double b, double c, Eigen::Index cols, double tolerance) {
-    tolerance_ = tolerance >= 0.0 ? tolerance
-                                  : static_cast<double>(std::max<Eigen::Index>(2, cols)) *
-                                        sigma_[0] * std::numeric_limits<double>::epsilon();
-    rank_ = (sigma_[0] > tolerance_ ? 1 : 0) + (sigma_[1] > tolerance_ ? 1 : 0);
-    if (sigma_[1] > tolerance_ && sigma_[1] < kConditionLimit * sigma_[0])
-      return false;
-    a_ = a;
-    b_ = b;
-    c_ = c;
-    return true;
-  }
-
   double a_{0.0};  // G = [a b; b c]
   double b_{0.0};
   double c_{0.0};
+  double largestSquared_{0.0};  // sigma_1^2
+  double determinant_{0.0};     // det G = sigma_1^2 sigma_2^2
   double sigma_[2]{0.0, 0.0};
   int rank_{0};
   double tolerance_{0.0};

@@ -182,6 +182,44 @@ TEST(DiagnosticSingularValues, TwoRowClosedFormMatchesTheSvd) {
   EXPECT_EQ(result.rank, 1);
 }
 
+// det J J^T is formed as a c - b^2 where the rows are far from parallel and from a second pass
+// where they are not (the switch at det = a c / 16, an angle of 14.5 degrees between the rows):
+// on both sides of the switch, and for rows of very different lengths, sigma_min keeps the
+// SVD's accuracy relative to itself, not only to sigma_max.
+TEST(DiagnosticSingularValues, TwoRowClosedFormIsAccurateOnBothSidesOfItsSwitch) {
+  std::mt19937 rng(2027);
+  DampedLeastSquaresOptions options;
+  options.computeSingularValues = true;
+  DampedLeastSquaresSolver solver(options);
+  DampedLeastSquaresResult result;
+  const Eigen::Vector2d rate(0.3, -0.2);
+  for (int n : {2, 3, 20}) {
+    for (double lengthRatio : {1.0, 1e-3, 1e3}) {
+      for (int degrees = 2; degrees <= 40; degrees += 2) {
+        const Eigen::VectorXd first = randomVector(rng, n);
+        Eigen::VectorXd across = randomVector(rng, n);
+        across -= across.dot(first) / first.squaredNorm() * first;
+        const double angle = degrees * std::acos(-1.0) / 180.0;
+        Eigen::MatrixXd jacobian(2, n);
+        jacobian.row(0) = first.transpose();
+        jacobian.row(1) =
+            lengthRatio * first.norm() *
+            (std::cos(angle) * first.normalized() + std::sin(angle) * across.normalized())
+                .transpose();
+        solver.solve(jacobian, rate, result);
+        const Eigen::VectorXd expected = jacobian.jacobiSvd().singularValues();
+        ASSERT_EQ(result.singularValues.size(), 2);
+        const std::string label = "n = " + std::to_string(n) + ", ratio " +
+                                  std::to_string(lengthRatio) + ", " + std::to_string(degrees) +
+                                  " degrees";
+        EXPECT_NEAR(result.singularValues[0], expected[0], 1e-14 * expected[0]) << label;
+        EXPECT_NEAR(result.singularValues[1], expected[1], 1e-13 * expected[1]) << label;
+        EXPECT_EQ(result.rank, 2) << label;
+      }
+    }
+  }
+}
+
 // The planar position task takes a one-pass path that tests finiteness through the sums of
 // squares instead of scanning the entries; every position of a NaN or an infinity must still
 // be caught, and finite entries whose squares overflow must not be mistaken for NaN input.
