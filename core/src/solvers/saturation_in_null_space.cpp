@@ -137,28 +137,39 @@ bool SaturationInNullSpaceSolver::saturate(Factor& factor, const Eigen::MatrixXd
                                            SaturationInNullSpaceResult& result) {
   const int n = static_cast<int>(jacobian.cols());
   const int m = static_cast<int>(jacobian.rows());
-  result.iterations = 0;
+  // The first pass, W = I and q-dot_N = 0, is q-dot = J^+ x-dot (the loop's formula gives the
+  // same bits: x-dot - J 0 = x-dot). Most steps of a run end here, so the loop's state is set up
+  // only when a joint leaves its box.
+  if (!factor.report(jacobian, result))
+    return false;
+  result.iterations = 1;
+  factor.apply(taskRate, result.jointRates);
   selection_.setOnes(n);
+  if (withinBox(result.jointRates, lower, upper)) {
+    result.taskScale = 1.0;
+    result.saturatedJoints.clear();
+    return true;
+  }
+  rate_ = result.jointRates;
   nullRate_.setZero(n);
   saturated_.clear();
   double bestScale = 0.0;
   bestSelection_ = selection_;
   bestNullRate_ = nullRate_;
   bestSaturated_.clear();
-
   weighted_ = jacobian;
-  if (!factor.report(weighted_, result))
-    return false;
 
   // Every pass saturates one more joint, and with all n saturated J W = 0 has rank 0 < m.
-  for (;;) {
-    ++result.iterations;
-    rateFor(factor, jacobian, taskRate, 1.0, selection_, nullRate_, rate_);
-    if (withinBox(rate_, lower, upper)) {
-      result.jointRates = rate_;
-      result.taskScale = 1.0;
-      result.saturatedJoints = saturated_;
-      return true;
+  for (bool first = true;; first = false) {
+    if (!first) {
+      ++result.iterations;
+      rateFor(factor, jacobian, taskRate, 1.0, selection_, nullRate_, rate_);
+      if (withinBox(rate_, lower, upper)) {
+        result.jointRates = rate_;
+        result.taskScale = 1.0;
+        result.saturatedJoints = saturated_;
+        return true;
+      }
     }
     // q-dot(s) = b + s a for the free joints; the saturated ones have a_i = 0 exactly.
     factor.apply(taskRate, taskPart_);
@@ -228,6 +239,20 @@ bool SaturationInNullSpaceSolver::saturate(Factor& factor, const Eigen::MatrixXd
   }
 }
 
+template <int N>
+bool SaturationInNullSpaceSolver::saturateTwoRows(const Eigen::MatrixXd& jacobian,
+                                                  const Eigen::VectorXd& taskRate,
+                                                  const Eigen::VectorXd& lower,
+                                                  const Eigen::VectorXd& upper,
+                                                  SaturationInNullSpaceResult& result) {
+  TwoRowSaturationFactor<N> factor(options_.rankTolerance);
+  if (!saturate(factor, jacobian, taskRate, lower, upper, result))
+    return false;
+  detail::twoRowTaskError(detail::TwoRowMap<N>(jacobian.data(), 2, jacobian.cols()), taskRate,
+                          result);
+  return true;
+}
+
 void SaturationInNullSpaceSolver::solve(const Eigen::MatrixXd& jacobian,
                                         const Eigen::VectorXd& taskRate,
                                         const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
@@ -245,28 +270,23 @@ void SaturationInNullSpaceSolver::solve(const Eigen::MatrixXd& jacobian,
   result.upper = upper;
   const bool boundsNaN = lower.hasNaN() || upper.hasNaN();
   const double tolerance = options_.rankTolerance;
-  bool solved = false;
   // The closed form tests J and x-dot itself (its sums are not finite otherwise).
   if (m == 2 && n >= 2 && !options_.keepMatrices && !boundsNaN &&
       std::isfinite(taskRate[0] + taskRate[1])) {
-    if (n == 3) {
-      TwoRowSaturationFactor<3> factor(tolerance);
-      solved = saturate(factor, jacobian, taskRate, lower, upper, result);
-    } else {
-      TwoRowSaturationFactor<Eigen::Dynamic> factor(tolerance);
-      solved = saturate(factor, jacobian, taskRate, lower, upper, result);
-    }
-  }
-  if (!solved) {
-    if (detail::rejectNonFinite(jacobian, taskRate, result))
+    const bool solved =
+        n == 3 ? saturateTwoRows<3>(jacobian, taskRate, lower, upper, result)
+               : saturateTwoRows<Eigen::Dynamic>(jacobian, taskRate, lower, upper, result);
+    if (solved)
       return;
-    if (boundsNaN) {
-      detail::markFailed(result, SolveStatus::InvalidInput, "the sns rate bounds are NaN", n, m);
-      return;
-    }
-    SvdSaturationFactor factor(svd_, tolerance);
-    saturate(factor, jacobian, taskRate, lower, upper, result);
   }
+  if (detail::rejectNonFinite(jacobian, taskRate, result))
+    return;
+  if (boundsNaN) {
+    detail::markFailed(result, SolveStatus::InvalidInput, "the sns rate bounds are NaN", n, m);
+    return;
+  }
+  SvdSaturationFactor factor(svd_, tolerance);
+  saturate(factor, jacobian, taskRate, lower, upper, result);
   detail::computeTaskError(jacobian, taskRate, result);
   if (options_.keepMatrices) {
     result.selection = selection_;

@@ -72,6 +72,12 @@ class SaturationInNullSpaceSolver {
   bool saturate(Factor& factor, const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
                 const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                 SaturationInNullSpaceResult& result);
+  // saturate() with the closed-form factor of a J of two rows (N columns, or Eigen::Dynamic)
+  // and the task error; false when the factor declines J or a J W.
+  template <int N>
+  bool saturateTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                       const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                       SaturationInNullSpaceResult& result);
 
   SaturationInNullSpaceOptions options_;
   SvdInverse svd_;
