@@ -20,14 +20,16 @@ bool clampToMaxAbs(Vector& w, double bound) {
   return true;
 }
 
-// The planar position task (m = 2) in fixed-size arithmetic from the closed-form factor of J:
-// v_i = J^T u_i / sigma_i, formed into `share` one direction at a time, and rho_j into
-// `columnNorms`. False when J is declined by TwoRowInverse or J or x-dot is not finite; then
-// nothing in `result` may be used.
+// The planar position task (m = 2) from the closed-form factor of J, in two passes over the
+// columns instead of one per vector. With w_i = J^T u_i (so v_i = w_i / sigma_i), every
+// quantity of a direction is a scalar of one pass: M_i = sum_j |w_ji| rho_j / sigma_i^2, and
+// phi_i = k_i w_i with k_i = alpha_i / sigma_i^2 scaled down when |k_i| max_j |w_ji| exceeds
+// gamma_i. The sum is then q-dot = J^T (k_1 u_1 + k_2 u_2). False when J is declined by
+// TwoRowInverse or J or x-dot is not finite; then nothing in `result` may be used.
 template <int N>
 bool solveSelectiveTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
-                           const SelectivelyDampedOptions& options, Eigen::VectorXd& columnNorms,
-                           Eigen::VectorXd& share, SelectivelyDampedResult& result) {
+                           const SelectivelyDampedOptions& options,
+                           SelectivelyDampedResult& result) {
   const Eigen::Index n = jacobian.cols();
   const detail::TwoRowMap<N> rows(jacobian.data(), 2, n);
   detail::TwoRowInverse<N> factor;
@@ -36,29 +38,47 @@ bool solveSelectiveTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorX
   factor.report(result);
   result.directionBounds.setZero(2);
   result.jointMotionRatios.setZero(2);
-  columnNorms.resize(n);
-  detail::FixedVectorMap<N> norms(columnNorms.data(), n);
-  norms = rows.colwise().norm().transpose();
-  share.resize(n);
-  detail::FixedVectorMap<N> direction(share.data(), n);
-  result.jointRates.resize(n);
-  detail::FixedVectorMap<N> rates(result.jointRates.data(), n);
-  rates.setZero();
-  const Eigen::Vector2d rate(taskRate[0], taskRate[1]);
   const Eigen::Matrix2d u = factor.leftVectors();
+  double motion[2] = {0.0, 0.0};  // sum_j |w_ji| rho_j
+  double peak[2] = {0.0, 0.0};    // max_j |w_ji|
+  const auto addColumn = [&](Eigen::Index j, double columnNorm) {
+    for (int i = 0; i < 2; ++i) {
+      const double along = std::abs(u(0, i) * rows(0, j) + u(1, i) * rows(1, j));
+      motion[i] += along * columnNorm;
+      peak[i] = std::max(peak[i], along);
+    }
+  };
+  // Two columns at a time, so that their rho_j take one packed square root.
+  Eigen::Index j = 0;
+  for (; j + 1 < n; j += 2) {
+    const Eigen::Array2d squares(rows.col(j).squaredNorm(), rows.col(j + 1).squaredNorm());
+    const Eigen::Array2d norms = squares.sqrt();
+    addColumn(j, norms[0]);
+    addColumn(j + 1, norms[1]);
+  }
+  if (j < n)
+    addColumn(j, rows.col(j).norm());
+  const Eigen::Vector2d rate(taskRate[0], taskRate[1]);
+  Eigen::Vector2d combined = Eigen::Vector2d::Zero();  // k_1 u_1 + k_2 u_2
   for (int i = 0; i < factor.rank(); ++i) {
     const double sigma = i == 0 ? factor.largest() : factor.smallest();
+    const double squared = sigma * sigma;
     const double alpha = u.col(i).dot(rate);
-    direction.noalias() = rows.transpose() * u.col(i);
-    direction /= sigma;  // v_i
-    const double ratio = direction.cwiseAbs().dot(norms) / sigma;
-    const double bound = options.gammaMax * std::min(1.0, 1.0 / ratio);
-    direction *= alpha / sigma;
-    clampToMaxAbs(direction, bound);
-    rates += direction;
+    // The tests compare products, so that no decision waits for a division: gamma_i < gamma_max
+    // when M_i > 1, and the share is clamped when |alpha_i| max_j |w_ji| / sigma_i^2 > gamma_i.
+    const bool bounded = motion[i] > squared;
+    const double bound = bounded ? options.gammaMax * squared / motion[i] : options.gammaMax;
+    const double demand = std::abs(alpha) * peak[i];
+    const bool clamped = bounded ? demand * motion[i] > options.gammaMax * squared * squared
+                                 : demand > options.gammaMax * squared;
+    const double gain = clamped ? std::copysign(bound / peak[i], alpha) : alpha / squared;
+    combined += gain * u.col(i);
     result.directionBounds[i] = bound;
-    result.jointMotionRatios[i] = ratio;
+    result.jointMotionRatios[i] = motion[i] / squared;
   }
+  result.jointRates.resize(n);
+  detail::FixedVectorMap<N> rates(result.jointRates.data(), n);
+  rates.noalias() = rows.transpose() * combined;
   result.clampedTotal = clampToMaxAbs(rates, options.gammaMax);
   detail::twoRowTaskError(rows, taskRate, result);
   return true;
@@ -84,10 +104,9 @@ void SelectivelyDampedSolver::solve(const Eigen::MatrixXd& jacobian,
   detail::beginSolve(result, true);
   result.clampedTotal = false;
   if (jacobian.rows() == 2 && n >= 2) {
-    const bool solved = n == 3 ? solveSelectiveTwoRows<3>(jacobian, taskRate, options_,
-                                                          columnNorms_, share_, result)
-                               : solveSelectiveTwoRows<Eigen::Dynamic>(
-                                     jacobian, taskRate, options_, columnNorms_, share_, result);
+    const bool solved =
+        n == 3 ? solveSelectiveTwoRows<3>(jacobian, taskRate, options_, result)
+               : solveSelectiveTwoRows<Eigen::Dynamic>(jacobian, taskRate, options_, result);
     if (solved)
       return;
   }
