@@ -14,10 +14,6 @@ int ArmModel::revoluteCount() const {
   }));
 }
 
-bool JointLimits::twoSided() const {
-  return std::isfinite(lower) && std::isfinite(upper);
-}
-
 double ArmModel::totalLength() const {
   double sum = 0.0;
   for (const Joint& joint : joints)

@@ -3,6 +3,7 @@
 /// The description of a planar serial arm: joint types, link lengths and optional limits.
 /// It holds no per-step state; postures (q) are passed to the kinematics functions alongside it.
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,7 +24,8 @@ struct JointLimits {
   /// Centre q_c and width Delta q of the range (Eq. 2.85); meaningful for two-sided limits.
   double centre() const { return 0.5 * (lower + upper); }
   double range() const { return upper - lower; }
-  bool twoSided() const;
+  /// Both sides finite; inline, as the weights of `wln` ask it of every joint at every step.
+  bool twoSided() const { return std::isfinite(lower) && std::isfinite(upper); }
 };
 
 /// One joint of the chain and the link that follows it.

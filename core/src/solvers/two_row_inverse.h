@@ -81,8 +81,16 @@ class TwoRowInverse {
     const double relativeTolerance = static_cast<double>(std::max<Eigen::Index>(2, rows.cols())) *
                                      std::numeric_limits<double>::epsilon();
     tolerance_ = tolerance >= 0.0 ? tolerance : relativeTolerance * sigma_[0];
-    rank_ = (sigma_[0] > tolerance_ ? 1 : 0) + (sigma_[1] > tolerance_ ? 1 : 0);
-    return !(sigma_[1] > tolerance_ && sigma_[1] < kConditionLimit * sigma_[0]);
+    // The decisions compare squares (sigma_2^2 = det G / sigma_1^2), so that none waits for the
+    // square roots above, which only the report reads.
+    const double squaredTolerance = tolerance >= 0.0
+                                        ? tolerance * tolerance
+                                        : relativeTolerance * relativeTolerance * largestSquared_;
+    const bool keepsFirst = largestSquared_ > squaredTolerance;
+    const bool keepsSecond = determinant_ > squaredTolerance * largestSquared_;
+    rank_ = (keepsFirst ? 1 : 0) + (keepsSecond ? 1 : 0);
+    return !(keepsSecond &&
+             determinant_ < kConditionLimit * kConditionLimit * largestSquared_ * largestSquared_);
   }
 
   double largest() const { return sigma_[0]; }
@@ -115,19 +123,14 @@ class TwoRowInverse {
   /// (sigma_1^2 + lambda^2)(sigma_2^2 + lambda^2), a product without cancellation: no
   /// eigenvectors and one division.
   Eigen::Matrix2d inverseGram(double lambda) const {
+    if (!(lambda > 0.0 || rank_ == 2))
+      return rankDeficientInverseGram();
+    // (sigma_1^2 + l^2)(sigma_2^2 + l^2) = det G + l^2 (trace G + l^2): sums of non-negative
+    // terms, and no square root on the way from J to q-dot.
+    const double shift = lambda * lambda;
+    const double scale = 1.0 / (determinant_ + shift * (a_ + c_ + shift));
     Eigen::Matrix2d result;
-    if (lambda > 0.0 || rank_ == 2) {
-      // (sigma_1^2 + l^2)(sigma_2^2 + l^2) = det G + l^2 (trace G + l^2): sums of non-negative
-      // terms, and no square root on the way from J to q-dot.
-      const double shift = lambda * lambda;
-      const double scale = 1.0 / (determinant_ + shift * (a_ + c_ + shift));
-      result << (c_ + shift) * scale, -b_ * scale, -b_ * scale, (a_ + shift) * scale;
-    } else if (rank_ == 1) {
-      const Eigen::Vector2d first = leftVectors().col(0);
-      result.noalias() = first * first.transpose() / largestSquared_;
-    } else {
-      result.setZero();
-    }
+    result << (c_ + shift) * scale, -b_ * scale, -b_ * scale, (a_ + shift) * scale;
     return result;
   }
 
@@ -141,6 +144,15 @@ class TwoRowInverse {
   }
 
  private:
+  // inverseGram() for lambda = 0 and rank 1 or 0: u_1 u_1^T / sigma_1^2, or 0. Apart, so that
+  // the common case stays small enough to be inlined.
+  Eigen::Matrix2d rankDeficientInverseGram() const {
+    if (rank_ == 0)
+      return Eigen::Matrix2d::Zero();
+    const Eigen::Vector2d first = leftVectors().col(0);
+    return first * first.transpose() / largestSquared_;
+  }
+
   double a_{0.0};  // G = [a b; b c]
   double b_{0.0};
   double c_{0.0};

@@ -35,8 +35,8 @@ bool solveWeightedTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd
   const Eigen::Vector2d back = factor.inverseGram(0.0) * Eigen::Vector2d(taskRate[0], taskRate[1]);
   result.jointRates.resize(n);
   detail::FixedVectorMap<N> rates(result.jointRates.data(), n);
-  rates.noalias() = rows.transpose() * back;
-  rates.array() *= scales.array();
+  // One pass: the lazy product is formed entry by entry, so no temporary holds J^T back.
+  rates = rows.transpose().lazyProduct(back).cwiseProduct(scales);
   detail::twoRowTaskError(rows, taskRate, result);
   return true;
 }
@@ -49,18 +49,26 @@ void computeJointLimitWeights(const ArmModel& model, const Eigen::VectorXd& q,
   if (q.size() != n)
     throw std::invalid_argument("the posture has " + std::to_string(q.size()) +
                                 " entries, the arm has " + std::to_string(n) + " joints");
-  const bool compare = previousMagnitude && previousMagnitude->size() == n;
-  out.weights.setOnes(n);
-  out.gradient.setZero(n);
   out.failedJoint = -1;
   out.message.clear();
+  // dH/dq_i of H_i = range^2 / (4 (upper - q)(q - lower)) is range^2 (2 q - upper - lower) over
+  // 4 (upper - q)^2 (q - lower)^2. The numerators go into `gradient` and the denominators into
+  // `weights` first (0 over 1 for a joint without both limits), so that the n divisions run
+  // packed in one expression rather than one by one in the loop.
+  out.gradient.resize(n);
+  out.weights.resize(n);
   for (int i = 0; i < n; ++i) {
     const std::optional<JointLimits>& limits = model.joints[i].limits;
-    if (!limits || !limits->twoSided())
+    if (!limits || !limits->twoSided()) {
+      out.gradient[i] = 0.0;
+      out.weights[i] = 1.0;
       continue;
+    }
     const double upper = limits->upper;
     const double lower = limits->lower;
     if (!(q[i] < upper && q[i] > lower)) {
+      out.gradient.setZero();
+      out.weights.setOnes();
       out.failedJoint = i;
       out.message = "joint " + std::to_string(i + 1) +
                     " is at or beyond its limit, where the criterion H of wln is undefined";
@@ -69,13 +77,16 @@ void computeJointLimitWeights(const ArmModel& model, const Eigen::VectorXd& q,
     const double range = upper - lower;
     const double toUpper = upper - q[i];
     const double fromLower = q[i] - lower;
-    // dH/dq_i of H_i = range^2 / (4 (upper - q)(q - lower)).
-    out.gradient[i] = range * range * (2.0 * q[i] - upper - lower) /
-                      (4.0 * toUpper * toUpper * fromLower * fromLower);
+    out.gradient[i] = range * range * (2.0 * q[i] - upper - lower);
+    out.weights[i] = 4.0 * toUpper * toUpper * fromLower * fromLower;
+  }
+  out.gradient.array() /= out.weights.array();
+  const bool compare = previousMagnitude && previousMagnitude->size() == n;
+  for (int i = 0; i < n; ++i) {
     const double magnitude = std::abs(out.gradient[i]);
-    // Moving away from a limit the weight returns to 1, so the joint is free to come back.
-    if (!compare || magnitude >= (*previousMagnitude)[i])
-      out.weights[i] = 1.0 + magnitude;
+    // Moving away from a limit the weight returns to 1, so the joint is free to come back. A
+    // joint without both limits has gradient 0 and weight 1 + 0.
+    out.weights[i] = !compare || magnitude >= (*previousMagnitude)[i] ? 1.0 + magnitude : 1.0;
   }
 }
 
