@@ -10,12 +10,14 @@
 namespace redlab {
 namespace {
 
-// The planar position task (m = 2) with at most one secondary row, as a run of the book's
-// arms with an orientation or obstacle row solves it at every step, in fixed-size arithmetic:
-// J_lambda x-dot = J^T (U diag(g) U^T x-dot), (J_c)_lambda z-dot = c^T z-dot / (|c|^2 +
-// lambda^2) for the row c (row `row` of J_c; -1: none), and P w = w - J^+ (J w), never the
-// n x n projector. False when J is declined by TwoRowInverse or a rate is not finite; then
-// nothing in `result` may be used.
+// The planar position task (m = 2) with one secondary row, as a run of the book's
+// arms with an orientation or obstacle row solves it at every step, in two passes over the
+// columns: J_lambda x-dot = J^T (U diag(g) U^T x-dot), (J_c)_lambda z-dot = c^T z-dot / (|c|^2 +
+// lambda^2) for the row c (row `row` of J_c), and P w = w - J^+ (J w), never the
+// n x n projector. With k = z-dot / (|c|^2 + lambda^2) and W = U diag(1 / sigma^2) U^T
+// undamped, q-dot = J^T (g x-dot - k W J c^T) + k c^T, so the second pass writes q-dot, J_lambda
+// x-dot and the task error at once. False when J is declined by TwoRowInverse or a rate is not
+// finite; then nothing in `result` may be used.
 template <int N>
 bool solveRobustTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
                         const TaskBlock& extra, int row,
@@ -23,44 +25,41 @@ bool solveRobustTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& 
                         SingularityRobustPriorityResult& result) {
   const Eigen::Index n = jacobian.cols();
   const detail::TwoRowMap<N> rows(jacobian.data(), 2, n);
+  result.secondaryRows = 1;
+  const double secondaryRate = extra.desiredRate[row];
+  const detail::TaskRowMap<N> secondary = detail::taskRow<N>(extra, row);
   detail::TwoRowInverse<N> main;
-  const double secondaryRate = row >= 0 ? extra.desiredRate[row] : 0.0;
-  if (!detail::beginPriorityTwoRows(rows, taskRate, secondaryRate, options.rankTolerance,
-                                    options.lambda, main, result.particularRate, result))
+  detail::TwoRowPrioritySums sums;
+  if (!detail::beginSecondaryTwoRows(rows, taskRate, secondary, secondaryRate,
+                                     options.rankTolerance, main, sums, result))
     return false;
+  const double squared = sums.squaredRow;
+  result.secondaryRank = detail::singleRowKept(squared, squared, n, options.rankTolerance) ? 1 : 0;
+  const double lambda = options.lambda;
+  const double gain = lambda > 0.0                ? 1.0 / (squared + lambda * lambda)
+                      : result.secondaryRank == 1 ? 1.0 / squared
+                                                  : 0.0;
+  const double along = gain * secondaryRate;
+  const Eigen::Vector2d rate(taskRate[0], taskRate[1]);
+  const Eigen::Vector2d multiplier = main.inverseGram(lambda) * rate;  // J_lambda = J^T (.)
+  const Eigen::Vector2d combined = multiplier - main.inverseGram(0.0) * sums.onRows * along;
+  result.particularRate.resize(n);
+  detail::FixedVectorMap<N> particular(result.particularRate.data(), n);
+  result.jointRates.resize(n);
   detail::FixedVectorMap<N> rates(result.jointRates.data(), n);
-  result.secondaryRows = row >= 0 ? 1 : 0;
-  result.secondaryRank = 0;
-  if (row >= 0) {
-    const detail::TaskRowMap<N> secondary = detail::taskRow<N>(extra, row);
-    // One pass over the (strided) row for |c|^2 and J c^T, one to add P (along c^T): for these
-    // lengths the passes, not the arithmetic, are the cost.
-    double squared = 0.0;
-    double onRows0 = 0.0;
-    double onRows1 = 0.0;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const double entry = secondary[j];
-      squared += entry * entry;
-      onRows0 += rows(0, j) * entry;
-      onRows1 += rows(1, j) * entry;
-    }
-    // The `pinv` tolerance of one row: max(1, n) |c| epsilon.
-    const double tolerance =
-        options.rankTolerance >= 0.0
-            ? options.rankTolerance
-            : static_cast<double>(n) * std::sqrt(squared) * std::numeric_limits<double>::epsilon();
-    result.secondaryRank = std::sqrt(squared) > tolerance ? 1 : 0;
-    const double lambda = options.lambda;
-    const double gain = lambda > 0.0                ? 1.0 / (squared + lambda * lambda)
-                        : result.secondaryRank == 1 ? 1.0 / squared
-                                                    : 0.0;
-    const double along = gain * secondaryRate;
-    // P (along c^T) = along (c^T - J^T W (J c^T)), W = U diag(1 / sigma^2) U^T undamped.
-    const Eigen::Vector2d back = main.inverseGram(0.0) * Eigen::Vector2d(onRows0, onRows1) * along;
-    for (Eigen::Index j = 0; j < n; ++j)
-      rates[j] += along * secondary[j] - (rows(0, j) * back[0] + rows(1, j) * back[1]);
+  double error0 = -rate[0];
+  double error1 = -rate[1];
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double top = rows(0, j);
+    const double bottom = rows(1, j);
+    particular[j] = top * multiplier[0] + bottom * multiplier[1];
+    const double value = top * combined[0] + bottom * combined[1] + along * secondary[j];
+    rates[j] = value;
+    error0 += top * value;
+    error1 += bottom * value;
   }
-  detail::twoRowTaskError(rows, taskRate, result);
+  result.taskError.resize(2);
+  result.taskError << error0, error1;
   return true;
 }
 
@@ -83,7 +82,11 @@ void SingularityRobustPrioritySolver::solve(const Eigen::MatrixXd& jacobian,
   result.secondaryRows = 0;
   result.secondaryRank = 0;
   const int row = detail::beginTwoRowPrioritySolve(jacobian, taskRate, extra, result);
-  if (row >= -1 && !options_.keepMatrices) {
+  if (row == -1 && !options_.keepMatrices &&
+      detail::solveMainTaskTwoRows(jacobian, taskRate, options_.rankTolerance, options_.lambda,
+                                   result.particularRate, result))
+    return;
+  if (row >= 0 && !options_.keepMatrices) {
     const bool solved =
         n == 3
             ? solveRobustTwoRows<3>(jacobian, taskRate, extra, row, options_, result)

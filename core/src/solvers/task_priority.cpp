@@ -21,66 +21,63 @@ double projectedTolerance(const Eigen::MatrixXd& taskJacobian, double given) {
   return size * taskJacobian.norm() * std::numeric_limits<double>::epsilon();
 }
 
-// The planar position task (m = 2) with at most one secondary row c (row `row` of J_c; -1:
-// none), in fixed-size arithmetic: J^+ x-dot = J^T (W x-dot) with W = U diag(1 / sigma^2)
-// U^T, the row r = c P = c - (J^T W J c^T)^T without the n x n projector, and its inverse
-// r^T / (r r^T + lambda^2) (lambda = 0: r^T / |r|^2 when |r| passes the tolerance, else 0).
-// False when J is declined by TwoRowInverse or a rate is not finite; then nothing in `result`
-// may be used. `projected` is the n-entry workspace for r.
+// The planar position task (m = 2) with one secondary row c (row `row` of J_c), in three passes
+// over the columns: the sums of twoRowPrioritySums(); J^+ x-dot = J^T (W x-dot) with W = U diag(1 /
+// sigma^2) U^T together with r = c P = c - (J^T W J c^T)^T, without the n x n projector; and q-dot
+// = J^+ x-dot + r^T (z-dot - c J^+ x-dot) / (r r^T + lambda^2) together with its task error (lambda
+// = 0: r^T / |r|^2 when |r| passes the tolerance, else 0). c J^+ x-dot is (J c^T)^T (W x-dot), from
+// the first pass's sums. False when J is declined by TwoRowInverse or a rate is not finite; then
+// nothing in `result` may be used. `projected` is the n-entry workspace for r.
 template <int N>
 bool solvePriorityTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
                           const TaskBlock& extra, int row, const TaskPriorityOptions& options,
                           Eigen::VectorXd& projected, TaskPriorityResult& result) {
   const Eigen::Index n = jacobian.cols();
   const detail::TwoRowMap<N> rows(jacobian.data(), 2, n);
+  result.secondaryRows = 1;
+  const double secondaryRate = extra.desiredRate[row];
+  const detail::TaskRowMap<N> secondary = detail::taskRow<N>(extra, row);
   detail::TwoRowInverse<N> main;
-  const double secondaryRate = row >= 0 ? extra.desiredRate[row] : 0.0;
-  if (!detail::beginPriorityTwoRows(rows, taskRate, secondaryRate, options.rankTolerance, 0.0, main,
-                                    result.particularRate, result))
+  detail::TwoRowPrioritySums sums;
+  if (!detail::beginSecondaryTwoRows(rows, taskRate, secondary, secondaryRate,
+                                     options.rankTolerance, main, sums, result))
     return false;
-  const Eigen::Map<const Eigen::Matrix<double, N, 1>> particular(result.particularRate.data(), n);
+  const Eigen::Matrix2d inverse = main.inverseGram(0.0);
+  const Eigen::Vector2d rate(taskRate[0], taskRate[1]);
+  const Eigen::Vector2d multiplier = inverse * rate;  // J^+ x-dot = J^T multiplier
+  result.particularRate.resize(n);
+  detail::FixedVectorMap<N> particular(result.particularRate.data(), n);
+  result.jointRates.resize(n);
   detail::FixedVectorMap<N> rates(result.jointRates.data(), n);
-  result.secondaryRows = row >= 0 ? 1 : 0;
-  result.secondaryRank = 0;
-  result.secondaryFullRank = true;
-  if (row >= 0) {
-    const detail::TaskRowMap<N> secondary = detail::taskRow<N>(extra, row);
-    projected.resize(n);
-    detail::FixedVectorMap<N> reduced(projected.data(), n);
-    // One pass over the (strided) row for J c^T, |c|^2 and c J^+ x-dot, one for r and |r|^2:
-    // for these lengths the passes, not the arithmetic, are the cost.
-    double along0 = 0.0;
-    double along1 = 0.0;
-    double squaredRow = 0.0;
-    double onParticular = 0.0;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const double entry = secondary[j];
-      reduced[j] = entry;
-      along0 += rows(0, j) * entry;
-      along1 += rows(1, j) * entry;
-      squaredRow += entry * entry;
-      onParticular += entry * particular[j];
-    }
-    const Eigen::Vector2d back = main.inverseGram(0.0) * Eigen::Vector2d(along0, along1);
-    double squared = 0.0;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      reduced[j] -= rows(0, j) * back[0] + rows(1, j) * back[1];
-      squared += reduced[j] * reduced[j];
-    }
-    // projectedTolerance() of the one row: max(1, n) |c| epsilon.
-    const double tolerance = options.rankTolerance >= 0.0
-                                 ? options.rankTolerance
-                                 : static_cast<double>(n) * std::sqrt(squaredRow) *
-                                       std::numeric_limits<double>::epsilon();
-    result.secondaryRank = std::sqrt(squared) > tolerance ? 1 : 0;
-    result.secondaryFullRank = result.secondaryRank == 1;
-    const double lambda = options.lambda;
-    const double gain = lambda > 0.0                ? 1.0 / (squared + lambda * lambda)
-                        : result.secondaryRank == 1 ? 1.0 / squared
-                                                    : 0.0;
-    rates += (gain * (secondaryRate - onParticular)) * reduced;
+  projected.resize(n);
+  detail::FixedVectorMap<N> reduced(projected.data(), n);
+  const Eigen::Vector2d back = inverse * sums.onRows;
+  double squared = 0.0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double top = rows(0, j);
+    const double bottom = rows(1, j);
+    particular[j] = top * multiplier[0] + bottom * multiplier[1];
+    reduced[j] = secondary[j] - (top * back[0] + bottom * back[1]);
+    squared += reduced[j] * reduced[j];
   }
-  detail::twoRowTaskError(rows, taskRate, result);
+  result.secondaryRank =
+      detail::singleRowKept(squared, sums.squaredRow, n, options.rankTolerance) ? 1 : 0;
+  result.secondaryFullRank = result.secondaryRank == 1;
+  const double lambda = options.lambda;
+  const double gain = lambda > 0.0                ? 1.0 / (squared + lambda * lambda)
+                      : result.secondaryRank == 1 ? 1.0 / squared
+                                                  : 0.0;
+  const double step = gain * (secondaryRate - sums.onRows.dot(multiplier));
+  double error0 = -rate[0];
+  double error1 = -rate[1];
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double value = particular[j] + step * reduced[j];
+    rates[j] = value;
+    error0 += rows(0, j) * value;
+    error1 += rows(1, j) * value;
+  }
+  result.taskError.resize(2);
+  result.taskError << error0, error1;
   return true;
 }
 
@@ -102,7 +99,11 @@ void TaskPrioritySolver::solve(const Eigen::MatrixXd& jacobian, const Eigen::Vec
   result.secondaryRank = 0;
   result.secondaryFullRank = true;
   const int row = detail::beginTwoRowPrioritySolve(jacobian, taskRate, extra, result);
-  if (row >= -1 && !options_.keepMatrices) {
+  if (row == -1 && !options_.keepMatrices &&
+      detail::solveMainTaskTwoRows(jacobian, taskRate, options_.rankTolerance, 0.0,
+                                   result.particularRate, result))
+    return;
+  if (row >= 0 && !options_.keepMatrices) {
     const bool solved = n == 3 ? solvePriorityTwoRows<3>(jacobian, taskRate, extra, row, options_,
                                                          correction_, result)
                                : solvePriorityTwoRows<Eigen::Dynamic>(

@@ -179,26 +179,6 @@ TaskRowMap<N> taskRow(const TaskBlock& extra, int row) {
                        Eigen::InnerStride<>(extra.jacobian.rows()));
 }
 
-/// The start both task-priority fast paths share: factors J (false when it is declined or
-/// x-dot or the secondary rate `secondaryRate` is not finite), reports it, and sets
-/// `particularRate` and result.jointRates to J_lambda x-dot (lambda = 0: J^+ x-dot).
-template <int N>
-bool beginPriorityTwoRows(const TwoRowMap<N>& rows, const Eigen::VectorXd& taskRate,
-                          double secondaryRate, double tolerance, double lambda,
-                          TwoRowInverse<N>& main, Eigen::VectorXd& particularRate,
-                          VelocitySolution& result) {
-  if (!std::isfinite(taskRate[0] + taskRate[1] + secondaryRate) || !main.factor(rows, tolerance))
-    return false;
-  main.report(result);
-  const Eigen::Index n = rows.cols();
-  particularRate.resize(n);
-  FixedVectorMap<N> particular(particularRate.data(), n);
-  particular.noalias() =
-      rows.transpose() * (main.inverseGram(lambda) * Eigen::Vector2d(taskRate[0], taskRate[1]));
-  result.jointRates = particularRate;
-  return true;
-}
-
 /// e = J q-dot - x-dot for a J of two rows, with q-dot already in result.jointRates.
 template <int N>
 void twoRowTaskError(const TwoRowMap<N>& rows, const Eigen::VectorXd& taskRate,
@@ -207,6 +187,100 @@ void twoRowTaskError(const TwoRowMap<N>& rows, const Eigen::VectorXd& taskRate,
   result.taskError.resize(2);
   Eigen::Map<Eigen::Vector2d>(result.taskError.data()) =
       rows * rates - Eigen::Vector2d(taskRate[0], taskRate[1]);
+}
+
+/// Both task-priority fast paths without a secondary row: q-dot = J^T (U diag(g) U^T x-dot),
+/// the pseudo-inverse (lambda = 0) or the damped inverse, also into `particularRate`, reported
+/// and with its task error. False when J is declined or x-dot is not finite; then nothing in
+/// `result` may be used.
+template <int N>
+bool solveMainTaskTwoRows(const TwoRowMap<N>& rows, const Eigen::VectorXd& taskRate,
+                          double tolerance, double lambda, Eigen::VectorXd& particularRate,
+                          VelocitySolution& result) {
+  TwoRowInverse<N> main;
+  if (!std::isfinite(taskRate[0] + taskRate[1]) || !main.factor(rows, tolerance))
+    return false;
+  main.report(result);
+  const Eigen::Index n = rows.cols();
+  particularRate.resize(n);
+  FixedVectorMap<N> particular(particularRate.data(), n);
+  particular.noalias() =
+      rows.transpose() * (main.inverseGram(lambda) * Eigen::Vector2d(taskRate[0], taskRate[1]));
+  result.jointRates = particularRate;
+  twoRowTaskError(rows, taskRate, result);
+  return true;
+}
+
+/// solveMainTaskTwoRows() for a J of two rows with N = 3 or Eigen::Dynamic columns.
+inline bool solveMainTaskTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
+                                 double tolerance, double lambda, Eigen::VectorXd& particularRate,
+                                 VelocitySolution& result) {
+  const Eigen::Index n = jacobian.cols();
+  return n == 3 ? solveMainTaskTwoRows(TwoRowMap<3>(jacobian.data(), 2, 3), taskRate, tolerance,
+                                       lambda, particularRate, result)
+                : solveMainTaskTwoRows(TwoRowMap<Eigen::Dynamic>(jacobian.data(), 2, n), taskRate,
+                                       tolerance, lambda, particularRate, result);
+}
+
+/// What one pass over the columns of J and of one secondary row c gives both task-priority
+/// fast paths: G = J J^T as a, b, c, and J c^T and |c|^2.
+struct TwoRowPrioritySums {
+  double a{0.0};
+  double b{0.0};
+  double c{0.0};
+  Eigen::Vector2d onRows{Eigen::Vector2d::Zero()};  // J c^T
+  double squaredRow{0.0};                           // |c|^2
+};
+
+/// The sums of TwoRowPrioritySums in one pass: for these lengths the passes, not the
+/// arithmetic, are the cost.
+template <int N>
+TwoRowPrioritySums twoRowPrioritySums(const TwoRowMap<N>& rows, const TaskRowMap<N>& secondary) {
+  TwoRowPrioritySums sums;
+  double onRows0 = 0.0;
+  double onRows1 = 0.0;
+  for (Eigen::Index j = 0; j < rows.cols(); ++j) {
+    const double top = rows(0, j);
+    const double bottom = rows(1, j);
+    const double entry = secondary[j];
+    sums.a += top * top;
+    sums.b += top * bottom;
+    sums.c += bottom * bottom;
+    onRows0 += top * entry;
+    onRows1 += bottom * entry;
+    sums.squaredRow += entry * entry;
+  }
+  sums.onRows = Eigen::Vector2d(onRows0, onRows1);
+  return sums;
+}
+
+/// The start both task-priority fast paths share with one secondary row c (`secondary`, its
+/// rate `secondaryRate`): tests the rates, forms `sums` in one pass, factors J into `main` and
+/// reports it. False when a rate is not finite or J is declined.
+template <int N>
+bool beginSecondaryTwoRows(const TwoRowMap<N>& rows, const Eigen::VectorXd& taskRate,
+                           const TaskRowMap<N>& secondary, double secondaryRate, double tolerance,
+                           TwoRowInverse<N>& main, TwoRowPrioritySums& sums,
+                           VelocitySolution& result) {
+  if (!std::isfinite(taskRate[0] + taskRate[1] + secondaryRate))
+    return false;
+  sums = twoRowPrioritySums(rows, secondary);
+  if (!main.factorGram(rows, sums.a, sums.b, sums.c, tolerance))
+    return false;
+  main.report(result);
+  return true;
+}
+
+/// Whether a single row of squared length `squared` counts as rank 1 against `tolerance`
+/// (negative: the `pinv` one of one row, max(1, n) |row| epsilon, with |row| the length of
+/// the row before projection, `squaredScale`), compared on squares.
+inline bool singleRowKept(double squared, double squaredScale, Eigen::Index cols,
+                          double tolerance) {
+  if (tolerance >= 0.0)
+    return squared > tolerance * tolerance;
+  const double relative =
+      static_cast<double>(std::max<Eigen::Index>(1, cols)) * std::numeric_limits<double>::epsilon();
+  return squared > relative * relative * squaredScale;
 }
 
 }  // namespace redlab::detail
