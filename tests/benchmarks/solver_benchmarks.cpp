@@ -158,21 +158,42 @@ void BM_SingularityRobustPriority(benchmark::State& state) {
               SingularityRobustPriorityResult>(state);
 }
 
-void BM_WeightedLeastNorm(benchmark::State& state) {
-  const int n = jointCount(state);
+// The arm of the sample problem with limits (-4, 4) on every joint, so that each has a weight.
+SampleProblem limitedProblem(int n) {
   SampleProblem problem = sampleProblem(n);
   for (Joint& joint : problem.arm.joints)
     joint.limits = JointLimits{-4.0, 4.0, 0.0};
+  return problem;
+}
+
+// The solve with W given, as the other methods get their per-step inputs (the box of sns, the
+// J_c of the priority methods) prepared; forming W is timed apart below.
+void BM_WeightedLeastNorm(benchmark::State& state) {
+  const SampleProblem problem = limitedProblem(jointCount(state));
+  JointLimitWeights weights;
+  computeJointLimitWeights(problem.arm, problem.q, nullptr, weights);
   WeightedLeastNormSolver solver;
   WeightedLeastNormResult result;
-  JointLimitWeights weights;
   for (auto _ : state) {
-    // The per-step cost includes forming W from the posture.
-    computeJointLimitWeights(problem.arm, problem.q, nullptr, weights);
     solver.solve(problem.jacobian, problem.taskRate, weights.weights, result);
     keep(result);
   }
   skipUnlessSolved(state, result);
+}
+
+// W of Chan and Dubey from the posture, with the previous step's |dH/dq| to compare against.
+void BM_JointLimitWeights(benchmark::State& state) {
+  const SampleProblem problem = limitedProblem(jointCount(state));
+  JointLimitWeights weights;
+  computeJointLimitWeights(problem.arm, problem.q, nullptr, weights);
+  const Eigen::VectorXd previous = 0.5 * weights.gradient.cwiseAbs();
+  for (auto _ : state) {
+    computeJointLimitWeights(problem.arm, problem.q, &previous, weights);
+    benchmark::DoNotOptimize(weights.weights.data());
+    benchmark::ClobberMemory();
+  }
+  if (!weights.ok())
+    state.SkipWithError(weights.message.c_str());
 }
 
 void BM_SelectivelyDamped(benchmark::State& state) {
@@ -217,6 +238,7 @@ void beyondJointCounts(benchmark::internal::Benchmark* benchmark) {
 BENCHMARK(BM_TaskPriority)->Apply(beyondJointCounts);
 BENCHMARK(BM_SingularityRobustPriority)->Apply(beyondJointCounts);
 BENCHMARK(BM_WeightedLeastNorm)->Apply(beyondJointCounts);
+BENCHMARK(BM_JointLimitWeights)->Apply(beyondJointCounts);
 BENCHMARK(BM_SelectivelyDamped)->Apply(beyondJointCounts);
 BENCHMARK(BM_SaturationInNullSpace)->Apply(beyondJointCounts);
 BENCHMARK(BM_SaturationInNullSpaceWorstCase)->Apply(beyondJointCounts);

@@ -81,13 +81,13 @@ void computeJointLimitWeights(const ArmModel& model, const Eigen::VectorXd& q,
     out.weights[i] = 4.0 * toUpper * toUpper * fromLower * fromLower;
   }
   out.gradient.array() /= out.weights.array();
-  const bool compare = previousMagnitude && previousMagnitude->size() == n;
-  for (int i = 0; i < n; ++i) {
-    const double magnitude = std::abs(out.gradient[i]);
-    // Moving away from a limit the weight returns to 1, so the joint is free to come back. A
-    // joint without both limits has gradient 0 and weight 1 + 0.
-    out.weights[i] = !compare || magnitude >= (*previousMagnitude)[i] ? 1.0 + magnitude : 1.0;
-  }
+  // Moving away from a limit the weight returns to 1, so the joint is free to come back. A
+  // joint without both limits has gradient 0 and weight 1 + 0.
+  const auto magnitude = out.gradient.array().abs();
+  if (previousMagnitude && previousMagnitude->size() == n)
+    out.weights = (magnitude >= previousMagnitude->array()).select(1.0 + magnitude, 1.0);
+  else
+    out.weights = 1.0 + magnitude;
 }
 
 WeightedLeastNormSolver::WeightedLeastNormSolver(WeightedLeastNormOptions options)
