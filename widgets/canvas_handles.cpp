@@ -53,9 +53,12 @@ HandleList buildCanvasHandles(const HandleContext& context, bool poseMode, bool 
       handles.push_back(std::make_unique<CircleRadiusHandle>(context));
     }
   }
+  // A planned polyline or circle ignores the target (its own points are the handles), so the
+  // target is not offered there: dragging it would move a marker and change nothing.
+  const bool pathOwnsTarget = document.mode() == RunMode::Trajectory && path.type != PathType::Line;
   if (document.mode() == RunMode::Rates)
     handles.push_back(std::make_unique<TaskRateHandle>(context));
-  else
+  else if (!pathOwnsTarget)
     handles.push_back(std::make_unique<TargetHandle>(context));
   // Limit handles sit on small gauges: they come before the larger obstacle areas.
   using Side = JointLimitHandle::Side;

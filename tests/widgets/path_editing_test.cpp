@@ -149,6 +149,28 @@ TEST_F(WindowTest, ACircleAroundTheTargetIsResizedByItsFarPointAndShowsItsDrift)
   EXPECT_EQ(document().scenario().plan.path.type, PathType::Line);
 }
 
+// A planned circle or polyline ignores the target, so its marker offers no drag (a lecturer
+// dragged it and nothing changed); the straight line's end is the target, which drags.
+TEST_F(WindowTest, OnlyTheStraightLineOffersTheTargetInTrajectoryMode) {
+  ASSERT_TRUE(window_.openScenario(":/scenarios/cyclic-repeatability.json").isEmpty());
+  ASSERT_TRUE(document().planTrajectory().isEmpty());
+  ASSERT_EQ(document().mode(), RunMode::Trajectory);
+  ArmCanvas& canvas = *window_.canvas();
+  canvas.fitToScene();
+  const auto targetPixel = [&] { return canvas.view().toPixels(document().target().head<2>()); };
+  ASSERT_EQ(document().scenario().plan.path.type, PathType::Circle);
+  EXPECT_NE(canvas.handleAt(targetPixel()).kind, CanvasHandle::Kind::Target);
+  ASSERT_TRUE(window_.openScenario(":/scenarios/draw-a-path.json").isEmpty());
+  ASSERT_TRUE(document().planTrajectory().isEmpty());
+  canvas.fitToScene();
+  ASSERT_EQ(document().scenario().plan.path.type, PathType::Polyline);
+  // The last point sits under the target and is what a press there takes.
+  EXPECT_EQ(canvas.handleAt(targetPixel()).kind, CanvasHandle::Kind::PathVertex);
+  namedAction(window_, "path-line")->trigger();
+  ASSERT_EQ(document().scenario().plan.path.type, PathType::Line);
+  EXPECT_EQ(canvas.handleAt(targetPixel()).kind, CanvasHandle::Kind::Target);
+}
+
 TEST_F(WindowTest, TheRatePlotOfSnsShowsItsBounds) {
   ASSERT_TRUE(window_.openScenario(":/scenarios/compare-sns-dls.json").isEmpty());
   const Eigen::VectorXd bounds = document().scenario().problem.settings.rateBounds;
