@@ -132,7 +132,8 @@ CLI::App* addRunCommand(CLI::App& app, RunOptions& options, std::optional<std::s
                 "first, for a file with compare variants)");
   addTextOption(*run, "--csv", "FILE", options.csv,
                 "Write one row per recorded step (t, q, q-dot, x, x-dot, planned x-dot, path "
-                "deviation, active tasks) to FILE, as the run goes (the scene's own run)");
+                "deviation, active tasks; with sns also the task scale and the saturated "
+                "joints) to FILE, as the run goes (the scene's own run)");
   addTextOption(*run, "--integrator", integratorChoices("|"), options.integrator,
                 "Replace the scenario's integrator");
   addTextOption(*run, "--steps", "N", steps,

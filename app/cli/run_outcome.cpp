@@ -20,7 +20,7 @@ RunOutcome runScenario(Scenario scenario, std::ostream* csv) {
   RunCollisionMonitor insideSoi(model, s.obstacles, CollisionCheckOptions::linkLineVersusSoi());
   std::optional<TrajectoryCsvWriter> writer;
   if (csv)
-    writer.emplace(model, s.problem.space, *csv);
+    writer.emplace(model, s.problem.space, *csv, recordsSaturation(s.problem));
   const std::size_t tasks = std::min<std::size_t>(s.problem.tasks.size(), 32);
   std::vector<int> activeSteps(tasks, 0);
 

@@ -41,9 +41,24 @@ std::string joined(const std::vector<std::string>& names, char separator) {
   return text;
 }
 
+// Appends name(i) for every bit i set in `bits` (i < count, at most 32), joined by '+'.
+template <typename Name>
+void appendSetBits(std::string& row, std::uint32_t bits, std::size_t count, Name name) {
+  bool first = true;
+  for (std::size_t i = 0; i < count && i < 32; ++i) {
+    if ((bits & (1u << i)) == 0)
+      continue;
+    if (!first)
+      row += '+';
+    row += name(i);
+    first = false;
+  }
+}
+
 }  // namespace
 
-std::vector<std::string> trajectoryCsvHeader(const ArmModel& arm, TaskSpace space) {
+std::vector<std::string> trajectoryCsvHeader(const ArmModel& arm, TaskSpace space,
+                                             bool saturation) {
   std::vector<std::string> header{"t_s"};
   const auto jointUnit = [&arm](int i) {
     return arm.joints[static_cast<std::size_t>(i)].type == JointType::Prismatic ? "m" : "rad";
@@ -62,12 +77,17 @@ std::vector<std::string> trajectoryCsvHeader(const ArmModel& arm, TaskSpace spac
     header.push_back("planned_" + name + "dot_" + taskUnit(name) + "_s");
   header.push_back("path_deviation_m");
   header.push_back("active_tasks");
+  if (saturation) {
+    header.push_back("task_scale");
+    header.push_back("saturated_joints");
+  }
   return header;
 }
 
-TrajectoryCsvWriter::TrajectoryCsvWriter(const ArmModel& arm, TaskSpace space, std::ostream& out)
-    : out_(out) {
-  out_ << joined(trajectoryCsvHeader(arm, space), ',') << '\n';
+TrajectoryCsvWriter::TrajectoryCsvWriter(const ArmModel& arm, TaskSpace space, std::ostream& out,
+                                         bool saturation)
+    : out_(out), saturation_(saturation) {
+  out_ << joined(trajectoryCsvHeader(arm, space, saturation), ',') << '\n';
 }
 
 void TrajectoryCsvWriter::writeRow(const TrajectoryHistory& h, int k) {
@@ -81,15 +101,14 @@ void TrajectoryCsvWriter::writeRow(const TrajectoryHistory& h, int k) {
   appendColumn(row_, h.plannedVelocity(), k);
   appendNumber(row_, h.pathDeviation(k));
   row_ += ',';
-  const std::uint32_t bits = h.activeTaskBits(k);
-  bool first = true;
-  for (std::size_t i = 0; i < h.taskNames.size() && i < 32; ++i) {
-    if ((bits & (1u << i)) == 0)
-      continue;
-    if (!first)
-      row_ += '+';
-    row_ += h.taskNames[i];
-    first = false;
+  appendSetBits(row_, h.activeTaskBits(k), h.taskNames.size(),
+                [&h](std::size_t i) -> const std::string& { return h.taskNames[i]; });
+  if (saturation_) {
+    appendNumber(row_, h.taskScale(k));
+    row_ += ',';
+    // Joints numbered from 1, as the report's saturated_joints and the app's labels do.
+    appendSetBits(row_, h.saturatedJointBits(k), static_cast<std::size_t>(h.dof()),
+                  [](std::size_t i) { return std::to_string(i + 1); });
   }
   row_ += '\n';
   out_.write(row_.data(), static_cast<std::streamsize>(row_.size()));
@@ -97,7 +116,7 @@ void TrajectoryCsvWriter::writeRow(const TrajectoryHistory& h, int k) {
 
 void writeTrajectoryCsv(const ArmModel& arm, TaskSpace space, const TrajectoryResult& result,
                         std::ostream& out) {
-  TrajectoryCsvWriter writer(arm, space, out);
+  TrajectoryCsvWriter writer(arm, space, out, result.history.recordsSaturation());
   for (int k = 0; k < result.history.steps(); ++k)
     writer.writeRow(result.history, k);
 }

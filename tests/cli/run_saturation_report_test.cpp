@@ -1,10 +1,12 @@
-// `run` with sns: the task scale and the saturated joints in --json and in the text report,
-// checked against the core's own solve of each step, and absent for the other methods.
+// `run` with sns: the task scale and the saturated joints in --json, in the text report and in
+// the CSV, checked against the core's own solve of each step, and absent for the other methods.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include "redlab/kinematics.h"
 #include "redlab/scenario.h"
 #include "redlab/trajectory.h"
+#include "temp_directory.h"
 
 namespace redlab::cli::testing {
 namespace {
@@ -90,6 +93,60 @@ TEST(RunSaturationReport, JsonGivesTheSmallestScaleAndEachSaturatedJoint) {
     EXPECT_EQ(entry["steps"], expected.saturated.at(joint)) << "joint " << joint;
     EXPECT_LE(entry["steps"].get<int>(), expected.steps);
   }
+}
+
+// The CSV's fields of each line, a trailing empty field kept.
+std::vector<std::vector<std::string>> readCsv(const std::string& path) {
+  std::ifstream file(path);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(file, line);) {
+    std::vector<std::string> fields;
+    std::stringstream stream(line);
+    for (std::string field; std::getline(stream, field, ',');)
+      fields.push_back(field);
+    if (!line.empty() && line.back() == ',')
+      fields.emplace_back();
+    rows.push_back(std::move(fields));
+  }
+  return rows;
+}
+
+TEST(RunSaturationReport, CsvGivesEachStepsScaleAndSaturatedJoints) {
+  const TempDirectory directory;
+  const std::string path = directory.file("sns.csv");
+  const CliRun run = runCliArgs({"run", kSaturatingScene, "--json", "--csv", path});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const nlohmann::json sns = nlohmann::json::parse(run.out).at(0);
+  ASSERT_EQ(sns["method"], "sns");
+  const std::vector<std::vector<std::string>> rows = readCsv(path);
+  ASSERT_EQ(rows.size(), 1u + sns["steps"].get<std::size_t>());
+  const std::vector<std::string>& header = rows.front();
+  ASSERT_GE(header.size(), 2u);
+  EXPECT_EQ(header[header.size() - 3], "active_tasks");
+  EXPECT_EQ(header[header.size() - 2], "task_scale");
+  EXPECT_EQ(header.back(), "saturated_joints");
+
+  double smallest = 1.0;
+  int scaled = 0;
+  std::map<int, int> saturated;  // 1-based joint -> rows
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), header.size()) << "row " << i;
+    const double scale = std::stod(rows[i][header.size() - 2]);
+    smallest = std::min(smallest, scale);
+    scaled += scale < 1.0 ? 1 : 0;
+    std::stringstream joints(rows[i].back());
+    for (std::string joint; std::getline(joints, joint, '+');)
+      ++saturated[std::stoi(joint)];
+  }
+  // The CSV's twelve digits against the report's full double.
+  EXPECT_NEAR(smallest, sns["min_task_scale"].get<double>(), 1e-11);
+  EXPECT_LT(smallest, 1.0);
+  EXPECT_EQ(scaled, sns["scaled_steps"].get<int>());
+  std::map<int, int> reported;
+  for (const nlohmann::json& entry : sns["saturated_joints"])
+    reported[entry["joint"].get<int>()] = entry["steps"].get<int>();
+  EXPECT_FALSE(reported.empty());
+  EXPECT_EQ(saturated, reported);
 }
 
 TEST(RunSaturationReport, OtherMethodsHaveNoSaturationFields) {

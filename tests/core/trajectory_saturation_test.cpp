@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "redlab/scenario.h"
 #include "redlab/solvers/saturation_in_null_space.h"
 #include "redlab/trajectory.h"
+#include "redlab/trajectory_csv.h"
 #include "shipped_scenarios.h"
 
 namespace redlab {
@@ -20,6 +22,33 @@ using samples::shipped;
 
 // The shipped scene in which sns meets its bound |q-dot_i| <= 0.4.
 constexpr const char* kSnsScene = "compare-sns-dls";
+
+// The lines of a CSV text, each split at its commas (an empty last field kept).
+std::vector<std::vector<std::string>> csvRows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string> fields(1);
+    for (char c : line) {
+      if (c == ',')
+        fields.emplace_back();
+      else
+        fields.back() += c;
+    }
+    rows.push_back(std::move(fields));
+  }
+  return rows;
+}
+
+// The 1-based numbers of the joints in `bits`, joined by '+', written here independently of
+// the CSV writer.
+std::string jointNumbers(std::uint32_t bits) {
+  std::string text;
+  for (int j = 0; j < 32; ++j)
+    if ((bits >> j) & 1u)
+      text += (text.empty() ? "" : "+") + std::to_string(j + 1);
+  return text;
+}
 
 TEST(TrajectorySaturation, OnlySnsHistoriesCarryTheTwoExtraRows) {
   for (int n : {3, 20, 32})
@@ -133,6 +162,76 @@ TEST(TrajectorySaturation, TheMemoryBudgetCountsTheExtraRows) {
   RedundancyProblem dls = scene.problem;
   dls.settings.method = Method::DampedLeastSquares;
   EXPECT_NO_THROW(checkHistoryBudget(dls, scene.plan, scene.obstacles, budget));
+}
+
+TEST(TrajectorySaturation, TheCsvOfAnSnsRunCarriesEachStepsScaleAndSaturatedJoints) {
+  const Scenario scene = shipped(kSnsScene);
+  const TrajectoryResult run = runTrajectory(scene);
+  ASSERT_FALSE(run.failed) << run.message;
+  std::ostringstream text;
+  writeTrajectoryCsv(scene.problem.model, scene.problem.space, run, text);
+  const std::vector<std::vector<std::string>> rows = csvRows(text.str());
+  ASSERT_EQ(rows.size(), static_cast<std::size_t>(run.size()) + 1);
+  const std::vector<std::string>& header = rows.front();
+  ASSERT_GE(header.size(), 3u);
+  // The two columns follow the common ones, which keep their order.
+  const std::vector<std::string> common =
+      trajectoryCsvHeader(scene.problem.model, scene.problem.space);
+  EXPECT_TRUE(std::equal(common.begin(), common.end(), header.begin()));
+  EXPECT_EQ(header.size(), common.size() + 2);
+  EXPECT_EQ(header[header.size() - 2], "task_scale");
+  EXPECT_EQ(header.back(), "saturated_joints");
+
+  const SaturationTally tally = tallySaturation(run.history);
+  ASSERT_LT(tally.minTaskScale, 1.0) << "the scene is meant to slow the task";
+  double smallest = 1.0;
+  int withSaturation = 0;
+  for (int k = 0; k < run.size(); ++k) {
+    SCOPED_TRACE("row " + std::to_string(k + 1));
+    const std::vector<std::string>& row = rows[static_cast<std::size_t>(k) + 1];
+    ASSERT_EQ(row.size(), header.size());
+    const double scale = std::stod(row[header.size() - 2]);
+    // Twelve significant digits, as every number of the CSV.
+    EXPECT_NEAR(scale, run.history.taskScale(k), 1e-11);
+    smallest = std::min(smallest, scale);
+    EXPECT_EQ(row.back(), jointNumbers(run.history.saturatedJointBits(k)));
+    withSaturation += row.back().empty() ? 0 : 1;
+  }
+  EXPECT_NEAR(smallest, tally.minTaskScale, 1e-11);
+  EXPECT_GT(withSaturation, 0);
+  // The last instant resolves nothing: the task met, no joint held.
+  EXPECT_EQ(rows.back()[header.size() - 2], "1");
+  EXPECT_EQ(rows.back().back(), "");
+}
+
+TEST(TrajectorySaturation, TheCsvOfAnotherMethodKeepsItsColumns) {
+  Scenario scene = shipped(kSnsScene);
+  scene.problem.settings.method = Method::DampedLeastSquares;
+  const TrajectoryResult run = runTrajectory(scene);
+  ASSERT_FALSE(run.failed) << run.message;
+  std::ostringstream text;
+  writeTrajectoryCsv(scene.problem.model, scene.problem.space, run, text);
+  const std::vector<std::vector<std::string>> rows = csvRows(text.str());
+  ASSERT_FALSE(rows.empty());
+  // Today's columns of the PRR arm, as CSV consumers read them before sns had its own.
+  const std::vector<std::string> expected{"t_s",
+                                          "q1_m",
+                                          "q2_rad",
+                                          "q3_rad",
+                                          "qdot1_m_s",
+                                          "qdot2_rad_s",
+                                          "qdot3_rad_s",
+                                          "x_m",
+                                          "y_m",
+                                          "xdot_m_s",
+                                          "ydot_m_s",
+                                          "planned_xdot_m_s",
+                                          "planned_ydot_m_s",
+                                          "path_deviation_m",
+                                          "active_tasks"};
+  EXPECT_EQ(rows.front(), expected);
+  for (const std::vector<std::string>& row : rows)
+    EXPECT_EQ(row.size(), expected.size());
 }
 
 }  // namespace
