@@ -143,10 +143,10 @@ void addSaturationMatrices(const Resolution& resolution, MatrixList& list) {
     saturated += (saturated.empty() ? "saturated: " : ", ") + std::to_string(joint + 1);
   list.add("W", {"W", "W", "W"}, "Flacco 2015", resolution.selection, MatrixRole::Method,
            MatrixShape::Diagonal, saturated.empty() ? "no joint saturated" : saturated);
-  list.add("rate_lower", {"q̇_lo", "\\dot{q}_{lo}", "q-dot lo"}, "Flacco 2015", resolution.rateLower,
-           MatrixRole::Method, MatrixShape::Vector);
-  list.add("rate_upper", {"q̇_hi", "\\dot{q}_{hi}", "q-dot hi"}, "Flacco 2015", resolution.rateUpper,
-           MatrixRole::Method, MatrixShape::Vector);
+  list.add("rate_lower", {"dq/dt lo", "\\dot{q}_{lo}", "q-dot lo"}, "Flacco 2015",
+           resolution.rateLower, MatrixRole::Method, MatrixShape::Vector);
+  list.add("rate_upper", {"dq/dt hi", "\\dot{q}_{hi}", "q-dot hi"}, "Flacco 2015",
+           resolution.rateUpper, MatrixRole::Method, MatrixShape::Vector);
   list.add("weighted_inverse", {"(J_e W)⁺", "(J_e W)^{+}", "(J_e W)^+"}, "Flacco 2015",
            resolution.inverse, MatrixRole::Method);
   list.add("task_scale", {"s", "s", "s"}, "Flacco 2015",
@@ -352,7 +352,7 @@ std::vector<LabelledMatrix> methodMatrices(const ResolverSettings& settings,
   addGivenRates(info, extra, inputs, taskEquation, list);
   if (settings.method == Method::NullSpace)
     addNullSpaceParts(settings, resolution, list);
-  list.add("qdot", {"q̇", "\\dot{q}", "q-dot"}, methodEquations(info), resolution.jointRates,
+  list.add("qdot", {"dq/dt", "\\dot{q}", "q-dot"}, methodEquations(info), resolution.jointRates,
            MatrixRole::Rate, MatrixShape::Vector, resolution.ok() ? "" : "method failed: zeros");
   return list.take();
 }

@@ -127,7 +127,7 @@ TEST(MethodMatrices, PseudoInverseIsTheMoorePenroseInverseOfExample22a) {
   EXPECT_TRUE(samples::matricesNear(projector.value, identity(3) - p * j, kTight));
 
   const LabelledMatrix& rates = step.at("qdot");
-  EXPECT_EQ(rates.name, "q̇");
+  EXPECT_EQ(rates.name, "dq/dt");
   EXPECT_EQ(rates.shape, MatrixShape::Vector);
   EXPECT_EQ(rates.equation, "2.15-2.17");
   EXPECT_TRUE(

@@ -1,7 +1,8 @@
 // The matrix inspector for the five methods beyond chapter 2 (issue 14), on the offscreen
 // platform: each shows its own matrices (J+, P, J_c P and its inverse; W; the saturation set
 // and the task scale; the damping of each singular direction), the matrices reproduce the
-// q-dot shown by the method's form, and in a run that q-dot is the one the run took.
+// q-dot shown by the method's form, and in a run that q-dot is the one the run took. No name
+// shown needs a combining dot.
 #include <gtest/gtest.h>
 
 #include <QLabel>
@@ -15,6 +16,7 @@
 
 #include "matrix_inspector.h"
 #include "matrix_text.h"
+#include "redlab/method_description.h"
 #include "redlab/method_matrices.h"
 #include "scene_document.h"
 
@@ -251,6 +253,41 @@ TEST(BeyondInspector, SdlsShowsTheDampingOfEachSingularDirection) {
   }
   EXPECT_GT(damped, 0) << "the scene passes a singularity, where a direction is damped";
   expectEveryMatrixDrawn(inspector);
+}
+
+// q with a combining dot above (U+0307), which many fonts draw as a bare q or a box.
+const QString kCombiningDot = QString(QChar(0x0307));
+
+TEST(BeyondInspector, NoMethodShowsANameWithACombiningDot) {
+  // Scenes with an additional task (priority, srpriority, config, augmented show J_c and
+  // z-dot_d), with joint limits (wln) and with a rate bound (sns); every method in each.
+  int named = 0;
+  for (const char* scene : {"example-2.7", "compare-wln-joint-limits", "compare-sns-dls"}) {
+    SceneDocument document;
+    const QString problem = document.loadScenarioFile(QString(":/scenarios/") + scene + ".json");
+    ASSERT_TRUE(problem.isEmpty()) << problem.toStdString();
+    MatrixInspector inspector(document);
+    for (const MethodInfo& info : methodCatalogue()) {
+      SCOPED_TRACE(std::string(scene) + ", " + info.key);
+      const QString refused = document.setMethod(info.method);
+      ASSERT_TRUE(refused.isEmpty()) << refused.toStdString();
+      inspector.refreshNow();
+      for (const LabelledMatrix& matrix : inspector.matrices()) {
+        EXPECT_FALSE(QString::fromStdString(shownName(matrix)).contains(kCombiningDot))
+            << matrix.key << ": " << matrix.name;
+        ++named;
+      }
+      // Every title on screen and the copied text as well; LaTeX keeps its \dot{q}.
+      for (const QLabel* label : inspector.findChildren<QLabel*>())
+        EXPECT_FALSE(label->text().contains(kCombiningDot)) << label->text().toStdString();
+      EXPECT_FALSE(inspector.plainText().contains(kCombiningDot));
+      const LabelledMatrix* rates = matrixByKey(inspector.matrices(), "qdot");
+      ASSERT_NE(rates, nullptr) << "every method lists q-dot, failed or not";
+      EXPECT_EQ(rates->name, "dq/dt");
+      EXPECT_EQ(rates->latexName, "\\dot{q}");
+    }
+  }
+  EXPECT_GT(named, 0);
 }
 
 }  // namespace

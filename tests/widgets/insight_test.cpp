@@ -58,7 +58,7 @@ TEST(MatrixInspector, ShowsTheCoresMatricesForExample22a) {
 
   const LabelledMatrix* shownJacobian = findMatrix(inspector, "J_e");
   const LabelledMatrix* shownInverse = findMatrix(inspector, "J_e⁺");
-  const LabelledMatrix* shownRates = findMatrix(inspector, "q̇");
+  const LabelledMatrix* shownRates = findMatrix(inspector, "dq/dt");
   ASSERT_NE(shownJacobian, nullptr);
   ASSERT_NE(shownInverse, nullptr);
   ASSERT_NE(shownRates, nullptr);
@@ -98,7 +98,7 @@ TEST(MatrixInspector, SplitsTheNullSpaceRatesIntoTheirTwoParts) {
   const LabelledMatrix* particular = findMatrix(inspector, "J_e⁺ẋ");
   const LabelledMatrix* homogeneous = findMatrix(inspector, "(I − J_e⁺J_e)v");
   const LabelledMatrix* projector = findMatrix(inspector, "I − J_e⁺J_e");
-  const LabelledMatrix* rates = findMatrix(inspector, "q̇");
+  const LabelledMatrix* rates = findMatrix(inspector, "dq/dt");
   ASSERT_TRUE(particular && homogeneous && projector && rates);
   EXPECT_TRUE(samples::matricesNear(rates->value, particular->value + homogeneous->value, 1e-12));
   // The projector maps into N(J_e): J_e (I - J^+ J) = 0 (Eq. 2.20).

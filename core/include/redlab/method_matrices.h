@@ -47,7 +47,9 @@ enum class MatrixRole {
 
 /// A matrix with the names it is shown under.
 struct LabelledMatrix {
-  std::string name{};       ///< Plain-text name in UTF-8, as the book writes it: "J_e⁺".
+  /// Plain-text name in UTF-8, as the book writes it ("J_e⁺"), but q-dot as the app writes
+  /// joint rates, "dq/dt": q with a combining dot above (U+0307) is missing from many fonts.
+  std::string name{};
   std::string latexName{};  ///< The same in LaTeX math: "J_e^{+}".
   std::string equation{};   ///< The book's equation number(s), "2.16"; may be empty.
   std::string note{};       ///< A short remark shown after the equation, "damped"; may be empty.
