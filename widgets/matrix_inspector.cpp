@@ -159,9 +159,18 @@ void MatrixInspector::beginShownStep() {
     case RunMode::Rates:
       resolver_.beginStep(model, q, 0.0);  // no step length, as `rates` has none
       return;
-    case RunMode::Live:
-      resolver_.beginStep(model, q, document_.liveOptions().timeStep);
+    case RunMode::Live: {
+      // wln's W depends on the frame before (w_i = 1 once |dH/dq_i| falls), which a step
+      // begun here afresh does not know: show the W and dH/dq the last frame was solved with.
+      const Resolution& frame = document_.lastStep().rates.resolution;
+      if (frame.method == Method::WeightedLeastNorm && frame.ok() &&
+          resolver_.settings().method == Method::WeightedLeastNorm &&
+          frame.jointWeights.size() == model.dof() && frame.limitGradient.size() == model.dof())
+        resolver_.beginStepWithWeights(frame.jointWeights, frame.limitGradient);
+      else
+        resolver_.beginStep(model, q, document_.liveOptions().timeStep);
       return;
+    }
     case RunMode::Trajectory:
       break;
   }

@@ -63,7 +63,8 @@ class MatrixInspector : public QWidget {
   /// planned x-dot of the trajectory sample at the cursor.
   Eigen::VectorXd shownTaskRate() const;
   /// Gives the methods that read the posture (wln, sns) the step on screen as it was taken:
-  /// in a run, step k after step k - 1 with the run's dt; live, the frame's dt; in rates
+  /// in a run, step k after step k - 1 with the run's dt; live, the frame's dt and wln's W and
+  /// dH/dq of the last frame (which compared its gradient with the frame before); in rates
   /// mode no step length, as `redundancy-cli rates`.
   void beginShownStep();
   void rebuildView();

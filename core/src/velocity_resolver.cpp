@@ -104,6 +104,19 @@ void VelocityResolver::beginStep(const ArmModel& model, const Eigen::VectorXd& q
   hasPosture_ = true;
 }
 
+void VelocityResolver::beginStepWithWeights(const Eigen::VectorXd& weights,
+                                            const Eigen::VectorXd& gradient) {
+  if (weights.size() != gradient.size())
+    throw std::invalid_argument("wln's weights have " + std::to_string(weights.size()) +
+                                " entries, its gradient " + std::to_string(gradient.size()));
+  limitWeights_ = JointLimitWeights{};
+  limitWeights_.weights = weights;
+  limitWeights_.gradient = gradient;
+  previousMagnitude_ = gradient.cwiseAbs();
+  hasPrevious_ = true;
+  hasPosture_ = true;
+}
+
 void VelocityResolver::restartSteps() {
   hasPosture_ = false;
   hasPrevious_ = false;

@@ -1,8 +1,8 @@
 // The matrix inspector for the five methods beyond chapter 2 (issue 14), on the offscreen
 // platform: each shows its own matrices (J+, P, J_c P and its inverse; W; the saturation set
 // and the task scale; the damping of each singular direction), the matrices reproduce the
-// q-dot shown by the method's form, and in a run that q-dot is the one the run took. No name
-// shown needs a combining dot.
+// q-dot shown by the method's form, and in a run that q-dot is the one the run took; live, wln
+// shows the W of the frame solved. No name shown needs a combining dot.
 #include <gtest/gtest.h>
 
 #include <QLabel>
@@ -16,8 +16,10 @@
 
 #include "matrix_inspector.h"
 #include "matrix_text.h"
+#include "redlab/kinematics.h"
 #include "redlab/method_description.h"
 #include "redlab/method_matrices.h"
+#include "redlab/solvers/weighted_least_norm.h"
 #include "scene_document.h"
 
 namespace redlab::gui {
@@ -179,6 +181,49 @@ TEST(BeyondInspector, WeightedLeastNormShowsTheRunsWeights) {
     EXPECT_TRUE(near(qdot, runRates(document)));
   }
   EXPECT_GT(weighted, 0) << "the scene is meant to weight q2 near its limit";
+  expectEveryMatrixDrawn(inspector);
+}
+
+TEST(BeyondInspector, WeightedLeastNormLiveShowsTheWeightsOfTheFrameSolved) {
+  SceneDocument document;
+  const QString problem = document.loadScenarioFile(":/scenarios/compare-wln-joint-limits.json");
+  ASSERT_TRUE(problem.isEmpty()) << problem.toStdString();
+  ASSERT_EQ(document.settings().method, Method::WeightedLeastNorm);
+  const QString live = document.setMode(RunMode::Live);
+  ASSERT_TRUE(live.isEmpty()) << live.toStdString();
+  // q2 (limits -0.5 ... 0.1 rad) starts near its upper limit and is sent toward the middle,
+  // so |dH/dq2| falls from frame to frame: the frames weight it 1, while W made afresh at the
+  // posture, with no previous gradient, weights it 1 + |dH/dq2| > 1.
+  const ArmModel& model = document.model();
+  Eigen::VectorXd start(3), goal(3);
+  start << 0.0, 0.08, 0.0;
+  goal << 0.0, -0.3, 0.3;
+  const QString placed = document.setPosture(start);
+  ASSERT_TRUE(placed.isEmpty()) << placed.toStdString();
+  const QString aimed =
+      document.setTarget(forwardKinematics(model, goal, TaskSpace::Position).head<2>());
+  ASSERT_TRUE(aimed.isEmpty()) << aimed.toStdString();
+  MatrixInspector inspector(document);
+  int differing = 0;
+  for (int frame = 1; frame <= 30; ++frame) {
+    SCOPED_TRACE("frame " + std::to_string(frame));
+    document.step();
+    const Resolution& solved = document.lastStep().rates.resolution;
+    ASSERT_TRUE(document.lastStep().ok()) << document.lastStep().message;
+    ASSERT_EQ(solved.jointWeights.size(), 3);
+    inspector.refreshNow();
+    const Eigen::VectorXd w = shownMatrix(inspector, "W");
+    const Eigen::VectorXd gradient = shownMatrix(inspector, "limit_gradient");
+    ASSERT_FALSE(HasFailure());
+    EXPECT_EQ(w, solved.jointWeights);
+    EXPECT_EQ(gradient, solved.limitGradient);
+    JointLimitWeights fresh;
+    computeJointLimitWeights(model, document.posture(), nullptr, fresh);
+    ASSERT_TRUE(fresh.ok()) << fresh.message;
+    if (solved.jointWeights[1] == 1.0 && fresh.weights[1] > 1.0)
+      ++differing;
+  }
+  EXPECT_GT(differing, 0) << "q2 is meant to move away from its limit";
   expectEveryMatrixDrawn(inspector);
 }
 

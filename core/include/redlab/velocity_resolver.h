@@ -103,6 +103,12 @@ class VelocityResolver {
   /// W = I and sns +-qdot_max. Throws std::invalid_argument when qdot_max or q has the wrong
   /// size for the arm. Other methods ignore it.
   void beginStep(const ArmModel& model, const Eigen::VectorXd& q, double timeStep);
+  /// Begins a step with wln's W and dH/dq given, as an earlier solve's Resolution holds them
+  /// (jointWeights, limitGradient), instead of making them from a posture: W depends on the
+  /// step before, so a step solved elsewhere (a live frame) is shown again with its own W.
+  /// The next beginStep() compares with this gradient. Throws std::invalid_argument when the
+  /// two sizes differ; weights that do not fit the next solve's joints leave it W = I.
+  void beginStepWithWeights(const Eigen::VectorXd& weights, const Eigen::VectorXd& gradient);
   /// Forgets the previous step (wln's gradient), as at the start of a new run.
   void restartSteps();
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <stdexcept>
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -125,6 +126,50 @@ TEST(WeightedLeastNorm, FailsNamingTheJointAtALimitAndTheResolverReportsIt) {
   EXPECT_FALSE(r.ok());
   EXPECT_NE(r.message.find("joint 3"), std::string::npos) << r.message;
   EXPECT_TRUE(samples::allZero(r.jointRates));
+}
+
+// A step solved elsewhere (a live frame) solved again from its Resolution's W and dH/dq: the
+// same rates, and the step after compares with that gradient as the original resolver does.
+TEST(WeightedLeastNorm, GivenWeightsSolveTheStepAgainAndCarryItsGradient) {
+  ArmModel arm = prrArm();
+  arm.joints[1].limits = JointLimits{-0.5, 1.0, 0.0};
+  // q2 turns away from its upper limit: |dH/dq2| falls, so the second step weights it 1.
+  const Eigen::VectorXd first = samples::posture(0.25, 0.9, 0.5);
+  const Eigen::VectorXd second = samples::posture(0.25, 0.8, 0.5);
+  const Eigen::VectorXd third = samples::posture(0.25, 0.85, 0.5);
+  const Eigen::Vector2d xdot(0.1, -0.05);
+  ResolverSettings settings;
+  settings.method = Method::WeightedLeastNorm;
+  VelocityResolver original(settings);
+  original.beginStep(arm, first, 0.0);
+  original.beginStep(arm, second, 0.0);
+  const Eigen::MatrixXd j = endEffectorJacobian(arm, second, TaskSpace::Position);
+  const Resolution solved = original.resolve(j, xdot);
+  ASSERT_TRUE(solved.ok()) << solved.message;
+  ASSERT_EQ(solved.jointWeights[1], 1.0);
+
+  VelocityResolver again(settings);
+  again.beginStepWithWeights(solved.jointWeights, solved.limitGradient);
+  const Resolution repeated = again.resolve(j, xdot);
+  ASSERT_TRUE(repeated.ok()) << repeated.message;
+  EXPECT_EQ(repeated.jointWeights, solved.jointWeights);
+  EXPECT_EQ(repeated.limitGradient, solved.limitGradient);
+  EXPECT_EQ(repeated.jointRates, solved.jointRates);
+  // Made afresh at the same posture, W would weight q2 by 1 + |dH/dq2|.
+  JointLimitWeights fresh;
+  computeJointLimitWeights(arm, second, nullptr, fresh);
+  EXPECT_GT(fresh.weights[1], 1.0);
+
+  // q2 back toward the limit: both compare with the second step's gradient.
+  original.beginStep(arm, third, 0.0);
+  again.beginStep(arm, third, 0.0);
+  const Eigen::MatrixXd j3 = endEffectorJacobian(arm, third, TaskSpace::Position);
+  const Resolution next = original.resolve(j3, xdot);
+  EXPECT_GT(next.jointWeights[1], 1.0);
+  EXPECT_EQ(again.resolve(j3, xdot).jointWeights, next.jointWeights);
+
+  EXPECT_THROW(again.beginStepWithWeights(Eigen::Vector3d::Ones(), Eigen::Vector2d::Zero()),
+               std::invalid_argument);
 }
 
 }  // namespace
