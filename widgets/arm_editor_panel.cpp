@@ -1,6 +1,7 @@
 #include "arm_editor_panel.h"
 
 #include <QComboBox>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -24,6 +25,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kNewLinkLength = 0.3;
 constexpr double kNewJointLimit = 2.0;
 constexpr double kNewJointBuffer = 0.2;
+// Characters the preset box keeps when the panel is narrow (the arm's name and an ellipsis).
+constexpr int kPresetMinimumCharacters = 6;
 
 const char* columnName(int column) {
   switch (column) {
@@ -76,6 +79,11 @@ ArmEditorPanel::ArmEditorPanel(SceneDocument& document, QWidget* parent)
   usePreset->setToolTip(
       "Replace this scene's arm by the preset (the scene's target, obstacles "
       "and method stay). File \u25b8 New starts a whole new scene instead.");
+  // The presets' titles are long ("7R snake, equal links"): sized to them, the row alone made
+  // the tab wider than the side panel of a 1024 px screen in presentation mode. The box may
+  // shrink to a few characters; its list opens as wide as the titles.
+  presets_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  presets_->setMinimumContentsLength(kPresetMinimumCharacters);
   presetRow->addWidget(presets_, 1);
   presetRow->addWidget(usePreset);
   layout->addLayout(presetRow);
@@ -96,7 +104,9 @@ ArmEditorPanel::ArmEditorPanel(SceneDocument& document, QWidget* parent)
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   layout->addWidget(table_, 1);
 
-  auto* buttons = new QHBoxLayout;
+  // Two rows of two: in one row the four buttons need more than the side panel of a 1024 px
+  // screen has, and the table leaves the tab room below.
+  auto* buttons = new QGridLayout;
   add_ = new QPushButton("Add");
   remove_ = new QPushButton("Remove");
   up_ = new QPushButton("Up");
@@ -106,8 +116,10 @@ ArmEditorPanel::ArmEditorPanel(SceneDocument& document, QWidget* parent)
   up_->setObjectName("jointUp");
   down_->setObjectName("jointDown");
   add_->setToolTip("Add a revolute joint after the selected one (at the end when none is)");
-  for (QPushButton* button : {add_, remove_, up_, down_})
-    buttons->addWidget(button);
+  buttons->addWidget(add_, 0, 0);
+  buttons->addWidget(remove_, 0, 1);
+  buttons->addWidget(up_, 1, 0);
+  buttons->addWidget(down_, 1, 1);
   layout->addLayout(buttons);
 
   message_ = new QLabel;
