@@ -1,7 +1,8 @@
 // The matrix inspector for the five methods beyond chapter 2 (issue 14), on the offscreen
 // platform: each shows its own matrices (J+, P, J_c P and its inverse; W; the saturation set
 // and the task scale; the damping of each singular direction), the matrices reproduce the
-// q-dot shown by the method's form, and in a run that q-dot is the one the run took.
+// q-dot shown by the method's form, and in a run that q-dot is the one the run took; live, wln
+// shows the W of the frame solved. No name shown needs a combining dot.
 #include <gtest/gtest.h>
 
 #include <QLabel>
@@ -15,7 +16,10 @@
 
 #include "matrix_inspector.h"
 #include "matrix_text.h"
+#include "redlab/kinematics.h"
+#include "redlab/method_description.h"
 #include "redlab/method_matrices.h"
+#include "redlab/solvers/weighted_least_norm.h"
 #include "scene_document.h"
 
 namespace redlab::gui {
@@ -180,6 +184,49 @@ TEST(BeyondInspector, WeightedLeastNormShowsTheRunsWeights) {
   expectEveryMatrixDrawn(inspector);
 }
 
+TEST(BeyondInspector, WeightedLeastNormLiveShowsTheWeightsOfTheFrameSolved) {
+  SceneDocument document;
+  const QString problem = document.loadScenarioFile(":/scenarios/compare-wln-joint-limits.json");
+  ASSERT_TRUE(problem.isEmpty()) << problem.toStdString();
+  ASSERT_EQ(document.settings().method, Method::WeightedLeastNorm);
+  const QString live = document.setMode(RunMode::Live);
+  ASSERT_TRUE(live.isEmpty()) << live.toStdString();
+  // q2 (limits -0.5 ... 0.1 rad) starts near its upper limit and is sent toward the middle,
+  // so |dH/dq2| falls from frame to frame: the frames weight it 1, while W made afresh at the
+  // posture, with no previous gradient, weights it 1 + |dH/dq2| > 1.
+  const ArmModel& model = document.model();
+  Eigen::VectorXd start(3), goal(3);
+  start << 0.0, 0.08, 0.0;
+  goal << 0.0, -0.3, 0.3;
+  const QString placed = document.setPosture(start);
+  ASSERT_TRUE(placed.isEmpty()) << placed.toStdString();
+  const QString aimed =
+      document.setTarget(forwardKinematics(model, goal, TaskSpace::Position).head<2>());
+  ASSERT_TRUE(aimed.isEmpty()) << aimed.toStdString();
+  MatrixInspector inspector(document);
+  int differing = 0;
+  for (int frame = 1; frame <= 30; ++frame) {
+    SCOPED_TRACE("frame " + std::to_string(frame));
+    document.step();
+    const Resolution& solved = document.lastStep().rates.resolution;
+    ASSERT_TRUE(document.lastStep().ok()) << document.lastStep().message;
+    ASSERT_EQ(solved.jointWeights.size(), 3);
+    inspector.refreshNow();
+    const Eigen::VectorXd w = shownMatrix(inspector, "W");
+    const Eigen::VectorXd gradient = shownMatrix(inspector, "limit_gradient");
+    ASSERT_FALSE(HasFailure());
+    EXPECT_EQ(w, solved.jointWeights);
+    EXPECT_EQ(gradient, solved.limitGradient);
+    JointLimitWeights fresh;
+    computeJointLimitWeights(model, document.posture(), nullptr, fresh);
+    ASSERT_TRUE(fresh.ok()) << fresh.message;
+    if (solved.jointWeights[1] == 1.0 && fresh.weights[1] > 1.0)
+      ++differing;
+  }
+  EXPECT_GT(differing, 0) << "q2 is meant to move away from its limit";
+  expectEveryMatrixDrawn(inspector);
+}
+
 TEST(BeyondInspector, SnsShowsTheSaturationSetAndTheTaskScaleOfTheRun) {
   SceneDocument document;
   openPlannedScene(document, "compare-sns-dls");
@@ -251,6 +298,41 @@ TEST(BeyondInspector, SdlsShowsTheDampingOfEachSingularDirection) {
   }
   EXPECT_GT(damped, 0) << "the scene passes a singularity, where a direction is damped";
   expectEveryMatrixDrawn(inspector);
+}
+
+// q with a combining dot above (U+0307), which many fonts draw as a bare q or a box.
+const QString kCombiningDot = QString(QChar(0x0307));
+
+TEST(BeyondInspector, NoMethodShowsANameWithACombiningDot) {
+  // Scenes with an additional task (priority, srpriority, config, augmented show J_c and
+  // z-dot_d), with joint limits (wln) and with a rate bound (sns); every method in each.
+  int named = 0;
+  for (const char* scene : {"example-2.7", "compare-wln-joint-limits", "compare-sns-dls"}) {
+    SceneDocument document;
+    const QString problem = document.loadScenarioFile(QString(":/scenarios/") + scene + ".json");
+    ASSERT_TRUE(problem.isEmpty()) << problem.toStdString();
+    MatrixInspector inspector(document);
+    for (const MethodInfo& info : methodCatalogue()) {
+      SCOPED_TRACE(std::string(scene) + ", " + info.key);
+      const QString refused = document.setMethod(info.method);
+      ASSERT_TRUE(refused.isEmpty()) << refused.toStdString();
+      inspector.refreshNow();
+      for (const LabelledMatrix& matrix : inspector.matrices()) {
+        EXPECT_FALSE(QString::fromStdString(shownName(matrix)).contains(kCombiningDot))
+            << matrix.key << ": " << matrix.name;
+        ++named;
+      }
+      // Every title on screen and the copied text as well; LaTeX keeps its \dot{q}.
+      for (const QLabel* label : inspector.findChildren<QLabel*>())
+        EXPECT_FALSE(label->text().contains(kCombiningDot)) << label->text().toStdString();
+      EXPECT_FALSE(inspector.plainText().contains(kCombiningDot));
+      const LabelledMatrix* rates = matrixByKey(inspector.matrices(), "qdot");
+      ASSERT_NE(rates, nullptr) << "every method lists q-dot, failed or not";
+      EXPECT_EQ(rates->name, "dq/dt");
+      EXPECT_EQ(rates->latexName, "\\dot{q}");
+    }
+  }
+  EXPECT_GT(named, 0);
 }
 
 }  // namespace
