@@ -266,7 +266,8 @@ void MatrixInspector::rebuildView() {
     const LabelledMatrix& matrix = matrices_[k];
     QString title = "<b>" + QString::fromStdString(shownName(matrix)).toHtmlEscaped() + "</b>";
     if (!matrix.equation.empty())
-      title += QString("&nbsp;&nbsp;(Eq. %1)").arg(QString::fromStdString(matrix.equation));
+      title += "&nbsp;&nbsp;(" +
+               QString::fromStdString(equationReference(matrix.equation)).toHtmlEscaped() + ")";
     if (!matrix.note.empty())
       title += " <i>" + QString::fromStdString(matrix.note).toHtmlEscaped() + "</i>";
     auto* titleLabel = qobject_cast<QLabel*>(matrixLayout_->itemAt(2 * k)->widget());

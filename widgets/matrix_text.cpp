@@ -39,13 +39,21 @@ std::string padLeft(const std::string& text, int width) {
 std::string equationSuffix(const LabelledMatrix& matrix) {
   std::string suffix;
   if (!matrix.equation.empty())
-    suffix += "(Eq. " + matrix.equation + ")";
+    suffix += "(" + equationReference(matrix.equation) + ")";
   if (!matrix.note.empty())
     suffix += (suffix.empty() ? "" : " ") + matrix.note;
   return suffix;
 }
 
 }  // namespace
+
+std::string equationReference(const std::string& equation) {
+  if (equation.empty())
+    return {};
+  // The book's equations are numbers (2.14, 2.59); a paper is cited by name and year.
+  const bool number = equation[0] >= '0' && equation[0] <= '9';
+  return number ? "Eq. " + equation : equation;
+}
 
 std::string formatEntry(double value) {
   return formatFixed(value, kBookDecimals);

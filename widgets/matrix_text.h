@@ -26,6 +26,10 @@ std::string shownLatexName(const LabelledMatrix& matrix);
 /// The numbers an entry shows: the entries of a diagonal matrix as one row, else its value.
 Eigen::MatrixXd shownValue(const LabelledMatrix& matrix);
 
+/// Where an entry comes from, as shown beside its name: "Eq. 2.14" for one of the book's
+/// equations, the paper itself ("Flacco 2015") for the methods beyond chapter 2; empty for none.
+std::string equationReference(const std::string& equation);
+
 /// Only the bracketed rows of `value` (no name), lines joined by '\n'; "(empty)" when empty.
 std::string formatMatrixBody(const Eigen::MatrixXd& value);
 

@@ -14,7 +14,8 @@ StatusLabel::StatusLabel(int lines, QWidget* parent) : QLabel(parent), lines_(li
 
 void StatusLabel::showText(const QString& text) {
   full_ = text;
-  setToolTip(text);
+  // <qt> makes the tooltip rich text too: an escaped "&gt;" with no tag would show as typed.
+  setToolTip("<qt>" + text + "</qt>");
   fitText();
 }
 
@@ -34,14 +35,13 @@ void StatusLabel::fitText() {
   QTextDocument document;
   document.setDefaultFont(font());
   document.setDocumentMargin(0);
-  if (Qt::mightBeRichText(full_))
-    document.setHtml(full_);
-  else
-    document.setPlainText(full_);
+  // Always rich text: Qt's guess calls text without a tag plain, and then an escaped "&gt;"
+  // (the status of an sns run, "s >= 0.95") showed as "&gt;".
+  document.setHtml(full_);
   const QFontMetrics metrics = fontMetrics();
   document.setTextWidth(width);
   if (width <= 0 || document.size().height() <= lines_ * metrics.lineSpacing() + 2) {
-    setTextFormat(Qt::AutoText);
+    setTextFormat(Qt::RichText);
     setText(full_);
     return;
   }

@@ -17,7 +17,8 @@ class StatusLabel : public QLabel {
  public:
   explicit StatusLabel(int lines = 2, QWidget* parent = nullptr);
 
-  /// Sets the text (plain or rich) and the same text as the tooltip.
+  /// Sets the text, rich text (escape plain text with toHtmlEscaped()), and the same text as
+  /// the tooltip.
   void showText(const QString& text);
 
   bool hasHeightForWidth() const override { return false; }

@@ -7,6 +7,7 @@
 #include <QClipboard>
 #include <QPushButton>
 #include <QTest>
+#include <QTextDocument>
 
 #include <qcustomplot.h>
 
@@ -24,6 +25,7 @@
 #include "redlab/kinematics.h"
 #include "redlab/solvers/pseudo_inverse.h"
 #include "scene_document.h"
+#include "status_label.h"
 #include "status_readout.h"
 #include "svd_panel.h"
 
@@ -145,6 +147,30 @@ TEST(MatrixText, PrintsBracketedColumnsAndBmatrix) {
   const LabelledMatrix row{"w", "w", "", "", Eigen::RowVector2d(1.0, 2.0)};
   EXPECT_EQ(formatMatrixText(row), "w = [  1.0000  2.0000  ]");
   EXPECT_EQ(formatMatrixText({"E", "E", "", "", Eigen::MatrixXd()}), "E = (empty)");
+}
+
+// The methods beyond chapter 2 cite their paper where the book's matrices cite an equation:
+// "(Eq. Flacco 2015)" was shown before.
+TEST(MatrixText, CitesAPaperWithoutCallingItAnEquation) {
+  EXPECT_EQ(equationReference("2.14"), "Eq. 2.14");
+  EXPECT_EQ(equationReference("Flacco 2015"), "Flacco 2015");
+  EXPECT_EQ(equationReference(""), "");
+  const LabelledMatrix scale{"s", "s", "Flacco 2015", "", Eigen::MatrixXd::Constant(1, 1, 0.95)};
+  const std::string text = formatMatrixText(scale);
+  EXPECT_NE(text.find("(Flacco 2015)"), std::string::npos) << text;
+  EXPECT_EQ(text.find("Eq."), std::string::npos) << text;
+}
+
+// The status line takes rich text: an escaped ">=" without any tag (the status of an sns run)
+// showed as "&gt;=" when Qt guessed plain text.
+TEST(StatusLabel, ShowsAnEscapedComparisonAsItsCharacter) {
+  StatusLabel label;
+  label.resize(800, 60);
+  label.showText(QString("task scale s >= 0.950 (7 steps slowed)").toHtmlEscaped());
+  EXPECT_EQ(label.textFormat(), Qt::RichText);
+  QTextDocument shown;
+  shown.setHtml(label.text());
+  EXPECT_EQ(shown.toPlainText(), "task scale s >= 0.950 (7 steps slowed)");
 }
 
 TEST(SvdPanel, ReportsTheSingularPostureOfExample22b) {
