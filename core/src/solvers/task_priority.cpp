@@ -27,11 +27,11 @@ double projectedTolerance(const Eigen::MatrixXd& taskJacobian, double given) {
 // = J^+ x-dot + r^T (z-dot - c J^+ x-dot) / (r r^T + lambda^2) together with its task error (lambda
 // = 0: r^T / |r|^2 when |r| passes the tolerance, else 0). c J^+ x-dot is (J c^T)^T (W x-dot), from
 // the first pass's sums. False when J is declined by TwoRowInverse or a rate is not finite; then
-// nothing in `result` may be used. `projected` is the n-entry workspace for r.
+// nothing in `result` may be used.
 template <int N>
 bool solvePriorityTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
                           const TaskBlock& extra, int row, const TaskPriorityOptions& options,
-                          Eigen::VectorXd& projected, TaskPriorityResult& result) {
+                          TaskPriorityResult& result) {
   const Eigen::Index n = jacobian.cols();
   const detail::TwoRowMap<N> rows(jacobian.data(), 2, n);
   result.secondaryRows = 1;
@@ -49,16 +49,14 @@ bool solvePriorityTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd
   detail::FixedVectorMap<N> particular(result.particularRate.data(), n);
   result.jointRates.resize(n);
   detail::FixedVectorMap<N> rates(result.jointRates.data(), n);
-  projected.resize(n);
-  detail::FixedVectorMap<N> reduced(projected.data(), n);
   const Eigen::Vector2d back = inverse * sums.onRows;
   double squared = 0.0;
   for (Eigen::Index j = 0; j < n; ++j) {
     const double top = rows(0, j);
     const double bottom = rows(1, j);
     particular[j] = top * multiplier[0] + bottom * multiplier[1];
-    reduced[j] = secondary[j] - (top * back[0] + bottom * back[1]);
-    squared += reduced[j] * reduced[j];
+    const double reduced = secondary[j] - (top * back[0] + bottom * back[1]);
+    squared += reduced * reduced;
   }
   result.secondaryRank =
       detail::singleRowKept(squared, sums.squaredRow, n, options.rankTolerance) ? 1 : 0;
@@ -71,7 +69,9 @@ bool solvePriorityTwoRows(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd
   double error0 = -rate[0];
   double error1 = -rate[1];
   for (Eigen::Index j = 0; j < n; ++j) {
-    const double value = particular[j] + step * reduced[j];
+    // r_j formed again rather than kept: a store and a load cost more than two products.
+    const double reduced = secondary[j] - (rows(0, j) * back[0] + rows(1, j) * back[1]);
+    const double value = particular[j] + step * reduced;
     rates[j] = value;
     error0 += rows(0, j) * value;
     error1 += rows(1, j) * value;
@@ -104,10 +104,10 @@ void TaskPrioritySolver::solve(const Eigen::MatrixXd& jacobian, const Eigen::Vec
                                    result.particularRate, result))
     return;
   if (row >= 0 && !options_.keepMatrices) {
-    const bool solved = n == 3 ? solvePriorityTwoRows<3>(jacobian, taskRate, extra, row, options_,
-                                                         correction_, result)
-                               : solvePriorityTwoRows<Eigen::Dynamic>(
-                                     jacobian, taskRate, extra, row, options_, correction_, result);
+    const bool solved =
+        n == 3 ? solvePriorityTwoRows<3>(jacobian, taskRate, extra, row, options_, result)
+               : solvePriorityTwoRows<Eigen::Dynamic>(jacobian, taskRate, extra, row, options_,
+                                                      result);
     if (solved)
       return;
   }
