@@ -20,6 +20,9 @@ add_executable(redlab_benchmarks
 target_include_directories(redlab_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(redlab_benchmarks PRIVATE redlab::core benchmark::benchmark
                                                 benchmark::benchmark_main)
+# One batch: the timed code lives in the core library, compiled apart, so batching the six
+# files changes only how often Eigen's and Google Benchmark's headers are parsed.
+redlab_unity(redlab_benchmarks)
 
 # Only proves the program runs; a timed test on a shared machine would be flaky.
 add_test(NAME redlab_benchmarks_smoke
