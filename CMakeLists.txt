@@ -38,10 +38,14 @@ if(REDLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
-if(REDLAB_BUILD_FUZZERS)
-  # Coverage instrumentation everywhere, so the fuzzer is steered by the core's branches too.
-  add_compile_options(-fsanitize=fuzzer-no-link)
-endif()
+# Coverage instrumentation for the libraries the fuzzers drive (the core and the CLI's), so
+# that the fuzzer is steered by their branches too. Only there: the test programs share the
+# sanitized build directory and need none, and instrumenting them cost CI minutes.
+function(redlab_fuzz_coverage target)
+  if(REDLAB_BUILD_FUZZERS)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
+endfunction()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)

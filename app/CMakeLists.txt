@@ -26,6 +26,7 @@ add_library(redlab_cli STATIC
 target_include_directories(redlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(redlab_cli PUBLIC redlab::core PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11)
 redlab_unity(redlab_cli)
+redlab_fuzz_coverage(redlab_cli)
 
 add_executable(redundancy-cli cli_main.cpp)
 target_link_libraries(redundancy-cli PRIVATE redlab_cli)

@@ -80,3 +80,4 @@ target_compile_definitions(redlab_core PRIVATE
   REDLAB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios"
   REDLAB_BUILD_DIR="${PROJECT_BINARY_DIR}")
 redlab_unity(redlab_core)
+redlab_fuzz_coverage(redlab_core)
