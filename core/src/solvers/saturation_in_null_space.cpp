@@ -160,17 +160,8 @@ bool SaturationInNullSpaceSolver::saturate(Factor& factor, const Eigen::MatrixXd
   weighted_ = jacobian;
 
   // Every pass saturates one more joint, and with all n saturated J W = 0 has rank 0 < m.
-  for (bool first = true;; first = false) {
-    if (!first) {
-      ++result.iterations;
-      rateFor(factor, jacobian, taskRate, 1.0, selection_, nullRate_, rate_);
-      if (withinBox(rate_, lower, upper)) {
-        result.jointRates = rate_;
-        result.taskScale = 1.0;
-        result.saturatedJoints = saturated_;
-        return true;
-      }
-    }
+  // Each pass starts from the rate_ the previous one (or the first pass above) left outside.
+  for (;;) {
     // q-dot(s) = b + s a for the free joints; the saturated ones have a_i = 0 exactly.
     factor.apply(taskRate, taskPart_);
     double scaleMax = kNoBound;
@@ -234,6 +225,14 @@ bool SaturationInNullSpaceSolver::saturate(Factor& factor, const Eigen::MatrixXd
               result.jointRates);
       result.taskScale = bestScale;
       result.saturatedJoints = bestSaturated_;
+      return true;
+    }
+    ++result.iterations;
+    rateFor(factor, jacobian, taskRate, 1.0, selection_, nullRate_, rate_);
+    if (withinBox(rate_, lower, upper)) {
+      result.jointRates = rate_;
+      result.taskScale = 1.0;
+      result.saturatedJoints = saturated_;
       return true;
     }
   }
