@@ -14,11 +14,16 @@ add_executable(cli_tests
   beyond_methods_test.cpp
   run_saturation_report_test.cpp
   rates_flag_rule_test.cpp
+  golden_output_test.cpp
 )
 target_link_libraries(cli_tests PRIVATE redlab_cli redlab_test_support nlohmann_json::nlohmann_json
   GTest::gtest_main)
 target_precompile_headers(cli_tests PRIVATE ${redlab_test_pch})
 redlab_unity(cli_tests)
+# The golden test finds its command list and records in the source tree, and writes the
+# checkout's path as <root>; its helpers are file-local, so it stays out of the unity batches.
+set_source_files_properties(golden_output_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
+  COMPILE_DEFINITIONS "REDLAB_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
 function(add_cli_binary_test name expected_exit expected_output arguments)
