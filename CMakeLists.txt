@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.20)
-project(RedundancyLab VERSION 0.1.0 LANGUAGES CXX)
+project(RedundancyLab VERSION 0.2.0 LANGUAGES CXX)
 # The day this version was released, for the AppStream metainfo (cmake/install.cmake).
-set(REDLAB_RELEASE_DATE 2026-12-15)
+set(REDLAB_RELEASE_DATE 2026-12-25)
 
 # The core, the CLI and the core tests need only Eigen (and later Box2D); the desktop app and
 # its widget tests need Qt. REDLAB_BUILD_GUI=OFF builds everything that works without Qt.

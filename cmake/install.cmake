@@ -76,6 +76,20 @@ install(TARGETS redlab_core EXPORT RedundancyLabTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/include/redlab
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development)
+# A forwarding header at each path a header had before 0.2.0, so that programs written for 0.1
+# keep compiling; the compiler's note names the new path.
+include(${CMAKE_CURRENT_LIST_DIR}/moved_headers.cmake)
+set(moved ${REDLAB_MOVED_HEADERS})
+while(moved)
+  list(POP_FRONT moved old_header new_header)
+  file(WRITE ${PROJECT_BINARY_DIR}/moved-headers/${old_header}
+       "#pragma once\n"
+       "// Redundancy Lab 0.2.0 moved this header to ${new_header}; this one forwards to it.\n"
+       "#pragma message(\"${old_header} is now ${new_header}\")\n"
+       "#include \"${new_header}\"\n")
+endwhile()
+install(DIRECTORY ${PROJECT_BINARY_DIR}/moved-headers/redlab
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development)
 install(EXPORT RedundancyLabTargets NAMESPACE RedundancyLab:: DESTINATION ${REDLAB_CONFIG_DIR}
         COMPONENT development)
 include(CMakePackageConfigHelpers)

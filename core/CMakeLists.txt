@@ -1,34 +1,54 @@
 # The Qt-free core: arm model, kinematics, velocity solvers, additional tasks, costs. Static, also
 # when installed for other projects (cmake/install.cmake says why).
 add_library(redlab_core STATIC
-  src/arm_model.cpp
-  src/executable_path.cpp
-  src/environment.cpp
-  src/kinematics.cpp
-  src/jacobian_analysis.cpp
-  src/costs.cpp
-  src/velocity_resolver.cpp
-  src/method_description.cpp
-  src/method_matrices.cpp
-  src/number_format.cpp
-  src/message_text.cpp
-  src/manipulability.cpp
-  src/integrator_names.cpp
-  src/redundancy_problem.cpp
-  src/trajectory.cpp
-  src/trajectory_csv.cpp
-  src/trajectory_path.cpp
-  src/path_simplification.cpp
-  src/workspace_map.cpp
-  src/live_step.cpp
-  src/comparison.cpp
-  src/obstacle_motion.cpp
-  src/self_motion.cpp
-  src/scenario.cpp
-  src/scenario_json.cpp
-  src/scenario_reader.cpp
-  src/scenario_writer.cpp
-  src/collision_check.cpp
+  src/kinematics/arm_model.cpp
+  src/kinematics/jacobian_analysis.cpp
+  src/kinematics/kinematics.cpp
+  src/kinematics/manipulability.cpp
+  src/kinematics/self_motion.cpp
+  src/kinematics/workspace_map.cpp
+  src/methods/costs.cpp
+  src/methods/jacobian_insight.cpp
+  src/methods/method_description.cpp
+  src/methods/method_matrices.cpp
+  src/methods/redundancy_problem.cpp
+  src/methods/velocity_resolver.cpp
+  src/methods/solvers/augmented_jacobian.cpp
+  src/methods/solvers/configuration_control.cpp
+  src/methods/solvers/damped_least_squares.cpp
+  src/methods/solvers/null_space_projection.cpp
+  src/methods/solvers/pseudo_inverse.cpp
+  src/methods/solvers/row_rank_pseudo_inverse.cpp
+  src/methods/solvers/saturation_in_null_space.cpp
+  src/methods/solvers/selectively_damped.cpp
+  src/methods/solvers/singularity_robust_priority.cpp
+  src/methods/solvers/solver_support.cpp
+  src/methods/solvers/svd_inverse.cpp
+  src/methods/solvers/task_priority.cpp
+  src/methods/solvers/weighted_least_norm.cpp
+  src/methods/tasks/additional_task.cpp
+  src/methods/tasks/joint_limit_task.cpp
+  src/methods/tasks/obstacle_task.cpp
+  src/methods/tasks/task_block.cpp
+  src/environment/collision_check.cpp
+  src/environment/environment.cpp
+  src/environment/obstacle_motion.cpp
+  src/motion/comparison.cpp
+  src/motion/integrator_names.cpp
+  src/motion/live_step.cpp
+  src/motion/path_simplification.cpp
+  src/motion/series_decimation.cpp
+  src/motion/trajectory.cpp
+  src/motion/trajectory_csv.cpp
+  src/motion/trajectory_path.cpp
+  src/scenario/executable_path.cpp
+  src/scenario/scenario.cpp
+  src/scenario/scenario_json.cpp
+  src/scenario/scenario_reader.cpp
+  src/scenario/scenario_writer.cpp
+  src/text/matrix_text.cpp
+  src/text/message_text.cpp
+  src/text/number_format.cpp
   src/session/arm_editing.cpp
   src/session/lab_defaults.cpp
   src/session/lab_session.cpp
@@ -38,23 +58,6 @@ add_library(redlab_core STATIC
   src/session/plan_job.cpp
   src/session/scene_edit.cpp
   src/session/scene_editor.cpp
-  src/solvers/solver_support.cpp
-  src/solvers/pseudo_inverse.cpp
-  src/solvers/row_rank_pseudo_inverse.cpp
-  src/solvers/null_space_projection.cpp
-  src/solvers/augmented_jacobian.cpp
-  src/solvers/damped_least_squares.cpp
-  src/solvers/configuration_control.cpp
-  src/solvers/svd_inverse.cpp
-  src/solvers/task_priority.cpp
-  src/solvers/singularity_robust_priority.cpp
-  src/solvers/weighted_least_norm.cpp
-  src/solvers/selectively_damped.cpp
-  src/solvers/saturation_in_null_space.cpp
-  src/tasks/task_block.cpp
-  src/tasks/additional_task.cpp
-  src/tasks/joint_limit_task.cpp
-  src/tasks/obstacle_task.cpp
 )
 add_library(redlab::core ALIAS redlab_core)
 target_include_directories(redlab_core

@@ -6,43 +6,43 @@ target_include_directories(redlab_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(redlab_test_support INTERFACE redlab::core GTest::gtest)
 
 add_executable(core_tests
-  core/book_examples_test.cpp
-  core/position_examples_test.cpp
-  core/kinematics_test.cpp
-  core/jacobian_analysis_test.cpp
-  core/solvers/pseudo_inverse_test.cpp
-  core/solvers/row_rank_pseudo_inverse_test.cpp
-  core/solvers/null_space_projection_test.cpp
-  core/solvers/augmented_jacobian_test.cpp
-  core/solvers/damped_least_squares_test.cpp
-  core/solvers/configuration_control_test.cpp
-  core/solvers/velocity_resolver_test.cpp
-  core/solvers/task_priority_test.cpp
-  core/solvers/singularity_robust_priority_test.cpp
-  core/solvers/weighted_least_norm_test.cpp
-  core/solvers/selectively_damped_test.cpp
-  core/solvers/saturation_in_null_space_test.cpp
-  core/solvers/beyond_resolver_test.cpp
-  core/solvers/beyond_two_row_path_test.cpp
-  core/tasks/joint_limit_weight_test.cpp
-  core/tasks/task_block_test.cpp
-  core/tasks/orientation_task_test.cpp
-  core/tasks/joint_position_task_test.cpp
-  core/tasks/obstacle_task_test.cpp
-  core/tasks/joint_limit_recovery_test.cpp
-  core/costs_test.cpp
-  core/scenario_test.cpp
-  core/collision_check_test.cpp
-  core/live_step_test.cpp
-  core/comparison_test.cpp
-  core/obstacle_motion_test.cpp
-  core/self_motion_test.cpp
-  core/method_description_test.cpp
-  core/method_matrices_test.cpp
-  core/sdls_direction_damping_test.cpp
-  core/number_format_test.cpp
-  core/manipulability_test.cpp
-  core/integrator_names_test.cpp
+  core/methods/book_examples_test.cpp
+  core/motion/position_examples_test.cpp
+  core/kinematics/kinematics_test.cpp
+  core/kinematics/jacobian_analysis_test.cpp
+  core/methods/solvers/pseudo_inverse_test.cpp
+  core/methods/solvers/row_rank_pseudo_inverse_test.cpp
+  core/methods/solvers/null_space_projection_test.cpp
+  core/methods/solvers/augmented_jacobian_test.cpp
+  core/methods/solvers/damped_least_squares_test.cpp
+  core/methods/solvers/configuration_control_test.cpp
+  core/methods/solvers/velocity_resolver_test.cpp
+  core/methods/solvers/task_priority_test.cpp
+  core/methods/solvers/singularity_robust_priority_test.cpp
+  core/methods/solvers/weighted_least_norm_test.cpp
+  core/methods/solvers/selectively_damped_test.cpp
+  core/methods/solvers/saturation_in_null_space_test.cpp
+  core/methods/solvers/beyond_resolver_test.cpp
+  core/methods/solvers/beyond_two_row_path_test.cpp
+  core/methods/tasks/joint_limit_weight_test.cpp
+  core/methods/tasks/task_block_test.cpp
+  core/methods/tasks/orientation_task_test.cpp
+  core/methods/tasks/joint_position_task_test.cpp
+  core/methods/tasks/obstacle_task_test.cpp
+  core/methods/tasks/joint_limit_recovery_test.cpp
+  core/methods/costs_test.cpp
+  core/scenario/scenario_test.cpp
+  core/environment/collision_check_test.cpp
+  core/motion/live_step_test.cpp
+  core/motion/comparison_test.cpp
+  core/environment/obstacle_motion_test.cpp
+  core/kinematics/self_motion_test.cpp
+  core/methods/method_description_test.cpp
+  core/methods/method_matrices_test.cpp
+  core/methods/sdls_direction_damping_test.cpp
+  core/text/number_format_test.cpp
+  core/kinematics/manipulability_test.cpp
+  core/motion/integrator_names_test.cpp
   core/session/live_test.cpp
   core/session/trajectory_playback_test.cpp
   core/session/rates_test.cpp
@@ -55,11 +55,11 @@ add_executable(core_tests
   core/session/arm_editing_test.cpp
   core/session/path_editing_test.cpp
   core/session/run_summary_scale_test.cpp
-  core/trajectory_recording_test.cpp
-  core/trajectory_saturation_test.cpp
-  core/trajectory_path_test.cpp
-  core/scenario_path_test.cpp
-  core/workspace_map_test.cpp
+  core/motion/trajectory_recording_test.cpp
+  core/motion/trajectory_saturation_test.cpp
+  core/motion/trajectory_path_test.cpp
+  core/scenario/scenario_path_test.cpp
+  core/kinematics/workspace_map_test.cpp
 )
 target_link_libraries(core_tests PRIVATE redlab_test_support GTest::gtest_main)
 # Every test file parses GoogleTest and Eigen; parsing them once per program instead of once

@@ -18,9 +18,9 @@
 #include "cli/rates_outcome.h"
 #include "cli/run_command.h"
 #include "cli/run_options.h"
-#include "redlab/number_format.h"
-#include "redlab/scenario.h"
-#include "redlab/velocity_resolver.h"
+#include "redlab/methods/velocity_resolver.h"
+#include "redlab/scenario/scenario.h"
+#include "redlab/text/number_format.h"
 
 namespace redlab::cli {
 namespace {

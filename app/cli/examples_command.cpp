@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/exit_codes.h"
-#include "redlab/scenario.h"
+#include "redlab/scenario/scenario.h"
 
 namespace redlab::cli {
 namespace {

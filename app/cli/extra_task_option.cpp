@@ -5,8 +5,8 @@
 #include "cli/input_error.h"
 #include "cli/list_parsing.h"
 #include "cli/message_text.h"
-#include "redlab/method_description.h"
-#include "redlab/tasks/additional_task.h"
+#include "redlab/methods/method_description.h"
+#include "redlab/methods/tasks/additional_task.h"
 
 namespace redlab::cli {
 namespace {

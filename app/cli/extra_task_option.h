@@ -8,8 +8,8 @@
 #include <Eigen/Core>
 
 #include "cli/rates_options.h"
-#include "redlab/arm_model.h"
-#include "redlab/tasks/task_block.h"
+#include "redlab/kinematics/arm_model.h"
+#include "redlab/methods/tasks/task_block.h"
 
 namespace redlab::cli {
 

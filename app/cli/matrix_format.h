@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "redlab/number_format.h"
+#include "redlab/text/number_format.h"
 
 namespace redlab::cli {
 

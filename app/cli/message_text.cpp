@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "redlab/scenario.h"
+#include "redlab/scenario/scenario.h"
 
 namespace redlab::cli {
 namespace {

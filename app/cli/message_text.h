@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "redlab/message_text.h"
+#include "redlab/text/message_text.h"
 
 namespace redlab {
 class ScenarioError;

@@ -8,7 +8,7 @@
 
 #include "cli/rates_outcome.h"
 #include "cli/rates_request.h"
-#include "redlab/method_matrices.h"
+#include "redlab/methods/method_matrices.h"
 
 namespace redlab::cli {
 

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/exit_codes.h"
-#include "redlab/velocity_resolver.h"
+#include "redlab/methods/velocity_resolver.h"
 
 namespace redlab::cli {
 namespace {

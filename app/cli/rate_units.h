@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "redlab/arm_model.h"
-#include "redlab/kinematics.h"
+#include "redlab/kinematics/arm_model.h"
+#include "redlab/kinematics/kinematics.h"
 
 namespace redlab::cli {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "cli/rate_units.h"
-#include "redlab/method_description.h"
-#include "redlab/number_format.h"
+#include "redlab/methods/method_description.h"
+#include "redlab/text/number_format.h"
 
 namespace redlab::cli {
 namespace {

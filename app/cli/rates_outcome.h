@@ -8,8 +8,8 @@
 #include <Eigen/Core>
 
 #include "cli/rates_request.h"
-#include "redlab/jacobian_analysis.h"
-#include "redlab/velocity_resolver.h"
+#include "redlab/kinematics/jacobian_analysis.h"
+#include "redlab/methods/velocity_resolver.h"
 
 namespace redlab::cli {
 

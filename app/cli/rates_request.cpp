@@ -11,7 +11,7 @@
 #include "cli/list_parsing.h"
 #include "cli/message_text.h"
 #include "cli/scenario_argument.h"
-#include "redlab/scenario.h"
+#include "redlab/scenario/scenario.h"
 
 namespace redlab::cli {
 namespace {

@@ -5,10 +5,10 @@
 #include <Eigen/Core>
 
 #include "cli/rates_options.h"
-#include "redlab/arm_model.h"
-#include "redlab/kinematics.h"
-#include "redlab/tasks/task_block.h"
-#include "redlab/velocity_resolver.h"
+#include "redlab/kinematics/arm_model.h"
+#include "redlab/kinematics/kinematics.h"
+#include "redlab/methods/tasks/task_block.h"
+#include "redlab/methods/velocity_resolver.h"
 
 namespace redlab::cli {
 

@@ -12,9 +12,9 @@
 #include "cli/run_outcome.h"
 #include "cli/run_text_report.h"
 #include "cli/scenario_argument.h"
-#include "redlab/integrator_names.h"
-#include "redlab/number_format.h"
-#include "redlab/scenario.h"
+#include "redlab/motion/integrator_names.h"
+#include "redlab/scenario/scenario.h"
+#include "redlab/text/number_format.h"
 
 namespace redlab::cli {
 namespace {

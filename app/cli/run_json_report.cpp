@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "cli/json_numbers.h"
-#include "redlab/velocity_resolver.h"
+#include "redlab/methods/velocity_resolver.h"
 
 namespace redlab::cli {
 namespace {

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "redlab/trajectory_csv.h"
+#include "redlab/motion/trajectory_csv.h"
 
 namespace redlab::cli {
 

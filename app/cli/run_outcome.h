@@ -8,10 +8,10 @@
 #include <utility>
 #include <vector>
 
-#include "redlab/collision_check.h"
-#include "redlab/integrator_names.h"
-#include "redlab/scenario.h"
-#include "redlab/trajectory.h"
+#include "redlab/environment/collision_check.h"
+#include "redlab/motion/integrator_names.h"
+#include "redlab/motion/trajectory.h"
+#include "redlab/scenario/scenario.h"
 
 namespace redlab::cli {
 

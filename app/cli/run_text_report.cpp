@@ -6,7 +6,7 @@
 
 #include "cli/matrix_format.h"
 #include "cli/rate_units.h"
-#include "redlab/velocity_resolver.h"
+#include "redlab/methods/velocity_resolver.h"
 
 namespace redlab::cli {
 namespace {

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "redlab/scenario.h"
+#include "redlab/scenario/scenario.h"
 
 namespace redlab::cli {
 

@@ -15,7 +15,7 @@ QString applicationVersionText();
 QString aboutText(const QString& version);
 
 /// Help > Canvas key (rich text): what each handle, colour and line of the canvas means, as
-/// widgets/canvas_painter.cpp draws them.
+/// widgets/canvas/canvas_painter.cpp draws them.
 QString canvasKeyText();
 
 }  // namespace redlab::gui

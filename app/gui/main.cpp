@@ -11,8 +11,8 @@
 #include <cstdio>
 #include <optional>
 
+#include "document/scene_document.h"
 #include "main_window.h"
-#include "scene_document.h"
 
 namespace {
 

@@ -3,7 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "redlab/solvers/velocity_solution.h"
+#include "redlab/methods/solvers/velocity_solution.h"
 
 namespace redlab::bench {
 

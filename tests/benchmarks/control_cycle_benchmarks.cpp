@@ -4,11 +4,11 @@
 #include <benchmark/benchmark.h>
 
 #include "benchmark_helpers.h"
-#include "redlab/kinematics.h"
-#include "redlab/solvers/configuration_control.h"
-#include "redlab/solvers/damped_least_squares.h"
-#include "redlab/solvers/pseudo_inverse.h"
-#include "redlab/tasks/additional_task.h"
+#include "redlab/kinematics/kinematics.h"
+#include "redlab/methods/solvers/configuration_control.h"
+#include "redlab/methods/solvers/damped_least_squares.h"
+#include "redlab/methods/solvers/pseudo_inverse.h"
+#include "redlab/methods/tasks/additional_task.h"
 #include "sample_arms.h"
 
 namespace redlab::bench {

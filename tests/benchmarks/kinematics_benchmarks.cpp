@@ -2,7 +2,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "redlab/kinematics.h"
+#include "redlab/kinematics/kinematics.h"
 #include "sample_arms.h"
 
 namespace redlab::bench {

@@ -6,9 +6,9 @@
 
 #include <vector>
 
-#include "redlab/kinematics.h"
-#include "redlab/trajectory.h"
-#include "redlab/workspace_map.h"
+#include "redlab/kinematics/kinematics.h"
+#include "redlab/kinematics/workspace_map.h"
+#include "redlab/motion/trajectory.h"
 
 namespace redlab::bench {
 namespace {

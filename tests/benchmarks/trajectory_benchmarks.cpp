@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "redlab/collision_check.h"
-#include "redlab/kinematics.h"
-#include "redlab/scenario.h"
-#include "redlab/tasks/obstacle_task.h"
-#include "redlab/trajectory.h"
+#include "redlab/environment/collision_check.h"
+#include "redlab/kinematics/kinematics.h"
+#include "redlab/methods/tasks/obstacle_task.h"
+#include "redlab/motion/trajectory.h"
+#include "redlab/scenario/scenario.h"
 #include "sample_arms.h"
 
 namespace redlab::bench {

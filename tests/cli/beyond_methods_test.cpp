@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
-#include "redlab/method_description.h"
+#include "redlab/methods/method_description.h"
 #include "temp_directory.h"
 
 namespace redlab {

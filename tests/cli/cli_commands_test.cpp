@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
-#include "redlab/velocity_resolver.h"
+#include "redlab/methods/velocity_resolver.h"
 
 namespace redlab::cli::testing {
 namespace {

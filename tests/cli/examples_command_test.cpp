@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
-#include "redlab/scenario.h"
+#include "redlab/scenario/scenario.h"
 #include "shipped_scenarios.h"
 #include "temp_directory.h"
 

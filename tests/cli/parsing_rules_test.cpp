@@ -15,8 +15,8 @@
 #include "cli/number_parsing.h"
 #include "cli/rates_outcome.h"
 #include "cli_runner.h"
-#include "redlab/number_format.h"
-#include "redlab/scenario.h"
+#include "redlab/scenario/scenario.h"
+#include "redlab/text/number_format.h"
 #include "temp_directory.h"
 
 namespace redlab::cli::testing {

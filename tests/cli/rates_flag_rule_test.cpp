@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
-#include "redlab/method_description.h"
+#include "redlab/methods/method_description.h"
 
 namespace redlab::cli::testing {
 namespace {

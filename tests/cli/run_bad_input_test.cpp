@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "cli_runner.h"
-#include "redlab/scenario.h"
+#include "redlab/scenario/scenario.h"
 #include "temp_directory.h"
 
 namespace redlab::cli::testing {

@@ -13,7 +13,7 @@
 
 #include "cli/run_text_report.h"
 #include "cli_runner.h"
-#include "redlab/scenario.h"
+#include "redlab/scenario/scenario.h"
 #include "temp_directory.h"
 
 namespace redlab::cli::testing {

@@ -13,8 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
-#include "redlab/kinematics.h"
-#include "redlab/scenario.h"
+#include "redlab/kinematics/kinematics.h"
+#include "redlab/scenario/scenario.h"
 #include "temp_directory.h"
 
 namespace redlab::cli::testing {

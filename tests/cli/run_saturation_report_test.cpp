@@ -13,9 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
-#include "redlab/kinematics.h"
-#include "redlab/scenario.h"
-#include "redlab/trajectory.h"
+#include "redlab/kinematics/kinematics.h"
+#include "redlab/motion/trajectory.h"
+#include "redlab/scenario/scenario.h"
 #include "temp_directory.h"
 
 namespace redlab::cli::testing {

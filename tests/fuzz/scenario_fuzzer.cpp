@@ -14,9 +14,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "redlab/scenario.h"
-#include "redlab/trajectory.h"
-#include "redlab/velocity_resolver.h"
+#include "redlab/methods/velocity_resolver.h"
+#include "redlab/motion/trajectory.h"
+#include "redlab/scenario/scenario.h"
 
 namespace {
 

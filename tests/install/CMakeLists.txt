@@ -4,8 +4,14 @@
 cmake_minimum_required(VERSION 3.20)
 project(RedundancyLabConsumer LANGUAGES CXX)
 
-find_package(RedundancyLab 0.1 REQUIRED)
+find_package(RedundancyLab 0.2 REQUIRED)
 
 add_executable(consumer consumer.cpp)
 target_compile_features(consumer PRIVATE cxx_std_17)
 target_link_libraries(consumer PRIVATE RedundancyLab::core)
+
+# A program written for 0.1, whose headers sat directly under redlab/: the forwarding headers
+# installed at those paths keep it compiling.
+add_executable(consumer_of_0_1_headers consumer_of_0_1_headers.cpp)
+target_compile_features(consumer_of_0_1_headers PRIVATE cxx_std_17)
+target_link_libraries(consumer_of_0_1_headers PRIVATE RedundancyLab::core)

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <exception>
 
-#include "redlab/collision_check.h"
-#include "redlab/scenario.h"
+#include "redlab/environment/collision_check.h"
+#include "redlab/scenario/scenario.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

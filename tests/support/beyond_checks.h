@@ -11,7 +11,7 @@
 #include <Eigen/Core>
 #include <Eigen/QR>
 
-#include "redlab/kinematics.h"
+#include "redlab/kinematics/kinematics.h"
 #include "sample_arms.h"
 
 namespace redlab::beyond {

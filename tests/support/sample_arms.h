@@ -17,9 +17,9 @@
 #include <Eigen/Core>
 #include <Eigen/SVD>
 
-#include "redlab/arm_model.h"
-#include "redlab/kinematics.h"
-#include "redlab/tasks/task_block.h"
+#include "redlab/kinematics/arm_model.h"
+#include "redlab/kinematics/kinematics.h"
+#include "redlab/methods/tasks/task_block.h"
 
 namespace redlab::samples {
 

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "redlab/kinematics.h"
-#include "redlab/scenario.h"
+#include "redlab/kinematics/kinematics.h"
+#include "redlab/scenario/scenario.h"
 
 namespace redlab::samples {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "redlab/scenario.h"
+#include "redlab/scenario/scenario.h"
 
 namespace redlab::samples {
 

@@ -2,7 +2,7 @@
 /// \file
 /// The Jacobians the velocity-solver tests solve with (regular and rank-deficient, with their
 /// ranks), reference formulas evaluated independently of the core, random task rows, and the
-/// check that a failed solve left finite zeros. Shared by tests/core/solvers/*_test.cpp.
+/// check that a failed solve left finite zeros. Shared by tests/core/methods/solvers/*_test.cpp.
 
 #include <gtest/gtest.h>
 
@@ -16,10 +16,10 @@
 #include <Eigen/LU>
 
 #include "matrix_assertions.h"
-#include "redlab/kinematics.h"
-#include "redlab/solvers/velocity_solution.h"
-#include "redlab/tasks/task_block.h"
-#include "redlab/velocity_resolver.h"
+#include "redlab/kinematics/kinematics.h"
+#include "redlab/methods/solvers/velocity_solution.h"
+#include "redlab/methods/tasks/task_block.h"
+#include "redlab/methods/velocity_resolver.h"
 #include "sample_arms.h"
 
 namespace redlab::checks {

@@ -2,33 +2,36 @@
 # checked through the scene document.
 add_executable(widget_tests
   widget_test_main.cpp
-  scene_document_test.cpp
-  plot_panel_test.cpp
-  insight_test.cpp
-  example_browser_test.cpp
-  main_window_test.cpp
-  compare_test.cpp
-  moving_obstacles_test.cpp
-  self_motion_test.cpp
-  files_test.cpp
-  shortcuts_test.cpp
-  canvas_handles_test.cpp
-  quit_and_help_test.cpp
-  run_controls_test.cpp
-  canvas_legend_test.cpp
-  canvas_messages_test.cpp
-  projector_layout_test.cpp
-  background_planning_test.cpp
-  decimation_test.cpp
-  command_line_test.cpp
-  arm_editor_test.cpp
-  path_editing_test.cpp
-  workspace_view_test.cpp
-  beyond_inspector_test.cpp
-  solver_formula_test.cpp
-  compare_scenes_test.cpp
+  document/scene_document_test.cpp
+  plots/plot_panel_test.cpp
+  panels/insight_test.cpp
+  panels/example_browser_test.cpp
+  app/main_window_test.cpp
+  panels/compare_test.cpp
+  canvas/moving_obstacles_test.cpp
+  panels/self_motion_test.cpp
+  document/files_test.cpp
+  app/shortcuts_test.cpp
+  canvas/canvas_handles_test.cpp
+  app/quit_and_help_test.cpp
+  panels/run_controls_test.cpp
+  canvas/canvas_legend_test.cpp
+  canvas/canvas_messages_test.cpp
+  app/projector_layout_test.cpp
+  app/background_planning_test.cpp
+  plots/decimation_test.cpp
+  app/command_line_test.cpp
+  panels/arm_editor_test.cpp
+  canvas/path_editing_test.cpp
+  canvas/workspace_view_test.cpp
+  panels/beyond_inspector_test.cpp
+  panels/solver_formula_test.cpp
+  panels/compare_scenes_test.cpp
 )
-target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets Qt5::Test GTest::gtest)
+target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets redlab_test_support Qt5::Test
+  GTest::gtest)
+# The fixtures and drag helpers beside this file, for the tests in its sub-folders.
+target_include_directories(widget_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_precompile_headers(widget_tests PRIVATE ${redlab_test_pch} <QtWidgets>)
 redlab_unity(widget_tests)
 gtest_discover_tests(widget_tests DISCOVERY_TIMEOUT 60

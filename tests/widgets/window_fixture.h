@@ -6,8 +6,8 @@
 
 #include <QTest>
 
+#include "document/scene_document.h"
 #include "main_window.h"
-#include "scene_document.h"
 
 namespace redlab::gui::test {
 

@@ -6,9 +6,9 @@
 #include <stdexcept>
 
 #include "math_constants.h"
-#include "redlab/kinematics.h"
+#include "redlab/kinematics/kinematics.h"
+#include "redlab/methods/velocity_resolver.h"
 #include "redlab/session/lab_defaults.h"
-#include "redlab/velocity_resolver.h"
 
 namespace redlab {
 namespace {

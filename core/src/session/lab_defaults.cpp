@@ -1,7 +1,7 @@
 #include "redlab/session/lab_defaults.h"
 
 #include "math_constants.h"
-#include "redlab/kinematics.h"
+#include "redlab/kinematics/kinematics.h"
 
 namespace redlab {
 namespace {

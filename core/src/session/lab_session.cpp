@@ -7,10 +7,10 @@
 #include <limits>
 #include <stdexcept>
 
-#include "redlab/kinematics.h"
-#include "redlab/number_format.h"
+#include "redlab/kinematics/kinematics.h"
+#include "redlab/methods/tasks/joint_limit_task.h"
 #include "redlab/session/lab_defaults.h"
-#include "redlab/tasks/joint_limit_task.h"
+#include "redlab/text/number_format.h"
 #include "session_detail.h"
 
 namespace redlab {

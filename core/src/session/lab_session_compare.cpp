@@ -7,7 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "redlab/kinematics.h"
+#include "redlab/kinematics/kinematics.h"
 #include "redlab/session/lab_defaults.h"
 #include "redlab/session/lab_session.h"
 #include "session_detail.h"

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "redlab/number_format.h"
+#include "redlab/methods/tasks/joint_limit_task.h"
+#include "redlab/methods/tasks/obstacle_task.h"
 #include "redlab/session/lab_session.h"
-#include "redlab/tasks/joint_limit_task.h"
-#include "redlab/tasks/obstacle_task.h"
+#include "redlab/text/number_format.h"
 
 namespace redlab {
 namespace {

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <exception>
 
-#include "redlab/kinematics.h"
-#include "redlab/number_format.h"
+#include "redlab/kinematics/kinematics.h"
+#include "redlab/methods/velocity_resolver.h"
 #include "redlab/session/arm_editing.h"
 #include "redlab/session/lab_defaults.h"
-#include "redlab/velocity_resolver.h"
+#include "redlab/text/number_format.h"
 
 namespace redlab {
 namespace {

@@ -6,8 +6,8 @@
 #include <cstddef>
 #include <string>
 
+#include "redlab/methods/velocity_resolver.h"
 #include "redlab/session/lab_defaults.h"
-#include "redlab/velocity_resolver.h"
 
 namespace redlab::session_detail {
 

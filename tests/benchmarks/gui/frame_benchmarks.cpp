@@ -12,13 +12,13 @@
 
 #include <qcustomplot.h>
 
-#include "arm_canvas.h"
-#include "canvas_painter.h"
-#include "plot_panel.h"
-#include "redlab/kinematics.h"
-#include "redlab/scenario.h"
+#include "canvas/arm_canvas.h"
+#include "canvas/canvas_painter.h"
+#include "document/scene_document.h"
+#include "plots/plot_panel.h"
+#include "redlab/kinematics/kinematics.h"
+#include "redlab/scenario/scenario.h"
 #include "sample_scenes.h"
-#include "scene_document.h"
 
 namespace redlab::gui {
 namespace {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <string>
 
+#include "redlab/motion/trajectory.h"
 #include "redlab/session/arm_editing.h"
 #include "redlab/session/lab_defaults.h"
-#include "redlab/trajectory.h"
 #include "session_helpers.h"
 
 namespace redlab {

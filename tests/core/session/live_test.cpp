@@ -4,7 +4,7 @@
 
 #include <limits>
 
-#include "redlab/kinematics.h"
+#include "redlab/kinematics/kinematics.h"
 #include "redlab/session/lab_defaults.h"
 #include "session_helpers.h"
 

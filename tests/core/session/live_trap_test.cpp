@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "redlab/kinematics.h"
+#include "redlab/kinematics/kinematics.h"
 #include "session_helpers.h"
 
 namespace redlab {

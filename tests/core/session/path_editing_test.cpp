@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "redlab/kinematics.h"
-#include "redlab/path_simplification.h"
+#include "redlab/kinematics/kinematics.h"
+#include "redlab/motion/path_simplification.h"
 #include "sample_arms.h"
 #include "session_helpers.h"
 

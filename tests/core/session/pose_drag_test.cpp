@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "redlab/kinematics.h"
+#include "redlab/kinematics/kinematics.h"
 #include "sample_arms.h"
 #include "session_helpers.h"
 

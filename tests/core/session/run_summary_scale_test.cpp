@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "redlab/number_format.h"
+#include "redlab/motion/trajectory.h"
 #include "redlab/session/lab_session.h"
-#include "redlab/trajectory.h"
+#include "redlab/text/number_format.h"
 #include "session_helpers.h"
 
 namespace redlab {

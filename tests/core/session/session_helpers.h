@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "redlab/kinematics.h"
-#include "redlab/scenario.h"
+#include "redlab/kinematics/kinematics.h"
+#include "redlab/scenario/scenario.h"
 #include "redlab/session/lab_session.h"
 
 namespace redlab::testing {

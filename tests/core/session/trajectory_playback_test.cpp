@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "redlab/kinematics.h"
-#include "redlab/method_matrices.h"
-#include "redlab/tasks/joint_limit_task.h"
+#include "redlab/kinematics/kinematics.h"
+#include "redlab/methods/method_matrices.h"
+#include "redlab/methods/tasks/joint_limit_task.h"
 #include "session_helpers.h"
 
 namespace redlab {

@@ -9,8 +9,8 @@
 
 #include <Eigen/Core>
 
-#include "redlab/arm_model.h"
-#include "redlab/scenario.h"
+#include "redlab/kinematics/arm_model.h"
+#include "redlab/scenario/scenario.h"
 
 namespace redlab {
 

@@ -8,11 +8,11 @@
 
 #include <Eigen/Core>
 
-#include "redlab/collision_check.h"
-#include "redlab/comparison.h"
-#include "redlab/live_step.h"
+#include "redlab/environment/collision_check.h"
+#include "redlab/motion/comparison.h"
+#include "redlab/motion/live_step.h"
+#include "redlab/motion/trajectory.h"
 #include "redlab/session/live_trace.h"
-#include "redlab/trajectory.h"
 
 namespace redlab {
 

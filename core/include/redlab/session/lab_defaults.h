@@ -6,8 +6,8 @@
 
 #include <cstddef>
 
-#include "redlab/collision_check.h"
-#include "redlab/scenario.h"
+#include "redlab/environment/collision_check.h"
+#include "redlab/scenario/scenario.h"
 
 namespace redlab {
 

@@ -26,18 +26,18 @@
 
 #include <Eigen/Core>
 
-#include "redlab/collision_check.h"
-#include "redlab/comparison.h"
-#include "redlab/live_step.h"
-#include "redlab/obstacle_motion.h"
-#include "redlab/scenario.h"
+#include "redlab/environment/collision_check.h"
+#include "redlab/environment/obstacle_motion.h"
+#include "redlab/motion/comparison.h"
+#include "redlab/motion/live_step.h"
+#include "redlab/motion/trajectory.h"
+#include "redlab/scenario/scenario.h"
 #include "redlab/session/ghost_arm.h"
 #include "redlab/session/live_trace.h"
 #include "redlab/session/plan_job.h"
 #include "redlab/session/scene_edit.h"
 #include "redlab/session/scene_editor.h"
 #include "redlab/session/session_types.h"
-#include "redlab/trajectory.h"
 
 namespace redlab {
 

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "redlab/live_step.h"
+#include "redlab/motion/live_step.h"
 
 namespace redlab {
 

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "redlab/collision_check.h"
-#include "redlab/comparison.h"
-#include "redlab/redundancy_problem.h"
-#include "redlab/trajectory.h"
+#include "redlab/environment/collision_check.h"
+#include "redlab/methods/redundancy_problem.h"
+#include "redlab/motion/comparison.h"
+#include "redlab/motion/trajectory.h"
 
 namespace redlab {
 

@@ -11,8 +11,8 @@
 
 #include <Eigen/Core>
 
-#include "redlab/arm_model.h"
-#include "redlab/scenario.h"
+#include "redlab/kinematics/arm_model.h"
+#include "redlab/scenario/scenario.h"
 #include "redlab/session/session_types.h"
 
 namespace redlab {

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "redlab/scenario.h"
+#include "redlab/scenario/scenario.h"
 
 namespace redlab {
 

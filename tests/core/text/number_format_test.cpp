@@ -1,0 +1,76 @@
+// Numbers as the book prints them (number_format.h): 4 decimals, no sign on a zero, words for
+// the non-finite values, and a decimal point whatever the locale.
+
+#include <gtest/gtest.h>
+
+#include <clocale>
+#include <limits>
+#include <locale>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "redlab/text/number_format.h"
+
+namespace redlab {
+namespace {
+
+TEST(NumberFormat, FixedPointHasTheBooksFourDecimals) {
+  EXPECT_EQ(kBookDecimals, 4);
+  EXPECT_EQ(formatFixed(0.44656), "0.4466");
+  EXPECT_EQ(formatFixed(-0.15114), "-0.1511");
+  EXPECT_EQ(formatFixed(12.5), "12.5000");
+  EXPECT_EQ(formatFixed(2.0 / 3.0, 2), "0.67");
+  EXPECT_EQ(formatFixed(-1.0, 0), "-1");
+}
+
+TEST(NumberFormat, AZeroHasNoSign) {
+  // A rounded-away negative reads as a sign error in a homework answer.
+  for (double zero : {0.0, -0.0, -0.00001, -0.000049, 0.00004})
+    EXPECT_EQ(formatFixed(zero), "0.0000") << zero;
+  EXPECT_EQ(formatFixed(-0.00006), "-0.0001");
+}
+
+TEST(NumberFormat, NonFiniteValuesAreWords) {
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(formatFixed(inf), "inf");
+  EXPECT_EQ(formatFixed(-inf), "-inf");
+  EXPECT_EQ(formatFixed(std::numeric_limits<double>::quiet_NaN()), "undefined");
+  EXPECT_EQ(formatNumber(inf), "inf");
+  EXPECT_EQ(formatNumber(std::numeric_limits<double>::quiet_NaN()), "undefined");
+}
+
+TEST(NumberFormat, ShortFormForMessages) {
+  EXPECT_EQ(formatNumber(0.1), "0.1");
+  EXPECT_EQ(formatNumber(0.0), "0");
+  EXPECT_EQ(formatNumber(3.0), "3");
+  EXPECT_EQ(formatNumber(1e-5), "1e-05");
+  EXPECT_EQ(formatNumber(3.4353123456e-06), "3.43531e-06");
+}
+
+// A decimal-comma locale made in the test, so that the check runs on every machine whatever
+// locales it has installed.
+struct DecimalComma : std::numpunct<char> {
+  char do_decimal_point() const override { return ','; }
+  char do_thousands_sep() const override { return '.'; }
+  std::string do_grouping() const override { return "\3"; }
+};
+
+TEST(NumberFormat, DecimalPointInADecimalCommaLocale) {
+  // A program (or a library it loads) may set the global C++ locale; the numbers must not
+  // follow it.
+  const std::locale saved;
+  std::locale::global(std::locale(std::locale::classic(), new DecimalComma));
+  std::ostringstream probe;
+  probe << 1234.5;
+  const std::string inLocale = probe.str();
+  const std::string fixed = formatFixed(0.5);
+  const std::string plain = formatNumber(0.25);
+  std::locale::global(saved);
+  ASSERT_EQ(inLocale, "1.234,5") << "the test locale is in force";
+  EXPECT_EQ(fixed, "0.5000");
+  EXPECT_EQ(plain, "0.25");
+}
+
+}  // namespace
+}  // namespace redlab

@@ -1,0 +1,78 @@
+// The five compare scenes of issue 14 in the app: each loads, plans its own run and a run per
+// ghost with no error, and the compare table has a row per arm with finite figures.
+#include <gtest/gtest.h>
+
+#include <QTableWidget>
+#include <QTest>
+
+#include <cmath>
+#include <string>
+
+#include "document/scene_document.h"
+#include "panels/compare_panel.h"
+
+namespace redlab::gui {
+namespace {
+
+constexpr int kCompareTimeoutMs = 120000;
+
+const char* const kBeyondCompareScenes[] = {"compare-task-priority", "compare-priority-obstacle",
+                                            "compare-sns-dls", "compare-wln-joint-limits",
+                                            "compare-sdls-dls"};
+
+bool finiteCell(const QTableWidgetItem* item) {
+  bool number = false;
+  const double value = item ? item->text().toDouble(&number) : 0.0;
+  return number && std::isfinite(value);
+}
+
+TEST(CompareScenes, EachBeyondChapterSceneRunsItsGhostsAndFillsTheTable) {
+  for (const char* name : kBeyondCompareScenes) {
+    SCOPED_TRACE(name);
+    SceneDocument document;
+    const QString problem =
+        document.loadScenarioFile(QString(":/scenarios/%1.json").arg(QString(name)));
+    ASSERT_TRUE(problem.isEmpty()) << problem.toStdString();
+    const std::size_t variants = document.scenario().variants.size();
+    ASSERT_GE(variants, 2u);
+    ASSERT_EQ(document.ghosts().size(), variants);
+    const QString refused = document.planTrajectory();
+    ASSERT_TRUE(refused.isEmpty()) << refused.toStdString();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !document.planning(); }, kCompareTimeoutMs));
+    ASSERT_TRUE(document.trajectory().has_value()) << document.statusMessage().toStdString();
+    const int samples = document.scenario().plan.intervals + 1;
+    EXPECT_EQ(document.trajectory()->size(), samples);
+    EXPECT_FALSE(document.trajectory()->failed) << document.trajectory()->message;
+
+    for (const GhostArm& ghost : document.ghosts()) {
+      SCOPED_TRACE(ghost.label);
+      ASSERT_TRUE(ghost.run.has_value()) << "the ghost has no run";
+      EXPECT_GT(ghost.run->size(), 1);
+      EXPECT_TRUE(ghost.run->history.q().allFinite());
+      EXPECT_TRUE(ghost.run->history.jointRates().allFinite());
+      EXPECT_FALSE(ghost.run->failed) << ghost.run->message;
+      EXPECT_FALSE(ghost.figures.failed) << ghost.figures.message;
+    }
+
+    ComparePanel panel(document);
+    panel.refresh();
+    const QTableWidget& table = *panel.table();
+    ASSERT_EQ(table.rowCount(), static_cast<int>(variants) + 1);
+    const bool obstacles = !document.scenario().obstacles.empty();
+    for (int row = 0; row < table.rowCount(); ++row) {
+      SCOPED_TRACE("row " + std::to_string(row));
+      EXPECT_FALSE(table.item(row, 0)->text().isEmpty());
+      // Error, path deviation, largest rate, limit violations, contacts, solve time.
+      for (int column : {1, 2, 3, 5, 6, 7})
+        EXPECT_TRUE(finiteCell(table.item(row, column)))
+            << "column " << column << ": " << table.item(row, column)->text().toStdString();
+      // The clearance is a number when there is an obstacle to be clear of.
+      if (obstacles) {
+        EXPECT_TRUE(finiteCell(table.item(row, 4))) << table.item(row, 4)->text().toStdString();
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace redlab::gui

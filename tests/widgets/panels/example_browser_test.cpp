@@ -1,0 +1,205 @@
+// The example browser: it lists the built-in scenarios, describes the selected one and asks
+// for it to be loaded; the resource it names must load into a scene document.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTest>
+#include <QTextBrowser>
+
+#include <QUndoStack>
+
+#include "document/scenario_library.h"
+#include "document/scene_document.h"
+#include "document/scene_undo.h"
+#include "main_window.h"
+#include "panels/example_browser.h"
+#include "redlab/scenario/scenario.h"
+#include "shipped_scenarios.h"
+#include "window_fixture.h"
+
+namespace redlab::gui {
+namespace {
+
+// Clicks (or double-clicks) the list entry in `row` where the user would: on its text.
+void clickRow(ExampleBrowser& browser, int row, bool twice = false) {
+  QListWidget* list = browser.list();
+  const QPoint centre = list->visualItemRect(list->item(row)).center();
+  QTest::mouseClick(list->viewport(), Qt::LeftButton, Qt::NoModifier, centre);
+  // A real double-click is a click and then a double-click event (QTest's mouseDClick alone
+  // lacks the first press, which the list needs to know which entry was hit).
+  if (twice)
+    QTest::mouseDClick(list->viewport(), Qt::LeftButton, Qt::NoModifier, centre);
+}
+
+class ExampleBrowserTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    browser_.resize(500, 600);
+    browser_.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&browser_));
+  }
+  ExampleBrowser browser_;
+};
+
+TEST_F(ExampleBrowserTest, ListsTheBuiltInExamplesByTitle) {
+  const std::vector<ExampleEntry> examples = builtInExamples();
+  // Every shipped scenario is built in (resources/scenarios.qrc).
+  ASSERT_EQ(examples.size(), samples::kShippedScenarios.size());
+  ASSERT_EQ(browser_.list()->count(), static_cast<int>(samples::kShippedScenarios.size()));
+  for (int row = 0; row < 7; ++row) {
+    EXPECT_EQ(browser_.list()->item(row)->text(), examples[row].title);
+    EXPECT_EQ(browser_.list()->item(row)->toolTip(), examples[row].name);
+  }
+  EXPECT_EQ(browser_.list()->currentRow(), 0) << "a description is shown from the start";
+  EXPECT_TRUE(browser_.loadButton()->isEnabled());
+}
+
+TEST_F(ExampleBrowserTest, SelectingAnEntryShowsWhatToWatchFor) {
+  const int row = 3;
+  clickRow(browser_, row);
+  ASSERT_EQ(browser_.list()->currentRow(), row);
+  const ExampleEntry& entry = browser_.entries()[row];
+  const QString shown = browser_.descriptionView()->toPlainText().simplified();
+  EXPECT_TRUE(shown.contains(entry.description.simplified())) << shown.toStdString();
+  EXPECT_TRUE(shown.contains(entry.title.simplified()));
+  EXPECT_TRUE(browser_.descriptionView()->isReadOnly());
+}
+
+TEST_F(ExampleBrowserTest, LoadButtonRequestsTheSelectedResourceWhichLoads) {
+  const int row = 5;
+  clickRow(browser_, row);
+  QSignalSpy requests(&browser_, &ExampleBrowser::loadRequested);
+  QTest::mouseClick(browser_.loadButton(), Qt::LeftButton);
+  ASSERT_EQ(requests.count(), 1);
+  const QString resource = requests.at(0).at(0).toString();
+  EXPECT_EQ(resource, browser_.entries()[row].resource);
+
+  SceneDocument document;
+  EXPECT_TRUE(document.loadScenario(readScenario(resource)).isEmpty());
+  EXPECT_EQ(QString::fromStdString(document.scenario().name), browser_.entries()[row].name);
+  EXPECT_FALSE(document.statusIsError()) << document.statusMessage().toStdString();
+}
+
+TEST_F(ExampleBrowserTest, DoubleClickLoadsOnce) {
+  QSignalSpy requests(&browser_, &ExampleBrowser::loadRequested);
+  clickRow(browser_, 1, true);
+  ASSERT_EQ(requests.count(), 1);
+  EXPECT_EQ(requests.at(0).at(0).toString(), browser_.entries()[1].resource);
+}
+
+TEST_F(ExampleBrowserTest, OpenFileButtonAsksForAFile) {
+  QSignalSpy requests(&browser_, &ExampleBrowser::openFileRequested);
+  QSignalSpy loads(&browser_, &ExampleBrowser::loadRequested);
+  QTest::mouseClick(browser_.openFileButton(), Qt::LeftButton);
+  EXPECT_EQ(requests.count(), 1);
+  EXPECT_EQ(loads.count(), 0);
+}
+
+// Classroom issue, item 14.
+int rowOf(const ExampleBrowser& browser, const QString& name) {
+  for (int row = 0; row < static_cast<int>(browser.entries().size()); ++row)
+    if (browser.entries()[row].name == name)
+      return row;
+  return -1;
+}
+
+TEST_F(ExampleBrowserTest, EnterInTheListLoadsTheSelectedEntry) {
+  clickRow(browser_, 4);
+  QSignalSpy requests(&browser_, &ExampleBrowser::loadRequested);
+  ASSERT_TRUE(browser_.list()->hasFocus());
+  QTest::keyClick(browser_.list(), Qt::Key_Down);
+  QTest::keyClick(browser_.list(), Qt::Key_Return);
+  ASSERT_EQ(requests.count(), 1);
+  EXPECT_EQ(requests.at(0).at(0).toString(), browser_.entries()[5].resource);
+  QTest::keyClick(browser_.list(), Qt::Key_Enter);  // the keypad's
+  EXPECT_EQ(requests.count(), 2);
+}
+
+TEST_F(ExampleBrowserTest, MarksTheLoadedEntryAndOnlyIt) {
+  const int row = rowOf(browser_, "example-2.9");
+  ASSERT_GE(row, 0);
+  browser_.markLoaded("example-2.9");
+  EXPECT_EQ(browser_.loadedRow(), row);
+  EXPECT_TRUE(browser_.list()->item(row)->font().bold());
+  EXPECT_EQ(browser_.list()->item(row)->text(), browser_.entries()[row].title);
+  browser_.markLoaded("problem-2.7");
+  EXPECT_EQ(browser_.loadedRow(), rowOf(browser_, "problem-2.7"));
+  EXPECT_FALSE(browser_.list()->item(row)->font().bold());
+  browser_.markLoaded("my-own-scene");
+  EXPECT_EQ(browser_.loadedRow(), -1);
+  for (int i = 0; i < browser_.list()->count(); ++i)
+    EXPECT_FALSE(browser_.list()->item(i)->font().bold());
+}
+
+TEST_F(ExampleBrowserTest, TheLoadButtonStaysInPlaceAndInView) {
+  // Whatever the entry (long descriptions or short), the button does not move, and in a short
+  // panel (a projector's side dock) it is still inside the browser.
+  browser_.resize(360, 320);
+  QApplication::processEvents();
+  const QRect first(browser_.loadButton()->mapTo(&browser_, QPoint(0, 0)),
+                    browser_.loadButton()->size());
+  for (int row = 0; row < browser_.list()->count(); ++row) {
+    clickRow(browser_, row);
+    QApplication::processEvents();
+    const QRect now(browser_.loadButton()->mapTo(&browser_, QPoint(0, 0)),
+                    browser_.loadButton()->size());
+    EXPECT_EQ(now, first) << "row " << row;
+  }
+  EXPECT_TRUE(browser_.rect().contains(first));
+  // Right under the list, next to what it loads.
+  const int listBottom =
+      browser_.list()->mapTo(&browser_, QPoint(0, browser_.list()->height())).y();
+  EXPECT_LT(first.top() - listBottom, 20);
+}
+
+class ExamplesInTheWindowTest : public test::WindowTest {
+ protected:
+  ExampleBrowser& browser() { return *window_.exampleBrowser(); }
+};
+
+TEST_F(ExamplesInTheWindowTest, TheListMarksTheSceneOnScreen) {
+  EXPECT_EQ(browser().loadedRow(), -1) << "the start-up scene is none of the examples";
+  const int row = rowOf(browser(), "example-2.9");
+  browser().list()->setCurrentRow(row);
+  QTest::mouseClick(browser().loadButton(), Qt::LeftButton);
+  ASSERT_EQ(document().scenario().name, "example-2.9");
+  EXPECT_EQ(browser().loadedRow(), row);
+  window_.undo().stack().undo();  // back to the start-up scene
+  EXPECT_EQ(browser().loadedRow(), -1);
+}
+
+TEST_F(ExamplesInTheWindowTest, ACompareExampleOpensPlannedInTrajectoryMode) {
+  for (const char* name :
+       {"compare-pinv-dls", "compare-joint-limits", "compare-obstacle-avoidance"}) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(window_.openScenario(QString(":/scenarios/%1.json").arg(name)).isEmpty());
+    EXPECT_EQ(document().mode(), RunMode::Trajectory);
+    ASSERT_TRUE(document().trajectory().has_value());
+    EXPECT_EQ(document().trajectory()->size(), document().scenario().plan.intervals + 1);
+    ASSERT_FALSE(document().ghosts().empty());
+    for (const GhostArm& ghost : document().ghosts())
+      EXPECT_TRUE(ghost.run.has_value()) << ghost.label;
+  }
+  // A plain example still opens live.
+  ASSERT_TRUE(window_.openScenario(":/scenarios/example-2.9.json").isEmpty());
+  EXPECT_EQ(document().mode(), RunMode::Live);
+}
+
+TEST_F(ExamplesInTheWindowTest, ResetAndOpenRecentBringBackAComparisonPlanned) {
+  const QString path = QString::fromStdString(findScenario("compare-pinv-dls"));
+  ASSERT_TRUE(window_.openRecentFile(path));
+  EXPECT_EQ(document().mode(), RunMode::Trajectory);
+  ASSERT_TRUE(document().trajectory().has_value());
+  // Back to live and a moved target: Reset to the example opens the comparison planned again.
+  ASSERT_TRUE(document().setMode(RunMode::Live).isEmpty());
+  ASSERT_TRUE(document().setTarget(document().target() + Eigen::Vector2d(0.1, 0.0)).isEmpty());
+  ASSERT_TRUE(window_.resetToLoadedScene().isEmpty());
+  EXPECT_EQ(document().mode(), RunMode::Trajectory);
+  EXPECT_TRUE(document().trajectory().has_value());
+}
+
+}  // namespace
+}  // namespace redlab::gui

@@ -1,0 +1,113 @@
+#pragma once
+/// \file
+/// Draws a SceneDocument onto a QPainter through a ViewTransform, one layer per method, so
+/// that the canvas (and the screenshots and frame benchmark) share one drawing.
+
+#include <QPainter>
+#include <QRectF>
+#include <QSize>
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+#include "canvas/arm_canvas.h"
+#include "canvas/canvas_path_cache.h"
+#include "canvas/canvas_style.h"
+#include "canvas/label_placement.h"
+#include "canvas/view_transform.h"
+#include "redlab/session/session_types.h"
+
+namespace redlab::gui {
+
+class SceneDocument;
+
+class CanvasPainter {
+ public:
+  /// `pathCache` keeps the thinned path of the run between paints (the canvas's own); without
+  /// one the path is thinned at every paint.
+  CanvasPainter(QPainter& painter, const ViewTransform& view, const SceneDocument& document,
+                const style::Sizes& sizes, QSize viewport, CanvasPathCache* pathCache = nullptr);
+
+  /// Everything, back to front.
+  void drawAll(const CanvasHandle& hovered, const CanvasOverlays& overlays);
+
+  void drawGrid();
+  void drawScaleBar();
+  void drawObstacles();
+  /// The run's path (planned, travelled, ahead) or in live mode the trace; in trajectory mode
+  /// also the scene's path with its handles (drawScenePath).
+  void drawPaths(const CanvasHandle& hovered = {});
+  /// Trajectory mode, a path other than the line: its outline from x_1 (dashed) and its
+  /// handles, the polyline's points or the circle's centre and far point.
+  void drawScenePath(const CanvasHandle& hovered);
+  /// While the arm is edited: a square at each link's far end, the handle of its length.
+  void drawLinkLengthHandles(const CanvasHandle& hovered);
+  /// A path being drawn with the mouse (world points), before it is thinned.
+  void drawStroke(const std::vector<Eigen::Vector2d>& stroke);
+  void drawLimitGauges(const CanvasHandle& hovered);
+  void drawArm();
+  /// A circle run's posture at the end of each cycle, as faint arms (the drift of Klein and
+  /// Huang's repeatability lesson).
+  void drawCycleGhosts(const std::vector<Eigen::VectorXd>& postures);
+  /// Compare mode: the variants' arms, thinner, dashed, one colour each.
+  void drawGhosts();
+  void drawCriticalPoints();
+  void drawJointRates();
+  /// The velocity (manipulability) ellipse at the end-effector.
+  void drawManipulability();
+  /// A unit null-space direction of J_e as joint arrows (the self-motion).
+  void drawNullSpace();
+  void drawTarget(bool hovered);
+  /// Rates mode: x-dot as an arrow at the end-effector, and what the method achieved.
+  void drawTaskRate(bool hovered);
+  /// The legend in `corner` of the viewport.
+  void drawLegend(Qt::Corner corner = Qt::TopRightCorner);
+  /// The legend in the box `box` (the canvas's while it is dragged), with the rows of
+  /// `workspace` when given.
+  void drawLegendIn(const QRectF& box, const WorkspaceOverlay* workspace = nullptr);
+  /// An error over the canvas in `box` (bannerRect()), `opacity` 1 (opaque) to 0.
+  void drawBanner(const QRectF& box, const QString& text, double opacity);
+
+  /// The canvas's text: `base` at the pixel size of `sizes`.
+  static QFont canvasFont(const QFont& base, const style::Sizes& sizes);
+  /// Where drawAll() puts the legend of `mode` in `corner`, the text in `font`, with the rows
+  /// of `workspace` when given.
+  static QRectF legendRect(RunMode mode, const QFont& font, QSize viewport, Qt::Corner corner,
+                           const WorkspaceOverlay* workspace = nullptr);
+  /// Where an error banner with `text` goes: at the top or the bottom, across the middle or
+  /// beside what it must not cover (`keepOut`: the legend, the scale bar), wherever it hides
+  /// least of the `links` (points along them) and of the `marks` (joints, tip, target: each
+  /// worth a link's length).
+  static QRectF bannerRect(const QString& text, const QFont& font, QSize viewport,
+                           const std::vector<QRectF>& keepOut, const std::vector<QPointF>& links,
+                           const std::vector<QPointF>& marks);
+  /// Where drawScaleBar() draws, with its label.
+  static QRectF scaleBarRect(const ViewTransform& view, QSize viewport);
+  /// The boxes of the joint-arrow labels drawn so far (rates and null-space direction), each
+  /// clear of the links, the joints, the legend and the other labels.
+  const std::vector<QRectF>& placedLabels() const { return placedLabels_; }
+
+ private:
+  void drawArrow(const QPointF& from, const QPointF& to, const QColor& colour, double width);
+  /// One arrow per joint for a joint-space vector: arcs at revolute joints, straight arrows
+  /// along prismatic ones; `labelFormat` takes the joint number, the value and the unit.
+  void drawJointArrows(const Eigen::VectorXd& rates, const QColor& colour, const char* labelFormat,
+                       double radius);
+  void drawLabel(const QPointF& at, const QString& text, const QColor& colour);
+  void drawLabelIn(const QRectF& box, const QString& text, const QColor& colour);
+  /// The arm and the legend as places no label may cover (built on first use in a paint).
+  LabelPlacer& labelPlacer();
+
+  QPainter& p_;
+  const ViewTransform& view_;
+  const SceneDocument& document_;
+  style::Sizes sizes_;
+  QSize viewport_;
+  CanvasPathCache* pathCache_;  ///< The canvas's, or nullptr
+  QRectF legendBox_{};
+  std::optional<LabelPlacer> labels_;
+  std::vector<QRectF> placedLabels_;
+};
+
+}  // namespace redlab::gui

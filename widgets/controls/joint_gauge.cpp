@@ -1,0 +1,43 @@
+#include "controls/joint_gauge.h"
+
+#include <cmath>
+
+#include "math_constants.h"
+#include "redlab/kinematics/kinematics.h"
+
+namespace redlab::gui {
+
+JointGauge::JointGauge(const ArmModel& model, const Eigen::VectorXd& q, int joint,
+                       const ViewTransform& view)
+    : type_(model.joints[joint].type),
+      origin_(framePoints(model, q).col(joint)),
+      baseAngle_(joint == 0 ? 0.0 : linkAngle(model, q, joint - 1)),
+      length_(model.joints[joint].length),
+      view_(view) {}
+
+QPointF JointGauge::point(double value) const {
+  if (type_ == JointType::Revolute) {
+    const double angle = baseAngle_ + value;
+    // Pixels have y down: a positive world angle turns counter-clockwise on screen.
+    return centre() + QPointF(kArcRadius * std::cos(angle), -kArcRadius * std::sin(angle));
+  }
+  const Eigen::Vector2d along(std::cos(baseAngle_), std::sin(baseAngle_));
+  const QPointF onSlide = view_.toPixels(origin_ + (length_ + value) * along);
+  // Right-hand normal of the slide, in pixels (y down): the bar sits below a slide along +x,
+  // away from the links that rise from it.
+  const QPointF normal(along.y(), along.x());
+  return onSlide + kBarOffset * normal;
+}
+
+double JointGauge::valueAt(const QPointF& pixel, double near) const {
+  const Eigen::Vector2d world = view_.toWorld(pixel) - origin_;
+  if (type_ == JointType::Prismatic) {
+    const Eigen::Vector2d along(std::cos(baseAngle_), std::sin(baseAngle_));
+    return world.dot(along) - length_;
+  }
+  double value = std::atan2(world.y(), world.x()) - baseAngle_;
+  value += 2.0 * kPi * std::round((near - value) / (2.0 * kPi));
+  return value;
+}
+
+}  // namespace redlab::gui

@@ -1,0 +1,399 @@
+#include "panels/solver_panel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QRegularExpression>
+#include <QVBoxLayout>
+
+#include <stdexcept>
+
+#include "controls/number_field.h"
+#include "controls/number_list.h"
+
+namespace redlab::gui {
+namespace {
+
+// A field that accepts what the session's edit (and so the scenario format) accepts; it
+// applies on Enter or focus loss, and reports an entry outside `range` instead of clamping it.
+NumberField* makeField(const QString& name, const NumberRange& range, double step,
+                       const QString& unit, const QString& tip) {
+  auto* field = new NumberField(name, range, unit);
+  field->setSingleStep(step);
+  field->setToolTip(QString("%1\n%2").arg(tip, field->rangeMessage()));
+  return field;
+}
+
+// The parameter kept in `field`, as the first method that reads it describes it; the methods
+// that share a field agree on it.
+const MethodParameter& describedParameter(ParameterField field) {
+  for (const MethodInfo& info : methodCatalogue())
+    if (const MethodParameter* parameter = info.parameter(field))
+      return *parameter;
+  throw std::logic_error("no method reads this parameter");
+}
+
+// The values the description allows a scalar parameter, with no upper end: the scenario
+// format has none either.
+NumberRange parameterRange(const MethodParameter& parameter) {
+  switch (parameter.bound) {
+    case ValueBound::NonNegative:
+      return atLeast(0.0);
+    case ValueBound::Positive:
+      return atLeast(0.0, /*open=*/true);
+    case ValueBound::Any:
+      break;
+  }
+  return NumberRange{};
+}
+
+NumberField* makeParameterField(ParameterField field, const QString& name) {
+  const MethodParameter& parameter = describedParameter(field);
+  return makeField(name, parameterRange(parameter), 0.01, "", parameter.help);
+}
+
+QLineEdit* makeParameterList(ParameterField field) {
+  auto* list = new QLineEdit;
+  list->setToolTip(describedParameter(field).help);
+  return list;
+}
+
+// The list a field shows: the settings' value, or the described default of every entry.
+Eigen::VectorXd shownList(const Eigen::VectorXd& values, int size, ParameterField field) {
+  return values.size() == size
+             ? values
+             : Eigen::VectorXd::Constant(size, describedParameter(field).defaultValue);
+}
+
+}  // namespace
+
+QString readableRates(const QString& text) {
+  // The subscript, when there is one, stays on q: q̇_N is the rate of q_N.
+  static const QRegularExpression dotted(QString::fromUtf8("q\\x{0307}(_[A-Za-z0-9]+)?"));
+  QString readable = text;
+  return readable.replace(dotted, "dq\\1/dt");
+}
+
+QString formulaLine(const MethodInfo& info) {
+  const QString equations = readableRates(QString::fromUtf8(info.equations));
+  if (info.reference[0] == '\0')
+    return equations;
+  return QString("%1 (%2)").arg(equations, QString::fromUtf8(info.reference));
+}
+
+SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
+    : QWidget(parent), document_(document) {
+  auto* layout = new QVBoxLayout(this);
+
+  auto* methodGroup = new QGroupBox("Method");
+  form_ = new QFormLayout(methodGroup);
+  method_ = new QComboBox;
+  for (const MethodInfo& info : methodCatalogue())
+    method_->addItem(info.title, static_cast<int>(info.method));
+  method_->setToolTip("The velocity-level method of Sec. 2.2 (step 4 of Sec. 2.3)");
+  form_->addRow("Method", method_);
+  equations_ = new QLabel;
+  equations_->setWordWrap(true);
+  form_->addRow("", equations_);
+  // One field per parameter a method may read; refresh() shows those the method reads.
+  lambda_ = makeParameterField(ParameterField::Lambda, "λ (damping)");
+  form_->addRow("λ (damping)", lambda_);
+  nullSpaceLambda_ = makeParameterField(ParameterField::NullSpaceLambda, "λ (Eq. 2.96)");
+  form_->addRow("λ (Eq. 2.96)", nullSpaceLambda_);
+  mainWeights_ = makeParameterList(ParameterField::MainWeights);
+  form_->addRow("W_e", mainWeights_);
+  dampingWeights_ = makeParameterList(ParameterField::DampingWeights);
+  form_->addRow("W_v", dampingWeights_);
+  priorityLambda_ = makeParameterField(ParameterField::PriorityLambda, "λ (priority)");
+  form_->addRow("λ (priority)", priorityLambda_);
+  gammaMax_ = makeParameterField(ParameterField::GammaMax, "γ_max");
+  form_->addRow("γ_max", gammaMax_);
+  rateBounds_ = makeParameterList(ParameterField::RateBounds);
+  form_->addRow("max |dq/dt|", rateBounds_);
+  parameterFields_ = {{ParameterField::Lambda, lambda_},
+                      {ParameterField::NullSpaceLambda, nullSpaceLambda_},
+                      {ParameterField::MainWeights, mainWeights_},
+                      {ParameterField::DampingWeights, dampingWeights_},
+                      {ParameterField::PriorityLambda, priorityLambda_},
+                      {ParameterField::GammaMax, gammaMax_},
+                      {ParameterField::RateBounds, rateBounds_}};
+  layout->addWidget(methodGroup);
+
+  auto* taskGroup = new QGroupBox("Additional tasks");
+  auto* tasks = new QFormLayout(taskGroup);
+  orientation_ = new QCheckBox("Hold orientation φ (Eq. 2.37)");
+  const NumberRange positive = atLeast(0.0, /*open=*/true);
+  orientationWeight_ =
+      makeField("W_c (orientation)", positive, 1.0, "", "Weight W_c of the orientation row");
+  tasks->addRow(orientation_);
+  tasks->addRow("   W_c", orientationWeight_);
+  jointLimits_ = new QCheckBox("Joint-limit avoidance (Sec. 2.4.1)");
+  jointLimits_->setToolTip(
+      "Configuration control: the inequality task of Eq. 2.74-2.77.\n"
+      "Null-space method: the p-norm cost of Eq. 2.88.");
+  w0_ = makeField("W_0", positive, 5.0, "",
+                  "W_0 of Eq. 2.74: the weight inside a buffer's inner edge");
+  p_ = makeField("p", between(2.0, kMaxCostNormOrder), 1.0, "",
+                 "p of the p-norm cost, Eq. 2.88 (the book uses 6)");
+  costGain_ = makeField("k", positive, 0.1, "", "Step gain k of v = -k grad Phi (Eq. 2.21)");
+  tasks->addRow(jointLimits_);
+  tasks->addRow("   W_0", w0_);
+  tasks->addRow("   p", p_);
+  tasks->addRow("   k", costGain_);
+  obstacles_ = new QCheckBox("Obstacle avoidance (Sec. 2.4.2)");
+  obstacleWeight_ =
+      makeField("W_c (obstacles)", positive, 100.0, "", "Weight W_c of each active obstacle row");
+  criticalPoint_ = new QComboBox;
+  criticalPoint_->addItem("Clamp to the link", static_cast<int>(CriticalPointRule::ClampToLink));
+  criticalPoint_->addItem("Infinite line (book, E7)",
+                          static_cast<int>(CriticalPointRule::InfiniteLine));
+  criticalPoint_->setToolTip(
+      "Where the critical point of Eq. 2.100 may lie: on the link "
+      "segment, or anywhere on its line as the book computes it");
+  recoveryGain_ = makeField("k_r", atLeast(0.0), 0.5, "1/s",
+                            "Push-out gain k_r: a link inside a surface of influence is pushed "
+                            "out at d-dot = k_r (r_o - d).\n0 is the book's task (Eq. 2.106), "
+                            "which only stops the approach.");
+  tasks->addRow(obstacles_);
+  tasks->addRow("   W_c", obstacleWeight_);
+  tasks->addRow("   Push-out k_r", recoveryGain_);
+  tasks->addRow("   Critical point", criticalPoint_);
+  layout->addWidget(taskGroup);
+
+  auto* liveGroup = new QGroupBox("Live loop");
+  auto* live = new QFormLayout(liveGroup);
+  gain_ = makeField("K", positive, 0.5, "1/s", "Gain K of x-dot = K (x^d - x)");
+  maxSpeed_ = makeField("Max speed", positive, 0.1, "m/s", "Largest commanded end-effector speed");
+  live->addRow("Gain K", gain_);
+  live->addRow("Max speed", maxSpeed_);
+  layout->addWidget(liveGroup);
+
+  message_ = new QLabel;
+  message_->setWordWrap(true);
+  message_->setStyleSheet("QLabel { color: #b03000; font-weight: bold; }");
+  message_->hide();
+  layout->addWidget(message_);
+  layout->addStretch(1);
+
+  connect(method_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
+    lastEdited_ = nullptr;
+    emit methodRequested(static_cast<Method>(method_->itemData(index).toInt()));
+  });
+  // Each number field: an entry it refuses is reported here; one it takes is requested, and
+  // remembered so that a refusal by the document frames it red.
+  const auto connectField = [this](NumberField* field, auto request) {
+    connect(field, &NumberField::entryRejected, this, &SolverPanel::showRejection);
+    connect(field, &NumberField::valueEdited, this, [this, field, request](double value) {
+      if (refreshing_)
+        return;
+      lastEdited_ = field;
+      request(value);
+    });
+  };
+  connectField(lambda_, [this](double value) {
+    ResolverSettings settings = document_.settings();
+    settings.lambda = value;
+    emit settingsRequested(settings);
+  });
+  connectField(nullSpaceLambda_, [this](double value) {
+    ResolverSettings settings = document_.settings();
+    settings.nullSpaceLambda = value;
+    emit settingsRequested(settings);
+  });
+  for (const auto& [field, widget] : {std::pair{ParameterField::PriorityLambda, priorityLambda_},
+                                      std::pair{ParameterField::GammaMax, gammaMax_}})
+    connectField(widget, [this, field = field](double value) {
+      ResolverSettings settings = document_.settings();
+      setScalarParameter(settings, field, value);
+      emit settingsRequested(settings);
+    });
+  connect(rateBounds_, &QLineEdit::editingFinished, this,
+          [this] { emitVectorSetting(rateBounds_, ParameterField::RateBounds); });
+  connect(mainWeights_, &QLineEdit::editingFinished, this,
+          [this] { emitVectorSetting(mainWeights_, ParameterField::MainWeights); });
+  connect(dampingWeights_, &QLineEdit::editingFinished, this,
+          [this] { emitVectorSetting(dampingWeights_, ParameterField::DampingWeights); });
+  const auto connectTask = [this](QCheckBox* box, SceneTask task) {
+    connect(box, &QCheckBox::toggled, this, [this, task](bool on) {
+      lastEdited_ = nullptr;
+      if (!refreshing_)
+        emit taskRequested(task, on);
+    });
+  };
+  connectTask(orientation_, SceneTask::Orientation);
+  connectTask(jointLimits_, SceneTask::JointLimits);
+  connectTask(obstacles_, SceneTask::Obstacles);
+  const auto connectWeight = [this, connectField](NumberField* field, SceneTask task) {
+    connectField(field, [this, task](double value) { emit taskWeightRequested(task, value); });
+  };
+  connectWeight(orientationWeight_, SceneTask::Orientation);
+  connectWeight(w0_, SceneTask::JointLimits);
+  connectWeight(obstacleWeight_, SceneTask::Obstacles);
+  connectField(p_,
+               [this](double value) { emit costParametersRequested(value, costGain_->value()); });
+  connectField(costGain_,
+               [this](double value) { emit costParametersRequested(p_->value(), value); });
+  connectField(recoveryGain_, [this](double value) { emit recoveryGainRequested(value); });
+  connect(criticalPoint_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
+    lastEdited_ = nullptr;
+    emit criticalPointRuleRequested(
+        static_cast<CriticalPointRule>(criticalPoint_->itemData(index).toInt()));
+  });
+  connectField(gain_, [this](double value) {
+    LiveStepOptions options = document_.liveOptions();
+    options.gain = value;
+    emit liveOptionsRequested(options);
+  });
+  connectField(maxSpeed_, [this](double value) {
+    LiveStepOptions options = document_.liveOptions();
+    options.maxSpeed = value;
+    emit liveOptionsRequested(options);
+  });
+
+  connect(&document_, &SceneDocument::sceneChanged, this, &SolverPanel::refresh);
+  refresh();
+}
+
+QCheckBox* SolverPanel::taskBox(SceneTask task) const {
+  switch (task) {
+    case SceneTask::Orientation:
+      return orientation_;
+    case SceneTask::JointLimits:
+      return jointLimits_;
+    case SceneTask::Obstacles:
+      return obstacles_;
+  }
+  return nullptr;
+}
+
+void SolverPanel::showResult(const QString& problem) {
+  if (!problem.isEmpty() && lastEdited_ != nullptr)
+    lastEdited_->showRefused();  // the entry stays, red; the value in effect is the document's
+  lastEdited_ = nullptr;
+  if (problem.isEmpty()) {
+    // The request was taken: entries refused before are no longer the question.
+    for (NumberField* field : findChildren<NumberField*>())
+      if (field->showsRefusedEntry())
+        field->discardEntry();
+  }
+  showRejection(problem);
+  if (problem.isEmpty())
+    refresh();  // show the document's values again
+}
+
+void SolverPanel::showRejection(const QString& message) {
+  message_->setText(message);
+  message_->setVisible(!message.isEmpty());
+}
+
+QString SolverPanel::message() const {
+  return message_->isVisible() ? message_->text() : QString();
+}
+
+void SolverPanel::setRowVisible(QWidget* field, bool visible) {
+  field->setVisible(visible);
+  if (QWidget* label = form_->labelForField(field))
+    label->setVisible(visible);
+}
+
+void SolverPanel::refresh() {
+  refreshing_ = true;
+  const ResolverSettings& settings = document_.settings();
+  const Method method = settings.method;
+  const MethodInfo& info = methodInfo(method);
+  method_->setCurrentIndex(method_->findData(static_cast<int>(method)));
+  lambda_->setValue(scalarParameter(settings, ParameterField::Lambda));
+  nullSpaceLambda_->setValue(scalarParameter(settings, ParameterField::NullSpaceLambda));
+  priorityLambda_->setValue(scalarParameter(settings, ParameterField::PriorityLambda));
+  gammaMax_->setValue(scalarParameter(settings, ParameterField::GammaMax));
+  rateBounds_->setText(formatNumberList(shownList(
+      settings.rateBounds, parameterSize(ParameterSize::PerJoint), ParameterField::RateBounds)));
+  rateBounds_->setStyleSheet({});
+  for (const auto& [field, widget] : parameterFields_)
+    setRowVisible(widget, info.reads(field));
+  mainWeights_->setText(formatNumberList(shownList(settings.mainWeights,
+                                                   parameterSize(ParameterSize::PerTaskCoordinate),
+                                                   ParameterField::MainWeights)));
+  dampingWeights_->setText(
+      formatNumberList(shownList(settings.dampingWeights, parameterSize(ParameterSize::PerJoint),
+                                 ParameterField::DampingWeights)));
+  mainWeights_->setStyleSheet({});
+  dampingWeights_->setStyleSheet({});
+
+  orientation_->setChecked(document_.taskEnabled(SceneTask::Orientation));
+  orientationWeight_->setValue(document_.taskWeight(SceneTask::Orientation));
+  jointLimits_->setChecked(document_.taskEnabled(SceneTask::JointLimits));
+  w0_->setValue(document_.taskWeight(SceneTask::JointLimits));
+  // A method that follows a cost avoids the joint limits by the p-norm cost (Eq. 2.88), the
+  // others by the weighted task of Eq. 2.74-2.77.
+  const bool followsCost = info.usesSecondaryVector;
+  w0_->setEnabled(!followsCost);
+  p_->setEnabled(followsCost);
+  costGain_->setEnabled(followsCost);
+  if (const auto& cost = document_.scenario().cost) {
+    p_->setValue(cost->type == ScenarioCost::Type::PNorm ? cost->p : 2.0);
+    costGain_->setValue(cost->stepGain);
+  } else {
+    p_->setValue(6.0);  // the book's p (Eq. 2.88)
+    costGain_->setValue(1.0);
+  }
+  obstacles_->setChecked(document_.taskEnabled(SceneTask::Obstacles));
+  obstacleWeight_->setValue(document_.taskWeight(SceneTask::Obstacles));
+  recoveryGain_->setValue(document_.recoveryGain());
+  criticalPoint_->setCurrentIndex(
+      criticalPoint_->findData(static_cast<int>(document_.criticalPointRule())));
+  const bool anyTask = !document_.scenario().tasks.empty();
+  const QString note = info.usesTasks || followsCost || !anyTask
+                           ? QString()
+                           : QString(
+                                 "\n%1 does not use additional tasks: "
+                                 "they are only evaluated.")
+                                 .arg(info.title);
+  equations_->setText(formulaLine(info) + note);
+  gain_->setValue(document_.liveOptions().gain);
+  maxSpeed_->setValue(document_.liveOptions().maxSpeed);
+  refreshing_ = false;
+}
+
+int SolverPanel::parameterSize(ParameterSize size) const {
+  switch (size) {
+    case ParameterSize::Scalar:
+      return 1;
+    case ParameterSize::PerTaskCoordinate:
+      return taskDimension(document_.scenario().problem.space);
+    case ParameterSize::PerJoint:
+      return document_.model().dof();
+    case ParameterSize::PerTaskRow:
+      break;
+  }
+  throw std::logic_error("the panel has no field for a list per task row");
+}
+
+void SolverPanel::emitVectorSetting(QLineEdit* field, ParameterField parameterField) {
+  if (refreshing_)
+    return;
+  lastEdited_ = nullptr;
+  const MethodParameter& parameter = describedParameter(parameterField);
+  const NumberListParse parsed = parseNumberList(field->text(), parameterSize(parameter.size),
+                                                 parameter.bound == ValueBound::Positive);
+  if (!parsed.problem.isEmpty()) {
+    field->setStyleSheet("QLineEdit { border: 2px solid #d55e00; }");
+    showResult(
+        QString("%1: %2").arg(readableRates(QString::fromUtf8(parameter.label)), parsed.problem));
+    return;
+  }
+  field->setStyleSheet({});
+  ResolverSettings settings = document_.settings();
+  if (parameterField == ParameterField::MainWeights)
+    settings.mainWeights = parsed.values;
+  else if (parameterField == ParameterField::RateBounds)
+    settings.rateBounds = parsed.values;
+  else
+    settings.dampingWeights = parsed.values;
+  emit settingsRequested(settings);
+}
+
+}  // namespace redlab::gui
