@@ -1,4 +1,4 @@
-// The speed targets of issue 13: a circle run of a 7R arm with N = 10^4 (under 10 ms), kept
+// The speed targets of the paths: a circle run of a 7R arm with N = 10^4 (under 10 ms), kept
 // whole as the app plans it and streamed as the CLI runs it, and the workspace and
 // singularity rasters of a 7R arm (under 200 ms) and of the 3R arm of the tests.
 

@@ -1,4 +1,4 @@
-// The rule of issue 14 for `rates`: --lambda, --gamma-max, --qdot-max and --extra/--zdot are
+// The flag rule of `rates`: --lambda, --gamma-max, --qdot-max and --extra/--zdot are
 // accepted exactly by the methods that read them; any other method refuses the flag with exit
 // 2 and one line naming the flag and the method.
 

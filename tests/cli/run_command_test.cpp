@@ -222,7 +222,7 @@ TEST(RunCommand, CsvHasAHeaderAndOneRowPerStep) {
     EXPECT_NEAR(std::stod(last[1 + i]), report["q_final"][i].get<double>(), 1e-9);
 }
 
-// Issue 12, item 12: a compare file's variants were ignored without a word. Each now runs on
+// A compare file's variants must not be ignored without a word (as they once were). Each runs on
 // the scene's plan, as in the app's compare mode, and is reported; its final posture is the
 // core's run of the variant's problem.
 TEST(RunCommand, ACompareFileRunsAndReportsEveryVariant) {

@@ -1,4 +1,4 @@
-// `run` along a path (issue 13): max_path_error, the circle's cycle_postures and cycle_drift in
+// `run` along a path: max_path_error, the circle's cycle_postures and cycle_drift in
 // --json and in the text, the CSV's path_deviation_m, and the files and flags it refuses.
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// View > Workspace and View > Singularities (issue 13, section 3): the reachable workspace of
+/// View > Workspace and View > Singularities: the reachable workspace of
 /// the document's arm within its joint limits as a faint fill under the arm, and where a
 /// posture reaching a point has sigma_min(J_e) below kSingularityThreshold as a hatch.
 ///

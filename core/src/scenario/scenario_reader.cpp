@@ -28,8 +28,8 @@ constexpr std::size_t kMaxJoints = kMaxArmJoints;
 constexpr long long kMaxIntervals = kMaxPlanIntervals;
 constexpr std::size_t kMaxObstacles = 64;
 constexpr std::size_t kMaxTasks = 16;
-// Compare mode draws at most four ghost arms, each in its own colour and dash (the issue's
-// "two to four methods" beside the scene's own); a fifth would look like the first.
+// Compare mode draws at most four ghost arms, each in its own colour and dash (two to four
+// methods beside the scene's own, the most a slide compares); a fifth would look like the first.
 constexpr std::size_t kMaxVariants = 4;
 constexpr std::size_t kMaxNameLength = 64;
 // A drawn path is simplified to at most 64 points; a file may give more, within reason.

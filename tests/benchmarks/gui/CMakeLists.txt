@@ -1,6 +1,6 @@
 # Frame timings of the desktop app on Qt's offscreen platform (software raster, as under Xvfb):
 # the document's live step with the Box2D check, the canvas paint, the plot refresh and the
-# whole frame, for the issue's 20-link arm with 10 obstacles; and a frame of playback of
+# whole frame, for a worst case, a 20-link arm with 10 obstacles; and a frame of playback of
 # Example 2.9 planned with N = 10^6 intervals (the decimated plots and canvas path).
 add_executable(frame_benchmarks frame_benchmarks.cpp)
 target_link_libraries(frame_benchmarks PRIVATE redlab_widgets benchmark::benchmark)

@@ -1,4 +1,4 @@
-// One frame of the desktop app, piece by piece, for the worst case: a 20-link arm with
+// One frame of the desktop app, piece by piece, for a worst case: a 20-link arm with
 // 10 obstacles guarding every link, under configuration control with joint-limit and obstacle
 // avoidance. Qt runs on the offscreen platform, whose raster engine is the one Xvfb uses.
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// The workspace and singularity rasters (issue 13, section 3) on arms whose workspace is known:
+// The workspace and singularity rasters on arms whose workspace is known:
 // a 2R arm's annulus |l1 - l2| <= r <= l1 + l2 and the radii where its sigma_min is small, a
 // 3R arm with limits against a fine Monte-Carlo estimate of its area, determinism and cancel.
 #include <gtest/gtest.h>

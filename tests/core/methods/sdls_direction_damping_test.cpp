@@ -1,5 +1,5 @@
-// The damping of each singular direction that methodMatrices() lists for sdls (issue 14, the
-// matrix inspector): on seeded random arms each entry is in [0, 1], the shares it scales add
+// The damping of each singular direction that methodMatrices() lists for sdls (the
+// matrix inspector shows them): on seeded random arms each entry is in [0, 1], the shares it scales add
 // up to q-dot when the total is not clamped, and a bound far above the rates damps nothing.
 #include <gtest/gtest.h>
 

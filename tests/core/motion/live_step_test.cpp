@@ -75,7 +75,7 @@ TEST_P(LiveStepEveryMethod, StaysCalmBeforeAnUnreachableTarget) {
 }
 
 TEST_P(LiveStepEveryMethod, AHeldJointStaysWhileTheOthersReachTheTarget) {
-  // Classroom issue, item 3: a pose drag holds its joint; the live step moves the others only,
+  // A pose drag holds its joint; the live step moves the others only,
   // solving without the held joint's column, so they still bring the tip to the target.
   const RedundancyProblem problem = prrProblem(GetParam());
   VelocityResolver resolver(problem.settings);

@@ -1,4 +1,4 @@
-// Paths other than the straight line (issue 13): x_d(t) and x-dot_d(t) of a polyline and a
+// Paths other than the straight line: x_d(t) and x-dot_d(t) of a polyline and a
 // circle against hand values and finite differences, the vertex and end rules, the checks,
 // and the runs that track them with x-dot_d + K_p (x_d - x), with Euler and with RK4.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// How a run hands out its steps (issue 12, items 1, 2 and 10): kept whole in one block,
+// How a run hands out its steps: kept whole in one block,
 // streamed one instant at a time with nothing kept, refused before it starts when keeping it
 // would exceed the memory budget, cancelled by its observer, and refused for a deceleration
 // that makes Eq. 2.69 diverge.

@@ -1,4 +1,4 @@
-// sns's task scale and saturated joints in a run's history (issue 14): recorded per step for
+// sns's task scale and saturated joints in a run's history: recorded per step for
 // sns only, consistent with the rates the run took, and tallied alike kept or streamed.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The scenario file's "path", "trajectory.path_gain" and the joint_positions task's "joints"
-// (issue 13): read, written back unchanged, and refused with the field's name.
+// read, written back unchanged, and refused with the field's name.
 #include <gtest/gtest.h>
 
 #include <string>

@@ -90,7 +90,7 @@ TEST(SessionCompare, AVariantThatCannotRunGetsAFailedRowAndTheOthersRun) {
 }
 
 TEST(SessionCompare, BeforeTheFirstFrameEachRowShowsTheDistanceTheStatusShows) {
-  // Classroom issue, item 7: after a compare example was loaded in live mode the table said
+  // Once, after a compare example was loaded in live mode, the table said
   // error 0.00 while the arm was 353.55 mm from its target, and "Min clearance 0.00" with no
   // obstacle at all.
   LabSession session;

@@ -94,7 +94,7 @@ TEST(SessionLive, FailingMethodKeepsThePostureAndSaysWhy) {
   session.step();
   EXPECT_TRUE(session.statusIsError());
   EXPECT_NE(session.status().find("posture is kept"), std::string::npos) << session.status();
-  // Classroom issue, item 13 (c): the refusal says how to fix it.
+  // The refusal says how to fix it.
   EXPECT_NE(session.status().find("tick Hold orientation"), std::string::npos) << session.status();
   // Done as it says, the method runs.
   ASSERT_TRUE(session.apply(edit::SetTaskEnabled{SessionTask::Obstacles, false}).ok());
@@ -129,7 +129,7 @@ TEST(SessionLive, ClockRunsOnlyWhenStartedAndStepTakesItsDt) {
 }
 
 TEST(SessionLive, AJointDraggedPastItsLimitIsSaidAndBroughtBack) {
-  // Issue "in front of a class", item 1: a pose drag left q2 = 2.28 rad past its pi/2 limit
+  // A pose drag once left q2 = 2.28 rad past its pi/2 limit
   // and the tip stalled 416 mm from an easy target. The app's scene recovers it (k_q = 2/s).
   LabSession session;
   const Eigen::Vector2d target = session.target().head<2>();
@@ -145,7 +145,7 @@ TEST(SessionLive, AJointDraggedPastItsLimitIsSaidAndBroughtBack) {
   const JointLimits& limits = *session.model().joints[1].limits;
   EXPECT_LE(session.posture()[1], limits.upper) << "back inside its range";
   // With q1 and q2 both in their buffers the arm then creeps along the limits (the slow
-  // approach the classroom issue's item 4 is about) and reaches the target within 25 s.
+  // approach a lecturer once took for a trap) and reaches the target within 25 s.
   runFrames(session, 1320);
   EXPECT_LT(tipDistance(session, target), 1e-3);
   EXPECT_EQ(jointsOutsideLimits(session.model(), session.posture()), 0);

@@ -1,4 +1,4 @@
-// The live trap (classroom issue, item 4): an arm that comes to rest short of its target, held
+// The live trap: an arm that comes to rest short of its target, held
 // by an obstacle or a limit, either gets back or the status line says what holds it.
 #include <gtest/gtest.h>
 

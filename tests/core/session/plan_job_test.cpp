@@ -1,4 +1,4 @@
-// Planning as a job that leaves the session (issue 12, item 3): preparePlan() copies what the
+// Planning as a job that leaves the session: preparePlan() copies what the
 // run needs, runPlanJob() runs it without the session, acceptPlan() installs it only if the
 // scene is still the one it was planned for. A plan runner receives the long jobs.
 #include <gtest/gtest.h>

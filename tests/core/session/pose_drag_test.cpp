@@ -1,4 +1,4 @@
-// Pose drags in live mode (classroom issue, item 3): while a link is in hand the live step
+// Pose drags in live mode: while a link is in hand the live step
 // holds its joint, so only the drag moves it and the other joints go on tracking the target;
 // the drag stops at the joint's limits.
 #include <gtest/gtest.h>
@@ -61,7 +61,7 @@ TEST(SessionPoseDrag, TheGhostsHoldTheJointToo) {
 }
 
 TEST(SessionPoseDrag, APoseDragStopsAtTheJointsLimits) {
-  // Item 1 of the issue began with a pose drag that left q2 = 2.28 rad past its pi/2 limit.
+  // A pose drag once left q2 = 2.28 rad past its pi/2 limit.
   LabSession session;
   const EditOutcome outcome = session.apply(edit::SetJointValue{1, 2.28});
   ASSERT_TRUE(outcome.ok()) << outcome.error;

@@ -1,5 +1,5 @@
-// The status line after a run of sns says how far the joint-rate box slowed the task (issue
-// 14): the smallest task scale and the steps slowed, the same figures `redundancy-cli run`
+// The status line after a run of sns says how far the joint-rate box slowed the task:
+// the smallest task scale and the steps slowed, the same figures `redundancy-cli run`
 // reports; a run of another method says nothing of a scale.
 #include <gtest/gtest.h>
 

@@ -83,12 +83,12 @@ TEST(SessionTrajectory, APlanChangeIsKeptForTheNextRunAndANewPostureGoesBackToLi
   ASSERT_TRUE(session.apply(edit::SetPosture{Eigen::Vector3d(0.1, 0.2, 0.3)}).ok());
   EXPECT_EQ(session.mode(), RunMode::Live);
   EXPECT_FALSE(session.trajectory().has_value());
-  // Classroom issue, item 9: the summary of a dropped run does not stay in the status line.
+  // The summary of a dropped run does not stay in the status line.
   EXPECT_EQ(session.status().find("Trajectory of"), std::string::npos) << session.status();
 }
 
 TEST(SessionTrajectory, Example27AtTheEndNamesTheActiveTaskWhoseWeightTheMatricesShow) {
-  // Classroom issue, item 7: at t = 10 s the status said "active: none" (the run's history
+  // Once, at t = 10 s, the status said "active: none" (the run's history
   // resolves nothing at its last instant) while the matrix inspector, evaluating the tasks at
   // the posture, showed W_c = 19.9 for q2. Both now read shownRates().
   LabSession session;

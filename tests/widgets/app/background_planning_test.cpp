@@ -1,4 +1,4 @@
-// A long plan does not hold the window (issue 12, item 3): Example 2.9 with N = 10^6 plans on
+// A long plan does not hold the window: Example 2.9 with N = 10^6 plans on
 // the document's worker thread, the run controls show its progress and a Cancel button, the
 // event loop and the live loop go on, and an edit meanwhile leads to the edited scene's run.
 #include <gtest/gtest.h>

@@ -154,7 +154,7 @@ TEST_F(MainWindowTest, PoseModeDragSetsThePostureByForwardKinematics) {
 }
 
 TEST_F(MainWindowTest, APoseDragHoldsItsJointAgainstTheLiveLoopAndStopsAtTheLimit) {
-  // Classroom issue, item 3: the live loop moved the joint under the cursor.
+  // The live loop once moved the joint under the cursor.
   canvas().setPoseMode(true);
   ASSERT_TRUE(document().setTarget(Eigen::Vector2d(0.7, 0.6)).isEmpty());
   const QPoint from = (0.5 * (canvas().jointPixel(1) + canvas().jointPixel(2))).toPoint();

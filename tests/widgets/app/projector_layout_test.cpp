@@ -82,7 +82,7 @@ TEST_P(ProjectorLayout, EverythingFitsAndTheCanvasHasHalfTheHeight) {
   window.setPresentation(false);  // the application font is shared with the next test
 }
 
-// The Arm tab (issue 14's last gap): its widgets get the width they need, nothing scrolls
+// The Arm tab: its widgets get the width they need, nothing scrolls
 // sideways, and at 1280 px the table's headings show whole, for the book's arm and the
 // seven-joint preset.
 TEST_P(ProjectorLayout, TheArmTabFitsWithoutScrollingSideways) {

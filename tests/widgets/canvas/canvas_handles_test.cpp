@@ -211,7 +211,7 @@ TEST_F(CanvasHandlesTest, ALinkDragTurnsItsJointTowardTheMouseAndHoldsItMeanwhil
   const JointGauge gauge(document_.model(), document_.posture(), kLink, view_);
   const double wanted = document_.posture()[kLink] + 0.3;
   RecordedRequests requests;
-  // Classroom issue, item 3: the live loop keeps the joint still while its link is in hand.
+  // The live loop keeps the joint still while its link is in hand.
   link->press(gauge.point(document_.posture()[kLink]), requests);
   EXPECT_EQ(requests.heldJoint, kLink);
   link->dragTo(gauge.point(wanted), requests);

@@ -1,6 +1,6 @@
 // The canvas on a projector: the legend can be hidden (L, View > Legend) and carried to any
 // corner, Fit keeps the arm and the target clear of it, and the joint-rate labels never cover
-// a link or a joint (issue 11, item 10).
+// a link or a joint.
 #include <gtest/gtest.h>
 
 #include <QAction>
@@ -65,7 +65,7 @@ class CanvasLegendTest : public ::testing::Test {
 };
 
 TEST_F(CanvasLegendTest, FitKeepsTheArmAndTheTargetClearOfTheLegendInEveryCorner) {
-  // The live trap's corner (issue 11, item 4): a target far up and right, where the legend
+  // The live trap's corner: a target far up and right, where the legend
   // sat; and Example 2.9's trajectory scene with its obstacle.
   ASSERT_TRUE(document_.setTarget(Eigen::Vector2d(2.4, 1.1)).isEmpty());
   // The projector's shapes: F5 at 1280 x 800 leaves a wide, low canvas; 1024 x 700 a small one.

@@ -1,6 +1,6 @@
 // What the canvas says besides the scene: a refused edit or a failing method also shows as a
-// banner on the canvas that fades (issue 11, item 15), and the hover line never keeps the
-// text of a scene or mode that is gone (item 9).
+// banner on the canvas that fades, and the hover line never keeps the
+// text of a scene or mode that is gone.
 #include <gtest/gtest.h>
 
 #include <QApplication>

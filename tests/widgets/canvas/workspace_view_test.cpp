@@ -1,4 +1,4 @@
-// View > Workspace and View > Singularities (issue 13, section 3): the shading comes from a
+// View > Workspace and View > Singularities: the shading comes from a
 // worker thread after the action is toggled, follows arm edits (and only them), a newer edit
 // cancels the computation of an older one, closing the window mid-computation neither hangs
 // nor crashes, and switching the views off leaves the canvas exactly as it was.

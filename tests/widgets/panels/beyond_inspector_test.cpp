@@ -1,4 +1,4 @@
-// The matrix inspector for the five methods beyond chapter 2 (issue 14), on the offscreen
+// The matrix inspector for the five methods beyond chapter 2, on the offscreen
 // platform: each shows its own matrices (J+, P, J_c P and its inverse; W; the saturation set
 // and the task scale; the damping of each singular direction), the matrices reproduce the
 // q-dot shown by the method's form, and in a run that q-dot is the one the run took; live, wln

@@ -1,4 +1,4 @@
-// The five compare scenes of issue 14 in the app: each loads, plans its own run and a run per
+// The compare scenes of the methods beyond chapter 2 in the app: each loads, plans its own run and a run per
 // ghost with no error, and the compare table has a row per arm with finite figures.
 #include <gtest/gtest.h>
 

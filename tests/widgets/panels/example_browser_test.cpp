@@ -98,7 +98,7 @@ TEST_F(ExampleBrowserTest, OpenFileButtonAsksForAFile) {
   EXPECT_EQ(loads.count(), 0);
 }
 
-// Classroom issue, item 14.
+// The keyboard loads an entry, and the list marks the one that is loaded.
 int rowOf(const ExampleBrowser& browser, const QString& name) {
   for (int row = 0; row < static_cast<int>(browser.entries().size()); ++row)
     if (browser.entries()[row].name == name)

@@ -109,7 +109,7 @@ TEST(MatrixInspector, SplitsTheNullSpaceRatesIntoTheirTwoParts) {
 }
 
 TEST(MatrixInspector, Example27AtTheEndShowsTheWeightOfTheTaskTheStatusCallsActive) {
-  // Classroom issue, item 7: at t = 10 s the status said "active: none" beside W_c = 19.9.
+  // Once, at t = 10 s, the status said "active: none" beside W_c = 19.9.
   SceneDocument document;
   loadExample(document, "example-2.7");
   ASSERT_TRUE(document.planTrajectory().isEmpty());

@@ -1,4 +1,4 @@
-// The plan fields and the solver panel's number fields tell the truth (classroom issue, item 8):
+// The plan fields and the solver panel's number fields tell the truth:
 // what they show is in effect, an entry outside the scenario format's range is refused in red
 // and named instead of clamped or dropped, and an edit re-plans by itself. In live mode the
 // controls that do nothing there rest (item 14).

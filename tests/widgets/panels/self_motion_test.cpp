@@ -101,7 +101,7 @@ QPoint handleCentre(const QSlider& slider) {
       .center();
 }
 
-// Classroom issue, item 5: the panel as the window holds it, behind another tab.
+// The panel as the window holds it, behind another tab.
 class SelfMotionInTheWindow : public test::WindowTest {
  protected:
   SelfMotionPanel& panel() { return *window_.selfMotionPanel(); }

@@ -1,4 +1,4 @@
-// The solver panel's formula line (issue 14): q-dot written as dq/dt, as the rest of the app
+// The solver panel's formula line: q-dot written as dq/dt, as the rest of the app
 // writes it, because a q with a combining dot above is not drawn by many fonts; every method's
 // line keeps its equations, and the methods beyond the chapter name their paper.
 #include <gtest/gtest.h>

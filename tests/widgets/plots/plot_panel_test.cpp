@@ -455,7 +455,7 @@ TEST(PlotPanel, ExportsPngAndPdfAndRefusesAPathItCannotWrite) {
   EXPECT_TRUE(panel.exportPlot(PlotKind::JointPositions, wrongSuffix).contains(wrongSuffix));
 }
 
-// Issue 11, item 11: on screen the panel is a strip under the canvas (1496 x 169 at 1500 px);
+// On screen the panel is a strip under the canvas (1496 x 169 at 1500 px);
 // its export is a slide, laid out at that shape, with text that reads at the back of a room.
 TEST(PlotPanel, ExportsAPngOfASlidesShapeWhateverThePanelsShape) {
   SceneDocument document;

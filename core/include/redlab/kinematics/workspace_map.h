@@ -2,7 +2,7 @@
 /// \file
 /// The reachable workspace of an arm within its joint limits, and where in it the arm can be
 /// near-singular (sigma_min(J_e) below a threshold, Sec. 2.2.1.1), as two rasters over the
-/// square around the reach disc (issue 13, section 3). Qt-free and deterministic, so the app
+/// square around the reach disc. Qt-free and deterministic, so the app
 /// can compute them on a worker thread and cancel a computation an arm edit made stale.
 ///
 /// How: joint 1 turns the whole chain, so the chain from joint 2 on is marked in joint 1's

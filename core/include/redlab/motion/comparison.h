@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Several methods (or one method with several parameter sets) on the same exercise, side by
-/// side: the figures a lecture compares them by (issue "compare mode"). Each variant is run by
+/// side: the figures a lecture compares them by. Each variant is run by
 /// runTrajectory() exactly as it would be alone, then checked with Box2D.
 
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// A stroke drawn with the mouse as a polyline path (issue 13, "Path > Draw"): the mouse gives
+/// A stroke drawn with the mouse as a polyline path (Path > Draw): the mouse gives
 /// a point per move event, hundreds along a stroke, most of them on nearly straight stretches.
 /// The path keeps the few that carry its shape, at most a fixed number, so that its vertices
 /// stay few enough to drag one by one and the scenario file stays readable.

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// End-effector paths other than the book's straight line (issue 13): a polyline through
+/// End-effector paths other than the book's straight line: a polyline through
 /// chosen points and a circle run K times, both traversed over the period T. For such a path
 /// step 3 plans v_k = x-dot_d(t_k) + K_p (x_d(t_k) - x_k) instead of Eq. 2.69, so the
 /// position error stays bounded instead of being divided out as t approaches T.

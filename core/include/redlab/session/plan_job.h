@@ -4,7 +4,7 @@
 /// copies what the run needs into a PlanJob (LabSession::preparePlan()), runPlanJob() does the
 /// work without the session, on any thread, and LabSession::acceptPlan() installs the
 /// PlanOutcome if nothing has changed since. A front end can so plan a long run (N up to 10^7)
-/// on a worker thread while the window goes on (issue 12, item 3).
+/// on a worker thread while the window goes on.
 
 #include <atomic>
 #include <cstdint>

@@ -12,7 +12,7 @@
 namespace redlab {
 namespace {
 
-// A rate this close to its bound is within it (the 1e-12), and an a_i this small
+// A rate this close to its bound is within it (a few ulps of a unit rate), and an a_i this small
 // cannot be scaled into the box.
 constexpr double kBoxTolerance = 1e-12;
 constexpr double kNoBound = std::numeric_limits<double>::infinity();

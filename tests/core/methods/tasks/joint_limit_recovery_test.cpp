@@ -1,4 +1,4 @@
-// The joint-limit task's recovery term (issue "in front of a class", item 1): the book's task
+// The joint-limit task's recovery term: the book's task
 // (Eq. 2.74-2.77) only stops a joint from moving further toward its limit, so a joint that is
 // already past one stays there. With k_q > 0 a joint beyond a limit asks for
 // z-dot^d = -k_q (q - q_limit); inside the range nothing changes, so every book number stays.

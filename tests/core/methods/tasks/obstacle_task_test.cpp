@@ -106,7 +106,7 @@ TEST(ObstacleTask, PointClampedToTheFarEndOfAPrismaticLinkMovesWithItsExtension)
   EXPECT_NE(block.jacobian(0, 0), 0.0);
 }
 
-// Issue 12, item 11: a prismatic link whose length l_i + q_i is negative reaches back from its
+// A prismatic link whose length l_i + q_i is negative reaches back from its
 // joint; the clamp rule used [0, L] as if L >= 0, so it pinned the critical point to the joint
 // and never saw an obstacle beside the physical segment (an outside check found 0 active steps
 // where the segment was inside r_o for 211).
