@@ -74,6 +74,11 @@ add_executable(no_allocation_test core/no_allocation_test.cpp)
 target_link_libraries(no_allocation_test PRIVATE redlab_test_support GTest::gtest_main)
 gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60)
 
+# The layers of the core as each subsystem's README states them (core/src/*/README.md).
+add_test(NAME architecture.include_layers
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.cmake)
+
 add_subdirectory(cli)
 
 if(REDLAB_BUILD_GUI)

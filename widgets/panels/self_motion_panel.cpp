@@ -16,6 +16,7 @@
 #include "document/scene_document.h"
 #include "redlab/kinematics/kinematics.h"
 #include "redlab/methods/costs.h"
+#include "redlab/methods/tasks/obstacle_task.h"
 
 namespace redlab::gui {
 namespace {

@@ -121,16 +121,6 @@ double manipulability(const ArmModel& model, TaskSpace space, const Eigen::Vecto
   return manipulability(endEffectorJacobian(model, q, space));
 }
 
-double obstacleClearance(const ArmModel& model, const Eigen::VectorXd& q,
-                         const std::vector<Obstacle>& obstacles) {
-  double clearance = std::numeric_limits<double>::infinity();
-  for (const Obstacle& obstacle : obstacles)
-    for (int link = 0; link < model.dof(); ++link)
-      clearance =
-          std::min(clearance, criticalPoint(model, q, link, obstacle).distance - obstacle.radius);
-  return clearance;
-}
-
 int settlingIndex(const std::vector<double>& values, int start, bool maximize) {
   const int count = static_cast<int>(values.size());
   if (count == 0 || start < 0 || start >= count)

@@ -45,17 +45,11 @@ TEST(SelfMotion, SettlesAtTheNearestOptimumInTheImprovingDirection) {
   EXPECT_EQ(settlingIndex(values, 2, /*maximize=*/false), 2) << "already at the minimum";
 }
 
-TEST(SelfMotion, ManipulabilityAndClearance) {
+TEST(SelfMotion, ManipulabilityIsZeroAtTheSingularPosture) {
   const ArmModel arm = prrArm();
   // Example 2.2 (b): the singular posture has w = 0.
   EXPECT_NEAR(manipulability(arm, TaskSpace::Position, Eigen::Vector3d(0.25, samples::kPi / 2, 0)),
               0.0, 1e-12);
-  Obstacle obstacle;
-  obstacle.centre = Eigen::Vector2d(0.0, -1.0);
-  obstacle.radius = 0.2;
-  // All links lie on or above the x axis here: the base link is 1 m from the centre.
-  EXPECT_NEAR(obstacleClearance(arm, Eigen::Vector3d(0.0, 0.5, 0.5), {obstacle}), 0.8, 1e-12);
-  EXPECT_TRUE(std::isinf(obstacleClearance(arm, Eigen::Vector3d(0.0, 0.5, 0.5), {})));
 }
 
 }  // namespace

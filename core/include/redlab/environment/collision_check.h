@@ -37,7 +37,6 @@
 
 #include "redlab/environment/environment.h"
 #include "redlab/kinematics/arm_model.h"
-#include "redlab/methods/tasks/obstacle_task.h"
 #include "redlab/motion/trajectory.h"
 
 // Box2D's warm-start record of a distance query; its header stays inside the .cpp.

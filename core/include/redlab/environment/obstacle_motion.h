@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "redlab/methods/tasks/obstacle_task.h"
+#include "redlab/environment/environment.h"
 
 namespace redlab {
 

@@ -12,7 +12,6 @@
 
 #include "redlab/kinematics/arm_model.h"
 #include "redlab/kinematics/kinematics.h"
-#include "redlab/methods/tasks/obstacle_task.h"
 
 namespace redlab {
 
@@ -36,11 +35,6 @@ SelfMotionPath traceSelfMotion(const ArmModel& model, TaskSpace space, const Eig
 
 /// Manipulability w = sqrt(det(J_e J_e^T)), the product of J_e's singular values.
 double manipulability(const ArmModel& model, TaskSpace space, const Eigen::VectorXd& q);
-
-/// Smallest distance from any link segment to any obstacle surface of influence, d - r_o (m);
-/// +infinity without obstacles.
-double obstacleClearance(const ArmModel& model, const Eigen::VectorXd& q,
-                         const std::vector<Obstacle>& obstacles);
 
 /// Where gradient projection would settle along a sampled curve: from `start`, step toward
 /// lower values (or higher, with `maximize`) while the value improves. Returns that index.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "kinematics/kinematics_detail.h"
@@ -167,6 +168,16 @@ void ObstacleAvoidanceTask::evaluate(const ArmModel& model, const Eigen::VectorX
       }
     }
   });
+}
+
+double obstacleClearance(const ArmModel& model, const Eigen::VectorXd& q,
+                         const std::vector<Obstacle>& obstacles) {
+  double clearance = std::numeric_limits<double>::infinity();
+  for (const Obstacle& obstacle : obstacles)
+    for (int link = 0; link < model.dof(); ++link)
+      clearance =
+          std::min(clearance, criticalPoint(model, q, link, obstacle).distance - obstacle.radius);
+  return clearance;
 }
 
 }  // namespace redlab

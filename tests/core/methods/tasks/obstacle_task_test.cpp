@@ -249,5 +249,15 @@ TEST(ObstacleTask, RefusesBadParametersAndObstacles) {
   EXPECT_THROW(checkObstacles(obstacles), std::invalid_argument);
 }
 
+TEST(ObstacleClearance, IsTheSmallestGapToASurfaceOfInfluence) {
+  const ArmModel arm = prrArm();
+  Obstacle obstacle;
+  obstacle.centre = Eigen::Vector2d(0.0, -1.0);
+  obstacle.radius = 0.2;
+  // All links lie on or above the x axis here: the base link is 1 m from the centre.
+  EXPECT_NEAR(obstacleClearance(arm, Eigen::Vector3d(0.0, 0.5, 0.5), {obstacle}), 0.8, 1e-12);
+  EXPECT_TRUE(std::isinf(obstacleClearance(arm, Eigen::Vector3d(0.0, 0.5, 0.5), {})));
+}
+
 }  // namespace
 }  // namespace redlab

@@ -42,6 +42,11 @@ CriticalPoint criticalPoint(const ArmModel& model, const Eigen::VectorXd& q, int
                             const Obstacle& obstacle,
                             CriticalPointRule rule = CriticalPointRule::ClampToLink);
 
+/// Smallest distance from any link segment to any obstacle's surface of influence, d - r_o (m),
+/// over the critical points of every link (ClampToLink); +infinity without obstacles.
+double obstacleClearance(const ArmModel& model, const Eigen::VectorXd& q,
+                         const std::vector<Obstacle>& obstacles);
+
 /// The obstacle avoidance task: one row per (obstacle, link) pair of the environment's
 /// obstacles, in obstacle-major order,
 /// with J_ci = -u_i^T J_xci (Eq. 2.109-2.110), z-dot^d = -u_i^T x-dot_o so that
