@@ -8,7 +8,11 @@ target_link_libraries(redlab_test_support INTERFACE redlab::core GTest::gtest)
 add_executable(core_tests
   core/methods/book_examples_test.cpp
   core/motion/position_examples_test.cpp
-  core/kinematics/kinematics_test.cpp
+  core/kinematics/presets_test.cpp
+  core/kinematics/arm_model_test.cpp
+  core/kinematics/forward_kinematics_test.cpp
+  core/kinematics/end_effector_jacobian_test.cpp
+  core/kinematics/point_jacobian_test.cpp
   core/kinematics/jacobian_analysis_test.cpp
   core/methods/solvers/pseudo_inverse_test.cpp
   core/methods/solvers/row_rank_pseudo_inverse_test.cpp
