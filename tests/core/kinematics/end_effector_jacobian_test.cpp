@@ -24,10 +24,7 @@ namespace {
 
 using namespace kinematics_checks;
 using samples::centralDifference;
-using samples::kPi;
 using samples::matricesNear;
-using samples::maxAbs;
-using samples::posture;
 
 void expectJacobianMatchesDifferences(TaskSpace space) {
   for (int n : jointCounts()) {

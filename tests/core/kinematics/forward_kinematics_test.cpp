@@ -23,11 +23,7 @@ namespace redlab {
 namespace {
 
 using namespace kinematics_checks;
-using samples::centralDifference;
-using samples::kPi;
 using samples::matricesNear;
-using samples::maxAbs;
-using samples::posture;
 
 TEST(FramePoints, FirstIsTheBaseAndLastIsTheEndEffector) {
   for (int n : jointCounts()) {

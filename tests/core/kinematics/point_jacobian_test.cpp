@@ -24,9 +24,7 @@ namespace {
 
 using namespace kinematics_checks;
 using samples::centralDifference;
-using samples::kPi;
 using samples::matricesNear;
-using samples::maxAbs;
 using samples::posture;
 
 TEST(FramePointJacobian, MatchesCentralDifferencesOfEveryFramePoint) {

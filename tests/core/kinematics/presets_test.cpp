@@ -23,10 +23,8 @@ namespace redlab {
 namespace {
 
 using namespace kinematics_checks;
-using samples::centralDifference;
 using samples::kPi;
 using samples::matricesNear;
-using samples::maxAbs;
 using samples::posture;
 
 TEST(PrrPreset, ForwardKinematicsIsEq2_8And2_9) {
