@@ -24,6 +24,8 @@ struct ArmChoice {
 
 // A preset name wins over a scenario of the same name, so the book's arms stay one word.
 ArmChoice armFromOption(const std::string& name) {
+  if (name.empty())
+    throw InputError("--arm", "got an empty value; give PRR, RRP or a scenario");
   if (std::optional<ArmModel> arm = presetArm(name))
     return {*arm, std::nullopt};
   std::string file;

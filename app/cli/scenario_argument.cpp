@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <system_error>
 
+#include "cli/input_error.h"
+
 namespace redlab::cli {
 
 namespace fs = std::filesystem;
@@ -44,6 +46,9 @@ std::string resolveScenarioPath(const std::string& nameOrPath) {
 }
 
 Scenario loadScenarioArgument(const std::string& nameOrPath) {
+  // An empty word names no file: say so rather than "no such file" of an empty path.
+  if (nameOrPath.empty())
+    throw InputError("scenario", "got an empty value; give a name from 'examples' or a .json file");
   return loadScenarioFile(resolveScenarioPath(nameOrPath));
 }
 

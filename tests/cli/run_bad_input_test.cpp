@@ -61,6 +61,12 @@ TEST(RunBadInput, MissingFileIsNamed) {
   expectBadInput({"run", file}, {file, "no such file"});
 }
 
+TEST(RunBadInput, AnEmptyScenarioOrArmIsCalledEmptyNotAMissingFile) {
+  expectBadInput({"run", ""}, {"scenario: got an empty value", "'examples'"});
+  expectBadInput({"rates", "--arm", "", "--q", "0,0,0", "--xdot", "0.5,0"},
+                 {"--arm: got an empty value", "PRR, RRP"});
+}
+
 TEST(RunBadInput, UnknownNameListsWhereItLooked) {
   std::vector<std::string> parts = {"no-such-scenario", "no such scenario; looked in"};
   for (const std::string& directory : scenarioSearchPaths())
