@@ -8,11 +8,11 @@
 
 #include "cli/input_error.h"
 #include "cli/message_text.h"
+#include "redlab/math_constants.h"
 
 namespace redlab::cli {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr const char* kNotANumber = "is not a number (write e.g. 0.25, -1e-3, pi/12 or 2*pi/3)";
 
 bool isDigit(char c) {

@@ -5,11 +5,10 @@
 #include <cmath>
 
 #include "cli/number_parsing.h"
+#include "redlab/math_constants.h"
 
 namespace redlab::cli {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 double valueOf(const char* text) {
   const NumberParse parse = parseNumberExpression(text);

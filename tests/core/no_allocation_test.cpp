@@ -538,7 +538,7 @@ class WarmFailure : public ::testing::Test {
  protected:
   ArmModel arm = prrArm();
   // Example 2.2 (b): links stretched along y, J_e has rank 1.
-  Eigen::VectorXd q = Eigen::Vector3d(0.25, samples::kPi / 2.0, 0.0);
+  Eigen::VectorXd q = Eigen::Vector3d(0.25, kPi / 2.0, 0.0);
   Eigen::MatrixXd jacobian = endEffectorJacobian(arm, q);
   Eigen::VectorXd taskRate = Eigen::Vector2d(0.5, 0.0);
 };
@@ -598,7 +598,7 @@ class FirstSingularity : public WarmFailure {
  protected:
   // Example 2.2 (a), a regular posture of the same arm.
   Eigen::MatrixXd regularJacobian =
-      endEffectorJacobian(arm, Eigen::Vector3d(0.25, samples::kPi / 12.0, samples::kPi / 3.0));
+      endEffectorJacobian(arm, Eigen::Vector3d(0.25, kPi / 12.0, kPi / 3.0));
 
   template <typename Solve>
   void expectNoAllocationsAtTheFirstSingularity(Solve&& solve) {

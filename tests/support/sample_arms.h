@@ -19,6 +19,7 @@
 
 #include "redlab/kinematics/arm_model.h"
 #include "redlab/kinematics/kinematics.h"
+#include "redlab/math_constants.h"
 #include "redlab/methods/tasks/task_block.h"
 
 namespace redlab::samples {
@@ -32,7 +33,6 @@ inline constexpr double kMinSlide = -0.05;
 inline constexpr double kMaxSlide = 0.5;
 /// Share of prismatic joints in randomArm().
 inline constexpr double kPrismaticShare = 0.35;
-inline constexpr double kPi = 3.14159265358979323846;
 /// A posture of a three-joint arm, (q1, q2, q3).
 inline Eigen::VectorXd posture(double q1, double q2, double q3) {
   return Eigen::Vector3d(q1, q2, q3);

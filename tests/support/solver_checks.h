@@ -49,7 +49,7 @@ inline TaskBlock orientationTask() {
   TaskBlock block;
   block.name = "orientation";
   block.jacobian = Eigen::RowVector3d(0.0, 1.0, 1.0);
-  block.desiredRate = Eigen::VectorXd::Constant(1, samples::kPi / 12);
+  block.desiredRate = Eigen::VectorXd::Constant(1, kPi / 12);
   block.weights = Eigen::VectorXd::Ones(1);
   return block;
 }

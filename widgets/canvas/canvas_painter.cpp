@@ -15,8 +15,8 @@
 #include "canvas/workspace_overlay.h"
 #include "controls/joint_gauge.h"
 #include "document/scene_document.h"
-#include "math_constants.h"
 #include "redlab/kinematics/kinematics.h"
+#include "redlab/math_constants.h"
 #include "redlab/methods/tasks/obstacle_task.h"
 
 namespace redlab::gui {

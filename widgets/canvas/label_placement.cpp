@@ -5,7 +5,7 @@
 #include <limits>
 #include <optional>
 
-#include "math_constants.h"
+#include "redlab/math_constants.h"
 
 namespace redlab::gui {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "math_constants.h"
 #include "redlab/kinematics/kinematics.h"
+#include "redlab/math_constants.h"
 
 namespace redlab::gui {
 

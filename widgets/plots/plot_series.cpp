@@ -3,10 +3,11 @@
 #include <cmath>
 #include <limits>
 
-#include "math_constants.h"
-
 namespace redlab::gui {
 namespace {
+
+/// "No value here": QCustomPlot leaves a gap at a NaN sample.
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double entry(const Eigen::VectorXd& v, int row) {
   return row < v.size() ? v[row] : kNaN;

@@ -5,13 +5,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "math_constants.h"
+#include "redlab/math_constants.h"
 
 namespace redlab {
 
 namespace {
-
-using detail::kPi;
 
 constexpr int kMinCells = 8;
 constexpr int kMaxCells = 4096;

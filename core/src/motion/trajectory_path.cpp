@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "math_constants.h"
+#include "redlab/math_constants.h"
 
 namespace redlab {
 
@@ -90,7 +90,7 @@ PathReference::PathReference(const TrajectoryPath& path, const Eigen::Vector2d& 
     radius_ = offset.norm();
     startAngle_ = std::atan2(offset.y(), offset.x());
     const double sign = path.direction == CircleDirection::CounterClockwise ? 1.0 : -1.0;
-    angularRate_ = sign * 2.0 * detail::kPi * path.cycles / period;
+    angularRate_ = sign * 2.0 * kPi * path.cycles / period;
   }
 }
 
@@ -177,7 +177,7 @@ std::vector<Eigen::Vector2d> pathOutline(const TrajectoryPath& path, const Eigen
       const double sign = path.direction == CircleDirection::Clockwise ? -1.0 : 1.0;
       constexpr int kDegrees = 360;
       for (int degree = 0; degree <= kDegrees; ++degree) {
-        const double angle = startAngle + sign * 2.0 * detail::kPi * degree / kDegrees;
+        const double angle = startAngle + sign * 2.0 * kPi * degree / kDegrees;
         outline.push_back(path.centre + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
       }
       break;

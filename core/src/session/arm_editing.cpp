@@ -5,15 +5,13 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "math_constants.h"
 #include "redlab/kinematics/kinematics.h"
+#include "redlab/math_constants.h"
 #include "redlab/methods/velocity_resolver.h"
 #include "redlab/session/lab_defaults.h"
 
 namespace redlab {
 namespace {
-
-using detail::kPi;
 
 Joint revolute(double length, double lower, double upper, double buffer) {
   return Joint{JointType::Revolute, length, JointLimits{lower, upper, buffer}};

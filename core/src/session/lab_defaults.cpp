@@ -1,12 +1,11 @@
 #include "redlab/session/lab_defaults.h"
 
-#include "math_constants.h"
 #include "redlab/kinematics/kinematics.h"
+#include "redlab/math_constants.h"
 
 namespace redlab {
 namespace {
 
-using detail::kPi;
 // The p-norm cost's range for a joint without two-sided limits: wide enough that its gradient
 // is negligible, so only limited joints are pushed toward the middle of their range.
 constexpr double kUnlimitedCostRange = 1e3;

@@ -154,7 +154,7 @@ TEST(CollisionCheck, TheBodyIsTheObstaclesOwnRadiusOrRoLessTheLinkThickness) {
 TEST(CollisionCheck, ZeroLengthLinkIsADisc) {
   // The PRR arm's first link has l1 = 0, so at q1 = 0 it is a point at the base.
   const ArmModel arm = prrArm();
-  const Eigen::Vector3d q(0.0, 0.5 * samples::kPi, 0.0);  // links 2-3 point up, away from y < 0
+  const Eigen::Vector3d q(0.0, 0.5 * kPi, 0.0);  // links 2-3 point up, away from y < 0
   for (LinkShape shape : {LinkShape::Capsule, LinkShape::ThinBox}) {
     SCOPED_TRACE(shape == LinkShape::Capsule ? "capsule" : "thin box");
     const CollisionReport below = checkCollisions(arm, q, {disc(0.0, -0.3, 0.1)}, links(shape));

@@ -193,7 +193,7 @@ TEST(PseudoInverseFromAnalysis, OfTheSingularPrrPostureKeepsOnlyTheFirstRow) {
   // Example 2.2 (b): the second row of J_e vanishes, so J^+ has a zero second column and its
   // first column is J_e's first row divided by its squared norm.
   Eigen::VectorXd q(3);
-  q << 0.25, samples::kPi / 2, 0.0;
+  q << 0.25, kPi / 2, 0.0;
   const Eigen::MatrixXd j = endEffectorJacobian(prrArm(), q);
   const Eigen::MatrixXd p = pseudoInverseFromAnalysis(analyzeJacobian(j));
   const Eigen::VectorXd firstRow = j.row(0).transpose();

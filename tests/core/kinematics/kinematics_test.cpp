@@ -22,7 +22,6 @@ namespace redlab {
 namespace {
 
 using samples::centralDifference;
-using samples::kPi;
 using samples::matricesNear;
 using samples::maxAbs;
 

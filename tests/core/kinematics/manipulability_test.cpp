@@ -37,16 +37,14 @@ TEST(Manipulability, IsTheRootOfDetJJt) {
 
 TEST(Manipulability, VanishesAtTheSingularPostureOfExample22b) {
   const ArmModel arm = prrArm();
-  EXPECT_LT(manipulability(endEffectorJacobian(arm, Eigen::Vector3d(0.25, samples::kPi / 2, 0))),
-            1e-12);
+  EXPECT_LT(manipulability(endEffectorJacobian(arm, Eigen::Vector3d(0.25, kPi / 2, 0))), 1e-12);
   const Eigen::MatrixXd regular =
-      endEffectorJacobian(arm, Eigen::Vector3d(0.25, samples::kPi / 12, samples::kPi / 3));
+      endEffectorJacobian(arm, Eigen::Vector3d(0.25, kPi / 12, kPi / 3));
   EXPECT_NEAR(manipulability(regular), 1.3226 * 0.5007, 1e-4);
 }
 
 TEST(Manipulability, AgreesWithTheSingularValuesOfAnAnalysis) {
-  const Eigen::MatrixXd j =
-      endEffectorJacobian(prrArm(), Eigen::Vector3d(0.25, samples::kPi / 12, samples::kPi / 3));
+  const Eigen::MatrixXd j = endEffectorJacobian(prrArm(), Eigen::Vector3d(0.25, kPi / 12, kPi / 3));
   const JacobianAnalysis analysis = analyzeJacobian(j);
   EXPECT_NEAR(manipulabilityFromSingularValues(analysis.singularValues), manipulability(j), 1e-14);
   EXPECT_NEAR(analysis.manipulability, manipulability(j), 1e-14);

@@ -30,7 +30,7 @@ TEST(SelfMotion, KeepsTheEndEffectorInPlaceOnRandomArms) {
 
 TEST(SelfMotion, PrrArmSlidesTheBaseWhileTheLinksTurn) {
   const ArmModel arm = prrArm();
-  const Eigen::Vector3d q0(0.25, samples::kPi / 12, samples::kPi / 3);  // Example 2.2 (a)
+  const Eigen::Vector3d q0(0.25, kPi / 12, kPi / 3);  // Example 2.2 (a)
   const SelfMotionPath path = traceSelfMotion(arm, TaskSpace::Position, q0, 50, 0.02);
   const Eigen::VectorXd first = path.postures.col(0);
   const Eigen::VectorXd last = path.postures.col(path.size() - 1);
@@ -48,8 +48,8 @@ TEST(SelfMotion, SettlesAtTheNearestOptimumInTheImprovingDirection) {
 TEST(SelfMotion, ManipulabilityAndClearance) {
   const ArmModel arm = prrArm();
   // Example 2.2 (b): the singular posture has w = 0.
-  EXPECT_NEAR(manipulability(arm, TaskSpace::Position, Eigen::Vector3d(0.25, samples::kPi / 2, 0)),
-              0.0, 1e-12);
+  EXPECT_NEAR(manipulability(arm, TaskSpace::Position, Eigen::Vector3d(0.25, kPi / 2, 0)), 0.0,
+              1e-12);
   Obstacle obstacle;
   obstacle.centre = Eigen::Vector2d(0.0, -1.0);
   obstacle.radius = 0.2;

@@ -107,7 +107,7 @@ TEST(WorkspaceMap, TwoLinksAreSingularNearBothRimsAndNowhereElse) {
 
 // An angle moved into [lower, lower + 2 pi).
 double wrapFrom(double angle, double lower) {
-  const double turn = 2.0 * samples::kPi;
+  const double turn = 2.0 * kPi;
   return lower + std::fmod(std::fmod(angle - lower, turn) + turn, turn);
 }
 
@@ -210,7 +210,7 @@ TEST(WorkspaceMap, APrismaticArmUsesItsSlideLimits) {
   options.cells = 128;
   const WorkspaceMap map = computeWorkspaceMap(arm, options);
   // The slide along x1 carries a disc of radius 1: the union is a stadium of area 2 + pi.
-  EXPECT_NEAR(map.reachableArea(), 2.0 + samples::kPi, 0.02 * (2.0 + samples::kPi));
+  EXPECT_NEAR(map.reachableArea(), 2.0 + kPi, 0.02 * (2.0 + kPi));
 }
 
 }  // namespace

@@ -21,7 +21,6 @@ namespace redlab {
 namespace {
 
 // Half a unit in the fourth decimal: a value printed as 0.4466 lies in [0.44655, 0.44665].
-using samples::kPi;
 using samples::kPrinted;
 
 void expectMatrixPrinted(const Eigen::MatrixXd& actual, const Eigen::MatrixXd& printed) {

@@ -42,9 +42,7 @@ struct PrrStep {
   Eigen::MatrixXd jacobian = endEffectorJacobian(prrArm(), regularPosture());
   Eigen::VectorXd taskRate = Eigen::Vector2d(0.5, 0.0);
 
-  static Eigen::VectorXd regularPosture() {
-    return Eigen::Vector3d(0.25, samples::kPi / 12, samples::kPi / 3);
-  }
+  static Eigen::VectorXd regularPosture() { return Eigen::Vector3d(0.25, kPi / 12, kPi / 3); }
 };
 
 using checks::orientationTask;

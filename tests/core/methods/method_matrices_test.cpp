@@ -31,7 +31,7 @@ namespace {
 constexpr double kBookTolerance = 5e-5;
 constexpr double kTight = 1e-12;
 
-const Eigen::Vector3d kPosture(0.25, samples::kPi / 12, samples::kPi / 3);
+const Eigen::Vector3d kPosture(0.25, kPi / 12, kPi / 3);
 const Eigen::Vector2d kTaskRate(0.5, 0.0);
 
 using checks::orientationTask;
@@ -287,7 +287,7 @@ TEST(MethodMatrices, EmptyWeightsAreShownAsTheDefaultsTheSolverApplied) {
 
 TEST(MethodMatrices, AMatrixTheMethodCouldNotFormIsListedEmptyWithTheReason) {
   // Example 2.2 (b): J_e J_e^T is singular, so Eq. 2.18 has no J^+.
-  const Eigen::Vector3d singular(0.25, samples::kPi / 2, 0.0);
+  const Eigen::Vector3d singular(0.25, kPi / 2, 0.0);
   const ListedStep step = listStep(methodSettings(Method::RowRank), {}, {}, singular);
   ASSERT_FALSE(step.resolution.ok());
   const LabelledMatrix& inverse = step.at("pseudo_inverse");

@@ -19,8 +19,6 @@
 namespace redlab {
 namespace {
 
-using samples::kPi;
-
 TrajectoryPath polyline(std::vector<Eigen::Vector2d> points) {
   TrajectoryPath path;
   path.type = PathType::Polyline;

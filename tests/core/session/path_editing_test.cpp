@@ -17,8 +17,6 @@ namespace {
 
 using testing::shippedScenario;
 
-using samples::kPi;
-
 // Largest distance from any stroke point to the thinned polyline.
 double worstDeviation(const std::vector<Eigen::Vector2d>& stroke,
                       const std::vector<Eigen::Vector2d>& thinned) {

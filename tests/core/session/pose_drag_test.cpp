@@ -16,8 +16,6 @@ namespace {
 using testing::runFrames;
 using testing::tipDistance;
 
-using samples::kPi;
-
 TEST(SessionPoseDrag, AHeldJointMovesOnlyByTheDragWhileTheOthersTrack) {
   LabSession session;
   ASSERT_TRUE(session.apply(edit::SetTaskEnabled{SessionTask::Obstacles, false}).ok());

@@ -25,7 +25,6 @@
 namespace redlab::gui {
 namespace {
 
-using samples::kPi;
 const Qt::Corner kCorners[] = {Qt::TopLeftCorner, Qt::TopRightCorner, Qt::BottomLeftCorner,
                                Qt::BottomRightCorner};
 

@@ -32,8 +32,6 @@
 namespace redlab::gui {
 namespace {
 
-using samples::kPi;
-
 void loadExample(SceneDocument& document, const QString& name) {
   const QString problem = document.loadScenarioFile(":/scenarios/" + name + ".json");
   ASSERT_TRUE(problem.isEmpty()) << problem.toStdString();

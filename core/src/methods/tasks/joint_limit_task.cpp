@@ -1,15 +1,12 @@
 #include "redlab/methods/tasks/joint_limit_task.h"
-#include "math_constants.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-namespace redlab {
+#include "redlab/math_constants.h"
 
-namespace {
-using detail::kPi;
-}
+namespace redlab {
 
 double jointLimitWeight(double q, const JointLimits& limits, double w0) {
   const double tau = limits.buffer;

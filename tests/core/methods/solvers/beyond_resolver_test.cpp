@@ -114,7 +114,7 @@ TEST(BeyondResolver, AnSnsRunKeepsEveryRateAndPositionInsideItsBounds) {
     RedundancyProblem problem = limitedPrrProblem(Method::SaturationInNullSpace);
     problem.settings.rateBounds = Eigen::Vector3d(0.08, 0.3, 0.3);
     TrajectoryPlan plan;
-    plan.initialPosture = samples::posture(0.25, samples::kPi / 12, samples::kPi / 3);
+    plan.initialPosture = samples::posture(0.25, kPi / 12, kPi / 3);
     plan.target = Eigen::Vector2d(1.1, 0.3);
     plan.period = 4.0;
     plan.intervals = 200;
@@ -138,7 +138,7 @@ TEST(BeyondResolver, AnSnsRunKeepsEveryRateAndPositionInsideItsBounds) {
 TEST(BeyondResolver, AWlnRunKeepsClearOfTheLimitsAndStopsNamingAJointStartedAtOne) {
   RedundancyProblem problem = limitedPrrProblem(Method::WeightedLeastNorm);
   TrajectoryPlan plan;
-  plan.initialPosture = samples::posture(0.25, samples::kPi / 12, samples::kPi / 3);
+  plan.initialPosture = samples::posture(0.25, kPi / 12, kPi / 3);
   plan.target = Eigen::Vector2d(1.0, 0.2);
   plan.period = 4.0;
   plan.intervals = 400;

@@ -55,7 +55,7 @@ TEST(SelectivelyDamped, IsThePseudoInverseWhenNothingIsClamped) {
 TEST(SelectivelyDamped, HandCheckedPrrDirectionBounds) {
   // PRR at Example 2.2 (a): M_i = (1/sigma_i) sum_j |v_ji| |column j| and gamma_i =
   // gamma_max min(1, 1/M_i), from an independent SVD.
-  const Eigen::VectorXd q = samples::posture(0.25, samples::kPi / 12, samples::kPi / 3);
+  const Eigen::VectorXd q = samples::posture(0.25, kPi / 12, kPi / 3);
   const Eigen::MatrixXd j = endEffectorJacobian(prrArm(), q, TaskSpace::Position);
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(j, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd rho = j.colwise().norm().transpose();

@@ -72,7 +72,7 @@ TEST(SingularityRobustPriority, IsTheNullSpaceMethodWithTheJointsTask) {
 }
 
 TEST(SingularityRobustPriority, StaysFiniteAtTheAlgorithmicSingularityOfExample23) {
-  const Eigen::VectorXd q = samples::posture(0.25, samples::kPi / 2, samples::kPi / 3);
+  const Eigen::VectorXd q = samples::posture(0.25, kPi / 2, kPi / 3);
   const Eigen::MatrixXd j = endEffectorJacobian(prrArm(), q, TaskSpace::Position);
   const Eigen::VectorXd xdot = Eigen::Vector2d(0.5, 0.0);
   SingularityRobustPriorityResult result;

@@ -84,7 +84,7 @@ TEST(TaskPriority, StaysFiniteAtTheAlgorithmicSingularityOfExample23) {
   // At q2 = pi/2, det J_a = l2 cos q2 = 0 while J_e has full rank: augmented fails, priority
   // gives up the secondary task (rank of J_c P is 0) and still meets the main one.
   ArmModel arm = prrArm();
-  const Eigen::VectorXd q = samples::posture(0.25, samples::kPi / 2, samples::kPi / 3);
+  const Eigen::VectorXd q = samples::posture(0.25, kPi / 2, kPi / 3);
   const Eigen::MatrixXd j = endEffectorJacobian(arm, q, TaskSpace::Position);
   const Eigen::VectorXd xdot = Eigen::Vector2d(0.5, 0.0);
   const TaskBlock orientation = checks::orientationTask();

@@ -26,7 +26,6 @@
 namespace redlab {
 namespace {
 
-using samples::kPi;
 using samples::matricesNear;
 
 using checks::kInf;

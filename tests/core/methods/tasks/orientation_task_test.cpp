@@ -27,7 +27,6 @@
 namespace redlab {
 namespace {
 
-using samples::kPi;
 using samples::matricesNear;
 
 /// Direction angle of the last link, read from the frame points (not from the joint angles).
