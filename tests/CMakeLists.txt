@@ -59,6 +59,7 @@ add_executable(core_tests
   core/motion/trajectory_saturation_test.cpp
   core/motion/trajectory_path_test.cpp
   core/scenario/scenario_path_test.cpp
+  core/scenario/scenario_locale_test.cpp
   core/kinematics/workspace_map_test.cpp
 )
 target_link_libraries(core_tests PRIVATE redlab_test_support GTest::gtest_main)

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <set>
 #include <sstream>
 
@@ -206,18 +205,8 @@ std::string formatGiven(const Json& value) {
     return std::to_string(value.get<std::uint64_t>());
   if (value.is_number_integer())
     return std::to_string(value.get<std::int64_t>());
-  const double number = value.get<double>();
-  if (!std::isfinite(number))
-    return formatNumber(number);
-  // The fewest significant digits that read back as the same double, so 1e300 stays short
-  // and 0.1 does not become 0.10000000000000001.
-  char text[32];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(text, sizeof text, "%.*g", digits, number);
-    if (std::strtod(text, nullptr) == number)
-      break;
-  }
-  return text;
+  // 1e300 stays short and 0.1 does not become 0.10000000000000001, in any locale.
+  return formatShortest(value.get<double>());
 }
 
 Json parseDocument(const std::string& text, const std::string& source) {

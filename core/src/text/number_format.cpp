@@ -1,5 +1,6 @@
 #include "redlab/text/number_format.h"
 
+#include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <locale>
@@ -42,6 +43,23 @@ std::string formatNumber(double value) {
   std::ostringstream text = classicStream();
   text << value;
   return text.str();
+}
+
+std::string formatShortest(double value) {
+  if (!std::isfinite(value))
+    return formatNonFinite(value);
+  std::string printed;
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::ostringstream text = classicStream();
+    text << std::setprecision(digits) << value;
+    printed = text.str();
+    // from_chars reads with a '.' in every locale, as the stream wrote it; strtod would not.
+    double readBack = 0.0;
+    std::from_chars(printed.data(), printed.data() + printed.size(), readBack);
+    if (readBack == value)
+      break;
+  }
+  return printed;
 }
 
 }  // namespace redlab

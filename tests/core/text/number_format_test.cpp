@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <clocale>
+#include <cstdio>
+#include <iostream>
 #include <limits>
 #include <locale>
 #include <sstream>
@@ -48,6 +50,18 @@ TEST(NumberFormat, ShortFormForMessages) {
   EXPECT_EQ(formatNumber(3.4353123456e-06), "3.43531e-06");
 }
 
+TEST(NumberFormat, ShortestFormReadsBackAsTheSameDouble) {
+  EXPECT_EQ(formatShortest(0.1), "0.1");
+  EXPECT_EQ(formatShortest(2.5), "2.5");
+  EXPECT_EQ(formatShortest(-0.25), "-0.25");
+  EXPECT_EQ(formatShortest(1e300), "1e+300");
+  EXPECT_EQ(formatShortest(10000001.5), "10000001.5");
+  EXPECT_EQ(formatShortest(1.0 / 3.0), "0.3333333333333333");
+  EXPECT_EQ(formatShortest(0.1 + 0.2), "0.30000000000000004");
+  EXPECT_EQ(formatShortest(std::numeric_limits<double>::quiet_NaN()), "undefined");
+  EXPECT_EQ(formatShortest(-std::numeric_limits<double>::infinity()), "-inf");
+}
+
 // A decimal-comma locale made in the test, so that the check runs on every machine whatever
 // locales it has installed.
 struct DecimalComma : std::numpunct<char> {
@@ -70,6 +84,40 @@ TEST(NumberFormat, DecimalPointInADecimalCommaLocale) {
   ASSERT_EQ(inLocale, "1.234,5") << "the test locale is in force";
   EXPECT_EQ(fixed, "0.5000");
   EXPECT_EQ(plain, "0.25");
+}
+
+// The C library's locale: a Qt application sets LC_NUMERIC from the environment, and printf and
+// strtod follow it. The check needs a German locale installed (see `locale -a`); where there is
+// none, the C++ half below still runs, since the stream-based formatting reads the C++ locale.
+TEST(NumberFormat, ShortestFormHasADecimalPointInAGermanLocale) {
+  const std::string saved = std::setlocale(LC_NUMERIC, nullptr);
+  const char* german = nullptr;
+  for (const char* name : {"de_DE.UTF-8", "de_DE.utf8", "de_DE", "de_DE@euro", "German_Germany"})
+    if (std::setlocale(LC_NUMERIC, name) != nullptr) {
+      german = name;
+      break;
+    }
+  if (german != nullptr) {
+    char probe[16];
+    std::snprintf(probe, sizeof probe, "%g", 2.5);
+    const std::string inLocale = probe;
+    const std::string shortest = formatShortest(2.5);
+    const std::string small = formatShortest(1.25e-7);
+    const std::string fixed = formatFixed(0.5);
+    std::setlocale(LC_NUMERIC, saved.c_str());
+    ASSERT_EQ(inLocale, "2,5") << german << " is in force";
+    EXPECT_EQ(shortest, "2.5");
+    EXPECT_EQ(small, "1.25e-07");
+    EXPECT_EQ(fixed, "0.5000");
+  } else {
+    std::cout << "[          ] no German C locale installed; the C++ locale is checked\n";
+  }
+  const std::locale savedGlobal;
+  std::locale::global(std::locale(std::locale::classic(), new DecimalComma));
+  const std::string shortest = formatShortest(1234.5);
+  std::locale::global(savedGlobal);
+  EXPECT_EQ(shortest, "1234.5");
+  EXPECT_NE(shortest.find('.'), std::string::npos);
 }
 
 }  // namespace

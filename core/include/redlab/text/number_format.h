@@ -1,8 +1,8 @@
 #pragma once
 /// \file
 /// Numbers as the book prints them, for every front end: fixed point with the book's 4
-/// decimals, and a short form for messages. The CLI's reports, the matrix inspector and the
-/// text it copies all format through here, so they agree to the last character.
+/// decimals, a short form for messages and the shortest exact form. The CLI's reports, the matrix
+/// inspector and the text it copies all format through here, so they agree to the last character.
 
 #include <string>
 
@@ -20,5 +20,11 @@ std::string formatFixed(double value, int decimals = kBookDecimals);
 /// Shortest readable form, up to 6 significant digits ("0.1", "1e-05"), for messages and
 /// parameter lists; non-finite values as formatFixed() prints them.
 std::string formatNumber(double value);
+
+/// The fewest significant digits (at most 17) that read back as the same double, as printf's
+/// "%g" writes them in the C locale ("0.1", "2.5", "1e+300"), so that a message quotes a
+/// number as it was given: always a decimal point, whatever the C or C++ locale. Non-finite
+/// values as formatFixed() prints them.
+std::string formatShortest(double value);
 
 }  // namespace redlab
