@@ -49,6 +49,7 @@ add_library(redlab_core STATIC
   src/text/matrix_text.cpp
   src/text/message_text.cpp
   src/text/number_format.cpp
+  src/text/number_parsing.cpp
   src/session/arm_editing.cpp
   src/session/lab_defaults.cpp
   src/session/lab_session.cpp

@@ -9,10 +9,12 @@
 
 namespace redlab::cli {
 
-/// One number (see parseNumberExpression()), e.g. the value of --lambda.
+/// One number by the core's readNumber() (redlab/text/number_parsing.h), e.g. the value of
+/// --lambda; its message follows the flag.
 double parseNumber(const std::string& flag, const std::string& text);
 
-/// A comma-separated list of numbers; an empty list or an empty item is an error.
+/// A comma-separated list of numbers by the core's readNumberList(); an empty list or an empty
+/// item is an error.
 Eigen::VectorXd parseNumberList(const std::string& flag, const std::string& text);
 
 /// Throws unless `values` has `expected` entries. `perEntry` says what an entry stands for,

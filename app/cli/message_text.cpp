@@ -1,16 +1,15 @@
 #include "cli/message_text.h"
 
 #include <algorithm>
-#include <cstdio>
 
 #include "redlab/scenario/scenario.h"
 
 namespace redlab::cli {
 namespace {
 
-// How much of one typed value or one part of a scenario diagnostic a message shows. Together
-// with the fixed words around them they stay under kMaxMessageLength.
-constexpr std::size_t kLongestQuoted = 40;
+// How much of one part of a scenario diagnostic a message shows (quoteTyped() of the core shows
+// at most 40 characters of a typed value). Together with the fixed words around them they stay
+// under kMaxMessageLength.
 constexpr std::size_t kLongestSource = 70;
 constexpr std::size_t kLongestField = 60;
 // The problem gets what the source and the field leave of the line, after "redundancy-cli: ",
@@ -18,35 +17,7 @@ constexpr std::size_t kLongestField = 60;
 constexpr std::size_t kShortestProblem = 100;
 constexpr std::size_t kProgramPrefix = 16;
 
-std::string escapedControls(std::string_view text, bool breaksAsSpaces) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    const unsigned char byte = static_cast<unsigned char>(c);
-    if (breaksAsSpaces && (c == '\n' || c == '\r')) {
-      out += ' ';
-    } else if (byte < 0x20 || byte == 0x7f) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
 }  // namespace
-
-std::string quoteTyped(std::string_view text) {
-  if (text.empty())
-    return "an empty value";
-  return "'" + elideMiddle(escapedControls(text, false), kLongestQuoted) + "'";
-}
-
-std::string singleLine(std::string_view text) {
-  return escapedControls(text, true);
-}
 
 std::string compactScenarioMessage(const ScenarioError& error) {
   std::string message = elideMiddle(singleLine(error.source()), kLongestSource);

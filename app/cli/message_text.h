@@ -19,14 +19,6 @@ namespace redlab::cli {
 /// The longest line redundancy-cli writes to stderr, the program's name included.
 inline constexpr std::size_t kMaxMessageLength = 300;
 
-/// What the user typed, quoted for a message: control characters escaped (\n, \x1b), at most
-/// about 40 characters shown. "'abc'"; an empty text reads "an empty value".
-std::string quoteTyped(std::string_view text);
-
-/// Line breaks replaced by spaces and other control characters escaped, so the text is one
-/// line.
-std::string singleLine(std::string_view text);
-
 /// A ScenarioError as "source[:line:column]: field: problem" with each part shortened, so a
 /// long path or field still leaves room for the problem.
 std::string compactScenarioMessage(const ScenarioError& error);

@@ -1,158 +1,20 @@
 #include "cli/number_parsing.h"
 
-#include <algorithm>
-#include <cctype>
-#include <charconv>
-#include <cmath>
-#include <system_error>
-
 #include "cli/input_error.h"
 #include "cli/message_text.h"
-#include "redlab/math_constants.h"
 
 namespace redlab::cli {
-namespace {
-
-constexpr const char* kNotANumber = "is not a number (write e.g. 0.25, -1e-3, pi/12 or 2*pi/3)";
-
-bool isDigit(char c) {
-  return std::isdigit(static_cast<unsigned char>(c)) != 0;
-}
-
-std::string_view trimmed(std::string_view text) {
-  const auto isSpace = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
-  while (!text.empty() && isSpace(text.front()))
-    text.remove_prefix(1);
-  while (!text.empty() && isSpace(text.back()))
-    text.remove_suffix(1);
-  return text;
-}
-
-// from_chars would accept these words; a user who types them gets a message about them.
-bool namesNonFiniteValue(std::string_view text) {
-  if (!text.empty() && (text.front() == '+' || text.front() == '-'))
-    text.remove_prefix(1);
-  std::string lower(text);
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return lower == "nan" || lower == "inf" || lower == "infinity";
-}
-
-std::size_t skipDigits(std::string_view text, std::size_t pos) {
-  while (pos < text.size() && isDigit(text[pos]))
-    ++pos;
-  return pos;
-}
-
-NumberParse failure(std::string problem) {
-  return NumberParse{std::nullopt, std::move(problem), true};
-}
-
-// Reads an unsigned decimal (digits, an optional fraction and exponent) at `pos` and advances
-// past it. Neither "0x" nor a leading zero changes the base: a number is always decimal.
-NumberParse readDecimal(std::string_view text, std::size_t& pos) {
-  const std::size_t start = pos;
-  std::size_t end = skipDigits(text, pos);
-  bool hasDigits = end > start;
-  if (end < text.size() && text[end] == '.') {
-    const std::size_t fractionEnd = skipDigits(text, end + 1);
-    hasDigits = hasDigits || fractionEnd > end + 1;
-    end = fractionEnd;
-  }
-  if (!hasDigits)
-    return failure(kNotANumber);
-  if (end < text.size() && (text[end] == 'e' || text[end] == 'E')) {
-    std::size_t exponent = end + 1;
-    if (exponent < text.size() && (text[exponent] == '+' || text[exponent] == '-'))
-      ++exponent;
-    const std::size_t exponentEnd = skipDigits(text, exponent);
-    if (exponentEnd == exponent)
-      return failure(kNotANumber);
-    end = exponentEnd;
-  }
-  double value = 0.0;
-  const auto [last, error] = std::from_chars(text.data() + start, text.data() + end, value);
-  if (error == std::errc::result_out_of_range)
-    return failure("is out of range");
-  if (error != std::errc() || last != text.data() + end)
-    return failure(kNotANumber);
-  pos = end;
-  return NumberParse{value, {}, true};
-}
-
-// Reads "pi" or an unsigned decimal at `pos` and advances past it.
-NumberParse readFactor(std::string_view text, std::size_t& pos) {
-  if (text.substr(pos, 2) == "pi") {
-    pos += 2;
-    return NumberParse{kPi, {}, true};
-  }
-  return readDecimal(text, pos);
-}
-
-}  // namespace
-
-NumberParse parseNumberExpression(std::string_view text) {
-  text = trimmed(text);
-  if (text.empty())
-    return NumberParse{std::nullopt, "is empty", false};
-  if (namesNonFiniteValue(text))
-    return NumberParse{std::nullopt, "is not a finite number", false};
-  std::size_t pos = 0;
-  double sign = 1.0;
-  if (text[pos] == '+' || text[pos] == '-') {
-    sign = text[pos] == '-' ? -1.0 : 1.0;
-    ++pos;
-  }
-  NumberParse first = readFactor(text, pos);
-  if (!first.value)
-    return first;
-  double value = *first.value;
-  while (pos < text.size()) {
-    const char op = text[pos];
-    if (op != '*' && op != '/')
-      return failure(kNotANumber);
-    ++pos;
-    NumberParse factor = readFactor(text, pos);
-    if (!factor.value)
-      return factor;
-    if (op == '/' && *factor.value == 0.0)
-      return failure("divides by zero");
-    value = op == '*' ? value * *factor.value : value / *factor.value;
-  }
-  value *= sign;
-  if (!std::isfinite(value))
-    return failure("is out of range");
-  return NumberParse{value, {}, true};
-}
-
-NumberParse parseWholeNumber(std::string_view text) {
-  constexpr const char* kNotWhole = "is not a decimal whole number (write e.g. 1000 or 1e3)";
-  text = trimmed(text);
-  if (text.empty())
-    return NumberParse{std::nullopt, "is empty", false};
-  std::size_t pos = 0;
-  const bool negative = text[pos] == '-';
-  if (text[pos] == '+' || text[pos] == '-')
-    ++pos;
-  NumberParse parse = readDecimal(text, pos);
-  if (!parse.value)
-    return parse.problem == kNotANumber ? failure(kNotWhole) : parse;
-  if (pos != text.size())
-    return failure(kNotWhole);
-  const double value = negative ? -*parse.value : *parse.value;
-  if (value != std::floor(value))
-    return failure("is not a whole number");
-  return NumberParse{value, {}, true};
-}
 
 long long parseWholeNumberFlag(const std::string& flag, const std::string& text, long long lower,
                                long long upper) {
   const std::string range =
       "a whole number from " + std::to_string(lower) + " to " + std::to_string(upper);
   const NumberParse parse = parseWholeNumber(text);
-  if (!parse.value)
+  if (!parse.value) {
+    const bool blank = text.find_first_not_of(" \t\n\v\f\r") == std::string::npos;
     throw InputError(flag, "must be " + range + ", got " + quoteTyped(text) +
-                               (trimmed(text).empty() ? "" : ", which " + parse.problem));
+                               (blank ? "" : ", which " + parse.problem));
+  }
   // Compared as doubles: a value beyond the range of long long must not be converted.
   if (*parse.value < static_cast<double>(lower) || *parse.value > static_cast<double>(upper))
     throw InputError(flag, "must be " + range + ", got " + quoteTyped(text));

@@ -3,7 +3,6 @@ add_executable(cli_tests
   bad_input_corpus_test.cpp
   cli_commands_test.cpp
   examples_command_test.cpp
-  number_parsing_test.cpp
   parsing_rules_test.cpp
   rates_bad_input_test.cpp
   rates_book_examples_test.cpp

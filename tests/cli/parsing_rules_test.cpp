@@ -22,32 +22,6 @@
 namespace redlab::cli::testing {
 namespace {
 
-double wholeValue(const char* text) {
-  const NumberParse parse = parseWholeNumber(text);
-  EXPECT_TRUE(parse.value.has_value()) << text << ": " << parse.problem;
-  return parse.value.value_or(-1.0);
-}
-
-TEST(WholeNumbers, AreDecimalWhateverTheirLeadingZeros) {
-  EXPECT_EQ(wholeValue("10"), 10.0);
-  EXPECT_EQ(wholeValue("010"), 10.0);  // CLI11 read this as octal 8
-  EXPECT_EQ(wholeValue("+1000"), 1000.0);
-  EXPECT_EQ(wholeValue("1e3"), 1000.0);  // CLI11 refused this although a file accepts it
-  EXPECT_EQ(wholeValue("1000.0"), 1000.0);
-  EXPECT_EQ(wholeValue("2.5e1"), 25.0);
-  EXPECT_EQ(wholeValue(" 7 "), 7.0);
-  EXPECT_EQ(wholeValue("-3"), -3.0);
-}
-
-TEST(WholeNumbers, RefuseOtherBasesFractionsAndWords) {
-  for (const char* text : {"", " ", "0x10", "0X10", "0b1", "10.5", "1e-1", "pi", "2*3", "1e999",
-                           "nan", "inf", "1,000", "10 steps", "--1"}) {
-    const NumberParse parse = parseWholeNumber(text);
-    EXPECT_FALSE(parse.value.has_value()) << "'" << text << "'";
-    EXPECT_FALSE(parse.problem.empty()) << "'" << text << "'";
-  }
-}
-
 TEST(WholeNumbers, FlagValuesAreCheckedAgainstTheirRange) {
   EXPECT_EQ(parseWholeNumberFlag("--steps", "010", 1, 100), 10);
   EXPECT_EQ(parseWholeNumberFlag("--steps", "1e2", 1, 100), 100);

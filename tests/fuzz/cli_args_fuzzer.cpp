@@ -44,7 +44,7 @@ std::vector<std::string> splitArguments(const std::uint8_t* data, std::size_t si
 }
 
 bool asksForManySteps(const std::string& value) {
-  const redlab::cli::NumberParse steps = redlab::cli::parseWholeNumber(value);
+  const redlab::NumberParse steps = redlab::parseWholeNumber(value);
   return steps.value && *steps.value > kMostFuzzedSteps;
 }
 

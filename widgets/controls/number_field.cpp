@@ -4,7 +4,10 @@
 #include <QWheelEvent>
 
 #include <cmath>
+#include <string>
 #include <utility>
+
+#include "redlab/text/number_parsing.h"
 
 namespace redlab::gui {
 namespace {
@@ -136,16 +139,17 @@ void NumberField::commit() {
     setRefused(false);  // untouched, or the value in effect typed again
     return;
   }
-  bool parsed = false;
-  const double value = entry.toDouble(&parsed);
-  if (!parsed || !std::isfinite(value)) {
+  // The command line's grammar and messages (number_parsing.h): pi/2, 2*pi/3 and 1e-3 are
+  // numbers here as they are in a flag; a count follows the rule of the file's whole numbers.
+  const std::string typed = entry.toStdString();
+  const NumberReading reading = range_.wholeNumber ? readWholeNumber(typed) : readNumber(typed);
+  if (!reading.value) {
     setRefused(true);
     emit entryRejected(
-        entry.isEmpty()
-            ? QString("%1: no number entered; %2").arg(name_, rangeMessage())
-            : QString("%1: \"%2\" is not a number; %3").arg(name_, entry, rangeMessage()));
+        QString("%1: %2; %3").arg(name_, QString::fromStdString(reading.problem), rangeMessage()));
     return;
   }
+  const double value = *reading.value;
   if (!range_.contains(value)) {
     setRefused(true);
     emit entryRejected(QString("%1 = %2 refused: %3").arg(name_, entry, rangeMessage()));

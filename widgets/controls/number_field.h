@@ -1,6 +1,8 @@
 #pragma once
 /// \file
-/// A field for one number that never clamps or drops what was typed. The range it checks is
+/// A field for one number that never clamps or drops what was typed. It reads what the command
+/// line reads (redlab/text/number_parsing.h): 0.25, -1e-3, pi/2 or 2*pi/3, and a count such as
+/// 1e3 in a whole-number field. The range it checks is
 /// the one the core's edit and the scenario format allow; an entry inside it is emitted as
 /// valueEdited(), an entry outside it (or not a number) stays in the field, framed red, and
 /// entryRejected() says which field it is and what it allows, while the value in effect stays.

@@ -1,38 +1,41 @@
 #include "controls/number_list.h"
 
-#include <QRegularExpression>
 #include <QStringList>
 
-#include <cmath>
+#include <utility>
+
+#include "redlab/text/number_format.h"
+#include "redlab/text/number_parsing.h"
 
 namespace redlab::gui {
 
 NumberListParse parseNumberList(const QString& text, int size, bool strictlyPositive,
                                 bool anySign) {
   NumberListParse result;
-  const QStringList parts = text.split(QRegularExpression("[,;\\s]+"), Qt::SkipEmptyParts);
+  // The command line's list syntax and messages (number_parsing.h): "1, pi/2, 1e-3".
+  NumberListReading reading = readNumberList(text.toStdString());
+  if (!reading.ok()) {
+    result.problem = QString::fromStdString(reading.problem);
+    return result;
+  }
   const QString bound = anySign ? "" : (strictlyPositive ? "> 0" : ">= 0");
-  if (parts.size() != size) {
+  if (reading.values.size() != size) {
     result.problem = QString("needs %1 numbers %2 separated by commas, got %3")
                          .arg(size)
                          .arg(bound)
-                         .arg(parts.size());
+                         .arg(reading.values.size());
     return result;
   }
-  result.values.resize(size);
   for (int i = 0; i < size; ++i) {
-    bool ok = false;
-    const double value = parts[i].toDouble(&ok);
-    if (!ok || !std::isfinite(value)) {
-      result.problem = QString("entry %1 (\"%2\") is not a number").arg(i + 1).arg(parts[i]);
-      return result;
-    }
+    const double value = reading.values[i];
     if (!anySign && (strictlyPositive ? value <= 0.0 : value < 0.0)) {
-      result.problem = QString("entry %1 is %2, it must be %3").arg(i + 1).arg(value).arg(bound);
+      result.problem = QString("item %1 is %2, it must be %3")
+                           .arg(i + 1)
+                           .arg(QString::fromStdString(formatNumber(value)), bound);
       return result;
     }
-    result.values[i] = value;
   }
+  result.values = std::move(reading.values);
   return result;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// Typed lists of numbers ("1, 1" or "0.1 0.1 0.1") for the weight fields: parsing with a
-/// message that says what is wrong, and formatting that round-trips.
+/// Typed lists of numbers ("1, 1" or "0.1, pi/12, 1e-3") for the weight fields: read by the
+/// command line's list syntax (redlab/text/number_parsing.h) with its messages, checked for
+/// their count and sign, and formatted so that they read back.
 
 #include <QString>
 
@@ -14,7 +15,7 @@ struct NumberListParse {
   QString problem{};  ///< Empty when the text is a valid list.
 };
 
-/// Parses `size` finite numbers separated by commas or spaces; each must be > 0
+/// Reads `size` numbers separated by commas (readNumberList() of the core); each must be > 0
 /// (`strictlyPositive`) or >= 0, or may have any sign (`anySign`).
 NumberListParse parseNumberList(const QString& text, int size, bool strictlyPositive,
                                 bool anySign = false);

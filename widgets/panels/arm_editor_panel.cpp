@@ -16,6 +16,7 @@
 #include "redlab/scenario/scenario.h"
 #include "redlab/session/arm_editing.h"
 #include "redlab/text/number_format.h"
+#include "redlab/text/number_parsing.h"
 
 namespace redlab::gui {
 namespace {
@@ -224,15 +225,15 @@ bool ArmEditorPanel::tableArm(ArmModel& arm, QString& problem) const {
       const QString text = item ? item->text().trimmed() : QString();
       if (text.isEmpty())
         continue;
-      bool ok = false;
-      const double value = text.toDouble(&ok);
-      if (!ok || !std::isfinite(value)) {
-        problem = QString("joint %1: %2 \"%3\" is not a number")
+      // The grammar and messages of every number field (number_parsing.h): pi/2 is a limit.
+      const NumberReading reading = readNumber(text.toStdString());
+      if (!reading.value) {
+        problem = QString("joint %1: %2 %3")
                       .arg(row + 1)
-                      .arg(columnName(column), text);
+                      .arg(columnName(column), QString::fromStdString(reading.problem));
         return false;
       }
-      values[column] = value;
+      values[column] = *reading.value;
       given[column] = true;
     }
     if (!given[LengthColumn]) {

@@ -13,6 +13,7 @@
 #include "document/scene_undo.h"
 #include "main_window.h"
 #include "panels/arm_editor_panel.h"
+#include "redlab/math_constants.h"
 #include "redlab/scenario/scenario.h"
 #include "window_fixture.h"
 
@@ -50,7 +51,13 @@ TEST_F(WindowTest, ArmTableEditsAreOneUndoStepEachAndRefusalsStayInTheTable) {
 
   // Not a number.
   typeInto(table, 1, ArmEditorPanel::LowerColumn, "abc");
-  EXPECT_NE(editor->message().indexOf("is not a number"), -1);
+  EXPECT_NE(editor->message().indexOf("'abc' is not a number (write e.g. 0.25"), -1)
+      << editor->message().toStdString();
+
+  // A limit as the book writes it, read as every number field reads it.
+  typeInto(table, 1, ArmEditorPanel::LowerColumn, "-pi/4");
+  EXPECT_EQ(editor->message(), "");
+  EXPECT_DOUBLE_EQ(document().model().joints[1].limits->lower, -kPi / 4);
 
   // Emptying both limits removes them: one more step, and the message is gone.
   typeInto(table, 1, ArmEditorPanel::LowerColumn, "");

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// Helpers that keep diagnostics short and helpful, shared by the scenario reader and the CLI:
+/// Helpers that keep diagnostics short and helpful, shared by the scenario reader, the number
+/// parser (number_parsing.h) and the CLI:
 /// a 5000-digit number or a 4000-character path must not turn a message into a screenful, and
 /// a misspelt key or command should get a "did you mean".
 
@@ -19,6 +20,14 @@ inline constexpr double kLargestInputMagnitude = 1e12;
 /// (the middle is dropped, since both ends tend to matter: a path's file name, a number's
 /// exponent). Cuts only between UTF-8 characters.
 std::string elideMiddle(std::string_view text, std::size_t longest);
+
+/// What the user typed, quoted for a message: control characters escaped (\n, \x1b), at most
+/// about 40 characters shown. "'abc'"; an empty text reads "an empty value".
+std::string quoteTyped(std::string_view text);
+
+/// Line breaks replaced by spaces and other control characters escaped, so the text is one
+/// line.
+std::string singleLine(std::string_view text);
 
 /// Levenshtein distance, for "did you mean" hints; keys are short, so the quadratic cost is
 /// nothing.
