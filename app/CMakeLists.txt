@@ -7,7 +7,6 @@ add_library(redlab_cli STATIC
   cli/json_numbers.cpp
   cli/json_report.cpp
   cli/list_parsing.cpp
-  cli/matrix_format.cpp
   cli/message_text.cpp
   cli/method_matrices.cpp
   cli/methods_command.cpp

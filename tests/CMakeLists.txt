@@ -42,6 +42,7 @@ add_executable(core_tests
   core/methods/sdls_direction_damping_test.cpp
   core/text/number_format_test.cpp
   core/text/number_parsing_test.cpp
+  core/text/matrix_text_test.cpp
   core/kinematics/manipulability_test.cpp
   core/motion/integrator_names_test.cpp
   core/session/live_test.cpp

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/matrix_format.h"
 #include "cli/rate_units.h"
 #include "redlab/methods/velocity_resolver.h"
+#include "redlab/text/matrix_text.h"
 
 namespace redlab::cli {
 namespace {

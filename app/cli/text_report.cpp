@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/matrix_format.h"
 #include "cli/method_matrices.h"
 #include "cli/rate_units.h"
+#include "redlab/text/matrix_text.h"
 
 namespace redlab::cli {
 namespace {

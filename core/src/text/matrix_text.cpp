@@ -76,21 +76,42 @@ Eigen::MatrixXd shownValue(const LabelledMatrix& matrix) {
 
 namespace {
 
-// The bracketed rows of a non-empty matrix: entries right-aligned per column.
+// The entries of a matrix as text, row by row, and the width of each column: the one place
+// both layouts get their numbers from.
+struct EntryCells {
+  std::vector<std::vector<std::string>> rows{};
+  std::vector<int> columnWidths{};
+
+  int widest() const {
+    return columnWidths.empty() ? 0 : *std::max_element(columnWidths.begin(), columnWidths.end());
+  }
+};
+
+EntryCells entryCells(const Eigen::MatrixXd& a) {
+  EntryCells cells;
+  cells.columnWidths.assign(static_cast<std::size_t>(a.cols()), 0);
+  for (Eigen::Index i = 0; i < a.rows(); ++i) {
+    std::vector<std::string>& row = cells.rows.emplace_back();
+    for (Eigen::Index j = 0; j < a.cols(); ++j) {
+      row.push_back(formatEntry(a(i, j)));
+      int& width = cells.columnWidths[static_cast<std::size_t>(j)];
+      width = std::max(width, displayWidth(row.back()));
+    }
+  }
+  return cells;
+}
+
+// The book's bracketed rows of a non-empty matrix: entries right-aligned per column.
 std::vector<std::string> bracketLines(const Eigen::MatrixXd& a) {
-  const int rows = static_cast<int>(a.rows());
-  const int cols = static_cast<int>(a.cols());
-  std::vector<int> widths(cols, 0);
-  for (int j = 0; j < cols; ++j)
-    for (int i = 0; i < rows; ++i)
-      widths[j] = std::max(widths[j], displayWidth(formatEntry(a(i, j))));
+  const EntryCells cells = entryCells(a);
+  const std::size_t rows = cells.rows.size();
   std::vector<std::string> lines;
-  for (int i = 0; i < rows; ++i) {
+  for (std::size_t i = 0; i < rows; ++i) {
     const bool top = i == 0;
-    const bool bottom = i == rows - 1;
+    const bool bottom = i + 1 == rows;
     std::string line = rows == 1 ? "[" : top ? kLeftTop : bottom ? kLeftBottom : kLeftMiddle;
-    for (int j = 0; j < cols; ++j)
-      line += "  " + padLeft(formatEntry(a(i, j)), widths[j]);
+    for (std::size_t j = 0; j < cells.rows[i].size(); ++j)
+      line += "  " + padLeft(cells.rows[i][j], cells.columnWidths[j]);
     line += "  ";
     line += rows == 1 ? "]" : top ? kRightTop : bottom ? kRightBottom : kRightMiddle;
     lines.push_back(line);
@@ -175,6 +196,38 @@ std::string formatMatricesText(const std::vector<LabelledMatrix>& matrices) {
 
 std::string formatMatricesLatex(const std::vector<LabelledMatrix>& matrices) {
   return joinBlocks(matrices, formatMatrixLatex);
+}
+
+std::string formatList(const Eigen::VectorXd& values) {
+  std::string text;
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    text += (i > 0 ? ", " : "") + formatEntry(values[i]);
+  return text;
+}
+
+void writeMatrix(std::ostream& out, const std::string& name, const Eigen::MatrixXd& matrix) {
+  const EntryCells cells = entryCells(matrix);
+  const int width = cells.widest();
+  out << name << " =\n";
+  for (const std::vector<std::string>& row : cells.rows) {
+    out << "  [ ";
+    for (std::size_t j = 0; j < row.size(); ++j)
+      out << (j == 0 ? "" : "  ") << padLeft(row[j], width);
+    out << " ]\n";
+  }
+}
+
+void writeNumberedVector(std::ostream& out, const std::string& prefix, const std::string& suffix,
+                         const Eigen::VectorXd& values, const std::vector<std::string>& units) {
+  // A column vector: one cell per row, all padded to the widest.
+  const EntryCells cells = entryCells(values);
+  const int width = cells.widest();
+  for (std::size_t i = 0; i < cells.rows.size(); ++i) {
+    out << "  " << prefix << (i + 1) << suffix << " = " << padLeft(cells.rows[i][0], width);
+    if (i < units.size())
+      out << ' ' << units[i];
+    out << '\n';
+  }
 }
 
 }  // namespace redlab

@@ -13,7 +13,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "canvas/arm_canvas.h"
 #include "controls/status_label.h"
@@ -123,40 +122,6 @@ TEST(MatrixInspector, Example27AtTheEndShowsTheWeightOfTheTaskTheStatusCallsActi
   StatusReadout readout(document, canvas);
   readout.refresh();
   EXPECT_TRUE(readout.text().contains("active: joint limits")) << readout.text().toStdString();
-}
-
-TEST(MatrixText, PrintsBracketedColumnsAndBmatrix) {
-  EXPECT_EQ(formatEntry(-0.00001), "0.0000");
-  EXPECT_EQ(formatEntry(-0.15114), "-0.1511");
-  EXPECT_EQ(formatEntry(std::numeric_limits<double>::infinity()), "inf");
-
-  Eigen::MatrixXd a(3, 2);
-  a << 1.0, -0.96593, 0.0, 12.5, 2.0, 0.25;
-  const LabelledMatrix matrix{"A", "A", "2.14", "", a};
-  const std::string text = formatMatrixText(matrix);
-  EXPECT_EQ(text,
-            "    ⎡  1.0000  -0.9659  ⎤\n"
-            "A = ⎢  0.0000  12.5000  ⎥   (Eq. 2.14)\n"
-            "    ⎣  2.0000   0.2500  ⎦");
-  EXPECT_EQ(formatMatrixLatex(matrix),
-            "% A\n\\[\nA = \\begin{bmatrix}\n"
-            " 1.0000 & -0.9659 \\\\\n 0.0000 & 12.5000 \\\\\n 2.0000 & 0.2500\n"
-            "\\end{bmatrix} \\tag{2.14}\n\\]");
-  const LabelledMatrix row{"w", "w", "", "", Eigen::RowVector2d(1.0, 2.0)};
-  EXPECT_EQ(formatMatrixText(row), "w = [  1.0000  2.0000  ]");
-  EXPECT_EQ(formatMatrixText({"E", "E", "", "", Eigen::MatrixXd()}), "E = (empty)");
-}
-
-// The methods beyond chapter 2 cite their paper where the book's matrices cite an equation:
-// "(Eq. Flacco 2015)" was shown before.
-TEST(MatrixText, CitesAPaperWithoutCallingItAnEquation) {
-  EXPECT_EQ(equationReference("2.14"), "Eq. 2.14");
-  EXPECT_EQ(equationReference("Flacco 2015"), "Flacco 2015");
-  EXPECT_EQ(equationReference(""), "");
-  const LabelledMatrix scale{"s", "s", "Flacco 2015", "", Eigen::MatrixXd::Constant(1, 1, 0.95)};
-  const std::string text = formatMatrixText(scale);
-  EXPECT_NE(text.find("(Flacco 2015)"), std::string::npos) << text;
-  EXPECT_EQ(text.find("Eq."), std::string::npos) << text;
 }
 
 // The status line takes rich text: an escaped ">=" without any tag (the status of an sns run)

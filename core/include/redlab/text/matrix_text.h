@@ -1,16 +1,21 @@
 #pragma once
 /// \file
-/// The core's labelled matrices (method_matrices.h) written the way the book prints them, for
-/// the matrix inspector and its copy buttons: plain text with bracketed columns (4 decimals,
-/// right-aligned, the name and the equation number on the middle row) and LaTeX bmatrix
-/// environments for slides. Qt-free, so that the formatting is tested without widgets.
+/// Matrices and vectors as text, for every front end, each entry with formatFixed() of
+/// number_format.h. Two layouts: the book's, for the matrix inspector and its copy buttons
+/// (bracketed columns, right-aligned, the name and the equation number on the middle row, and
+/// LaTeX bmatrix environments for slides), and the terminal's, for `redundancy-cli rates
+/// --verbose` and the run report (the name on a line of its own, one "[ ... ]" line per row,
+/// every entry as wide as the widest). Qt-free, so that the formatting is tested without
+/// widgets; below the methods, it includes nothing of the core but text/.
 
+#include <ostream>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "redlab/methods/method_matrices.h"
+#include "redlab/text/labelled_matrix.h"
+#include "redlab/text/number_format.h"
 
 namespace redlab {
 
@@ -49,5 +54,20 @@ std::string formatMatrixLatex(const LabelledMatrix& matrix);
 std::string formatMatricesText(const std::vector<LabelledMatrix>& matrices);
 /// All blocks of formatMatrixLatex(), separated by an empty line, with a trailing newline.
 std::string formatMatricesLatex(const std::vector<LabelledMatrix>& matrices);
+
+/// Entries separated by ", ", each with formatFixed(): "0.4466, -0.1511".
+std::string formatList(const Eigen::VectorXd& values);
+
+/// Writes the terminal layout: "name =" and one bracketed line per row, every entry padded to
+/// the widest:
+///   J_e =
+///     [ 1.0000  -0.6124  -0.4830 ]
+///     [ 0.0000   0.6124   0.1294 ]
+void writeMatrix(std::ostream& out, const std::string& name, const Eigen::MatrixXd& matrix);
+
+/// Writes one aligned line per entry, "  <prefix><i><suffix> = <value> <unit>" (i from 1),
+/// e.g. "  q2-dot =  0.0319 rad/s". `units` has one entry per value; a missing one is left out.
+void writeNumberedVector(std::ostream& out, const std::string& prefix, const std::string& suffix,
+                         const Eigen::VectorXd& values, const std::vector<std::string>& units);
 
 }  // namespace redlab
