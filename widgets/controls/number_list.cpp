@@ -42,7 +42,7 @@ NumberListParse parseNumberList(const QString& text, int size, bool strictlyPosi
 QString formatNumberList(const Eigen::VectorXd& values) {
   QStringList parts;
   for (int i = 0; i < values.size(); ++i)
-    parts << QString::number(values[i], 'g', 6);
+    parts << QString::fromStdString(formatNumber(values[i]));
   return parts.join(", ");
 }
 

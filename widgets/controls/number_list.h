@@ -20,7 +20,8 @@ struct NumberListParse {
 NumberListParse parseNumberList(const QString& text, int size, bool strictlyPositive,
                                 bool anySign = false);
 
-/// "1, 0.1, 0.1": shortest form of each number.
+/// "1, 0.1, 0.1": each number by formatNumber() of the core (up to 6 significant digits), so
+/// that the list reads back with parseNumberList().
 QString formatNumberList(const Eigen::VectorXd& values);
 
 }  // namespace redlab::gui

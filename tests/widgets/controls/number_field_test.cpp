@@ -82,6 +82,10 @@ TEST(NumberListText, ReadsTheCommandLinesListsAndNamesTheBadItem) {
             "needs 3 numbers > 0 separated by commas, got 2");
   EXPECT_EQ(parseNumberList("1, -pi", 2, false).problem, "item 2 is -3.14159, it must be >= 0");
   EXPECT_TRUE(parseNumberList("-0.5, pi", 2, false, /*anySign=*/true).problem.isEmpty());
+  // What a list field shows reads back as the same list.
+  const Eigen::Vector3d shown(1.0, 0.1, 1e-5);
+  EXPECT_EQ(formatNumberList(shown), "1, 0.1, 1e-05");
+  EXPECT_EQ(parseNumberList(formatNumberList(shown), 3, true).values, Eigen::VectorXd(shown));
 }
 
 class NumberFieldInWindowTest : public test::WindowTest {};
