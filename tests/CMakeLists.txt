@@ -45,6 +45,8 @@ add_executable(core_tests
   core/methods/method_matrices_test.cpp
   core/methods/sdls_direction_damping_test.cpp
   core/text/number_format_test.cpp
+  core/text/number_parsing_test.cpp
+  core/text/matrix_text_test.cpp
   core/kinematics/manipulability_test.cpp
   core/motion/integrator_names_test.cpp
   core/session/live_test.cpp
@@ -63,6 +65,7 @@ add_executable(core_tests
   core/motion/trajectory_saturation_test.cpp
   core/motion/trajectory_path_test.cpp
   core/scenario/scenario_path_test.cpp
+  core/scenario/scenario_locale_test.cpp
   core/kinematics/workspace_map_test.cpp
 )
 target_link_libraries(core_tests PRIVATE redlab_test_support GTest::gtest_main)

@@ -46,7 +46,6 @@ inline Eigen::Vector2d direction(double angle) {
 
 /// The postures the chapter uses for the PRR arm, and a few more.
 inline std::vector<Eigen::VectorXd> prrPostures() {
-  using samples::kPi;
   using samples::posture;
   return {posture(0.25, kPi / 12, kPi / 3), posture(0.25, kPi / 2, 0.0), posture(0.0, 0.5, 0.5),
           posture(0.0, 0.0, 0.0), posture(-0.7, -2.1, 2.9)};

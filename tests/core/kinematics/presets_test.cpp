@@ -23,7 +23,6 @@ namespace redlab {
 namespace {
 
 using namespace kinematics_checks;
-using samples::kPi;
 using samples::matricesNear;
 using samples::posture;
 
