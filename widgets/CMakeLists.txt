@@ -11,9 +11,17 @@ add_library(redlab_widgets STATIC
   plots/plot_style.cpp
   panels/example_browser.cpp
   canvas/arm_canvas.cpp
+  canvas/arm_canvas_banner.cpp
+  canvas/arm_canvas_menus.cpp
+  canvas/canvas_gestures.cpp
   canvas/canvas_handles.cpp
   canvas/path_handles.cpp
   canvas/canvas_painter.cpp
+  canvas/canvas_arm_painting.cpp
+  canvas/canvas_layout.cpp
+  canvas/canvas_legend.cpp
+  canvas/canvas_rate_painting.cpp
+  canvas/canvas_scene_painting.cpp
   canvas/canvas_path_painting.cpp
   canvas/canvas_path_cache.cpp
   canvas/label_placement.cpp

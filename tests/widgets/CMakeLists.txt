@@ -24,6 +24,8 @@ add_executable(widget_tests
   panels/arm_editor_test.cpp
   canvas/path_editing_test.cpp
   canvas/workspace_view_test.cpp
+  canvas/canvas_layout_test.cpp
+  canvas/canvas_gestures_test.cpp
   panels/beyond_inspector_test.cpp
   panels/solver_formula_test.cpp
   panels/compare_scenes_test.cpp

@@ -5,7 +5,9 @@
 /// joint rates) and turns mouse gestures into requests. It computes nothing of the scene
 /// itself: every drag is emitted as a request, and the canvas redraws from the document.
 /// What a press grabs and what its drag asks for are the handles' business (canvas_handles.h);
-/// the canvas picks the handle under the press and hands it the gesture.
+/// the canvas picks the handle under the press and hands it the gesture. Which gesture is under
+/// way (a pan, a handle or the legend in hand, a stroke) is CanvasGestures' state
+/// (canvas_gestures.h): the mouse handlers feed it events, and it asks the canvas to act.
 ///
 /// Mouse: drag the target, an obstacle (its body) or its surface-of-influence ring (radius);
 /// the wheel over an obstacle changes its radius, elsewhere it zooms; drag the limit and buffer
@@ -26,6 +28,7 @@
 
 #include <Eigen/Core>
 
+#include "canvas/canvas_gestures.h"
 #include "canvas/canvas_handle.h"
 #include "canvas/canvas_path_cache.h"
 #include "canvas/canvas_style.h"
@@ -40,10 +43,11 @@ class QVariantAnimation;
 namespace redlab::gui {
 
 class SceneDocument;
+class CanvasLayout;
 class CanvasSignals;
 class WorkspaceOverlay;
 
-class ArmCanvas : public QWidget {
+class ArmCanvas : public QWidget, private GestureHost {
   Q_OBJECT
 
  public:
@@ -76,7 +80,7 @@ class ArmCanvas : public QWidget {
   /// kMaxDrawnPathPoints points and sent as pathRequested()); Esc gives up. Ends by itself
   /// after the stroke, with drawingPathChanged(false).
   void setDrawingPath(bool on);
-  bool drawingPath() const { return drawingPath_; }
+  bool drawingPath() const { return gestures_.drawing(); }
   /// Shows the whole scene: the arm's reach, the target and the obstacles, clear of the legend.
   void fitToScene();
 
@@ -157,6 +161,24 @@ class ArmCanvas : public QWidget {
   void leaveEvent(QEvent* event) override;
 
  private:
+  // ---- GestureHost: what the gestures do to the canvas (canvas_gestures.h) ----
+  QRectF legendBox() const override { return legendRect(); }
+  bool grabHandle(const QPointF& pixel) override;
+  void dragHandle(const QPointF& pixel) override;
+  void dropHandle(const QPointF& pixel) override;
+  void panStarted(bool grip) override;
+  void panBy(const QPointF& delta) override;
+  void panEnded() override;
+  void legendGrabbed() override;
+  void legendMoved() override;
+  void legendDropped(const QRectF& box) override;
+  void hover(const QPointF& pixel) override;
+  void drawingChanged(bool on) override;
+  void strokeChanged() override;
+  void strokeFinished(std::vector<Eigen::Vector2d> stroke) override;
+  void doubleClicked(const QPointF& pixel) override;
+  void wheelTurned(double notches, const QPointF& pixel) override;
+
   /// The handle a press at `pixel` grabs, built afresh from the scene (null: none in reach).
   std::unique_ptr<DragHandle> pickAt(const QPointF& pixel) const;
   /// The status line for the mouse at `pixel`, over `handle` (null: over nothing).
@@ -165,20 +187,19 @@ class ArmCanvas : public QWidget {
   Qt::CursorShape idleCursor() const;
   /// The canvas's text at the current size (presentation or not).
   QFont canvasFont() const;
-  /// The part of the canvas a fit of a world rectangle of `extent` metres uses: all of it,
-  /// or the largest strip beside, above or below the legend.
-  QRectF fitArea(const Eigen::Vector2d& extent) const;
+  /// Where the legend, the scale bar and a banner go at the canvas's size and font.
+  CanvasLayout layout() const;
   /// The hover line and the hovered handle for the scene as it now is (after a new scene or
   /// mode: the old text would describe what is no longer there).
   void refreshHover();
-  /// The stroke drawn becomes a polyline path (or a banner says why not).
-  void finishStroke();
   /// A failing method or another error in the document's status: the banner shows it once.
   void showStatusError();
   void buildLegendMenu();
 
   const SceneDocument& document_;
   ViewTransform view_;
+  /// The mouse's gesture under way; it reads view_, declared before it.
+  CanvasGestures gestures_{view_};
   CanvasPathCache pathCache_;  ///< The run's thinned path, kept between paints
   bool fitted_{false};
   /// The view is the one fitToScene() chose (no pan or zoom since): a change of the legend
@@ -193,21 +214,12 @@ class ArmCanvas : public QWidget {
   std::unique_ptr<DragHandle> dragged_;
   /// Turns the handles' requests into this canvas's signals.
   std::unique_ptr<CanvasSignals> requests_;
-  bool panning_{false};
-  QPointF lastMouse_{};
-  bool drawingPath_{false};
-  /// The path being drawn, world points as the mouse gave them (empty: no stroke under way).
-  std::vector<Eigen::Vector2d> stroke_;
   double lastPaintMillis_{0.0};
   std::vector<QRectF> jointLabels_;
 
   QMenu* legendMenu_{nullptr};
   QAction* legendAction_{nullptr};
   std::vector<std::pair<Qt::Corner, QAction*>> cornerActions_;
-  /// Between a press on the legend and its release: where the legend is, and where it was held.
-  bool draggingLegend_{false};
-  QPointF legendTopLeft_{};
-  QPointF legendGrip_{};
 
   QString bannerText_;
   double bannerOpacity_{0.0};

@@ -1,21 +1,26 @@
 #pragma once
 /// \file
 /// Draws a SceneDocument onto a QPainter through a ViewTransform, one layer per method, so
-/// that the canvas (and the screenshots and frame benchmark) share one drawing.
+/// that the canvas (and the screenshots and frame benchmark) share one drawing. Where the
+/// legend, the scale bar and the banner go is CanvasLayout's (canvas_layout.h), which the
+/// canvas's hit tests ask too; the layers are defined in one file per kind of thing drawn.
 
 #include <QPainter>
 #include <QRectF>
 #include <QSize>
 #include <QString>
 
+#include <cmath>
 #include <optional>
 #include <vector>
 
 #include "canvas/arm_canvas.h"
+#include "canvas/canvas_layout.h"
 #include "canvas/canvas_path_cache.h"
 #include "canvas/canvas_style.h"
 #include "canvas/label_placement.h"
 #include "canvas/view_transform.h"
+#include "redlab/kinematics/jacobian_analysis.h"
 #include "redlab/session/session_types.h"
 
 namespace redlab::gui {
@@ -71,24 +76,17 @@ class CanvasPainter {
 
   /// The canvas's text: `base` at the pixel size of `sizes`.
   static QFont canvasFont(const QFont& base, const style::Sizes& sizes);
-  /// Where drawAll() puts the legend of `mode` in `corner`, the text in `font`, with the rows
-  /// of `workspace` when given.
-  static QRectF legendRect(RunMode mode, const QFont& font, QSize viewport, Qt::Corner corner,
-                           const WorkspaceOverlay* workspace = nullptr);
-  /// Where an error banner with `text` goes: at the top or the bottom, across the middle or
-  /// beside what it must not cover (`keepOut`: the legend, the scale bar), wherever it hides
-  /// least of the `links` (points along them) and of the `marks` (joints, tip, target: each
-  /// worth a link's length).
-  static QRectF bannerRect(const QString& text, const QFont& font, QSize viewport,
-                           const std::vector<QRectF>& keepOut, const std::vector<QPointF>& links,
-                           const std::vector<QPointF>& marks);
-  /// Where drawScaleBar() draws, with its label.
-  static QRectF scaleBarRect(const ViewTransform& view, QSize viewport);
   /// The boxes of the joint-arrow labels drawn so far (rates and null-space direction), each
   /// clear of the links, the joints, the legend and the other labels.
   const std::vector<QRectF>& placedLabels() const { return placedLabels_; }
 
  private:
+  /// The layout of this painter's viewport in its current font.
+  CanvasLayout layout() const;
+  /// The SVD of the end-effector's position Jacobian J_e at the posture, computed on first use
+  /// in a paint (the ellipse and the null-space direction share it).
+  const JacobianAnalysis& positionJacobian();
+  static bool finitePoint(const QPointF& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
   void drawArrow(const QPointF& from, const QPointF& to, const QColor& colour, double width);
   /// One arrow per joint for a joint-space vector: arcs at revolute joints, straight arrows
   /// along prismatic ones; `labelFormat` takes the joint number, the value and the unit.
@@ -108,6 +106,7 @@ class CanvasPainter {
   QRectF legendBox_{};
   std::optional<LabelPlacer> labels_;
   std::vector<QRectF> placedLabels_;
+  std::optional<JacobianAnalysis> jacobian_;
 };
 
 }  // namespace redlab::gui

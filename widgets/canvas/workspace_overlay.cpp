@@ -11,7 +11,7 @@
 #include <thread>
 #include <utility>
 
-#include "canvas/canvas_painter.h"
+#include "canvas/canvas_layout.h"
 #include "canvas/canvas_style.h"
 #include "document/scene_document.h"
 
@@ -286,7 +286,7 @@ void WorkspaceOverlay::paint(QPainter& painter, const ViewTransform& view,
   if (note.isEmpty())
     return;
   const QFontMetricsF metrics(painter.font());
-  const QRectF bar = CanvasPainter::scaleBarRect(view, size);
+  const QRectF bar = CanvasLayout(size, painter.font()).scaleBar(view).box;
   const QSizeF box(metrics.horizontalAdvance(note) + 2 * kNotePadding,
                    metrics.height() + 2 * kNotePadding);
   const QRectF rect(QPointF(bar.right() + kNoteGap, bar.center().y() - 0.5 * box.height()), box);
