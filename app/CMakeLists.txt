@@ -34,7 +34,16 @@ target_link_libraries(redundancy-cli PRIVATE redlab_cli)
 if(REDLAB_BUILD_GUI)
   # The desktop app: the main window in a library (the widget tests open it too) and main().
   set(CMAKE_AUTOMOC ON)
-  add_library(redlab_app_gui STATIC gui/main_window.cpp gui/help_texts.cpp)
+  add_library(redlab_app_gui STATIC
+    gui/file_actions.cpp
+    gui/help_texts.cpp
+    gui/hover_line.cpp
+    gui/main_menus.cpp
+    gui/main_window.cpp
+    gui/screen_fit.cpp
+    gui/window_messages.cpp
+    gui/window_settings.cpp
+  )
   target_include_directories(redlab_app_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
   # Help > About shows the project's version.
   target_compile_definitions(redlab_app_gui PRIVATE REDLAB_VERSION="${PROJECT_VERSION}")

@@ -67,4 +67,20 @@ QString canvasKeyText() {
       "orange, purple, sky blue and green, each with its own dash.</p>");
 }
 
+QString howToUseText() {
+  return QStringLiteral(
+      "Drag the red target: in live mode the arm follows it with the chosen method.\n"
+      "Drag an obstacle to move it; drag its dashed ring, or turn the wheel over it, to "
+      "change its radius. Right-click to add or remove obstacles.\n"
+      "Drag the square (limit) and round (buffer) handles of a joint's gauge.\n"
+      "Pose mode (P): drag a link to set the posture.\n"
+      "Trajectory mode: Plan runs Sec. 2.3 from the current posture; play, step and scrub.\n"
+      "Path menu: draw a path with the mouse (D) or take a circle around the target; in "
+      "trajectory mode drag the path's dots (a circle's centre cross and far dot).\n"
+      "Arm tab: edit the joints; with the tab in front, drag a link's square end to set its "
+      "length.\n"
+      "Keys: Space play/pause, Left/Right step, Home reset, F fit, L legend, F5 presentation,\n"
+      "W workspace, S singularities (computed in the background after an arm edit).");
+}
+
 }  // namespace redlab::gui

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// The texts of Help > About and Help > Canvas key, kept out of the dialogs so that the tests
-/// read exactly what the window shows.
+/// The texts of Help > How to use, Help > About and Help > Canvas key, kept out of the dialogs so
+/// that the tests read exactly what the window shows.
 
 #include <QString>
 
@@ -9,6 +9,9 @@ namespace redlab::gui {
 
 /// The app's version: CMake's PROJECT_VERSION, compiled in by app/CMakeLists.txt.
 QString applicationVersionText();
+
+/// Help > How to use (plain text): the drags, the menus and the keys, in a few lines.
+QString howToUseText();
 
 /// Help > About (rich text): the version, the chapter the app teaches and its source, and the
 /// licences of the libraries the app is built on.

@@ -169,6 +169,12 @@ void PlotPanel::showPlot(PlotKind kind) {
   tabs_->setCurrentIndex(static_cast<int>(kind));
 }
 
+PlotKind PlotPanel::shownPlot() const {
+  // The tabs were added in PlotKind's order, one per plot.
+  const int index = tabs_->currentIndex();
+  return index >= 0 && index < kPlotCount ? static_cast<PlotKind>(index) : PlotKind::JointPositions;
+}
+
 QString PlotPanel::exportPlot(PlotKind kind, const QString& path) {
   const int index = static_cast<int>(kind);
   const QString shownPath = QDir::toNativeSeparators(path);

@@ -65,6 +65,10 @@ class PlotPanel : public QWidget {
   /// 16:9 shape), chosen by the suffix. Returns an empty string on success, else a sentence
   /// that names the path and the problem.
   QString exportPlot(PlotKind kind, const QString& path);
+  /// The quantity whose tab is in front.
+  PlotKind shownPlot() const;
+  /// Writes the plot in front, as exportPlot() does (File > Export plot).
+  QString exportShownPlot(const QString& path) { return exportPlot(shownPlot(), path); }
   /// Updates the data of every plot from the document at once and replots the visible one,
   /// without waiting for the replot timer (for tests and before an export).
   void refreshNow();

@@ -1,0 +1,31 @@
+#pragma once
+/// \file
+/// What the window remembers between runs: its geometry and dock layout, presentation mode,
+/// the legend and its corner, and the directory the file dialogs last used. The keys are the
+/// ones users' settings already hold; main.cpp names the organisation and application they are
+/// stored under.
+
+#include <QString>
+
+#include <functional>
+
+class QAction;
+class QMainWindow;
+
+namespace redlab::gui {
+
+class ArmCanvas;
+
+/// Restores `window`'s geometry, then (after `fitToScreen`, so that a layout saved on a larger
+/// screen does not open past this one) its docks, the `presentation` action and the legend.
+void restoreWindowSettings(QMainWindow& window, ArmCanvas& canvas, QAction& presentation,
+                           const std::function<void()>& fitToScreen);
+/// Saves what restoreWindowSettings() reads.
+void saveWindowSettings(const QMainWindow& window, const ArmCanvas& canvas,
+                        const QAction& presentation);
+/// The directory file dialogs start in: the last one used, else the home directory.
+QString lastDirectory();
+/// Remembers the directory of `path` for the next file dialog.
+void rememberDirectory(const QString& path);
+
+}  // namespace redlab::gui
