@@ -12,6 +12,7 @@ add_library(redlab_widgets STATIC
   panels/example_browser.cpp
   canvas/arm_canvas.cpp
   canvas/arm_canvas_banner.cpp
+  canvas/arm_canvas_gestures.cpp
   canvas/arm_canvas_menus.cpp
   canvas/canvas_gestures.cpp
   canvas/canvas_handles.cpp

@@ -179,6 +179,8 @@ class ArmCanvas : public QWidget, private GestureHost {
   void doubleClicked(const QPointF& pixel) override;
   void wheelTurned(double notches, const QPointF& pixel) override;
 
+  /// Where the handles send their requests: this canvas's signals.
+  CanvasRequests& requests() const;
   /// The handle a press at `pixel` grabs, built afresh from the scene (null: none in reach).
   std::unique_ptr<DragHandle> pickAt(const QPointF& pixel) const;
   /// The status line for the mouse at `pixel`, over `handle` (null: over nothing).
