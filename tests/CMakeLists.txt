@@ -31,7 +31,13 @@ add_executable(core_tests
   core/methods/tasks/obstacle_task_test.cpp
   core/methods/tasks/joint_limit_recovery_test.cpp
   core/methods/costs_test.cpp
-  core/scenario/scenario_test.cpp
+  core/scenario/scenario_examples_test.cpp
+  core/scenario/scenario_problems_test.cpp
+  core/scenario/scenario_files_test.cpp
+  core/scenario/scenario_round_trip_test.cpp
+  core/scenario/scenario_warnings_test.cpp
+  core/scenario/scenario_compare_test.cpp
+  core/scenario/scenario_errors_test.cpp
   core/environment/collision_check_test.cpp
   core/motion/live_step_test.cpp
   core/motion/comparison_test.cpp
