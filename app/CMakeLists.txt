@@ -12,6 +12,7 @@ add_library(redlab_cli STATIC
   cli/method_matrices.cpp
   cli/methods_command.cpp
   cli/number_parsing.cpp
+  cli/parameter_flags.cpp
   cli/rate_units.cpp
   cli/rates_command.cpp
   cli/rates_outcome.cpp

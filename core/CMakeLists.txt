@@ -44,6 +44,11 @@ add_library(redlab_core STATIC
   src/scenario/executable_path.cpp
   src/scenario/scenario.cpp
   src/scenario/scenario_json.cpp
+  src/scenario/scenario_read_arm.cpp
+  src/scenario/scenario_read_checks.cpp
+  src/scenario/scenario_read_method.cpp
+  src/scenario/scenario_read_path.cpp
+  src/scenario/scenario_read_tasks.cpp
   src/scenario/scenario_reader.cpp
   src/scenario/scenario_writer.cpp
   src/text/matrix_text.cpp

@@ -13,6 +13,7 @@
 #include "cli/message_text.h"
 #include "cli/methods_command.h"
 #include "cli/number_parsing.h"
+#include "cli/parameter_flags.h"
 #include "cli/rates_command.h"
 #include "cli/rates_options.h"
 #include "cli/rates_outcome.h"
@@ -51,9 +52,20 @@ std::string taskMethodKeys() {
   return keys;
 }
 
-// The default of a method's parameter as the help states it, from the method's description.
-std::string parameterDefault(Method method, ParameterField field) {
-  return formatNumber(methodInfo(method).parameter(field)->defaultValue);
+// The flags of the method parameters (parameter_flags.h), those listed before --extra and
+// --zdot or those after them.
+void addParameterOptions(CLI::App& command, RatesOptions& options, bool afterTaskFlags) {
+  for (const ParameterFlag& flag : parameterFlags()) {
+    if (flag.afterTaskFlags != afterTaskFlags)
+      continue;
+    const std::string key = flag.key;
+    command
+        .add_option_function<std::string>(
+            "--" + key,
+            [&options, key](const std::string& value) { options.parameters[key] = value; },
+            parameterFlagHelp(key))
+        ->type_name(flag.typeName);
+  }
 }
 
 CLI::App* addRatesCommand(CLI::App& app, RatesOptions& options) {
@@ -71,39 +83,14 @@ CLI::App* addRatesCommand(CLI::App& app, RatesOptions& options) {
                 "Joint positions, one per joint (m or rad), e.g. 0.25,pi/12,pi/3 [required]");
   addTextOption(*rates, "--xdot", "LIST", options.xdot,
                 "Desired task rate x-dot, e.g. 0.5,0 [required]");
-  addTextOption(*rates, "--lambda", "NUMBER", options.lambda,
-                "Damping factor >= 0 (dls: default " +
-                    parameterDefault(Method::DampedLeastSquares, ParameterField::Lambda) +
-                    "; nullspace: default " +
-                    parameterDefault(Method::NullSpace, ParameterField::NullSpaceLambda) +
-                    ", >0 selects Eq. 2.96; priority and srpriority: default " +
-                    parameterDefault(Method::TaskPriority, ParameterField::PriorityLambda) +
-                    "; priority with --extra joints gives a rounding-dependent answer at 0, "
-                    "so use lambda > 0 there)");
-  addTextOption(*rates, "--gamma-max", "NUMBER", options.gammaMax,
-                "sdls: bound gamma_max > 0 on max |q-dot_j| (default " +
-                    parameterDefault(Method::SelectivelyDamped, ParameterField::GammaMax) +
-                    ", i.e. pi/4)");
-  addTextOption(*rates, "--qdot-max", "LIST", options.qdotMax,
-                "sns: joint-rate bounds, n entries > 0, -qdot_max <= q-dot <= qdot_max (default " +
-                    parameterDefault(Method::SaturationInNullSpace, ParameterField::RateBounds) +
-                    " each)");
-  addTextOption(*rates, "--we", "LIST", options.we,
-                "config: diag(W_e), m entries > 0 (default ones)");
-  addTextOption(*rates, "--wc", "LIST", options.wc,
-                "config: diag(W_c), one per additional-task row, >= 0 (default ones)");
-  addTextOption(*rates, "--wv", "LIST", options.wv,
-                "config: diag(W_v), n entries >= 0 (default " +
-                    parameterDefault(Method::ConfigurationControl, ParameterField::DampingWeights) +
-                    ")");
+  addParameterOptions(*rates, options, /*afterTaskFlags=*/false);
   addTextOption(
       *rates, "--extra", "TASK", options.extra,
       taskMethodKeys() + ": additional task, orientation (Example 2.3) or joints (z = q)");
   addTextOption(
       *rates, "--zdot", "LIST", options.zdot,
       taskMethodKeys() + ": desired rate of the additional task (default zeros), e.g. pi/12");
-  addTextOption(*rates, "--v", "LIST", options.v,
-                "nullspace: secondary vector v, n entries (default zeros)");
+  addParameterOptions(*rates, options, /*afterTaskFlags=*/true);
   rates->add_flag("--verbose", options.verbose, "Also print the method's matrices (4 decimals)");
   rates->add_flag("--json", options.json, "Print one JSON object instead of text");
   rates->footer(

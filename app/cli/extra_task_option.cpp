@@ -46,7 +46,7 @@ TaskBlock buildExtraTask(const RatesOptions& options, const ArmModel& arm,
     const char* hint = "; add --extra orientation or --extra joints";
     if (options.zdot)
       throw InputError("--zdot", std::string("there is no additional task") + hint);
-    if (options.wc)
+    if (options.parameter("wc"))
       throw InputError("--wc", std::string("there is no additional task") + hint);
     return TaskBlock{};
   }
@@ -56,9 +56,9 @@ TaskBlock buildExtraTask(const RatesOptions& options, const ArmModel& arm,
                                     kOrientation + " or " + kJoints + ")");
   const Eigen::VectorXd desiredRate = rowValues(options.zdot, "--zdot", name, arm, 0.0);
   // Without --wc every row gets the default of W_c that the method descriptions give.
-  const double defaultWeight =
-      methodInfo(Method::ConfigurationControl).parameter(ParameterField::TaskWeights)->defaultValue;
-  const Eigen::VectorXd weights = rowValues(options.wc, "--wc", name, arm, defaultWeight);
+  const double defaultWeight = catalogueParameter(ParameterField::TaskWeights)->defaultValue;
+  const Eigen::VectorXd weights =
+      rowValues(options.parameter("wc"), "--wc", name, arm, defaultWeight);
   requireNonNegative("--wc", weights);
 
   std::unique_ptr<AdditionalTask> task;

@@ -3,6 +3,7 @@
 #include "cli/json_numbers.h"
 #include "cli/method_matrices.h"
 #include "cli/rate_units.h"
+#include "redlab/methods/method_description.h"
 
 namespace redlab::cli {
 namespace {
@@ -33,23 +34,17 @@ json problemJson(const RatesRequest& request) {
   problem["q"] = jsonVector(request.q);
   problem["xdot"] = jsonVector(request.taskRate);
   const ResolverSettings& settings = request.settings;
-  if (settings.method == Method::DampedLeastSquares)
-    problem["lambda"] = jsonNumber(settings.lambda);
-  if (settings.method == Method::NullSpace) {
-    problem["lambda"] = jsonNumber(settings.nullSpaceLambda);
-    const int n = request.arm.dof();
-    problem["v"] =
-        jsonVector(request.secondary.size() ? request.secondary : Eigen::VectorXd::Zero(n).eval());
-  }
-  if (methodInfo(settings.method).reads(ParameterField::PriorityLambda))
-    problem["lambda"] = jsonNumber(settings.priorityLambda);
-  if (settings.method == Method::SelectivelyDamped)
-    problem["gamma_max"] = jsonNumber(settings.gammaMax);
-  if (settings.method == Method::SaturationInNullSpace)
-    problem["qdot_max"] = jsonVector(settings.rateBounds);
-  if (settings.method == Method::ConfigurationControl) {
-    problem["W_e"] = jsonVector(settings.mainWeights);
-    problem["W_v"] = jsonVector(settings.dampingWeights);
+  // The parameters the method reads, by their report keys; W_c goes with the task, below.
+  for (const MethodParameter& parameter : methodInfo(settings.method).parameters) {
+    const char* key = parameter.reportKey;
+    if (parameter.size == ParameterSize::Scalar)
+      problem[key] = jsonNumber(scalarParameter(settings, parameter.field));
+    else if (parameter.field == ParameterField::SecondaryVector)
+      problem[key] =
+          jsonVector(request.secondary.size() ? request.secondary
+                                              : Eigen::VectorXd::Zero(request.arm.dof()).eval());
+    else if (parameter.field != ParameterField::TaskWeights)
+      problem[key] = jsonVector(listParameter(settings, parameter.field));
   }
   if (request.extra.rows() > 0)
     problem["extra"] = {{"name", request.extra.name},
@@ -58,23 +53,30 @@ json problemJson(const RatesRequest& request) {
   return problem;
 }
 
-// What the methods beyond the chapter report besides q-dot; joints count from 1 as printed.
-void addBeyondDiagnosis(const Resolution& resolution, json& report) {
+// What a method reports besides q-dot; joints count from 1 as printed.
+void addDiagnosis(const Resolution& resolution, MethodDiagnostic diagnostic, json& report) {
   const bool ok = resolution.ok();
-  switch (resolution.method) {
-    case Method::TaskPriority:
-    case Method::SingularityRobustPriority:
+  switch (diagnostic) {
+    case MethodDiagnostic::RateSplit:
+      report["particular_rate"] = ratesOrNull(resolution, resolution.particularRate);
+      report["homogeneous_rate"] = ratesOrNull(resolution, resolution.homogeneousRate);
+      break;
+    case MethodDiagnostic::AugmentedDeterminant:
+      report["determinant"] = jsonNumber(resolution.determinant);
+      break;
+    case MethodDiagnostic::ProjectedSecondaryRank:
+    case MethodDiagnostic::SecondaryRank:
       report["secondary_rows"] = resolution.secondaryRows;
       report["secondary_rank"] = ok ? json(resolution.secondaryRank) : json(nullptr);
       break;
-    case Method::WeightedLeastNorm:
+    case MethodDiagnostic::LimitWeights:
       report["weights"] = ratesOrNull(resolution, resolution.jointWeights);
       report["limit_gradient"] = ratesOrNull(resolution, resolution.limitGradient);
       break;
-    case Method::SelectivelyDamped:
+    case MethodDiagnostic::DirectionBounds:
       report["direction_bounds"] = ratesOrNull(resolution, resolution.directionBounds);
       break;
-    case Method::SaturationInNullSpace: {
+    case MethodDiagnostic::Saturation: {
       report["task_scale"] = ok ? jsonNumber(resolution.taskScale) : json(nullptr);
       json saturated = json::array();
       for (int joint : resolution.saturatedJoints)
@@ -84,8 +86,6 @@ void addBeyondDiagnosis(const Resolution& resolution, json& report) {
       report["qdot_upper"] = ratesOrNull(resolution, resolution.rateUpper);
       break;
     }
-    default:
-      break;
   }
 }
 
@@ -106,13 +106,8 @@ void writeJsonReport(const RatesRequest& request, const RatesOutcome& outcome, s
   report["task_error"] = ratesOrNull(resolution, resolution.taskError);
   if (request.extra.rows() > 0)
     report["extra_error"] = ratesOrNull(resolution, resolution.extraError);
-  if (resolution.method == Method::NullSpace) {
-    report["particular_rate"] = ratesOrNull(resolution, resolution.particularRate);
-    report["homogeneous_rate"] = ratesOrNull(resolution, resolution.homogeneousRate);
-  }
-  if (resolution.method == Method::Augmented)
-    report["determinant"] = jsonNumber(resolution.determinant);
-  addBeyondDiagnosis(resolution, report);
+  for (MethodDiagnostic diagnostic : info.diagnostics)
+    addDiagnosis(resolution, diagnostic, report);
   report["singular_values"] = jsonVector(resolution.singularValues);
   report["rank"] = resolution.rank;
   report["condition_number"] = jsonNumber(outcome.analysis.conditionNumber);

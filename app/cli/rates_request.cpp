@@ -10,6 +10,7 @@
 #include "cli/input_error.h"
 #include "cli/list_parsing.h"
 #include "cli/message_text.h"
+#include "cli/parameter_flags.h"
 #include "cli/scenario_argument.h"
 #include "redlab/scenario/scenario.h"
 
@@ -67,24 +68,6 @@ Method methodFromOption(const std::string& key) {
   throw InputError("--method", "unknown method " + quoteTyped(key) + " (choose " + known + ")");
 }
 
-// The flags of the parameters that only some methods read, in the order they are checked,
-// with the words a refusal uses for them. The keys are those of the method descriptions.
-struct ParameterFlag {
-  const char* key;
-  const char* what;
-  std::optional<std::string> RatesOptions::*value;
-};
-
-constexpr ParameterFlag kParameterFlags[] = {
-    {"lambda", "a damping factor", &RatesOptions::lambda},
-    {"gamma-max", "a bound gamma_max", &RatesOptions::gammaMax},
-    {"qdot-max", "joint-rate bounds", &RatesOptions::qdotMax},
-    {"we", "W_e", &RatesOptions::we},
-    {"wv", "W_v", &RatesOptions::wv},
-    {"wc", "W_c", &RatesOptions::wc},
-    {"v", "a secondary vector v", &RatesOptions::v},
-};
-
 // "(only a, b and c do)": the keys of the methods `reads` accepts, in alphabetical order, as a
 // reader scans a short list.
 template <typename Reads>
@@ -105,11 +88,11 @@ std::string onlyMethodsReading(Reads reads) {
 // method that does not resolve it (MethodInfo::usesTasks) would only report its error.
 void rejectUnusedFlags(const RatesOptions& options, Method method) {
   const MethodInfo& info = methodInfo(method);
-  for (const ParameterFlag& flag : kParameterFlags) {
-    if (!(options.*flag.value) || info.parameter(flag.key))
+  for (const ParameterFlag& flag : parameterFlags()) {
+    if (!options.parameter(flag.key) || info.parameter(flag.key))
       continue;
     throw InputError(std::string("--") + flag.key,
-                     std::string("--method ") + info.key + " does not use " + flag.what +
+                     std::string("--method ") + info.key + " does not use " + flag.noun +
                          onlyMethodsReading([&](const MethodInfo& other) {
                            return other.parameter(flag.key) != nullptr;
                          }));
@@ -149,29 +132,21 @@ Eigen::VectorXd taskList(const std::string& flag, const std::string& text, TaskS
   return values;
 }
 
-// --lambda into the field the method's lambda is kept in (Eq. 2.47 or 2.96).
-void applyLambda(const RatesOptions& options, ResolverSettings& settings) {
-  if (!options.lambda)
-    return;
-  const double lambda = parseNumber("--lambda", *options.lambda);
-  // rejectUnusedFlags() has made sure that the method reads it.
-  const MethodParameter& parameter = *methodInfo(settings.method).parameter("lambda");
-  if (!withinBound(lambda, parameter.bound))
-    throw InputError("--lambda", std::string("must be ") + boundText(parameter.bound) + ", got " +
-                                     quoteTyped(*options.lambda));
-  setScalarParameter(settings, parameter.field, lambda);
-}
-
-// --gamma-max of sdls, > 0 as its description says.
-void applyGammaMax(const RatesOptions& options, ResolverSettings& settings) {
-  if (!options.gammaMax)
-    return;
-  const double gamma = parseNumber("--gamma-max", *options.gammaMax);
-  const MethodParameter& parameter = *methodInfo(settings.method).parameter("gamma-max");
-  if (!withinBound(gamma, parameter.bound))
-    throw InputError("--gamma-max", std::string("must be ") + boundText(parameter.bound) +
-                                        ", got " + quoteTyped(*options.gammaMax));
-  setScalarParameter(settings, parameter.field, gamma);
+// The scalar parameters the method reads (--lambda into the field its lambda is kept in, Eq.
+// 2.47 or 2.96; --gamma-max of sdls), each within the bound its description gives.
+void applyScalarParameters(const RatesOptions& options, ResolverSettings& settings) {
+  // rejectUnusedFlags() has made sure that the method reads every flag given.
+  for (const MethodParameter& parameter : methodInfo(settings.method).parameters) {
+    const std::optional<std::string> text = options.parameter(parameter.key);
+    if (parameter.size != ParameterSize::Scalar || !text)
+      continue;
+    const std::string flag = std::string("--") + parameter.key;
+    const double value = parseNumber(flag, *text);
+    if (!withinBound(value, parameter.bound))
+      throw InputError(flag, std::string("must be ") + boundText(parameter.bound) + ", got " +
+                                 quoteTyped(*text));
+    setScalarParameter(settings, parameter.field, value);
+  }
 }
 
 // The augmented Jacobian J_a = [J_e; J_c] must be square (Eq. 2.36).
@@ -212,32 +187,26 @@ Eigen::VectorXd weightList(const std::optional<std::string>& text, const MethodP
 void applyWeights(const RatesOptions& options, RatesRequest& request) {
   const MethodInfo& info = methodInfo(request.settings.method);
   if (const MethodParameter* we = info.parameter(ParameterField::MainWeights))
-    request.settings.mainWeights = weightList(options.we, *we, request);
+    request.settings.mainWeights = weightList(options.parameter(we->key), *we, request);
   if (const MethodParameter* wv = info.parameter(ParameterField::DampingWeights))
-    request.settings.dampingWeights = weightList(options.wv, *wv, request);
+    request.settings.dampingWeights = weightList(options.parameter(wv->key), *wv, request);
   if (const MethodParameter* bounds = info.parameter(ParameterField::RateBounds))
-    request.settings.rateBounds = weightList(options.qdotMax, *bounds, request);
+    request.settings.rateBounds = weightList(options.parameter(bounds->key), *bounds, request);
 }
 
 // CLI11 hands an option the next argument even when that is another flag ("--lambda --json"),
 // so that negative numbers get through; a value that is a flag means the value was forgotten.
 void rejectFlagsAsValues(const RatesOptions& options) {
-  const std::pair<const char*, const std::optional<std::string>*> valued[] = {
-      {"--q", &options.q},
-      {"--xdot", &options.xdot},
-      {"--lambda", &options.lambda},
-      {"--we", &options.we},
-      {"--wc", &options.wc},
-      {"--wv", &options.wv},
-      {"--extra", &options.extra},
-      {"--zdot", &options.zdot},
-      {"--v", &options.v},
-      {"--gamma-max", &options.gammaMax},
-      {"--qdot-max", &options.qdotMax}};
+  std::vector<std::pair<std::string, std::optional<std::string>>> valued = {
+      {"--q", options.q}, {"--xdot", options.xdot}};
+  for (const ParameterFlag& flag : parameterFlags())
+    valued.emplace_back(std::string("--") + flag.key, options.parameter(flag.key));
+  valued.emplace_back("--extra", options.extra);
+  valued.emplace_back("--zdot", options.zdot);
   for (const auto& [flag, value] : valued)
-    if (*value && value->value().rfind("--", 0) == 0)
+    if (value && value->rfind("--", 0) == 0)
       throw InputError(flag, "missing value (the next argument is the flag " +
-                                 elideMiddle(singleLine(value->value()), 40) + ")");
+                                 elideMiddle(singleLine(*value), 40) + ")");
 }
 
 }  // namespace
@@ -250,6 +219,7 @@ RatesRequest buildRatesRequest(const RatesOptions& options) {
   request.taskSpace = taskSpaceFromOption(options.task);
   request.settings.method = methodFromOption(options.method);
   rejectUnusedFlags(options, request.settings.method);
+  const MethodInfo& info = methodInfo(request.settings.method);
 
   const std::string example = request.taskSpace == TaskSpace::Position ? "0.5,0" : "0.5,0,0";
   if (!options.q && choice.posture)
@@ -258,14 +228,14 @@ RatesRequest buildRatesRequest(const RatesOptions& options) {
     request.q = jointList("--q", requiredOption(options.q, "--q", "0.25,pi/12,pi/3"), request.arm);
   request.taskRate =
       taskList("--xdot", requiredOption(options.xdot, "--xdot", example), request.taskSpace);
-  applyLambda(options, request.settings);
-  applyGammaMax(options, request.settings);
+  applyScalarParameters(options, request.settings);
   request.extra = buildExtraTask(options, request.arm, request.q);
-  if (methodInfo(request.settings.method).needsRedundancyRows)
+  if (info.needsRedundancyRows)
     requireSquareAugmentedJacobian(request, options);
   applyWeights(options, request);
-  if (options.v)
-    request.secondary = jointList("--v", *options.v, request.arm);
+  if (const MethodParameter* v = info.parameter(ParameterField::SecondaryVector))
+    if (const std::optional<std::string> text = options.parameter(v->key))
+      request.secondary = jointList(std::string("--") + v->key, *text, request.arm);
 
   // Singular values explain most failures, so every report shows them.
   request.settings.computeSingularValues = true;

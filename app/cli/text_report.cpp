@@ -6,6 +6,7 @@
 #include "cli/matrix_format.h"
 #include "cli/method_matrices.h"
 #include "cli/rate_units.h"
+#include "redlab/methods/method_description.h"
 
 namespace redlab::cli {
 namespace {
@@ -17,6 +18,45 @@ std::string diagonalText(const Eigen::VectorXd& entries) {
   return text + ")";
 }
 
+// The parameters the method reads, by their report keys: a scalar on a line of its own, the
+// weight matrices of Eq. 2.59 on one line, and v not at all (the rates show what it did).
+void writeParameters(const RatesRequest& request, const MethodInfo& info, std::ostream& out) {
+  const ResolverSettings& settings = request.settings;
+  std::string weights;
+  for (const MethodParameter& parameter : info.parameters) {
+    const std::string key = parameter.reportKey;
+    switch (parameter.field) {
+      case ParameterField::Lambda:
+      case ParameterField::PriorityLambda:
+      case ParameterField::GammaMax:
+        out << key << " = " << formatNumber(scalarParameter(settings, parameter.field)) << '\n';
+        break;
+      case ParameterField::NullSpaceLambda:
+        out << key << " = " << formatNumber(settings.nullSpaceLambda)
+            << (settings.nullSpaceLambda > 0.0 ? " (damped inverse, Eq. 2.96)" : " (exact J_e^+)")
+            << '\n';
+        break;
+      case ParameterField::RateBounds:
+        out << key << " = " << formatList(settings.rateBounds) << '\n';
+        break;
+      case ParameterField::MainWeights:
+      case ParameterField::DampingWeights:
+        weights += (weights.empty() ? "" : ", ") + key + " = " +
+                   diagonalText(listParameter(settings, parameter.field));
+        break;
+      case ParameterField::TaskWeights:
+        if (request.extra.rows() > 0)
+          weights +=
+              (weights.empty() ? "" : ", ") + key + " = " + diagonalText(request.extra.weights);
+        break;
+      case ParameterField::SecondaryVector:
+        break;
+    }
+  }
+  if (!weights.empty())
+    out << weights << '\n';
+}
+
 void writeProblem(const RatesRequest& request, std::ostream& out) {
   const int m = taskDimension(request.taskSpace);
   const int n = request.arm.dof();
@@ -25,25 +65,7 @@ void writeProblem(const RatesRequest& request, std::ostream& out) {
       << (request.taskSpace == TaskSpace::Position ? "position" : "pose") << " (m = " << m
       << ", n = " << n << ", r = " << n - m << ")\n";
   out << "Method " << info.key << ": " << info.title << ", " << info.equations << '\n';
-  const ResolverSettings& settings = request.settings;
-  if (settings.method == Method::DampedLeastSquares)
-    out << "lambda = " << formatNumber(settings.lambda) << '\n';
-  if (settings.method == Method::NullSpace)
-    out << "lambda = " << formatNumber(settings.nullSpaceLambda)
-        << (settings.nullSpaceLambda > 0.0 ? " (damped inverse, Eq. 2.96)" : " (exact J_e^+)")
-        << '\n';
-  if (methodInfo(settings.method).reads(ParameterField::PriorityLambda))
-    out << "lambda = " << formatNumber(settings.priorityLambda) << '\n';
-  if (settings.method == Method::SelectivelyDamped)
-    out << "gamma_max = " << formatNumber(settings.gammaMax) << '\n';
-  if (settings.method == Method::SaturationInNullSpace)
-    out << "qdot_max = " << formatList(settings.rateBounds) << '\n';
-  if (settings.method == Method::ConfigurationControl) {
-    out << "W_e = " << diagonalText(settings.mainWeights);
-    if (request.extra.rows() > 0)
-      out << ", W_c = " << diagonalText(request.extra.weights);
-    out << ", W_v = " << diagonalText(settings.dampingWeights) << '\n';
-  }
+  writeParameters(request, info, out);
   if (request.extra.rows() > 0)
     out << "Additional task: " << request.extra.name
         << ", z-dot^d = " << formatList(request.extra.desiredRate) << '\n';
@@ -65,7 +87,7 @@ void writeRates(const RatesRequest& request, const Resolution& resolution, std::
     out << "Additional task error e_c = J_c q-dot - z-dot (" << request.extra.name << "):\n";
     writeNumberedVector(out, "ec", "", resolution.extraError, extraTaskUnits(request));
   }
-  if (resolution.method == Method::NullSpace) {
+  if (methodInfo(resolution.method).reports(MethodDiagnostic::RateSplit)) {
     out << "Particular rate q-dot_p = J_e^+ x-dot:\n";
     writeNumberedVector(out, "qp", "-dot", resolution.particularRate, jointUnits);
     out << "Homogeneous rate q-dot_N = (I - J_e^+ J_e) v:\n";
@@ -80,10 +102,12 @@ std::string jointList(const std::vector<int>& joints) {
   return text.empty() ? "none" : text;
 }
 
-// What the methods beyond the chapter report besides q-dot.
-void writeBeyondDiagnosis(const Resolution& resolution, std::ostream& out) {
-  switch (resolution.method) {
-    case Method::TaskPriority:
+// What a method reports besides q-dot, once it has succeeded; the rate split of Eq. 2.19 is
+// written with the rates and det(J_a) with the Jacobian's diagnosis.
+void writeSolvedDiagnosis(const Resolution& resolution, MethodDiagnostic diagnostic,
+                          std::ostream& out) {
+  switch (diagnostic) {
+    case MethodDiagnostic::ProjectedSecondaryRank:
       if (resolution.secondaryRows > 0)
         out << "J_c P: rank " << resolution.secondaryRank << " of " << resolution.secondaryRows
             << " rows"
@@ -91,33 +115,36 @@ void writeBeyondDiagnosis(const Resolution& resolution, std::ostream& out) {
                     ? " (the secondary task is met)\n"
                     : " (algorithmic singularity: the secondary task is met only in part)\n");
       break;
-    case Method::SingularityRobustPriority:
+    case MethodDiagnostic::SecondaryRank:
       if (resolution.secondaryRows > 0)
         out << "J_c: rank " << resolution.secondaryRank << " of " << resolution.secondaryRows
             << " rows\n";
       break;
-    case Method::WeightedLeastNorm:
+    case MethodDiagnostic::LimitWeights:
       out << "W = " << diagonalText(resolution.jointWeights)
           << ", dH/dq = " << formatList(resolution.limitGradient) << '\n';
       break;
-    case Method::SelectivelyDamped:
+    case MethodDiagnostic::DirectionBounds:
       out << "gamma_i = " << formatList(resolution.directionBounds) << '\n';
       break;
-    case Method::SaturationInNullSpace:
+    case MethodDiagnostic::Saturation:
       out << "Task scale s = " << formatNumber(resolution.taskScale)
           << (resolution.taskScale < 1.0 ? " (the task was slowed to respect the bounds)" : "")
           << ", saturated joints: " << jointList(resolution.saturatedJoints) << '\n';
       break;
-    default:
+    case MethodDiagnostic::RateSplit:
+    case MethodDiagnostic::AugmentedDeterminant:
       break;
   }
 }
 
 void writeJacobianDiagnosis(const RatesOutcome& outcome, std::ostream& out) {
   const Resolution& resolution = outcome.resolution;
-  if (resolution.ok())
-    writeBeyondDiagnosis(resolution, out);
-  if (resolution.method == Method::Augmented)
+  const MethodInfo& info = methodInfo(resolution.method);
+  for (MethodDiagnostic diagnostic : info.diagnostics)
+    if (resolution.ok())
+      writeSolvedDiagnosis(resolution, diagnostic, out);
+  if (info.reports(MethodDiagnostic::AugmentedDeterminant))
     out << "det(J_a) = " << formatFixed(resolution.determinant) << '\n';
   out << "J_e: rank " << resolution.rank << ", singular values "
       << formatList(resolution.singularValues) << ", condition number "

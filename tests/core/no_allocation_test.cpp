@@ -18,11 +18,13 @@
 #include <new>
 #include <ostream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "redlab/kinematics/kinematics.h"
+#include "redlab/methods/method_description.h"
 #include "redlab/methods/redundancy_problem.h"
 #include "redlab/methods/solvers/augmented_jacobian.h"
 #include "redlab/methods/solvers/configuration_control.h"
@@ -442,47 +444,58 @@ TEST_P(WarmSolve, SaturationInNullSpaceOnePassAndWorstCase) {
   }
 }
 
-// One test per method, so a failure names the method that allocates.
-class WarmResolve : public WarmSolve {
+// Every method of the catalogue, each a test of its own so that a failure names the method
+// that allocates. A method that reads the joint limits begins each step from the posture, as
+// the live loop and runTrajectory() do, and that step must not allocate either.
+using ResolveCase = std::tuple<Case, Method>;
+
+class WarmResolve : public ::testing::TestWithParam<ResolveCase> {
  protected:
-  void expectNoAllocations(Method method) {
-    ResolverSettings settings;
-    settings.method = method;
-    settings.computeSingularValues = singularValues();
-    VelocityResolver resolver(settings);
-    const TaskBlock& extra = method == Method::Augmented ? p.lastJoints : p.orientation;
-    const Eigen::VectorXd noSecondary;
-    const Eigen::VectorXd& secondary = method == Method::NullSpace ? p.secondary : noSecondary;
-    Resolution out;
-    expectNoAllocationsAfterWarmUp(
-        [&] { resolver.resolve(p.jacobian, p.taskRate, extra, secondary, out); });
-    EXPECT_TRUE(out.ok()) << out.message;
-  }
+  Problem p = makeProblem(std::get<0>(GetParam()).joints);
 };
 
-TEST_P(WarmResolve, PseudoInverse) {
-  expectNoAllocations(Method::PseudoInverse);
+TEST_P(WarmResolve, EveryMethod) {
+  const Method method = std::get<1>(GetParam());
+  const MethodInfo& info = methodInfo(method);
+  ResolverSettings settings;
+  settings.method = method;
+  settings.computeSingularValues = std::get<0>(GetParam()).singularValues;
+  VelocityResolver resolver(settings);
+  // Augmented needs exactly r = n - m task rows (Eq. 2.36); the others take the orientation.
+  const TaskBlock& extra = info.needsRedundancyRows ? p.lastJoints : p.orientation;
+  const Eigen::VectorXd noSecondary;
+  const Eigen::VectorXd& secondary = info.usesSecondaryVector ? p.secondary : noSecondary;
+  ArmModel limited = p.arm;
+  for (Joint& joint : limited.joints)
+    joint.limits = JointLimits{-100.0, 100.0, 0.0};
+  constexpr double kTimeStep = 0.01;
+  Resolution out;
+  expectNoAllocationsAfterWarmUp([&] {
+    if (info.usesJointLimits)
+      resolver.beginStep(limited, p.q, kTimeStep);
+    resolver.resolve(p.jacobian, p.taskRate, extra, secondary, out);
+  });
+  EXPECT_TRUE(out.ok()) << out.message;
 }
-TEST_P(WarmResolve, RowRank) {
-  expectNoAllocations(Method::RowRank);
+
+std::vector<Method> catalogueMethods() {
+  std::vector<Method> methods;
+  for (const MethodInfo& info : methodCatalogue())
+    methods.push_back(info.method);
+  return methods;
 }
-TEST_P(WarmResolve, NullSpace) {
-  expectNoAllocations(Method::NullSpace);
-}
-TEST_P(WarmResolve, Augmented) {
-  expectNoAllocations(Method::Augmented);
-}
-TEST_P(WarmResolve, DampedLeastSquares) {
-  expectNoAllocations(Method::DampedLeastSquares);
-}
-TEST_P(WarmResolve, ConfigurationControl) {
-  expectNoAllocations(Method::ConfigurationControl);
+
+std::string resolveCaseName(const ::testing::TestParamInfo<ResolveCase>& info) {
+  const ::testing::TestParamInfo<Case> sizeInfo(std::get<0>(info.param), info.index);
+  return caseName(sizeInfo) + "_" + methodInfo(std::get<1>(info.param)).key;
 }
 
 const auto kCases =
     ::testing::Values(Case{3, false}, Case{3, true}, Case{20, false}, Case{20, true});
 INSTANTIATE_TEST_SUITE_P(Sizes, WarmSolve, kCases, caseName);
-INSTANTIATE_TEST_SUITE_P(Sizes, WarmResolve, kCases, caseName);
+INSTANTIATE_TEST_SUITE_P(Sizes, WarmResolve,
+                         ::testing::Combine(kCases, ::testing::ValuesIn(catalogueMethods())),
+                         resolveCaseName);
 // Step 4 of a run with obstacle avoidance, as runTrajectory() repeats it: the task's critical
 // points and rows, the stacking (whose name "orientation + obstacles" is too long for the
 // small-string buffer) and configuration control. n = 3 is Example 2.9's arm; n = 20 has ten

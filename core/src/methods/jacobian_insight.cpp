@@ -55,12 +55,16 @@ class DeterminantProbe {
 }  // namespace
 
 double insightLambda(const ResolverSettings& settings) {
-  return settings.method == Method::NullSpace ? settings.nullSpaceLambda : settings.lambda;
+  return methodInfo(settings.method).reads(ParameterField::NullSpaceLambda)
+             ? settings.nullSpaceLambda
+             : settings.lambda;
 }
 
 bool methodUsesLambda(const ResolverSettings& settings) {
-  return settings.method == Method::DampedLeastSquares ||
-         (settings.method == Method::NullSpace && settings.nullSpaceLambda > 0.0);
+  // The damping of Eq. 2.47, or the damped inverse of Eq. 2.96 once its lambda is > 0.
+  const MethodInfo& info = methodInfo(settings.method);
+  return info.reads(ParameterField::Lambda) ||
+         (info.reads(ParameterField::NullSpaceLambda) && settings.nullSpaceLambda > 0.0);
 }
 
 SingularValueCurves sampleSingularValueMaps(double sigmaMax, double lambda, double exactClip,

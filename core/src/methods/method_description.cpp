@@ -1,5 +1,6 @@
 #include "redlab/methods/method_description.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -24,7 +25,10 @@ std::vector<MethodInfo> buildCatalogue() {
                                       unset.lambda,
                                       ValueBound::NonNegative,
                                       "2.47",
-                                      "Damping factor lambda of Eq. 2.47"};
+                                      "Damping factor lambda of Eq. 2.47",
+                                      "lambda",
+                                      "lambda",
+                                      "λ (damping)"};
   const MethodParameter nullSpaceLambda{
       "lambda",
       "λ",
@@ -33,7 +37,10 @@ std::vector<MethodInfo> buildCatalogue() {
       unset.nullSpaceLambda,
       ValueBound::NonNegative,
       "2.96",
-      "lambda of the damped inverse in Eq. 2.96 (0: the exact pseudo-inverse of Eq. 2.19)"};
+      "lambda of the damped inverse in Eq. 2.96 (0: the exact pseudo-inverse of Eq. 2.19)",
+      "null_space_lambda",
+      "lambda",
+      "λ (Eq. 2.96)"};
   const MethodParameter secondaryVector{
       "v",
       "v",
@@ -43,7 +50,10 @@ std::vector<MethodInfo> buildCatalogue() {
       ValueBound::Any,
       "2.19",
       "Secondary vector v, projected into the null space of J_e; v = -k grad Phi follows a "
-      "cost (Eq. 2.21)"};
+      "cost (Eq. 2.21)",
+      "",  // a scenario gives v as velocity.secondary, or follows its cost
+      "v",
+      "v"};
   const MethodParameter mainWeights{"we",
                                     "W_e",
                                     ParameterField::MainWeights,
@@ -51,7 +61,10 @@ std::vector<MethodInfo> buildCatalogue() {
                                     kDefaultMainWeight,
                                     ValueBound::Positive,
                                     "2.55",
-                                    "diag(W_e) of Eq. 2.59: one number > 0 per task coordinate"};
+                                    "diag(W_e) of Eq. 2.59: one number > 0 per task coordinate",
+                                    "main_weights",
+                                    "W_e",
+                                    "W_e"};
   const MethodParameter taskWeights{
       "wc",
       "W_c",
@@ -60,7 +73,10 @@ std::vector<MethodInfo> buildCatalogue() {
       kDefaultTaskWeight,
       ValueBound::NonNegative,
       "2.56",
-      "diag(W_c) of Eq. 2.59: one number >= 0 per additional-task row; 0 makes a row inactive"};
+      "diag(W_c) of Eq. 2.59: one number >= 0 per additional-task row; 0 makes a row inactive",
+      "",  // a scenario's tasks carry their own weights
+      "W_c",
+      "W_c"};
   const MethodParameter dampingWeights{"wv",
                                        "W_v",
                                        ParameterField::DampingWeights,
@@ -68,7 +84,10 @@ std::vector<MethodInfo> buildCatalogue() {
                                        kDefaultDampingWeight,
                                        ValueBound::NonNegative,
                                        "2.59",
-                                       "diag(W_v) of Eq. 2.59: one number >= 0 per joint"};
+                                       "diag(W_v) of Eq. 2.59: one number >= 0 per joint",
+                                       "damping_weights",
+                                       "W_v",
+                                       "W_v"};
 
   const MethodParameter priorityLambda{
       "lambda",
@@ -79,7 +98,10 @@ std::vector<MethodInfo> buildCatalogue() {
       ValueBound::NonNegative,
       "Nakamura 1987",
       "lambda of the damped inverse (J_c P)_lambda; 0 uses (J_c P)^+ (with --extra joints use "
-      "lambda > 0: J_c P = P is rank-deficient and the undamped answer depends on rounding)"};
+      "lambda > 0: J_c P = P is rank-deficient and the undamped answer depends on rounding)",
+      "lambda",
+      "lambda",
+      "λ (priority)"};
   // srpriority's lambda is the same field, applied to both of its inverses.
   MethodParameter robustLambda = priorityLambda;
   robustLambda.equation = "Chiaverini 1997";
@@ -92,7 +114,10 @@ std::vector<MethodInfo> buildCatalogue() {
                                  unset.gammaMax,
                                  ValueBound::Positive,
                                  "Buss and Kim 2005",
-                                 "Bound gamma_max on max |q-dot_j|, joint units per second"};
+                                 "Bound gamma_max on max |q-dot_j|, joint units per second",
+                                 "gamma_max",
+                                 "gamma_max",
+                                 "γ_max"};
   const MethodParameter rateBounds{
       "qdot-max",
       "q̇_max",
@@ -101,7 +126,10 @@ std::vector<MethodInfo> buildCatalogue() {
       kDefaultRateBound,
       ValueBound::Positive,
       "Flacco 2015",
-      "Symmetric joint-rate bounds -qdot_max <= q-dot <= qdot_max: one number > 0 per joint"};
+      "Symmetric joint-rate bounds -qdot_max <= q-dot <= qdot_max: one number > 0 per joint",
+      "qdot_max",
+      "qdot_max",
+      "max |dq/dt|"};
 
   return {
       {Method::PseudoInverse,
@@ -127,7 +155,10 @@ std::vector<MethodInfo> buildCatalogue() {
        {nullSpaceLambda, secondaryVector},
        false,
        false,
-       true},
+       true,
+       false,
+       "",
+       {MethodDiagnostic::RateSplit}},
       {Method::Augmented,
        "augmented",
        "Augmented Jacobian",
@@ -135,7 +166,10 @@ std::vector<MethodInfo> buildCatalogue() {
        {},
        true,
        true,
-       false},
+       false,
+       false,
+       "",
+       {MethodDiagnostic::AugmentedDeterminant}},
       {Method::DampedLeastSquares,
        "dls",
        "Damped least squares",
@@ -161,7 +195,8 @@ std::vector<MethodInfo> buildCatalogue() {
        false,
        false,
        false,
-       "Nakamura, Hanafusa and Yoshikawa (1987)"},
+       "Nakamura, Hanafusa and Yoshikawa (1987)",
+       {MethodDiagnostic::ProjectedSecondaryRank}},
       {Method::SingularityRobustPriority,
        "srpriority",
        "Singularity-robust task priority",
@@ -171,7 +206,8 @@ std::vector<MethodInfo> buildCatalogue() {
        false,
        false,
        false,
-       "Chiaverini (1997)"},
+       "Chiaverini (1997)",
+       {MethodDiagnostic::SecondaryRank}},
       {Method::WeightedLeastNorm,
        "wln",
        "Weighted least norm (joint limits)",
@@ -181,7 +217,8 @@ std::vector<MethodInfo> buildCatalogue() {
        false,
        false,
        true,
-       "Chan and Dubey (1995)"},
+       "Chan and Dubey (1995)",
+       {MethodDiagnostic::LimitWeights}},
       {Method::SelectivelyDamped,
        "sdls",
        "Selectively damped least squares",
@@ -191,7 +228,8 @@ std::vector<MethodInfo> buildCatalogue() {
        false,
        false,
        false,
-       "Buss and Kim (2005)"},
+       "Buss and Kim (2005)",
+       {MethodDiagnostic::DirectionBounds}},
       {Method::SaturationInNullSpace,
        "sns",
        "Saturation in the null space",
@@ -201,7 +239,8 @@ std::vector<MethodInfo> buildCatalogue() {
        false,
        false,
        true,
-       "Flacco, De Luca and Khatib (2015)"},
+       "Flacco, De Luca and Khatib (2015)",
+       {MethodDiagnostic::Saturation}},
   };
 }
 
@@ -240,6 +279,10 @@ const MethodParameter* MethodInfo::parameter(const std::string& key) const {
   return nullptr;
 }
 
+bool MethodInfo::reports(MethodDiagnostic diagnostic) const {
+  return std::find(diagnostics.begin(), diagnostics.end(), diagnostic) != diagnostics.end();
+}
+
 const MethodParameter* MethodInfo::parameter(ParameterField field) const {
   for (const MethodParameter& candidate : parameters)
     if (candidate.field == field)
@@ -257,6 +300,33 @@ const MethodInfo& methodInfo(Method method) {
     if (info.method == method)
       return info;
   throw std::invalid_argument("unknown method");
+}
+
+const MethodParameter* catalogueParameter(ParameterField field) {
+  for (const MethodInfo& info : methodCatalogue())
+    if (const MethodParameter* parameter = info.parameter(field))
+      return parameter;
+  return nullptr;
+}
+
+const std::vector<const MethodParameter*>& settingParameters() {
+  static const std::vector<const MethodParameter*> parameters = [] {
+    std::vector<const MethodParameter*> found;
+    for (const MethodInfo& info : methodCatalogue())
+      for (const MethodParameter& parameter : info.parameters) {
+        const bool known = std::any_of(found.begin(), found.end(), [&](const MethodParameter* p) {
+          return p->field == parameter.field;
+        });
+        if (parameter.fileField[0] != '\0' && !known)
+          found.push_back(&parameter);
+      }
+    std::stable_sort(found.begin(), found.end(),
+                     [](const MethodParameter* a, const MethodParameter* b) {
+                       return static_cast<int>(a->field) < static_cast<int>(b->field);
+                     });
+    return found;
+  }();
+  return parameters;
 }
 
 std::optional<Method> methodFromKey(const std::string& key) {
@@ -298,6 +368,23 @@ double scalarParameter(const ResolverSettings& settings, ParameterField field) {
     default:
       throw std::invalid_argument("not a scalar parameter of ResolverSettings");
   }
+}
+
+Eigen::VectorXd& listParameter(ResolverSettings& settings, ParameterField field) {
+  switch (field) {
+    case ParameterField::MainWeights:
+      return settings.mainWeights;
+    case ParameterField::DampingWeights:
+      return settings.dampingWeights;
+    case ParameterField::RateBounds:
+      return settings.rateBounds;
+    default:
+      throw std::invalid_argument("not a list parameter of ResolverSettings");
+  }
+}
+
+const Eigen::VectorXd& listParameter(const ResolverSettings& settings, ParameterField field) {
+  return listParameter(const_cast<ResolverSettings&>(settings), field);
 }
 
 }  // namespace redlab

@@ -67,19 +67,21 @@ Eigen::VectorXd appliedWeights(const Eigen::VectorXd& given, Eigen::Index size,
   return given.size() == size ? given : Eigen::VectorXd::Constant(size, parameter.defaultValue);
 }
 
-// diag(W_e), diag(W_c), diag(W_v) of the methods that read them (configuration control).
+// diag(W_e), diag(W_c), diag(W_v) of the methods that read them (configuration control),
+// named as the catalogue names the parameters (their labels are ASCII, so one spelling serves
+// the text, LaTeX and terminal names).
 void addWeights(const MethodInfo& info, const ResolverSettings& settings,
                 const Eigen::MatrixXd& jacobian, const TaskBlock& extra, MatrixList& list) {
   if (const MethodParameter* we = info.parameter(ParameterField::MainWeights))
-    list.add("W_e", {"W_e", "W_e", "W_e"}, we->equation,
+    list.add(we->reportKey, {we->label, we->label, we->label}, we->equation,
              appliedWeights(settings.mainWeights, jacobian.rows(), *we), MatrixRole::Method,
              MatrixShape::Diagonal);
   if (const MethodParameter* wc = info.parameter(ParameterField::TaskWeights);
       wc && extra.rows() > 0)
-    list.add("W_c", {"W_c", "W_c", "W_c"}, wc->equation, extra.weights, MatrixRole::Method,
+    list.add(wc->reportKey, {wc->label, wc->label, wc->label}, wc->equation, extra.weights, MatrixRole::Method,
              MatrixShape::Diagonal, "0: inactive row");
   if (const MethodParameter* wv = info.parameter(ParameterField::DampingWeights))
-    list.add("W_v", {"W_v", "W_v", "W_v"}, wv->equation,
+    list.add(wv->reportKey, {wv->label, wv->label, wv->label}, wv->equation,
              appliedWeights(settings.dampingWeights, jacobian.cols(), *wv), MatrixRole::Method,
              MatrixShape::Diagonal);
 }

@@ -1,4 +1,5 @@
 #include "redlab/methods/redundancy_problem.h"
+#include "redlab/methods/method_description.h"
 
 #include <stdexcept>
 #include <string>
@@ -40,12 +41,12 @@ void resolveRatesWithJacobian(const RedundancyProblem& problem, const Environmen
   for (std::size_t i = 0; i < problem.tasks.size(); ++i)
     problem.tasks[i]->evaluate(problem.model, q, environment, step.blocks[i]);
   stackTaskBlocks(step.blocks, problem.model.dof(), step.extra);
-  if (problem.cost && resolver.settings().method == Method::NullSpace)
+  if (problem.cost && methodInfo(resolver.settings().method).usesSecondaryVector)
     gradientProjectionVector(*problem.cost, q, problem.costGain, step.secondary);
   else
     step.secondary.resize(0);
   const bool holding = heldJoint >= 0;
-  if (holding && resolver.settings().method != Method::Augmented) {
+  if (holding && !methodInfo(resolver.settings().method).needsRedundancyRows) {
     // A zero column takes the joint out of every row: each method then gives it no rate (the
     // minimum-norm and damped solutions, and configuration control's W_v term) and moves
     // the others as the arm without it would move.

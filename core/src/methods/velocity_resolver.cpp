@@ -96,9 +96,11 @@ void VelocityResolver::beginStep(const ArmModel& model, const Eigen::VectorXd& q
     if (settings_.rateBounds.size() != 0 && settings_.rateBounds.size() != n)
       throw std::invalid_argument("qdot_max has " + std::to_string(settings_.rateBounds.size()) +
                                   " entries; sns needs one per joint (" + std::to_string(n) + ")");
-    const Eigen::VectorXd bounds = settings_.rateBounds.size() == n
-                                       ? settings_.rateBounds
-                                       : Eigen::VectorXd::Constant(n, kDefaultRateBound);
+    // The bounds are referred to, not copied, so that a step allocates nothing once warm.
+    if (settings_.rateBounds.size() != n)
+      defaultRateBounds_.setConstant(n, kDefaultRateBound);
+    const Eigen::VectorXd& bounds =
+        settings_.rateBounds.size() == n ? settings_.rateBounds : defaultRateBounds_;
     computeRateBox(model, q, bounds, timeStep, rateLower_, rateUpper_);
   }
   hasPosture_ = true;

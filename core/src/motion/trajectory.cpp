@@ -1,4 +1,5 @@
 #include "redlab/motion/trajectory.h"
+#include "redlab/methods/method_description.h"
 
 #include <algorithm>
 #include <cmath>
@@ -245,7 +246,7 @@ void beginRecordedStep(VelocityResolver& resolver, const ArmModel& model,
 }
 
 bool recordsSaturation(const RedundancyProblem& problem) {
-  return problem.settings.method == Method::SaturationInNullSpace;
+  return methodInfo(problem.settings.method).reports(MethodDiagnostic::Saturation);
 }
 
 void checkHistoryBudget(const RedundancyProblem& problem, const TrajectoryPlan& plan,

@@ -165,7 +165,7 @@ class DocumentProbe : public nlohmann::json_sax<Json> {
   std::string duplicate_;
 };
 
-std::string joinKeys(std::initializer_list<const char*> keys) {
+std::string joinKeys(const std::vector<const char*>& keys) {
   std::string list;
   for (const char* key : keys) {
     if (!list.empty())
@@ -294,6 +294,10 @@ void Field::requireObject() const {
 }
 
 void Field::allowOnly(std::initializer_list<const char*> allowed) const {
+  allowOnly(std::vector<const char*>(allowed));
+}
+
+void Field::allowOnly(const std::vector<const char*>& allowed) const {
   requireObject();
   for (const auto& item : value_->items()) {
     const std::string& key = item.key();

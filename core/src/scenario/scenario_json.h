@@ -49,6 +49,8 @@ class Field {
   void requireObject() const;
   /// Rejects every key not in `allowed`, suggesting the closest allowed one.
   void allowOnly(std::initializer_list<const char*> allowed) const;
+  /// As above, for a list of keys built at run time (the method's, from the catalogue).
+  void allowOnly(const std::vector<const char*>& allowed) const;
   /// A present member whose value is not null.
   bool has(const char* key) const;
   /// The member, which must be present; fails with the member's path otherwise.

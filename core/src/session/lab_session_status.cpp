@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "redlab/methods/method_description.h"
 #include "redlab/methods/tasks/joint_limit_task.h"
 #include "redlab/methods/tasks/obstacle_task.h"
 #include "redlab/session/lab_session.h"
@@ -23,7 +24,7 @@ constexpr double kStuckSingularValue = 1e-2;
 }  // namespace
 
 std::string LabSession::augmentedRowsHint() const {
-  if (settings().method != Method::Augmented)
+  if (!methodInfo(settings().method).needsRedundancyRows)
     return {};
   const int wanted = model().dof() - taskDimension(scenario().problem.space);
   if (taskRowCount(scenario().problem, obstacles()) == wanted)
@@ -52,7 +53,7 @@ std::string LabSession::outsideRangeMessage() const {
       return t.type == ScenarioTask::Type::JointLimits;
     });
     const bool resolvesTasks = methodInfo(settings().method).usesTasks;
-    if (settings().method == Method::NullSpace && scenario().cost)
+    if (methodInfo(settings().method).usesSecondaryVector && scenario().cost)
       message += "the joint-range cost (Eq. 2.88) draws it back toward the middle";
     else if (task != tasks.end() && task->recoveryGain > 0.0 && resolvesTasks)
       message +=

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "redlab/kinematics/kinematics.h"
+#include "redlab/methods/method_description.h"
 #include "redlab/methods/velocity_resolver.h"
 #include "redlab/session/arm_editing.h"
 #include "redlab/session/lab_defaults.h"
@@ -256,12 +257,14 @@ struct EditVisitor {
     settings.method = e.method;
     const int n = model().dof();
     const int m = taskDimension(scenario().problem.space);
-    if (e.method == Method::ConfigurationControl) {
+    // The weights a method reads start at their described defaults (Eq. 2.59).
+    const MethodInfo& info = methodInfo(e.method);
+    if (const MethodParameter* main = info.parameter(ParameterField::MainWeights))
       if (settings.mainWeights.size() != m)
-        settings.mainWeights = Eigen::VectorXd::Ones(m);
+        settings.mainWeights = Eigen::VectorXd::Constant(m, main->defaultValue);
+    if (const MethodParameter* damping = info.parameter(ParameterField::DampingWeights))
       if (settings.dampingWeights.size() != n)
-        settings.dampingWeights = Eigen::VectorXd::Constant(n, kDefaultDampingWeight);
-    }
+        settings.dampingWeights = Eigen::VectorXd::Constant(n, damping->defaultValue);
     const bool limitsOn = taskEnabled(scenario(), SessionTask::JointLimits);
     if (!setSettings(settings))
       return false;
@@ -290,7 +293,7 @@ struct EditVisitor {
       cost.reset();
     if (e.enabled) {
       if (e.task == SessionTask::JointLimits &&
-          scenario().problem.settings.method == Method::NullSpace) {
+          methodInfo(scenario().problem.settings.method).usesSecondaryVector) {
         if (!anyTwoSidedLimit(model()))
           return fail(
               "joint limits: the cost (Eq. 2.88) needs at least one joint with both limits");

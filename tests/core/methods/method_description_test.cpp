@@ -25,18 +25,6 @@
 namespace redlab {
 namespace {
 
-const std::vector<Method> kAllMethods = {Method::PseudoInverse,
-                                         Method::RowRank,
-                                         Method::NullSpace,
-                                         Method::Augmented,
-                                         Method::DampedLeastSquares,
-                                         Method::ConfigurationControl,
-                                         Method::TaskPriority,
-                                         Method::SingularityRobustPriority,
-                                         Method::WeightedLeastNorm,
-                                         Method::SelectivelyDamped,
-                                         Method::SaturationInNullSpace};
-
 // The PRR arm of Example 2.1 at the posture of Example 2.2 (a), moving along x.
 struct PrrStep {
   Eigen::MatrixXd jacobian = endEffectorJacobian(prrArm(), regularPosture());
@@ -57,12 +45,17 @@ std::set<std::string> parameterKeys(Method method) {
 }
 
 TEST(MethodDescription, EveryMethodHasOneFoundByItsKey) {
-  ASSERT_EQ(methodCatalogue().size(), kAllMethods.size());
+  // The enumerators count from 0 without gaps, so entries for 0 ... size - 1, each once, are
+  // an entry for every method.
+  const std::size_t count = methodCatalogue().size();
+  std::set<int> values;
   std::set<std::string> keys;
-  for (Method method : kAllMethods) {
+  for (const MethodInfo& entry : methodCatalogue()) {
+    const Method method = entry.method;
     const MethodInfo& info = methodInfo(method);
     SCOPED_TRACE(info.key);
-    EXPECT_EQ(info.method, method);
+    EXPECT_EQ(&info, &entry);
+    values.insert(static_cast<int>(method));
     EXPECT_FALSE(std::string(info.title).empty());
     // The chapter's methods cite its equations; the later ones give their form and paper.
     if (std::string(info.reference).empty())
@@ -72,7 +65,12 @@ TEST(MethodDescription, EveryMethodHasOneFoundByItsKey) {
     EXPECT_EQ(methodFromKey(info.key), method);
     keys.insert(info.key);
   }
-  EXPECT_EQ(keys.size(), kAllMethods.size());
+  EXPECT_EQ(keys.size(), count);
+  ASSERT_EQ(values.size(), count);
+  EXPECT_EQ(*values.begin(), 0);
+  EXPECT_EQ(*values.rbegin(), static_cast<int>(count) - 1);
+  EXPECT_EQ(static_cast<int>(Method::SaturationInNullSpace), static_cast<int>(count) - 1)
+      << "the last enumerator has an entry";
   EXPECT_FALSE(methodFromKey("magic").has_value());
   EXPECT_FALSE(methodFromKey("PINV").has_value());
 }
@@ -134,20 +132,95 @@ TEST(MethodDescription, EachMethodReadsWhatItsSolverReads) {
   EXPECT_EQ(config.parameter("wc")->size, ParameterSize::PerTaskRow);
 }
 
+// The keys of the methods for which `has` holds.
+template <typename Predicate>
+std::set<std::string> methodsWhere(Predicate has) {
+  std::set<std::string> keys;
+  for (const MethodInfo& info : methodCatalogue())
+    if (has(info))
+      keys.insert(info.key);
+  return keys;
+}
+
 TEST(MethodDescription, TasksAndSecondaryVectorsAreReadByTheRightMethods) {
-  for (const MethodInfo& info : methodCatalogue()) {
-    SCOPED_TRACE(info.key);
-    EXPECT_EQ(info.usesTasks, info.method == Method::ConfigurationControl ||
-                                  info.method == Method::Augmented ||
-                                  info.method == Method::TaskPriority ||
-                                  info.method == Method::SingularityRobustPriority);
-    EXPECT_EQ(info.usesJointLimits, info.method == Method::WeightedLeastNorm ||
-                                        info.method == Method::SaturationInNullSpace);
-    EXPECT_EQ(info.needsRedundancyRows, info.method == Method::Augmented);
-    EXPECT_EQ(info.usesSecondaryVector, info.method == Method::NullSpace);
-    EXPECT_EQ(info.usesSecondaryVector, info.reads(ParameterField::SecondaryVector));
-    EXPECT_EQ(info.reads(ParameterField::TaskWeights), info.method == Method::ConfigurationControl);
+  using Keys = std::set<std::string>;
+  EXPECT_EQ(methodsWhere([](const MethodInfo& info) { return info.usesTasks; }),
+            (Keys{"augmented", "config", "priority", "srpriority"}));
+  EXPECT_EQ(methodsWhere([](const MethodInfo& info) { return info.usesJointLimits; }),
+            (Keys{"wln", "sns"}));
+  EXPECT_EQ(methodsWhere([](const MethodInfo& info) { return info.needsRedundancyRows; }),
+            Keys{"augmented"});
+  EXPECT_EQ(methodsWhere([](const MethodInfo& info) { return info.usesSecondaryVector; }),
+            Keys{"nullspace"});
+  EXPECT_EQ(methodsWhere(
+                [](const MethodInfo& info) { return info.reads(ParameterField::SecondaryVector); }),
+            Keys{"nullspace"});
+  EXPECT_EQ(
+      methodsWhere([](const MethodInfo& info) { return info.reads(ParameterField::TaskWeights); }),
+      Keys{"config"});
+}
+
+// The reports and the scenario files name a parameter as they always have: these spellings are
+// in users' scripts and files.
+TEST(MethodDescription, ParametersKeepTheirFileAndReportSpellings) {
+  const auto spelled = [](Method method, const char* key) {
+    const MethodParameter& parameter = *methodInfo(method).parameter(key);
+    return std::string(parameter.fileField) + "|" + parameter.reportKey;
+  };
+  EXPECT_EQ(spelled(Method::DampedLeastSquares, "lambda"), "lambda|lambda");
+  EXPECT_EQ(spelled(Method::NullSpace, "lambda"), "null_space_lambda|lambda");
+  EXPECT_EQ(spelled(Method::NullSpace, "v"), "|v");
+  EXPECT_EQ(spelled(Method::ConfigurationControl, "we"), "main_weights|W_e");
+  EXPECT_EQ(spelled(Method::ConfigurationControl, "wc"), "|W_c");
+  EXPECT_EQ(spelled(Method::ConfigurationControl, "wv"), "damping_weights|W_v");
+  EXPECT_EQ(spelled(Method::TaskPriority, "lambda"), "lambda|lambda");
+  EXPECT_EQ(spelled(Method::SingularityRobustPriority, "lambda"), "lambda|lambda");
+  EXPECT_EQ(spelled(Method::SelectivelyDamped, "gamma-max"), "gamma_max|gamma_max");
+  EXPECT_EQ(spelled(Method::SaturationInNullSpace, "qdot-max"), "qdot_max|qdot_max");
+  for (const MethodInfo& info : methodCatalogue())
+    for (const MethodParameter& parameter : info.parameters) {
+      SCOPED_TRACE(std::string(info.key) + " " + parameter.key);
+      EXPECT_FALSE(std::string(parameter.reportKey).empty());
+      // Only W_c (kept by the tasks) and v (velocity.secondary) live outside "method".
+      EXPECT_EQ(std::string(parameter.fileField).empty(),
+                parameter.field == ParameterField::TaskWeights ||
+                    parameter.field == ParameterField::SecondaryVector);
+    }
+}
+
+TEST(MethodDescription, DiagnosticsAreReportedByTheMethodsThatComputeThem) {
+  const auto reporters = [](MethodDiagnostic diagnostic) {
+    return methodsWhere([diagnostic](const MethodInfo& info) { return info.reports(diagnostic); });
+  };
+  using Keys = std::set<std::string>;
+  EXPECT_EQ(reporters(MethodDiagnostic::RateSplit), Keys{"nullspace"});
+  EXPECT_EQ(reporters(MethodDiagnostic::AugmentedDeterminant), Keys{"augmented"});
+  EXPECT_EQ(reporters(MethodDiagnostic::ProjectedSecondaryRank), Keys{"priority"});
+  EXPECT_EQ(reporters(MethodDiagnostic::SecondaryRank), Keys{"srpriority"});
+  EXPECT_EQ(reporters(MethodDiagnostic::LimitWeights), Keys{"wln"});
+  EXPECT_EQ(reporters(MethodDiagnostic::DirectionBounds), Keys{"sdls"});
+  EXPECT_EQ(reporters(MethodDiagnostic::Saturation), Keys{"sns"});
+}
+
+// The settings a method may read, once each, as the scenario reader and the solver panel list
+// them: every parameter with a file field, and each field once.
+TEST(MethodDescription, SettingParametersListEverySettingOnceInFieldOrder) {
+  std::vector<ParameterField> fields;
+  for (const MethodParameter* parameter : settingParameters()) {
+    EXPECT_NE(std::string(parameter->fileField), "") << parameter->key;
+    EXPECT_EQ(catalogueParameter(parameter->field), parameter) << parameter->key;
+    EXPECT_FALSE(std::string(parameter->formLabel).empty()) << parameter->key;
+    fields.push_back(parameter->field);
   }
+  EXPECT_EQ(fields, (std::vector<ParameterField>{
+                        ParameterField::Lambda, ParameterField::NullSpaceLambda,
+                        ParameterField::MainWeights, ParameterField::DampingWeights,
+                        ParameterField::PriorityLambda, ParameterField::GammaMax,
+                        ParameterField::RateBounds}));
+  ResolverSettings settings;
+  listParameter(settings, ParameterField::RateBounds) = Eigen::Vector3d(1.0, 2.0, 3.0);
+  EXPECT_EQ(settings.rateBounds.size(), 3);
+  EXPECT_THROW(listParameter(settings, ParameterField::Lambda), std::invalid_argument);
 }
 
 TEST(MethodDescription, ScalarDefaultsAreThoseOfUnsetSettings) {

@@ -65,8 +65,10 @@ TEST_P(LiveStepEveryMethod, StaysCalmBeforeAnUnreachableTarget) {
   // The damped methods slide the base under the target. The undamped ones may stop short:
   // near the boundary their rates point almost along the singular direction, and the live
   // loop holds the posture rather than let such a step overshoot (the lesson of Sec. 2.2.3).
+  // Damped means a lambda of Eq. 2.47 or a W_v of Eq. 2.59.
+  const MethodInfo& info = methodInfo(GetParam());
   const bool damped =
-      GetParam() == Method::DampedLeastSquares || GetParam() == Method::ConfigurationControl;
+      info.reads(ParameterField::Lambda) || info.reads(ParameterField::DampingWeights);
   if (damped) {
     EXPECT_NEAR(x[0], 0.4, 1e-2) << "below the target";
   }

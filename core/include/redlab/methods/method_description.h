@@ -1,15 +1,19 @@
 #pragma once
 /// \file
-/// What each velocity-level method of Sec. 2.2 is, said once: its key, title and equations,
-/// the parameters it reads (with their defaults, allowed values and equation numbers), and
-/// what else it takes from the problem (the additional tasks, or a secondary vector v). The
-/// CLI refuses the flags a method does not read and the solver panel shows only the fields it
-/// reads, both from this description; its matrices in the book's layout are methodMatrices()
-/// (method_matrices.h).
+/// What each velocity-level method is, said once: its key, title and equations, the
+/// parameters it reads (with their CLI flag, scenario field, report key, defaults, allowed
+/// values and equation numbers), what else it takes from the problem (the additional tasks, a
+/// secondary vector v, the joint limits) and what it reports besides q-dot. The CLI, the
+/// scenario reader and writer, the solver panel and the tests ask this catalogue instead of
+/// testing for a method; its matrices in the book's layout are methodMatrices()
+/// (method_matrices.h). The keys are listed once, in methodCatalogue() and docs/methods.md
+/// (a test compares the two).
 
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace redlab {
 
@@ -79,6 +83,26 @@ struct MethodParameter {
   ValueBound bound;      ///< Allowed values of every entry.
   const char* equation;  ///< The book's equation that uses it, e.g. "2.47" (or the paper).
   const char* help;      ///< One line on what it does.
+  /// The member of a scenario file's "method" object that holds it ("null_space_lambda"), or
+  /// "" when the file keeps it elsewhere (W_c in the tasks, v in "velocity").
+  const char* fileField{""};
+  /// Its name in the `rates` reports, text and JSON: "lambda", "gamma_max", "W_e".
+  const char* reportKey{""};
+  /// The label of its field in a form where every method's fields stand together, UTF-8:
+  /// "λ (damping)", "λ (Eq. 2.96)"; the label itself where it is unambiguous.
+  const char* formLabel{""};
+};
+
+/// What a method reports besides q-dot and the task error, in Resolution's fields.
+enum class MethodDiagnostic {
+  RateSplit,               ///< q-dot_p = J_e^+ x-dot and q-dot_N = (I - J_e^+ J_e) v (Eq. 2.19).
+  AugmentedDeterminant,    ///< det(J_a) (Eq. 2.36).
+  ProjectedSecondaryRank,  ///< The rank of J_c P (Nakamura 1987): below its rows, an
+                           ///< algorithmic singularity.
+  SecondaryRank,           ///< The rank of J_c (Chiaverini 1997).
+  LimitWeights,            ///< W and dH/dq of the weighted least norm (Chan and Dubey 1995).
+  DirectionBounds,         ///< gamma_i of each singular direction (Buss and Kim 2005).
+  Saturation,              ///< Task scale s, saturated joints and q-dot bounds (Flacco 2015).
 };
 
 /// A method and what it reads.
@@ -99,18 +123,30 @@ struct MethodInfo {
   bool usesJointLimits{false};
   /// The paper the method comes from, for the methods beyond the chapter; else empty.
   const char* reference{""};
+  /// What it reports besides q-dot, in the order the reports print it.
+  std::vector<MethodDiagnostic> diagnostics{};
 
   /// The parameter with `key`, or nullptr when the method does not read it.
   const MethodParameter* parameter(const std::string& key) const;
   /// The parameter kept in `field`, or nullptr when the method does not read it.
   const MethodParameter* parameter(ParameterField field) const;
+  /// True when the method reads the parameter kept in `field`.
   bool reads(ParameterField field) const { return parameter(field) != nullptr; }
+  /// True when the method reports `diagnostic`.
+  bool reports(MethodDiagnostic diagnostic) const;
 };
 
 /// All methods in the chapter's order.
 const std::vector<MethodInfo>& methodCatalogue();
 /// Information on one method.
 const MethodInfo& methodInfo(Method method);
+/// The first description of the parameter kept in `field`, in catalogue order (the methods
+/// that share a field share its default and bound), or nullptr when no method reads it.
+const MethodParameter* catalogueParameter(ParameterField field);
+/// One description per setting a method may read (the parameters with a file field, which
+/// ResolverSettings keeps), in the order of ParameterField: the scenario reader's members of
+/// "method" and the solver panel's fields.
+const std::vector<const MethodParameter*>& settingParameters();
 /// Looks a method up by its key (case-sensitive). Empty when unknown.
 std::optional<Method> methodFromKey(const std::string& key);
 
@@ -120,5 +156,10 @@ void setScalarParameter(ResolverSettings& settings, ParameterField field, double
 /// Reads a scalar parameter (the fields setScalarParameter() takes) from `settings`.
 /// Throws std::invalid_argument for the other fields.
 double scalarParameter(const ResolverSettings& settings, ParameterField field);
+/// The list parameter (ParameterField::MainWeights, DampingWeights or RateBounds) kept in
+/// `settings`. Throws std::invalid_argument for the other fields.
+Eigen::VectorXd& listParameter(ResolverSettings& settings, ParameterField field);
+/// As above, read-only.
+const Eigen::VectorXd& listParameter(const ResolverSettings& settings, ParameterField field);
 
 }  // namespace redlab

@@ -147,6 +147,7 @@ class VelocityResolver {
   Eigen::VectorXd previousMagnitude_;
   bool hasPrevious_{false};
   Eigen::VectorXd rateLower_, rateUpper_;
+  Eigen::VectorXd defaultRateBounds_;  // kDefaultRateBound per joint, kept to not allocate per step
   Eigen::VectorXd zeroSecondary_;
 };
 
