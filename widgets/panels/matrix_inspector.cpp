@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "redlab/kinematics/kinematics.h"
+#include "redlab/methods/method_description.h"
 #include "redlab/methods/method_matrices.h"
 
 namespace redlab::gui {
@@ -163,9 +164,9 @@ void MatrixInspector::beginShownStep() {
       // wln's W depends on the frame before (w_i = 1 once |dH/dq_i| falls), which a step
       // begun here afresh does not know: show the W and dH/dq the last frame was solved with.
       const Resolution& frame = document_.lastStep().rates.resolution;
-      if (frame.method == Method::WeightedLeastNorm && frame.ok() &&
-          resolver_.settings().method == Method::WeightedLeastNorm &&
-          frame.jointWeights.size() == model.dof() && frame.limitGradient.size() == model.dof())
+      if (methodInfo(frame.method).reports(MethodDiagnostic::LimitWeights) && frame.ok() &&
+          resolver_.settings().method == frame.method && frame.jointWeights.size() == model.dof() &&
+          frame.limitGradient.size() == model.dof())
         resolver_.beginStepWithWeights(frame.jointWeights, frame.limitGradient);
       else
         resolver_.beginStep(model, q, document_.liveOptions().timeStep);

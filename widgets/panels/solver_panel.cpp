@@ -27,12 +27,11 @@ NumberField* makeField(const QString& name, const NumberRange& range, double ste
   return field;
 }
 
-// The parameter kept in `field`, as the first method that reads it describes it; the methods
-// that share a field agree on it.
+// The parameter kept in `field`, as the catalogue first describes it; the methods that share
+// a field agree on it.
 const MethodParameter& describedParameter(ParameterField field) {
-  for (const MethodInfo& info : methodCatalogue())
-    if (const MethodParameter* parameter = info.parameter(field))
-      return *parameter;
+  if (const MethodParameter* parameter = catalogueParameter(field))
+    return *parameter;
   throw std::logic_error("no method reads this parameter");
 }
 
@@ -48,17 +47,6 @@ NumberRange parameterRange(const MethodParameter& parameter) {
       break;
   }
   return NumberRange{};
-}
-
-NumberField* makeParameterField(ParameterField field, const QString& name) {
-  const MethodParameter& parameter = describedParameter(field);
-  return makeField(name, parameterRange(parameter), 0.01, "", parameter.help);
-}
-
-QLineEdit* makeParameterList(ParameterField field) {
-  auto* list = new QLineEdit;
-  list->setToolTip(describedParameter(field).help);
-  return list;
 }
 
 // The list a field shows: the settings' value, or the described default of every entry.
@@ -98,28 +86,20 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
   equations_ = new QLabel;
   equations_->setWordWrap(true);
   form_->addRow("", equations_);
-  // One field per parameter a method may read; refresh() shows those the method reads.
-  lambda_ = makeParameterField(ParameterField::Lambda, "λ (damping)");
-  form_->addRow("λ (damping)", lambda_);
-  nullSpaceLambda_ = makeParameterField(ParameterField::NullSpaceLambda, "λ (Eq. 2.96)");
-  form_->addRow("λ (Eq. 2.96)", nullSpaceLambda_);
-  mainWeights_ = makeParameterList(ParameterField::MainWeights);
-  form_->addRow("W_e", mainWeights_);
-  dampingWeights_ = makeParameterList(ParameterField::DampingWeights);
-  form_->addRow("W_v", dampingWeights_);
-  priorityLambda_ = makeParameterField(ParameterField::PriorityLambda, "λ (priority)");
-  form_->addRow("λ (priority)", priorityLambda_);
-  gammaMax_ = makeParameterField(ParameterField::GammaMax, "γ_max");
-  form_->addRow("γ_max", gammaMax_);
-  rateBounds_ = makeParameterList(ParameterField::RateBounds);
-  form_->addRow("max |dq/dt|", rateBounds_);
-  parameterFields_ = {{ParameterField::Lambda, lambda_},
-                      {ParameterField::NullSpaceLambda, nullSpaceLambda_},
-                      {ParameterField::MainWeights, mainWeights_},
-                      {ParameterField::DampingWeights, dampingWeights_},
-                      {ParameterField::PriorityLambda, priorityLambda_},
-                      {ParameterField::GammaMax, gammaMax_},
-                      {ParameterField::RateBounds, rateBounds_}};
+  // One field per setting a method may read; refresh() shows those the method reads.
+  for (const MethodParameter* parameter : settingParameters()) {
+    ParameterRow row;
+    row.parameter = parameter;
+    const QString label = QString::fromUtf8(parameter->formLabel);
+    if (parameter->size == ParameterSize::Scalar) {
+      row.number = makeField(label, parameterRange(*parameter), 0.01, "", parameter->help);
+    } else {
+      row.list = new QLineEdit;
+      row.list->setToolTip(parameter->help);
+    }
+    form_->addRow(label, row.widget());
+    parameterRows_.push_back(row);
+  }
   layout->addWidget(methodGroup);
 
   auto* taskGroup = new QGroupBox("Additional tasks");
@@ -193,29 +173,20 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
       request(value);
     });
   };
-  connectField(lambda_, [this](double value) {
-    ResolverSettings settings = document_.settings();
-    settings.lambda = value;
-    emit settingsRequested(settings);
-  });
-  connectField(nullSpaceLambda_, [this](double value) {
-    ResolverSettings settings = document_.settings();
-    settings.nullSpaceLambda = value;
-    emit settingsRequested(settings);
-  });
-  for (const auto& [field, widget] : {std::pair{ParameterField::PriorityLambda, priorityLambda_},
-                                      std::pair{ParameterField::GammaMax, gammaMax_}})
-    connectField(widget, [this, field = field](double value) {
-      ResolverSettings settings = document_.settings();
-      setScalarParameter(settings, field, value);
-      emit settingsRequested(settings);
-    });
-  connect(rateBounds_, &QLineEdit::editingFinished, this,
-          [this] { emitVectorSetting(rateBounds_, ParameterField::RateBounds); });
-  connect(mainWeights_, &QLineEdit::editingFinished, this,
-          [this] { emitVectorSetting(mainWeights_, ParameterField::MainWeights); });
-  connect(dampingWeights_, &QLineEdit::editingFinished, this,
-          [this] { emitVectorSetting(dampingWeights_, ParameterField::DampingWeights); });
+  for (const ParameterRow& row : parameterRows_) {
+    const ParameterField field = row.parameter->field;
+    if (row.number) {
+      connectField(row.number, [this, field](double value) {
+        ResolverSettings settings = document_.settings();
+        setScalarParameter(settings, field, value);
+        emit settingsRequested(settings);
+      });
+    } else {
+      QLineEdit* list = row.list;
+      connect(list, &QLineEdit::editingFinished, this,
+              [this, list, field] { emitVectorSetting(list, field); });
+    }
+  }
   const auto connectTask = [this](QCheckBox* box, SceneTask task) {
     connect(box, &QCheckBox::toggled, this, [this, task](bool on) {
       lastEdited_ = nullptr;
@@ -255,6 +226,24 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
 
   connect(&document_, &SceneDocument::sceneChanged, this, &SolverPanel::refresh);
   refresh();
+}
+
+QWidget* SolverPanel::ParameterRow::widget() const {
+  return number ? static_cast<QWidget*>(number) : list;
+}
+
+NumberField* SolverPanel::numberField(ParameterField field) const {
+  for (const ParameterRow& row : parameterRows_)
+    if (row.parameter->field == field)
+      return row.number;
+  return nullptr;
+}
+
+QLineEdit* SolverPanel::listField(ParameterField field) const {
+  for (const ParameterRow& row : parameterRows_)
+    if (row.parameter->field == field)
+      return row.list;
+  return nullptr;
 }
 
 QCheckBox* SolverPanel::taskBox(SceneTask task) const {
@@ -305,23 +294,18 @@ void SolverPanel::refresh() {
   const Method method = settings.method;
   const MethodInfo& info = methodInfo(method);
   method_->setCurrentIndex(method_->findData(static_cast<int>(method)));
-  lambda_->setValue(scalarParameter(settings, ParameterField::Lambda));
-  nullSpaceLambda_->setValue(scalarParameter(settings, ParameterField::NullSpaceLambda));
-  priorityLambda_->setValue(scalarParameter(settings, ParameterField::PriorityLambda));
-  gammaMax_->setValue(scalarParameter(settings, ParameterField::GammaMax));
-  rateBounds_->setText(formatNumberList(shownList(
-      settings.rateBounds, parameterSize(ParameterSize::PerJoint), ParameterField::RateBounds)));
-  rateBounds_->setStyleSheet({});
-  for (const auto& [field, widget] : parameterFields_)
-    setRowVisible(widget, info.reads(field));
-  mainWeights_->setText(formatNumberList(shownList(settings.mainWeights,
-                                                   parameterSize(ParameterSize::PerTaskCoordinate),
-                                                   ParameterField::MainWeights)));
-  dampingWeights_->setText(
-      formatNumberList(shownList(settings.dampingWeights, parameterSize(ParameterSize::PerJoint),
-                                 ParameterField::DampingWeights)));
-  mainWeights_->setStyleSheet({});
-  dampingWeights_->setStyleSheet({});
+  for (const ParameterRow& row : parameterRows_) {
+    const MethodParameter& parameter = *row.parameter;
+    if (row.number) {
+      row.number->setValue(scalarParameter(settings, parameter.field));
+    } else {
+      row.list->setText(
+          formatNumberList(shownList(listParameter(settings, parameter.field),
+                                     parameterSize(parameter.size), parameter.field)));
+      row.list->setStyleSheet({});
+    }
+    setRowVisible(row.widget(), info.reads(parameter.field));
+  }
 
   orientation_->setChecked(document_.taskEnabled(SceneTask::Orientation));
   orientationWeight_->setValue(document_.taskWeight(SceneTask::Orientation));
@@ -387,12 +371,7 @@ void SolverPanel::emitVectorSetting(QLineEdit* field, ParameterField parameterFi
   }
   field->setStyleSheet({});
   ResolverSettings settings = document_.settings();
-  if (parameterField == ParameterField::MainWeights)
-    settings.mainWeights = parsed.values;
-  else if (parameterField == ParameterField::RateBounds)
-    settings.rateBounds = parsed.values;
-  else
-    settings.dampingWeights = parsed.values;
+  listParameter(settings, parameterField) = parsed.values;
   emit settingsRequested(settings);
 }
 

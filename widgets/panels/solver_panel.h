@@ -1,16 +1,16 @@
 #pragma once
 /// \file
-/// The method and its parameters: the method menu, lambda, W_e, W_v, the additional tasks
-/// with their weights (W_c, W_0, p, k), the critical-point rule and the live loop's gain. Which
-/// parameter fields show, their defaults, bounds and tool tips come from the method
-/// descriptions (method_description.h). The panel shows the document's values and emits
-/// requests. The number fields never clamp: an entry outside what the session's edit and the
-/// scenario format accept, or one the document refuses, stays in its field framed red, a red
+/// The method and its parameters: the method menu, one field per setting a method may read
+/// (lambda, W_e, W_v, ...), the additional tasks with their weights (W_c, W_0, p, k), the
+/// critical-point rule and the live loop's gain. The parameter fields are built from the
+/// method catalogue (settingParameters(), method_description.h): their labels, bounds,
+/// defaults and tool tips, and which of them a method shows. The panel shows the document's values
+/// and emits requests. The number fields never clamp: an entry outside what the session's edit and
+/// the scenario format accept, or one the document refuses, stays in its field framed red, a red
 /// line under the panel names the field and what it allows, and the document stays as it was.
 
 #include <QWidget>
 
-#include <utility>
 #include <vector>
 
 #include "document/scene_document.h"
@@ -46,9 +46,13 @@ class SolverPanel : public QWidget {
 
   // Fields, for tests.
   QComboBox* methodBox() const { return method_; }
-  NumberField* lambdaField() const { return lambda_; }
-  QLineEdit* mainWeightsField() const { return mainWeights_; }
-  QLineEdit* dampingWeightsField() const { return dampingWeights_; }
+  NumberField* lambdaField() const { return numberField(ParameterField::Lambda); }
+  QLineEdit* mainWeightsField() const { return listField(ParameterField::MainWeights); }
+  QLineEdit* dampingWeightsField() const { return listField(ParameterField::DampingWeights); }
+  /// The field of the scalar setting kept in `field`, or nullptr when it is not a scalar.
+  NumberField* numberField(ParameterField field) const;
+  /// The field of the list setting kept in `field`, or nullptr when it is not a list.
+  QLineEdit* listField(ParameterField field) const;
   QCheckBox* taskBox(SceneTask task) const;
   /// The formula line under the method menu.
   QLabel* equationsLabel() const { return equations_; }
@@ -80,16 +84,15 @@ class SolverPanel : public QWidget {
   QLabel* equations_{nullptr};
   /// The number field whose request was sent last, framed red if the document refuses it.
   NumberField* lastEdited_{nullptr};
-  NumberField* lambda_{nullptr};
-  NumberField* nullSpaceLambda_{nullptr};
-  QLineEdit* mainWeights_{nullptr};
-  QLineEdit* dampingWeights_{nullptr};
-  // The parameters of the methods beyond chapter 2.
-  NumberField* priorityLambda_{nullptr};
-  NumberField* gammaMax_{nullptr};
-  QLineEdit* rateBounds_{nullptr};
-  /// The field of each method parameter, shown when the method's description reads it.
-  std::vector<std::pair<ParameterField, QWidget*>> parameterFields_{};
+  /// The field of one setting a method may read, built from its description.
+  struct ParameterRow {
+    const MethodParameter* parameter{nullptr};
+    NumberField* number{nullptr};  ///< For a scalar.
+    QLineEdit* list{nullptr};      ///< For a list.
+    QWidget* widget() const;
+  };
+  /// One row per entry of settingParameters(), shown when the method reads it.
+  std::vector<ParameterRow> parameterRows_{};
   QCheckBox* orientation_{nullptr};
   NumberField* orientationWeight_{nullptr};
   QCheckBox* jointLimits_{nullptr};

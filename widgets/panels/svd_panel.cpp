@@ -17,6 +17,7 @@
 #include "redlab/kinematics/kinematics.h"
 #include "redlab/kinematics/manipulability.h"
 #include "redlab/methods/jacobian_insight.h"
+#include "redlab/methods/method_description.h"
 #include "redlab/motion/series_decimation.h"
 #include "redlab/text/number_format.h"
 
@@ -198,7 +199,7 @@ void SvdPanel::scheduleRefresh() {
 }
 
 bool SvdPanel::augmented() const {
-  return document_.settings().method == Method::Augmented;
+  return methodInfo(document_.settings().method).needsRedundancyRows;
 }
 
 void SvdPanel::refresh() {
