@@ -78,8 +78,8 @@ void addWeights(const MethodInfo& info, const ResolverSettings& settings,
              MatrixShape::Diagonal);
   if (const MethodParameter* wc = info.parameter(ParameterField::TaskWeights);
       wc && extra.rows() > 0)
-    list.add(wc->reportKey, {wc->label, wc->label, wc->label}, wc->equation, extra.weights, MatrixRole::Method,
-             MatrixShape::Diagonal, "0: inactive row");
+    list.add(wc->reportKey, {wc->label, wc->label, wc->label}, wc->equation, extra.weights,
+             MatrixRole::Method, MatrixShape::Diagonal, "0: inactive row");
   if (const MethodParameter* wv = info.parameter(ParameterField::DampingWeights))
     list.add(wv->reportKey, {wv->label, wv->label, wv->label}, wv->equation,
              appliedWeights(settings.dampingWeights, jacobian.cols(), *wv), MatrixRole::Method,

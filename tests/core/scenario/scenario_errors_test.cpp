@@ -269,6 +269,21 @@ TEST(ScenarioErrors, EmptyAndTruncatedInputs) {
   }
 }
 
+// The method section's members come from the method catalogue; the message lists them as it
+// always has, so that a file's author sees the same words.
+TEST(ScenarioErrors, UnknownMethodFieldListsTheCatalogueFields) {
+  try {
+    parseScenario(edited("\"lambda\": 0.1,", "\"gama_max\": 0.1,"), "typo.json");
+    FAIL() << "accepted";
+  } catch (const ScenarioError& error) {
+    EXPECT_EQ(error.field(), "method.gama_max");
+    EXPECT_EQ(error.problem(),
+              "unknown field (did you mean \"gamma_max\"?); allowed here: name, lambda, "
+              "null_space_lambda, rank_tolerance, main_weights, damping_weights, gamma_max, "
+              "qdot_max");
+  }
+}
+
 TEST(ScenarioErrors, UnknownFieldSuggestsTheClosestName) {
   try {
     parseScenario(edited("\"deceleration\"", "\"decceleration\""), "typo.json");
