@@ -88,6 +88,10 @@ while(moved)
        "#pragma message(\"${old_header} is now ${new_header}\")\n"
        "#include \"${new_header}\"\n")
 endwhile()
+# checkTrajectory() and stepsInsideSurfaceOfInfluence() read a whole run, so they left the
+# environment for motion/run_report.h; a program that found them at the 0.1 path still does.
+file(APPEND ${PROJECT_BINARY_DIR}/moved-headers/redlab/collision_check.h
+     "#include \"redlab/motion/run_report.h\"\n")
 install(DIRECTORY ${PROJECT_BINARY_DIR}/moved-headers/redlab
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development)
 install(EXPORT RedundancyLabTargets NAMESPACE RedundancyLab:: DESTINATION ${REDLAB_CONFIG_DIR}

@@ -37,6 +37,8 @@ add_library(redlab_core STATIC
   src/motion/integrator_names.cpp
   src/motion/live_step.cpp
   src/motion/path_simplification.cpp
+  src/motion/run_report.cpp
+  src/motion/run_summary.cpp
   src/motion/series_decimation.cpp
   src/motion/trajectory.cpp
   src/motion/trajectory_csv.cpp
@@ -52,12 +54,15 @@ add_library(redlab_core STATIC
   src/session/arm_editing.cpp
   src/session/lab_defaults.cpp
   src/session/lab_session.cpp
-  src/session/lab_session_compare.cpp
+  src/session/lab_session_planning.cpp
+  src/session/compare_arms.cpp
   src/session/lab_session_status.cpp
   src/session/live_trace.cpp
   src/session/plan_job.cpp
+  src/session/planned_run.cpp
   src/session/scene_edit.cpp
   src/session/scene_editor.cpp
+  src/session/stuck_watch.cpp
 )
 add_library(redlab::core ALIAS redlab_core)
 target_include_directories(redlab_core

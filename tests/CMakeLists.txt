@@ -55,7 +55,9 @@ add_executable(core_tests
   core/session/arm_editing_test.cpp
   core/session/path_editing_test.cpp
   core/session/run_summary_scale_test.cpp
+  core/session/planned_run_test.cpp
   core/motion/trajectory_recording_test.cpp
+  core/motion/run_report_test.cpp
   core/motion/trajectory_saturation_test.cpp
   core/motion/trajectory_path_test.cpp
   core/scenario/scenario_path_test.cpp

@@ -26,6 +26,7 @@ add_library(redlab_widgets STATIC
   panels/run_controls.cpp
   panels/status_readout.cpp
   controls/status_label.cpp
+  controls/run_summary_text.cpp
   panels/compare_panel.cpp
   panels/self_motion_panel.cpp
   panels/arm_editor_panel.cpp

@@ -32,10 +32,10 @@ OrderedJson checkOptionsJson(const CollisionCheckOptions& options,
 }
 
 void addCollisions(const RunOutcome& outcome, OrderedJson& report) {
-  const RunCollisionSummary& c = outcome.collisions;
+  const RunCollisionSummary& c = outcome.report.contacts;
   report["collision_check"] = checkOptionsJson(outcome.checkOptions, outcome.scenario.obstacles);
   report["collisions"] = c.collidingSteps;
-  report["soi_steps"] = outcome.soiSteps;
+  report["soi_steps"] = outcome.report.soiSteps;
   OrderedJson touches = OrderedJson::array();
   for (const RunCollisionSummary::Touch& touch : c.touches)
     touches.push_back({{"step", bookStep(touch.step)},
@@ -66,6 +66,7 @@ void addSaturation(const SaturationTally& tally, OrderedJson& report) {
 OrderedJson runReport(const RunOutcome& outcome) {
   const Scenario& s = outcome.scenario;
   const TrajectoryResult& result = outcome.result;
+  const RunReport& figures = outcome.report;
   OrderedJson report;
   report["scenario"] = s.name;
   report["title"] = s.title;
@@ -89,23 +90,26 @@ OrderedJson runReport(const RunOutcome& outcome) {
   if (alongPath) {
     report["path"] = pathTypeKey(s.plan.path.type);
     report["path_gain"] = jsonNumber(s.plan.pathGain);
-    report["max_path_error"] = jsonNumber(outcome.maxPathError);
+    report["max_path_error"] = jsonNumber(figures.maxPathError);
   }
-  if (s.plan.path.type == PathType::Circle) {
+  // A circle, and a closed polyline as a circle of one cycle.
+  if (figures.cycles > 0) {
     OrderedJson postures = OrderedJson::array();
-    for (const Eigen::VectorXd& q : outcome.cyclePostures)
+    for (const Eigen::VectorXd& q : figures.cyclePostures)
       postures.push_back(jsonVector(q));
     report["cycle_postures"] = std::move(postures);
     OrderedJson drift = OrderedJson::array();
-    for (double value : outcome.cycleDrift)
+    for (double value : figures.cycleDrift)
       drift.push_back(jsonNumber(value));
     report["cycle_drift"] = std::move(drift);
   }
-  if (outcome.saturation)
-    addSaturation(*outcome.saturation, report);
+  if (figures.saturation)
+    addSaturation(*figures.saturation, report);
+  report["max_joint_rate"] = jsonNumber(figures.maxJointRate);
+  report["limit_violation_steps"] = figures.limitViolationSteps;
   addCollisions(outcome, report);
   OrderedJson active = OrderedJson::object();
-  for (const auto& [name, steps] : outcome.activeTaskSteps)
+  for (const auto& [name, steps] : figures.activeTaskSteps)
     active[name] = steps;
   report["active_task_steps"] = std::move(active);
   report["warnings"] = s.warnings;

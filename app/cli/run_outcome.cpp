@@ -1,7 +1,5 @@
 #include "cli/run_outcome.h"
 
-#include <algorithm>
-#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -14,56 +12,20 @@ RunOutcome runScenario(Scenario scenario, std::ostream* csv) {
   RunOutcome outcome;
   outcome.scenario = std::move(scenario);
   const Scenario& s = outcome.scenario;
-  const ArmModel& model = s.problem.model;
-  const bool anyObstacle = !s.obstacles.empty();
-  RunCollisionMonitor bodies(model, s.obstacles, outcome.checkOptions);
-  RunCollisionMonitor insideSoi(model, s.obstacles, CollisionCheckOptions::linkLineVersusSoi());
   std::optional<TrajectoryCsvWriter> writer;
   if (csv)
-    writer.emplace(model, s.problem.space, *csv, recordsSaturation(s.problem));
-  const std::size_t tasks = std::min<std::size_t>(s.problem.tasks.size(), 32);
-  std::vector<int> activeSteps(tasks, 0);
-
-  // Along a circle every cycle ends on a step (N is a multiple of K): record q there.
-  const TrajectoryPath& path = s.plan.path;
-  const bool alongPath = path.type != PathType::Line;
-  const int cycleSteps =
-      path.type == PathType::Circle ? s.plan.intervals / std::max(path.cycles, 1) : 0;
-
-  if (recordsSaturation(s.problem))
-    outcome.saturation.emplace().saturatedSteps.assign(static_cast<std::size_t>(model.dof()), 0);
-
+    writer.emplace(s.problem.model, s.problem.space, *csv, recordsSaturation(s.problem));
+  RunReporter reporter(s.problem, s.plan, s.obstacles, outcome.checkOptions);
   TrajectoryRecording recording;
   recording.keepEveryStep = false;
   recording.onStep = [&](const TrajectoryHistory& history, int column, int index) {
-    if (outcome.saturation)
-      outcome.saturation->add(history, column);
-    if (alongPath)
-      outcome.maxPathError = std::max(outcome.maxPathError, history.pathDeviation(column));
-    if (cycleSteps > 0 && index > 0 && index % cycleSteps == 0) {
-      outcome.cyclePostures.push_back(history.q().col(column));
-      outcome.cycleDrift.push_back((history.q().col(column) - s.plan.initialPosture).norm());
-    }
-    if (anyObstacle) {
-      const double time = history.time(column);
-      bodies.add(index, time, history.q().col(column));
-      insideSoi.add(index, time, history.q().col(column));
-    }
-    const std::uint32_t bits = history.activeTaskBits(column);
-    for (std::size_t i = 0; i < tasks; ++i)
-      activeSteps[i] += (bits & (1u << i)) != 0 ? 1 : 0;
-    outcome.largestJointRate =
-        std::max(outcome.largestJointRate, history.jointRates().col(column).cwiseAbs().maxCoeff());
+    reporter.add(history, column, index);
     if (writer)
       writer->writeRow(history, column);
     return true;
   };
   outcome.result = runTrajectory(s.problem, s.plan, s.obstacles, recording);
-  outcome.collisions = bodies.summary();
-  outcome.soiSteps = insideSoi.summary().collidingSteps;
-  for (std::size_t i = 0; i < s.problem.tasks.size(); ++i)
-    outcome.activeTaskSteps.emplace_back(s.problem.tasks[i]->name(),
-                                         i < tasks ? activeSteps[i] : 0);
+  outcome.report = reporter.finish(outcome.result);
   return outcome;
 }
 

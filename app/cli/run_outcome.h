@@ -2,14 +2,13 @@
 /// \file
 /// A finished `run`: the scenario as run, the trajectory and the Box2D verdict on it.
 
-#include <optional>
 #include <ostream>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "redlab/environment/collision_check.h"
 #include "redlab/motion/integrator_names.h"
+#include "redlab/motion/run_report.h"
 #include "redlab/motion/trajectory.h"
 #include "redlab/scenario/scenario.h"
 
@@ -24,28 +23,14 @@ struct RunOutcome {
   std::string refused{};
   TrajectoryResult result{};
   CollisionCheckOptions checkOptions{};
-  /// Box2D against the obstacles' bodies: the contacts.
-  RunCollisionSummary collisions{};
-  /// Steps with a link's line inside some surface of influence r_o (no collision: where the
-  /// avoidance task acts).
-  int soiSteps{0};
-  /// Every additional task with the number of recorded steps in which it had an active row.
-  std::vector<std::pair<std::string, int>> activeTaskSteps{};
-  /// Largest |q-dot_i| over the run (rad/s or m/s), for the side-by-side line of compare files.
-  double largestJointRate{0.0};
-  /// A path other than a line: the largest |x_k - x_d(t_k)| over the recorded steps (m).
-  double maxPathError{0.0};
-  /// A circle: q at the end of each cycle the run completed (step k = c N / K + 1) ...
-  std::vector<Eigen::VectorXd> cyclePostures{};
-  /// ... and there |q - q_1| (joint units as they are): how far the joints failed to return.
-  std::vector<double> cycleDrift{};
-  /// sns only (recordsSaturation()): the task scale and saturated joints over the steps.
-  std::optional<SaturationTally> saturation{};
+  /// The run's figures (path error, drift, Box2D contacts, SOI steps, limit violations, rates,
+  /// sns's task scale, active tasks), summed as it streamed.
+  RunReport report{};
 };
 
-/// Runs the scenario, streaming: each step is checked with Box2D as it comes (default options:
-/// against the bodies), and for links inside the surfaces of influence, and written to `csv`
-/// when given; none is kept, so memory does not grow with N. The result's history holds the
+/// Runs the scenario, streaming: each step goes to a RunReporter (which checks it with Box2D,
+/// default options: against the bodies, and for links inside the surfaces of influence) and to
+/// `csv` when given; none is kept, so memory does not grow with N. The result's history holds the
 /// last instant only.
 RunOutcome runScenario(Scenario scenario, std::ostream* csv = nullptr);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/matrix_format.h"
@@ -79,16 +80,17 @@ void writePathFigures(const RunOutcome& outcome, std::ostream& out) {
   if (s.plan.path.type == PathType::Line)
     return;
   writeLabel(out, "Max path error");
-  out << formatNumber(outcome.maxPathError) << " m (max |x_k - x_d(t_k)|)\n";
+  out << formatNumber(outcome.report.maxPathError) << " m (max |x_k - x_d(t_k)|)\n";
   if (s.plan.path.type != PathType::Circle)
     return;
   const std::vector<std::string> units = jointPositionUnits(s.problem.model);
-  for (std::size_t c = 0; c < outcome.cyclePostures.size(); ++c) {
+  const RunReport& report = outcome.report;
+  for (std::size_t c = 0; c < report.cyclePostures.size(); ++c) {
     writeLabel(out, c == 0 ? "Cycle ends" : "");
-    out << "cycle " << c + 1 << ": drift " << formatNumber(outcome.cycleDrift[c]) << ", "
-        << namedValues("q", outcome.cyclePostures[c], units) << '\n';
+    out << "cycle " << c + 1 << ": drift " << formatNumber(report.cycleDrift[c]) << ", "
+        << namedValues("q", report.cyclePostures[c], units) << '\n';
   }
-  if (outcome.cyclePostures.empty()) {
+  if (report.cyclePostures.empty()) {
     writeLabel(out, "Cycle ends");
     out << "none (the run stopped before the first cycle ended)\n";
   }
@@ -124,9 +126,9 @@ void writeEndPoint(const RunOutcome& outcome, std::ostream& out) {
 
 // sns: the task scale over the run and the joints its box held.
 void writeSaturation(const RunOutcome& outcome, std::ostream& out) {
-  if (!outcome.saturation)
+  if (!outcome.report.saturation)
     return;
-  const SaturationTally& tally = *outcome.saturation;
+  const SaturationTally& tally = *outcome.report.saturation;
   writeLabel(out, "Task scale");
   out << "min s = " << formatNumber(tally.minTaskScale) << "; " << tally.scaledSteps << " of "
       << outcome.result.recordedSteps << " steps slowed (s < 1, J q-dot = s x-dot)\n";
@@ -144,7 +146,7 @@ void writeSaturation(const RunOutcome& outcome, std::ostream& out) {
 }
 
 void writeCollisions(const RunOutcome& outcome, std::ostream& out) {
-  const RunCollisionSummary& c = outcome.collisions;
+  const RunCollisionSummary& c = outcome.report.contacts;
   const TrajectoryResult& result = outcome.result;
   writeLabel(out, "Collision check");
   if (outcome.scenario.obstacles.empty()) {
@@ -174,18 +176,19 @@ void writeCollisions(const RunOutcome& outcome, std::ostream& out) {
     out << formatFixed(c.minClearance) << " m between a link and a body at "
         << atStep(c.minClearanceStep, c.minClearanceTime) << '\n';
   writeLabel(out, "Inside the SOI");
-  out << outcome.soiSteps << steps
+  out << outcome.report.soiSteps << steps
       << " with a link inside a surface of influence r_o (where avoidance acts; not a contact)\n";
 }
 
 void writeTasksAndWarnings(const RunOutcome& outcome, std::ostream& out) {
   writeLabel(out, "Active tasks");
-  if (outcome.activeTaskSteps.empty())
+  const std::vector<std::pair<std::string, int>>& active = outcome.report.activeTaskSteps;
+  if (active.empty())
     out << "none (no additional tasks)\n";
-  for (std::size_t i = 0; i < outcome.activeTaskSteps.size(); ++i) {
+  for (std::size_t i = 0; i < active.size(); ++i) {
     if (i > 0)
       writeLabel(out, "");
-    const auto& [name, steps] = outcome.activeTaskSteps[i];
+    const auto& [name, steps] = active[i];
     out << name << " in " << steps << " of " << outcome.result.recordedSteps << " steps\n";
   }
   const std::vector<std::string>& warnings = outcome.scenario.warnings;
@@ -268,11 +271,13 @@ void writeRunTextReports(const std::vector<RunOutcome>& outcomes, std::ostream& 
     const std::string label =
         i == 0 ? std::string(methodInfo(outcome.scenario.problem.settings.method).key)
                : outcome.variant;
-    out << label << ": " << formatNumber(outcome.result.residual) << " m, "
-        << formatNumber(outcome.largestJointRate) << ", " << outcome.collisions.collidingSteps;
-    if (!outcome.cycleDrift.empty())
-      out << ", drift after cycle " << outcome.cycleDrift.size() << ": "
-          << formatNumber(outcome.cycleDrift.back());
+    const RunReport& report = outcome.report;
+    out << label << ": " << formatNumber(report.endError) << " m, "
+        << formatNumber(report.maxJointRate) << ", " << report.contacts.collidingSteps;
+    // The text shows a circle's cycles (a closed polyline's drift is in --json).
+    if (outcome.scenario.plan.path.type == PathType::Circle && !report.cycleDrift.empty())
+      out << ", drift after cycle " << report.cycleDrift.size() << ": "
+          << formatNumber(report.cycleDrift.back());
     out << (outcome.result.failed ? " (the method failed)" : "") << '\n';
   }
 }

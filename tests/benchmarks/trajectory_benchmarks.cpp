@@ -12,6 +12,7 @@
 #include "redlab/environment/collision_check.h"
 #include "redlab/kinematics/kinematics.h"
 #include "redlab/methods/tasks/obstacle_task.h"
+#include "redlab/motion/run_report.h"
 #include "redlab/motion/trajectory.h"
 #include "redlab/scenario/scenario.h"
 #include "sample_arms.h"

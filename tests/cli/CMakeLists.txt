@@ -10,6 +10,8 @@ add_executable(cli_tests
   run_bad_input_test.cpp
   run_command_test.cpp
   run_path_test.cpp
+  run_closed_path_test.cpp
+  run_report_agreement_test.cpp
   scenario_reader_limits_test.cpp
   beyond_methods_test.cpp
   run_saturation_report_test.cpp

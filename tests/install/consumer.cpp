@@ -7,6 +7,7 @@
 #include <exception>
 
 #include "redlab/environment/collision_check.h"
+#include "redlab/motion/run_report.h"
 #include "redlab/scenario/scenario.h"
 
 int main(int argc, char** argv) {

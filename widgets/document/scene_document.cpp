@@ -8,6 +8,7 @@
 #include <thread>
 #include <utility>
 
+#include "controls/run_summary_text.h"
 #include "document/scenario_library.h"
 
 namespace redlab::gui {
@@ -104,6 +105,13 @@ void SceneDocument::dropUnwantedWork() {
   nextJob_.reset();
   if (worker_)
     worker_->cancel.store(true);
+}
+
+QString SceneDocument::statusMessage() const {
+  const std::vector<RunMessage>& summary = session_.runSummary();
+  if (!summary.empty())
+    return RunSummaryText::line(summary);
+  return QString::fromStdString(session_.status());
 }
 
 QString SceneDocument::setLinkLength(int joint, double length) {

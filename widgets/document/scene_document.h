@@ -83,7 +83,8 @@ class SceneDocument : public QObject {
   const Eigen::VectorXd& plannedStart() const { return session_.plannedStart(); }
   const Eigen::VectorXd& plannedTarget() const { return session_.plannedTarget(); }
   int cursor() const { return session_.cursor(); }
-  QString statusMessage() const { return QString::fromStdString(session_.status()); }
+  /// The status line: the session's text, or the run's summary worded (RunSummaryText).
+  QString statusMessage() const;
   bool statusIsError() const { return session_.statusIsError(); }
   const FrameTiming& timing() const { return session_.timing(); }
   const std::vector<GhostArm>& ghosts() const { return session_.ghosts(); }

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "math_constants.h"
+#include "redlab/motion/run_report.h"
 
 namespace redlab::gui {
 namespace {
@@ -63,7 +64,8 @@ double seriesValue(const PlotSeries& series, const TrajectoryHistory& history, i
       const auto q = history.q();
       if (k >= q.cols())
         return kNaN;
-      return series.scale * (q.col(k) - q.col(0)).norm();
+      // The same drift as the run's report (run_report.h): one norm over all joints.
+      return series.scale * jointDrift(q.col(k), q.col(0));
     }
     case PlotQuantity::Level:
       return series.level;

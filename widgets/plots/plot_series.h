@@ -19,7 +19,7 @@ enum class PlotQuantity {
   DistanceToTarget,  ///< Live trace only.
   PathDeviation,     ///< Planned runs only.
   VelocityError,     ///< Planned runs only: |x-dot - x-dot planned| over the position rows.
-  JointDrift,        ///< Planned runs only: |q_k - q_1| over all joints (joint units as they are).
+  JointDrift,        ///< Planned runs only: jointDrift(q_k, q_1), one norm over rad and m alike.
   Level,             ///< A constant (PlotSeries::level), as a horizontal line: a rate bound.
 };
 

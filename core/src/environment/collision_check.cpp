@@ -257,20 +257,4 @@ void RunCollisionMonitor::add(int step, double time, const Eigen::Ref<const Eige
   }
 }
 
-RunCollisionSummary checkTrajectory(const ArmModel& model, const TrajectoryResult& run,
-                                    const std::vector<Obstacle>& obstacles,
-                                    const CollisionCheckOptions& options) {
-  RunCollisionMonitor monitor(model, obstacles, options);
-  const TrajectoryHistory& history = run.history;
-  for (int step = 0; step < run.size(); ++step)
-    monitor.add(step, history.time(step), history.q().col(step));
-  return monitor.summary();
-}
-
-int stepsInsideSurfaceOfInfluence(const ArmModel& model, const TrajectoryResult& run,
-                                  const std::vector<Obstacle>& obstacles) {
-  return checkTrajectory(model, run, obstacles, CollisionCheckOptions::linkLineVersusSoi())
-      .collidingSteps;
-}
-
 }  // namespace redlab

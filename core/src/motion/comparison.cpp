@@ -3,11 +3,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 namespace redlab {
 
-int jointsOutsideLimits(const ArmModel& model, const Eigen::VectorXd& q) {
+int jointsOutsideLimits(const ArmModel& model, const Eigen::Ref<const Eigen::VectorXd>& q) {
   int outside = 0;
   for (int i = 0; i < model.dof() && i < q.size(); ++i)
     if (const auto& limits = model.joints[i].limits)
@@ -15,26 +16,30 @@ int jointsOutsideLimits(const ArmModel& model, const Eigen::VectorXd& q) {
   return outside;
 }
 
+ComparisonFigures figuresOf(const std::string& label, const RunReport& report) {
+  ComparisonFigures figures;
+  figures.label = label;
+  figures.finalError = report.endError;
+  figures.reachedTarget = report.reachedTarget;
+  figures.failed = report.failed;
+  figures.message = report.message;
+  if (report.recordedSteps == 0)
+    return figures;  // nothing was run, so nothing was measured
+  figures.largestDeviation = report.maxPathError;
+  figures.largestJointRate = report.maxJointRate;
+  figures.limitViolations = report.limitViolationSteps;
+  figures.smallestClearance = report.contacts.minClearance;
+  figures.collidingSteps = report.contacts.collidingSteps;
+  return figures;
+}
+
 ComparisonFigures figuresOf(const std::string& label, const ArmModel& model,
                             const TrajectoryResult& run, const std::vector<Obstacle>& obstacles,
                             const CollisionCheckOptions& options) {
-  ComparisonFigures figures;
-  figures.label = label;
-  figures.finalError = run.residual;
-  figures.reachedTarget = run.reachedTarget;
-  figures.failed = run.failed;
-  figures.message = run.message;
-  const TrajectoryHistory& history = run.history;
-  if (history.steps() == 0)
-    return figures;
-  figures.largestDeviation = history.pathDeviation().maxCoeff();
-  figures.largestJointRate = history.jointRates().cwiseAbs().maxCoeff();
-  for (int k = 0; k < history.steps(); ++k)
-    figures.limitViolations += jointsOutsideLimits(model, history.q().col(k)) > 0 ? 1 : 0;
-  const RunCollisionSummary collisions = checkTrajectory(model, run, obstacles, options);
-  figures.smallestClearance = collisions.minClearance;
-  figures.collidingSteps = collisions.collidingSteps;
-  return figures;
+  RedundancyProblem problem;
+  problem.model = model;
+  const TrajectoryPlan plan;
+  return figuresOf(label, reportRun(problem, plan, obstacles, run, options));
 }
 
 std::vector<ComparisonFigures> compareVariants(const std::vector<ComparisonVariant>& variants,
@@ -42,16 +47,28 @@ std::vector<ComparisonFigures> compareVariants(const std::vector<ComparisonVaria
                                                const std::vector<Obstacle>& obstacles,
                                                const CollisionCheckOptions& options,
                                                std::vector<TrajectoryResult>* runs,
-                                               const TrajectoryRecording& recording) {
+                                               const TrajectoryRecording& recording,
+                                               std::vector<RunReport>* reports) {
   std::vector<ComparisonFigures> rows;
   rows.reserve(variants.size());
   if (runs)
     runs->clear();
+  if (reports)
+    reports->clear();
   for (const ComparisonVariant& variant : variants) {
     const auto start = std::chrono::steady_clock::now();
     TrajectoryResult run;
+    std::optional<RunReport> report;
     try {
-      run = runTrajectory(variant.problem, plan, obstacles, recording);
+      // The figures are summed as the run streams, beside whatever the caller records.
+      RunReporter reporter(variant.problem, plan, obstacles, options);
+      TrajectoryRecording reporting = recording;
+      reporting.onStep = [&](const TrajectoryHistory& history, int column, int index) {
+        reporter.add(history, column, index);
+        return !recording.onStep || recording.onStep(history, column, index);
+      };
+      run = runTrajectory(variant.problem, plan, obstacles, reporting);
+      report = reporter.finish(run);
     } catch (const std::invalid_argument& error) {
       // A variant that does not fit the plan (e.g. the augmented method without n - m task
       // rows) is a row of its own that says why; the other variants still run.
@@ -60,20 +77,26 @@ std::vector<ComparisonFigures> compareVariants(const std::vector<ComparisonVaria
     }
     const double millis =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (!report) {
+      report.emplace();
+      report->failed = true;
+      report->message = run.message;
+    }
     const bool cancelled = run.cancelled;
     if (cancelled) {
-      // Not checked: whoever cancelled wants none of the figures, and the Box2D check of a
-      // partial run of up to 10^7 steps would keep them waiting.
+      // Whoever cancelled wants none of the figures.
       ComparisonFigures row;
       row.label = variant.label;
       row.message = run.message;
       rows.push_back(std::move(row));
     } else {
-      rows.push_back(figuresOf(variant.label, variant.problem.model, run, obstacles, options));
+      rows.push_back(figuresOf(variant.label, *report));
     }
     rows.back().solveMillis = millis;
     if (runs)
       runs->push_back(std::move(run));
+    if (reports)
+      reports->push_back(std::move(*report));
     if (cancelled)
       break;
   }

@@ -10,7 +10,6 @@
 #include "redlab/kinematics/kinematics.h"
 #include "redlab/methods/tasks/joint_limit_task.h"
 #include "redlab/session/lab_defaults.h"
-#include "redlab/text/number_format.h"
 #include "session_detail.h"
 
 namespace redlab {
@@ -83,7 +82,7 @@ EditOutcome LabSession::apply(const SceneEdit& edit) {
     return outcome;
   }
   // Whatever was being planned was planned for the scene before this edit.
-  const bool wasPlanning = planning_;
+  const bool wasPlanning = planning();
   invalidatePlanning();
   if (effects.replaced) {
     sceneReplaced();
@@ -117,8 +116,7 @@ void LabSession::sceneReplaced() {
   rebuildWalls();
   clearTraces();
   liveTime_ = 0.0;
-  stuckSince_ = -1.0;  // the stuck watch starts again with the clock
-  stuck_ = false;
+  stuck_.restart();  // the stuck watch starts again with the clock
   lastStep_ = LiveStepResult{};
   dropTrajectory();
   rebuildGhosts(false);
@@ -137,7 +135,7 @@ void LabSession::afterEdit(const EditEffects& effects, bool replanAwaited) {
   }
   if (effects.obstacleList || effects.path)
     changes_ |= kSceneChanged;
-  const bool keepCursor = mode() == RunMode::Trajectory && trajectory_.has_value();
+  const bool keepCursor = mode() == RunMode::Trajectory && trajectory().has_value();
   if (effects.plan) {
     changes_ |= kSceneChanged;
     // A shown run waits for Plan (or the run controls' pause) after a plan edit, but a run
@@ -155,13 +153,13 @@ void LabSession::afterEdit(const EditEffects& effects, bool replanAwaited) {
       dropTrajectory();
     // Every arm starts again together, so the figures compare like with like.
     rebuildGhosts(false);
-  } else if (effects.structure && !ghosts_.empty()) {
+  } else if (effects.structure && !compare_.empty()) {
     // The ghosts run the edited scene too (new limits, tasks), from where they are.
     rebuildGhosts(true);
   }
   // A new posture means the user took the arm live; any other edit re-runs the run on screen,
   // or the one being planned, for the edited scene.
-  if ((mode() == RunMode::Trajectory && trajectory_) || (replanAwaited && !effects.posture)) {
+  if ((mode() == RunMode::Trajectory && trajectory()) || (replanAwaited && !effects.posture)) {
     runPlan(keepCursor);
     return;
   }
@@ -178,8 +176,8 @@ std::string LabSession::restore(const SceneSnapshot& snapshot) {
     return error.what();
   }
   const bool rerun =
-      (mode() == RunMode::Trajectory && trajectory_ && snapshot.mode == RunMode::Trajectory) ||
-      planning_;
+      (mode() == RunMode::Trajectory && trajectory() && snapshot.mode == RunMode::Trajectory) ||
+      planning();
   invalidatePlanning();
   scene_ = std::move(candidate);
   if (scene_.mode == RunMode::Trajectory)
@@ -221,8 +219,8 @@ std::string LabSession::holdJoint(int joint) {
 std::string LabSession::setMode(RunMode mode) {
   if (mode == scene_.mode)
     return {};
-  if (mode == RunMode::Trajectory && !trajectory_)
-    return planning_ ? std::string() : planTrajectory();  // a run on its way switches itself
+  if (mode == RunMode::Trajectory && !trajectory())
+    return planning() ? std::string() : planTrajectory();  // a run on its way switches itself
   if (mode != RunMode::Trajectory)
     invalidatePlanning();  // a run landing now would take the scene back to trajectory mode
   if (scene_.mode == RunMode::Rates) {
@@ -240,7 +238,8 @@ std::string LabSession::setMode(RunMode mode) {
 void LabSession::setRunning(bool running) {
   if (running == running_)
     return;
-  if (running && mode() == RunMode::Trajectory && trajectory_ && cursor_ >= trajectory_->size() - 1)
+  if (running && mode() == RunMode::Trajectory && trajectory() &&
+      cursor() >= trajectory()->size() - 1)
     setCursor(0);
   running_ = running;
   changes_ |= kRunningChanged;
@@ -259,15 +258,12 @@ void LabSession::step(double dt) {
       liveFrame(dt);
       return;
     }
-    if (!trajectory_)
+    if (!trajectory())
       return;
     // Real-time playback: the timeline advances dt of the run's time per frame.
-    const double interval = scenario().plan.period / scenario().plan.intervals;
-    const int last = trajectory_->size() - 1;
-    playbackTime_ += dt;
-    const int next = std::min(last, static_cast<int>(std::floor(playbackTime_ / interval + 1e-9)));
+    const int next = run_.advance(dt, scenario().plan.period / scenario().plan.intervals);
     showSample(next);
-    if (next >= last)
+    if (next >= trajectory()->size() - 1)
       setRunning(false);
   } catch (const std::exception& error) {
     // Nothing in a frame should throw for a scene that passed its edits' checks; if something
@@ -296,252 +292,67 @@ void LabSession::liveFrame(double dt) {
   }
   timing_.solverMicros = microsSince(start);
   liveTime_ += dt;
-  const bool stuck = updateStuck();
+  liveStatus(stuck_.update(lastStep_, liveTime_));
+  refreshDerived();
+  compare_.liveFrame(model(), obstacles(), options, scene_.target, heldJoint_, liveTime_,
+                     scene_.posture, lastStep_, collisions_, timing_.solverMicros, checker_);
+  trace_.append(liveTime_, scene_.posture, lastStep_);
+  changes_ |= kFrameChanged;
+}
+
+void LabSession::liveStatus(bool stuck) {
   if (!lastStep_.ok()) {
     std::string message = methodTitle(settings()) + ": " + lastStep_.message +
                           " (the posture is kept)" + augmentedRowsHint();
-    if (message != status_)
+    if (!statusSays(message))
       setStatus(std::move(message), true);
   } else if (jointsOutsideLimits(model(), scene_.posture) > 0) {
     std::string message = outsideRangeMessage();
-    if (message != status_)
+    if (!statusSays(message))
       setStatus(std::move(message), true);
   } else if (stuck) {
-    // Written when the arm comes to rest and once a second after (the distance changes
-    // slowly), not every frame.
-    if (liveTime_ - stuckReported_ >= session_detail::kStuckSeconds) {
-      stuckReported_ = liveTime_;
+    // Written when the arm comes to rest and once a second after, not every frame.
+    if (stuck_.reportDue(liveTime_)) {
       std::string message = stuckMessage();
-      if (message != status_)
+      if (!statusSays(message))
         setStatus(std::move(message), true);
     }
   } else if (statusIsError_) {
     setStatus(std::string(), false);
   }
-  refreshDerived();
-  ++liveFrames_;
-  if (!ghosts_.empty()) {
-    accumulateFigures(mainFigures_, scene_.posture, lastStep_, collisions_, timing_.solverMicros);
-    stepGhosts(options);
-  }
-  trace_.append(liveTime_, scene_.posture, lastStep_);
-  changes_ |= kFrameChanged;
-}
-
-std::string LabSession::planTrajectory() {
-  return runPlan(false);
-}
-
-std::string LabSession::runPlan(bool keepCursor) {
-  invalidatePlanning();  // an older job in flight is superseded by this one
-  PlanJob job = preparePlan(keepCursor);
-  if (!planRunner_ || job.totalSteps() < handOverFromSteps_)
-    return acceptPlan(runPlanJob(job));
-  try {
-    // The checks that need no run answer at once, as they do for a run made in the call.
-    checkPlan(job.problem, job.plan);
-    checkHistoryBudget(job.problem, job.plan, job.obstacles, kHistoryBudgetBytes);
-  } catch (const std::exception& error) {
-    setStatus(std::string("No trajectory: ") + error.what(), true);
-    return error.what();
-  }
-  planning_ = true;
-  planningSteps_ = job.totalSteps();
-  changes_ |= kPlanningChanged;
-  setStatus("Planning " + std::to_string(planningSteps_) + " steps...", false);
-  statusDescribesPlanning_ = true;
-  planRunner_(std::move(job));
-  return {};
-}
-
-void LabSession::setPlanRunner(std::function<void(PlanJob)> runner, long long handOverFromSteps) {
-  planRunner_ = std::move(runner);
-  handOverFromSteps_ = handOverFromSteps;
-}
-
-PlanJob LabSession::preparePlan(bool keepCursor) const {
-  PlanJob job;
-  job.problem = scenario().problem;
-  job.plan = scenario().plan;
-  job.plan.initialPosture = scene_.posture;
-  job.plan.target = scene_.target;
-  job.obstacles = obstacles();
-  if (!ghosts_.empty()) {
-    // The scene's run and every ghost's come from the same comparison the CLI and the tests
-    // use, so the table's figures are the core's.
-    job.variants.push_back(
-        {std::string("scene: ") + methodInfo(settings().method).key, scenario().problem});
-    for (const GhostArm& ghost : ghosts_)
-      job.variants.push_back({ghost.label, ghost.problem});
-  }
-  job.collisionOptions = labCollisionOptions();
-  job.keepCursor = keepCursor;
-  job.generation = planGeneration_;
-  return job;
-}
-
-std::string LabSession::acceptPlan(PlanOutcome outcome) {
-  if (outcome.generation != planGeneration_)
-    return "the scene changed while the run was planned: that run was dropped";
-  if (planning_) {
-    planning_ = false;
-    changes_ |= kPlanningChanged;
-  }
-  if (outcome.cancelled) {
-    setStatus("Planning cancelled", false);
-    return "planning cancelled";
-  }
-  if (!outcome.error.empty()) {
-    setStatus("No trajectory: " + outcome.error, true);
-    return outcome.error;
-  }
-  if (outcome.run.size() == 0) {
-    setStatus("No trajectory: the method failed at the first step", true);
-    return "the method failed at the first step";
-  }
-  if (!outcome.rows.empty()) {
-    // The job had the scene's variant first, then one per ghost, as the ghosts are now: the
-    // generation would have changed with them.
-    if (outcome.rows.size() != ghosts_.size() + 1 ||
-        outcome.variantRuns.size() != outcome.rows.size())
-      return "the compare variants changed while the run was planned: that run was dropped";
-    mainFigures_ = outcome.rows.front();
-    for (std::size_t i = 0; i < ghosts_.size(); ++i) {
-      ghosts_[i].figures = outcome.rows[i + 1];
-      if (outcome.variantRuns[i + 1].size() > 0)
-        ghosts_[i].run = std::move(outcome.variantRuns[i + 1]);
-      else
-        ghosts_[i].run.reset();
-    }
-    changes_ |= kComparisonChanged;
-  }
-  const TrajectoryPlan& plan = outcome.plan;
-  const bool modeChanges = mode() != RunMode::Trajectory;
-  trajectory_ = std::move(outcome.run);
-  plannedStart_ = trajectory_->history.x().col(0);
-  describePlannedPath(plan, trajectory_->goal);
-  scene_.mode = RunMode::Trajectory;
-  cursor_ = outcome.keepCursor ? std::min(cursor_, trajectory_->size() - 1) : 0;
-  playbackTime_ = trajectory_->history.time(cursor_);
-  const TrajectoryResult& run = *trajectory_;
-  const bool line = plan.path.type == PathType::Line;
-  std::string summary = "Trajectory of " + std::to_string(run.size() - 1) +
-                        " steps (T = " + formatNumber(plan.period) +
-                        ", N = " + std::to_string(plan.intervals) +
-                        (line ? ", alpha = " + formatNumber(plan.deceleration)
-                              : std::string(", ") + pathTypeKey(plan.path.type) +
-                                    ", K_p = " + formatNumber(plan.pathGain)) +
-                        "): ";
-  if (run.failed) {
-    summary += "the method failed: " + run.message;
-  } else if (!line && run.size() > 0) {
-    // A path is followed with a lag of about |x-dot_d| / K_p: the end is not the lesson, the
-    // largest distance from x_d(t) is.
-    summary += "largest path error " +
-               formatFixed(1e3 * run.history.pathDeviation().maxCoeff(), 1) + " mm, ended " +
-               formatFixed(1e3 * run.residual, 1) + " mm from the path's end";
-  } else if (run.reachedTarget)
-    summary += "reached the target, residual " + formatFixed(1e3 * run.residual, 3) + " mm";
-  else
-    summary += "did NOT reach the target, residual " + formatFixed(1e3 * run.residual, 1) + " mm";
-  if (plan.path.type == PathType::Polyline && !run.failed && run.size() > 0 &&
-      (plan.path.points.back() - plannedStart_.head<2>()).norm() <= kClosedPathGap) {
-    // A closed polyline is one cycle: the same question as a circle's.
-    summary += "; closed path: drift |q(T) - q_1| " +
-               formatNumber((run.finalPosture() - run.history.q().col(0)).norm());
-  }
-  if (run.history.recordsSaturation()) {
-    // sns: a scale below 1 slowed the task to keep the joint rates in their box.
-    const SaturationTally tally = tallySaturation(run.history);
-    summary += "; task scale s >= " + formatFixed(tally.minTaskScale, 3) + " (" +
-               std::to_string(tally.scaledSteps) + " steps slowed)";
-  }
-  const std::vector<Eigen::VectorXd> cycles = cyclePostures();
-  if (!cycles.empty()) {
-    // The lesson of a closed path: does q come back after each cycle?
-    summary += "; drift |q - q_1| per cycle:";
-    for (const Eigen::VectorXd& q : cycles)
-      summary += " " + formatNumber((q - trajectory_->history.q().col(0)).norm());
-  }
-  setStatus(summary, run.failed || (line && !run.reachedTarget));
-  statusDescribesRun_ = true;
-  refreshDerived();
-  changes_ |= kTrajectoryChanged | kCursorChanged | kFrameChanged;
-  if (modeChanges)
-    changes_ |= kModeChanged;
-  return {};
-}
-
-void LabSession::cancelPlanning() {
-  if (!planning_)
-    return;
-  invalidatePlanning();
-  setStatus("Planning cancelled", false);
-}
-
-void LabSession::invalidatePlanning() {
-  ++planGeneration_;
-  if (!planning_)
-    return;
-  planning_ = false;
-  changes_ |= kPlanningChanged;
-  if (statusDescribesPlanning_)
-    setStatus(std::string(), false);
 }
 
 void LabSession::setCursor(int sample) {
-  if (!trajectory_)
+  if (!trajectory())
     return;
   showSample(sample);
-  playbackTime_ = trajectory_->history.time(cursor_);
+  run_.setCursor(sample);
 }
 
 void LabSession::showSample(int sample) {
-  const int clamped = std::clamp(sample, 0, trajectory_->size() - 1);
   if (mode() != RunMode::Trajectory) {
     scene_.mode = RunMode::Trajectory;
     changes_ |= kModeChanged;
   }
-  cursor_ = clamped;
+  run_.moveCursor(sample);
   refreshDerived();
   changes_ |= kCursorChanged | kFrameChanged;
 }
 
 EditOutcome LabSession::reset() {
   setRunning(false);
-  if (mode() == RunMode::Trajectory && trajectory_) {
+  if (mode() == RunMode::Trajectory && trajectory()) {
     setCursor(0);
     return {};
   }
   clearTraces();
   liveTime_ = 0.0;
-  stuckSince_ = -1.0;  // the stuck watch starts again with the clock
-  stuck_ = false;
+  stuck_.restart();  // the stuck watch starts again with the clock
   lastStep_ = LiveStepResult{};
   return apply(edit::ResetScene{});
 }
 
 // ---- Internals ---------------------------------------------------------------------------
-
-bool LabSession::updateStuck() {
-  using session_detail::kStuckDistance;
-  const bool watching = lastStep_.ok() && lastStep_.x.size() >= 2 && lastStep_.error.size() >= 2;
-  // The step's x and error are those before it: a frame late, which a one-second watch
-  // does not notice, and nothing to compute.
-  if (!watching || lastStep_.error.head<2>().norm() < kStuckDistance || stuckSince_ < 0.0 ||
-      (lastStep_.x.head<2>() - stuckAnchor_).norm() >= kStuckDistance) {
-    if (watching)
-      stuckAnchor_ = lastStep_.x.head<2>();
-    stuckSince_ = watching ? liveTime_ : -1.0;
-    stuck_ = false;
-    return false;
-  }
-  if (!stuck_ && liveTime_ - stuckSince_ >= session_detail::kStuckSeconds) {
-    stuck_ = true;
-    stuckReported_ = -std::numeric_limits<double>::infinity();
-  }
-  return stuck_;
-}
 
 void LabSession::setStatus(std::string message, bool error) {
   status_ = std::move(message);
@@ -549,6 +360,16 @@ void LabSession::setStatus(std::string message, bool error) {
   statusDescribesRun_ = false;
   statusDescribesPlanning_ = false;
   changes_ |= kStatusChanged;
+}
+
+void LabSession::showRunSummary() {
+  setStatus(std::string(), run_.summary().isError);
+  statusDescribesRun_ = true;
+}
+
+const std::vector<RunMessage>& LabSession::runSummary() const {
+  static const std::vector<RunMessage> kNone;
+  return statusDescribesRun_ ? run_.summary().messages : kNone;
 }
 
 void LabSession::rebuildWalls() {
@@ -563,14 +384,15 @@ void LabSession::rebuildWalls() {
 }
 
 void LabSession::refreshDerived() {
-  if (mode() == RunMode::Trajectory && trajectory_)
-    shownPosture_ = trajectory_->history.q().col(cursor_);
+  const bool playback = mode() == RunMode::Trajectory && trajectory();
+  if (playback)
+    shownPosture_ = trajectory()->history.q().col(cursor());
   else
     shownPosture_ = scene_.posture;
   if (mode() == RunMode::Rates)
     resolveShownRates();
-  if (mode() == RunMode::Trajectory && trajectory_) {
-    showGhostsAtCursor();
+  if (playback) {
+    compare_.showAtCursor(model(), obstacles(), cursor(), checker_);
     resolveCursorRates();
   }
   const auto start = std::chrono::steady_clock::now();
@@ -604,22 +426,23 @@ void LabSession::resolveShownRates() {
   const std::string message =
       lastStep_.ok() ? std::string()
                      : methodTitle(settings()) + ": " + lastStep_.message + augmentedRowsHint();
-  if (message != status_ && (!message.empty() || statusIsError_))
+  if (!statusSays(message) && (!message.empty() || statusIsError_))
     setStatus(message, !message.empty());
 }
 
 const RateStep& LabSession::shownRates() const {
-  return mode() == RunMode::Trajectory && trajectory_ ? cursorRates_ : lastStep_.rates;
+  return mode() == RunMode::Trajectory && trajectory() ? cursorRates_ : lastStep_.rates;
 }
 
 void LabSession::resolveCursorRates() {
   // The run's own step at this sample, evaluated again: the history keeps only the figures
   // of each step, and none at the last instant, where the tasks' weights are still those of
   // the final posture.
-  cursorRate_ = trajectory_->history.plannedVelocity().col(cursor_);
+  const TrajectoryHistory& history = trajectory()->history;
+  cursorRate_ = history.plannedVelocity().col(cursor());
   try {
     // wln and sns read the step: the run's own step at the cursor, not the last one solved.
-    beginRecordedStep(resolver_, model(), trajectory_->history, cursor_);
+    beginRecordedStep(resolver_, model(), history, cursor());
     resolveRates(scenario().problem, obstacles(), resolver_, shownPosture_, cursorRate_,
                  cursorRates_);
   } catch (const std::invalid_argument& error) {
@@ -633,19 +456,11 @@ void LabSession::resolveCursorRates() {
 
 void LabSession::clearTraces() {
   trace_.clear();
-  for (GhostArm& ghost : ghosts_)
-    ghost.trace.clear();
+  compare_.clearTraces();
 }
 
 void LabSession::dropTrajectory() {
-  const bool had = trajectory_.has_value();
-  trajectory_.reset();
-  plannedPath_.clear();
-  plannedReference_.reset();
-  plannedCycles_ = 0;
-  cursor_ = 0;
-  playbackTime_ = 0.0;
-  if (had)
+  if (run_.drop())
     changes_ |= kTrajectoryChanged;
   // The run's summary would now describe a run that is gone.
   if (statusDescribesRun_)
@@ -659,45 +474,20 @@ void LabSession::emitFrame() {
   changes_ |= kFrameChanged;
 }
 
-void LabSession::describePlannedPath(const TrajectoryPlan& plan, const Eigen::Vector2d& goal) {
-  plannedPath_.clear();
-  plannedReference_.reset();
-  plannedCycles_ = 0;
-  if (plan.path.type == PathType::Line) {
-    plannedTarget_ = plan.target;
-    return;
-  }
-  plannedTarget_ = goal;
-  const Eigen::Vector2d start = plannedStart_.head<2>();
-  plannedReference_.emplace(plan.path, start, plan.period);
-  plannedPath_ = pathOutline(plan.path, start);
-  if (plan.path.type == PathType::Circle)
-    plannedCycles_ = plan.path.cycles;
-}
-
 Eigen::Vector2d LabSession::pathStart() const {
-  if (trajectory_)
-    return plannedStart_.head<2>();
+  if (trajectory())
+    return plannedStart().head<2>();
   return forwardKinematics(model(), scene_.posture, TaskSpace::Position).head<2>();
 }
 
-std::optional<Eigen::Vector2d> LabSession::desiredPositionAtCursor() const {
-  if (!plannedReference_ || !trajectory_)
-    return std::nullopt;
-  return plannedReference_->position(trajectory_->history.time(cursor_));
+std::vector<ComparisonFigures> LabSession::comparison() const {
+  return compare_.rows(methodInfo(settings().method).key);
 }
 
-std::vector<Eigen::VectorXd> LabSession::cyclePostures() const {
-  std::vector<Eigen::VectorXd> postures;
-  if (plannedCycles_ < 1 || !trajectory_)
-    return postures;
-  const int steps = trajectory_->size();  // N + 1 recorded samples when the run completed
-  const int intervals = steps - 1;
-  if (trajectory_->failed || trajectory_->cancelled || intervals % plannedCycles_ != 0)
-    return postures;
-  for (int c = 1; c <= plannedCycles_; ++c)
-    postures.push_back(trajectory_->history.q().col(c * intervals / plannedCycles_));
-  return postures;
+void LabSession::rebuildGhosts(bool keepPostures) {
+  compare_.rebuild(scenario(), scene_.posture, scene_.target,
+                   session_detail::traceCapacity(liveOptions_.timeStep), keepPostures);
+  changes_ |= kComparisonChanged;
 }
 
 }  // namespace redlab

@@ -3,6 +3,7 @@
 #include <exception>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 namespace redlab {
 
@@ -30,17 +31,26 @@ PlanOutcome runPlanJob(const PlanJob& job, const std::atomic<bool>* cancel,
   }
   try {
     if (job.variants.empty()) {
-      outcome.run = runTrajectory(job.problem, job.plan, job.obstacles, recording);
+      RunReporter reporter(job.problem, job.plan, job.obstacles, job.collisionOptions);
+      TrajectoryRecording reporting = recording;
+      reporting.onStep = [&](const TrajectoryHistory& history, int column, int index) {
+        reporter.add(history, column, index);
+        return !recording.onStep || recording.onStep(history, column, index);
+      };
+      outcome.run = runTrajectory(job.problem, job.plan, job.obstacles, reporting);
+      outcome.report = reporter.finish(outcome.run);
       outcome.cancelled = outcome.run.cancelled;
     } else {
+      std::vector<RunReport> reports;
       outcome.rows = compareVariants(job.variants, job.plan, job.obstacles, job.collisionOptions,
-                                     &outcome.variantRuns, recording);
+                                     &outcome.variantRuns, recording, &reports);
       outcome.cancelled = !outcome.variantRuns.empty() && outcome.variantRuns.back().cancelled;
       if (!outcome.cancelled) {
         // The scene's row is a run like the others; with no run, its row says why.
         if (outcome.variantRuns.front().size() == 0)
           throw std::invalid_argument(outcome.rows.front().message);
         outcome.run = std::move(outcome.variantRuns.front());
+        outcome.report = std::move(reports.front());
       }
     }
   } catch (const std::exception& error) {
@@ -54,6 +64,22 @@ PlanOutcome runPlanJob(const PlanJob& job, const std::atomic<bool>* cancel,
     outcome.variantRuns.clear();
   }
   return outcome;
+}
+
+void PlanHandOff::setRunner(std::function<void(PlanJob)> runner, long long fromSteps) {
+  runner_ = std::move(runner);
+  fromSteps_ = fromSteps;
+}
+
+void PlanHandOff::handOut(PlanJob job) {
+  awaiting_ = true;
+  steps_ = job.totalSteps();
+  runner_(std::move(job));
+}
+
+bool PlanHandOff::invalidate() {
+  ++generation_;
+  return std::exchange(awaiting_, false);
 }
 
 }  // namespace redlab

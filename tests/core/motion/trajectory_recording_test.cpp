@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "redlab/environment/collision_check.h"
+#include "redlab/motion/run_report.h"
 #include "redlab/motion/trajectory.h"
 #include "redlab/motion/trajectory_csv.h"
 #include "redlab/scenario/scenario.h"

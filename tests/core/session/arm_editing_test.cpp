@@ -208,8 +208,11 @@ TEST(SessionPaths, ACircleRunShowsItsPathMarkerAndCycleDrift) {
     EXPECT_GT(drift, previous) << "the pseudo-inverse's drift grows cycle after cycle";
     previous = drift;
   }
-  EXPECT_NE(session.status().find("drift |q - q_1| per cycle"), std::string::npos)
-      << session.status();
+  const RunMessage* drift = testing::said(session, RunMessageId::CycleDrift);
+  ASSERT_NE(drift, nullptr);
+  ASSERT_EQ(drift->args.size(), ends.size());
+  for (std::size_t c = 0; c < ends.size(); ++c)
+    EXPECT_DOUBLE_EQ(drift->number(c), (ends[c] - q1).norm());
   // Back on a line scene, nothing of the path is left.
   ASSERT_TRUE(session.apply(edit::LoadScene{shippedScenario("example-2.6")}).ok());
   ASSERT_EQ(session.planTrajectory(), "");

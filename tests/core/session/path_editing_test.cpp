@@ -102,8 +102,12 @@ TEST(PathEdit, APolylineIsRunAlongAndSavedWithTheScene) {
   ASSERT_TRUE(session.trajectory().has_value());
   // Not an error: a path is followed with a lag; the status gives the largest path error.
   EXPECT_FALSE(session.statusIsError()) << session.status();
-  EXPECT_NE(session.status().find("polyline, K_p = 10): largest path error "), std::string::npos)
-      << session.status();
+  const RunMessage* plan = testing::said(session, RunMessageId::PathPlan);
+  ASSERT_NE(plan, nullptr);
+  EXPECT_EQ(plan->text(3), "polyline");
+  EXPECT_EQ(plan->number(4), 10.0);
+  ASSERT_GE(session.runSummary().size(), 2u);
+  EXPECT_EQ(session.runSummary()[1].id, RunMessageId::PathFollowed);
   ASSERT_EQ(session.plannedPath().size(), 3u);
   EXPECT_LT((session.plannedPath()[0] - start).norm(), 1e-12);
   const Eigen::VectorXd last = session.trajectory()->finalPosture();
@@ -119,11 +123,11 @@ TEST(PathEdit, APolylineIsRunAlongAndSavedWithTheScene) {
   EXPECT_EQ(reread.plan.path.points[1], Eigen::Vector2d(0.7, 0.9));
   // Closed back onto x_1, the path is one cycle and the status gives the drift of q.
   ASSERT_TRUE(session.apply(edit::SetPath{through({{0.9, 0.6}, {0.7, 0.9}, start})}).ok());
-  const std::size_t drift = session.status().find("closed path: drift |q(T) - q_1| ");
-  ASSERT_NE(drift, std::string::npos) << session.status();
+  const RunMessage* drift = testing::said(session, RunMessageId::ClosedPathDrift);
+  ASSERT_NE(drift, nullptr);
   const double expected =
       (session.trajectory()->finalPosture() - session.trajectory()->history.q().col(0)).norm();
-  EXPECT_NEAR(std::stod(session.status().substr(drift + 32)), expected, 1e-4 * (1.0 + expected));
+  EXPECT_DOUBLE_EQ(drift->number(0), expected);
   // And back to the straight line.
   ASSERT_TRUE(session.apply(edit::SetPath{TrajectoryPath{}}).ok());
   EXPECT_TRUE(session.plannedPath().empty());

@@ -57,6 +57,8 @@ TEST_F(PlanJobTest, AJobPreparedRunAndAcceptedInstallsWhatAPlanInTheCallInstalls
   EXPECT_EQ(session_.mode(), RunMode::Trajectory);
   EXPECT_EQ(session_.cursor(), 0);
   EXPECT_EQ(session_.status(), inTheCall.status());
+  EXPECT_FALSE(session_.runSummary().empty());
+  EXPECT_EQ(session_.runSummary(), inTheCall.runSummary());
   EXPECT_EQ(session_.plannedTarget(), inTheCall.plannedTarget());
   EXPECT_FALSE(session_.planning());
 }
@@ -168,7 +170,7 @@ TEST_F(PlanJobTest, WithARunnerAPlanIsHandedOutAndTheSessionGoesOn) {
   ASSERT_TRUE(session_.trajectory().has_value());
   EXPECT_EQ(session_.mode(), RunMode::Trajectory);
   EXPECT_EQ(session_.plannedTarget().head<2>(), Eigen::Vector2d(0.8, 0.3));
-  EXPECT_TRUE(contains(session_.status(), "Trajectory of")) << session_.status();
+  EXPECT_NE(testing::said(session_, RunMessageId::LinePlan), nullptr);
 }
 
 TEST_F(PlanJobTest, ShortPlansStillRunInTheCallWithARunner) {

@@ -1,4 +1,4 @@
-// The status line after a run of sns says how far the joint-rate box slowed the task (issue
+// The run summary after a run of sns says how far the joint-rate box slowed the task (issue
 // 14): the smallest task scale and the steps slowed, the same figures `redundancy-cli run`
 // reports; a run of another method says nothing of a scale.
 #include <gtest/gtest.h>
@@ -7,7 +7,6 @@
 
 #include "redlab/motion/trajectory.h"
 #include "redlab/session/lab_session.h"
-#include "redlab/text/number_format.h"
 #include "session_helpers.h"
 
 namespace redlab {
@@ -24,11 +23,10 @@ TEST(RunSummaryScale, AnSnsRunsSummaryGivesTheSmallestScale) {
   ASSERT_TRUE(session.trajectory().has_value());
   const SaturationTally tally = tallySaturation(session.trajectory()->history);
   ASSERT_LT(tally.minTaskScale, 1.0);
-  const std::string& status = session.status();
-  EXPECT_NE(status.find("task scale s >= " + formatFixed(tally.minTaskScale, 3)), std::string::npos)
-      << status;
-  EXPECT_NE(status.find(std::to_string(tally.scaledSteps) + " steps slowed"), std::string::npos)
-      << status;
+  const RunMessage* scale = testing::said(session, RunMessageId::TaskScale);
+  ASSERT_NE(scale, nullptr);
+  EXPECT_EQ(scale->number(0), tally.minTaskScale);
+  EXPECT_EQ(scale->count(1), tally.scaledSteps);
 }
 
 TEST(RunSummaryScale, OtherMethodsSummariesHaveNoScale) {
@@ -38,7 +36,8 @@ TEST(RunSummaryScale, OtherMethodsSummariesHaveNoScale) {
   scene.variants.clear();
   ASSERT_TRUE(session.apply(edit::LoadScene{scene}).ok());
   ASSERT_TRUE(session.planTrajectory().empty());
-  EXPECT_EQ(session.status().find("task scale"), std::string::npos) << session.status();
+  EXPECT_FALSE(session.runSummary().empty());
+  EXPECT_EQ(testing::said(session, RunMessageId::TaskScale), nullptr);
 }
 
 }  // namespace

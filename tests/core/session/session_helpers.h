@@ -18,6 +18,14 @@ inline void runFrames(LabSession& session, int frames) {
     session.step();
 }
 
+/// The message `id` of the run summary the status line shows, or nullptr when it says none.
+inline const RunMessage* said(const LabSession& session, RunMessageId id) {
+  for (const RunMessage& message : session.runSummary())
+    if (message.id == id)
+      return &message;
+  return nullptr;
+}
+
 /// Distance of the shown end-effector position from `point` (m).
 inline double tipDistance(const LabSession& session, const Eigen::Vector2d& point) {
   return (session.endEffector().head<2>() - point).norm();

@@ -32,7 +32,7 @@ TEST(SessionTrajectory, Example29EndsAtTheCoreAndTheBookPosture) {
   EXPECT_NEAR(session.posture()[1], 0.3668, 5e-5);
   EXPECT_NEAR(session.posture()[2], -0.4254, 5e-5);
   EXPECT_FALSE(session.statusIsError()) << session.status();
-  EXPECT_NE(session.status().find("reached the target"), std::string::npos);
+  EXPECT_NE(testing::said(session, RunMessageId::ReachedTarget), nullptr);
 }
 
 TEST(SessionTrajectory, PlaybackAdvancesInRealTimeAndStopsAtTheEnd) {
@@ -79,11 +79,14 @@ TEST(SessionTrajectory, APlanChangeIsKeptForTheNextRunAndANewPostureGoesBackToLi
   ASSERT_TRUE(session.planTrajectory().empty());
   EXPECT_EQ(session.trajectory()->size(), 201);
   EXPECT_DOUBLE_EQ(session.trajectory()->history.time(200), 5.0);
-  ASSERT_NE(session.status().find("Trajectory of 200 steps"), std::string::npos);
+  const RunMessage* plan = testing::said(session, RunMessageId::LinePlan);
+  ASSERT_NE(plan, nullptr);
+  ASSERT_EQ(plan->count(0), 200);
   ASSERT_TRUE(session.apply(edit::SetPosture{Eigen::Vector3d(0.1, 0.2, 0.3)}).ok());
   EXPECT_EQ(session.mode(), RunMode::Live);
   EXPECT_FALSE(session.trajectory().has_value());
   // Classroom issue, item 9: the summary of a dropped run does not stay in the status line.
+  EXPECT_TRUE(session.runSummary().empty());
   EXPECT_EQ(session.status().find("Trajectory of"), std::string::npos) << session.status();
 }
 

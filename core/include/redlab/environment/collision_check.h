@@ -38,7 +38,6 @@
 #include "redlab/environment/environment.h"
 #include "redlab/kinematics/arm_model.h"
 #include "redlab/methods/tasks/obstacle_task.h"
-#include "redlab/motion/trajectory.h"
 
 // Box2D's warm-start record of a distance query; its header stays inside the .cpp.
 struct b2SimplexCache;
@@ -159,7 +158,8 @@ CollisionReport checkCollisions(const ArmModel& model, const Eigen::VectorXd& q,
                                 const CollisionCheckOptions& options = {});
 
 /// Checks the instants of a run one by one as they come (a streamed run's
-/// TrajectoryRecording::onStep, or a kept history's columns). A moving obstacle is placed at
+/// TrajectoryRecording::onStep through RunReporter, motion/run_report.h, or a kept history's
+/// columns through checkTrajectory() there). A moving obstacle is placed at
 /// centre + velocity * t for the instant's time t (the run starts at t = 0), the same
 /// constant-velocity motion the avoidance task's x-dot_o assumes. Pairs whose bounding boxes lie
 /// further apart than the smallest clearance found so far are not handed to Box2D: they can
@@ -190,16 +190,5 @@ class RunCollisionMonitor {
   std::vector<bool> wasOverlapping_;    ///< Per pair, at the previous instant
   RunCollisionSummary summary_;
 };
-
-/// Every instant kept in a run's history through a RunCollisionMonitor.
-RunCollisionSummary checkTrajectory(const ArmModel& model, const TrajectoryResult& run,
-                                    const std::vector<Obstacle>& obstacles,
-                                    const CollisionCheckOptions& options = {});
-
-/// Instants of a run in which some link's line (its axis, the segment Eq. 2.102 measures) is
-/// inside or on some obstacle's surface of influence r_o: checkTrajectory() with
-/// linkLineVersusSoi(). Being there is no collision; it is where the avoidance task acts.
-int stepsInsideSurfaceOfInfluence(const ArmModel& model, const TrajectoryResult& run,
-                                  const std::vector<Obstacle>& obstacles);
 
 }  // namespace redlab

@@ -9,6 +9,7 @@
 
 #include "redlab/environment/collision_check.h"
 #include "redlab/methods/redundancy_problem.h"
+#include "redlab/motion/run_report.h"
 #include "redlab/motion/trajectory.h"
 
 namespace redlab {
@@ -34,7 +35,11 @@ struct ComparisonFigures {
   std::string message{};
 };
 
-/// Figures of one recorded run (the solve time is left 0).
+/// The row of one run's report (the solve time is left 0).
+ComparisonFigures figuresOf(const std::string& label, const RunReport& report);
+
+/// Figures of one kept run of the arm `model`: reportRun() of its history (the solve time is
+/// left 0). A row needs only the arm, not the method or the plan.
 ComparisonFigures figuresOf(const std::string& label, const ArmModel& model,
                             const TrajectoryResult& run, const std::vector<Obstacle>& obstacles,
                             const CollisionCheckOptions& options = {});
@@ -44,15 +49,17 @@ ComparisonFigures figuresOf(const std::string& label, const ArmModel& model,
 /// obstacles' bodies, as the app and the CLI do. A variant runTrajectory() refuses (sizes that do
 /// not fit) gets a failed row with the reason and an empty run; the others still run.
 /// `recording` is handed to every run (its onStep sees the steps of each in turn); a run it
-/// cancels ends the comparison there: the rows and runs stop with that cancelled one.
+/// cancels ends the comparison there: the rows and runs stop with that cancelled one. The
+/// variants' reports land in `reports` when given, one per row (a refused variant's says why).
 std::vector<ComparisonFigures> compareVariants(const std::vector<ComparisonVariant>& variants,
                                                const TrajectoryPlan& plan,
                                                const std::vector<Obstacle>& obstacles,
                                                const CollisionCheckOptions& options = {},
                                                std::vector<TrajectoryResult>* runs = nullptr,
-                                               const TrajectoryRecording& recording = {});
+                                               const TrajectoryRecording& recording = {},
+                                               std::vector<RunReport>* reports = nullptr);
 
 /// Joints outside their limits at posture q (ignores buffers; one-sided limits count one side).
-int jointsOutsideLimits(const ArmModel& model, const Eigen::VectorXd& q);
+int jointsOutsideLimits(const ArmModel& model, const Eigen::Ref<const Eigen::VectorXd>& q);
 
 }  // namespace redlab

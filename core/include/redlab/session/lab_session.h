@@ -2,9 +2,11 @@
 /// \file
 /// The lab session: everything the desktop app does between two frames, as plain C++ that is
 /// tested without Qt. It owns the scene (scenario, live posture, target, x-dot), the mode and
-/// its clock, the live step, planning and playback of a trajectory (Sec. 2.3), the live
-/// traces the plots read, the compare-mode ghosts and their figures, moving obstacles (Box2D)
-/// and the collision check of every frame.
+/// its clock, and composes the parts that act on it: the live step with its stuck watch
+/// (stuck_watch.h) and traces, the planned run and its playback (planned_run.h, with the run's
+/// report and summary), the compare-mode ghosts (compare_arms.h), moving obstacles (Box2D) and
+/// the collision check of every frame. It says nothing in finished sentences about a run: the
+/// run's summary is structured (run_summary.h), for the front end to word.
 ///
 /// A front end changes the scene only through apply() (one SceneEdit at a time), moves the
 /// clock with step(), and draws from the const queries. After any call, takeChanges() says
@@ -30,14 +32,19 @@
 #include "redlab/environment/obstacle_motion.h"
 #include "redlab/motion/comparison.h"
 #include "redlab/motion/live_step.h"
+#include "redlab/motion/run_report.h"
+#include "redlab/motion/run_summary.h"
 #include "redlab/motion/trajectory.h"
 #include "redlab/scenario/scenario.h"
+#include "redlab/session/compare_arms.h"
 #include "redlab/session/ghost_arm.h"
 #include "redlab/session/live_trace.h"
 #include "redlab/session/plan_job.h"
+#include "redlab/session/planned_run.h"
 #include "redlab/session/scene_edit.h"
 #include "redlab/session/scene_editor.h"
 #include "redlab/session/session_types.h"
+#include "redlab/session/stuck_watch.h"
 
 namespace redlab {
 
@@ -105,29 +112,38 @@ class LabSession {
   const CollisionReport& collisions() const { return collisions_; }
   const LiveTrace& trace() const { return trace_; }
   double liveTime() const { return liveTime_; }
-  const std::optional<TrajectoryResult>& trajectory() const { return trajectory_; }
+  const std::optional<TrajectoryResult>& trajectory() const { return run_.trajectory(); }
+  /// The planned run's figures (run_report.h), summed while it ran; empty without a run.
+  const std::optional<RunReport>& runReport() const { return run_.report(); }
   /// Straight-line plan of the trajectory: start x_1 and the target it was planned to.
-  const Eigen::VectorXd& plannedStart() const { return plannedStart_; }
-  const Eigen::VectorXd& plannedTarget() const { return plannedTarget_; }
+  const Eigen::VectorXd& plannedStart() const { return run_.start(); }
+  const Eigen::VectorXd& plannedTarget() const { return run_.target(); }
   /// The planned run's path other than a line, as points to draw (the polyline's vertices, a
   /// circle at every degree); empty for a line, which plannedStart() and plannedTarget() give.
-  const std::vector<Eigen::Vector2d>& plannedPath() const { return plannedPath_; }
+  const std::vector<Eigen::Vector2d>& plannedPath() const { return run_.outline(); }
   /// Where the scene's path starts, x_1 = f(q_1): the shown run's start, or without a run the
   /// live posture's end-effector position, where a run would start.
   Eigen::Vector2d pathStart() const;
   /// x_d(t) of the planned path at the cursor's time; nullopt for a line.
-  std::optional<Eigen::Vector2d> desiredPositionAtCursor() const;
-  /// A polyline whose last point is this close to its start x_1 (m) is closed: its run's status
-  /// gives the drift |q(T) - q_1|, as a circle's gives one per cycle.
-  static constexpr double kClosedPathGap = 1e-6;
+  std::optional<Eigen::Vector2d> desiredPositionAtCursor() const {
+    return run_.desiredPositionAtCursor();
+  }
+  /// A polyline whose last point is this close to its start x_1 (m) is closed: its run's
+  /// summary gives the drift |q(T) - q_1|, as a circle's gives one per cycle.
+  static constexpr double kClosedPathGap = redlab::kClosedPathGap;
   /// A circle run: q at the end of each cycle (k = c N / K + 1), for ghost arms; else empty.
-  std::vector<Eigen::VectorXd> cyclePostures() const;
-  int cursor() const { return cursor_; }
+  const std::vector<Eigen::VectorXd>& cyclePostures() const { return run_.cyclePostures(); }
+  int cursor() const { return run_.cursor(); }
+  /// The status line as text (edits, the live loop's warnings); empty while it is the run's
+  /// summary, which runSummary() gives.
   const std::string& status() const { return status_; }
+  /// The status line while it is the summary of the run on screen (structured, for the front
+  /// end to word); empty otherwise.
+  const std::vector<RunMessage>& runSummary() const;
   bool statusIsError() const { return statusIsError_; }
   const FrameTiming& timing() const { return timing_; }
   /// Compare mode: the ghost arms of the scenario's variants (empty: compare mode is off).
-  const std::vector<GhostArm>& ghosts() const { return ghosts_; }
+  const std::vector<GhostArm>& ghosts() const { return compare_.ghosts(); }
   /// One row per arm, the scene's own first: live, running figures since the last restart
   /// (final error = the current distance to the target); trajectory, those of the runs.
   std::vector<ComparisonFigures> comparison() const;
@@ -176,7 +192,7 @@ class LabSession {
   std::string planTrajectory();
   void setCursor(int sample);
   /// Moves the cursor by `delta` samples, clamped to the run.
-  void stepCursor(int delta) { setCursor(cursor_ + delta); }
+  void stepCursor(int delta) { setCursor(cursor() + delta); }
   /// Back to the start: the cursor to 0 in trajectory mode (not an edit), else the scenario's
   /// initial posture and target (the edit ResetScene), with the traces emptied.
   EditOutcome reset();
@@ -189,9 +205,9 @@ class LabSession {
   /// runner (the default) runs every plan at once.
   void setPlanRunner(std::function<void(PlanJob)> runner, long long handOverFromSteps = 0);
   /// True while a handed-out job of the current scene is awaited.
-  bool planning() const { return planning_; }
+  bool planning() const { return handOff_.awaiting(); }
   /// Steps of the awaited job (0 when none), what a progress bar counts to.
-  long long planningSteps() const { return planning_ ? planningSteps_ : 0; }
+  long long planningSteps() const { return handOff_.steps(); }
   /// Copies what a run from the live posture to the target needs, tagged with the current
   /// generation. Changes nothing; planTrajectory() is the usual way to a run.
   PlanJob preparePlan(bool keepCursor) const;
@@ -212,37 +228,32 @@ class LabSession {
   /// `replanAwaited`: a job was awaited when the edit came, and is to be planned again.
   void afterEdit(const EditEffects& effects, bool replanAwaited);
   void setStatus(std::string message, bool error);
+  /// The status line becomes the summary of the run on screen.
+  void showRunSummary();
+  /// True when the status line already says `message` (as text, not the run's summary).
+  bool statusSays(const std::string& message) const {
+    return !statusDescribesRun_ && status_ == message;
+  }
   /// Which joint is outside its range and whether anything brings it back; empty when none.
   std::string outsideRangeMessage() const;
-  /// Watches the live arm's progress: true once it has stood (tip moving less than a
-  /// millimetre) for a second short of its target.
-  bool updateStuck();
   /// What holds a stuck arm short of its target ("link 2 held by O1; q1 at its upper
   /// limit"), from the last step's tasks.
   std::string stuckMessage() const;
   /// For the augmented method with the wrong number of task rows, how to fix it in the app.
   std::string augmentedRowsHint() const;
+  /// The live loop's status after a frame: a failed step, a joint out of range, a stuck arm.
+  void liveStatus(bool stuck);
   void refreshDerived();
   void resolveShownRates();
   /// Trajectory mode: shownRates() at the cursor.
   void resolveCursorRates();
   void liveFrame(double dt);
-  void stepGhosts(const LiveStepOptions& options);
-  void showGhostsAtCursor();
-  /// A row's figures before its first live frame, for an arm at posture q.
-  void startFigures(ComparisonFigures& figures, const Eigen::VectorXd& q);
-  void accumulateFigures(ComparisonFigures& figures, const Eigen::VectorXd& q,
-                         const LiveStepResult& step, const CollisionReport& collisions,
-                         double micros);
   void rebuildGhosts(bool keepPostures);
   void rebuildWalls();
   void clearTraces();
   void dropTrajectory();
   void emitFrame();
   void showSample(int sample);
-  /// plannedTarget_, plannedPath_, plannedReference_ and plannedCycles_ for the run of `plan`
-  /// (plannedStart_ set), whose end point is `goal`.
-  void describePlannedPath(const TrajectoryPlan& plan, const Eigen::Vector2d& goal);
   std::string runPlan(bool keepCursor);
   /// Makes any outcome in flight stale; a job awaited no longer is (its status goes).
   void invalidatePlanning();
@@ -251,47 +262,33 @@ class LabSession {
 
   SceneSnapshot scene_;
   Eigen::VectorXd shownPosture_;
+  FrameTiming timing_;
+  unsigned changes_{0};
+  bool running_{false};
+  // The live run: its step, the collision check of the shown posture, the traces, the watch.
   LiveStepOptions liveOptions_;
   VelocityResolver resolver_;
   LiveStepResult lastStep_;
-  RateStep cursorRates_;
-  Eigen::VectorXd cursorRate_;  ///< Workspace: the planned x-dot at the cursor.
   CollisionChecker checker_;
   CollisionReport collisions_;
   LiveTrace trace_;
-  std::vector<GhostArm> ghosts_;
   std::unique_ptr<ObstacleMotion> motion_;
-  ComparisonFigures mainFigures_;
-  Eigen::VectorXd figuresX_;  ///< Workspace of accumulateFigures().
-  int liveFrames_{0};
   double liveTime_{0.0};
-  std::optional<TrajectoryResult> trajectory_;
-  Eigen::VectorXd plannedStart_;
-  Eigen::VectorXd plannedTarget_;
-  std::vector<Eigen::Vector2d> plannedPath_;
-  std::optional<PathReference> plannedReference_;  ///< Of the planned run's path, if not a line.
-  int plannedCycles_{0};                           ///< K of a planned circle, else 0.
-  int cursor_{0};
-  double playbackTime_{0.0};
-  bool running_{false};
+  int heldJoint_{-1};
+  StuckWatch stuck_;
+  // The planned run and its playback, with the rates resolved at the cursor.
+  PlannedRun run_;
+  RateStep cursorRates_;
+  Eigen::VectorXd cursorRate_;  ///< Workspace: the planned x-dot at the cursor.
+  // Compare mode.
+  CompareArms compare_;
+  // The status line.
   std::string status_;
   bool statusIsError_{false};
   bool statusDescribesRun_{false};       ///< The status is the summary of the run on screen.
   bool statusDescribesPlanning_{false};  ///< The status says a job is being planned.
-  std::function<void(PlanJob)> planRunner_;
-  long long handOverFromSteps_{0};
-  /// Bumped by every change that makes a planned outcome describe another scene.
-  std::uint64_t planGeneration_{0};
-  bool planning_{false};
-  long long planningSteps_{0};
-  FrameTiming timing_;
-  int heldJoint_{-1};
-  // The stuck watch (updateStuck): where the tip was when it last moved, and since when.
-  Eigen::Vector2d stuckAnchor_{Eigen::Vector2d::Zero()};
-  double stuckSince_{-1.0};  ///< -1: not watching yet.
-  bool stuck_{false};
-  double stuckReported_{0.0};  ///< liveTime() when the stuck message was last written.
-  unsigned changes_{0};
+  // Planning off the caller's thread.
+  PlanHandOff handOff_;
 };
 
 }  // namespace redlab
