@@ -27,6 +27,7 @@ add_executable(widget_tests
   panels/beyond_inspector_test.cpp
   panels/solver_formula_test.cpp
   panels/compare_scenes_test.cpp
+  controls/run_summary_text_test.cpp
 )
 target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets redlab_test_support Qt5::Test
   GTest::gtest)
