@@ -54,7 +54,9 @@ add_library(redlab_core STATIC
   src/session/arm_editing.cpp
   src/session/lab_defaults.cpp
   src/session/lab_session.cpp
+  src/session/lab_session_clock.cpp
   src/session/lab_session_planning.cpp
+  src/session/lab_session_rates.cpp
   src/session/compare_arms.cpp
   src/session/lab_session_status.cpp
   src/session/live_trace.cpp

@@ -63,13 +63,6 @@ Scenario LabSession::currentScenario() const {
   return scenario;
 }
 
-bool LabSession::anyObstacleMoving() const {
-  for (const Obstacle& obstacle : obstacles())
-    if (obstacle.velocity.squaredNorm() > 0.0)
-      return true;
-  return false;
-}
-
 // ---- Edits -------------------------------------------------------------------------------
 
 EditOutcome LabSession::apply(const SceneEdit& edit) {
@@ -196,24 +189,6 @@ std::string LabSession::restore(const SceneSnapshot& snapshot) {
   return {};
 }
 
-std::string LabSession::setLiveOptions(const LiveStepOptions& options) {
-  try {
-    checkLiveStepOptions(options);
-  } catch (const std::exception& error) {
-    return error.what();
-  }
-  liveOptions_ = options;
-  changes_ |= kSceneChanged;
-  return {};
-}
-
-std::string LabSession::holdJoint(int joint) {
-  if (joint < 0 || joint >= model().dof())
-    return "joint " + std::to_string(joint + 1) + ": no such joint";
-  heldJoint_ = joint;
-  return {};
-}
-
 // ---- The clock ---------------------------------------------------------------------------
 
 std::string LabSession::setMode(RunMode mode) {
@@ -243,83 +218,6 @@ void LabSession::setRunning(bool running) {
     setCursor(0);
   running_ = running;
   changes_ |= kRunningChanged;
-}
-
-void LabSession::step(double dt) {
-  if (!std::isfinite(dt) || dt <= 0.0)
-    return;  // a frame of no time (or of nonsense) changes nothing
-  try {
-    if (mode() == RunMode::Rates) {
-      refreshDerived();
-      changes_ |= kFrameChanged;
-      return;
-    }
-    if (mode() == RunMode::Live) {
-      liveFrame(dt);
-      return;
-    }
-    if (!trajectory())
-      return;
-    // Real-time playback: the timeline advances dt of the run's time per frame.
-    const int next = run_.advance(dt, scenario().plan.period / scenario().plan.intervals);
-    showSample(next);
-    if (next >= trajectory()->size() - 1)
-      setRunning(false);
-  } catch (const std::exception& error) {
-    // Nothing in a frame should throw for a scene that passed its edits' checks; if something
-    // does, the clock stops and the status line says what, instead of the program ending.
-    setRunning(false);
-    setStatus(std::string("The frame failed and the clock was stopped: ") + error.what(), true);
-  }
-}
-
-void LabSession::liveFrame(double dt) {
-  if (anyObstacleMoving()) {
-    // Box2D moves the obstacles; every arm's avoidance task sees where they are and how fast
-    // they go at its next evaluation (Eq. 2.106). Nothing is rebuilt.
-    motion_->step(scene_.scenario.obstacles, dt);
-  }
-  LiveStepOptions options = liveOptions_;
-  options.timeStep = dt;
-  const auto start = std::chrono::steady_clock::now();
-  try {
-    liveStep(scenario().problem, obstacles(), resolver_, options, scene_.target, scene_.posture,
-             lastStep_, heldJoint_);
-  } catch (const std::invalid_argument& error) {
-    // Sizes that do not fit the method (e.g. the augmented method without n - m task rows).
-    lastStep_.status = SolveStatus::InvalidInput;
-    lastStep_.message = error.what();
-  }
-  timing_.solverMicros = microsSince(start);
-  liveTime_ += dt;
-  liveStatus(stuck_.update(lastStep_, liveTime_));
-  refreshDerived();
-  compare_.liveFrame(model(), obstacles(), options, scene_.target, heldJoint_, liveTime_,
-                     scene_.posture, lastStep_, collisions_, timing_.solverMicros, checker_);
-  trace_.append(liveTime_, scene_.posture, lastStep_);
-  changes_ |= kFrameChanged;
-}
-
-void LabSession::liveStatus(bool stuck) {
-  if (!lastStep_.ok()) {
-    std::string message = methodTitle(settings()) + ": " + lastStep_.message +
-                          " (the posture is kept)" + augmentedRowsHint();
-    if (!statusSays(message))
-      setStatus(std::move(message), true);
-  } else if (jointsOutsideLimits(model(), scene_.posture) > 0) {
-    std::string message = outsideRangeMessage();
-    if (!statusSays(message))
-      setStatus(std::move(message), true);
-  } else if (stuck) {
-    // Written when the arm comes to rest and once a second after, not every frame.
-    if (stuck_.reportDue(liveTime_)) {
-      std::string message = stuckMessage();
-      if (!statusSays(message))
-        setStatus(std::move(message), true);
-    }
-  } else if (statusIsError_) {
-    setStatus(std::string(), false);
-  }
 }
 
 void LabSession::setCursor(int sample) {
@@ -372,17 +270,6 @@ const std::vector<RunMessage>& LabSession::runSummary() const {
   return statusDescribesRun_ ? run_.summary().messages : kNone;
 }
 
-void LabSession::rebuildWalls() {
-  // Walls for moving obstacles: a square half again as wide as the arm's reach.
-  double reach = std::max(0.5, model().totalLength());
-  for (const Joint& joint : model().joints)
-    if (joint.type == JointType::Prismatic && joint.limits && std::isfinite(joint.limits->upper))
-      reach += std::max(0.0, joint.limits->upper);
-  const double half = 1.5 * reach + 0.5;
-  motion_ = std::make_unique<ObstacleMotion>(Eigen::Vector2d::Constant(-half),
-                                             Eigen::Vector2d::Constant(half));
-}
-
 void LabSession::refreshDerived() {
   const bool playback = mode() == RunMode::Trajectory && trajectory();
   if (playback)
@@ -398,60 +285,6 @@ void LabSession::refreshDerived() {
   const auto start = std::chrono::steady_clock::now();
   checker_.check(model(), shownPosture_, obstacles(), collisions_);
   timing_.collisionMicros = microsSince(start);
-}
-
-void LabSession::resolveShownRates() {
-  const auto start = std::chrono::steady_clock::now();
-  lastStep_.x = forwardKinematics(model(), shownPosture_, scenario().problem.space);
-  lastStep_.error = Eigen::VectorXd::Zero(lastStep_.x.size());
-  lastStep_.plannedVelocity = scene_.taskRate;
-  lastStep_.rateScale = 1.0;
-  try {
-    // wln's weights and the sns box at the posture shown, with no step length, as `rates`.
-    if (methodInfo(settings().method).usesJointLimits) {
-      resolver_.restartSteps();
-      resolver_.beginStep(model(), shownPosture_, 0.0);
-    }
-    resolveRates(scenario().problem, obstacles(), resolver_, shownPosture_, scene_.taskRate,
-                 lastStep_.rates);
-    lastStep_.status = lastStep_.rates.resolution.status;
-    lastStep_.message = lastStep_.rates.resolution.message;
-  } catch (const std::invalid_argument& error) {
-    lastStep_.status = SolveStatus::InvalidInput;
-    lastStep_.message = error.what();
-  }
-  lastStep_.jointRates = lastStep_.ok() ? lastStep_.rates.resolution.jointRates
-                                        : Eigen::VectorXd::Zero(shownPosture_.size());
-  timing_.solverMicros = microsSince(start);
-  const std::string message =
-      lastStep_.ok() ? std::string()
-                     : methodTitle(settings()) + ": " + lastStep_.message + augmentedRowsHint();
-  if (!statusSays(message) && (!message.empty() || statusIsError_))
-    setStatus(message, !message.empty());
-}
-
-const RateStep& LabSession::shownRates() const {
-  return mode() == RunMode::Trajectory && trajectory() ? cursorRates_ : lastStep_.rates;
-}
-
-void LabSession::resolveCursorRates() {
-  // The run's own step at this sample, evaluated again: the history keeps only the figures
-  // of each step, and none at the last instant, where the tasks' weights are still those of
-  // the final posture.
-  const TrajectoryHistory& history = trajectory()->history;
-  cursorRate_ = history.plannedVelocity().col(cursor());
-  try {
-    // wln and sns read the step: the run's own step at the cursor, not the last one solved.
-    beginRecordedStep(resolver_, model(), history, cursor());
-    resolveRates(scenario().problem, obstacles(), resolver_, shownPosture_, cursorRate_,
-                 cursorRates_);
-  } catch (const std::invalid_argument& error) {
-    // Nothing of this sample is known, so no task may look active.
-    cursorRates_.blocks.clear();
-    cursorRates_.extra = TaskBlock{};
-    cursorRates_.resolution.status = SolveStatus::InvalidInput;
-    cursorRates_.resolution.message = error.what();
-  }
 }
 
 void LabSession::clearTraces() {
