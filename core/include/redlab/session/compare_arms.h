@@ -18,9 +18,12 @@
 
 namespace redlab {
 
+/// The ghosts of compare mode and the figures of every arm, the scene's own first.
 class CompareArms {
  public:
+  /// One ghost per variant of the scenario, in the file's order.
   const std::vector<GhostArm>& ghosts() const { return ghosts_; }
+  /// True when compare mode is off (the scenario has no variants).
   bool empty() const { return ghosts_.empty(); }
   /// One row per arm, the scene's first (labelled "scene: <method key>"); empty without ghosts.
   std::vector<ComparisonFigures> rows(const std::string& sceneMethodKey) const;
@@ -44,6 +47,7 @@ class CompareArms {
   /// Every ghost at its run's posture at `cursor`, checked by Box2D.
   void showAtCursor(const ArmModel& model, const std::vector<Obstacle>& obstacles, int cursor,
                     CollisionChecker& checker);
+  /// Empties every ghost's live trace (the clock starts again).
   void clearTraces();
 
  private:

@@ -86,6 +86,7 @@ class PlanHandOff {
   bool invalidate();
   /// An outcome of the current generation came back: returns whether it was awaited.
   bool arrived() { return std::exchange(awaiting_, false); }
+  /// True while a handed-out job of the current generation is awaited.
   bool awaiting() const { return awaiting_; }
   /// Steps of the awaited job (0 when none).
   long long steps() const { return awaiting_ ? steps_ : 0; }

@@ -16,6 +16,7 @@
 
 namespace redlab {
 
+/// The run on screen with its report, summary and playback cursor; empty until install().
 class PlannedRun {
  public:
   /// Installs a kept run planned with `plan`, whose figures are `report`; the cursor stays
@@ -24,6 +25,7 @@ class PlannedRun {
   /// Drops the run; returns whether there was one.
   bool drop();
 
+  /// The run with every instant kept (empty without a run).
   const std::optional<TrajectoryResult>& trajectory() const { return run_; }
   /// The run's figures (empty without a run).
   const std::optional<RunReport>& report() const { return report_; }
@@ -39,6 +41,7 @@ class PlannedRun {
   /// A completed circle run: q at the end of each cycle (k = c N / K + 1); else empty.
   const std::vector<Eigen::VectorXd>& cyclePostures() const { return cyclePostures_; }
 
+  /// The sample on screen (0-based column of the history).
   int cursor() const { return cursor_; }
   /// The sample `sample` clamped to the run (0 without one).
   int clamped(int sample) const;

@@ -10,6 +10,7 @@
 
 namespace redlab {
 
+/// Whether the live arm stands short of its target, and when to say so again.
 class StuckWatch {
  public:
   /// Watches the step just taken at `liveTime` (s); true while the arm is stuck.
