@@ -122,6 +122,11 @@ void expectSameRows(const json& runs, const LabSession& session) {
     EXPECT_EQ(run["limit_violation_steps"].get<int>(), rows[i].limitViolations);
     EXPECT_EQ(run["collisions"].get<int>(), rows[i].collidingSteps);
     expectSameNumber(run["min_clearance"], rows[i].smallestClearance, "min_clearance");
+    const bool drifts = run.contains("cycle_drift") && !run["cycle_drift"].empty();
+    ASSERT_EQ(rows[i].cycleDrift.has_value(), drifts);
+    if (drifts) {
+      EXPECT_EQ(*rows[i].cycleDrift, run["cycle_drift"].back().get<double>());
+    }
   }
 }
 

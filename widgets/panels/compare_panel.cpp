@@ -15,6 +15,8 @@
 namespace redlab::gui {
 namespace {
 
+constexpr int kCompareColumns = 10;
+
 QString millimetres(double metres) {
   return std::isfinite(metres) ? QString::number(1e3 * metres, 'f', 2) : QString("–");
 }
@@ -30,10 +32,10 @@ ComparePanel::ComparePanel(const SceneDocument& document, QWidget* parent)
       "the Solver tab, then add it here.");
   hint->setWordWrap(true);
   layout->addWidget(hint);
-  table_ = new QTableWidget(0, 9);
+  table_ = new QTableWidget(0, kCompareColumns);
   table_->setHorizontalHeaderLabels({"Arm", "Error (mm)", "Max path dev. (mm)", "Max |q̇|",
                                      "Min clearance (mm)", "Limit viol.", "Contacts", "Solve (ms)",
-                                     "Status"});
+                                     "Drift", "Status"});
   table_->horizontalHeaderItem(3)->setText("Max |dq/dt|");
   table_->horizontalHeaderItem(1)->setToolTip(
       "Live: the current distance to the target. Trajectory: |x_{N+1} - x^d|.");
@@ -46,6 +48,9 @@ ComparePanel::ComparePanel(const SceneDocument& document, QWidget* parent)
       "surface of influence r_o is no contact: that is where avoidance acts.");
   table_->horizontalHeaderItem(7)->setToolTip(
       "Live: mean per frame. Trajectory: the whole run of Sec. 2.3.");
+  table_->horizontalHeaderItem(8)->setToolTip(
+      "A closed path (a circle, a polyline back on x_1): |q - q_1| after the last cycle, one "
+      "norm over all joints (rad and m alike), as run --json's cycle_drift");
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->verticalHeader()->setVisible(false);
@@ -96,10 +101,11 @@ void ComparePanel::refresh() {
         QString::number(f.limitViolations),
         QString::number(f.collidingSteps),
         QString::number(f.solveMillis, 'f', 3),
+        f.cycleDrift ? QString::number(*f.cycleDrift, 'g', 4) : QString("–"),
         status};
-    for (int c = 0; c < 9; ++c) {
+    for (int c = 0; c < kCompareColumns; ++c) {
       auto* item = new QTableWidgetItem(cells[c]);
-      if (c > 0 && c < 8)
+      if (c > 0 && c < kCompareColumns - 1)
         item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
       if (c == 0)
         item->setForeground(r == 0 ? style::kBlue : style::ghostColour(r - 1).darker(140));

@@ -30,6 +30,8 @@ ComparisonFigures figuresOf(const std::string& label, const RunReport& report) {
   figures.limitViolations = report.limitViolationSteps;
   figures.smallestClearance = report.contacts.minClearance;
   figures.collidingSteps = report.contacts.collidingSteps;
+  if (!report.cycleDrift.empty())
+    figures.cycleDrift = report.cycleDrift.back();
   return figures;
 }
 

@@ -101,6 +101,28 @@ TEST(Comparison, ShippedComparisonsShowTheirContrast) {
   EXPECT_GT(obstacles[0].largestDeviation, obstacles[1].largestDeviation) << "the detour";
 }
 
+TEST(Comparison, ACyclicPathsRowsCarryTheDriftAfterTheLastCycle) {
+  const Scenario s = shipped("cyclic-repeatability");
+  std::vector<ComparisonVariant> variants = {{"scene", s.problem}};
+  for (const ScenarioVariant& variant : s.variants)
+    variants.push_back({variant.label, variantProblem(s, variant)});
+  std::vector<TrajectoryResult> runs;
+  std::vector<RunReport> reports;
+  const std::vector<ComparisonFigures> rows =
+      compareVariants(variants, s.plan, s.obstacles, {}, &runs, {}, &reports);
+  ASSERT_EQ(reports.size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    SCOPED_TRACE(rows[i].label);
+    ASSERT_TRUE(rows[i].cycleDrift.has_value());
+    ASSERT_EQ(static_cast<int>(reports[i].cycleDrift.size()), s.plan.path.cycles);
+    EXPECT_EQ(*rows[i].cycleDrift, reports[i].cycleDrift.back());
+    EXPECT_EQ(*rows[i].cycleDrift, jointDrift(runs[i].finalPosture(), s.plan.initialPosture));
+  }
+  // A line has no cycles.
+  const Scenario line = shipped("example-2.6");
+  EXPECT_FALSE(compareVariants({{"line", line.problem}}, line.plan, {}).front().cycleDrift);
+}
+
 TEST(Comparison, CountsSamplesOutsideTheLimits) {
   ArmModel model = prrArm();
   model.joints[1].limits = JointLimits{-0.5, 0.5, 0.1};

@@ -1,5 +1,6 @@
 // The five compare scenes of issue 14 in the app: each loads, plans its own run and a run per
-// ghost with no error, and the compare table has a row per arm with finite figures.
+// ghost with no error, and the compare table has a row per arm with finite figures; on the
+// cyclic scene it lists each arm's drift after the last cycle.
 #include <gtest/gtest.h>
 
 #include <QTableWidget>
@@ -7,6 +8,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "document/scene_document.h"
 #include "panels/compare_panel.h"
@@ -59,6 +61,7 @@ TEST(CompareScenes, EachBeyondChapterSceneRunsItsGhostsAndFillsTheTable) {
     const QTableWidget& table = *panel.table();
     ASSERT_EQ(table.rowCount(), static_cast<int>(variants) + 1);
     const bool obstacles = !document.scenario().obstacles.empty();
+    const bool circle = document.scenario().plan.path.type == PathType::Circle;
     for (int row = 0; row < table.rowCount(); ++row) {
       SCOPED_TRACE("row " + std::to_string(row));
       EXPECT_FALSE(table.item(row, 0)->text().isEmpty());
@@ -70,7 +73,31 @@ TEST(CompareScenes, EachBeyondChapterSceneRunsItsGhostsAndFillsTheTable) {
       if (obstacles) {
         EXPECT_TRUE(finiteCell(table.item(row, 4))) << table.item(row, 4)->text().toStdString();
       }
+      // The drift after the last cycle, from the run's report, on a circle's runs only.
+      EXPECT_EQ(finiteCell(table.item(row, 8)), circle) << table.item(row, 8)->text().toStdString();
     }
+  }
+}
+
+TEST(CompareScenes, TheCyclicSceneListsEachArmsDriftAfterTheLastCycle) {
+  SceneDocument document;
+  const QString problem = document.loadScenarioFile(":/scenarios/cyclic-repeatability.json");
+  ASSERT_TRUE(problem.isEmpty()) << problem.toStdString();
+  ASSERT_TRUE(document.planTrajectory().isEmpty());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !document.planning(); }, kCompareTimeoutMs));
+  ASSERT_TRUE(document.trajectory().has_value()) << document.statusMessage().toStdString();
+  ComparePanel panel(document);
+  panel.refresh();
+  const QTableWidget& table = *panel.table();
+  const std::vector<ComparisonFigures> rows = document.comparison();
+  ASSERT_EQ(table.rowCount(), static_cast<int>(rows.size()));
+  for (int row = 0; row < table.rowCount(); ++row) {
+    SCOPED_TRACE("row " + std::to_string(row));
+    ASSERT_TRUE(rows[static_cast<std::size_t>(row)].cycleDrift.has_value());
+    EXPECT_TRUE(finiteCell(table.item(row, 8))) << table.item(row, 8)->text().toStdString();
+    EXPECT_NEAR(table.item(row, 8)->text().toDouble(),
+                *rows[static_cast<std::size_t>(row)].cycleDrift,
+                1e-3 * *rows[static_cast<std::size_t>(row)].cycleDrift);
   }
 }
 

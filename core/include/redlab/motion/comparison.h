@@ -4,6 +4,7 @@
 /// side: the figures a lecture compares them by (issue "compare mode"). Each variant is run by
 /// runTrajectory() exactly as it would be alone, then checked with Box2D.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,10 @@ struct ComparisonFigures {
   double smallestClearance{0.0};  ///< Box2D, links to obstacle bodies (m; +inf: none)
   int limitViolations{0};         ///< Samples with some joint outside [q_min, q_max]
   int collidingSteps{0};          ///< Samples with a link touching an obstacle's body (Box2D)
-  double solveMillis{0.0};        ///< Wall time of runTrajectory (ms)
+  /// A cyclic path (a circle, a closed polyline): jointDrift() after the last cycle the run
+  /// completed, RunReport::cycleDrift.back(); empty for other paths and live rows.
+  std::optional<double> cycleDrift{};
+  double solveMillis{0.0};  ///< Wall time of runTrajectory (ms)
   bool reachedTarget{false};
   bool failed{false};
   std::string message{};
