@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "redlab/motion/run_report.h"
+
 namespace redlab::gui {
 namespace {
 
@@ -64,7 +66,8 @@ double seriesValue(const PlotSeries& series, const TrajectoryHistory& history, i
       const auto q = history.q();
       if (k >= q.cols())
         return kNaN;
-      return series.scale * (q.col(k) - q.col(0)).norm();
+      // The same drift as the run's report (run_report.h): one norm over all joints.
+      return series.scale * jointDrift(q.col(k), q.col(0));
     }
     case PlotQuantity::Level:
       return series.level;
