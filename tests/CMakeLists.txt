@@ -88,7 +88,13 @@ redlab_unity(core_tests)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 # Replaces the global operator new to count allocations, so it is a program of its own.
-add_executable(no_allocation_test core/no_allocation_test.cpp)
+add_executable(no_allocation_test
+  core/allocation/allocation_counter.cpp
+  core/allocation/warm_solve_test.cpp
+  core/allocation/warm_resolve_test.cpp
+  core/allocation/warm_failure_test.cpp
+  core/allocation/session_frame_allocation_test.cpp
+)
 target_link_libraries(no_allocation_test PRIVATE redlab_test_support GTest::gtest_main)
 gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60)
 
