@@ -10,6 +10,7 @@ add_library(redlab_core STATIC
   src/methods/costs.cpp
   src/methods/jacobian_insight.cpp
   src/methods/method_description.cpp
+  src/methods/task_description.cpp
   src/methods/method_matrices.cpp
   src/methods/redundancy_problem.cpp
   src/methods/velocity_resolver.cpp

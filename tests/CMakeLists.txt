@@ -49,6 +49,8 @@ add_executable(core_tests
   core/kinematics/self_motion_test.cpp
   core/methods/method_description_test.cpp
   core/methods/method_docs_test.cpp
+  core/methods/task_description_test.cpp
+  core/methods/task_docs_test.cpp
   core/methods/method_matrices_test.cpp
   core/methods/sdls_direction_damping_test.cpp
   core/text/number_format_test.cpp
@@ -76,7 +78,8 @@ add_executable(core_tests
   core/kinematics/workspace_map_test.cpp
 )
 target_link_libraries(core_tests PRIVATE redlab_test_support GTest::gtest_main)
-# method_docs_test.cpp compares docs/methods.md with the method catalogue.
+# method_docs_test.cpp compares docs/methods.md with the method catalogue, task_docs_test.cpp
+# docs/scenario-format.md with the task catalogue.
 target_compile_definitions(core_tests PRIVATE REDLAB_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 # Every test file parses GoogleTest and Eigen; parsing them once per program instead of once
 # per file takes minutes off a clean build (CI builds the tests twice: gcc, then clang + ASan).

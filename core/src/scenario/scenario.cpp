@@ -56,6 +56,56 @@ std::string diagnostic(const std::string& source, const std::string& field,
   return out.str();
 }
 
+}  // namespace
+
+double& taskNumber(ScenarioTask& task, TaskField field) {
+  switch (field) {
+    case TaskField::Rate:
+      return task.rate;
+    case TaskField::Weight:
+      return task.weight;
+    case TaskField::W0:
+      return task.w0;
+    case TaskField::RecoveryGain:
+      return task.recoveryGain;
+    default:
+      throw std::invalid_argument("not a number of a scenario task");
+  }
+}
+
+double taskNumber(const ScenarioTask& task, TaskField field) {
+  return taskNumber(const_cast<ScenarioTask&>(task), field);
+}
+
+Eigen::VectorXd& taskList(ScenarioTask& task, TaskField field) {
+  switch (field) {
+    case TaskField::Rates:
+      return task.rates;
+    case TaskField::Weights:
+      return task.weights;
+    default:
+      throw std::invalid_argument("not a list of a scenario task");
+  }
+}
+
+const Eigen::VectorXd& taskList(const ScenarioTask& task, TaskField field) {
+  return taskList(const_cast<ScenarioTask&>(task), field);
+}
+
+ScenarioTask defaultTask(TaskType type) {
+  ScenarioTask task;
+  task.type = type;
+  for (const TaskParameter& parameter : taskDescription(type).parameters) {
+    if (parameter.value == TaskValue::Number)
+      taskNumber(task, parameter.field) = parameter.defaultValue;
+    else if (parameter.field == TaskField::CriticalPoint)
+      task.criticalPoint = static_cast<CriticalPointRule>(parameter.defaultChoice().value);
+  }
+  return task;  // the lists stay empty: their default in every row
+}
+
+namespace {
+
 std::shared_ptr<const AdditionalTask> makeTask(const ScenarioTask& task) {
   switch (task.type) {
     case ScenarioTask::Type::Orientation:

@@ -2,12 +2,15 @@
 // The words a scenario file uses for the core's enumerations. The reader and the writer share
 // these tables, so a name can only be spelt one way.
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "redlab/kinematics/arm_model.h"
 #include "redlab/kinematics/kinematics.h"
+#include "redlab/methods/method_description.h"
+#include "redlab/methods/task_description.h"
 #include "redlab/methods/tasks/obstacle_task.h"
 #include "redlab/motion/integrator_names.h"
 #include "redlab/motion/trajectory.h"
@@ -63,18 +66,29 @@ inline const NameTable<Integrator>& integratorNames() {
   return table;
 }
 
+// The task types' words are the task catalogue's keys (task_description.h).
 inline const NameTable<ScenarioTask::Type>& taskTypeNames() {
-  using Type = ScenarioTask::Type;
-  static const NameTable<Type> table = {{Type::Orientation, "orientation"},
-                                        {Type::JointPositions, "joint_positions"},
-                                        {Type::JointLimits, "joint_limits"},
-                                        {Type::Obstacles, "obstacles"}};
+  static const NameTable<ScenarioTask::Type> table = [] {
+    NameTable<ScenarioTask::Type> names;
+    for (const TaskDescription& description : taskCatalogue())
+      names.push_back({description.type, description.key});
+    return names;
+  }();
   return table;
 }
 
+// The words of a choice parameter of a task, as the catalogue lists them.
+template <typename Value>
+NameTable<Value> choiceNames(const TaskParameter& parameter) {
+  NameTable<Value> names;
+  for (const TaskChoice& choice : parameter.choices)
+    names.push_back({static_cast<Value>(choice.value), choice.key});
+  return names;
+}
+
 inline const NameTable<CriticalPointRule>& criticalPointNames() {
-  static const NameTable<CriticalPointRule> table = {{CriticalPointRule::ClampToLink, "clamp"},
-                                                     {CriticalPointRule::InfiniteLine, "line"}};
+  static const NameTable<CriticalPointRule> table =
+      choiceNames<CriticalPointRule>(taskParameter(TaskType::Obstacles, TaskField::CriticalPoint));
   return table;
 }
 
@@ -110,6 +124,38 @@ std::string keyList(const NameTable<Value>& table) {
     list += std::string("\"") + table[i].key + "\"";
   }
   return list;
+}
+
+/// The member of "method" read by every method, not a catalogue parameter: the rank tolerance
+/// of the pseudo-inverse (Eq. 2.15-2.17), listed after the two lambdas.
+inline constexpr const char* kRankToleranceField = "rank_tolerance";
+
+/// The members of a file's "method" object that hold a parameter, one per file field, in the
+/// order of ParameterField (the reader's and the writer's order). Two settings share the name
+/// "lambda" (dls's and the priority methods'); a method reads and writes the one it has
+/// (methodParameterFor()).
+inline const std::vector<const MethodParameter*>& methodFileParameters() {
+  static const std::vector<const MethodParameter*> parameters = [] {
+    std::vector<const MethodParameter*> found;
+    for (const MethodParameter* parameter : settingParameters()) {
+      const std::string field = parameter->fileField;
+      if (std::none_of(found.begin(), found.end(),
+                       [&](const MethodParameter* other) { return field == other->fileField; }))
+        found.push_back(parameter);
+    }
+    return found;
+  }();
+  return parameters;
+}
+
+/// The parameter that `info`'s method keeps in the file field of `shared`: its own when it has
+/// one of that name, else `shared` (kept, as every file field is, whatever the method).
+inline const MethodParameter& methodParameterFor(const MethodInfo& info,
+                                                 const MethodParameter& shared) {
+  for (const MethodParameter& own : info.parameters)
+    if (std::string(own.fileField) == shared.fileField)
+      return own;
+  return shared;
 }
 
 }  // namespace redlab::scenario_detail

@@ -6,6 +6,7 @@
 #include "redlab/environment/environment.h"
 #include "redlab/methods/method_description.h"
 #include "redlab/methods/redundancy_problem.h"
+#include "redlab/methods/task_description.h"
 #include "scenario/scenario_reader_detail.h"
 
 namespace redlab::scenario_detail {
@@ -23,10 +24,8 @@ void checkTasksAgainstMethod(const Field& root, const Scenario& scenario, int n,
   // The rows the tasks stack among the file's obstacles, counted by the tasks themselves.
   const int rows = taskRowCount(scenario.problem, Environment(scenario.obstacles));
   const bool partTime =
-      std::any_of(scenario.tasks.begin(), scenario.tasks.end(), [](const ScenarioTask& task) {
-        return task.type == ScenarioTask::Type::JointLimits ||
-               task.type == ScenarioTask::Type::Obstacles;
-      });
+      std::any_of(scenario.tasks.begin(), scenario.tasks.end(),
+                  [](const ScenarioTask& task) { return taskDescription(task.type).partTime; });
   if (n - m < 0 || rows != n - m)
     throw ScenarioError(scenario.source, tasksPath,
                         "the augmented method needs exactly n - m = " + std::to_string(n - m) +

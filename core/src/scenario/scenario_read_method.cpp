@@ -13,32 +13,6 @@
 namespace redlab::scenario_detail {
 namespace {
 
-// Read by every method: the rank tolerance of the pseudo-inverse (Eq. 2.15-2.17).
-constexpr const char* kRankToleranceField = "rank_tolerance";
-
-// The members of "method" that hold a parameter, one per file field, in the order of
-// ParameterField. Two settings share the name "lambda" (dls's and the priority methods'); a
-// method reads the one it has (methodParameterFor()).
-std::vector<const MethodParameter*> fileParameters() {
-  std::vector<const MethodParameter*> parameters;
-  for (const MethodParameter* parameter : settingParameters()) {
-    const std::string field = parameter->fileField;
-    if (std::none_of(parameters.begin(), parameters.end(),
-                     [&](const MethodParameter* other) { return field == other->fileField; }))
-      parameters.push_back(parameter);
-  }
-  return parameters;
-}
-
-// The parameter that `info`'s method reads from the file field of `shared`: its own when it
-// has one of that name, else `shared` (kept, as every file field is, whatever the method).
-const MethodParameter& methodParameterFor(const MethodInfo& info, const MethodParameter& shared) {
-  for (const MethodParameter& own : info.parameters)
-    if (std::string(own.fileField) == shared.fileField)
-      return own;
-  return shared;
-}
-
 std::string methodKeys() {
   std::string list;
   for (const MethodInfo& info : methodCatalogue())
@@ -67,7 +41,7 @@ void readParameter(const Field& member, const MethodParameter& parameter, int n,
 }  // namespace
 
 ResolverSettings readMethod(const Field& field, int n, int m) {
-  static const std::vector<const MethodParameter*> parameters = fileParameters();
+  const std::vector<const MethodParameter*>& parameters = methodFileParameters();
   std::vector<const char*> allowed{"name"};
   for (const MethodParameter* parameter : parameters) {
     allowed.push_back(parameter->fileField);

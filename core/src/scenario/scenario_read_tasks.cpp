@@ -1,19 +1,20 @@
-// The "tasks", "cost" and "obstacles" sections of a scenario file (docs/scenario-format.md).
+// The "tasks", "cost" and "obstacles" sections of a scenario file (docs/scenario-format.md). A
+// task's members are its parameters in the task catalogue (task_description.h): their file
+// fields, bounds and defaults.
 
 #include <algorithm>
 #include <string>
 #include <vector>
 
+#include "redlab/methods/task_description.h"
 #include "scenario/scenario_reader_detail.h"
 
 namespace redlab::scenario_detail {
 namespace {
 
-// Defaults of optional fields, as documented in docs/scenario-format.md.
-constexpr double kFileOrientationWeight = 1.0;
-constexpr double kDefaultW0 = 50.0;             // Example 2.7
-constexpr double kFileObstacleWeight = 1000.0;  // Example 2.9's, when a file gives none
-constexpr double kDefaultNormOrder = 6.0;       // Sec. 2.4.1.2: "p = 6 is sufficient"
+// Defaults of the cost's optional fields, as documented in docs/scenario-format.md (the tasks'
+// are the task catalogue's, task_description.h).
+constexpr double kDefaultNormOrder = 6.0;  // Sec. 2.4.1.2: "p = 6 is sufficient"
 constexpr double kMaxNormOrder = kMaxCostNormOrder;
 // Delta q divides Eq. 2.85-2.89, so no range may be too small for the quotient.
 constexpr double kSmallestRange = 1e-6;
@@ -34,44 +35,67 @@ std::vector<int> readNumberList(const Field& field, int n, const std::string& wh
   return numbers;
 }
 
+// A number within the parameter's bound, or its default when the field is absent.
+double readTaskNumber(const Field& object, const TaskParameter& parameter) {
+  switch (parameter.bound) {
+    case ValueBound::Any:
+      return optionalNumber(object, parameter.fileField, parameter.defaultValue);
+    case ValueBound::NonNegative:
+      return optionalNumberAtLeast(object, parameter.fileField, 0.0, parameter.defaultValue);
+    case ValueBound::Positive:
+      return optionalNumberAbove(object, parameter.fileField, 0.0, parameter.defaultValue);
+  }
+  return parameter.defaultValue;
+}
+
+// One parameter of a task into `task`, as the task catalogue describes it.
+void readTaskParameter(const Field& object, const TaskParameter& parameter, int n,
+                       ScenarioTask& task) {
+  if (parameter.value == TaskValue::Number) {
+    taskNumber(task, parameter.field) = readTaskNumber(object, parameter);
+    return;
+  }
+  const auto member = object.optionalMember(parameter.fileField);
+  if (parameter.value == TaskValue::Choice) {
+    const TaskChoice& fallback = parameter.defaultChoice();
+    int value = fallback.value;
+    if (member) {
+      const NameTable<int> names = choiceNames<int>(parameter);
+      value = readChoice(*member, names, std::string(parameter.label) + " rule");
+    }
+    if (parameter.field == TaskField::CriticalPoint)
+      task.criticalPoint = static_cast<CriticalPointRule>(value);
+    return;
+  }
+  if (!member)
+    return;  // an empty list: the default of every row
+  if (parameter.value == TaskValue::JointList) {
+    task.joints = readNumberList(*member, n, "joint", "to hold every joint");
+    return;
+  }
+  // A list with one entry per row: the held joints', or every joint's.
+  const int rows = task.joints.empty() ? n : static_cast<int>(task.joints.size());
+  const char* entries = task.joints.empty() ? "one per joint" : "one per listed joint";
+  taskList(task, parameter.field) =
+      parameter.bound == ValueBound::Any
+          ? member->vector(rows, entries)
+          : member->vectorAtLeast(rows, 0.0, parameter.bound == ValueBound::Positive, entries);
+}
+
 }  // namespace
 
 ScenarioTask readTask(const Field& field, int n) {
   field.requireObject();
   ScenarioTask task;
   task.type = readChoice(field.member("type"), scenario_detail::taskTypeNames(), "task type");
-  switch (task.type) {
-    case ScenarioTask::Type::Orientation:
-      field.allowOnly({"type", "rate", "weight"});
-      task.rate = optionalNumber(field, "rate", 0.0);
-      task.weight = optionalNumberAtLeast(field, "weight", 0.0, kFileOrientationWeight);
-      break;
-    case ScenarioTask::Type::JointPositions: {
-      field.allowOnly({"type", "joints", "rates", "weights"});
-      if (const auto joints = field.optionalMember("joints"))
-        task.joints = readNumberList(*joints, n, "joint", "to hold every joint");
-      const int rows = task.joints.empty() ? n : static_cast<int>(task.joints.size());
-      const char* entries = task.joints.empty() ? "one per joint" : "one per listed joint";
-      if (const auto rates = field.optionalMember("rates"))
-        task.rates = rates->vector(rows, entries);
-      if (const auto weights = field.optionalMember("weights"))
-        task.weights = weights->vectorAtLeast(rows, 0.0, /*strict=*/false, entries);
-      break;
-    }
-    case ScenarioTask::Type::JointLimits:
-      field.allowOnly({"type", "w0", "recovery_gain"});
-      task.w0 = optionalNumberAbove(field, "w0", 0.0, kDefaultW0);
-      task.recoveryGain = optionalNumberAtLeast(field, "recovery_gain", 0.0, 0.0);
-      break;
-    case ScenarioTask::Type::Obstacles:
-      field.allowOnly({"type", "weight", "critical_point", "recovery_gain"});
-      task.weight = optionalNumberAbove(field, "weight", 0.0, kFileObstacleWeight);
-      task.recoveryGain = optionalNumberAtLeast(field, "recovery_gain", 0.0, 0.0);
-      if (const auto rule = field.optionalMember("critical_point"))
-        task.criticalPoint =
-            readChoice(*rule, scenario_detail::criticalPointNames(), "critical point rule");
-      break;
-  }
+  const TaskDescription& description = taskDescription(task.type);
+  std::vector<const char*> allowed{"type"};
+  for (const TaskParameter& parameter : description.parameters)
+    allowed.push_back(parameter.fileField);
+  field.allowOnly(allowed);
+  // In the file's order, so that the held joints are known before the lists of their rows.
+  for (const TaskParameter& parameter : description.parameters)
+    readTaskParameter(field, parameter, n, task);
   return task;
 }
 

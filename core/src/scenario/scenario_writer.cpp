@@ -1,4 +1,6 @@
-// toJson(): Scenario -> version-1 document, in the field order of docs/scenario-format.md.
+// toJson(): Scenario -> version-1 document, in the field order of docs/scenario-format.md; the
+// method's and the tasks' members as their catalogues (method_description.h,
+// task_description.h) name and order them.
 // Numbers are written in the shortest form that reads back to the same double, so
 // parseScenario(toJson(s)) reproduces s exactly.
 
@@ -6,6 +8,8 @@
 #include <cmath>
 #include <string>
 
+#include "redlab/methods/method_description.h"
+#include "redlab/methods/task_description.h"
 #include "redlab/scenario/scenario.h"
 #include "scenario/scenario_names.h"
 
@@ -94,55 +98,63 @@ Json pathJson(const TrajectoryPath& path) {
   return entry;
 }
 
+// The method's members as the catalogue describes them, in the reader's order (ParameterField).
+// A scalar is written when the method reads it or it differs from its default, a list when it
+// is set: every method keeps the others' values (docs/scenario-format.md), and a value left at
+// its default reads back the same without being written.
 Json methodJson(const ResolverSettings& settings) {
   const MethodInfo& info = methodInfo(settings.method);
-  Json method = {{"name", info.key},
-                 {"lambda", info.reads(ParameterField::PriorityLambda) ? settings.priorityLambda
-                                                                       : settings.lambda},
-                 {"null_space_lambda", settings.nullSpaceLambda}};
-  if (info.reads(ParameterField::GammaMax))
-    method["gamma_max"] = settings.gammaMax;
-  if (settings.rateBounds.size() > 0)
-    method["qdot_max"] = vectorJson(settings.rateBounds);
-  if (settings.rankTolerance >= 0.0)
-    method["rank_tolerance"] = settings.rankTolerance;
-  if (settings.mainWeights.size() > 0)
-    method["main_weights"] = vectorJson(settings.mainWeights);
-  if (settings.dampingWeights.size() > 0)
-    method["damping_weights"] = vectorJson(settings.dampingWeights);
+  Json method = {{"name", info.key}};
+  for (const MethodParameter* shared : scenario_detail::methodFileParameters()) {
+    const MethodParameter& parameter = scenario_detail::methodParameterFor(info, *shared);
+    if (parameter.size == ParameterSize::Scalar) {
+      const double value = scalarParameter(settings, parameter.field);
+      if (info.reads(parameter.field) || value != parameter.defaultValue)
+        method[parameter.fileField] = value;
+    } else if (const Eigen::VectorXd& values = listParameter(settings, parameter.field);
+               values.size() > 0) {
+      method[parameter.fileField] = vectorJson(values);
+    }
+    if (parameter.field == ParameterField::NullSpaceLambda && settings.rankTolerance >= 0.0)
+      method[scenario_detail::kRankToleranceField] = settings.rankTolerance;
+  }
   return method;
 }
 
+// A task's members as the task catalogue describes them, in its order: the book's parameters
+// always, the others when they are set (TaskParameter::writtenAlways).
 Json taskJson(const ScenarioTask& task) {
-  Json entry = {{"type", keyOf(scenario_detail::taskTypeNames(), task.type)}};
-  switch (task.type) {
-    case ScenarioTask::Type::Orientation:
-      entry["rate"] = task.rate;
-      entry["weight"] = task.weight;
-      break;
-    case ScenarioTask::Type::JointPositions:
-      if (!task.joints.empty()) {
-        Json joints = Json::array();
-        for (int joint : task.joints)
-          joints.push_back(joint + 1);  // 1-based in the file
-        entry["joints"] = std::move(joints);
+  const TaskDescription& description = taskDescription(task.type);
+  Json entry = {{"type", description.key}};
+  for (const TaskParameter& parameter : description.parameters) {
+    const char* name = parameter.fileField;
+    switch (parameter.value) {
+      case TaskValue::Number: {
+        const double value = taskNumber(task, parameter.field);
+        if (parameter.writtenAlways || value != parameter.defaultValue)
+          entry[name] = value;
+        break;
       }
-      if (task.rates.size() > 0)
-        entry["rates"] = vectorJson(task.rates);
-      if (task.weights.size() > 0)
-        entry["weights"] = vectorJson(task.weights);
-      break;
-    case ScenarioTask::Type::JointLimits:
-      entry["w0"] = task.w0;
-      if (task.recoveryGain > 0.0)
-        entry["recovery_gain"] = task.recoveryGain;
-      break;
-    case ScenarioTask::Type::Obstacles:
-      entry["weight"] = task.weight;
-      entry["critical_point"] = keyOf(scenario_detail::criticalPointNames(), task.criticalPoint);
-      if (task.recoveryGain > 0.0)
-        entry["recovery_gain"] = task.recoveryGain;
-      break;
+      case TaskValue::RowList:
+        if (const Eigen::VectorXd& values = taskList(task, parameter.field); values.size() > 0)
+          entry[name] = vectorJson(values);
+        break;
+      case TaskValue::JointList:
+        if (!task.joints.empty()) {
+          Json joints = Json::array();
+          for (int joint : task.joints)
+            joints.push_back(joint + 1);  // 1-based in the file
+          entry[name] = std::move(joints);
+        }
+        break;
+      case TaskValue::Choice: {
+        const int value = static_cast<int>(task.criticalPoint);
+        const TaskChoice* choice = parameter.choice(value);
+        if (choice && (parameter.writtenAlways || value != parameter.defaultChoice().value))
+          entry[name] = choice->key;
+        break;
+      }
+    }
   }
   return entry;
 }

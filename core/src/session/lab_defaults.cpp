@@ -42,14 +42,10 @@ Scenario defaultLabScenario() {
   obstacle.centre = Eigen::Vector2d(1.2, 0.25);
   obstacle.radius = 0.12;
   scenario.obstacles.push_back(obstacle);
-  ScenarioTask limits;
-  limits.type = ScenarioTask::Type::JointLimits;
-  limits.w0 = kDefaultJointLimitW0;
+  // The book's weights (Examples 2.7, 2.9), with the app's recovery gains.
+  ScenarioTask limits = defaultTask(TaskType::JointLimits);
   limits.recoveryGain = kLabRecoveryGain;
-  ScenarioTask avoid;
-  avoid.type = ScenarioTask::Type::Obstacles;
-  avoid.weight = kDefaultObstacleWeight;
-  avoid.criticalPoint = CriticalPointRule::ClampToLink;
+  ScenarioTask avoid = defaultTask(TaskType::Obstacles);
   avoid.recoveryGain = kLabRecoveryGain;
   scenario.tasks = {limits, avoid};
   rebuildScenarioProblem(scenario);

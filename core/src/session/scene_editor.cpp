@@ -6,6 +6,7 @@
 
 #include "redlab/kinematics/kinematics.h"
 #include "redlab/methods/method_description.h"
+#include "redlab/methods/task_description.h"
 #include "redlab/methods/velocity_resolver.h"
 #include "redlab/session/arm_editing.h"
 #include "redlab/session/lab_defaults.h"
@@ -24,6 +25,12 @@ ScenarioTask::Type taskType(SessionTask task) {
       return ScenarioTask::Type::Obstacles;
   }
   return ScenarioTask::Type::Orientation;
+}
+
+// The parameter the app's weight field of `task` edits: W_c, or W_0 of the joint limits.
+const TaskParameter& weightParameter(SessionTask task) {
+  const TaskType type = taskType(task);
+  return taskParameter(type, type == TaskType::JointLimits ? TaskField::W0 : TaskField::Weight);
 }
 
 // The scenario's task of that type (a scenario has at most one of each switchable kind).
@@ -299,11 +306,8 @@ struct EditVisitor {
               "joint limits: the cost (Eq. 2.88) needs at least one joint with both limits");
         cost = costFromLimits(model(), kDefaultCostP, kDefaultCostStepGain);
       } else {
-        ScenarioTask added;
-        added.type = type;
-        added.weight = weight;
-        added.w0 = weight;
-        added.criticalPoint = CriticalPointRule::ClampToLink;
+        ScenarioTask added = defaultTask(type);
+        taskNumber(added, weightParameter(e.task).field) = weight;
         added.recoveryGain = kLabRecoveryGain;
         tasks.push_back(added);
       }
@@ -314,15 +318,13 @@ struct EditVisitor {
   }
 
   bool operator()(const edit::SetTaskWeight& e) {
-    if (!std::isfinite(e.weight) || e.weight <= 0.0)
-      return fail(e.task == SessionTask::JointLimits ? "W_0: must be a number > 0"
-                                                     : "W_c: must be a number > 0");
-    if (ScenarioTask* found = findTask(scenario(), taskType(e.task))) {
-      if (e.task == SessionTask::JointLimits)
-        found->w0 = e.weight;
-      else
-        found->weight = e.weight;
-    }
+    // The app's bound: a task is switched off by its switch, not by a zero weight.
+    const TaskParameter& parameter = weightParameter(e.task);
+    if (!withinBound(e.weight, parameter.formBound))
+      return fail(std::string(parameter.label) + ": must be a number " +
+                  boundText(parameter.formBound));
+    if (ScenarioTask* found = findTask(scenario(), taskType(e.task)))
+      taskNumber(*found, parameter.field) = e.weight;
     return rebuild();
   }
 
@@ -333,8 +335,10 @@ struct EditVisitor {
   }
 
   bool operator()(const edit::SetRecoveryGain& e) {
-    if (!std::isfinite(e.gain) || e.gain < 0.0)
-      return fail("push-out gain k_r: must be a number >= 0");
+    const TaskParameter& pushOut = taskParameter(TaskType::Obstacles, TaskField::RecoveryGain);
+    if (!withinBound(e.gain, pushOut.formBound))
+      return fail("push-out gain " + std::string(pushOut.label) + ": must be a number " +
+                  boundText(pushOut.formBound));
     if (ScenarioTask* found = findTask(scenario(), ScenarioTask::Type::Obstacles))
       found->recoveryGain = e.gain;
     return rebuild();
@@ -462,20 +466,15 @@ bool taskEnabled(const Scenario& scenario, SessionTask task) {
 
 double taskWeight(const Scenario& scenario, SessionTask task) {
   const ScenarioTask* found = findTask(scenario, taskType(task));
-  switch (task) {
-    case SessionTask::Orientation:
-      return found ? found->weight : kDefaultOrientationWeight;
-    case SessionTask::JointLimits:
-      return found ? found->w0 : kDefaultJointLimitW0;
-    case SessionTask::Obstacles:
-      return found ? found->weight : kDefaultObstacleWeight;
-  }
-  return 0.0;
+  const TaskParameter& parameter = weightParameter(task);
+  return found ? taskNumber(*found, parameter.field) : parameter.defaultValue;
 }
 
 CriticalPointRule criticalPointRule(const Scenario& scenario) {
-  const ScenarioTask* found = findTask(scenario, ScenarioTask::Type::Obstacles);
-  return found ? found->criticalPoint : CriticalPointRule::ClampToLink;
+  if (const ScenarioTask* found = findTask(scenario, ScenarioTask::Type::Obstacles))
+    return found->criticalPoint;
+  const TaskParameter& rule = taskParameter(TaskType::Obstacles, TaskField::CriticalPoint);
+  return static_cast<CriticalPointRule>(rule.defaultChoice().value);
 }
 
 double recoveryGain(const Scenario& scenario) {

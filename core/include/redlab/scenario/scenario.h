@@ -15,6 +15,7 @@
 
 #include "redlab/environment/environment.h"
 #include "redlab/methods/redundancy_problem.h"
+#include "redlab/methods/task_description.h"
 #include "redlab/methods/tasks/obstacle_task.h"
 #include "redlab/motion/trajectory.h"
 
@@ -64,9 +65,11 @@ class ScenarioError : public std::runtime_error {
 
 /// One entry of the file's "tasks" list as plain data. The AdditionalTask objects in
 /// RedundancyProblem::tasks do not expose their parameters, so the scenario keeps these to
-/// write the file back (toJson) and to rebuild the problem after an edit.
+/// write the file back (toJson) and to rebuild the problem after an edit. The members are the
+/// parameters of the task catalogue (task_description.h), which gives their file fields,
+/// bounds and defaults; taskNumber() and taskList() reach them by TaskField.
 struct ScenarioTask {
-  enum class Type { Orientation, JointPositions, JointLimits, Obstacles };
+  using Type = TaskType;
   Type type{Type::Orientation};
   double rate{0.0};           ///< Orientation: desired rate of phi (rad/s).
   double weight{1.0};         ///< Orientation and obstacles: the row weight W_c.
@@ -80,6 +83,21 @@ struct ScenarioTask {
   /// joint back inside its range. 0: the book's task.
   double recoveryGain{0.0};
 };
+
+/// The number kept in `field` (TaskField::Rate, Weight, W0 or RecoveryGain). Throws
+/// std::invalid_argument for the other fields.
+double& taskNumber(ScenarioTask& task, TaskField field);
+/// As above, read-only.
+double taskNumber(const ScenarioTask& task, TaskField field);
+/// The list kept in `field` (TaskField::Rates or Weights). Throws std::invalid_argument for
+/// the other fields.
+Eigen::VectorXd& taskList(ScenarioTask& task, TaskField field);
+/// As above, read-only.
+const Eigen::VectorXd& taskList(const ScenarioTask& task, TaskField field);
+
+/// A task of `type` with every parameter at its catalogue default, as a file entry that gives
+/// only its "type" reads.
+ScenarioTask defaultTask(TaskType type);
 
 /// The file's "cost" object: a joint-range cost for the null-space method (Eq. 2.85-2.89).
 struct ScenarioCost {

@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// The desktop app's own choices, kept in the core so that the session and its tests share
-/// them: the scene a first-time user sees, the weights a task gets when switched on, and how
-/// Box2D models the bodies.
+/// them: the scene a first-time user sees, the recovery gain a task gets when switched on, and
+/// how Box2D models the bodies (a task's weights start at the task catalogue's defaults,
+/// task_description.h).
 
 #include <cstddef>
 
@@ -11,10 +12,6 @@
 
 namespace redlab {
 
-/// Weights a task gets when it is switched on: the book's values (Examples 2.3, 2.7, 2.9).
-inline constexpr double kDefaultOrientationWeight = 1.0;
-inline constexpr double kDefaultJointLimitW0 = 50.0;
-inline constexpr double kDefaultObstacleWeight = 1000.0;
 /// k_r of the app's obstacle task: it pushes a link that is inside a surface of influence back
 /// out; the book's task (k_r = 0) would leave a link where a drag dropped it.
 inline constexpr double kLabRecoveryGain = 2.0;
