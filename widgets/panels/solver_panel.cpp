@@ -13,6 +13,7 @@
 
 #include "controls/number_field.h"
 #include "controls/number_list.h"
+#include "redlab/methods/task_description.h"
 
 namespace redlab::gui {
 namespace {
@@ -35,10 +36,9 @@ const MethodParameter& describedParameter(ParameterField field) {
   throw std::logic_error("no method reads this parameter");
 }
 
-// The values the description allows a scalar parameter, with no upper end: the scenario
-// format has none either.
-NumberRange parameterRange(const MethodParameter& parameter) {
-  switch (parameter.bound) {
+// The values a bound allows, with no upper end: the scenario format has none either.
+NumberRange boundRange(ValueBound bound) {
+  switch (bound) {
     case ValueBound::NonNegative:
       return atLeast(0.0);
     case ValueBound::Positive:
@@ -92,7 +92,7 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
     row.parameter = parameter;
     const QString label = QString::fromUtf8(parameter->formLabel);
     if (parameter->size == ParameterSize::Scalar) {
-      row.number = makeField(label, parameterRange(*parameter), 0.01, "", parameter->help);
+      row.number = makeField(label, boundRange(parameter->bound), 0.01, "", parameter->help);
     } else {
       row.list = new QLineEdit;
       row.list->setToolTip(parameter->help);
@@ -104,43 +104,48 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
 
   auto* taskGroup = new QGroupBox("Additional tasks");
   auto* tasks = new QFormLayout(taskGroup);
-  orientation_ = new QCheckBox("Hold orientation φ (Eq. 2.37)");
   const NumberRange positive = atLeast(0.0, /*open=*/true);
-  orientationWeight_ =
-      makeField("W_c (orientation)", positive, 1.0, "", "Weight W_c of the orientation row");
+  const auto taskSwitch = [](TaskType type) {
+    return new QCheckBox(QString::fromUtf8(taskDescription(type).formLabel));
+  };
+  // A task's field, described by the task catalogue; `step` is how far Up and Down move it.
+  const auto taskField = [](TaskType type, TaskField field, double step) {
+    const TaskParameter& parameter = taskParameter(type, field);
+    return makeField(QString::fromUtf8(parameter.formLabel), boundRange(parameter.formBound), step,
+                     QString::fromUtf8(parameter.unit), QString::fromUtf8(parameter.help));
+  };
+  const auto addTaskRow = [tasks](TaskType type, TaskField field, QWidget* widget) {
+    tasks->addRow(QString("   %1").arg(QString::fromUtf8(taskParameter(type, field).rowLabel)),
+                  widget);
+  };
+  orientation_ = taskSwitch(TaskType::Orientation);
+  orientationWeight_ = taskField(TaskType::Orientation, TaskField::Weight, 1.0);
   tasks->addRow(orientation_);
-  tasks->addRow("   W_c", orientationWeight_);
-  jointLimits_ = new QCheckBox("Joint-limit avoidance (Sec. 2.4.1)");
+  addTaskRow(TaskType::Orientation, TaskField::Weight, orientationWeight_);
+  jointLimits_ = taskSwitch(TaskType::JointLimits);
   jointLimits_->setToolTip(
       "Configuration control: the inequality task of Eq. 2.74-2.77.\n"
       "Null-space method: the p-norm cost of Eq. 2.88.");
-  w0_ = makeField("W_0", positive, 5.0, "",
-                  "W_0 of Eq. 2.74: the weight inside a buffer's inner edge");
+  w0_ = taskField(TaskType::JointLimits, TaskField::W0, 5.0);
   p_ = makeField("p", between(2.0, kMaxCostNormOrder), 1.0, "",
                  "p of the p-norm cost, Eq. 2.88 (the book uses 6)");
   costGain_ = makeField("k", positive, 0.1, "", "Step gain k of v = -k grad Phi (Eq. 2.21)");
   tasks->addRow(jointLimits_);
-  tasks->addRow("   W_0", w0_);
+  addTaskRow(TaskType::JointLimits, TaskField::W0, w0_);
   tasks->addRow("   p", p_);
   tasks->addRow("   k", costGain_);
-  obstacles_ = new QCheckBox("Obstacle avoidance (Sec. 2.4.2)");
-  obstacleWeight_ =
-      makeField("W_c (obstacles)", positive, 100.0, "", "Weight W_c of each active obstacle row");
+  obstacles_ = taskSwitch(TaskType::Obstacles);
+  obstacleWeight_ = taskField(TaskType::Obstacles, TaskField::Weight, 100.0);
+  const TaskParameter& rule = taskParameter(TaskType::Obstacles, TaskField::CriticalPoint);
   criticalPoint_ = new QComboBox;
-  criticalPoint_->addItem("Clamp to the link", static_cast<int>(CriticalPointRule::ClampToLink));
-  criticalPoint_->addItem("Infinite line (book, E7)",
-                          static_cast<int>(CriticalPointRule::InfiniteLine));
-  criticalPoint_->setToolTip(
-      "Where the critical point of Eq. 2.100 may lie: on the link "
-      "segment, or anywhere on its line as the book computes it");
-  recoveryGain_ = makeField("k_r", atLeast(0.0), 0.5, "1/s",
-                            "Push-out gain k_r: a link inside a surface of influence is pushed "
-                            "out at d-dot = k_r (r_o - d).\n0 is the book's task (Eq. 2.106), "
-                            "which only stops the approach.");
+  for (const TaskChoice& choice : rule.choices)
+    criticalPoint_->addItem(QString::fromUtf8(choice.label), choice.value);
+  criticalPoint_->setToolTip(QString::fromUtf8(rule.help));
+  recoveryGain_ = taskField(TaskType::Obstacles, TaskField::RecoveryGain, 0.5);
   tasks->addRow(obstacles_);
-  tasks->addRow("   W_c", obstacleWeight_);
-  tasks->addRow("   Push-out k_r", recoveryGain_);
-  tasks->addRow("   Critical point", criticalPoint_);
+  addTaskRow(TaskType::Obstacles, TaskField::Weight, obstacleWeight_);
+  addTaskRow(TaskType::Obstacles, TaskField::RecoveryGain, recoveryGain_);
+  addTaskRow(TaskType::Obstacles, TaskField::CriticalPoint, criticalPoint_);
   layout->addWidget(taskGroup);
 
   auto* liveGroup = new QGroupBox("Live loop");

@@ -4,10 +4,12 @@
 /// (lambda, W_e, W_v, ...), the additional tasks with their weights (W_c, W_0, p, k), the
 /// critical-point rule and the live loop's gain. The parameter fields are built from the
 /// method catalogue (settingParameters(), method_description.h): their labels, bounds,
-/// defaults and tool tips, and which of them a method shows. The panel shows the document's values
-/// and emits requests. The number fields never clamp: an entry outside what the session's edit and
-/// the scenario format accept, or one the document refuses, stays in its field framed red, a red
-/// line under the panel names the field and what it allows, and the document stays as it was.
+/// defaults and tool tips, and which of them a method shows; the task rows take their labels,
+/// units, ranges and tool tips from the task catalogue (task_description.h). The panel shows
+/// the document's values and emits requests. The number fields never clamp: an entry outside
+/// what the session's edit and the scenario format accept, or one the document refuses, stays
+/// in its field framed red, a red line under the panel names the field and what it allows, and
+/// the document stays as it was.
 
 #include <QWidget>
 

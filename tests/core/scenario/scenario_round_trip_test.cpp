@@ -205,5 +205,36 @@ TEST(ScenarioRoundTripOf, RebuildAfterEditingTheTaskData) {
   expectSameScenario(scenario, reread);
 }
 
+// The method's members come from the catalogue: its own parameters always, another method's
+// when they differ from their default (so switching methods and saving keeps them), in the
+// reader's order.
+TEST(ScenarioRoundTripOf, MethodFieldsAreTheMethodsOwnAndTheChangedOthers) {
+  Scenario scenario = shipped("compare-sdls-dls");
+  ASSERT_EQ(scenario.problem.settings.method, Method::SelectivelyDamped);
+  scenario.problem.settings.gammaMax = 0.5;
+  scenario.problem.settings.method = Method::PseudoInverse;
+  const std::string pinv = toJson(scenario);
+  EXPECT_NE(pinv.find(R"("method": {"name": "pinv", "gamma_max": 0.5})"), std::string::npos)
+      << pinv;
+  EXPECT_EQ(parseScenario(pinv, "pinv").problem.settings.gammaMax, 0.5);
+  scenario.problem.settings.method = Method::DampedLeastSquares;
+  scenario.problem.settings.rankTolerance = 1e-9;
+  scenario.problem.settings.rateBounds = Eigen::VectorXd::Constant(3, 0.4);
+  const std::string dls = toJson(scenario);
+  // The members in the reader's order, within the scene's own "method" (before "compare").
+  std::size_t at = dls.find("\"method\": {");
+  for (const char* member :
+       {"\"name\": \"dls\"", "\"lambda\": 0.1", "\"rank_tolerance\": 1e-09", "\"gamma_max\": 0.5",
+        "\"qdot_max\": [0.4, 0.4, 0.4]", "\"compare\""}) {
+    const std::size_t next = dls.find(member, at);
+    ASSERT_NE(next, std::string::npos) << member << " after " << at << " in " << dls;
+    at = next;
+  }
+  EXPECT_EQ(dls.find("null_space_lambda"), std::string::npos) << dls;
+  const Scenario reread = parseScenario(dls, "dls");
+  expectSameScenario(scenario, reread);
+  EXPECT_EQ(reread.problem.settings.rateBounds, scenario.problem.settings.rateBounds);
+}
+
 }  // namespace
 }  // namespace redlab
