@@ -1,10 +1,11 @@
 #pragma once
 /// \file
 /// What each additional task is, said once, beside the method catalogue (method_description.h):
-/// its key as a scenario file spells it, title, equations, and the parameters a file, the app
-/// and the reports give it (file field, label, unit, allowed values, default, equation, help).
-/// The scenario reader and writer and the solver panel ask this catalogue; the keys are listed
-/// once, in taskCatalogue() and docs/scenario-format.md's tasks table (a test compares the two).
+/// its key as a scenario file spells it, title, equations, and the parameters a file and the
+/// app give it (file field, label, unit, allowed values, default, equation, help). The
+/// scenario reader and writer, the session's task edits and the solver panel ask this
+/// catalogue; the keys are listed once, in taskCatalogue() and docs/scenario-format.md's tasks
+/// table (task_docs_test.cpp compares the two).
 
 #include <optional>
 #include <string>
