@@ -1,8 +1,8 @@
 // The bad-input corpus of redundancy-cli: one table of command lines, each of which must end
 // with exit code 2, nothing on stdout (so no "nan" or "inf" either) and one stderr line of under
 // 300 characters that names the flag or the field to fix. It covers every class of mistake
-// a hostile tour found (integers, nesting and long values, paths that are not files, values printed as given,
-// CLI11's misleading texts, huge finite numbers) beside the classic typing mistakes.
+// a hostile tour found (integers, nesting and long values, paths that are not files, values printed
+// as given, CLI11's misleading texts, huge finite numbers) beside the classic typing mistakes.
 
 #include <gtest/gtest.h>
 

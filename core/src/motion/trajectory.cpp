@@ -304,7 +304,7 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
   Eigen::VectorXd planned(m);
   forwardKinematics(model, q, problem.space, x);
   const Eigen::Vector2d start = x.head<2>();
-  // A path other than a line plans from x_d(t) (trajectory_path.h); a line keeps Eq. 2.69 as it was.
+  // A path other than a line plans from x_d(t) (trajectory_path.h); a line keeps Eq. 2.69.
   std::optional<PathReference> reference;
   if (plan.path.type != PathType::Line)
     reference.emplace(plan.path, start, plan.period);

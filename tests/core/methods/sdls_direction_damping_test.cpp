@@ -1,6 +1,6 @@
 // The damping of each singular direction that methodMatrices() lists for sdls (the
-// matrix inspector shows them): on seeded random arms each entry is in [0, 1], the shares it scales add
-// up to q-dot when the total is not clamped, and a bound far above the rates damps nothing.
+// matrix inspector shows them): on seeded random arms each entry is in [0, 1], the shares it scales
+// add up to q-dot when the total is not clamped, and a bound far above the rates damps nothing.
 #include <gtest/gtest.h>
 
 #include <cstdint>
