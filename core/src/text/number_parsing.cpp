@@ -179,7 +179,25 @@ std::vector<std::string_view> splitAtCommas(std::string_view text) {
   }
 }
 
+// How many numbers an item holds when it is several separated by spaces ("0.1 0.1"), as the
+// app's list fields once accepted; 0 when it is anything else.
+std::size_t numbersSeparatedBySpaces(std::string_view item) {
+  std::size_t count = 0;
+  std::string_view::size_type at = item.find_first_not_of(" \t");
+  while (at != std::string_view::npos) {
+    const std::string_view::size_type end = item.find_first_of(" \t", at);
+    if (!parseNumberExpression(item.substr(at, end - at)).value)
+      return 0;
+    ++count;
+    at = end == std::string_view::npos ? end : item.find_first_not_of(" \t", end);
+  }
+  return count >= 2 ? count : 0;
+}
+
 std::string describeItem(std::size_t index, std::string_view item, const NumberParse& parse) {
+  if (const std::size_t count = numbersSeparatedBySpaces(item))
+    return "item " + std::to_string(index + 1) + " " + quoteTyped(item) + " holds " +
+           std::to_string(count) + " numbers: separate them with commas (e.g. 0.1, 0.1)";
   std::string description = "item " + std::to_string(index + 1);
   if (parse.quoteText && !item.empty())
     description += " " + quoteTyped(item);

@@ -148,5 +148,15 @@ TEST(NumberReading, QuotesLongOrControlTextOnOneShortLine) {
   EXPECT_EQ(quoteTyped(""), "an empty value");
 }
 
+TEST(NumberListReading, NumbersSeparatedBySpacesAskForCommas) {
+  const std::string problem = readNumberList("0.1 0.1 0.1").problem;
+  EXPECT_NE(problem.find("item 1 '0.1 0.1 0.1' holds 3 numbers: separate them with commas"),
+            std::string::npos)
+      << problem;
+  // A word that is no number is reported as such, not as a missing comma.
+  EXPECT_EQ(readNumberList("0.1 abc").problem.find("commas"), std::string::npos);
+  EXPECT_EQ(readNumberList("1, 2").values.size(), 2);
+}
+
 }  // namespace
 }  // namespace redlab
