@@ -18,6 +18,7 @@
 #include "redlab/methods/task_description.h"
 #include "redlab/methods/tasks/obstacle_task.h"
 #include "redlab/motion/trajectory.h"
+#include "redlab/scenario/lesson.h"
 
 namespace redlab {
 
@@ -145,6 +146,8 @@ struct Scenario {
   std::optional<ScenarioCost> cost{};
   std::optional<VelocityExercise> velocity{};
   std::vector<ScenarioVariant> variants{};  ///< The "compare" list (compare mode).
+  /// The "lesson" section (format version 2): the steps that walk a class through the scene.
+  std::optional<Lesson> lesson{};
   /// Things that were accepted but deserve a look (a negative buffer taken as its magnitude,
   /// a cost the method ignores, ...). Each names the field.
   std::vector<std::string> warnings{};
