@@ -67,6 +67,7 @@ add_library(redlab_core STATIC
   src/session/lab_session_rates.cpp
   src/session/compare_arms.cpp
   src/session/lab_session_status.cpp
+  src/session/lesson_state.cpp
   src/session/live_trace.cpp
   src/session/plan_job.cpp
   src/session/planned_run.cpp

@@ -68,6 +68,7 @@ add_executable(core_tests
   core/session/live_trap_test.cpp
   core/session/plan_job_test.cpp
   core/session/arm_editing_test.cpp
+  core/session/lesson_state_test.cpp
   core/session/path_editing_test.cpp
   core/session/run_summary_scale_test.cpp
   core/session/planned_run_test.cpp
