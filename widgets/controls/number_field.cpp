@@ -15,7 +15,6 @@ namespace {
 // Enough digits that a value read from a file shows as it was written (0.00001, 12.5, 1e+07
 // as 10000000), without the binary noise of a sum (0.30000000000000004).
 constexpr int kSignificantDigits = 12;
-constexpr int kPageSteps = 10;
 
 QString shortNumber(double value) {
   return QString::number(value, 'g', kSignificantDigits);
@@ -185,14 +184,14 @@ void NumberField::stepBy(int steps) {
 }
 
 bool NumberField::event(QEvent* event) {
-  // Up, Down and the page keys step this field; no window shortcut may take them from it.
+  // Up and Down step this field; no window shortcut may take them from it. Page Up and Down
+  // are left to the window: a presenter's remote sends them to walk a lesson's steps, and it
+  // must do so wherever the focus is.
   if (event->type() == QEvent::ShortcutOverride) {
     const auto* key = static_cast<QKeyEvent*>(event);
     switch (key->key()) {
       case Qt::Key_Up:
       case Qt::Key_Down:
-      case Qt::Key_PageUp:
-      case Qt::Key_PageDown:
       case Qt::Key_Escape:
         event->accept();
         return true;
@@ -210,12 +209,6 @@ void NumberField::keyPressEvent(QKeyEvent* event) {
       return;
     case Qt::Key_Down:
       stepBy(-1);
-      return;
-    case Qt::Key_PageUp:
-      stepBy(kPageSteps);
-      return;
-    case Qt::Key_PageDown:
-      stepBy(-kPageSteps);
       return;
     case Qt::Key_Escape:
       discardEntry();

@@ -6,8 +6,9 @@
 /// the one the core's edit and the scenario format allow; an entry inside it is emitted as
 /// valueEdited(), an entry outside it (or not a number) stays in the field, framed red, and
 /// entryRejected() says which field it is and what it allows, while the value in effect stays.
-/// Up and Down (Page Up and Down: ten steps) and the wheel over a focused field step the value
-/// and stop at the range's ends, as a knob stops; Escape brings back the value in effect.
+/// Up and Down and the wheel over a focused field step the value and stop at the range's ends,
+/// as a knob stops; Escape brings back the value in effect. Page Up and Down are the window's
+/// (a lesson's next and previous step), not the field's.
 
 #include <QLineEdit>
 #include <QString>

@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <QApplication>
+#include <QKeyEvent>
 #include <QSignalSpy>
 #include <QTest>
+
+#include <utility>
 
 #include "controls/number_field.h"
 #include "controls/number_list.h"
@@ -67,6 +71,28 @@ TEST_F(NumberFieldTest, RefusesAWordWithTheCoresMessage) {
   ASSERT_EQ(refusals.count(), 2);
   EXPECT_TRUE(refusals.at(1).at(0).toString().startsWith("q2 = 2*pi refused: q2 must be"))
       << refusals.at(1).at(0).toString().toStdString();
+}
+
+TEST_F(NumberFieldTest, UpAndDownStepButThePageKeysAreLeftToTheWindow) {
+  field_.setValue(1.0);
+  field_.setSingleStep(0.5);
+  field_.setFocus();
+  QSignalSpy edits(&field_, &NumberField::valueEdited);
+  // A window shortcut sees Page Up and Down (a lesson's presenter keys); Up and Down it does not.
+  for (const auto& [key, claimed] :
+       {std::pair{Qt::Key_PageUp, false}, std::pair{Qt::Key_PageDown, false},
+        std::pair{Qt::Key_Up, true}, std::pair{Qt::Key_Down, true}}) {
+    QKeyEvent probe(QEvent::ShortcutOverride, key, Qt::NoModifier);
+    probe.ignore();
+    QApplication::sendEvent(&field_, &probe);
+    EXPECT_EQ(probe.isAccepted(), claimed) << QKeySequence(key).toString().toStdString();
+  }
+  QTest::keyClick(&field_, Qt::Key_PageUp);
+  QTest::keyClick(&field_, Qt::Key_PageDown);
+  EXPECT_EQ(edits.count(), 0);
+  QTest::keyClick(&field_, Qt::Key_Up);
+  ASSERT_EQ(edits.count(), 1);
+  EXPECT_DOUBLE_EQ(edits.front().front().toDouble(), 1.5);
 }
 
 TEST(NumberListText, ReadsTheCommandLinesListsAndNamesTheBadItem) {
