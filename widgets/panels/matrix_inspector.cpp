@@ -2,9 +2,9 @@
 
 #include <QApplication>
 #include <QClipboard>
-#include <QFontDatabase>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPointer>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QShowEvent>
@@ -15,6 +15,8 @@
 #include <string>
 #include <utility>
 
+#include "canvas/canvas_style.h"
+#include "panels/matrix_text_view.h"
 #include "redlab/kinematics/kinematics.h"
 #include "redlab/methods/method_description.h"
 #include "redlab/methods/method_matrices.h"
@@ -22,8 +24,20 @@
 namespace redlab::gui {
 namespace {
 
-constexpr int kMatrixFontPoints = 12;
-constexpr int kTitleFontPoints = 11;
+// A lesson's frame around a matrix: the canvas's highlight colours (canvas_style.h).
+void markLabel(QLabel& label, bool marked) {
+  label.setAutoFillBackground(marked);
+  QPalette palette = label.parentWidget() ? label.parentWidget()->palette() : label.palette();
+  if (marked) {
+    palette.setColor(QPalette::Window, QColor(255, 236, 170));
+    palette.setColor(QPalette::Light, style::kHighlightRim);
+    palette.setColor(QPalette::Dark, style::kHighlightRim);
+    palette.setColor(QPalette::WindowText, QColor(0, 0, 0));
+  }
+  label.setPalette(palette);
+  label.setFrameShape(marked ? QFrame::Box : QFrame::NoFrame);
+  label.setLineWidth(marked ? 2 : 1);
+}
 
 // The core's matrices of the step without the SVD factors, which the inspector leaves to the
 // CLI, annotated with what only the scene knows: the posture is the one on screen, J_e of the
@@ -77,10 +91,10 @@ MatrixInspector::MatrixInspector(const SceneDocument& document, QWidget* parent)
   matrixArea_ = new QWidget;
   matrixLayout_ = new QVBoxLayout(matrixArea_);
   matrixLayout_->setContentsMargins(2, 2, 2, 2);
-  auto* scroll = new QScrollArea(this);
-  scroll->setWidgetResizable(true);
-  scroll->setWidget(matrixArea_);
-  layout->addWidget(scroll, 1);
+  scroll_ = new QScrollArea(this);
+  scroll_->setWidgetResizable(true);
+  scroll_->setWidget(matrixArea_);
+  layout->addWidget(scroll_, 1);
 
   connect(copyText_, &QPushButton::clicked, this,
           [this] { QApplication::clipboard()->setText(plainText()); });
@@ -111,6 +125,27 @@ QString MatrixInspector::latexText() const {
 void MatrixInspector::refreshNow() {
   refreshTimer_.stop();
   refresh();
+}
+
+void MatrixInspector::setHighlightedMatrix(const QString& key) {
+  highlighted_ = key;
+  scrollToHighlight_ = !key.isEmpty();
+  rebuildView();
+}
+
+void MatrixInspector::setRatesHidden(bool hidden) {
+  if (hidden == ratesHidden_)
+    return;
+  ratesHidden_ = hidden;
+  refresh();
+}
+
+QLabel* MatrixInspector::matrixTitle(const QString& key) const {
+  for (std::size_t k = 0; k < matrices_.size(); ++k)
+    if (QString::fromStdString(matrices_[k].key) == key &&
+        matrixLayout_->count() > static_cast<int>(2 * k))
+      return qobject_cast<QLabel*>(matrixLayout_->itemAt(2 * k)->widget());
+  return nullptr;
 }
 
 void MatrixInspector::showEvent(QShowEvent* event) {
@@ -222,6 +257,12 @@ void MatrixInspector::refresh() {
       resolver_.resolve(step_.jacobian, taskRate, step_.extra, step_.secondary, step_.resolution);
     }
     matrices_ = stepMatrices(problem, step_, document_.posture(), taskRate, rateEquation, rateNote);
+    if (ratesHidden_)
+      matrices_.erase(std::remove_if(matrices_.begin(), matrices_.end(),
+                                     [](const LabelledMatrix& matrix) {
+                                       return matrix.role == MatrixRole::Rate;
+                                     }),
+                      matrices_.end());
     if (!step_.resolution.ok())
       problemText = QString::fromStdString(step_.resolution.message);
   } catch (const std::exception& error) {
@@ -247,34 +288,35 @@ void MatrixInspector::rebuildView() {
     delete item->widget();
     delete item;
   }
-  QFont mono = QFontDatabase::systemFont(QFontDatabase::FixedFont);
-  mono.setPointSize(kMatrixFontPoints);
   while (matrixLayout_->count() < wanted) {
-    auto* title = new QLabel(matrixArea_);
-    QFont titleFont = title->font();
-    titleFont.setPointSize(kTitleFontPoints);
-    title->setFont(titleFont);
-    title->setWordWrap(true);
-    auto* body = new QLabel(matrixArea_);
-    body->setFont(mono);
-    body->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    body->setContentsMargins(12, 0, 0, 8);
-    matrixLayout_->addWidget(title);
-    matrixLayout_->addWidget(body);
+    matrixLayout_->addWidget(newMatrixTitleLabel(matrixArea_));
+    matrixLayout_->addWidget(newMatrixBodyLabel(matrixArea_));
   }
   matrixLayout_->addStretch(1);
+  QLabel* marked = nullptr;
   for (std::size_t k = 0; k < matrices_.size(); ++k) {
     const LabelledMatrix& matrix = matrices_[k];
-    QString title = "<b>" + QString::fromStdString(shownName(matrix)).toHtmlEscaped() + "</b>";
-    if (!matrix.equation.empty())
-      title += "&nbsp;&nbsp;(" +
-               QString::fromStdString(equationReference(matrix.equation)).toHtmlEscaped() + ")";
-    if (!matrix.note.empty())
-      title += " <i>" + QString::fromStdString(matrix.note).toHtmlEscaped() + "</i>";
     auto* titleLabel = qobject_cast<QLabel*>(matrixLayout_->itemAt(2 * k)->widget());
     auto* bodyLabel = qobject_cast<QLabel*>(matrixLayout_->itemAt(2 * k + 1)->widget());
-    titleLabel->setText(title);
-    bodyLabel->setText(QString::fromStdString(formatMatrixBody(shownValue(matrix))));
+    showMatrix(*titleLabel, *bodyLabel, matrix);
+    const bool highlighted =
+        !highlighted_.isEmpty() && QString::fromStdString(matrix.key) == highlighted_;
+    markLabel(*titleLabel, highlighted);
+    markLabel(*bodyLabel, highlighted);
+    if (highlighted)
+      marked = titleLabel;
+  }
+  // Scrolled to once when a step asks for it, not at every refresh: the class may scroll on.
+  if (marked && scrollToHighlight_) {
+    scrollToHighlight_ = false;
+    QTimer::singleShot(0, this, [this, title = QPointer<QLabel>(marked)] {
+      if (!title)
+        return;
+      const int bodyIndex = matrixLayout_->indexOf(title) + 1;
+      if (QLayoutItem* body = matrixLayout_->itemAt(bodyIndex); body && body->widget())
+        scroll_->ensureWidgetVisible(body->widget(), 10, 10);
+      scroll_->ensureWidgetVisible(title, 10, 10);
+    });
   }
 }
 

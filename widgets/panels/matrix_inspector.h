@@ -15,6 +15,8 @@
 /// The inspector reads the document and resolves the step again with its own resolver (with
 /// keepMatrices), so it never changes the scene. It shows the live step, the rates of rates
 /// mode, or the trajectory at the cursor; while running it refreshes at most 10 times a second.
+/// A lesson step may frame one matrix (setHighlightedMatrix) and, for an exercise not yet
+/// tried, leave out q-dot, its answer (setRatesHidden).
 
 #include <QTimer>
 #include <QWidget>
@@ -51,6 +53,14 @@ class MatrixInspector : public QWidget {
   QPushButton* copyLatexButton() const { return copyLatex_; }
   /// Resolves the step and rebuilds the view at once (for tests, and before a grab).
   void refreshNow();
+  /// Frames the matrix of `key` (a methodMatrices() key, "J_e") and scrolls it into view;
+  /// empty: none.
+  void setHighlightedMatrix(const QString& key);
+  const QString& highlightedMatrix() const { return highlighted_; }
+  /// Leaves out q-dot and its parts (MatrixRole::Rate) while `hidden`.
+  void setRatesHidden(bool hidden);
+  /// The title label of the matrix shown under `key`, or nullptr.
+  QLabel* matrixTitle(const QString& key) const;
 
  protected:
   void showEvent(QShowEvent* event) override;
@@ -77,6 +87,10 @@ class MatrixInspector : public QWidget {
   QLabel* headingLabel_{nullptr};
   QWidget* matrixArea_{nullptr};
   QVBoxLayout* matrixLayout_{nullptr};
+  class QScrollArea* scroll_{nullptr};
+  QString highlighted_;
+  bool scrollToHighlight_{false};
+  bool ratesHidden_{false};
   QPushButton* copyText_{nullptr};
   QPushButton* copyLatex_{nullptr};
   QTimer refreshTimer_;
