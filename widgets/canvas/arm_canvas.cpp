@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include "canvas/canvas_handles.h"
 #include "canvas/canvas_layout.h"
@@ -98,6 +99,14 @@ void ArmCanvas::setPoseMode(bool on) {
 
 void ArmCanvas::setShowRates(bool on) {
   overlays_.rates = on;
+  update();
+}
+
+void ArmCanvas::setLessonMarks(std::vector<LessonHighlight> highlights, bool armLabels,
+                               bool ratesHidden) {
+  overlays_.highlights = std::move(highlights);
+  overlays_.armLabels = armLabels;
+  overlays_.ratesHidden = ratesHidden;
   update();
 }
 

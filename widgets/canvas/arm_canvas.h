@@ -62,6 +62,10 @@ class ArmCanvas : public QWidget, private GestureHost {
   bool poseMode() const { return poseMode_; }
   /// Draw the joint rates as arrows with their values (on by default).
   void setShowRates(bool on);
+  /// A lesson step's marks (canvas_style.h): halos on what it points at, the arm's labels of
+  /// an exercise, and q-dot hidden while an exercise asks for it.
+  void setLessonMarks(std::vector<LessonHighlight> highlights, bool armLabels, bool ratesHidden);
+  const CanvasOverlays& overlays() const { return overlays_; }
   /// Draw the velocity ellipse at the end-effector (singular values of J_e).
   void setShowManipulability(bool on);
   /// Draw a unit null-space direction of J_e on the joints.

@@ -42,8 +42,11 @@ void CanvasPainter::drawAll(const CanvasHandle& hovered, const CanvasOverlays& o
   drawObstacles();
   drawPaths(hovered);
   drawLimitGauges(hovered);
+  drawHighlights(overlays.highlights);
   drawGhosts();
   drawArm();
+  if (overlays.armLabels)
+    drawArmLabels();
   if (overlays.armEditing)
     drawLinkLengthHandles(hovered);
   drawCriticalPoints();
@@ -51,7 +54,7 @@ void CanvasPainter::drawAll(const CanvasHandle& hovered, const CanvasOverlays& o
     drawManipulability();
   if (overlays.nullSpace)
     drawNullSpace();
-  if (overlays.rates)
+  if (overlays.rates && !overlays.ratesHidden)
     drawJointRates();
   if (document_.mode() == RunMode::Rates)
     drawTaskRate(hovered.kind == CanvasHandle::Kind::TaskRate);

@@ -52,6 +52,10 @@ class CanvasPainter {
   void drawStroke(const std::vector<Eigen::Vector2d>& stroke);
   void drawLimitGauges(const CanvasHandle& hovered);
   void drawArm();
+  /// A lesson step's highlights, each a halo under what it names (canvas_highlight_painting.cpp).
+  void drawHighlights(const std::vector<LessonHighlight>& highlights);
+  /// The labels of an exercise's drawing: q1..qn at the joints, l1..ln beside the links.
+  void drawArmLabels();
   /// A circle run's posture at the end of each cycle, as faint arms (the drift of Klein and
   /// Huang's repeatability lesson).
   void drawCycleGhosts(const std::vector<Eigen::VectorXd>& postures);

@@ -5,6 +5,10 @@
 
 #include <QColor>
 
+#include <vector>
+
+#include "redlab/scenario/lesson.h"
+
 namespace redlab::gui::style {
 
 inline const QColor kBlack{0, 0, 0};
@@ -21,6 +25,10 @@ inline const QColor kGrid{228, 228, 228};
 inline const QColor kGridMajor{200, 200, 200};
 inline const QColor kBackground{252, 252, 250};
 inline const QColor kObstacleBody{150, 150, 150};
+/// A lesson's highlight: a wide translucent amber halo with a dark orange rim, which reads on
+/// a washed-out projector image and is not one of the scene's own colours at full strength.
+inline const QColor kHighlightHalo{255, 190, 0, 120};
+inline const QColor kHighlightRim{200, 80, 0};
 
 /// Compare mode: colour and line style of ghost arm `index` (distinct from the scene's blue).
 inline QColor ghostColour(int index) {
@@ -71,6 +79,12 @@ struct CanvasOverlays {
   Qt::Corner legendCorner{Qt::TopRightCorner};
   /// The workspace and singularity shading under the arm, with its legend rows (or none).
   const WorkspaceOverlay* workspace{nullptr};
+  /// A lesson step's highlights: what its text points at, each under a halo.
+  std::vector<LessonHighlight> highlights{};
+  /// An exercise's drawing of the arm it assumes: q1..qn at the joints, l1..ln on the links.
+  bool armLabels{false};
+  /// An exercise the student has not tried yet: q-dot (its answer) stays off the canvas.
+  bool ratesHidden{false};
 };
 
 }  // namespace redlab::gui
