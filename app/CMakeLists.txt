@@ -40,6 +40,7 @@ if(REDLAB_BUILD_GUI)
     gui/hover_line.cpp
     gui/main_menus.cpp
     gui/main_window.cpp
+    gui/main_window_lesson.cpp
     gui/screen_fit.cpp
     gui/window_messages.cpp
     gui/window_settings.cpp

@@ -22,6 +22,7 @@ add_library(redlab_widgets STATIC
   canvas/canvas_layout.cpp
   canvas/canvas_legend.cpp
   canvas/canvas_rate_painting.cpp
+  canvas/canvas_highlight_painting.cpp
   canvas/canvas_scene_painting.cpp
   canvas/canvas_path_painting.cpp
   canvas/canvas_path_cache.cpp
@@ -31,6 +32,9 @@ add_library(redlab_widgets STATIC
   controls/number_field.cpp
   panels/svd_panel.cpp
   panels/matrix_inspector.cpp
+  panels/matrix_text_view.cpp
+  panels/lesson_panel.cpp
+  panels/exercise_box.cpp
   panels/solver_panel.cpp
   panels/run_controls.cpp
   panels/status_readout.cpp

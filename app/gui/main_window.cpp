@@ -24,6 +24,7 @@
 #include "panels/arm_editor_panel.h"
 #include "panels/compare_panel.h"
 #include "panels/example_browser.h"
+#include "panels/lesson_panel.h"
 #include "panels/matrix_inspector.h"
 #include "panels/run_controls.h"
 #include "panels/self_motion_panel.h"
@@ -61,6 +62,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resizeDocks({plotDock_}, {240}, Qt::Vertical);  // balanceDocks() trims it on short screens
   buildInsightTabs();
   wireInsightPanels();
+  buildLessonTab();
   // Last: the saved dock layout names docks that the lines above create.
   restoreWindowSettings(*this, *canvas_, *menus_->presentation(), [this] { fitToScreen(*this); });
   // Until a file or an example is opened, Reset to the example brings back the start-up scene.
@@ -270,6 +272,8 @@ void MainWindow::showArmEditor() {
 
 void MainWindow::showLoadedScene() {
   canvas_->fitToScene();
+  if (lesson_->openLesson())
+    return;  // its first step says what to show
   if (document_->ghosts().empty())
     return;
   // A comparison is of runs (Sec. 2.3: the same plan for every arm): open it planned, in

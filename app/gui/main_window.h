@@ -17,6 +17,10 @@
 class QDockWidget;
 class QTabWidget;
 
+namespace redlab {
+enum class LessonView;
+}
+
 namespace redlab::gui {
 
 class StatusLabel;
@@ -27,6 +31,7 @@ class ComparePanel;
 class SelfMotionPanel;
 class ExampleBrowser;
 class FileActions;
+class LessonPanel;
 class MainMenus;
 class MatrixInspector;
 class PlotPanel;
@@ -54,6 +59,7 @@ class MainWindow : public QMainWindow {
   SelfMotionPanel* selfMotionPanel() const { return selfMotion_; }
   ArmEditorPanel* armEditor() const { return armEditor_; }
   StatusReadout* readout() const { return readout_; }
+  LessonPanel* lessonPanel() const { return lesson_; }
   SceneUndo& undo() const { return *undo_; }
   /// Arm > Edit arm: brings the side panel's Arm tab to the front.
   void showArmEditor();
@@ -117,6 +123,11 @@ class MainWindow : public QMainWindow {
   void showDocumentStatus();
   /// A scene was opened, made new or reset: fit it, and open a comparison planned.
   void showLoadedScene();
+  /// The "Lesson" side tab (hidden while the scene has no lesson), its requests wired, and
+  /// Page Down and Page Up as its Next and Back wherever the focus is (main_window_lesson.cpp).
+  void buildLessonTab();
+  /// Brings a lesson step's view to the front: a plot tab, a side tab, the compare table.
+  void showLessonView(LessonView view, const QString& matrix);
   /// Gives the side panel the width its tabs need and the canvas half the height (screen_fit.h).
   void balanceDocks();
 
@@ -136,6 +147,7 @@ class MainWindow : public QMainWindow {
   StatusReadout* readout_{nullptr};
   SvdPanel* svdPanel_{nullptr};
   MatrixInspector* matrixInspector_{nullptr};
+  LessonPanel* lesson_{nullptr};
   StatusLabel* status_{nullptr};
   SceneUndo* undo_{nullptr};
   FileActions* files_{nullptr};

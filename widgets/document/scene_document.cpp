@@ -221,6 +221,18 @@ void SceneDocument::reset() {
   reported(session_.reset(), std::move(before));
 }
 
+QString SceneDocument::showLessonState(const Scenario& scene, const LessonState& state) {
+  const std::string problem = applyLessonState(session_, scene, state);
+  publish();
+  return QString::fromStdString(problem);
+}
+
+QString SceneDocument::showLessonTime(double time) {
+  const std::string problem = redlab::showLessonTime(session_, time);
+  publish();
+  return QString::fromStdString(problem);
+}
+
 void SceneDocument::publish() {
   const unsigned changes = session_.takeChanges();
   if (changes & kPlanningChanged)

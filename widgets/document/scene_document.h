@@ -26,6 +26,7 @@
 
 #include "redlab/session/lab_defaults.h"
 #include "redlab/session/lab_session.h"
+#include "redlab/session/lesson_state.h"
 
 namespace redlab::gui {
 
@@ -193,6 +194,12 @@ class SceneDocument : public QObject {
   void stepCursor(int delta);
   /// Back to the start: the cursor to 0 in trajectory mode, the scenario's initial posture live.
   void reset();
+  /// Shows the state of a lesson step of `scene`, the scenario as it was opened
+  /// (applyLessonState(), redlab/session/lesson_state.h). Not an edit: it reaches no undo
+  /// history. Returns why not, or empty.
+  QString showLessonState(const Scenario& scene, const LessonState& state);
+  /// The trajectory cursor at the sample nearest `time` (s), for a step whose run landed late.
+  QString showLessonTime(double time);
 
  signals:
   /// The structure changed: arm, limits, obstacles, tasks, method or parameters.

@@ -1,0 +1,106 @@
+// MainWindow's Lesson tab: where a step's requests go (the state to the document, not an edit;
+// its view to the plots, the side tabs or the compare table; its marks to the canvas and the
+// matrix inspector), and the presenter's keys.
+#include <QAction>
+#include <QDockWidget>
+#include <QTabWidget>
+
+#include "canvas/arm_canvas.h"
+#include "document/scene_document.h"
+#include "main_window.h"
+#include "panels/lesson_panel.h"
+#include "panels/matrix_inspector.h"
+#include "panels/self_motion_panel.h"
+#include "panels/svd_panel.h"
+#include "plots/plot_panel.h"
+
+namespace redlab::gui {
+
+void MainWindow::buildLessonTab() {
+  lesson_ = new LessonPanel(*document_);
+  const int tab = sidePanel_->addTab(lesson_, "Lesson");
+  sidePanel_->setTabVisible(tab, false);
+  connect(lesson_, &LessonPanel::stateRequested, this,
+          [this](const Scenario& scene, const LessonState& state) {
+            showRequestResult(document_->showLessonState(scene, state));
+          });
+  connect(lesson_, &LessonPanel::timeRequested, this,
+          [this](double time) { showRequestResult(document_->showLessonTime(time)); });
+  connect(lesson_, &LessonPanel::viewRequested, this,
+          [this](LessonView view, const QString& matrix) { showLessonView(view, matrix); });
+  connect(lesson_, &LessonPanel::marksChanged, this,
+          [this](const std::vector<LessonHighlight>& highlights, bool armLabels, bool ratesHidden,
+                 const QString& matrix) {
+            canvas_->setLessonMarks(highlights, armLabels, ratesHidden);
+            matrixInspector_->setRatesHidden(ratesHidden);
+            matrixInspector_->setHighlightedMatrix(matrix);
+          });
+
+  // A presenter's remote sends Page Down and Page Up: they walk the lesson whatever has the
+  // focus (the number fields leave them to the window). Off without a lesson, so that the
+  // keys keep their usual meaning elsewhere.
+  auto* next = new QAction(tr("Next lesson step"), this);
+  next->setObjectName("lessonNext");
+  next->setShortcut(QKeySequence(Qt::Key_PageDown));
+  auto* back = new QAction(tr("Previous lesson step"), this);
+  back->setObjectName("lessonBack");
+  back->setShortcut(QKeySequence(Qt::Key_PageUp));
+  for (QAction* action : {next, back}) {
+    action->setShortcutContext(Qt::ApplicationShortcut);
+    action->setEnabled(false);
+    addAction(action);
+  }
+  connect(next, &QAction::triggered, lesson_, &LessonPanel::next);
+  connect(back, &QAction::triggered, lesson_, &LessonPanel::back);
+  connect(lesson_, &LessonPanel::lessonChanged, this, [this, tab, next, back](bool hasLesson) {
+    next->setEnabled(hasLesson);
+    back->setEnabled(hasLesson);
+    sidePanel_->setTabVisible(tab, hasLesson);
+    if (!hasLesson)
+      return;
+    sideDock_->show();
+    sideDock_->raise();
+    sidePanel_->setCurrentWidget(lesson_);
+  });
+}
+
+void MainWindow::showLessonView(LessonView view, const QString& matrix) {
+  const auto plot = [this](PlotKind kind) {
+    plotDock_->show();
+    plotDock_->raise();
+    plots_->showPlot(kind);
+  };
+  const auto side = [this](QWidget* panel) {
+    sideDock_->show();
+    sideDock_->raise();
+    sidePanel_->setCurrentWidget(panel);
+  };
+  switch (view) {
+    case LessonView::None:
+      return;
+    case LessonView::JointPositions:
+      return plot(PlotKind::JointPositions);
+    case LessonView::JointRates:
+      return plot(PlotKind::JointRates);
+    case LessonView::Position:
+      return plot(PlotKind::Position);
+    case LessonView::Velocity:
+      return plot(PlotKind::Velocity);
+    case LessonView::TrackingError:
+      return plot(PlotKind::TrackingError);
+    case LessonView::Svd:
+      return side(svdPanel_);
+    case LessonView::Matrices:
+      side(matrixInspector_);
+      matrixInspector_->setHighlightedMatrix(matrix);
+      return;
+    case LessonView::SelfMotion:
+      return side(selfMotion_);
+    case LessonView::Compare:
+      compareDock_->show();
+      compareDock_->raise();
+      return;
+  }
+}
+
+}  // namespace redlab::gui
