@@ -4,6 +4,7 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QTabWidget>
+#include <QTimer>
 
 #include "canvas/arm_canvas.h"
 #include "document/scene_document.h"
@@ -18,8 +19,12 @@ namespace redlab::gui {
 
 void MainWindow::buildLessonTab() {
   lesson_ = new LessonPanel(*document_);
-  const int tab = sidePanel_->addTab(lesson_, "Lesson");
-  sidePanel_->setTabVisible(tab, false);
+  // First, where a crowded bar (presentation mode on a 1280 px screen) still shows it; hidden
+  // while the scene has no lesson, so the other tabs keep their room.
+  QWidget* shown = sidePanel_->currentWidget();
+  sidePanel_->insertTab(0, lesson_, "Lesson");
+  sidePanel_->setTabVisible(0, false);
+  sidePanel_->setCurrentWidget(shown);
   connect(lesson_, &LessonPanel::stateRequested, this,
           [this](const Scenario& scene, const LessonState& state) {
             showRequestResult(document_->showLessonState(scene, state));
@@ -52,10 +57,12 @@ void MainWindow::buildLessonTab() {
   }
   connect(next, &QAction::triggered, lesson_, &LessonPanel::next);
   connect(back, &QAction::triggered, lesson_, &LessonPanel::back);
-  connect(lesson_, &LessonPanel::lessonChanged, this, [this, tab, next, back](bool hasLesson) {
+  connect(lesson_, &LessonPanel::lessonChanged, this, [this, next, back](bool hasLesson) {
     next->setEnabled(hasLesson);
     back->setEnabled(hasLesson);
-    sidePanel_->setTabVisible(tab, hasLesson);
+    sidePanel_->setTabVisible(sidePanel_->indexOf(lesson_), hasLesson);
+    // One tab more or less: the side panel's width follows its tabs.
+    QTimer::singleShot(0, this, &MainWindow::balanceDocks);
     if (!hasLesson)
       return;
     sideDock_->show();

@@ -150,7 +150,9 @@ TEST_F(LessonPanelTest, PageDownAndPageUpWalkTheStepsAlsoFromANumberField) {
   open(lessonOnExample26());
   NumberField* field = window_->solverPanel()->findChild<NumberField*>();
   ASSERT_NE(field, nullptr);
-  sideTabs().setCurrentIndex(0);  // the solver panel, where the field is
+  for (int tab = 0; tab < sideTabs().count(); ++tab)
+    if (sideTabs().tabText(tab) == "Solver")
+      sideTabs().setCurrentIndex(tab);  // where the field is
   field->setFocus(Qt::OtherFocusReason);
   ASSERT_EQ(QApplication::focusWidget(), field);
   QTest::keyClick(field, Qt::Key_PageDown);
@@ -196,7 +198,8 @@ TEST_F(LessonPanelTest, AStepShowsItsModeTimeMethodAndView) {
   EXPECT_EQ(inspector().highlightedMatrix(), "J_e");
   QLabel* title = inspector().matrixTitle("J_e");
   ASSERT_NE(title, nullptr);
-  EXPECT_EQ(title->frameShape(), QFrame::Box);
+  EXPECT_FALSE(title->styleSheet().isEmpty());
+  EXPECT_TRUE(inspector().matrixTitle("q")->styleSheet().isEmpty());
 }
 
 TEST_F(LessonPanelTest, BackToThisStepRestoresTheStepAfterTheUserLeftIt) {
