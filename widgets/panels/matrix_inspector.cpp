@@ -24,19 +24,24 @@
 namespace redlab::gui {
 namespace {
 
-// A lesson's frame around a matrix: the canvas's highlight colours (canvas_style.h).
-void markLabel(QLabel& label, bool marked) {
-  label.setAutoFillBackground(marked);
-  QPalette palette = label.parentWidget() ? label.parentWidget()->palette() : label.palette();
-  if (marked) {
-    palette.setColor(QPalette::Window, QColor(255, 236, 170));
-    palette.setColor(QPalette::Light, style::kHighlightRim);
-    palette.setColor(QPalette::Dark, style::kHighlightRim);
-    palette.setColor(QPalette::WindowText, QColor(0, 0, 0));
-  }
-  label.setPalette(palette);
-  label.setFrameShape(marked ? QFrame::Box : QFrame::NoFrame);
-  label.setLineWidth(marked ? 2 : 1);
+// A lesson's frame around a matrix, its title and numbers as one block, in the canvas's
+// highlight colours (canvas_style.h); the sheet names no font, so the labels keep theirs. Set
+// only when it changes: a new sheet re-polishes the label, and the inspector refreshes 10 times
+// a second while running.
+void markLabel(QLabel& label, bool marked, bool top) {
+  const QColor rim = style::kHighlightRim;
+  const QString sheet =
+      !marked
+          ? QString()
+          : QString(
+                "QLabel { background: rgb(255, 236, 170); border: 2px solid rgb(%1, "
+                "%2, %3); %4 }")
+                .arg(rim.red())
+                .arg(rim.green())
+                .arg(rim.blue())
+                .arg(top ? "border-bottom: none; padding: 2px 4px 0px 4px;" : "border-top: none;");
+  if (label.styleSheet() != sheet)
+    label.setStyleSheet(sheet);
 }
 
 // The core's matrices of the step without the SVD factors, which the inspector leaves to the
@@ -301,8 +306,8 @@ void MatrixInspector::rebuildView() {
     showMatrix(*titleLabel, *bodyLabel, matrix);
     const bool highlighted =
         !highlighted_.isEmpty() && QString::fromStdString(matrix.key) == highlighted_;
-    markLabel(*titleLabel, highlighted);
-    markLabel(*bodyLabel, highlighted);
+    markLabel(*titleLabel, highlighted, true);
+    markLabel(*bodyLabel, highlighted, false);
     if (highlighted)
       marked = titleLabel;
   }
