@@ -137,9 +137,8 @@ void CanvasPainter::drawArmLabels() {
     const QPointF b = view_.toPixels(points.col(i + 1));
     QPointF along = b - a;
     const double length = std::hypot(along.x(), along.y());
-    if (!(length > 1e-9))
-      continue;
-    along /= length;
+    // A link of no length points nowhere: its joint's label goes above it.
+    along = length > 1e-9 ? along / length : QPointF(1.0, 0.0);
     const QPointF normal(along.y(), -along.x());  // left of the link, on screen
     const QColor ink = style::kBlue.darker(140);
     // The joint's variable just past the joint, on the side of the link's left.
@@ -149,7 +148,10 @@ void CanvasPainter::drawArmLabels() {
     const QRectF jointBox =
         labels.place(a, jointSize, std::atan2(jointSide.y(), jointSide.x()), gap);
     drawLabelIn(jointBox, joint, ink);
-    // The link's length at its middle, on the other side.
+    // The link's length at its middle, on the other side; a link of no length (the PRR arm's
+    // first, where the slide is the joint) has none to name.
+    if (model.joints[i].length <= 0.0)
+      continue;
     const QString link = QString("l%1").arg(i + 1);
     const QSizeF linkSize(metrics.horizontalAdvance(link) + 6, metrics.height() + 4);
     const QPointF middle = 0.5 * (a + b);
