@@ -52,6 +52,7 @@ add_library(redlab_core STATIC
   src/scenario/scenario_read_method.cpp
   src/scenario/scenario_read_path.cpp
   src/scenario/scenario_read_tasks.cpp
+  src/scenario/scenario_read_lesson.cpp
   src/scenario/lesson.cpp
   src/scenario/scenario_reader.cpp
   src/scenario/scenario_writer.cpp

@@ -1,5 +1,7 @@
 #include "redlab/scenario/lesson.h"
 
+#include "redlab/scenario/scenario.h"
+
 namespace redlab {
 
 const std::string& LocalizedText::in(const std::string& language) const {
@@ -9,6 +11,18 @@ const std::string& LocalizedText::in(const std::string& language) const {
   if (found != translations.end() && !found->second.empty())
     return found->second;
   return english;
+}
+
+LessonMode defaultLessonMode(const Scenario& scenario) {
+  return scenario.velocity ? LessonMode::Rates : LessonMode::Trajectory;
+}
+
+LessonMode lessonMode(const Scenario& scenario, const LessonState& state) {
+  return state.mode.value_or(defaultLessonMode(scenario));
+}
+
+const ResolverSettings& lessonSettings(const Scenario& scenario, const LessonState& state) {
+  return state.method ? *state.method : scenario.problem.settings;
 }
 
 const char* lessonModeName(LessonMode mode) {

@@ -98,6 +98,62 @@ inline const NameTable<ScenarioCost::Type>& costTypeNames() {
   return table;
 }
 
+// The lesson's words are lesson.h's (lessonModeName() and its siblings); these tables list
+// the values a file may name, so the reader's "expected one of" and the writer agree.
+inline const NameTable<LessonMode>& lessonModeNames() {
+  static const NameTable<LessonMode> table = [] {
+    NameTable<LessonMode> names;
+    for (LessonMode mode : {LessonMode::Live, LessonMode::Rates, LessonMode::Trajectory})
+      names.push_back({mode, lessonModeName(mode)});
+    return names;
+  }();
+  return table;
+}
+
+// LessonView::None is the absent "view", never a word of the file.
+inline const NameTable<LessonView>& lessonViewNames() {
+  static const NameTable<LessonView> table = [] {
+    NameTable<LessonView> names;
+    for (LessonView view :
+         {LessonView::JointPositions, LessonView::JointRates, LessonView::Position,
+          LessonView::Velocity, LessonView::TrackingError, LessonView::Svd, LessonView::Matrices,
+          LessonView::SelfMotion, LessonView::Compare})
+      names.push_back({view, lessonViewName(view)});
+    return names;
+  }();
+  return table;
+}
+
+inline const NameTable<LessonHighlight::Kind>& highlightKindNames() {
+  using Kind = LessonHighlight::Kind;
+  static const NameTable<Kind> table = [] {
+    NameTable<Kind> names;
+    for (Kind kind :
+         {Kind::Link, Kind::Joint, Kind::Obstacle, Kind::LimitBuffer, Kind::Target, Kind::Matrix})
+      names.push_back({kind, highlightKindName(kind)});
+    return names;
+  }();
+  return table;
+}
+
+inline const NameTable<AnswerKind>& answerKindNames() {
+  static const NameTable<AnswerKind> table = [] {
+    NameTable<AnswerKind> names;
+    for (AnswerKind kind :
+         {AnswerKind::DegreeOfRedundancy, AnswerKind::Jacobian, AnswerKind::JointRates,
+          AnswerKind::FinalPosture, AnswerKind::FinalPosition})
+      names.push_back({kind, answerKindName(kind)});
+    return names;
+  }();
+  return table;
+}
+
+/// The languages a lesson text may be given in: the app's, English first and required.
+inline const std::vector<const char*>& lessonLanguageKeys() {
+  static const std::vector<const char*> keys = {"en", "de"};
+  return keys;
+}
+
 template <typename Value>
 std::optional<Value> valueOf(const NameTable<Value>& table, const std::string& key) {
   for (const auto& entry : table)

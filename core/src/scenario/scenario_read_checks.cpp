@@ -10,6 +10,19 @@
 #include "scenario/scenario_reader_detail.h"
 
 namespace redlab::scenario_detail {
+
+std::string augmentedRowsProblem(const Scenario& scenario, const ResolverSettings& settings, int n,
+                                 int m) {
+  if (!methodInfo(settings.method).needsRedundancyRows)
+    return {};
+  // The rows the tasks stack among the file's obstacles, counted by the tasks themselves.
+  const int rows = taskRowCount(scenario.problem, Environment(scenario.obstacles));
+  if (n - m >= 0 && rows == n - m)
+    return {};
+  return "the augmented method needs exactly n - m = " + std::to_string(n - m) +
+         " task rows (Eq. 2.36), these tasks have " + std::to_string(rows);
+}
+
 void checkTasksAgainstMethod(const Field& root, const Scenario& scenario, int n, int m,
                              WarningList& warnings) {
   const MethodInfo& info = methodInfo(scenario.problem.settings.method);
@@ -21,15 +34,12 @@ void checkTasksAgainstMethod(const Field& root, const Scenario& scenario, int n,
                                 "(their error is reported)");
   if (!info.needsRedundancyRows)
     return;
-  // The rows the tasks stack among the file's obstacles, counted by the tasks themselves.
-  const int rows = taskRowCount(scenario.problem, Environment(scenario.obstacles));
   const bool partTime =
       std::any_of(scenario.tasks.begin(), scenario.tasks.end(),
                   [](const ScenarioTask& task) { return taskDescription(task.type).partTime; });
-  if (n - m < 0 || rows != n - m)
-    throw ScenarioError(scenario.source, tasksPath,
-                        "the augmented method needs exactly n - m = " + std::to_string(n - m) +
-                            " task rows (Eq. 2.36), these tasks have " + std::to_string(rows));
+  if (const std::string problem = augmentedRowsProblem(scenario, scenario.problem.settings, n, m);
+      !problem.empty())
+    throw ScenarioError(scenario.source, tasksPath, problem);
   if (partTime)
     warnings.add(tasksPath,
                  "part-time tasks (joint_limits, obstacles) have zero rows while "

@@ -41,8 +41,8 @@ constexpr std::size_t kMaxNameLength = 64;
 int readVersion(const Field& field) {
   const double version = field.number();
   if (version != std::floor(version) || version < 1.0)
-    field.fail("must be the whole number " + std::to_string(kScenarioFormatVersion) + ", got " +
-               formatNumber(version));
+    field.fail("must be a whole number from 1 to " + std::to_string(kScenarioFormatVersion) +
+               ", got " + formatNumber(version));
   if (version > kScenarioFormatVersion)
     field.fail("version " + formatNumber(version) + " is newer than this program reads (" +
                std::to_string(kScenarioFormatVersion) + "); update Redundancy Lab");
@@ -75,8 +75,8 @@ Scenario parseScenario(const std::string& text, const std::string& sourceName) {
     root.fail("a scenario is a JSON object, got " + scenario_detail::describeType(document));
   root.allowOnly({"version", "name", "title", "description", "arm", "task_space", "initial_posture",
                   "target", "path", "trajectory", "velocity", "method", "tasks", "cost",
-                  "obstacles", "compare"});
-  readVersion(root.member("version"));
+                  "obstacles", "compare", "lesson"});
+  const int version = readVersion(root.member("version"));
 
   Scenario scenario;
   scenario.source = sourceName;
@@ -155,6 +155,12 @@ Scenario parseScenario(const std::string& text, const std::string& sourceName) {
   crossCheck(root, scenario, n, m, warnings);
   rebuildScenarioProblem(scenario);
   checkTasksAgainstMethod(root, scenario, n, m, warnings);
+  if (const auto lesson = root.optionalMember("lesson")) {
+    if (version < kLessonFormatVersion)
+      lesson->fail("a lesson needs \"version\": " + std::to_string(kLessonFormatVersion) +
+                   " (this file says " + std::to_string(version) + ")");
+    scenario.lesson = scenario_detail::readLesson(*lesson, scenario, n, m);
+  }
   return scenario;
 }
 

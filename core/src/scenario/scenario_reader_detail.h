@@ -4,7 +4,8 @@
 /// (docs/scenario-format.md): scenario_read_arm.cpp (the arm and what it can reach),
 /// scenario_read_path.cpp (path and trajectory), scenario_read_method.cpp (the method, as the
 /// catalogue describes it), scenario_read_tasks.cpp (tasks, cost and obstacles) and
-/// scenario_read_checks.cpp (the checks across sections). Internal to the core.
+/// scenario_read_checks.cpp (the checks across sections) and scenario_read_lesson.cpp (the
+/// lesson, format version 2). Internal to the core.
 
 #include <cstddef>
 #include <limits>
@@ -122,8 +123,19 @@ Obstacle readObstacle(const Field& field, int n);
 
 /// The checks that need several sections, before the problem's tasks are built.
 void crossCheck(const Field& root, const Scenario& scenario, int n, int m, WarningList& warnings);
+/// Why the scene's tasks do not fit the augmented method when `settings` is that method (it
+/// needs n - m task rows, Eq. 2.36); empty when they fit or the method is another. Needs the
+/// problem's tasks built (rebuildScenarioProblem()).
+std::string augmentedRowsProblem(const Scenario& scenario, const ResolverSettings& settings, int n,
+                                 int m);
 /// The checks of the tasks against the method, once rebuildScenarioProblem() has built them.
 void checkTasksAgainstMethod(const Field& root, const Scenario& scenario, int n, int m,
                              WarningList& warnings);
+
+// -- the lesson (scenario_read_lesson.cpp) ------------------------------------------------
+
+/// The "lesson" member, checked against the scene read so far (its problem built and its
+/// tasks checked): T, the compare list, the joints, obstacles and the method's matrices.
+Lesson readLesson(const Field& field, const Scenario& scenario, int n, int m);
 
 }  // namespace redlab::scenario_detail

@@ -1,8 +1,8 @@
-// toJson(): Scenario -> version-1 document, in the field order of docs/scenario-format.md; the
-// method's and the tasks' members as their catalogues (method_description.h,
-// task_description.h) name and order them.
-// Numbers are written in the shortest form that reads back to the same double, so
-// parseScenario(toJson(s)) reproduces s exactly.
+// toJson(): Scenario -> version-1 document (version 2 with a lesson), in the field order of
+// docs/scenario-format.md; the method's and the tasks' members as their catalogues
+// (method_description.h, task_description.h) name and order them. Numbers are written in the
+// shortest form that reads back to the same double, so parseScenario(toJson(s)) reproduces s
+// exactly.
 
 #include <algorithm>
 #include <cmath>
@@ -186,8 +186,87 @@ Json obstacleJson(const Obstacle& obstacle) {
   return entry;
 }
 
+// A text without translations is the plain string a person writes; with them, the object
+// with English first.
+Json textJson(const LocalizedText& text) {
+  if (text.translations.empty())
+    return text.english;
+  Json object = {{scenario_detail::lessonLanguageKeys().front(), text.english}};
+  for (const auto& [language, translation] : text.translations)
+    object[language] = translation;
+  return object;
+}
+
+// Only what the step sets: an omitted field takes the scene's own on reading.
+Json stateJson(const LessonState& state) {
+  Json entry = Json::object();
+  if (state.mode)
+    entry["mode"] = lessonModeName(*state.mode);
+  if (state.time)
+    entry["time"] = *state.time;
+  if (state.method)
+    entry["method"] = methodJson(*state.method);
+  if (state.compare)
+    entry["compare"] = true;
+  if (state.view != LessonView::None)
+    entry["view"] = lessonViewName(state.view);
+  if (!state.matrix.empty())
+    entry["matrix"] = state.matrix;
+  return entry;
+}
+
+Json highlightJson(const LessonHighlight& highlight) {
+  using Kind = LessonHighlight::Kind;
+  const char* key = highlightKindName(highlight.kind);
+  switch (highlight.kind) {
+    case Kind::Target:
+      return {{key, true}};
+    case Kind::Matrix:
+      return {{key, highlight.matrix}};
+    case Kind::Link:
+    case Kind::Joint:
+    case Kind::Obstacle:
+    case Kind::LimitBuffer:
+      break;
+  }
+  return {{key, highlight.index + 1}};  // 1-based in the file
+}
+
+Json exerciseJson(const LessonExercise& exercise) {
+  Json entry = {{"id", exercise.id},
+                {"question", textJson(exercise.question)},
+                {"answer", answerKindName(exercise.answer)}};
+  if (!exercise.reading.empty() || !exercise.reading.translations.empty())
+    entry["reading"] = textJson(exercise.reading);
+  return entry;
+}
+
+Json lessonJson(const Lesson& lesson) {
+  Json steps = Json::array();
+  for (const LessonStep& step : lesson.steps) {
+    Json entry = {{"title", textJson(step.title)}, {"text", textJson(step.text)}};
+    if (Json state = stateJson(step.state); !state.empty())
+      entry["state"] = std::move(state);
+    if (!step.highlights.empty()) {
+      Json highlights = Json::array();
+      for (const LessonHighlight& highlight : step.highlights)
+        highlights.push_back(highlightJson(highlight));
+      entry["highlight"] = std::move(highlights);
+    }
+    if (!step.watch.empty() || !step.watch.translations.empty())
+      entry["watch"] = textJson(step.watch);
+    if (step.exercise)
+      entry["exercise"] = exerciseJson(*step.exercise);
+    steps.push_back(std::move(entry));
+  }
+  return {{"steps", std::move(steps)}};
+}
+
 Json scenarioJson(const Scenario& scenario) {
-  Json document = {{"version", kScenarioFormatVersion},
+  // A file without a lesson stays version 1, byte for byte as before the lesson existed, and
+  // reads in older builds.
+  const int version = scenario.lesson ? kLessonFormatVersion : 1;
+  Json document = {{"version", version},
                    {"name", scenario.name},
                    {"title", scenario.title},
                    {"description", scenario.description},
@@ -237,6 +316,8 @@ Json scenarioJson(const Scenario& scenario) {
       obstacles.push_back(obstacleJson(obstacle));
     document["obstacles"] = std::move(obstacles);
   }
+  if (scenario.lesson)
+    document["lesson"] = lessonJson(*scenario.lesson);
   return document;
 }
 

@@ -60,7 +60,7 @@ std::vector<BadInput> badInputs() {
       {"missing cost range", edited("\"range\": [1, 1, 0.6], ", ""), "cost.range"},
       {"missing obstacle radius", edited("\"radius\": 0.1, ", ""), "obstacles[0].radius"},
       // Version.
-      {"version too new", edited("\"version\": 1", "\"version\": 2"), "version"},
+      {"version too new", edited("\"version\": 1", "\"version\": 3"), "version"},
       {"version zero", edited("\"version\": 1", "\"version\": 0"), "version"},
       {"version fraction", edited("\"version\": 1", "\"version\": 1.5"), "version"},
       // Unknown fields.

@@ -105,6 +105,16 @@ struct Lesson {
   std::vector<LessonStep> steps{};
 };
 
+struct Scenario;
+
+/// The mode a scene opens in, which a step without "mode" shows: rates for a file with a
+/// "velocity" section, else trajectory.
+LessonMode defaultLessonMode(const Scenario& scenario);
+/// The mode `state` shows on `scenario`: its own or the scene's default.
+LessonMode lessonMode(const Scenario& scenario, const LessonState& state);
+/// The method `state` shows on `scenario`: its own or the file's.
+const ResolverSettings& lessonSettings(const Scenario& scenario, const LessonState& state);
+
 /// File names of the enums, as the "lesson" section spells them ("trajectory", "self_motion",
 /// "limit_buffer", "final_posture").
 const char* lessonModeName(LessonMode mode);

@@ -22,8 +22,11 @@
 
 namespace redlab {
 
-/// The newest format version this build reads and the one toJson() writes.
-inline constexpr int kScenarioFormatVersion = 1;
+/// The newest format version this build reads (it reads every one from 1 on).
+inline constexpr int kScenarioFormatVersion = 2;
+/// The version that added the "lesson" section. toJson() writes it for a scenario with a
+/// lesson and version 1 otherwise, so a file without one reads in older builds too.
+inline constexpr int kLessonFormatVersion = 2;
 
 /// Limits of the plan and the cost that the file format, the lab session's edits and the
 /// app's fields share, so that what one accepts the others accept too.
@@ -168,9 +171,10 @@ std::optional<PathIssue> findScenarioPathIssue(const Scenario& scenario, const T
 /// Reads and parses a file. Throws ScenarioError (also when the file cannot be read).
 Scenario loadScenarioFile(const std::string& path);
 
-/// Writes the scenario as a version-1 document (2-space indented, fields in the documented
-/// order). For every scenario parseScenario() accepts, parseScenario(toJson(s)) reproduces s
-/// (warnings aside: a negative buffer is written as the magnitude that was used).
+/// Writes the scenario as a version-1 document, or version 2 when it has a lesson (2-space
+/// indented, fields in the documented order). For every scenario parseScenario() accepts,
+/// parseScenario(toJson(s)) reproduces s (warnings aside: a negative buffer is written as the
+/// magnitude that was used).
 std::string toJson(const Scenario& scenario);
 
 /// Whether two scenarios describe the same exercise: every field the file format holds is
