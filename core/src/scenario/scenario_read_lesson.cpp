@@ -87,9 +87,12 @@ std::vector<std::string> matrixKeys(const Field& methodField, const Scenario& sc
   } catch (const std::exception& error) {
     methodField.fail(std::string("cannot list this method's matrices: ") + error.what());
   }
+  // The SVD factors U, Sigma and V are printed by `rates --verbose` but the Matrices tab leaves
+  // them to the SVD tab, so a step could not bring them into view there.
   std::vector<std::string> keys;
   for (const LabelledMatrix& matrix : matrices)
-    keys.push_back(matrix.key);
+    if (matrix.role != MatrixRole::Factor)
+      keys.push_back(matrix.key);
   return keys;
 }
 
