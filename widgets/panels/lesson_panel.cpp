@@ -142,8 +142,7 @@ void LessonPanel::showStep(int index) {
   const LessonStep& step = steps()[current_];
   showText();
   const LessonState& state = step.state;
-  const bool trajectory =
-      runModeOf(state.mode.value_or(defaultLessonMode(scene_))) == RunMode::Trajectory;
+  const bool trajectory = runModeOf(lessonMode(scene_, state)) == RunMode::Trajectory;
   pendingTime_ = trajectory ? state.time.value_or(0.0) : -1.0;
   emit stateRequested(scene_, state);
   if (!document_.planning())

@@ -37,14 +37,10 @@ int nearestSample(const TrajectoryResult& run, double time) {
 }
 
 RunMode stateMode(const Scenario& scene, const LessonState& state) {
-  return runModeOf(state.mode.value_or(defaultLessonMode(scene)));
+  return runModeOf(lessonMode(scene, state));
 }
 
 }  // namespace
-
-LessonMode defaultLessonMode(const Scenario& scene) {
-  return scene.velocity ? LessonMode::Rates : LessonMode::Trajectory;
-}
 
 RunMode runModeOf(LessonMode mode) {
   switch (mode) {

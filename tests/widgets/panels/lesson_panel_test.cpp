@@ -128,7 +128,10 @@ TEST_F(LessonPanelTest, TheTabComesToTheFrontWithALessonAndHidesWithout) {
   // The first step's highlights reach the canvas.
   EXPECT_EQ(window_->canvas()->overlays().highlights.size(), 2u);
 
-  open(samples::shipped("example-2.6"));
+  Scenario plain = samples::shipped("example-2.6");
+  plain.lesson.reset();
+  plain.name = "no-lesson";
+  open(plain);
   EXPECT_FALSE(lesson().hasLesson());
   EXPECT_FALSE(sideTabs().isTabVisible(tab));
   EXPECT_TRUE(window_->canvas()->overlays().highlights.empty());

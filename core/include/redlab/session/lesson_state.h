@@ -16,10 +16,6 @@ namespace redlab {
 
 class LabSession;
 
-/// The mode a step shows when it names none: the mode a lesson's scene is taught in, rates for
-/// a scenario with a "velocity" section (Examples 2.2-2.5), else a planned run.
-LessonMode defaultLessonMode(const Scenario& scene);
-
 /// The session's mode for a lesson mode.
 RunMode runModeOf(LessonMode mode);
 
