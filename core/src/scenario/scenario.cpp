@@ -177,6 +177,25 @@ RedundancyProblem variantProblem(const Scenario& scenario, const ScenarioVariant
   return problem;
 }
 
+InitialRates resolveInitialRates(const Scenario& scenario, const ResolverSettings& settings) {
+  RedundancyProblem problem = scenario.problem;
+  problem.settings = settings;
+  const Eigen::VectorXd& q = scenario.plan.initialPosture;
+  InitialRates rates;
+  rates.taskRate = scenario.velocity ? scenario.velocity->taskRate
+                                     : Eigen::VectorXd::Zero(taskDimension(problem.space));
+  VelocityResolver resolver(settings);
+  resolver.beginStep(problem.model, q, 0.0);  // no step length: a single solve, as `rates`
+  resolveRates(problem, Environment(scenario.obstacles), resolver, q, rates.taskRate, rates.step);
+  if (scenario.velocity && scenario.velocity->secondary.size() > 0) {
+    // The file's v replaces the cost's step; J_e and the tasks stay as evaluated.
+    rates.step.secondary = scenario.velocity->secondary;
+    resolver.resolve(rates.step.jacobian, rates.taskRate, rates.step.extra, rates.step.secondary,
+                     rates.step.resolution);
+  }
+  return rates;
+}
+
 Scenario loadScenarioFile(const std::string& path) {
   std::error_code error;
   const std::uintmax_t size = fs::file_size(path, error);

@@ -66,24 +66,15 @@ bool readFlag(const Field& field) {
 // (an entry the method could not form is listed empty), so one posture answers for every t.
 std::vector<std::string> matrixKeys(const Field& methodField, const Scenario& scenario,
                                     const ResolverSettings& settings) {
-  RedundancyProblem problem = scenario.problem;
-  problem.settings = settings;
-  problem.settings.keepMatrices = true;
-  const Eigen::VectorXd& q = scenario.plan.initialPosture;
-  const int m = taskDimension(problem.space);
-  const Eigen::VectorXd taskRate =
-      scenario.velocity ? scenario.velocity->taskRate : Eigen::VectorXd::Zero(m);
+  ResolverSettings kept = settings;
+  kept.keepMatrices = true;
   std::vector<LabelledMatrix> matrices;
   try {
-    VelocityResolver resolver(problem.settings);
-    resolver.beginStep(problem.model, q, 0.0);
-    RateStep step;
-    resolveRates(problem, Environment(scenario.obstacles), resolver, q, taskRate, step);
-    const Eigen::VectorXd& secondary = scenario.velocity && scenario.velocity->secondary.size() > 0
-                                           ? scenario.velocity->secondary
-                                           : step.secondary;
-    matrices = methodMatrices(problem.settings, step.resolution, step.jacobian, step.extra,
-                              StepInputs{q, taskRate, secondary});
+    const InitialRates rates = resolveInitialRates(scenario, kept);
+    const RateStep& step = rates.step;
+    matrices =
+        methodMatrices(kept, step.resolution, step.jacobian, step.extra,
+                       StepInputs{scenario.plan.initialPosture, rates.taskRate, step.secondary});
   } catch (const std::exception& error) {
     methodField.fail(std::string("cannot list this method's matrices: ") + error.what());
   }
@@ -136,8 +127,13 @@ LessonState readState(const Field& field, const Scenario& scenario, int n, int m
                       std::optional<Field>& methodField) {
   field.allowOnly({"mode", "time", "method", "compare", "view", "matrix"});
   LessonState state;
-  if (const auto mode = field.optionalMember("mode"))
+  if (const auto mode = field.optionalMember("mode")) {
     state.mode = readChoice(*mode, lessonModeNames(), "mode");
+    // A rates step shows q-dot of the file's x-dot; without one it would show nothing of the
+    // file's.
+    if (*state.mode == LessonMode::Rates && !scenario.velocity)
+      mode->fail("rates mode resolves the file's \"velocity\" section, and this file has none");
+  }
   const LessonMode shown = lessonMode(scenario, state);
   if (const auto time = field.optionalMember("time")) {
     if (shown != LessonMode::Trajectory)

@@ -85,6 +85,8 @@ std::vector<BadLesson> badLessons() {
        "lesson.steps[0].state.time", "mode \"rates\""},
       {"time in live mode", trajectoryScene(R"("state": {"mode": "live", "time": 1})"),
        "lesson.steps[0].state.time", "mode \"live\""},
+      {"rates mode without a velocity section", trajectoryScene(R"("state": {"mode": "rates"})"),
+       "lesson.steps[0].state.mode", "\"velocity\" section"},
       {"unknown mode", trajectoryScene(R"("state": {"mode": "replay"})"),
        "lesson.steps[0].state.mode", "\"live\", \"rates\" or \"trajectory\""},
       {"unknown view", trajectoryScene(R"("state": {"view": "plots"})"),
@@ -388,6 +390,16 @@ TEST(ScenarioLesson, RoundTripsThroughToJson) {
   changed = scenario;
   changed.lesson.reset();
   EXPECT_FALSE(sameScenario(scenario, changed));
+}
+
+// The fuzzer's seed with a lesson stays a file the reader accepts, so mutations start from a
+// document that reaches the lesson's checks.
+TEST(ScenarioLesson, FuzzSeedLoads) {
+  const Scenario seed =
+      loadScenarioFile(std::string(REDLAB_DOCS_DIR) + "/../tests/fuzz/scenario_seeds/lesson.json");
+  ASSERT_TRUE(seed.lesson);
+  EXPECT_EQ(seed.lesson->steps.size(), 2u);
+  EXPECT_EQ(parseScenario(toJson(seed), "again").lesson->steps.size(), 2u);
 }
 
 }  // namespace

@@ -195,6 +195,19 @@ TrajectoryResult runTrajectory(const Scenario& scenario);
 /// rebuildScenarioProblem() does.
 RedundancyProblem variantProblem(const Scenario& scenario, const ScenarioVariant& variant);
 
+/// One velocity-level step of the scene at its initial posture (a velocity exercise, Examples
+/// 2.2-2.5): x-dot.
+struct InitialRates {
+  Eigen::VectorXd taskRate{};  ///< x-dot: the velocity section's, zeros without one.
+  RateStep step{};             ///< J_e, the tasks, v (step.secondary) and the resolution.
+};
+
+/// Resolves J_e q-dot = x-dot at the initial posture with `settings` (keepMatrices as given)
+/// and the scene's tasks among its obstacles; v is the velocity section's "secondary" where it
+/// gives one, else the cost's step (Eq. 2.21). Throws std::invalid_argument as
+/// VelocityResolver does (settings no method accepts, the augmented method without n - m rows).
+InitialRates resolveInitialRates(const Scenario& scenario, const ResolverSettings& settings);
+
 /// Directories searched for scenarios by name, in order: share/redundancy-lab/scenarios beside
 /// the running executable's bin/ (an installed copy, wherever its prefix was moved), then the
 /// colon-separated directories of the environment variable REDLAB_SCENARIOS if it is set, else
