@@ -55,6 +55,7 @@ add_library(redlab_core STATIC
   src/scenario/scenario_read_lesson.cpp
   src/scenario/lesson.cpp
   src/scenario/scenario_reader.cpp
+  src/lesson/lesson_figures.cpp
   src/scenario/scenario_writer.cpp
   src/text/matrix_text.cpp
   src/text/message_text.cpp
