@@ -6,6 +6,7 @@ add_library(redlab_cli STATIC
   cli/extra_task_option.cpp
   cli/json_numbers.cpp
   cli/json_report.cpp
+  cli/lesson_command.cpp
   cli/list_parsing.cpp
   cli/message_text.cpp
   cli/method_matrices.cpp

@@ -10,6 +10,7 @@
 #include "cli/examples_command.h"
 #include "cli/exit_codes.h"
 #include "cli/input_error.h"
+#include "cli/lesson_command.h"
 #include "cli/message_text.h"
 #include "cli/methods_command.h"
 #include "cli/number_parsing.h"
@@ -168,6 +169,22 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     CLI::App* methods =
         app.add_subcommand("methods", "List the method keys, titles and equation numbers");
     methods->add_flag("--json", methodsJson, "Print a JSON array");
+    std::string lessonScenario;
+    bool lessonJson = false;
+    CLI::App* lesson = app.add_subcommand(
+        "lesson", "Print a scenario's lesson step by step, with the figures each step shows");
+    lesson
+        ->add_option("scenario", lessonScenario,
+                     "Scenario name (see 'examples', e.g. example-2.6) or path to a .json file")
+        ->required();
+    lesson->add_flag("--json", lessonJson, "Print one JSON object instead of text");
+    lesson->footer(
+        "Each step: its title and text, the state it shows (mode, t, method and parameters, "
+        "view, highlights, what to watch), its exercise, and its figures: q, x, x^d and "
+        "|x - x^d| (mm) of the run with the step's method at the instant nearest t; q-dot of "
+        "the velocity section in rates mode; q and x at the initial posture in live mode.\n"
+        "Exit codes: 0 ok, 2 bad input (a name not found, a file that does not load, a scene "
+        "without a lesson).");
     app.require_subcommand(0, 1);
 
     if (const std::optional<std::string> mistake = findArgumentMistake(app, args))
@@ -194,8 +211,10 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
       return runExamplesCommand(examplesJson, out);
     if (methods->parsed())
       return runMethodsCommand(methodsJson, out);
-    return reportBadInput(err,
-                          "a command is required: run, examples, rates or methods (see --help)");
+    if (lesson->parsed())
+      return runLessonCommand(lessonScenario, lessonJson, out);
+    return reportBadInput(
+        err, "a command is required: run, examples, rates, methods or lesson (see --help)");
   } catch (const InputError& error) {
     return reportBadInput(err, error.what());
   } catch (const ScenarioError& error) {

@@ -1,5 +1,7 @@
 #include "cli/rate_units.h"
 
+#include "redlab/text/number_format.h"
+
 namespace redlab::cli {
 
 namespace {
@@ -36,6 +38,15 @@ std::vector<std::string> jointPositionUnits(const ArmModel& arm) {
 
 std::vector<std::string> taskPositionUnits(TaskSpace space) {
   return perTaskCoordinate(space, "m", "rad");
+}
+
+std::string namedValues(const std::string& prefix, const Eigen::VectorXd& values,
+                        const std::vector<std::string>& units) {
+  std::string text;
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    text += (i == 0 ? "" : ", ") + prefix + std::to_string(i + 1) + " = " + formatFixed(values[i]) +
+            " " + units[static_cast<std::size_t>(i)];
+  return text;
 }
 
 }  // namespace redlab::cli

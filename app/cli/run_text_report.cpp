@@ -23,16 +23,6 @@ void writeLabel(std::ostream& out, const std::string& label) {
   out << text << std::string(kWidth > text.size() ? kWidth - text.size() : 1, ' ');
 }
 
-// "q1 = 0.2830 m, q2 = 0.2040 rad"
-std::string namedValues(const std::string& prefix, const Eigen::VectorXd& values,
-                        const std::vector<std::string>& units) {
-  std::string text;
-  for (Eigen::Index i = 0; i < values.size(); ++i)
-    text += (i == 0 ? "" : ", ") + prefix + std::to_string(i + 1) + " = " + formatFixed(values[i]) +
-            " " + units[static_cast<std::size_t>(i)];
-  return text;
-}
-
 std::string atStep(int column, double time) {
   return "step " + std::to_string(bookStep(column)) + " (t = " + formatNumber(time) + " s)";
 }

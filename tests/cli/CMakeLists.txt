@@ -16,6 +16,7 @@ add_executable(cli_tests
   run_saturation_report_test.cpp
   rates_flag_rule_test.cpp
   parameter_flags_test.cpp
+  lesson_command_test.cpp
   golden_output_test.cpp
 )
 target_link_libraries(cli_tests PRIVATE redlab_cli redlab_test_support nlohmann_json::nlohmann_json
