@@ -7,6 +7,7 @@
 #include "redlab/session/lab_session.h"
 #include "redlab/session/lesson_state.h"
 #include "session_helpers.h"
+#include "shipped_scenarios.h"
 
 namespace redlab {
 namespace {
@@ -119,6 +120,24 @@ TEST_F(LessonStateTest, AStateThatDoesNotFitTheSceneIsRefusedNamingTheField) {
   LessonState badDamping = trajectoryAt(0.0);
   badDamping.method = dlsWith(-1.0);
   EXPECT_NE(applyLessonState(session_, scene_, badDamping).find("method"), std::string::npos);
+}
+
+// Every step of every shipped lesson can be shown, and once shown the session says it shows it
+// (so "Back to this step" starts disabled), whatever step came before.
+TEST(ShippedLessonStates, EveryStepAppliesAndIsRecognisedAsShown) {
+  for (const std::string& name : samples::kShippedScenarios) {
+    const Scenario scene = shippedScenario(name);
+    if (!scene.lesson)
+      continue;
+    LabSession session;
+    ASSERT_TRUE(session.apply(edit::LoadScene{scene}).ok()) << name;
+    for (std::size_t k = 0; k < scene.lesson->steps.size(); ++k) {
+      const LessonState& state = scene.lesson->steps[k].state;
+      EXPECT_EQ(applyLessonState(session, scene, state), "") << name << " step " << k + 1;
+      EXPECT_TRUE(showsLessonState(session, scene, state)) << name << " step " << k + 1;
+      EXPECT_EQ(session.mode(), runModeOf(lessonMode(scene, state))) << name << " step " << k + 1;
+    }
+  }
 }
 
 }  // namespace
