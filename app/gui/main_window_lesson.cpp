@@ -31,8 +31,19 @@ void MainWindow::buildLessonTab() {
           });
   connect(lesson_, &LessonPanel::timeRequested, this,
           [this](double time) { showRequestResult(document_->showLessonTime(time)); });
+  // An exercise keeps its box in front: the view it names would hide the question.
   connect(lesson_, &LessonPanel::viewRequested, this,
-          [this](LessonView view, const QString& matrix) { showLessonView(view, matrix); });
+          [this](LessonView view, const QString& matrix) {
+            const bool sideView = view == LessonView::Svd || view == LessonView::Matrices ||
+                                  view == LessonView::SelfMotion;
+            if (!(sideView && lesson_->showsExercise()))
+              showLessonView(view, matrix);
+          });
+  // The tab names the step, which a side view in front of it would otherwise hide.
+  connect(lesson_, &LessonPanel::stepShown, this, [this](int step, int count) {
+    sidePanel_->setTabText(sidePanel_->indexOf(lesson_),
+                           QString("Lesson %1/%2").arg(step + 1).arg(count));
+  });
   connect(lesson_, &LessonPanel::marksChanged, this,
           [this](const std::vector<LessonHighlight>& highlights, bool armLabels, bool ratesHidden,
                  const QString& matrix) {

@@ -130,8 +130,9 @@ bool LessonPanel::openLesson() {
   scene_ = opened;
   tried_.assign(steps().size(), false);
   current_ = -1;
-  emit lessonChanged(true);
   showStep(0);
+  // After the first step's view: the lesson itself is what comes to the front at the start.
+  emit lessonChanged(true);
   return true;
 }
 
@@ -141,6 +142,7 @@ void LessonPanel::showStep(int index) {
   current_ = std::clamp(index, 0, stepCount() - 1);
   const LessonStep& step = steps()[current_];
   showText();
+  emit stepShown(current_, stepCount());
   const LessonState& state = step.state;
   const bool trajectory = runModeOf(lessonMode(scene_, state)) == RunMode::Trajectory;
   pendingTime_ = trajectory ? state.time.value_or(0.0) : -1.0;
@@ -150,6 +152,10 @@ void LessonPanel::showStep(int index) {
   emit viewRequested(state.view, QString::fromStdString(state.matrix));
   emitMarks();
   updateRestore();
+}
+
+bool LessonPanel::showsExercise() const {
+  return hasLesson() && current_ >= 0 && steps()[current_].exercise.has_value();
 }
 
 void LessonPanel::backToStep() {

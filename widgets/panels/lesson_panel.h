@@ -50,6 +50,8 @@ class LessonPanel : public QWidget {
   void backToStep();
   /// Whether the scene shows the current step's state.
   bool showsStep() const;
+  /// Whether the step shown is an exercise.
+  bool showsExercise() const;
   /// The scenario the lesson came with (as it was opened).
   const Scenario& lessonScene() const { return scene_; }
 
@@ -75,7 +77,9 @@ class LessonPanel : public QWidget {
   /// the step's matrix highlight, or empty.
   void marksChanged(const std::vector<LessonHighlight>& highlights, bool armLabels,
                     bool ratesHidden, const QString& matrix);
-  /// A lesson was opened (true) or closed (false).
+  /// Step `step` (0-based) of `count` is shown.
+  void stepShown(int step, int count);
+  /// A lesson was opened (true; after its first step was shown) or closed (false).
   void lessonChanged(bool hasLesson);
 
  private:
