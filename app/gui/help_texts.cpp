@@ -80,7 +80,10 @@ QString howToUseText() {
       "Arm tab: edit the joints; with the tab in front, drag a link's square end to set its "
       "length.\n"
       "Keys: Space play/pause, Left/Right step, Home reset, F fit, L legend, F5 presentation,\n"
-      "W workspace, S singularities (computed in the background after an arm edit).");
+      "W workspace, S singularities (computed in the background after an arm edit).\n"
+      "Lesson tab (a scene with a lesson): Page Down and Page Up go to the next and previous "
+      "step wherever the focus is, as a presenter's remote sends them; Back to this step "
+      "brings the step's scene back after you changed it.");
 }
 
 }  // namespace redlab::gui

@@ -118,13 +118,8 @@ bool LessonPanel::openLesson() {
   const bool had = hasLesson();
   const Scenario& opened = document_.scenario();
   if (!opened.lesson || opened.lesson->steps.empty()) {
-    scene_ = Scenario{};
-    current_ = -1;
-    tried_.clear();
-    showText();
-    emitMarks();
     if (had)
-      emit lessonChanged(false);
+      closeLesson();
     return false;
   }
   scene_ = opened;
@@ -212,28 +207,34 @@ void LessonPanel::emitMarks() {
 }
 
 void LessonPanel::sceneChanged() {
-  // A scene with a lesson opens it, however it came (a file, an example, the command line, a
-  // redo); another scene ends it. The steps' own changes (method, compare list) keep the
-  // scene's name.
+  // Another scene (a file, an example, an undo past the opening) ends the lesson; the steps'
+  // own changes (method, compare list) keep the scene's name.
   const Scenario& shown = document_.scenario();
   const bool lessonScene = shown.lesson && !shown.lesson->steps.empty();
-  if (lessonScene && (!hasLesson() || shown.name != scene_.name)) {
-    openLesson();
+  if (hasLesson() && (!lessonScene || shown.name != scene_.name))
+    closeLesson();
+  if (lessonScene && !hasLesson()) {
+    // A scene with a lesson opens it however it came (a file, an example, the command line, a
+    // redo), on the next turn of the event loop: whoever loaded it first remembers the scene
+    // as loaded (Reset to the example), before the first step changes it.
+    QTimer::singleShot(0, this, [this] {
+      if (!hasLesson())
+        openLesson();
+    });
     return;
   }
-  if (!hasLesson())
-    return;
-  if (!lessonScene || shown.name != scene_.name) {
-    scene_ = Scenario{};
-    current_ = -1;
-    tried_.clear();
-    showText();
-    emitMarks();
-    emit lessonChanged(false);
-    return;
-  }
-  if (!restoreTimer_.isActive())
+  if (hasLesson() && !restoreTimer_.isActive())
     restoreTimer_.start();
+}
+
+void LessonPanel::closeLesson() {
+  scene_ = Scenario{};
+  current_ = -1;
+  tried_.clear();
+  pendingTime_ = -1.0;
+  showText();
+  emitMarks();
+  emit lessonChanged(false);
 }
 
 void LessonPanel::updateRestore() {

@@ -35,8 +35,9 @@ class LessonPanel : public QWidget {
 
   /// Takes up the lesson of the scene the document has just opened and shows its first step;
   /// a scene without one closes the lesson. Returns whether there is a lesson. The panel
-  /// does so itself when the document's scene becomes another one with a lesson; the window
-  /// calls it for a scene opened again (Reset to the example), which starts the lesson over.
+  /// does so itself (on the next turn of the event loop) when the document's scene becomes
+  /// another one with a lesson; the window calls it once a scene is opened, and for a scene
+  /// opened again (Reset to the example), which starts the lesson over.
   bool openLesson();
   bool hasLesson() const { return !steps().empty(); }
   /// 0-based; -1 without a lesson.
@@ -87,6 +88,7 @@ class LessonPanel : public QWidget {
   void showText();
   void emitMarks();
   void sceneChanged();
+  void closeLesson();
   void updateRestore();
 
   const SceneDocument& document_;

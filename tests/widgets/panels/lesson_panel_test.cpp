@@ -100,6 +100,7 @@ class LessonPanelTest : public ::testing::Test {
   void open(const Scenario& scene) {
     ASSERT_TRUE(document().loadScenario(scene).isEmpty())
         << document().statusMessage().toStdString();
+    QCoreApplication::processEvents();  // the lesson opens on the next turn of the loop
     ASSERT_TRUE(QTest::qWaitFor([&] { return !document().planning(); }, 10000));
   }
   // The sample of the run on screen nearest `time`, within half a step.
@@ -135,6 +136,24 @@ TEST_F(LessonPanelTest, TheTabComesToTheFrontWithALessonAndHidesWithout) {
   EXPECT_FALSE(lesson().hasLesson());
   EXPECT_FALSE(sideTabs().isTabVisible(tab));
   EXPECT_TRUE(window_->canvas()->overlays().highlights.empty());
+}
+
+// A compare scene's first step leaves its compare list out; the scene remembered as opened
+// (Reset to the example) keeps it, and so its later compare steps still show the ghosts.
+TEST_F(LessonPanelTest, AFileOpenedWithALessonIsRememberedAsItWasLoaded) {
+  ASSERT_TRUE(window_->openScenario(":/scenarios/compare-pinv-dls.json").isEmpty());
+  QCoreApplication::processEvents();
+  ASSERT_TRUE(lesson().hasLesson());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !document().planning(); }, 10000));
+  EXPECT_TRUE(document().ghosts().empty());
+  ASSERT_TRUE(window_->resetToLoadedScene().isEmpty());
+  QCoreApplication::processEvents();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !document().planning(); }, 10000));
+  EXPECT_EQ(lesson().currentStep(), 0);
+  EXPECT_FALSE(lesson().lessonScene().variants.empty());
+  lesson().next();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !document().planning(); }, 10000));
+  EXPECT_FALSE(document().ghosts().empty());
 }
 
 TEST_F(LessonPanelTest, NextAndBackWalkTheSteps) {
