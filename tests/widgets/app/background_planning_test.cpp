@@ -12,6 +12,7 @@
 
 #include <memory>
 
+#include "document/scenario_library.h"
 #include "document/scene_document.h"
 #include "panels/run_controls.h"
 #include "window_fixture.h"
@@ -23,9 +24,12 @@ constexpr int kLongIntervals = 1'000'000;
 // The machine is slow and shared: a run of 10^6 steps gets minutes, not seconds.
 constexpr int kRunTimeoutMs = 300'000;
 
-/// Loads Example 2.9 into `document` with N = kLongIntervals.
+/// Loads Example 2.9 into `document` with N = kLongIntervals, without its lesson, whose first
+/// step would plan a run of its own.
 void loadLongExample(SceneDocument& document) {
-  ASSERT_TRUE(document.loadScenarioFile(":/scenarios/example-2.9.json").isEmpty());
+  Scenario scene = readScenario(":/scenarios/example-2.9.json");
+  scene.lesson.reset();
+  ASSERT_TRUE(document.loadScenario(scene).isEmpty());
   const TrajectoryPlan& plan = document.scenario().plan;
   ASSERT_TRUE(
       document.setPlan(plan.period, kLongIntervals, plan.deceleration, plan.integrator).isEmpty());

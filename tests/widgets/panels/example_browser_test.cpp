@@ -171,9 +171,10 @@ TEST_F(ExamplesInTheWindowTest, TheListMarksTheSceneOnScreen) {
   EXPECT_EQ(browser().loadedRow(), -1);
 }
 
+// Each opens in its lesson's first step; these three start with the comparison on screen.
 TEST_F(ExamplesInTheWindowTest, ACompareExampleOpensPlannedInTrajectoryMode) {
   for (const char* name :
-       {"compare-pinv-dls", "compare-joint-limits", "compare-obstacle-avoidance"}) {
+       {"compare-sns-dls", "compare-joint-limits", "compare-obstacle-avoidance"}) {
     SCOPED_TRACE(name);
     ASSERT_TRUE(window_.openScenario(QString(":/scenarios/%1.json").arg(name)).isEmpty());
     EXPECT_EQ(document().mode(), RunMode::Trajectory);
@@ -183,9 +184,9 @@ TEST_F(ExamplesInTheWindowTest, ACompareExampleOpensPlannedInTrajectoryMode) {
     for (const GhostArm& ghost : document().ghosts())
       EXPECT_TRUE(ghost.run.has_value()) << ghost.label;
   }
-  // A plain example still opens live.
-  ASSERT_TRUE(window_.openScenario(":/scenarios/example-2.9.json").isEmpty());
-  EXPECT_EQ(document().mode(), RunMode::Live);
+  // A velocity example opens at its lesson's first step, in rates mode.
+  ASSERT_TRUE(window_.openScenario(":/scenarios/example-2.2a.json").isEmpty());
+  EXPECT_EQ(document().mode(), RunMode::Rates);
 }
 
 TEST_F(ExamplesInTheWindowTest, ResetAndOpenRecentBringBackAComparisonPlanned) {
