@@ -50,6 +50,8 @@ endfunction()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(box2d 2.4 REQUIRED)
+# The exercise checker evaluates typed expressions (a Jacobian in q1..qn, l1..ln) with muparser.
+find_package(muparser 2.3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 if(REDLAB_BUILD_GUI)

@@ -137,7 +137,7 @@ included.")
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME redundancy-lab-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 # What a consumer of the static core compiles and links against.
-set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS "libeigen3-dev (>= 3.3), libbox2d-dev (>= 2.4)")
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS "libeigen3-dev (>= 3.3), libbox2d-dev (>= 2.4), libmuparser-dev (>= 2.3)")
 set(CPACK_DEBIAN_DEVELOPMENT_DESCRIPTION
     "core of Redundancy Lab as a static C++ library
 The Qt-free core of Redundancy Lab (arm models, kinematics, velocity solvers,

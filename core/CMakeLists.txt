@@ -7,6 +7,9 @@ add_library(redlab_core STATIC
   src/kinematics/manipulability.cpp
   src/kinematics/self_motion.cpp
   src/kinematics/workspace_map.cpp
+  src/lesson/answer_expressions.cpp
+  src/lesson/exercise_catalogue.cpp
+  src/lesson/exercise_check.cpp
   src/methods/costs.cpp
   src/methods/jacobian_insight.cpp
   src/methods/method_description.cpp
@@ -79,12 +82,12 @@ target_include_directories(redlab_core
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# Box2D and the JSON parser stay behind the core's headers (collision_check.h, scenario.h). A
-# static library hands its private libraries on to whoever links it; the JSON parser is only
-# headers, so the installed core does not ask a consumer for it.
+# Box2D, muparser and the JSON parser stay behind the core's headers (collision_check.h,
+# exercise_check.h, scenario.h). A static library hands its private libraries on to whoever links
+# it; the JSON parser is only headers, so the installed core does not ask a consumer for it.
 target_link_libraries(redlab_core
   PUBLIC Eigen3::Eigen
-  PRIVATE box2d::box2d $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+  PRIVATE box2d::box2d muparser::muparser $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 # Installed as libredlab-core.a and imported as RedundancyLab::core.
 set_target_properties(redlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON
                                              OUTPUT_NAME redlab-core EXPORT_NAME core)

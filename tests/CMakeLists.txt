@@ -90,6 +90,15 @@ target_precompile_headers(core_tests PRIVATE ${redlab_test_pch})
 redlab_unity(core_tests)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
+# The exercise checker (core/src/lesson): answers computed from scenes and typed answers judged.
+add_executable(lesson_tests
+  core/lesson/jacobian_answer_test.cpp
+  core/lesson/number_answer_test.cpp
+  core/lesson/shipped_exercises_test.cpp
+)
+target_link_libraries(lesson_tests PRIVATE redlab_test_support GTest::gtest_main)
+gtest_discover_tests(lesson_tests DISCOVERY_TIMEOUT 60)
+
 # Replaces the global operator new to count allocations, so it is a program of its own.
 add_executable(no_allocation_test
   core/allocation/allocation_counter.cpp

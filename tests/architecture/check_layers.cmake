@@ -5,7 +5,7 @@
 # outside the subsystems that name it. Run with -DROOT=<source tree>.
 cmake_minimum_required(VERSION 3.20)
 
-set(subsystems kinematics methods motion environment scenario text session)
+set(subsystems kinematics methods motion environment scenario text session lesson)
 set(violations "")
 
 function(check_file file subsystem allowed)
