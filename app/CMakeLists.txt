@@ -1,8 +1,10 @@
 # Command-line front end: a library with the commands (tested directly) and a thin main.
 add_library(redlab_cli STATIC
   cli/argument_check.cpp
+  cli/check_command.cpp
   cli/cli_app.cpp
   cli/examples_command.cpp
+  cli/exercises_command.cpp
   cli/extra_task_option.cpp
   cli/json_numbers.cpp
   cli/json_report.cpp

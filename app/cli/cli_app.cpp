@@ -7,7 +7,9 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/argument_check.h"
+#include "cli/check_command.h"
 #include "cli/examples_command.h"
+#include "cli/exercises_command.h"
 #include "cli/exit_codes.h"
 #include "cli/input_error.h"
 #include "cli/message_text.h"
@@ -138,6 +140,29 @@ CLI::App* addRunCommand(CLI::App& app, RunOptions& options, std::optional<std::s
   return run;
 }
 
+CLI::App* addCheckCommand(CLI::App& app, CheckOptions& options) {
+  CLI::App* check = app.add_subcommand(
+      "check", "Check an answer to a lesson's exercise (see 'exercises') against the core's own");
+  check->add_option("id", options.id, "Exercise id, e.g. problem-2.2a")->required();
+  check
+      ->add_option("--answer", options.answer,
+                   "The answer: numbers 'a, b, c' (pi/12 and 2*pi/3 are numbers too), or for a "
+                   "Jacobian expressions in q1..qn, l1..ln and pi, rows separated by ';'")
+      ->type_name("TEXT")
+      ->required();
+  check->add_flag("--steps", options.steps,
+                  "Also print the worked steps (the method's matrices at the scene's posture) "
+                  "and the answer");
+  check->add_flag("--json", options.json, "Print one JSON object");
+  check->footer(
+      "A number is right within 1e-3 in its unit (a whole number exactly); a Jacobian entry is "
+      "right when it agrees with the core's J_e within 1e-3 (relative beyond 1) at 20 random "
+      "postures and link lengths, so any equal form is right.\n"
+      "Exit codes: 0 right, 2 bad input (an unknown exercise or an answer that cannot be read), "
+      "4 wrong.");
+  return check;
+}
+
 // One line under kMaxMessageLength, whatever the pieces were: the parts that quote input are
 // shortened where they are made, and this is the last guard.
 int reportBadInput(std::ostream& err, const std::string& problem) {
@@ -154,7 +179,8 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     CLI::App app{"Redundancy Lab: velocity-level redundancy resolution of planar arms", kProgram};
     app.footer("Run '" + std::string(kProgram) +
                " COMMAND --help' for the options of a command.\n"
-               "Exit codes: 0 ok, 2 bad input, 3 the method failed.");
+               "Exit codes: 0 ok, 2 bad input, 3 the method failed, 4 the answer is wrong "
+               "(check).");
     RatesOptions ratesOptions;
     CLI::App* rates = addRatesCommand(app, ratesOptions);
     RunOptions runOptions;
@@ -168,6 +194,13 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     CLI::App* methods =
         app.add_subcommand("methods", "List the method keys, titles and equation numbers");
     methods->add_flag("--json", methodsJson, "Print a JSON array");
+    bool exercisesJson = false;
+    CLI::App* exercises = app.add_subcommand(
+        "exercises",
+        "List the lessons' exercises, by the id 'check' accepts, with their questions");
+    exercises->add_flag("--json", exercisesJson, "Print a JSON array");
+    CheckOptions checkOptions;
+    CLI::App* check = addCheckCommand(app, checkOptions);
     app.require_subcommand(0, 1);
 
     if (const std::optional<std::string> mistake = findArgumentMistake(app, args))
@@ -194,8 +227,13 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
       return runExamplesCommand(examplesJson, out);
     if (methods->parsed())
       return runMethodsCommand(methodsJson, out);
-    return reportBadInput(err,
-                          "a command is required: run, examples, rates or methods (see --help)");
+    if (exercises->parsed())
+      return runExercisesCommand(exercisesJson, out);
+    if (check->parsed())
+      return runCheckCommand(checkOptions, out);
+    return reportBadInput(
+        err,
+        "a command is required: run, examples, rates, methods, exercises or check (see --help)");
   } catch (const InputError& error) {
     return reportBadInput(err, error.what());
   } catch (const ScenarioError& error) {

@@ -15,4 +15,15 @@ OrderedJson jsonVector(const Eigen::VectorXd& values) {
   return list;
 }
 
+OrderedJson jsonMatrix(const Eigen::MatrixXd& matrix) {
+  OrderedJson rows = OrderedJson::array();
+  for (Eigen::Index i = 0; i < matrix.rows(); ++i) {
+    OrderedJson row = OrderedJson::array();
+    for (Eigen::Index j = 0; j < matrix.cols(); ++j)
+      row.push_back(jsonNumber(matrix(i, j)));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 }  // namespace redlab::cli

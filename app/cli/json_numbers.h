@@ -16,4 +16,7 @@ OrderedJson jsonNumber(double value);
 /// An array of jsonNumber() entries.
 OrderedJson jsonVector(const Eigen::VectorXd& values);
 
+/// An array of rows, each an array of jsonNumber() entries.
+OrderedJson jsonMatrix(const Eigen::MatrixXd& matrix);
+
 }  // namespace redlab::cli

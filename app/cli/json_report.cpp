@@ -11,17 +11,6 @@ namespace {
 // Keys keep the order written here, so the answer comes first and the diagnosis after it.
 using json = OrderedJson;
 
-json matrixJson(const Eigen::MatrixXd& matrix) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < matrix.rows(); ++i) {
-    json row = json::array();
-    for (Eigen::Index j = 0; j < matrix.cols(); ++j)
-      row.push_back(jsonNumber(matrix(i, j)));
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
 // Rates exist only when the method succeeded.
 json ratesOrNull(const Resolution& resolution, const Eigen::VectorXd& values) {
   return resolution.ok() ? jsonVector(values) : json(nullptr);
@@ -116,7 +105,7 @@ void writeJsonReport(const RatesRequest& request, const RatesOutcome& outcome, s
   if (request.verbose) {
     json matrices = json::object();
     for (const LabelledMatrix& matrix : verboseMatrices(request, outcome))
-      matrices[matrix.key] = matrixJson(fullMatrix(matrix));
+      matrices[matrix.key] = jsonMatrix(fullMatrix(matrix));
     report["matrices"] = std::move(matrices);
   }
   out << report.dump(2) << '\n';

@@ -1,6 +1,7 @@
 # Tests of redundancy-cli: the commands through runCli(), and a few runs of the real binary.
 add_executable(cli_tests
   bad_input_corpus_test.cpp
+  check_command_test.cpp
   cli_commands_test.cpp
   examples_command_test.cpp
   parsing_rules_test.cpp
