@@ -24,6 +24,7 @@ QString aboutText(const QString& version) {
              "<li>Qt 5 — GNU Lesser General Public License v3 (LGPL v3)</li>"
              "<li>QCustomPlot — GNU General Public License v3 (GPL v3)</li>"
              "<li>Box2D — MIT License</li>"
+             "<li>muparser — BSD 2-Clause License</li>"
              "<li>Eigen — Mozilla Public License 2.0 (MPL 2)</li>"
              "</ul>")
       .arg(version.toHtmlEscaped());
