@@ -94,6 +94,7 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 add_executable(lesson_tests
   core/lesson/jacobian_answer_test.cpp
   core/lesson/number_answer_test.cpp
+  core/lesson/problem_scenes_test.cpp
   core/lesson/shipped_exercises_test.cpp
 )
 target_link_libraries(lesson_tests PRIVATE redlab_test_support GTest::gtest_main)
