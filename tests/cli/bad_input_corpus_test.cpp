@@ -190,6 +190,21 @@ std::vector<CorpusCase> corpus() {
       {"MissingScenario", {"run"}, {"scenario"}},
       {"UnknownScenario", {"run", "no-such-scenario"}, {"no such scenario"}},
       {"ControlCharacters", goodRates({"--method", "dls\n\x1b[2J"}), {"--method", "\\x0a"}},
+      // check: the exercise and the answer are named.
+      {"UnknownExercise", {"check", "problem-9.9", "--answer", "1"}, {"problem-9.9", "exercises"}},
+      {"AnswerMissing", {"check", "problem-2.2a"}, {"--answer"}},
+      {"AnswerCount", {"check", "problem-2.2a", "--answer", "1,2"}, {"--answer", "3 numbers"}},
+      {"AnswerEmpty", {"check", "problem-2.2a", "--answer", " "}, {"--answer", "empty"}},
+      {"AnswerWord", {"check", "problem-2.2a", "--answer", "1,x,2"}, {"--answer", "item 2"}},
+      {"JacobianUnknownName",
+       {"check", "problem-2.1b", "--answer", "q4,0,0;0,0,0"},
+       {"--answer", "unknown variable q4"}},
+      {"JacobianSyntax",
+       {"check", "problem-2.1b", "--answer", "sin(q1)),0,0;0,0,0"},
+       {"--answer", "row 1, column 1"}},
+      {"JacobianLongAnswer",
+       {"check", "problem-2.1b", "--answer", kLongWord + ",0,0;0,0,0"},
+       {"--answer", "unknown variable"}},
   };
 }
 
