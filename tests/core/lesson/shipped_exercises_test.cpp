@@ -72,14 +72,16 @@ TEST(ShippedExercises, TheCoresAnswerIsRightAndEachComponentOffByOneCentiIsWrong
     const auto typed = [&](Eigen::Index changed, double by, int decimals) {
       std::string text;
       for (Eigen::Index i = 0; i < count; ++i)
-        text += (i ? ", " : "") + formatFixed(answer.value(i) + (i == changed ? by : 0.0),
-                                              answer.wholeNumber ? 0 : decimals);
+        text +=
+            (i ? ", " : "") + formatFixed(answer.value(i) + (i == changed ? by : 0.0), decimals);
       return text;
     };
-    const AnswerCheck right = checkAnswer(scenario, exercise, typed(-1, 0.0, 4));
+    // A whole number is typed without decimals.
+    const AnswerCheck right =
+        checkAnswer(scenario, exercise, typed(-1, 0.0, answer.wholeNumber ? 0 : 4));
     EXPECT_TRUE(right.right) << right.message;
     for (Eigen::Index i = 0; i < count; ++i) {
-      // A whole number moved by 1e-2 is printed with the decimals that show it.
+      // Printed with the decimals that show the change, also for a whole number.
       const AnswerCheck check = checkAnswer(scenario, exercise, typed(i, 1e-2, 6));
       EXPECT_FALSE(check.right) << "component " << i;
       ASSERT_EQ(check.components.size(), static_cast<std::size_t>(count));
