@@ -23,6 +23,17 @@ std::string toleranceText(const ComponentCheck& component, const ExerciseAnswer&
   return "within " + formatNumber(component.tolerance) + (unit.empty() ? "" : " " + unit);
 }
 
+// The remark after the label it starts with, which the line has just printed.
+std::string withoutLabel(const ComponentCheck& component) {
+  const std::string& remark = component.remark;
+  if (remark.rfind(component.label, 0) != 0)
+    return remark;
+  std::size_t start = component.label.size();
+  while (start < remark.size() && (remark[start] == ':' || remark[start] == ' '))
+    ++start;
+  return remark.substr(start);
+}
+
 std::vector<LabelledMatrix> shownSteps(const Scenario& scenario, const LessonExercise& exercise) {
   std::vector<LabelledMatrix> shown;
   for (LabelledMatrix& step : workedSteps(scenario, exercise))
@@ -43,7 +54,7 @@ void writeText(const CheckOptions& options, const Scenario& scenario,
         << (component.right ? "right" : "wrong") << "  (" << toleranceText(component, answer)
         << ")";
     if (!component.right)
-      out << ": " << component.remark;
+      out << ": " << withoutLabel(component);
     out << '\n';
   }
   if (!options.steps)
