@@ -12,6 +12,7 @@
 #include "cli/exercises_command.h"
 #include "cli/exit_codes.h"
 #include "cli/input_error.h"
+#include "cli/lesson_command.h"
 #include "cli/message_text.h"
 #include "cli/methods_command.h"
 #include "cli/number_parsing.h"
@@ -194,6 +195,22 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     CLI::App* methods =
         app.add_subcommand("methods", "List the method keys, titles and equation numbers");
     methods->add_flag("--json", methodsJson, "Print a JSON array");
+    std::string lessonScenario;
+    bool lessonJson = false;
+    CLI::App* lesson = app.add_subcommand(
+        "lesson", "Print a scenario's lesson step by step, with the figures each step shows");
+    lesson
+        ->add_option("scenario", lessonScenario,
+                     "Scenario name (see 'examples', e.g. example-2.6) or path to a .json file")
+        ->required();
+    lesson->add_flag("--json", lessonJson, "Print one JSON object instead of text");
+    lesson->footer(
+        "Each step: its title and text, the state it shows (mode, t, method and parameters, "
+        "view, highlights, what to watch), its exercise, and its figures: q, x, x^d and "
+        "|x - x^d| (mm) of the run with the step's method at the instant nearest t; q-dot of "
+        "the velocity section in rates mode; q and x at the initial posture in live mode.\n"
+        "Exit codes: 0 ok, 2 bad input (a name not found, a file that does not load, a scene "
+        "without a lesson).");
     bool exercisesJson = false;
     CLI::App* exercises = app.add_subcommand(
         "exercises",
@@ -227,13 +244,15 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
       return runExamplesCommand(examplesJson, out);
     if (methods->parsed())
       return runMethodsCommand(methodsJson, out);
+    if (lesson->parsed())
+      return runLessonCommand(lessonScenario, lessonJson, out);
     if (exercises->parsed())
       return runExercisesCommand(exercisesJson, out);
     if (check->parsed())
       return runCheckCommand(checkOptions, out);
-    return reportBadInput(
-        err,
-        "a command is required: run, examples, rates, methods, exercises or check (see --help)");
+    return reportBadInput(err,
+                          "a command is required: run, examples, rates, methods, lesson, "
+                          "exercises or check (see --help)");
   } catch (const InputError& error) {
     return reportBadInput(err, error.what());
   } catch (const ScenarioError& error) {

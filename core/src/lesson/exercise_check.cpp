@@ -41,22 +41,18 @@ const Eigen::VectorXd& initialPosture(const Scenario& scenario) {
   return scenario.plan.initialPosture;
 }
 
-// The velocity section resolved as the app's rates mode and `rates` resolve it: the scene's
-// method and tasks at its posture, one step with no previous one.
-RateStep velocityStep(const Scenario& scenario, bool keepMatrices) {
+// The velocity section resolved as the app's rates mode, `rates` and the lesson's figures
+// resolve it (resolveInitialRates(): the scene's method and tasks at its posture, the file's v).
+InitialRates velocityStep(const Scenario& scenario, bool keepMatrices) {
   if (!scenario.velocity)
     throw std::invalid_argument("the scene has no \"velocity\" section to resolve joint rates of");
-  RedundancyProblem problem = scenario.problem;
-  problem.settings.keepMatrices = keepMatrices;
-  VelocityResolver resolver(problem.settings);
-  resolver.beginStep(problem.model, initialPosture(scenario), 0.0);
-  RateStep step;
-  resolveRates(problem, scenario.obstacles, resolver, initialPosture(scenario),
-               scenario.velocity->taskRate, step);
-  if (!step.resolution.ok() || !step.resolution.jointRates.allFinite())
-    throw std::invalid_argument("the scene's method gives no joint rates: " +
-                                step.resolution.message);
-  return step;
+  ResolverSettings settings = scenario.problem.settings;
+  settings.keepMatrices = keepMatrices;
+  InitialRates rates = resolveInitialRates(scenario, settings);
+  const Resolution& resolution = rates.step.resolution;
+  if (!resolution.ok() || !resolution.jointRates.allFinite())
+    throw std::invalid_argument("the scene's method gives no joint rates: " + resolution.message);
+  return rates;
 }
 
 TrajectoryResult sceneRun(const Scenario& scenario) {
@@ -304,7 +300,7 @@ ExerciseAnswer exerciseAnswer(const Scenario& scenario, const LessonExercise& ex
       break;
     }
     case AnswerKind::JointRates:
-      answer.value = velocityStep(scenario, false).resolution.jointRates;
+      answer.value = velocityStep(scenario, false).step.resolution.jointRates;
       for (int i = 0; i < arm.dof(); ++i) {
         answer.labels.push_back("dq" + std::to_string(i + 1) + "/dt");
         answer.units.push_back(std::string(jointUnit(arm.joints[static_cast<std::size_t>(i)])) +
@@ -399,10 +395,10 @@ std::vector<LabelledMatrix> workedSteps(const Scenario& scenario, const LessonEx
     case AnswerKind::JointRates: {
       ResolverSettings settings = scenario.problem.settings;
       settings.keepMatrices = true;
-      const RateStep step = velocityStep(scenario, true);
-      steps = methodMatrices(
-          settings, step.resolution, step.jacobian, step.extra,
-          StepInputs{initialPosture(scenario), scenario.velocity->taskRate, step.secondary});
+      const InitialRates rates = velocityStep(scenario, true);
+      const RateStep& step = rates.step;
+      steps = methodMatrices(settings, step.resolution, step.jacobian, step.extra,
+                             StepInputs{initialPosture(scenario), rates.taskRate, step.secondary});
       if (steps.empty() || steps.back().key != "qdot")
         steps.push_back(vectorEntry("qdot", "dq/dt", step.resolution.jointRates, MatrixRole::Rate));
       break;
