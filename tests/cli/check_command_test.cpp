@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -32,25 +33,36 @@ std::string typedAnswer(const std::string& id, int changed = -1, double by = 0.0
   return text;
 }
 
-TEST(ExercisesCommand, ListsTheNineExercisesWithSceneAndQuestion) {
+// Other lessons may ship exercises too; the nine of Problems 2.1-2.5 are among them.
+TEST(ExercisesCommand, ListsTheExercisesOfProblems2_1To2_5WithSceneAndQuestion) {
   const CliRun run = runCliLine("exercises");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   for (const std::string& id : kIds)
     EXPECT_NE(run.out.find(id + "  "), std::string::npos) << id;
-  EXPECT_NE(run.out.find("problem-2.1b  problem-2.1 "), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("Find the joint rates"), std::string::npos);
+  const std::size_t line = run.out.find("problem-2.1b ");
+  ASSERT_NE(line, std::string::npos);
+  const std::string text = run.out.substr(line, run.out.find('\n', line) - line);
+  EXPECT_NE(text.find(" problem-2.1 "), std::string::npos) << text;
+  EXPECT_NE(text.find("Type J_e as expressions"), std::string::npos) << text;
+  EXPECT_EQ(lineCount(run.out), static_cast<int>(listExercises().size()));
 
   const CliRun json = runCliLine("exercises --json");
   ASSERT_EQ(json.exitCode, 0) << json.err;
   const nlohmann::json list = nlohmann::json::parse(json.out);
-  ASSERT_EQ(list.size(), kIds.size());
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    EXPECT_EQ(list[i]["id"], kIds[i]);
-    EXPECT_FALSE(list[i]["question"].get<std::string>().empty());
-    EXPECT_TRUE(list[i].contains("scene"));
+  ASSERT_EQ(list.size(), listExercises().size());
+  std::vector<std::string> ids;
+  for (const nlohmann::json& item : list) {
+    ids.push_back(item["id"].get<std::string>());
+    EXPECT_FALSE(item["question"].get<std::string>().empty());
+    EXPECT_TRUE(item.contains("scene"));
+    if (item["id"] == "problem-2.1a")
+      EXPECT_EQ(item["answer"], "degree_of_redundancy");
+    if (item["id"] == "problem-2.1b")
+      EXPECT_EQ(item["answer"], "jacobian");
   }
-  EXPECT_EQ(list[0]["answer"], "degree_of_redundancy");
-  EXPECT_EQ(list[1]["answer"], "jacobian");
+  EXPECT_TRUE(std::is_sorted(ids.begin(), ids.end()));
+  for (const std::string& id : kIds)
+    EXPECT_NE(std::find(ids.begin(), ids.end(), id), ids.end()) << id;
 }
 
 TEST(CheckCommand, TheCoresAnswerIsRightWithItsTolerance) {

@@ -31,7 +31,7 @@ const LessonExercise& exerciseOf(const Scenario& scenario, const ExerciseEntry& 
   return *scenario.lesson->steps.at(static_cast<std::size_t>(entry.step)).exercise;
 }
 
-TEST(ShippedExercises, AreTheNineOfProblems2_1To2_5) {
+TEST(ShippedExercises, IncludeTheNineOfProblems2_1To2_5) {
   std::set<std::string> ids;
   for (const ExerciseEntry& entry : listExercises())
     ids.insert(entry.id);
@@ -54,7 +54,9 @@ TEST(ShippedExercises, TheCoresAnswerIsRightAndEachComponentOffByOneCentiIsWrong
     const ExerciseAnswer answer = exerciseAnswer(scenario, exercise);
     const Eigen::Index count = answer.value.size();
     if (answer.kind == AnswerKind::Jacobian) {
-      ASSERT_EQ(count, 6) << "the expected expressions are the RRP arm's";
+      // The expected expressions are known for the RRP arm only.
+      ASSERT_EQ(scenario.problem.model.name, "RRP") << "write this arm's J_e in the test";
+      ASSERT_EQ(count, 6);
       EXPECT_TRUE(checkAnswer(scenario, exercise, jacobianText(kRrpJacobianEntries)).right);
       for (Eigen::Index i = 0; i < count; ++i) {
         std::vector<std::string> off = kRrpJacobianEntries;
