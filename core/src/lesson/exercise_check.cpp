@@ -41,6 +41,20 @@ const Eigen::VectorXd& initialPosture(const Scenario& scenario) {
   return scenario.plan.initialPosture;
 }
 
+// The method of the lesson step that asks `exercise` (lessonSettings()): the step shows the
+// scene with it and its figures are computed with it, so its answer is too. The file's own for
+// an exercise that no step of the scene holds.
+Scenario exerciseScene(const Scenario& scenario, const LessonExercise& exercise) {
+  Scenario scene = scenario;
+  if (scenario.lesson)
+    for (const LessonStep& step : scenario.lesson->steps)
+      if (step.exercise && step.exercise->id == exercise.id) {
+        scene.problem.settings = lessonSettings(scenario, step.state);
+        break;
+      }
+  return scene;
+}
+
 // The velocity section resolved as the app's rates mode, `rates` and the lesson's figures
 // resolve it (resolveInitialRates(): the scene's method and tasks at its posture, the file's v).
 InitialRates velocityStep(const Scenario& scenario, bool keepMatrices) {
@@ -278,7 +292,8 @@ std::string emptyAnswerProblem(const ExerciseAnswer& answer) {
 
 }  // namespace
 
-ExerciseAnswer exerciseAnswer(const Scenario& scenario, const LessonExercise& exercise) {
+ExerciseAnswer exerciseAnswer(const Scenario& file, const LessonExercise& exercise) {
+  const Scenario scenario = exerciseScene(file, exercise);
   const ArmModel& arm = scenario.problem.model;
   const TaskSpace space = scenario.problem.space;
   ExerciseAnswer answer;
@@ -358,7 +373,8 @@ AnswerCheck checkAnswer(const Scenario& scenario, const LessonExercise& exercise
   return check;
 }
 
-std::vector<LabelledMatrix> workedSteps(const Scenario& scenario, const LessonExercise& exercise) {
+std::vector<LabelledMatrix> workedSteps(const Scenario& file, const LessonExercise& exercise) {
+  const Scenario scenario = exerciseScene(file, exercise);
   const ArmModel& arm = scenario.problem.model;
   const TaskSpace space = scenario.problem.space;
   std::vector<LabelledMatrix> steps;

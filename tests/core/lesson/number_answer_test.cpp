@@ -3,11 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <string>
 
 #include "lesson_scenes.h"
 #include "redlab/kinematics/kinematics.h"
 #include "redlab/lesson/exercise_check.h"
+#include "redlab/methods/method_matrices.h"
 #include "redlab/text/number_format.h"
 
 namespace redlab {
@@ -120,6 +122,31 @@ TEST(NumberAnswer, ARunsFinalPostureReachesTheTarget) {
   EXPECT_FALSE(checkAnswer(scene, position, "1.2, 1.01").right);
   // A run has no velocity section to resolve.
   EXPECT_THROW(exerciseAnswer(scene, exerciseOf(AnswerKind::JointRates)), std::invalid_argument);
+}
+
+TEST(NumberAnswer, JointRatesUseTheMethodOfTheStepThatAsks) {
+  // The file resolves with pinv; the exercise's step shows damped least squares, lambda = 0.5.
+  const Scenario scene = parseScenario(
+      R"({"version": 2, "name": "rrp-step", "title": "t", "description": "d", "arm": "RRP",
+          "task_space": "position", "initial_posture": [0.2617993877991494, 1.0471975511965976, 0.25],
+          "target": [1, 1], "velocity": {"task_rate": [0.5, 0]}, "method": {"name": "pinv"},
+          "lesson": {"steps": [{"title": "a", "text": "b",
+            "state": {"method": {"name": "dls", "lambda": 0.5}},
+            "exercise": {"id": "step-method", "question": "q", "answer": "joint_rates"}}]}})",
+      "<rrp-step>");
+  const LessonExercise& exercise = *scene.lesson->steps[0].exercise;
+  const Eigen::VectorXd rates = exerciseAnswer(scene, exercise).value.col(0);
+  const Eigen::MatrixXd J =
+      endEffectorJacobian(scene.problem.model, scene.plan.initialPosture, scene.problem.space);
+  // Eq. 2.47 with lambda = 0.5.
+  const Eigen::Matrix2d damped = J * J.transpose() + 0.25 * Eigen::Matrix2d::Identity();
+  const Eigen::VectorXd expected = J.transpose() * damped.inverse() * Eigen::Vector2d(0.5, 0.0);
+  EXPECT_LT((rates - expected).norm(), 1e-9);
+  EXPECT_GT((J * rates - Eigen::Vector2d(0.5, 0.0)).norm(), 1e-2) << "damped, not exact";
+  const std::vector<LabelledMatrix> steps = workedSteps(scene, exercise);
+  ASSERT_FALSE(steps.empty());
+  EXPECT_TRUE(steps.back().value.isApprox(rates));
+  EXPECT_NE(matrixByKey(steps, "damped_inverse"), nullptr);
 }
 
 TEST(WorkedSteps, EndInTheAnswer) {

@@ -35,9 +35,10 @@ struct ExerciseAnswer {
   bool wholeNumber{false};           ///< Compared exactly (the degree of redundancy).
 };
 
-/// Computes the answer of `exercise` on `scenario`. Throws std::invalid_argument when the
-/// scene cannot give it (a rates question on a scene without a velocity section, a run that
-/// fails).
+/// Computes the answer of `exercise` on `scenario` with the method of the lesson step that asks
+/// it (lessonSettings(): the step's own or the file's), as that step shows the scene. Throws
+/// std::invalid_argument when the scene cannot give it (a rates question on a scene without a
+/// velocity section, a run that fails).
 ExerciseAnswer exerciseAnswer(const Scenario& scenario, const LessonExercise& exercise);
 
 /// How one component of a typed answer compares.
