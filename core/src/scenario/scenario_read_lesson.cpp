@@ -1,7 +1,13 @@
 // The "lesson" section of a scenario file (format version 2, docs/scenario-format.md): the
 // steps, the state each shows, what it points at and its exercise. Read after the rest of the
-// file, since every check here is against the scene: its T, its compare list, its joints and
+// file, since many checks are against the scene: its T, its compare list, its joints and
 // obstacles, and the matrices the step's method lists.
+//
+// What is wrong with the section itself (a type, an unknown key, a negative time) refuses the
+// file. What only disagrees with the rest of the scene (a time past T, a joint or a matrix the
+// scene no longer has) is left out of the step with a warning that names the field: a scene
+// edited in the app (a shorter T, fewer joints, another method) and saved with its lesson must
+// load again, and the shipped files are held to no warnings by their tests.
 
 #include <algorithm>
 #include <map>
@@ -23,10 +29,24 @@ namespace {
 constexpr std::size_t kMaxLessonSteps = 64;
 constexpr std::size_t kMaxHighlights = 32;
 constexpr std::size_t kMaxExerciseIdLength = 64;
+// Highlights are 1-based; a larger number than any scene holds is a typo, not a removed element.
+constexpr int kMaxHighlightedObstacle = 1000;
 
 std::string inQuotes(const std::string& text) {
   return "\"" + printableKey(text) + "\"";
 }
+
+// The scene-dependent checks: a failure leaves the field out of the step, with a warning.
+class Remarks {
+ public:
+  explicit Remarks(WarningList& warnings) : warnings_(warnings) {}
+  void add(const Field& field, const std::string& problem) {
+    warnings_.add(field.path(), problem + "; the step leaves it out");
+  }
+
+ private:
+  WarningList& warnings_;
+};
 
 // A plain string is English; an object gives translations, "en" among them.
 LocalizedText readText(const Field& field, bool required) {
@@ -97,7 +117,8 @@ class MatrixKeys {
         scenario_(scenario),
         settings_(settings) {}
 
-  std::string checked(const Field& field) {
+  // The key, or nullopt (with a remark) when the step's method does not list it.
+  std::optional<std::string> checked(const Field& field, Remarks& remarks) {
     const std::string key = field.string();
     if (keys_.empty())
       keys_ = matrixKeys(methodField_ ? *methodField_ : stepField_, scenario_, settings_);
@@ -114,8 +135,9 @@ class MatrixKeys {
         hint = " (did you mean " + inQuotes(known) + "?)";
       }
     }
-    field.fail("method " + inQuotes(methodInfo(settings_.method).key) + " lists no matrix " +
-               inQuotes(key) + hint + "; it lists " + list);
+    remarks.add(field, "method " + inQuotes(methodInfo(settings_.method).key) +
+                           " lists no matrix " + inQuotes(key) + hint + "; it lists " + list);
+    return std::nullopt;
   }
 
  private:
@@ -127,51 +149,69 @@ class MatrixKeys {
 };
 
 LessonState readState(const Field& field, const Scenario& scenario, int n, int m,
-                      std::optional<Field>& methodField) {
+                      std::optional<Field>& methodField, Remarks& remarks) {
   field.allowOnly({"mode", "time", "method", "compare", "view", "matrix"});
   LessonState state;
   if (const auto mode = field.optionalMember("mode")) {
     state.mode = readChoice(*mode, lessonModeNames(), "mode");
     // A rates step shows q-dot of the file's x-dot; without one it would show nothing of the
     // file's.
-    if (*state.mode == LessonMode::Rates && !scenario.velocity)
-      mode->fail("rates mode resolves the file's \"velocity\" section, and this file has none");
+    if (*state.mode == LessonMode::Rates && !scenario.velocity) {
+      remarks.add(*mode,
+                  "rates mode resolves the file's \"velocity\" section, and this file "
+                  "has none");
+      state.mode.reset();
+    }
   }
   const LessonMode shown = lessonMode(scenario, state);
   if (const auto time = field.optionalMember("time")) {
-    if (shown != LessonMode::Trajectory)
-      time->fail(std::string("a time t belongs to a trajectory step; this step shows mode \"") +
-                 lessonModeName(shown) + "\"" + (state.mode ? "" : " (the scene's own)"));
     const double t = time->number();
     const double period = scenario.plan.period;
     if (t < 0.0)
       time->fail(formatNumber(t) + " s is before the run's start t = 0 s");
-    if (t > period)
-      time->fail(formatNumber(t) + " s is past the run's end T = " + formatNumber(period) + " s");
-    state.time = t;
+    if (shown != LessonMode::Trajectory)
+      remarks.add(*time, std::string("a time t belongs to a trajectory step; this step shows "
+                                     "mode \"") +
+                             lessonModeName(shown) + "\"" +
+                             (state.mode ? "" : " (the scene's own)"));
+    else if (t > period)
+      remarks.add(*time,
+                  formatNumber(t) + " s is past the run's end T = " + formatNumber(period) + " s");
+    else
+      state.time = t;
   }
   methodField = field.optionalMember("method");
   if (methodField) {
     state.method = readMethod(*methodField, n, m);
     if (const std::string problem = augmentedRowsProblem(scenario, *state.method, n, m);
-        !problem.empty())
-      methodField->fail(problem);
+        !problem.empty()) {
+      remarks.add(*methodField, problem);
+      state.method.reset();
+      methodField.reset();
+    }
   }
   if (const auto compare = field.optionalMember("compare")) {
     state.compare = readFlag(*compare);
-    if (state.compare && scenario.variants.empty())
-      compare->fail("the file has no \"compare\" list to show");
+    if (state.compare && scenario.variants.empty()) {
+      remarks.add(*compare, "the file has no \"compare\" list to show");
+      state.compare = false;
+    }
   }
   if (const auto view = field.optionalMember("view")) {
     state.view = readChoice(*view, lessonViewNames(), "view");
-    if (state.view == LessonView::Compare && scenario.variants.empty())
-      view->fail("the compare table needs the file's \"compare\" list, and this file has none");
+    if (state.view == LessonView::Compare && scenario.variants.empty()) {
+      remarks.add(*view,
+                  "the compare table needs the file's \"compare\" list, and this file "
+                  "has none");
+      state.view = LessonView::None;
+    }
   }
   return state;
 }
 
-LessonHighlight readHighlight(const Field& field, const Scenario& scenario, int n,
-                              MatrixKeys& matrices) {
+// The highlight, or nullopt (with a remark) when the scene has no such element.
+std::optional<LessonHighlight> readHighlight(const Field& field, const Scenario& scenario, int n,
+                                             MatrixKeys& matrices, Remarks& remarks) {
   using Kind = LessonHighlight::Kind;
   std::vector<const char*> kinds;
   for (const auto& entry : highlightKindNames())
@@ -189,25 +229,42 @@ LessonHighlight readHighlight(const Field& field, const Scenario& scenario, int 
     case Kind::Link:
     case Kind::Joint:
     case Kind::LimitBuffer: {
-      const int index = static_cast<int>(value.integer(1, n)) - 1;  // 1-based in the file
-      const Joint& joint = scenario.problem.model.joints[static_cast<std::size_t>(index)];
-      if (highlight.kind == Kind::LimitBuffer && !joint.limits)
-        value.fail("joint " + std::to_string(index + 1) + " has no limits, so no limit buffer");
-      highlight.index = index;
+      const int number = static_cast<int>(value.integer(1, kMaxArmJoints));  // 1-based
+      if (number > n) {
+        remarks.add(value, "the arm has " + std::to_string(n) + " joints");
+        return std::nullopt;
+      }
+      const Joint& joint = scenario.problem.model.joints[static_cast<std::size_t>(number - 1)];
+      if (highlight.kind == Kind::LimitBuffer && !joint.limits) {
+        remarks.add(value,
+                    "joint " + std::to_string(number) + " has no limits, so no limit buffer");
+        return std::nullopt;
+      }
+      highlight.index = number - 1;
       break;
     }
-    case Kind::Obstacle:
-      if (obstacles == 0)
-        value.fail("the file has no obstacles");
-      highlight.index = static_cast<int>(value.integer(1, obstacles)) - 1;
+    case Kind::Obstacle: {
+      const int number = static_cast<int>(value.integer(1, kMaxHighlightedObstacle));
+      if (number > obstacles) {
+        remarks.add(value, obstacles == 0 ? std::string("the file has no obstacles")
+                                          : "the file has " + std::to_string(obstacles) +
+                                                (obstacles == 1 ? " obstacle" : " obstacles"));
+        return std::nullopt;
+      }
+      highlight.index = number - 1;
       break;
+    }
     case Kind::Target:
       if (!readFlag(value))
         value.fail("give true, or leave the highlight out");
       break;
-    case Kind::Matrix:
-      highlight.matrix = matrices.checked(value);
+    case Kind::Matrix: {
+      std::optional<std::string> key = matrices.checked(value, remarks);
+      if (!key)
+        return std::nullopt;
+      highlight.matrix = std::move(*key);
       break;
+    }
   }
   return highlight;
 }
@@ -227,8 +284,10 @@ std::string readExerciseId(const Field& field) {
   return id;
 }
 
-LessonExercise readExercise(const Field& field, const Scenario& scenario,
-                            std::map<std::string, std::string>& ids) {
+// The exercise, or nullopt (with a remark) when the scene cannot give its answer.
+std::optional<LessonExercise> readExercise(const Field& field, const Scenario& scenario,
+                                           std::map<std::string, std::string>& ids,
+                                           Remarks& remarks) {
   field.allowOnly({"id", "question", "answer", "reading"});
   LessonExercise exercise;
   const Field id = field.member("id");
@@ -239,21 +298,26 @@ LessonExercise readExercise(const Field& field, const Scenario& scenario,
   const Field answer = field.member("answer");
   exercise.answer = readChoice(answer, answerKindNames(), "answer");
   const std::string name = answerKindName(exercise.answer);
-  if (exercise.answer == AnswerKind::JointRates && !scenario.velocity)
-    answer.fail("\"" + name +
-                "\" is q-dot of the file's \"velocity\" section, and this file has none");
+  if (exercise.answer == AnswerKind::JointRates && !scenario.velocity) {
+    remarks.add(answer, "\"" + name +
+                            "\" is q-dot of the file's \"velocity\" section, and this file has "
+                            "none");
+    return std::nullopt;
+  }
   if ((exercise.answer == AnswerKind::FinalPosture ||
        exercise.answer == AnswerKind::FinalPosition) &&
-      scenario.velocity)
-    answer.fail("\"" + name +
-                "\" needs a run to t = T, and a file with a \"velocity\" section is a "
-                "velocity-level exercise");
+      scenario.velocity) {
+    remarks.add(answer, "\"" + name +
+                            "\" needs a run to t = T, and a file with a \"velocity\" section "
+                            "is a velocity-level exercise");
+    return std::nullopt;
+  }
   exercise.reading = optionalText(field, "reading");
   return exercise;
 }
 
 LessonStep readStep(const Field& field, const Scenario& scenario, int n, int m,
-                    std::map<std::string, std::string>& ids) {
+                    std::map<std::string, std::string>& ids, Remarks& remarks) {
   field.allowOnly({"title", "text", "state", "highlight", "watch", "exercise"});
   LessonStep step;
   step.title = readText(field.member("title"), true);
@@ -261,32 +325,36 @@ LessonStep readStep(const Field& field, const Scenario& scenario, int n, int m,
   std::optional<Field> methodField;
   std::optional<Field> stateField = field.optionalMember("state");
   if (stateField)
-    step.state = readState(*stateField, scenario, n, m, methodField);
+    step.state = readState(*stateField, scenario, n, m, methodField, remarks);
   MatrixKeys matrices(methodField ? &*methodField : nullptr, stateField ? *stateField : field,
                       scenario, lessonSettings(scenario, step.state));
   if (stateField)
     if (const auto matrix = stateField->optionalMember("matrix")) {
       if (step.state.view != LessonView::Matrices)
         matrix->fail("a matrix is brought into view with \"view\": \"matrices\"");
-      step.state.matrix = matrices.checked(*matrix);
+      step.state.matrix = matrices.checked(*matrix, remarks).value_or("");
     }
   if (const auto highlights = field.optionalMember("highlight"))
     for (const Field& entry : highlights->elements(0, kMaxHighlights))
-      step.highlights.push_back(readHighlight(entry, scenario, n, matrices));
+      if (std::optional<LessonHighlight> highlight =
+              readHighlight(entry, scenario, n, matrices, remarks))
+        step.highlights.push_back(*highlight);
   step.watch = optionalText(field, "watch");
   if (const auto exercise = field.optionalMember("exercise"))
-    step.exercise = readExercise(*exercise, scenario, ids);
+    step.exercise = readExercise(*exercise, scenario, ids, remarks);
   return step;
 }
 
 }  // namespace
 
-Lesson readLesson(const Field& field, const Scenario& scenario, int n, int m) {
+Lesson readLesson(const Field& field, const Scenario& scenario, int n, int m,
+                  WarningList& warnings) {
   field.allowOnly({"steps"});
+  Remarks remarks(warnings);
   Lesson lesson;
   std::map<std::string, std::string> ids;  // exercise id -> where it was first given
   for (const Field& step : field.member("steps").elements(1, kMaxLessonSteps))
-    lesson.steps.push_back(readStep(step, scenario, n, m, ids));
+    lesson.steps.push_back(readStep(step, scenario, n, m, ids, remarks));
   return lesson;
 }
 

@@ -159,7 +159,7 @@ Scenario parseScenario(const std::string& text, const std::string& sourceName) {
     if (version < kLessonFormatVersion)
       lesson->fail("a lesson needs \"version\": " + std::to_string(kLessonFormatVersion) +
                    " (this file says " + std::to_string(version) + ")");
-    scenario.lesson = scenario_detail::readLesson(*lesson, scenario, n, m);
+    scenario.lesson = scenario_detail::readLesson(*lesson, scenario, n, m, warnings);
   }
   return scenario;
 }

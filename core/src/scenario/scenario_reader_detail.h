@@ -135,7 +135,9 @@ void checkTasksAgainstMethod(const Field& root, const Scenario& scenario, int n,
 // -- the lesson (scenario_read_lesson.cpp) ------------------------------------------------
 
 /// The "lesson" member, checked against the scene read so far (its problem built and its
-/// tasks checked): T, the compare list, the joints, obstacles and the method's matrices.
-Lesson readLesson(const Field& field, const Scenario& scenario, int n, int m);
+/// tasks checked): T, the compare list, the joints, obstacles and the method's matrices. What
+/// only disagrees with the scene is left out of the step with a warning; the rest refuses.
+Lesson readLesson(const Field& field, const Scenario& scenario, int n, int m,
+                  WarningList& warnings);
 
 }  // namespace redlab::scenario_detail

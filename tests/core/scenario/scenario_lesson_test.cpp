@@ -1,3 +1,4 @@
+#include <algorithm>
 // The "lesson" section (format version 2): what it reads, every refusal with the field it
 // names, the version rules and the round trip through toJson().
 
@@ -77,16 +78,8 @@ struct BadLesson {
 std::vector<BadLesson> badLessons() {
   return {
       // The run's time span and its mode.
-      {"time past T", trajectoryScene(R"("state": {"time": 12})"), "lesson.steps[0].state.time",
-       "12 s is past the run's end T = 10 s"},
       {"negative time", trajectoryScene(R"("state": {"time": -1})"), "lesson.steps[0].state.time",
        "before the run's start"},
-      {"time in the scene's rates mode", velocityScene(R"("state": {"time": 1})"),
-       "lesson.steps[0].state.time", "mode \"rates\""},
-      {"time in live mode", trajectoryScene(R"("state": {"mode": "live", "time": 1})"),
-       "lesson.steps[0].state.time", "mode \"live\""},
-      {"rates mode without a velocity section", trajectoryScene(R"("state": {"mode": "rates"})"),
-       "lesson.steps[0].state.mode", "\"velocity\" section"},
       {"unknown mode", trajectoryScene(R"("state": {"mode": "replay"})"),
        "lesson.steps[0].state.mode", "\"live\", \"rates\" or \"trajectory\""},
       {"unknown view", trajectoryScene(R"("state": {"view": "plots"})"),
@@ -94,44 +87,20 @@ std::vector<BadLesson> badLessons() {
       {"unknown state field", trajectoryScene(R"("state": {"tme": 1})"),
        "lesson.steps[0].state.tme", "did you mean \"time\""},
       // Compare needs the file's list.
-      {"compare without a list", trajectoryScene(R"("state": {"compare": true})"),
-       "lesson.steps[0].state.compare", "no \"compare\" list"},
       {"compare not a flag", trajectoryScene(R"("state": {"compare": 1})"),
        "lesson.steps[0].state.compare", "true or false"},
-      {"compare table without a list", trajectoryScene(R"("state": {"view": "compare"})"),
-       "lesson.steps[0].state.view", "\"compare\" list"},
       // The step's method, read as the file's.
       {"unknown method", trajectoryScene(R"("state": {"method": {"name": "pinverse"}})"),
        "lesson.steps[0].state.method.name", "unknown method"},
       {"method parameter out of bound",
        trajectoryScene(R"("state": {"method": {"name": "dls", "lambda": -1}})"),
        "lesson.steps[0].state.method.lambda", ">= 0"},
-      {"augmented method without n - m rows",
-       velocityScene(R"("state": {"method": {"name": "augmented"}})"),
-       "lesson.steps[0].state.method", "n - m = 1"},
       // Matrices.
       {"matrix without the matrices view", velocityScene(R"("state": {"matrix": "J_e"})"),
        "lesson.steps[0].state.matrix", "\"view\": \"matrices\""},
-      {"matrix another method lists",
-       velocityScene(R"("state": {"view": "matrices", "matrix": "damped_inverse"})"),
-       "lesson.steps[0].state.matrix", "method \"pinv\" lists no matrix \"damped_inverse\""},
-      {"matrix misspelt", velocityScene(R"("state": {"view": "matrices", "matrix": "J_ee"})"),
-       "lesson.steps[0].state.matrix", "did you mean \"J_e\""},
-      {"highlighted matrix of another method",
-       velocityScene(R"("state": {"method": {"name": "pinv"}}, "highlight": [{"matrix": "J_a"}])"),
-       "lesson.steps[0].highlight[0].matrix", "lists no matrix \"J_a\""},
       // Highlights.
-      {"link past n", trajectoryScene(R"("highlight": [{"link": 4}])"),
-       "lesson.steps[0].highlight[0].link", "from 1 to 3"},
       {"joint 0", trajectoryScene(R"("highlight": [{"target": true}, {"joint": 0}])"),
-       "lesson.steps[0].highlight[1].joint", "from 1 to 3"},
-      {"obstacle past the list", trajectoryScene(R"("highlight": [{"obstacle": 2}])"),
-       "lesson.steps[0].highlight[0].obstacle", "from 1 to 1"},
-      {"obstacle of a file without", velocityScene(R"("highlight": [{"obstacle": 1}])"),
-       "lesson.steps[0].highlight[0].obstacle", "no obstacles"},
-      {"limit buffer of a joint without limits",
-       trajectoryScene(R"("highlight": [{"limit_buffer": 1}])"),
-       "lesson.steps[0].highlight[0].limit_buffer", "joint 1 has no limits"},
+       "lesson.steps[0].highlight[1].joint", "from 1 to 32"},
       {"target false", trajectoryScene(R"("highlight": [{"target": false}])"),
        "lesson.steps[0].highlight[0].target", "give true"},
       {"two kinds in one entry", trajectoryScene(R"("highlight": [{"link": 1, "joint": 1}])"),
@@ -153,15 +122,6 @@ std::vector<BadLesson> badLessons() {
          {"title": "A", "text": "a", "exercise": {"id": "x-1", "question": "Q?", "answer": "jacobian"}},
          {"title": "B", "text": "b", "exercise": {"id": "x-1", "question": "Q?", "answer": "joint_rates"}}]})"),
        "lesson.steps[1].exercise.id", "already the id of lesson.steps[0].exercise"},
-      {"joint rates without a velocity section",
-       trajectoryScene(R"("exercise": {"id": "e", "question": "Q?", "answer": "joint_rates"})"),
-       "lesson.steps[0].exercise.answer", "\"velocity\" section"},
-      {"final posture of a velocity file",
-       velocityScene(R"("exercise": {"id": "e", "question": "Q?", "answer": "final_posture"})"),
-       "lesson.steps[0].exercise.answer", "needs a run"},
-      {"final position of a velocity file",
-       velocityScene(R"("exercise": {"id": "e", "question": "Q?", "answer": "final_position"})"),
-       "lesson.steps[0].exercise.answer", "needs a run"},
       {"unknown answer",
        velocityScene(R"("exercise": {"id": "e", "question": "Q?", "answer": "rates"})"),
        "lesson.steps[0].exercise.answer", "unknown answer"},
@@ -214,6 +174,55 @@ std::vector<BadLesson> badLessons() {
   };
 }
 
+// What only disagrees with the rest of the scene: the file loads, the step leaves the field out
+// and a warning names it, so that a scene edited in the app (a shorter T, another method, fewer
+// joints) and saved with its lesson loads again.
+std::vector<BadLesson> leftOutLessons() {
+  return {
+      {"time past T", trajectoryScene(R"("state": {"time": 12})"), "lesson.steps[0].state.time",
+       "12 s is past the run's end T = 10 s"},
+      {"time in the scene's rates mode", velocityScene(R"("state": {"time": 1})"),
+       "lesson.steps[0].state.time", "mode \"rates\""},
+      {"time in live mode", trajectoryScene(R"("state": {"mode": "live", "time": 1})"),
+       "lesson.steps[0].state.time", "mode \"live\""},
+      {"rates mode without a velocity section", trajectoryScene(R"("state": {"mode": "rates"})"),
+       "lesson.steps[0].state.mode", "\"velocity\" section"},
+      {"compare without a list", trajectoryScene(R"("state": {"compare": true})"),
+       "lesson.steps[0].state.compare", "no \"compare\" list"},
+      {"compare table without a list", trajectoryScene(R"("state": {"view": "compare"})"),
+       "lesson.steps[0].state.view", "\"compare\" list"},
+      {"augmented method without n - m rows",
+       velocityScene(R"("state": {"method": {"name": "augmented"}})"),
+       "lesson.steps[0].state.method", "n - m = 1"},
+      {"matrix another method lists",
+       velocityScene(R"("state": {"view": "matrices", "matrix": "damped_inverse"})"),
+       "lesson.steps[0].state.matrix", "method \"pinv\" lists no matrix \"damped_inverse\""},
+      {"matrix misspelt", velocityScene(R"("state": {"view": "matrices", "matrix": "J_ee"})"),
+       "lesson.steps[0].state.matrix", "did you mean \"J_e\""},
+      {"highlighted matrix of another method",
+       velocityScene(R"("state": {"method": {"name": "pinv"}}, "highlight": [{"matrix": "J_a"}])"),
+       "lesson.steps[0].highlight[0].matrix", "lists no matrix \"J_a\""},
+      {"link past n", trajectoryScene(R"("highlight": [{"link": 4}])"),
+       "lesson.steps[0].highlight[0].link", "the arm has 3 joints"},
+      {"obstacle past the list", trajectoryScene(R"("highlight": [{"obstacle": 2}])"),
+       "lesson.steps[0].highlight[0].obstacle", "the file has 1 obstacle"},
+      {"obstacle of a file without", velocityScene(R"("highlight": [{"obstacle": 1}])"),
+       "lesson.steps[0].highlight[0].obstacle", "no obstacles"},
+      {"limit buffer of a joint without limits",
+       trajectoryScene(R"("highlight": [{"limit_buffer": 1}])"),
+       "lesson.steps[0].highlight[0].limit_buffer", "joint 1 has no limits"},
+      {"joint rates without a velocity section",
+       trajectoryScene(R"("exercise": {"id": "e", "question": "Q?", "answer": "joint_rates"})"),
+       "lesson.steps[0].exercise.answer", "\"velocity\" section"},
+      {"final posture of a velocity file",
+       velocityScene(R"("exercise": {"id": "e", "question": "Q?", "answer": "final_posture"})"),
+       "lesson.steps[0].exercise.answer", "needs a run"},
+      {"final position of a velocity file",
+       velocityScene(R"("exercise": {"id": "e", "question": "Q?", "answer": "final_position"})"),
+       "lesson.steps[0].exercise.answer", "needs a run"},
+  };
+}
+
 TEST(ScenarioLesson, EveryRefusalNamesTheField) {
   for (const BadLesson& bad : badLessons()) {
     const ScenarioError error = refusal(bad.text);
@@ -222,6 +231,34 @@ TEST(ScenarioLesson, EveryRefusalNamesTheField) {
         << bad.label << ": " << error.what();
     EXPECT_NE(std::string(error.what()).find("lesson.json"), std::string::npos) << bad.label;
   }
+}
+
+TEST(ScenarioLesson, WhatDisagreesWithTheSceneIsLeftOutWithAWarning) {
+  for (const BadLesson& bad : leftOutLessons()) {
+    Scenario scenario;
+    ASSERT_NO_THROW(scenario = parseScenario(bad.text, "lesson.json")) << bad.label;
+    ASSERT_TRUE(scenario.lesson) << bad.label;
+    const std::string prefix = std::string(bad.field) + ": ";
+    const auto warning =
+        std::find_if(scenario.warnings.begin(), scenario.warnings.end(), [&](const std::string& w) {
+          return w.rfind(prefix, 0) == 0 && w.find(bad.problem) != std::string::npos;
+        });
+    EXPECT_NE(warning, scenario.warnings.end())
+        << bad.label << ": " << ::testing::PrintToString(scenario.warnings);
+    // What was left out is not written back either: the saved lesson reads without warnings.
+    const Scenario again = parseScenario(toJson(scenario), "again.json");
+    for (const std::string& remark : again.warnings)
+      EXPECT_NE(remark.rfind("lesson", 0), 0u) << bad.label << ": " << remark;
+  }
+}
+
+TEST(ScenarioLesson, ALeftOutTimeOrHighlightIsGone) {
+  const Scenario late = parseScenario(trajectoryScene(R"("state": {"time": 12})"), "l.json");
+  EXPECT_FALSE(late.lesson->steps[0].state.time.has_value());
+  const Scenario link =
+      parseScenario(trajectoryScene(R"("highlight": [{"link": 4}, {"target": true}])"), "l.json");
+  ASSERT_EQ(link.lesson->steps[0].highlights.size(), 1u);
+  EXPECT_EQ(link.lesson->steps[0].highlights[0].kind, LessonHighlight::Kind::Target);
 }
 
 TEST(ScenarioLesson, ReadsEveryFieldOfAStep) {
@@ -296,7 +333,8 @@ TEST(ScenarioLesson, AVelocityFileOpensInRatesMode) {
 }
 
 // Every key of the core's matrix list for a method is accepted as that method's, in the view
-// and as a highlight; the list is the core's (methodMatrices()), not the reader's own.
+// and as a highlight; the list is the core's (methodMatrices()), not the reader's own. The SVD
+// factors are left out: the Matrices tab leaves them to the SVD tab.
 TEST(ScenarioLesson, AcceptsEveryMatrixTheMethodLists) {
   const Scenario scene = parseScenario(kVelocityBase, "rates.json");
   for (const char* method : {"pinv", "dls", "nullspace", "wln", "sdls"}) {
@@ -313,6 +351,16 @@ TEST(ScenarioLesson, AcceptsEveryMatrixTheMethodLists) {
                        StepInputs{scene.plan.initialPosture, scene.velocity->taskRate, {}});
     ASSERT_FALSE(matrices.empty());
     for (const LabelledMatrix& matrix : matrices) {
+      if (matrix.role == MatrixRole::Factor) {
+        const std::string state = std::string(R"("state": {"method": {"name": ")") + method +
+                                  R"("}, "view": "matrices", "matrix": ")" + matrix.key + "\"}";
+        const Scenario refused = parseScenario(velocityScene(state), "x.json");
+        EXPECT_TRUE(refused.lesson->steps[0].state.matrix.empty()) << method << " " << matrix.key;
+        EXPECT_NE(::testing::PrintToString(refused.warnings).find("lists no matrix"),
+                  std::string::npos)
+            << method << " " << matrix.key;
+        continue;
+      }
       const std::string state = std::string(R"("state": {"method": {"name": ")") + method +
                                 R"("}, "view": "matrices", "matrix": ")" + matrix.key +
                                 R"("}, "highlight": [{"matrix": ")" + matrix.key + "\"}]";

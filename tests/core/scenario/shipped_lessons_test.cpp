@@ -1,5 +1,6 @@
 // Every shipped scenario carries a lesson a class can be walked through: 3 to 8 steps that
-// load, whose figures the core computes, and exercise ids that no other file uses.
+// load with nothing left out, whose figures the core computes, and exercise ids that no other file
+// uses.
 
 #include <gtest/gtest.h>
 
@@ -48,6 +49,10 @@ TEST(ShippedLessons, EveryFileHasALessonWhoseStepsCompute) {
       ADD_FAILURE() << "no lesson";
       continue;
     }
+    // The reader leaves out what disagrees with the scene, with a warning; a shipped lesson
+    // has nothing left out.
+    for (const std::string& warning : scenario.warnings)
+      EXPECT_NE(warning.rfind("lesson", 0), 0u) << warning;
     const std::size_t steps = scenario.lesson->steps.size();
     EXPECT_GE(steps, kFewestSteps);
     EXPECT_LE(steps, kMostSteps);
