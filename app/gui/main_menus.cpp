@@ -103,6 +103,11 @@ void MainMenus::buildRunMenu() {
   run->addAction(
       "Plan trajectory", this, [this, &document] { showResult_(document.planTrajectory()); },
       QKeySequence(Qt::CTRL + Qt::Key_P));
+  // Trajectory mode always plans from the scene's start posture; this is the one way to make
+  // it the posture the live loop reached instead (undoable, and kept by Save).
+  run->addAction("Plan from the &current posture", this,
+                 [this, &document] { showResult_(document.planFromCurrentPosture()); })
+      ->setObjectName("run-plan-from-current");
 }
 
 void MainMenus::buildPathMenu() {
@@ -122,11 +127,15 @@ void MainMenus::buildPathMenu() {
       ->setObjectName("path-line");
   path->addAction("&Circle around the target", this,
                   [this, &document] {
+                    // Around the scene's planned x^d, through the start posture's
+                    // end-effector x_1 (where every run starts); a circle already there
+                    // keeps its centre, since its x^d is x_1 itself.
                     TrajectoryPath circle;
                     circle.type = PathType::Circle;
-                    circle.centre = document.target().head<2>();
+                    circle.centre = document.session().sceneTarget().head<2>();
                     const TrajectoryPath& current = document.scenario().plan.path;
                     if (current.type == PathType::Circle) {
+                      circle.centre = current.centre;
                       circle.cycles = current.cycles;
                       circle.direction = current.direction;
                     }

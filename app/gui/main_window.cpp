@@ -270,12 +270,10 @@ void MainWindow::showArmEditor() {
 
 void MainWindow::showLoadedScene() {
   canvas_->fitToScene();
-  if (document_->ghosts().empty())
-    return;
-  // A comparison is of runs (Sec. 2.3: the same plan for every arm): open it planned, in
-  // trajectory mode, with its table in front.
-  showRequestResult(document_->planTrajectory());
-  compareDock_->raise();
+  // The session opened the scene on its run already (planned and paused at t = 0); a
+  // comparison brings its table to the front.
+  if (!document_->ghosts().empty())
+    compareDock_->raise();
 }
 
 void MainWindow::setPresentation(bool on) {

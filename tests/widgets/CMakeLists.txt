@@ -31,6 +31,7 @@ add_executable(widget_tests
   panels/compare_scenes_test.cpp
   controls/number_field_test.cpp
   controls/run_summary_text_test.cpp
+  app/plan_from_current_test.cpp
 )
 target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets redlab_test_support Qt5::Test
   GTest::gtest)

@@ -65,6 +65,8 @@ class SceneDocument : public QObject {
   const ResolverSettings& settings() const { return session_.settings(); }
   const std::vector<Obstacle>& obstacles() const { return session_.obstacles(); }
   const Eigen::VectorXd& posture() const { return session_.posture(); }
+  /// The target of the mode (LabSession::target()); the start posture and the planned and
+  /// live targets are the session's.
   const Eigen::VectorXd& target() const { return session_.target(); }
   const Eigen::VectorXd& taskRate() const { return session_.taskRate(); }
   Eigen::Vector3d endEffector() const { return session_.endEffector(); }
@@ -193,6 +195,9 @@ class SceneDocument : public QObject {
   void stepCursor(int delta);
   /// Back to the start: the cursor to 0 in trajectory mode, the scenario's initial posture live.
   void reset();
+  /// Run > Plan from the current posture: the start posture becomes the live posture (one
+  /// undoable edit, edit::StartFromLivePosture) and the run is planned from it.
+  QString planFromCurrentPosture() { return request(edit::StartFromLivePosture{}); }
 
  signals:
   /// The structure changed: arm, limits, obstacles, tasks, method or parameters.

@@ -52,9 +52,9 @@ Eigen::VectorXd LabSession::jointLimitWeights() const {
 }
 
 Scenario LabSession::currentScenario() const {
+  // The scenario already holds the start posture and the planned target; the live sandbox's
+  // posture and target are not part of the scene a file keeps.
   Scenario scenario = scene_.scenario;
-  scenario.plan.initialPosture = scene_.posture;
-  scenario.plan.target = scene_.target;
   if (scene_.mode == RunMode::Rates) {
     VelocityExercise exercise = scenario.velocity.value_or(VelocityExercise{});
     exercise.taskRate = scene_.taskRate;
@@ -86,17 +86,44 @@ EditOutcome LabSession::apply(const SceneEdit& edit) {
     const bool failed = mode() == RunMode::Rates && !lastStep_.ok();
     if (failed)
       message += "\n" + methodTitle(settings()) + ": " + lastStep_.message;
-    setStatus(message, failed);
+    // A scene with a trajectory opens on its run at t = 0, paused; its warnings (or a rate
+    // example's failure) stay in the status line, which otherwise gives the run's summary.
+    const bool planned = mode() == RunMode::Live && openWithRun();
+    if (!planned || !scenario().warnings.empty() || failed)
+      setStatus(planned || mode() != RunMode::Live ? message : message + "\n" + waitsForPlan(),
+                failed);
     return outcome;
   }
   if (effects.arm) {
     // Joint gauges, plots, ghosts and the solvers are all sized by the joints.
     sceneReplaced();
-    setStatus("Arm: " + std::to_string(model().dof()) + " joints; plan a run to try it", false);
+    const std::string arm = "Arm: " + std::to_string(model().dof()) + " joints";
+    if (mode() != RunMode::Trajectory)
+      setStatus(arm + "; plan a run to try it", false);
+    else if (!openWithRun())
+      setStatus(arm + "\n" + waitsForPlan(), false);
     return outcome;
   }
   afterEdit(effects, wasPlanning);
   return outcome;
+}
+
+std::string LabSession::waitsForPlan() const {
+  return "N = " + std::to_string(scenario().plan.intervals) + " is above " +
+         std::to_string(kMaxAutoReplanIntervals) +
+         ", the most planned without a click: press Plan to see the run";
+}
+
+bool LabSession::openWithRun() {
+  if (scenario().plan.intervals > kMaxAutoReplanIntervals) {
+    if (scene_.mode == RunMode::Trajectory) {
+      scene_.mode = RunMode::Live;
+      changes_ |= kModeChanged;
+    }
+    return false;
+  }
+  runPlan(false);
+  return true;
 }
 
 void LabSession::reportUnusableScene(const std::string& problem) {
@@ -126,8 +153,23 @@ void LabSession::afterEdit(const EditEffects& effects, bool replanAwaited) {
       setStatus(std::string(), false);
     changes_ |= kSceneChanged;
   }
-  if (effects.obstacleList || effects.path)
+  if (effects.obstacleList || effects.path || effects.start)
     changes_ |= kSceneChanged;
+  if (effects.start) {
+    // The explicit way to plan from where the live loop left the arm: the run is planned at
+    // once (as Plan would) when it is small enough, and the status line says what changed.
+    const std::string moved =
+        "Start posture: now the current posture; every planned run starts from it";
+    if (scenario().plan.intervals <= kMaxAutoReplanIntervals || replanAwaited) {
+      runPlan(false);
+      if (!planning() && trajectory() && !statusIsError_)
+        setStatus(moved, false);
+    } else {
+      setStatus(moved + "\n" + waitsForPlan(), false);
+      emitFrame();
+    }
+    return;
+  }
   const bool keepCursor = mode() == RunMode::Trajectory && trajectory().has_value();
   if (effects.plan) {
     changes_ |= kSceneChanged;
@@ -310,7 +352,7 @@ void LabSession::emitFrame() {
 Eigen::Vector2d LabSession::pathStart() const {
   if (trajectory())
     return plannedStart().head<2>();
-  return forwardKinematics(model(), scene_.posture, TaskSpace::Position).head<2>();
+  return forwardKinematics(model(), startPosture(), TaskSpace::Position).head<2>();
 }
 
 std::vector<ComparisonFigures> LabSession::comparison() const {

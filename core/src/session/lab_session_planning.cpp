@@ -1,4 +1,4 @@
-// LabSession, planning: a run of Sec. 2.3 from the live posture to the target, prepared as a
+// LabSession, planning: a run of Sec. 2.3 from the start posture to the target, prepared as a
 // PlanJob, run in the call or handed out (PlanHandOff), and installed as the planned run with
 // its report and summary when its outcome comes back.
 
@@ -43,9 +43,9 @@ void LabSession::setPlanRunner(std::function<void(PlanJob)> runner, long long ha
 PlanJob LabSession::preparePlan(bool keepCursor) const {
   PlanJob job;
   job.problem = scenario().problem;
+  // The scene's own plan: from its start posture at t = 0 to its planned target, never from
+  // wherever the live sandbox left the arm.
   job.plan = scenario().plan;
-  job.plan.initialPosture = scene_.posture;
-  job.plan.target = scene_.target;
   job.obstacles = obstacles();
   if (!compare_.empty()) {
     // The scene's run and every ghost's come from the same comparison the CLI and the tests

@@ -34,6 +34,9 @@ struct EditNamer {
   std::string operator()(const edit::AddVariant&) const { return "Add compared method"; }
   std::string operator()(const edit::RemoveVariant&) const { return "Remove compared method"; }
   std::string operator()(const edit::ResetScene&) const { return "Reset scene"; }
+  std::string operator()(const edit::StartFromLivePosture&) const {
+    return "Plan from the current posture";
+  }
 };
 
 bool sameVector(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {

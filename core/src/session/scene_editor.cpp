@@ -116,10 +116,15 @@ struct EditVisitor {
     return true;
   }
 
+  // The target a drag moves: the planned x^d while a run is the subject, else the live one.
+  Eigen::VectorXd& modeTarget() {
+    return scene.mode == RunMode::Trajectory ? scenario().plan.target : scene.target;
+  }
+
   bool operator()(const edit::MoveTarget& e) {
     if (!e.position.allFinite())
       return fail("target: the position must be finite");
-    scene.target.head<2>() = e.position;
+    modeTarget().head<2>() = e.position;
     return true;
   }
 
@@ -128,7 +133,7 @@ struct EditVisitor {
       return fail("target: the task space has no orientation");
     if (!std::isfinite(e.phi))
       return fail("target: the orientation must be finite");
-    scene.target[2] = e.phi;
+    modeTarget()[2] = e.phi;
     return true;
   }
 
@@ -374,18 +379,34 @@ struct EditVisitor {
     return true;
   }
 
-  bool operator()(const edit::SetPath& e) {
-    if (const std::optional<PathIssue> issue =
-            findScenarioPathIssue(scenario(), e.path, scene.posture))
+  // Makes `path`, run from `start`, the scene's path: checked as a file's would be, and for a
+  // path other than a line the planned target moved to where it ends, as on reading a file.
+  bool placePath(const TrajectoryPath& path, const Eigen::VectorXd& start) {
+    if (const std::optional<PathIssue> issue = findScenarioPathIssue(scenario(), path, start))
       return fail(issue->field + ": " + issue->problem);
-    scenario().plan.path = e.path;
-    if (e.path.type != PathType::Line) {
-      // As on reading a file: the target shown is where the path ends.
-      const Eigen::Vector2d start =
-          forwardKinematics(model(), scene.posture, TaskSpace::Position).head<2>();
-      scene.target.head<2>() = PathReference(e.path, start, scenario().plan.period).end();
+    scenario().plan.path = path;
+    if (path.type != PathType::Line) {
+      const Eigen::Vector2d x1 = forwardKinematics(model(), start, TaskSpace::Position).head<2>();
+      scenario().plan.target.head<2>() = PathReference(path, x1, scenario().plan.period).end();
     }
+    return true;
+  }
+
+  bool operator()(const edit::SetPath& e) {
+    if (!placePath(e.path, scenario().plan.initialPosture))
+      return false;
     effects.path = true;
+    return true;
+  }
+
+  bool operator()(const edit::StartFromLivePosture&) {
+    // Checked before anything is written: the path must still be one from the new start.
+    const Eigen::VectorXd start = scene.posture;
+    const TrajectoryPath path = scenario().plan.path;
+    if (!placePath(path, start))
+      return false;
+    scenario().plan.initialPosture = start;
+    effects.start = true;
     return true;
   }
 

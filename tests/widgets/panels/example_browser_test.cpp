@@ -6,6 +6,7 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QTabWidget>
 #include <QTest>
 #include <QTextBrowser>
 
@@ -183,9 +184,77 @@ TEST_F(ExamplesInTheWindowTest, ACompareExampleOpensPlannedInTrajectoryMode) {
     for (const GhostArm& ghost : document().ghosts())
       EXPECT_TRUE(ghost.run.has_value()) << ghost.label;
   }
-  // A plain example still opens live.
+  // A plain example with a trajectory opens on its run too.
   ASSERT_TRUE(window_.openScenario(":/scenarios/example-2.9.json").isEmpty());
-  EXPECT_EQ(document().mode(), RunMode::Live);
+  EXPECT_EQ(document().mode(), RunMode::Trajectory);
+  EXPECT_TRUE(document().ghosts().empty());
+}
+
+// The Examples tab in front, as a user sees it, with `name` selected.
+int showEntry(MainWindow& window, const QString& name) {
+  ExampleBrowser& browser = *window.exampleBrowser();
+  for (QWidget* parent = browser.parentWidget(); parent; parent = parent->parentWidget())
+    if (auto* tabs = qobject_cast<QTabWidget*>(parent)) {
+      tabs->setCurrentWidget(&browser);
+      break;
+    }
+  QApplication::processEvents();
+  const int row = rowOf(browser, name);
+  browser.list()->scrollToItem(browser.list()->item(row));
+  return row;
+}
+
+TEST_F(ExamplesInTheWindowTest, ADoubleClickOpensTheBooksRunAtTheStartAndSpacePlaysIt) {
+  // The live loop first takes the start-up arm somewhere: the example's run must not care.
+  document().setRunning(false);
+  for (int k = 0; k < 30; ++k)
+    document().step();
+  const int row = showEntry(window_, "example-2.6");
+  ASSERT_GE(row, 0);
+  clickRow(browser(), row, true);
+  ASSERT_EQ(document().scenario().name, "example-2.6");
+  EXPECT_EQ(document().mode(), RunMode::Trajectory);
+  ASSERT_TRUE(document().trajectory().has_value());
+  EXPECT_FALSE(document().running()) << "opened paused";
+  EXPECT_EQ(document().cursor(), 0);
+  const TrajectoryResult& run = *document().trajectory();
+  EXPECT_EQ(run.history.time(0), 0.0);
+  EXPECT_EQ(Eigen::VectorXd(run.history.q().col(0)), Eigen::VectorXd::Zero(3));
+  EXPECT_EQ(document().posture(), Eigen::VectorXd::Zero(3));
+  EXPECT_EQ(window_.undo().stack().undoText(), "Open scene") << "one action, one undo step";
+  // Space plays it, with the focus where the double-click left it (the list).
+  QWidget* focus = QApplication::focusWidget();
+  ASSERT_NE(focus, nullptr);
+  QTest::keyClick(focus, Qt::Key_Space);
+  EXPECT_TRUE(document().running());
+  for (int k = 0; k < 6; ++k)
+    document().step();
+  EXPECT_GT(document().cursor(), 0);
+  EXPECT_EQ(document().scenario().name, "example-2.6") << "Space did not load anything";
+  QTest::keyClick(QApplication::focusWidget(), Qt::Key_Space);
+  EXPECT_FALSE(document().running());
+}
+
+TEST_F(ExamplesInTheWindowTest, SpacePlaysRightAfterTheLoadButtonOpenedTheRun) {
+  const int row = showEntry(window_, "example-2.9");
+  browser().list()->setCurrentRow(row);
+  QTest::mouseClick(browser().loadButton(), Qt::LeftButton);
+  ASSERT_EQ(document().scenario().name, "example-2.9");
+  ASSERT_EQ(document().mode(), RunMode::Trajectory);
+  QWidget* focus = QApplication::focusWidget();
+  ASSERT_NE(focus, nullptr);
+  QTest::keyClick(focus, Qt::Key_Space);
+  EXPECT_TRUE(document().running());
+  document().setRunning(false);
+}
+
+TEST_F(ExamplesInTheWindowTest, ARateExampleOpensInTheRatesView) {
+  const int row = showEntry(window_, "example-2.3");
+  ASSERT_GE(row, 0);
+  clickRow(browser(), row, true);
+  ASSERT_EQ(document().scenario().name, "example-2.3");
+  EXPECT_EQ(document().mode(), RunMode::Rates);
+  EXPECT_FALSE(document().trajectory().has_value());
 }
 
 TEST_F(ExamplesInTheWindowTest, ResetAndOpenRecentBringBackAComparisonPlanned) {

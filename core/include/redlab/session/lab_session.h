@@ -75,10 +75,22 @@ class LabSession {
   const std::vector<Obstacle>& obstacles() const { return scene_.scenario.obstacles; }
   /// The posture on screen: the live posture, or the trajectory's posture at the cursor.
   const Eigen::VectorXd& posture() const { return shownPosture_; }
-  /// The live posture (where live mode goes on from; the start of the next plan).
+  /// The live posture: where the live sandbox stands. It starts at startPosture() on every
+  /// new scene and never moves it (edit::StartFromLivePosture does, on request).
   const Eigen::VectorXd& livePosture() const { return scene_.posture; }
-  /// x^d (m entries of the task space).
-  const Eigen::VectorXd& target() const { return scene_.target; }
+  /// The scene's start posture q_1, the scenario's initial_posture: every planned run starts
+  /// from it at t = 0, whatever the live loop did, and a saved file keeps it.
+  const Eigen::VectorXd& startPosture() const { return scene_.scenario.plan.initialPosture; }
+  /// The scene's planned x^d, the scenario's target (for a path other than a line, where the
+  /// path ends): what a run goes to and a saved file keeps.
+  const Eigen::VectorXd& sceneTarget() const { return scene_.scenario.plan.target; }
+  /// The live target: what the live sandbox follows (a drag in live mode moves it alone).
+  const Eigen::VectorXd& liveTarget() const { return scene_.target; }
+  /// The target of the mode (m entries of the task space): sceneTarget() in trajectory mode,
+  /// liveTarget() in live and rates modes. A target drag moves this one.
+  const Eigen::VectorXd& target() const {
+    return mode() == RunMode::Trajectory ? sceneTarget() : liveTarget();
+  }
   /// The desired end-effector rate x-dot of rates mode (m entries).
   const Eigen::VectorXd& taskRate() const { return scene_.taskRate; }
   /// End-effector position and orientation [x, y, phi] of the posture on screen.
@@ -94,8 +106,9 @@ class LabSession {
   Eigen::VectorXd jointLimitWeights() const;
   /// The scene as it stands, for undo.
   const SceneSnapshot& snapshot() const { return scene_; }
-  /// The scene as a scenario to save: the live posture as initial_posture, the current
-  /// target, and in rates mode the current x-dot as its velocity section.
+  /// The scene as a scenario to save: its start posture as initial_posture and its planned
+  /// target (what live mode did is not part of it), and in rates mode the current x-dot as
+  /// its velocity section.
   Scenario currentScenario() const;
 
   // ---- What the clock produced -------------------------------------------------------
@@ -122,7 +135,7 @@ class LabSession {
   /// circle at every degree); empty for a line, which plannedStart() and plannedTarget() give.
   const std::vector<Eigen::Vector2d>& plannedPath() const { return run_.outline(); }
   /// Where the scene's path starts, x_1 = f(q_1): the shown run's start, or without a run the
-  /// live posture's end-effector position, where a run would start.
+  /// start posture's end-effector position, where a run would start.
   Eigen::Vector2d pathStart() const;
   /// x_d(t) of the planned path at the cursor's time; nullopt for a line.
   std::optional<Eigen::Vector2d> desiredPositionAtCursor() const {
@@ -153,8 +166,11 @@ class LabSession {
 
   // ---- Changing the scene ------------------------------------------------------------
   /// Validates and applies one edit; on failure the scene is untouched and the outcome says
-  /// why. A trajectory on screen is re-run from the same start after every edit but a plan
-  /// change, keeping the cursor.
+  /// why. A trajectory on screen is re-run from the start posture after every edit but a plan
+  /// change, keeping the cursor. A new scene (edit::LoadScene) without a velocity section
+  /// opens with its run, planned and paused at t = 0, when its N is at most
+  /// kMaxAutoReplanIntervals (above, it opens live and waits for Plan); with one, in rates
+  /// mode. An arm edit in trajectory mode plans the new arm's run the same way.
   EditOutcome apply(const SceneEdit& edit);
   /// Brings back a snapshot (undo and redo); not an edit. Returns why not, or empty.
   std::string restore(const SceneSnapshot& snapshot);
@@ -186,9 +202,10 @@ class LabSession {
   /// cursor dt further (the clock stops at the end), or in rates mode a fresh resolution.
   /// A dt that is not a number > 0 does nothing.
   void step(double dt);
-  /// Plans and runs Sec. 2.3 from the live posture to the target with the scenario's T, N and
-  /// alpha; switches to trajectory mode with the cursor at the start. A job the plan runner
-  /// takes returns at once (empty) with planning() true; the run lands with acceptPlan().
+  /// Plans and runs Sec. 2.3 from the start posture to the scene's target with the scenario's
+  /// T, N and alpha, at t = 0; switches to trajectory mode with the cursor at the start. A job the
+  /// plan runner takes returns at once (empty) with planning() true; the run lands with
+  /// acceptPlan().
   std::string planTrajectory();
   void setCursor(int sample);
   /// Moves the cursor by `delta` samples, clamped to the run.
@@ -208,7 +225,7 @@ class LabSession {
   bool planning() const { return handOff_.awaiting(); }
   /// Steps of the awaited job (0 when none), what a progress bar counts to.
   long long planningSteps() const { return handOff_.steps(); }
-  /// Copies what a run from the live posture to the target needs, tagged with the current
+  /// Copies what a run from the start posture to the scene's target needs, tagged with the
   /// generation. Changes nothing; planTrajectory() is the usual way to a run.
   PlanJob preparePlan(bool keepCursor) const;
   /// Installs a job's outcome as the run on screen (trajectory mode, the summary in the status
@@ -227,6 +244,12 @@ class LabSession {
   void sceneReplaced();
   /// `replanAwaited`: a job was awaited when the edit came, and is to be planned again.
   void afterEdit(const EditEffects& effects, bool replanAwaited);
+  /// A new scene, or a new arm in trajectory mode: plans its run when N is small enough to
+  /// plan without a click (kMaxAutoReplanIntervals), else goes live and says to press Plan.
+  /// Returns whether it planned.
+  bool openWithRun();
+  /// The status line's word that a run of this N waits for Plan.
+  std::string waitsForPlan() const;
   void setStatus(std::string message, bool error);
   /// The status line becomes the summary of the run on screen.
   void showRunSummary();

@@ -27,7 +27,7 @@ namespace redlab {
 struct PlanJob {
   /// The scene's problem (method, parameters, tasks, cost).
   RedundancyProblem problem{};
-  /// The scene's T, N, alpha and integrator, from the live posture to the target.
+  /// The scene's T, N, alpha and integrator, from the start posture to the planned target.
   TrajectoryPlan plan{};
   std::vector<Obstacle> obstacles{};
   /// Compare mode: the scene's own variant first, then one per ghost in the session's order.

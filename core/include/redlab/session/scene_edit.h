@@ -23,10 +23,13 @@ namespace edit {
 struct LoadScene {
   Scenario scenario{};
 };
-/// Moves the target's position part; an orientation entry, if any, is kept.
+/// Moves the target's position part; an orientation entry, if any, is kept. In trajectory
+/// mode it is the scene's planned x^d (the scenario's target, which a saved file keeps); in
+/// live and rates modes the live target only, which the sandbox follows.
 struct MoveTarget {
   Eigen::Vector2d position{Eigen::Vector2d::Zero()};
 };
+/// Turns the target's orientation entry; the target of the mode, as MoveTarget.
 struct TurnTarget {
   double phi{0.0};
 };
@@ -35,6 +38,7 @@ struct SetTaskRate {
   Eigen::Vector2d velocity{Eigen::Vector2d::Zero()};
 };
 /// Sets the live posture (typed values, the self-motion slider); drops a planned trajectory.
+/// The scene's start posture stays: only StartFromLivePosture moves it.
 struct SetPosture {
   Eigen::VectorXd q{};
 };
@@ -71,7 +75,7 @@ struct SetJointLimits {
 };
 /// Replaces the arm (the arm editor: joint types, lengths, limits, buffers, joints added or
 /// removed). Everything sized by the joint count follows (scenarioWithArm(), arm_editing.h);
-/// the live posture keeps the joints that remain.
+/// the start posture and the live posture keep the joints that remain (postureForArm()).
 struct SetArm {
   ArmModel arm{};
 };
@@ -113,7 +117,7 @@ struct SetPlan {
 };
 /// The path of the planned run: the straight line, a polyline (drawn, or a vertex dragged) or
 /// a circle (its centre dragged). Checked as a file's path would be (findScenarioPathIssue()),
-/// from the live posture, where a run starts; a shown run is run again along it.
+/// from the start posture, where a run starts; a shown run is run again along it.
 struct SetPath {
   TrajectoryPath path{};
 };
@@ -126,17 +130,20 @@ struct RemoveVariant {
 };
 /// Back to the scenario's initial posture and target (live and rates modes).
 struct ResetScene {};
+/// Run > Plan from the current posture: the scene's start posture (the scenario's
+/// initial_posture, where every planned run begins) becomes the live posture. A path other
+/// than a line is checked and placed from it, as SetPath does.
+struct StartFromLivePosture {};
 
 }  // namespace edit
 
-using SceneEdit =
-    std::variant<edit::LoadScene, edit::MoveTarget, edit::TurnTarget, edit::SetTaskRate,
-                 edit::SetPosture, edit::SetJointValue, edit::MoveObstacle, edit::ResizeObstacle,
-                 edit::SetObstacleVelocity, edit::AddObstacle, edit::RemoveObstacle,
-                 edit::SetJointLimits, edit::SetArm, edit::SetMethod, edit::SetSettings,
-                 edit::SetTaskEnabled, edit::SetTaskWeight, edit::SetCriticalPointRule,
-                 edit::SetRecoveryGain, edit::SetCostParameters, edit::SetPlan, edit::SetPath,
-                 edit::AddVariant, edit::RemoveVariant, edit::ResetScene>;
+using SceneEdit = std::variant<
+    edit::LoadScene, edit::MoveTarget, edit::TurnTarget, edit::SetTaskRate, edit::SetPosture,
+    edit::SetJointValue, edit::MoveObstacle, edit::ResizeObstacle, edit::SetObstacleVelocity,
+    edit::AddObstacle, edit::RemoveObstacle, edit::SetJointLimits, edit::SetArm, edit::SetMethod,
+    edit::SetSettings, edit::SetTaskEnabled, edit::SetTaskWeight, edit::SetCriticalPointRule,
+    edit::SetRecoveryGain, edit::SetCostParameters, edit::SetPlan, edit::SetPath, edit::AddVariant,
+    edit::RemoveVariant, edit::ResetScene, edit::StartFromLivePosture>;
 
 /// The name of the edit for the undo menu ("Move obstacle", "Change method").
 std::string editName(const SceneEdit& edit);

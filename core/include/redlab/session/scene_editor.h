@@ -21,6 +21,7 @@ struct EditEffects {
   bool variants{false};      ///< Compare variants added or removed.
   bool plan{false};          ///< T, N, alpha or the integrator (a shown run is not re-run).
   bool path{false};          ///< The path of the run (a shown run is run again along it).
+  bool start{false};         ///< The start posture of every planned run.
 };
 
 /// Applies `edit` to `scene`. On failure returns false, sets `error` (naming the field) and

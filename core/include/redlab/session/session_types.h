@@ -30,7 +30,8 @@ struct FrameTiming {
 };
 
 /// Everything an undo step or a saved file needs to bring a scene back: the scenario and the
-/// per-scene state a user edits (live posture, target, x-dot of rates mode, the mode).
+/// per-scene state a user edits (the live sandbox's posture and target, x-dot of rates mode,
+/// the mode). The start posture and the planned target are the scenario's.
 struct SceneSnapshot {
   Scenario scenario{};
   Eigen::VectorXd posture{};
