@@ -121,7 +121,8 @@ int main(int argc, char** argv) {
   // --trajectory and --at ask about the scenario given; without it they would plan the default
   // scene, which nobody asked for.
   const bool planAsked = scenarioLoaded && (parser.isSet(options.trajectory) || atSeconds);
-  if (planAsked) {
+  // Opening a scene with a trajectory plans it already (up to kMaxAutoReplanIntervals).
+  if (planAsked && !document.trajectory() && !document.planning()) {
     const QString problem = document.planTrajectory();
     if (!problem.isEmpty())
       problems << "--trajectory: " + problem;

@@ -67,6 +67,7 @@ void CompareArms::rebuild(const Scenario& scenario, const Eigen::VectorXd& postu
     rebuilt.push_back(std::move(ghost));
   }
   ghosts_ = std::move(rebuilt);
+  runRows_.clear();  // the rebuilt ghosts have no runs
   if (!keepPostures) {
     // Every arm starts again from the live posture: until a frame has run, each row's error
     // is the distance the status line shows, and no clearance has been measured ("–").
@@ -140,6 +141,7 @@ bool CompareArms::installRuns(const std::vector<ComparisonFigures>& rows,
                               std::vector<TrajectoryResult>& variantRuns) {
   if (rows.size() != ghosts_.size() + 1 || variantRuns.size() != rows.size())
     return false;
+  runRows_ = rows;
   sceneFigures_ = rows.front();
   for (std::size_t i = 0; i < ghosts_.size(); ++i) {
     ghosts_[i].figures = rows[i + 1];
@@ -159,6 +161,35 @@ void CompareArms::showAtCursor(const ArmModel& model, const std::vector<Obstacle
     ghost.posture = ghost.run->history.q().col(std::min(cursor, ghost.run->size() - 1));
     checker.check(model, ghost.posture, obstacles, ghost.collisions);
   }
+}
+
+void CompareArms::restartLive(const ArmModel& model, const Eigen::VectorXd& posture,
+                              const Eigen::VectorXd& target) {
+  if (ghosts_.empty())
+    return;
+  sceneFigures_ = ComparisonFigures{};
+  startFigures(model, target, sceneFigures_, posture);
+  for (GhostArm& ghost : ghosts_) {
+    const ComparisonFigures kept = ghost.figures;
+    ghost.posture = posture;
+    ghost.figures = ComparisonFigures{};
+    ghost.figures.label = kept.label;
+    // A variant without a problem it can run (rebuild() could not make one) keeps saying why.
+    if (ghost.problem.model.dof() == 0) {
+      ghost.figures.failed = kept.failed;
+      ghost.figures.message = kept.message;
+    }
+    startFigures(model, target, ghost.figures, ghost.posture);
+  }
+  liveFrames_ = 0;
+}
+
+void CompareArms::showRunFigures() {
+  if (runRows_.size() != ghosts_.size() + 1)
+    return;
+  sceneFigures_ = runRows_.front();
+  for (std::size_t i = 0; i < ghosts_.size(); ++i)
+    ghosts_[i].figures = runRows_[i + 1];
 }
 
 void CompareArms::clearTraces() {

@@ -245,6 +245,15 @@ std::string LabSession::setMode(RunMode mode) {
     scene_.target = forwardKinematics(model(), scene_.posture, scenario().problem.space);
     lastStep_ = LiveStepResult{};
   }
+  if (!compare_.empty()) {
+    // The table describes the arms on screen: the runs in trajectory mode, else the live arms,
+    // which start again together from the live posture (the runs wait for the way back).
+    if (mode == RunMode::Trajectory)
+      compare_.showRunFigures();
+    else if (scene_.mode == RunMode::Trajectory)
+      compare_.restartLive(model(), scene_.posture, scene_.target);
+    changes_ |= kComparisonChanged;
+  }
   scene_.mode = mode;
   refreshDerived();
   changes_ |= kModeChanged;

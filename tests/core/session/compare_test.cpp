@@ -92,10 +92,15 @@ TEST(SessionCompare, AVariantThatCannotRunGetsAFailedRowAndTheOthersRun) {
 TEST(SessionCompare, BeforeTheFirstFrameEachRowShowsTheDistanceTheStatusShows) {
   // Once, after a compare example was loaded in live mode, the table said
   // error 0.00 while the arm was 353.55 mm from its target, and "Min clearance 0.00" with no
-  // obstacle at all.
+  // obstacle at all. A compare example now opens on its runs; switching to live mode restarts
+  // every arm there, and the table says so.
   LabSession session;
   ASSERT_TRUE(session.apply(edit::LoadScene{shippedScenario("compare-pinv-dls")}).ok());
+  ASSERT_EQ(session.mode(), RunMode::Trajectory);
+  const std::vector<ComparisonFigures> runRows = session.comparison();
   ASSERT_TRUE(session.setMode(RunMode::Live).empty());
+  for (const GhostArm& ghost : session.ghosts())
+    EXPECT_EQ(ghost.posture, session.livePosture()) << ghost.label;
   const double distance = testing::tipDistance(session, session.target().head<2>());
   ASSERT_GT(distance, 0.1);
   ASSERT_TRUE(session.obstacles().empty());
@@ -109,6 +114,14 @@ TEST(SessionCompare, BeforeTheFirstFrameEachRowShowsTheDistanceTheStatusShows) {
   runFrames(session, 5);
   for (const ComparisonFigures& row : session.comparison())
     EXPECT_LT(row.finalError, distance) << row.label;
+  // Back to the runs: their figures again.
+  ASSERT_TRUE(session.setMode(RunMode::Trajectory).empty());
+  const std::vector<ComparisonFigures> back = session.comparison();
+  ASSERT_EQ(back.size(), runRows.size());
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    EXPECT_EQ(back[i].finalError, runRows[i].finalError) << back[i].label;
+    EXPECT_EQ(back[i].largestDeviation, runRows[i].largestDeviation) << back[i].label;
+  }
 }
 
 TEST(SessionCompare, AtMostFourVariantsAndRemovalByIndex) {

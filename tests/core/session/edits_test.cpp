@@ -139,7 +139,7 @@ TEST(SessionEdits, ObstaclesAreAddedAndRemovedWithoutRebuildingForAMove) {
   EXPECT_EQ(session.obstacles()[0].centre, Eigen::Vector2d(0.2, -0.6));
 }
 
-TEST(SessionEdits, SnapshotRestoresAnEditedSceneAndSavesTheCurrentPosture) {
+TEST(SessionEdits, SnapshotRestoresAnEditedSceneAndSavesTheStartPosture) {
   LabSession session;
   const SceneSnapshot before = session.snapshot();
   ASSERT_TRUE(session.apply(edit::MoveObstacle{0, Eigen::Vector2d(0.3, 0.9)}).ok());
@@ -148,11 +148,14 @@ TEST(SessionEdits, SnapshotRestoresAnEditedSceneAndSavesTheCurrentPosture) {
   ASSERT_TRUE(session.restore(before).empty());
   EXPECT_TRUE(sameSnapshot(session.snapshot(), before));
   EXPECT_EQ(session.settings().method, Method::ConfigurationControl);
-  // The saved scenario starts where the arm is now.
+  // The saved scenario starts at the scene's start posture, not where the live arm went.
+  const Eigen::VectorXd start = session.startPosture();
   ASSERT_TRUE(session.apply(edit::MoveTarget{Eigen::Vector2d(0.8, 0.6)}).ok());
   runFrames(session, 10);
+  ASSERT_NE(session.livePosture(), start);
   const Scenario saved = session.currentScenario();
-  EXPECT_EQ(saved.plan.initialPosture, session.posture());
+  EXPECT_EQ(saved.plan.initialPosture, start);
+  EXPECT_EQ(saved.plan.target, before.scenario.plan.target);
   const Scenario reread = parseScenario(toJson(saved), "<saved>");
   EXPECT_TRUE(sameScenario(reread, saved));
 }

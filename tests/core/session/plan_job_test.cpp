@@ -30,6 +30,10 @@ class PlanJobTest : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(session_.apply(edit::LoadScene{shippedScenario("example-2.9")}).ok());
+    // Opening planned the scene's run; a posture edit takes the arm live and drops it, the
+    // state these tests plan from.
+    ASSERT_TRUE(session_.apply(edit::SetPosture{session_.startPosture()}).ok());
+    ASSERT_FALSE(session_.trajectory().has_value());
   }
   /// Hands every plan, however short, to a runner that only keeps the job.
   void keepJobs() {
@@ -47,8 +51,8 @@ TEST_F(PlanJobTest, AJobPreparedRunAndAcceptedInstallsWhatAPlanInTheCallInstalls
 
   const PlanJob job = session_.preparePlan(false);
   EXPECT_EQ(job.totalSteps(), job.plan.intervals + 1);
-  EXPECT_EQ(job.plan.initialPosture, session_.livePosture());
-  EXPECT_EQ(job.plan.target, session_.target());
+  EXPECT_EQ(job.plan.initialPosture, session_.startPosture());
+  EXPECT_EQ(job.plan.target, session_.sceneTarget());
   EXPECT_FALSE(session_.trajectory().has_value()) << "preparing changes nothing";
   ASSERT_TRUE(session_.acceptPlan(runPlanJob(job)).empty()) << session_.status();
 
@@ -169,7 +173,9 @@ TEST_F(PlanJobTest, WithARunnerAPlanIsHandedOutAndTheSessionGoesOn) {
   EXPECT_FALSE(session_.planning());
   ASSERT_TRUE(session_.trajectory().has_value());
   EXPECT_EQ(session_.mode(), RunMode::Trajectory);
-  EXPECT_EQ(session_.plannedTarget().head<2>(), Eigen::Vector2d(0.8, 0.3));
+  // The drag was of the live target: the run still goes to the scene's planned x^d.
+  EXPECT_EQ(session_.plannedTarget(), session_.sceneTarget());
+  EXPECT_EQ(session_.liveTarget().head<2>(), Eigen::Vector2d(0.8, 0.3));
   EXPECT_NE(testing::said(session_, RunMessageId::LinePlan), nullptr);
 }
 

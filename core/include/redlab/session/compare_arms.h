@@ -49,6 +49,12 @@ class CompareArms {
                     CollisionChecker& checker);
   /// Empties every ghost's live trace (the clock starts again).
   void clearTraces();
+  /// Leaving a planned run for the live sandbox: every arm starts again together from the
+  /// live posture `posture` toward `target` (figures too), the runs kept for the way back.
+  void restartLive(const ArmModel& model, const Eigen::VectorXd& posture,
+                   const Eigen::VectorXd& target);
+  /// Back to the planned run: the rows are the runs' figures again.
+  void showRunFigures();
 
  private:
   /// A row's figures before its first live frame, for an arm at posture q.
@@ -61,7 +67,8 @@ class CompareArms {
 
   std::vector<GhostArm> ghosts_;
   ComparisonFigures sceneFigures_;
-  Eigen::VectorXd x_;  ///< Workspace of the figures.
+  std::vector<ComparisonFigures> runRows_;  ///< The installed runs' rows, the scene's first.
+  Eigen::VectorXd x_;                       ///< Workspace of the figures.
   int liveFrames_{0};
 };
 
