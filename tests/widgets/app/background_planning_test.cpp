@@ -45,6 +45,9 @@ class BackgroundPlanningTest : public test::WindowTest {
 };
 
 TEST_F(BackgroundPlanningTest, ALongPlanReturnsAtOnceAndTheWindowGoesOnUntilCancel) {
+  // The example opened on its run of N = 1000; a posture edit takes the arm live and drops
+  // it, so that the long plan is asked for from live mode, with no run on screen.
+  ASSERT_TRUE(document().setPosture(document().session().startPosture()).isEmpty());
   // Ticks of a timer while the plan runs: the GUI thread's event loop turns.
   int ticksWhilePlanning = 0;
   QTimer ticker;

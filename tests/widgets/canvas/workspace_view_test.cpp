@@ -81,6 +81,8 @@ class WorkspaceViewTest : public WindowTest {
 
 TEST_F(WorkspaceViewTest, TheActionShowsTheShadingOnceTheWorkerHasFinished) {
   ASSERT_EQ(window_.newScene("7R"), "");
+  // A new scene opens on its run; the shading is compared on the still live picture.
+  ASSERT_EQ(document().setMode(RunMode::Live), "");
   settle();
   // A pan (middle button) first: a fitted view would be fitted again around the taller legend,
   // and every pixel would move.

@@ -112,7 +112,10 @@ TEST_F(FilesTest, SaveThenOpenReproducesTheScene) {
   for (int k = 0; k < 20; ++k)
     document().step();  // a live posture that is not the file's initial posture
   const std::string saved = toJson(document().currentScenario());
-  const Eigen::VectorXd posture = document().posture();
+  // Save writes the scene's start posture, not where the live loop took the arm.
+  const Eigen::VectorXd start = document().session().startPosture();
+  ASSERT_NE(document().posture(), start);
+  EXPECT_EQ(document().currentScenario().plan.initialPosture, start);
 
   const QString path = file("scene.json");
   ASSERT_TRUE(window_->saveScenarioAs(path));
@@ -124,7 +127,8 @@ TEST_F(FilesTest, SaveThenOpenReproducesTheScene) {
   ASSERT_NE(toJson(document().currentScenario()), saved);
   window_->openScenario(path);
   EXPECT_EQ(toJson(document().currentScenario()), saved);
-  EXPECT_EQ(document().posture(), posture);
+  EXPECT_EQ(document().mode(), RunMode::Trajectory) << "it opens on its run, at t = 0";
+  EXPECT_EQ(document().posture(), start);
   EXPECT_EQ(document().settings().method, Method::DampedLeastSquares);
   EXPECT_EQ(window_->recentFiles().value(0), path);
 }

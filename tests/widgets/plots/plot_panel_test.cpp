@@ -292,6 +292,8 @@ TEST(PlotPanel, GraphsFollowTheArmWhenAnotherScenarioIsLoaded) {
   EXPECT_EQ(position->graphCount(), 2);
 
   ASSERT_TRUE(document.loadScenario(fourJointScenario()).isEmpty());
+  // A scene with a trajectory opens on its run; the live trace is what these plots show live.
+  ASSERT_TRUE(document.setMode(RunMode::Live).isEmpty());
   EXPECT_EQ(q->graphCount(), 4);
   EXPECT_EQ(rates->graphCount(), 4);
   EXPECT_EQ(graphNames(position), QStringList({"x (m)", "y (m)", "\u03c6 (rad)"}));
@@ -305,6 +307,7 @@ TEST(PlotPanel, GraphsFollowTheArmWhenAnotherScenarioIsLoaded) {
   ASSERT_TRUE(document.loadScenario(readScenario(":/scenarios/example-2.9.json")).isEmpty());
   EXPECT_EQ(q->graphCount(), 3);
   EXPECT_EQ(position->graphCount(), 2);
+  ASSERT_TRUE(document.setMode(RunMode::Live).isEmpty());
   panel.refreshNow();
   EXPECT_EQ(q->graph(0)->data()->size(), 0) << "the new scene starts with an empty trace";
 }
@@ -359,7 +362,9 @@ TEST(PlotPanel, CompareLiveOverlaysEveryGhostsTrace) {
   SceneDocument document;
   PlotPanel panel(document);
   ASSERT_TRUE(document.loadScenario(readScenario(":/scenarios/compare-pinv-dls.json")).isEmpty());
-  ASSERT_EQ(document.mode(), RunMode::Live);
+  // The comparison opens on its runs; live mode starts every arm again from the live posture.
+  ASSERT_EQ(document.mode(), RunMode::Trajectory);
+  ASSERT_TRUE(document.setMode(RunMode::Live).isEmpty());
   constexpr int kFrames = 40;
   advanceFrames(document, kFrames);
   panel.refreshNow();
@@ -394,6 +399,7 @@ TEST(PlotPanel, RemovingAVariantRemovesItsGraphs) {
   SceneDocument document;
   PlotPanel panel(document);
   ASSERT_TRUE(document.loadScenario(readScenario(":/scenarios/compare-pinv-dls.json")).isEmpty());
+  ASSERT_TRUE(document.setMode(RunMode::Live).isEmpty());  // it opened on its runs
   advanceFrames(document, 10);
   ASSERT_TRUE(document.planTrajectory().isEmpty());
   panel.refreshNow();
