@@ -17,6 +17,7 @@ add_executable(cli_tests
   rates_flag_rule_test.cpp
   parameter_flags_test.cpp
   golden_output_test.cpp
+  session_agreement_test.cpp
 )
 target_link_libraries(cli_tests PRIVATE redlab_cli redlab_test_support nlohmann_json::nlohmann_json
   GTest::gtest_main)
