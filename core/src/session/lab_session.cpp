@@ -89,9 +89,10 @@ EditOutcome LabSession::apply(const SceneEdit& edit) {
     // A scene with a trajectory opens on its run at t = 0, paused; its warnings (or a rate
     // example's failure) stay in the status line, which otherwise gives the run's summary.
     const bool planned = mode() == RunMode::Live && openWithRun();
-    if (!planned || !scenario().warnings.empty() || failed)
-      setStatus(planned || mode() != RunMode::Live ? message : message + "\n" + waitsForPlan(),
-                failed);
+    if (!planned)
+      setStatus(mode() == RunMode::Live ? message + "\n" + waitsForPlan() : message, failed);
+    else if (!scenario().warnings.empty() && !statusIsError_)
+      setStatus(message, false);
     return outcome;
   }
   if (effects.arm) {
@@ -165,6 +166,12 @@ void LabSession::afterEdit(const EditEffects& effects, bool replanAwaited) {
       if (!planning() && trajectory() && !statusIsError_)
         setStatus(moved, false);
     } else {
+      // A run on screen started elsewhere: it goes, and the new one waits for Plan.
+      if (mode() == RunMode::Trajectory) {
+        scene_.mode = RunMode::Live;
+        changes_ |= kModeChanged;
+      }
+      dropTrajectory();
       setStatus(moved + "\n" + waitsForPlan(), false);
       emitFrame();
     }

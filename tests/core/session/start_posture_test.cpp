@@ -206,6 +206,20 @@ TEST(StartPosture, AboveTheAutoReplanLimitOpeningWaitsForPlan) {
   EXPECT_NE(session.status().find(std::to_string(kMaxAutoReplanIntervals)), std::string::npos);
 }
 
+TEST(StartPosture, AboveTheLimitPlanFromTheCurrentPostureSetsTheStartAndWaitsForPlan) {
+  Scenario file = shippedScenario("example-2.6");
+  file.plan.intervals = kMaxAutoReplanIntervals + 1;
+  LabSession session;
+  ASSERT_TRUE(session.apply(edit::LoadScene{file}).ok());
+  ASSERT_TRUE(session.apply(edit::SetJointValue{1, 0.3}).ok());
+  ASSERT_TRUE(session.apply(edit::StartFromLivePosture{}).ok());
+  EXPECT_EQ(session.startPosture(), session.livePosture());
+  EXPECT_FALSE(session.trajectory().has_value());
+  EXPECT_EQ(session.mode(), RunMode::Live);
+  EXPECT_NE(session.status().find("Start posture"), std::string::npos) << session.status();
+  EXPECT_NE(session.status().find("press Plan"), std::string::npos) << session.status();
+}
+
 TEST(StartPosture, ANewSceneOpensOnARunFromItsPresetPosture) {
   for (const ArmPreset& preset : armPresets()) {
     SCOPED_TRACE(preset.key);
