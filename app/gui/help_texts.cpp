@@ -24,6 +24,7 @@ QString aboutText(const QString& version) {
              "<li>Qt 5 — GNU Lesser General Public License v3 (LGPL v3)</li>"
              "<li>QCustomPlot — GNU General Public License v3 (GPL v3)</li>"
              "<li>Box2D — MIT License</li>"
+             "<li>muparser — BSD 2-Clause License</li>"
              "<li>Eigen — Mozilla Public License 2.0 (MPL 2)</li>"
              "</ul>")
       .arg(version.toHtmlEscaped());
@@ -74,7 +75,9 @@ QString howToUseText() {
       "change its radius. Right-click to add or remove obstacles.\n"
       "Drag the square (limit) and round (buffer) handles of a joint's gauge.\n"
       "Pose mode (P): drag a link to set the posture.\n"
-      "Trajectory mode: Plan runs Sec. 2.3 from the current posture; play, step and scrub.\n"
+      "Trajectory mode: Plan runs Sec. 2.3 from the scene's start posture (its file's "
+      "initial posture) at t = 0; play, step and scrub. Live mode never moves that start: "
+      "Run > Plan from the current posture does, as one undo step.\n"
       "Path menu: draw a path with the mouse (D) or take a circle around the target; in "
       "trajectory mode drag the path's dots (a circle's centre cross and far dot).\n"
       "Arm tab: edit the joints; with the tab in front, drag a link's square end to set its "

@@ -1,6 +1,7 @@
 # Tests of redundancy-cli: the commands through runCli(), and a few runs of the real binary.
 add_executable(cli_tests
   bad_input_corpus_test.cpp
+  check_command_test.cpp
   cli_commands_test.cpp
   examples_command_test.cpp
   parsing_rules_test.cpp
@@ -18,6 +19,7 @@ add_executable(cli_tests
   parameter_flags_test.cpp
   lesson_command_test.cpp
   golden_output_test.cpp
+  session_agreement_test.cpp
 )
 target_link_libraries(cli_tests PRIVATE redlab_cli redlab_test_support nlohmann_json::nlohmann_json
   GTest::gtest_main)
