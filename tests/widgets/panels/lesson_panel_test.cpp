@@ -25,6 +25,7 @@
 #include "panels/matrix_inspector.h"
 #include "panels/solver_panel.h"
 #include "plots/plot_panel.h"
+#include "redlab/kinematics/kinematics.h"
 #include "redlab/methods/method_matrices.h"
 #include "shipped_scenarios.h"
 
@@ -287,6 +288,51 @@ TEST_F(LessonPanelTest, AnExerciseHidesTheJointRatesUntilTheStudentTries) {
   EXPECT_FALSE(window_->canvas()->overlays().ratesHidden);
   inspector().refreshNow();
   EXPECT_NE(matrixByKey(inspector().matrices(), "qdot"), nullptr);
+}
+
+// Example 2.4 (b)'s exercise: q-dot of damped least squares at the singular posture, worked out
+// here from J_e (Eq. 2.47), typed, and checked component by component.
+TEST_F(LessonPanelTest, AnExerciseAnswerIsCheckedComponentByComponent) {
+  const Scenario scene = samples::shipped("example-2.4b");
+  open(scene);
+  int exerciseStep = -1;
+  for (int k = 0; k < lesson().stepCount() && exerciseStep < 0; ++k)
+    if (scene.lesson->steps[k].exercise)
+      exerciseStep = k;
+  ASSERT_GE(exerciseStep, 0);
+  lesson().showStep(exerciseStep);
+  ExerciseBox* box = lesson().exerciseBox();
+  ASSERT_TRUE(box->isVisible()) << "an exercise keeps the Lesson tab in front";
+  EXPECT_EQ(sideTabs().currentWidget(), &lesson());
+
+  const Eigen::MatrixXd J =
+      endEffectorJacobian(scene.problem.model, scene.plan.initialPosture, scene.problem.space);
+  const double lambda = scene.problem.settings.lambda;
+  const Eigen::MatrixXd damped =
+      J.transpose() *
+      (J * J.transpose() + lambda * lambda * Eigen::MatrixXd::Identity(J.rows(), J.rows()))
+          .inverse();
+  const Eigen::VectorXd rates = damped * scene.velocity->taskRate;
+  const auto typed = [](const Eigen::VectorXd& values) {
+    QStringList parts;
+    for (double value : values)
+      parts << QString::number(value, 'g', 12);
+    return parts.join(", ");
+  };
+  box->setAnswerText(typed(rates));
+  QTest::mouseClick(box->checkButton(), Qt::LeftButton);
+  EXPECT_TRUE(box->answerRight()) << box->feedbackText().toStdString();
+  EXPECT_EQ(box->feedbackText().count("✓"), rates.size());
+  EXPECT_FALSE(window_->canvas()->overlays().ratesHidden);
+
+  Eigen::VectorXd off = rates;
+  off[1] += 0.05;
+  box->setAnswerText(typed(off));
+  QTest::mouseClick(box->checkButton(), Qt::LeftButton);
+  EXPECT_FALSE(box->answerRight());
+  EXPECT_EQ(box->feedbackText().count("✗"), 1) << box->feedbackText().toStdString();
+  EXPECT_EQ(box->feedbackText().count("✓"), rates.size() - 1);
+  EXPECT_EQ(box->answerText(), typed(off));
 }
 
 }  // namespace
