@@ -205,21 +205,30 @@ void ExerciseBox::check() {
                            .arg(QString::fromStdString(outcome.inputProblem).toHtmlEscaped()));
     return;
   }
-  QString text = QString("<b style='color:%1'>%2</b>")
-                     .arg(right_ ? kRightColour : kWrongColour)
-                     .arg(QString::fromStdString(outcome.message).toHtmlEscaped());
-  text += "<br>";
+  // A headline, then one line per component; a wrong one's remark already names it and says
+  // by how much, so it is shown alone.
+  int wrong = 0;
   QStringList rows;
   for (const ComponentCheck& component : outcome.components) {
-    QString row = QString("<span style='color:%1'>%2 %3</span> (%4)")
-                      .arg(component.right ? kRightColour : kWrongColour)
-                      .arg(component.right ? "✓" : "✗")
-                      .arg(QString::fromStdString(component.label).toHtmlEscaped())
-                      .arg(tolerance(component));
-    if (!component.remark.empty())
-      row += ": " + QString::fromStdString(component.remark).toHtmlEscaped();
-    rows << row;
+    const QString colour = component.right ? kRightColour : kWrongColour;
+    QString row;
+    if (component.right || component.remark.empty())
+      row = QString("%1 %2 (%3)")
+                .arg(component.right ? "✓" : "✗")
+                .arg(QString::fromStdString(component.label).toHtmlEscaped())
+                .arg(tolerance(component));
+    else
+      row = "✗ " + QString::fromStdString(component.remark).toHtmlEscaped();
+    wrong += component.right ? 0 : 1;
+    rows << QString("<span style='color:%1'>%2</span>").arg(colour, row);
   }
+  QString headline = QString::fromStdString(outcome.message).toHtmlEscaped();
+  if (!outcome.components.empty())
+    headline =
+        right_ ? tr("Right.") : tr("%1 of %2 wrong.").arg(wrong).arg(outcome.components.size());
+  const QString text = QString("<b style='color:%1'>%2</b><br>")
+                           .arg(right_ ? kRightColour : kWrongColour)
+                           .arg(headline);
   feedback_->setText(text + rows.join("<br>"));
   markTried();
 }
