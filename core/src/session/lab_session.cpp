@@ -89,6 +89,8 @@ EditOutcome LabSession::apply(const SceneEdit& edit) {
     // A scene with a trajectory opens on its run at t = 0, paused; its warnings (or a rate
     // example's failure) stay in the status line, which otherwise gives the run's summary.
     const bool planned = mode() == RunMode::Live && openWithRun();
+    if (planned)
+      setRunning(false);  // paused at t = 0 even when the scene before was playing
     if (!planned)
       setStatus(mode() == RunMode::Live ? message + "\n" + waitsForPlan() : message, failed);
     else if (!scenario().warnings.empty() && !statusIsError_)

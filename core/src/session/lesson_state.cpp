@@ -67,15 +67,8 @@ SceneSnapshot lessonSnapshot(const Scenario& scene, const LessonState& state) {
   if (!state.compare)
     shown.scenario.variants.clear();
   shown.mode = stateMode(scene, state);
-  if (state.time) {
-    if (shown.mode != RunMode::Trajectory)
-      throw std::invalid_argument("time: a time needs trajectory mode");
-    const double period = shown.scenario.plan.period;
-    if (!(*state.time >= 0.0 && *state.time <= period))
-      throw std::invalid_argument("time: t = " + formatNumber(*state.time) +
-                                  " s is outside the run, 0 <= t <= T = " + formatNumber(period) +
-                                  " s");
-  }
+  // A time the scene no longer has (T shortened in the app after the lesson was read) shows the
+  // run's nearest sample, its end: the step still shows what it can.
   return shown;
 }
 
@@ -97,7 +90,11 @@ std::string applyLessonState(LabSession& session, const Scenario& scene, const L
   }
   if (std::string problem = session.setMode(mode); !problem.empty())
     return problem;
-  if (mode != RunMode::Trajectory || session.planning())
+  if (mode != RunMode::Trajectory)
+    return {};
+  // A step shows one moment of the run; the class plays on from it with Space.
+  session.setRunning(false);
+  if (session.planning())
     return {};
   return showLessonTime(session, state.time.value_or(0.0));
 }

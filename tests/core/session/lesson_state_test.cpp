@@ -105,14 +105,28 @@ TEST_F(LessonStateTest, BackToTheStepRestoresItAfterADragAndANewMethod) {
   EXPECT_EQ(session_.settings().method, scene_.problem.settings.method);
 }
 
+// A time past T (the scene's T shortened after the lesson was read) shows the run's end.
+TEST_F(LessonStateTest, ATimePastTheRunShowsItsEnd) {
+  open("example-2.6");
+  ASSERT_EQ(applyLessonState(session_, scene_, trajectoryAt(scene_.plan.period + 1.0)), "");
+  ASSERT_TRUE(session_.trajectory().has_value());
+  EXPECT_EQ(session_.cursor(), session_.trajectory()->size() - 1);
+}
+
+// A step shows one moment: a trajectory step stops the clock, whatever was playing before.
+TEST_F(LessonStateTest, ATrajectoryStepPausesTheClock) {
+  open("example-2.6");
+  session_.setRunning(true);
+  session_.step(0.5);
+  ASSERT_TRUE(session_.running());
+  ASSERT_EQ(applyLessonState(session_, scene_, trajectoryAt(3.0)), "");
+  EXPECT_FALSE(session_.running());
+  const double dt = scene_.plan.period / scene_.plan.intervals;
+  EXPECT_NEAR(session_.trajectory()->history.time(session_.cursor()), 3.0, 0.5 * dt + 1e-12);
+}
+
 TEST_F(LessonStateTest, AStateThatDoesNotFitTheSceneIsRefusedNamingTheField) {
   open("example-2.6");
-  LessonState late = trajectoryAt(scene_.plan.period + 1.0);
-  EXPECT_NE(applyLessonState(session_, scene_, late).find("time"), std::string::npos);
-  LessonState timedRates;
-  timedRates.mode = LessonMode::Rates;
-  timedRates.time = 1.0;
-  EXPECT_NE(applyLessonState(session_, scene_, timedRates).find("time"), std::string::npos);
   LessonState compared;
   compared.compare = true;
   ASSERT_TRUE(scene_.variants.empty());

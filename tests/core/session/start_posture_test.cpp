@@ -181,6 +181,20 @@ TEST(StartPosture, OpeningASceneWithATrajectoryShowsItsRunPausedAtTheStart) {
   }
 }
 
+// The clock of the scene before (a rate example's, the default scene's live loop) does not
+// carry over: the book's run waits for Space.
+TEST(StartPosture, ASceneOpenedWhileTheClockRunsOpensPaused) {
+  LabSession session;
+  ASSERT_TRUE(session.apply(edit::LoadScene{shippedScenario("example-2.2a")}).ok());
+  session.setRunning(true);
+  session.step(0.25);
+  ASSERT_TRUE(session.running());
+  ASSERT_TRUE(session.apply(edit::LoadScene{shippedScenario("example-2.6")}).ok());
+  EXPECT_EQ(session.mode(), RunMode::Trajectory);
+  EXPECT_FALSE(session.running());
+  EXPECT_EQ(session.cursor(), 0);
+}
+
 TEST(StartPosture, ARateExampleOpensInRatesMode) {
   for (const char* name : {"example-2.2a", "example-2.3", "example-2.4b", "example-2.5a"}) {
     SCOPED_TRACE(name);
