@@ -31,13 +31,23 @@ void MainWindow::buildLessonTab() {
           });
   connect(lesson_, &LessonPanel::timeRequested, this,
           [this](double time) { showRequestResult(document_->showLessonTime(time)); });
-  // An exercise keeps its box in front: the view it names would hide the question.
+  // A step whose view is a side tab brings that tab to the front; every other step brings its
+  // text back (a step before it may have left the SVD tab there). An exercise keeps its box in
+  // front: the view it names would hide the question.
   connect(lesson_, &LessonPanel::viewRequested, this,
           [this](LessonView view, const QString& matrix) {
             const bool sideView = view == LessonView::Svd || view == LessonView::Matrices ||
                                   view == LessonView::SelfMotion;
-            if (!(sideView && lesson_->showsExercise()))
+            if (sideView && !lesson_->showsExercise()) {
               showLessonView(view, matrix);
+              return;
+            }
+            if (!sideView)
+              showLessonView(view, matrix);
+            // Only a view tab gives way; a tab the user works in (Solver, Arm) stays.
+            QWidget* front = sidePanel_->currentWidget();
+            if (front == svdPanel_ || front == matrixInspector_ || front == selfMotion_)
+              sidePanel_->setCurrentWidget(lesson_);
           });
   // The tab names the step, which a side view in front of it would otherwise hide.
   connect(lesson_, &LessonPanel::stepShown, this, [this](int step, int count) {

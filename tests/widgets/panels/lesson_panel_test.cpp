@@ -225,6 +225,21 @@ TEST_F(LessonPanelTest, AStepShowsItsModeTimeMethodAndView) {
   EXPECT_TRUE(inspector().matrixTitle("q")->styleSheet().isEmpty());
 }
 
+// A step whose view is a side tab brings it to the front; the step after it, with a plot view,
+// brings the lesson's text back rather than leaving the class on the side tab.
+TEST_F(LessonPanelTest, AStepAfterASideViewBringsTheTextBack) {
+  Scenario scene = lessonOnExample26();
+  std::swap(scene.lesson->steps[1], scene.lesson->steps[2]);  // matrices, then a plot view
+  open(scene);
+  lesson().next();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !document().planning(); }, 10000));
+  EXPECT_EQ(sideTabs().currentWidget(), &inspector());
+  lesson().next();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !document().planning(); }, 10000));
+  EXPECT_EQ(window_->plotPanel()->shownPlot(), PlotKind::JointRates);
+  EXPECT_EQ(sideTabs().currentWidget(), &lesson());
+}
+
 TEST_F(LessonPanelTest, BackToThisStepRestoresTheStepAfterTheUserLeftIt) {
   open(lessonOnExample26());
   lesson().next();
