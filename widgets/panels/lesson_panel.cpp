@@ -203,7 +203,15 @@ void LessonPanel::emitMarks() {
   if (matrix.isEmpty() && step.state.view == LessonView::Matrices)
     matrix = QString::fromStdString(step.state.matrix);
   const bool exercise = step.exercise.has_value();
-  emit marksChanged(step.highlights, exercise, exercise && !tried_[current_], matrix);
+  // q-dot is the answer of a joint-rates exercise: the steps that lead up to it hide it too
+  // (Problem 2.2's first step would otherwise print it on the joints), the steps after it,
+  // which discuss the answer, show it.
+  bool ratesAhead = false;
+  for (std::size_t j = static_cast<std::size_t>(current_); j < steps().size(); ++j)
+    if (steps()[j].exercise && steps()[j].exercise->answer == AnswerKind::JointRates && !tried_[j])
+      ratesAhead = true;
+  emit marksChanged(step.highlights, exercise, (exercise && !tried_[current_]) || ratesAhead,
+                    matrix);
 }
 
 void LessonPanel::sceneChanged() {

@@ -278,6 +278,23 @@ TEST_F(LessonPanelTest, WalkingTheLessonAddsNoUndoStep) {
   EXPECT_EQ(document().settings().method, Method::DampedLeastSquares);
 }
 
+// The steps that lead up to a joint-rates exercise hide q-dot as well; the step after it shows
+// it again (Problem 2.2's lesson opens on the problem's text, not on its answer).
+TEST_F(LessonPanelTest, TheStepsBeforeAJointRatesExerciseHideTheRatesToo) {
+  Scenario scene = exerciseOnExample24a();
+  LessonStep before = step("The problem", LessonState{});
+  LessonStep after = step("The answer", LessonState{});
+  scene.lesson->steps.insert(scene.lesson->steps.begin(), before);
+  scene.lesson->steps.push_back(after);
+  open(scene);
+  ASSERT_EQ(lesson().currentStep(), 0);
+  EXPECT_TRUE(window_->canvas()->overlays().ratesHidden);
+  lesson().next();
+  EXPECT_TRUE(window_->canvas()->overlays().ratesHidden);
+  lesson().next();
+  EXPECT_FALSE(window_->canvas()->overlays().ratesHidden);
+}
+
 TEST_F(LessonPanelTest, AnExerciseHidesTheJointRatesUntilTheStudentTries) {
   open(exerciseOnExample24a());
   ASSERT_EQ(document().mode(), RunMode::Rates);
