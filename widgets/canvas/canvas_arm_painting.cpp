@@ -42,19 +42,7 @@ void CanvasPainter::drawLimitGauges(const CanvasHandle& hovered) {
     const double tau = limits->buffer;
     // A revolute gauge is a true arc (one stroke, not a polyline: 20 joints' gauges must stay
     // well inside a frame), a prismatic one a straight bar.
-    const bool revolute = model.joints[i].type == JointType::Revolute;
-    const double radius = JointGauge::kArcRadius;
-    const QRectF circle(gauge.centre() - QPointF(radius, radius), QSizeF(2 * radius, 2 * radius));
-    const auto stroke = [&](double from, double to) {
-      if (!revolute) {
-        p_.drawLine(gauge.point(from), gauge.point(to));
-        return;
-      }
-      constexpr double kSixteenthDegrees = 16.0 * 180.0 / kPi;
-      p_.drawArc(circle,
-                 static_cast<int>(std::lround((gauge.baseAngle() + from) * kSixteenthDegrees)),
-                 static_cast<int>(std::lround((to - from) * kSixteenthDegrees)));
-    };
+    const auto stroke = [&](double from, double to) { gauge.drawSpan(p_, from, to); };
     // A joint past one of its limits shows its whole range in red until it is back inside.
     const bool outside = q[i] < limits->lower || q[i] > limits->upper;
     p_.setBrush(Qt::NoBrush);

@@ -82,21 +82,8 @@ void CanvasPainter::drawHighlights(const std::vector<LessonHighlight>& highlight
           break;
         const JointLimits& limits = *model.joints[mark.index].limits;
         const JointGauge gauge(model, q, mark.index, view_);
-        const bool revolute = model.joints[mark.index].type == JointType::Revolute;
-        const double radius = JointGauge::kArcRadius;
-        const QRectF circle(gauge.centre() - QPointF(radius, radius),
-                            QSizeF(2 * radius, 2 * radius));
         // The buffer zones of Eq. 2.74 under a band three times the gauge's zone width.
-        const auto band = [&](double from, double to) {
-          if (!revolute) {
-            p_.drawLine(gauge.point(from), gauge.point(to));
-            return;
-          }
-          constexpr double kSixteenthDegrees = 16.0 * 180.0 / kPi;
-          p_.drawArc(circle,
-                     static_cast<int>(std::lround((gauge.baseAngle() + from) * kSixteenthDegrees)),
-                     static_cast<int>(std::lround((to - from) * kSixteenthDegrees)));
-        };
+        const auto band = [&](double from, double to) { gauge.drawSpan(p_, from, to); };
         const double tau = limits.buffer;
         for (const QPen& pen :
              {QPen(style::kHighlightRim, 9.0 + 2 * reach + 5 * scale, Qt::SolidLine, Qt::RoundCap),

@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include <QPainter>
+#include <QRectF>
+
 #include "redlab/kinematics/kinematics.h"
 #include "redlab/math_constants.h"
 
@@ -38,6 +41,19 @@ double JointGauge::valueAt(const QPointF& pixel, double near) const {
   double value = std::atan2(world.y(), world.x()) - baseAngle_;
   value += 2.0 * kPi * std::round((near - value) / (2.0 * kPi));
   return value;
+}
+
+void JointGauge::drawSpan(QPainter& painter, double from, double to) const {
+  if (type_ != JointType::Revolute) {
+    painter.drawLine(point(from), point(to));
+    return;
+  }
+  const QRectF circle(centre() - QPointF(kArcRadius, kArcRadius),
+                      QSizeF(2 * kArcRadius, 2 * kArcRadius));
+  // QPainter measures arcs in sixteenths of a degree, counter-clockwise as the joint angles.
+  constexpr double kSixteenthDegrees = 16.0 * 180.0 / kPi;
+  painter.drawArc(circle, static_cast<int>(std::lround((baseAngle_ + from) * kSixteenthDegrees)),
+                  static_cast<int>(std::lround((to - from) * kSixteenthDegrees)));
 }
 
 }  // namespace redlab::gui

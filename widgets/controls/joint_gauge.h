@@ -8,6 +8,8 @@
 
 #include <QPointF>
 
+class QPainter;
+
 #include <Eigen/Core>
 
 #include "canvas/view_transform.h"
@@ -33,6 +35,9 @@ class JointGauge {
   QPointF centre() const { return view_.toPixels(origin_); }
   /// Base direction (rad) the joint value is measured from, in world coordinates.
   double baseAngle() const { return baseAngle_; }
+  /// Draws the gauge from joint value `from` to `to` with the painter's pen: an arc of
+  /// kArcRadius for a revolute joint, a straight bar for a prismatic one.
+  void drawSpan(QPainter& painter, double from, double to) const;
 
  private:
   JointType type_;
