@@ -378,8 +378,14 @@ std::vector<ComparisonFigures> LabSession::comparison() const {
 }
 
 void LabSession::rebuildGhosts(bool keepPostures) {
-  compare_.rebuild(scenario(), scene_.posture, scene_.target,
-                   session_detail::traceCapacity(liveOptions_.timeStep), keepPostures);
+  const std::size_t capacity = session_detail::traceCapacity(liveOptions_.timeStep);
+  if (scene_.compareShown) {
+    compare_.rebuild(scenario(), scene_.posture, scene_.target, capacity, keepPostures);
+  } else {
+    Scenario alone = scenario();
+    alone.variants.clear();
+    compare_.rebuild(alone, scene_.posture, scene_.target, capacity, keepPostures);
+  }
   changes_ |= kComparisonChanged;
 }
 

@@ -64,8 +64,9 @@ SceneSnapshot lessonSnapshot(const Scenario& scene, const LessonState& state) {
   }
   if (state.compare && shown.scenario.variants.empty())
     throw std::invalid_argument("compare: the scene has no \"compare\" list to show");
-  if (!state.compare)
-    shown.scenario.variants.clear();
+  // Hidden, not dropped: Save during the step still writes the file's compare list. A scene
+  // without one keeps the default, so that its steps match the scene as it opened.
+  shown.compareShown = state.compare || shown.scenario.variants.empty();
   shown.mode = stateMode(scene, state);
   // A time the scene no longer has (T shortened in the app after the lesson was read) shows the
   // run's nearest sample, its end: the step still shows what it can.

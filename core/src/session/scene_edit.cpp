@@ -51,8 +51,9 @@ std::string editName(const SceneEdit& edit) {
 }
 
 bool sameSnapshot(const SceneSnapshot& a, const SceneSnapshot& b) {
-  return a.mode == b.mode && sameVector(a.posture, b.posture) && sameVector(a.target, b.target) &&
-         sameVector(a.taskRate, b.taskRate) && sameScenario(a.scenario, b.scenario);
+  return a.mode == b.mode && a.compareShown == b.compareShown && sameVector(a.posture, b.posture) &&
+         sameVector(a.target, b.target) && sameVector(a.taskRate, b.taskRate) &&
+         sameScenario(a.scenario, b.scenario);
 }
 
 }  // namespace redlab

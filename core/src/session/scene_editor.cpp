@@ -112,6 +112,7 @@ struct EditVisitor {
       scene.mode = RunMode::Live;
     }
     scene.scenario = std::move(candidate);
+    scene.compareShown = true;
     effects.replaced = true;
     return true;
   }
@@ -422,6 +423,7 @@ struct EditVisitor {
     variant.replacesCost = true;
     variant.cost = scenario().cost;
     scenario().variants.push_back(variant);
+    scene.compareShown = true;  // an arm added is an arm to see
     effects.variants = true;
     return true;
   }

@@ -86,7 +86,13 @@ TEST_F(LessonStateTest, CompareShowsTheScenesListOnlyWhenTheStepAsksForIt) {
   EXPECT_EQ(session_.ghosts().size(), scene_.variants.size());
   ASSERT_EQ(applyLessonState(session_, scene_, trajectoryAt(0.0)), "");
   EXPECT_TRUE(session_.ghosts().empty());
-  EXPECT_TRUE(session_.scenario().variants.empty());
+  EXPECT_TRUE(session_.comparison().size() <= 1u);
+  // Hidden, not dropped: the scene saved during the step keeps the file's compare list.
+  EXPECT_EQ(session_.scenario().variants.size(), scene_.variants.size());
+  EXPECT_EQ(session_.currentScenario().variants.size(), scene_.variants.size());
+  // A variant added while they are hidden shows them all again.
+  ASSERT_TRUE(session_.apply(edit::AddVariant{"mine"}).ok());
+  EXPECT_EQ(session_.ghosts().size(), scene_.variants.size() + 1);
 }
 
 TEST_F(LessonStateTest, BackToTheStepRestoresItAfterADragAndANewMethod) {

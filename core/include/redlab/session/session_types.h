@@ -38,6 +38,9 @@ struct SceneSnapshot {
   Eigen::VectorXd target{};
   Eigen::VectorXd taskRate{};
   RunMode mode{RunMode::Live};
+  /// Whether the compare list's arms run beside the scene's: a lesson step may hide them
+  /// without dropping the list from the scenario, which Save writes.
+  bool compareShown{true};
 };
 
 /// Two snapshots bring back the same scene: equal scenarios (sameScenario) and equal state.
