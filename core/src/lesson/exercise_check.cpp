@@ -85,20 +85,6 @@ std::vector<std::string> taskLabels(TaskSpace space) {
   return labels;
 }
 
-LabelledMatrix numberEntry(const std::string& key, const std::string& name, double value,
-                           const std::string& note) {
-  LabelledMatrix entry;
-  entry.key = key;
-  entry.name = name;
-  entry.latexName = name;
-  entry.asciiName = name;
-  entry.note = note;
-  entry.value = Eigen::MatrixXd::Constant(1, 1, value);
-  entry.shape = MatrixShape::Vector;
-  entry.role = MatrixRole::Method;
-  return entry;
-}
-
 LabelledMatrix vectorEntry(const std::string& key, const std::string& name,
                            const Eigen::VectorXd& value, MatrixRole role) {
   LabelledMatrix entry;
@@ -109,6 +95,15 @@ LabelledMatrix vectorEntry(const std::string& key, const std::string& name,
   entry.value = value;
   entry.shape = MatrixShape::Vector;
   entry.role = role;
+  return entry;
+}
+
+// A number of the worked steps (n, m, r) as a one-entry vector with a remark.
+LabelledMatrix numberEntry(const std::string& key, const std::string& name, double value,
+                           const std::string& note) {
+  LabelledMatrix entry =
+      vectorEntry(key, name, Eigen::VectorXd::Constant(1, value), MatrixRole::Method);
+  entry.note = note;
   return entry;
 }
 
