@@ -42,6 +42,7 @@ if(REDLAB_BUILD_GUI)
     gui/help_texts.cpp
     gui/hover_line.cpp
     gui/main_menus.cpp
+    gui/main_menus_path.cpp
     gui/main_window.cpp
     gui/main_window_lesson.cpp
     gui/screen_fit.cpp
