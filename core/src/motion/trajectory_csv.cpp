@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <sstream>
 
 namespace redlab {
 namespace {
@@ -112,6 +113,33 @@ void TrajectoryCsvWriter::writeRow(const TrajectoryHistory& h, int k) {
   }
   row_ += '\n';
   out_.write(row_.data(), static_cast<std::streamsize>(row_.size()));
+}
+
+std::uintmax_t projectedTrajectoryCsvBytes(const RedundancyProblem& problem, long long rows) {
+  const ArmModel& arm = problem.model;
+  const bool saturation = recordsSaturation(problem);
+  TrajectoryHistory typical(arm.dof(), taskDimension(problem.space), 1, saturation);
+  // A value whose %.12g takes the width of most of a run's numbers ("0.0123456789012").
+  constexpr double kTypicalValue = 0.0123456789012;
+  typical.setTime(0, kTypicalValue);
+  typical.q().setConstant(kTypicalValue);
+  typical.jointRates().setConstant(kTypicalValue);
+  typical.x().setConstant(kTypicalValue);
+  typical.achievedVelocity().setConstant(kTypicalValue);
+  typical.plannedVelocity().setConstant(kTypicalValue);
+  typical.setPathDeviation(0, kTypicalValue);
+  for (const auto& task : problem.tasks)
+    typical.taskNames.push_back(task->name());
+  const auto allBits = [](std::size_t count) { return count >= 32 ? ~0u : (1u << count) - 1u; };
+  typical.setActiveTaskBits(0, allBits(typical.taskNames.size()));
+  typical.setSaturation(0, kTypicalValue, allBits(static_cast<std::size_t>(arm.dof())));
+
+  std::ostringstream text;
+  TrajectoryCsvWriter writer(arm, problem.space, text, saturation);
+  const auto header = static_cast<std::uintmax_t>(text.tellp());
+  writer.writeRow(typical, 0);
+  const auto row = static_cast<std::uintmax_t>(text.tellp()) - header;
+  return header + row * static_cast<std::uintmax_t>(rows < 0 ? 0 : rows);
 }
 
 void writeTrajectoryCsv(const ArmModel& arm, TaskSpace space, const TrajectoryResult& result,

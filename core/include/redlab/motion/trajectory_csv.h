@@ -4,6 +4,7 @@
 /// `run --csv` and the desktop app's File > Export trajectory write it, so both give the same
 /// columns.
 
+#include <cstdint>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -43,6 +44,14 @@ class TrajectoryCsvWriter {
   bool saturation_{false};
   std::string row_;  ///< Reused for every row: one write per row, no allocation once grown.
 };
+
+/// The bytes of a CSV of the problem's run with `rows` rows (header included), as
+/// TrajectoryCsvWriter writes it, projected from one row it formats: every number with 12
+/// significant digits between 0.01 and 0.1 (as the joint values, rates and positions of a
+/// metre-sized arm mostly print), every task active and, for sns, every joint saturated. An
+/// estimate, for a free-space check and a progress message: the shipped scenes write within
+/// a few per cent of it.
+std::uintmax_t projectedTrajectoryCsvBytes(const RedundancyProblem& problem, long long rows);
 
 /// Writes the header and one row per step kept in the result's history, with sns's columns
 /// when the history records them.
