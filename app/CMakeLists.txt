@@ -6,6 +6,7 @@ add_library(redlab_cli STATIC
   cli/examples_command.cpp
   cli/exercises_command.cpp
   cli/extra_task_option.cpp
+  cli/fd_output_buffer.cpp
   cli/json_numbers.cpp
   cli/json_report.cpp
   cli/lesson_command.cpp
@@ -14,16 +15,21 @@ add_library(redlab_cli STATIC
   cli/method_matrices.cpp
   cli/methods_command.cpp
   cli/number_parsing.cpp
+  cli/output_file.cpp
   cli/parameter_flags.cpp
   cli/rate_units.cpp
   cli/rates_command.cpp
   cli/rates_outcome.cpp
   cli/rates_request.cpp
   cli/run_command.cpp
+  cli/run_context.cpp
+  cli/run_csv_output.cpp
   cli/run_json_report.cpp
   cli/run_outcome.cpp
+  cli/run_progress.cpp
   cli/run_text_report.cpp
   cli/scenario_argument.cpp
+  cli/stop_signals.cpp
   cli/text_report.cpp
 )
 target_include_directories(redlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,7 @@
 #include "cli/cli_app.h"
 
+#include <chrono>
+#include <csignal>
 #include <exception>
 #include <optional>
 #include <stdexcept>
@@ -16,12 +18,14 @@
 #include "cli/message_text.h"
 #include "cli/methods_command.h"
 #include "cli/number_parsing.h"
+#include "cli/output_file.h"
 #include "cli/parameter_flags.h"
 #include "cli/rates_command.h"
 #include "cli/rates_options.h"
 #include "cli/rates_outcome.h"
 #include "cli/run_command.h"
 #include "cli/run_options.h"
+#include "cli/run_progress.h"
 #include "redlab/methods/velocity_resolver.h"
 #include "redlab/scenario/scenario.h"
 #include "redlab/text/number_format.h"
@@ -123,7 +127,9 @@ CLI::App* addRunCommand(CLI::App& app, RunOptions& options, std::optional<std::s
   addTextOption(*run, "--csv", "FILE", options.csv,
                 "Write one row per recorded step (t, q, q-dot, x, x-dot, planned x-dot, path "
                 "deviation, active tasks; with sns also the task scale and the saturated "
-                "joints) to FILE, as the run goes (the scene's own run)");
+                "joints) to FILE, as the run goes (the scene's own run). FILE is replaced only "
+                "when the run is complete; '-' writes to standard output (the report then goes "
+                "to stderr)");
   addTextOption(*run, "--integrator", integratorChoices("|"), options.integrator,
                 "Replace the scenario's integrator");
   addTextOption(*run, "--steps", "N", steps,
@@ -136,8 +142,16 @@ CLI::App* addRunCommand(CLI::App& app, RunOptions& options, std::optional<std::s
       "against each obstacle's body (its body_radius, by default r_o - 0.02 m); the report "
       "also counts the steps with a link inside a surface of influence r_o. A file with compare "
       "variants runs each of them on the same plan and reports them one after the other.\n"
-      "Exit codes: 0 ok (also when the target is not reached; the report says so), 2 bad "
-      "input, 3 the method failed during the run (the scene's or a variant's).");
+      "A run projected to take over " +
+      formatDuration(std::chrono::duration<double>(RunProgressSettings{}.announceAbove).count()) +
+      " says so on stderr after " +
+      formatDuration(std::chrono::duration<double>(RunProgressSettings{}.estimateAfter).count()) +
+      "; Ctrl+C stops it cleanly.\n"
+      "Exit codes: 0 ok (also when the target is not reached; the report says so), 1 the CSV "
+      "could not be written, 2 bad input, 3 the method failed during the run (the scene's or a "
+      "variant's), " +
+      std::to_string(exitCodeForSignal(SIGINT)) + " stopped by Ctrl+C (" +
+      std::to_string(exitCodeForSignal(SIGTERM)) + " by SIGTERM).");
   return run;
 }
 
@@ -262,6 +276,11 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     // The core rejects sizes and values the checks above should have caught; it is still the
     // input that is wrong, so it is reported as such.
     return reportBadInput(err, error.what());
+  } catch (const OutputError& error) {
+    // The command line was right; the disk or the device was not.
+    err << kProgram << ": " << elideMiddle(singleLine(error.what()), kMaxMessageLength - 20)
+        << '\n';
+    return kExitWriteFailed;
   } catch (const std::exception& error) {
     err << kProgram << ": internal error: " << elideMiddle(singleLine(error.what()), 200) << '\n';
     return kExitInternalError;

@@ -8,9 +8,18 @@ namespace redlab::cli {
 enum ExitCode : int {
   kExitOk = 0,
   kExitInternalError = 1,  ///< A bug: an exception the command did not expect.
-  kExitBadInput = 2,       ///< The command line is wrong; nothing was computed.
-  kExitMethodFailed = 3,   ///< The input is fine but the method fails at this posture.
-  kExitWrongAnswer = 4,    ///< `check`: the answer was read and is wrong.
+  /// An output file could not be written (the disk is full, the device failed); stderr names
+  /// the cause, and a file that was there is left as it was.
+  kExitWriteFailed = 1,
+  kExitBadInput = 2,      ///< The command line is wrong; nothing was computed.
+  kExitMethodFailed = 3,  ///< The input is fine but the method fails at this posture.
+  kExitWrongAnswer = 4,   ///< `check`: the answer was read and is wrong.
 };
+
+/// The exit status of a run stopped by `signal` (Ctrl+C's SIGINT, SIGTERM): 128 + its number,
+/// 130 and 143, as the shell reports a process that the signal ended.
+constexpr int exitCodeForSignal(int signal) {
+  return 128 + signal;
+}
 
 }  // namespace redlab::cli

@@ -1,17 +1,20 @@
 #include "cli/run_command.h"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "cli/cli_app.h"
 #include "cli/exit_codes.h"
 #include "cli/input_error.h"
+#include "cli/output_file.h"
+#include "cli/run_csv_output.h"
 #include "cli/run_json_report.h"
 #include "cli/run_outcome.h"
+#include "cli/run_progress.h"
 #include "cli/run_text_report.h"
 #include "cli/scenario_argument.h"
+#include "cli/stop_signals.h"
 #include "redlab/motion/integrator_names.h"
 #include "redlab/scenario/scenario.h"
 #include "redlab/text/number_format.h"
@@ -50,15 +53,40 @@ void applyOverrides(const RunOptions& options, Scenario& scenario) {
   }
 }
 
-// Opened before the run, so that a path that cannot be written is reported at once rather
-// than after the work.
-std::optional<std::ofstream> openCsv(const RunOptions& options) {
-  if (!options.csv)
-    return std::nullopt;
-  std::optional<std::ofstream> file(std::in_place, *options.csv);
-  if (!*file)
-    throw InputError("--csv", "cannot write '" + *options.csv + "': " + std::strerror(errno));
-  return file;
+// The recorded instants of every run the command makes: the scene's and each variant's.
+long long totalRunSteps(const Scenario& scenario) {
+  return (static_cast<long long>(scenario.plan.intervals) + 1) *
+         (1 + static_cast<long long>(scenario.variants.size()));
+}
+
+int stopSignal(const RunContext& context) {
+  return context.stopSignal ? static_cast<int>(*context.stopSignal) : 0;
+}
+
+// A run that a signal stopped: the report so far, marked where it stopped, and no CSV
+// (a file that was there stays as it was). Returns the exit code 128 + the signal.
+int reportStoppedRun(std::vector<RunOutcome>& outcomes, int signal, const RunOptions& options,
+                     std::optional<OutputFile>& csv, std::ostream& report, std::ostream& err) {
+  std::string where = "after the last step";
+  for (RunOutcome& outcome : outcomes) {
+    if (!outcome.result.cancelled)
+      continue;
+    where = "at step " + std::to_string(outcome.result.recordedSteps) +
+            (outcome.variant.empty() ? "" : " of variant '" + outcome.variant + "'");
+    outcome.result.message =
+        "stopped at step " + std::to_string(outcome.result.recordedSteps) + " by the user";
+    outcome.report.message = outcome.result.message;
+  }
+  const bool keptOldFile = csv && csv->replacesFile();
+  if (csv)
+    csv->discard();
+  if (options.json)
+    writeRunJsonReports(outcomes, report);
+  else
+    writeRunTextReports(outcomes, report);
+  err << kProgram << ": stopped " << where << " by the user (" << signalName(signal) << ")"
+      << (keptOldFile ? "; '" + *options.csv + "' was left as it was" : std::string()) << '\n';
+  return exitCodeForSignal(signal);
 }
 
 }  // namespace
@@ -71,21 +99,40 @@ std::string integratorChoices(const std::string& separator) {
 }
 
 int runRunCommand(const RunOptions& options, std::ostream& out, std::ostream& err) {
+  const StopOnSignals stopOnSignals;
+  return runRunCommand(options, out, err, processRunContext(err));
+}
+
+int runRunCommand(const RunOptions& options, std::ostream& out, std::ostream& err,
+                  const RunContext& context) {
   Scenario scenario = loadScenarioArgument(options.scenario);
   applyOverrides(options, scenario);
-  std::optional<std::ofstream> csv = openCsv(options);
+  std::optional<OutputFile> csv = openRunCsv(options, scenario, context, out);
+  // A CSV on standard output is piped on alone; the report goes to stderr then.
+  std::ostream& report = csv && csv->isStandardOutput() ? err : out;
 
-  const std::vector<RunOutcome> outcomes =
-      runScenarioAndVariants(std::move(scenario), csv ? &*csv : nullptr);
-  if (csv) {
-    csv->close();
-    if (!*csv)
-      throw InputError("--csv", "writing '" + *options.csv + "' failed");
-  }
+  RunProgress progress(
+      totalRunSteps(scenario),
+      csv ? std::optional<std::uintmax_t>(projectedRunCsvBytes(scenario)) : std::nullopt,
+      options.csv.value_or(""), context.progress, context.now, err);
+  // A failed write stops the run: the rest of it could not be kept anyway.
+  const KeepRunning keepRunning = [&] {
+    progress.step();
+    return stopSignal(context) == 0 && !(csv && csv->failed());
+  };
+  std::vector<RunOutcome> outcomes =
+      runScenarioAndVariants(std::move(scenario), csv ? &csv->stream() : nullptr, keepRunning);
+  progress.finish();
+  if (const int signal = stopSignal(context))
+    return reportStoppedRun(outcomes, signal, options, csv, report, err);
+  // The CSV of a run that failed is a part of one: it replaces nothing.
+  const bool sceneFailed = outcomes.front().result.failed;
+  if (csv && !sceneFailed)
+    csv->commit();  // throws OutputError with the cause; the old file is kept
   if (options.json)
-    writeRunJsonReports(outcomes, out);
+    writeRunJsonReports(outcomes, report);
   else
-    writeRunTextReports(outcomes, out);
+    writeRunTextReports(outcomes, report);
   // Exit 3 when any run failed, the scene's or a variant's; stderr says which.
   bool anyFailed = false;
   for (const RunOutcome& outcome : outcomes) {
@@ -95,6 +142,12 @@ int runRunCommand(const RunOptions& options, std::ostream& out, std::ostream& er
     err << "redundancy-cli: "
         << (outcome.variant.empty() ? "the method" : "variant '" + outcome.variant + "'")
         << " failed; the run stopped at " << outcome.result.message << '\n';
+  }
+  if (csv && sceneFailed) {
+    const bool keptOldFile = csv->replacesFile();
+    csv->discard();
+    if (keptOldFile)
+      err << kProgram << ": '" << *options.csv << "' was left as it was: the run failed\n";
   }
   if (anyFailed)
     return kExitMethodFailed;

@@ -8,7 +8,7 @@
 
 namespace redlab::cli {
 
-RunOutcome runScenario(Scenario scenario, std::ostream* csv) {
+RunOutcome runScenario(Scenario scenario, std::ostream* csv, const KeepRunning& keepRunning) {
   RunOutcome outcome;
   outcome.scenario = std::move(scenario);
   const Scenario& s = outcome.scenario;
@@ -22,14 +22,15 @@ RunOutcome runScenario(Scenario scenario, std::ostream* csv) {
     reporter.add(history, column, index);
     if (writer)
       writer->writeRow(history, column);
-    return true;
+    return !keepRunning || keepRunning();
   };
   outcome.result = runTrajectory(s.problem, s.plan, s.obstacles, recording);
   outcome.report = reporter.finish(outcome.result);
   return outcome;
 }
 
-std::vector<RunOutcome> runScenarioAndVariants(Scenario scenario, std::ostream* csv) {
+std::vector<RunOutcome> runScenarioAndVariants(Scenario scenario, std::ostream* csv,
+                                               const KeepRunning& keepRunning) {
   std::vector<ScenarioVariant> variants = std::move(scenario.variants);
   scenario.variants.clear();
   std::vector<RunOutcome> outcomes;
@@ -42,10 +43,10 @@ std::vector<RunOutcome> runScenarioAndVariants(Scenario scenario, std::ostream* 
     copy.warnings.clear();  // the file's warnings are the scene's report's
     variantScenarios.push_back(std::move(copy));
   }
-  outcomes.push_back(runScenario(std::move(scenario), csv));
-  for (std::size_t i = 0; i < variants.size(); ++i) {
+  outcomes.push_back(runScenario(std::move(scenario), csv, keepRunning));
+  for (std::size_t i = 0; i < variants.size() && !outcomes.back().result.cancelled; ++i) {
     try {
-      outcomes.push_back(runScenario(std::move(variantScenarios[i])));
+      outcomes.push_back(runScenario(std::move(variantScenarios[i]), nullptr, keepRunning));
     } catch (const std::invalid_argument& error) {
       RunOutcome refused;
       refused.refused = error.what();

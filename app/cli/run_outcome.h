@@ -2,6 +2,7 @@
 /// \file
 /// A finished `run`: the scenario as run, the trajectory and the Box2D verdict on it.
 
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -28,15 +29,22 @@ struct RunOutcome {
   RunReport report{};
 };
 
+/// Asked after each recorded instant, once it went to the report and the CSV: false stops the
+/// run there (TrajectoryRecording::onStep's cancel, the result then `cancelled`).
+using KeepRunning = std::function<bool()>;
+
 /// Runs the scenario, streaming: each step goes to a RunReporter (which checks it with Box2D,
 /// default options: against the bodies, and for links inside the surfaces of influence) and to
 /// `csv` when given; none is kept, so memory does not grow with N. The result's history holds the
-/// last instant only.
-RunOutcome runScenario(Scenario scenario, std::ostream* csv = nullptr);
+/// last instant only. `keepRunning`, when given, can stop the run early.
+RunOutcome runScenario(Scenario scenario, std::ostream* csv = nullptr,
+                       const KeepRunning& keepRunning = {});
 
 /// The scenario's own run (with the CSV, when given) and then one run per compare variant of
-/// the file (`"compare"`), each streamed as runScenario() does.
-std::vector<RunOutcome> runScenarioAndVariants(Scenario scenario, std::ostream* csv = nullptr);
+/// the file (`"compare"`), each streamed as runScenario() does. A run that `keepRunning`
+/// stopped is the last: no variant starts after it.
+std::vector<RunOutcome> runScenarioAndVariants(Scenario scenario, std::ostream* csv = nullptr,
+                                               const KeepRunning& keepRunning = {});
 
 /// Steps are reported as the book counts them: k = 1 at t = 0, up to N + 1.
 inline int bookStep(int column) {

@@ -107,6 +107,8 @@ void writeEndPoint(const RunOutcome& outcome, std::ostream& out) {
   writeLabel(out, "Reached");
   if (result.failed)
     out << "no: the method failed and the run stopped at " << result.message << '\n';
+  else if (result.cancelled)
+    out << "no: " << result.message << '\n';
   else if (result.reachedTarget)
     out << "yes\n";
   else
