@@ -85,7 +85,9 @@ int reportStoppedRun(std::vector<RunOutcome>& outcomes, int signal, const RunOpt
   else
     writeRunTextReports(outcomes, report);
   err << kProgram << ": stopped " << where << " by the user (" << signalName(signal) << ")"
-      << (keptOldFile ? "; '" + *options.csv + "' was left as it was" : std::string()) << '\n';
+      << (keptOldFile ? "; '" + *options.csv + "' was not written (what was there is kept)"
+                      : std::string())
+      << '\n';
   return exitCodeForSignal(signal);
 }
 
@@ -114,7 +116,8 @@ int runRunCommand(const RunOptions& options, std::ostream& out, std::ostream& er
   RunProgress progress(
       totalRunSteps(scenario),
       csv ? std::optional<std::uintmax_t>(projectedRunCsvBytes(scenario)) : std::nullopt,
-      options.csv.value_or(""), context.progress, context.now, err);
+      csv && csv->isStandardOutput() ? "standard output" : options.csv.value_or(""),
+      context.progress, context.now, err);
   // A failed write stops the run: the rest of it could not be kept anyway.
   const KeepRunning keepRunning = [&] {
     progress.step();
@@ -147,7 +150,8 @@ int runRunCommand(const RunOptions& options, std::ostream& out, std::ostream& er
     const bool keptOldFile = csv->replacesFile();
     csv->discard();
     if (keptOldFile)
-      err << kProgram << ": '" << *options.csv << "' was left as it was: the run failed\n";
+      err << kProgram << ": '" << *options.csv
+          << "' was not written: the run failed (what was there is kept)\n";
   }
   if (anyFailed)
     return kExitMethodFailed;

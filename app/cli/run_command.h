@@ -16,8 +16,8 @@ namespace redlab::cli {
 /// for a run that ends short of the target (the report says so), or kExitMethodFailed when the
 /// method failed and the run stopped early. Throws ScenarioError or InputError for bad input,
 /// before anything is printed or run, and OutputError when the CSV could not be written (the
-/// file that was there is kept). A long run says how long it will take (RunProgress); Ctrl+C
-/// or SIGTERM stops it at the next step, prints the report so far and returns
+/// file that was there is kept). A long run says how long it will take (RunProgress); Ctrl+C,
+/// SIGTERM or SIGHUP stops it at the next step, prints the report so far and returns
 /// exitCodeForSignal(), with no CSV written. Installs StopOnSignals and uses
 /// processRunContext().
 int runRunCommand(const RunOptions& options, std::ostream& out, std::ostream& err);

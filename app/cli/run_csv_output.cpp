@@ -7,6 +7,15 @@
 #include "redlab/motion/trajectory_csv.h"
 
 namespace redlab::cli {
+namespace {
+
+// "212 kB (212266 bytes)": the rounded size to read and the exact one to compare with df.
+std::string sizeText(std::uintmax_t bytes) {
+  const std::string rounded = formatByteSize(bytes);
+  return bytes < 1000 ? rounded : rounded + " (" + std::to_string(bytes) + " bytes)";
+}
+
+}  // namespace
 
 std::uintmax_t projectedRunCsvBytes(const Scenario& scenario) {
   return projectedTrajectoryCsvBytes(scenario.problem,
@@ -31,12 +40,10 @@ std::optional<OutputFile> openRunCsv(const RunOptions& options, const Scenario& 
     const std::optional<std::uintmax_t> free = context.freeBytes(file.directory());
     // The temporary file needs the whole size: the old file's space is freed by the rename.
     if (free && needed > *free)
-      throw InputError("--csv",
-                       "the CSV would take about " + formatByteSize(needed) + " (" +
-                           std::to_string(needed) +
-                           " bytes, N + 1 = " + std::to_string(scenario.plan.intervals + 1) +
-                           " rows) but the file system of '" + file.directory() + "' has " +
-                           formatByteSize(*free) + " (" + std::to_string(*free) + " bytes) free");
+      throw InputError("--csv", "the CSV would take about " + sizeText(needed) +
+                                    ", N + 1 = " + std::to_string(scenario.plan.intervals + 1) +
+                                    " rows, but the file system of '" + file.directory() +
+                                    "' has " + sizeText(*free) + " free");
   }
   return file;
 }

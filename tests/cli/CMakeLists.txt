@@ -20,6 +20,8 @@ add_executable(cli_tests
   lesson_command_test.cpp
   golden_output_test.cpp
   session_agreement_test.cpp
+  output_file_test.cpp
+  long_run_test.cpp
 )
 target_link_libraries(cli_tests PRIVATE redlab_cli redlab_test_support nlohmann_json::nlohmann_json
   GTest::gtest_main)
@@ -30,6 +32,12 @@ redlab_unity(cli_tests)
 set_source_files_properties(golden_output_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
   COMPILE_DEFINITIONS "REDLAB_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+# Signals, kill -9 and two runs at once need the real binary (cli_process.h); the tests that
+# start it are told its path, and stay out of the unity batches for that definition.
+add_dependencies(cli_tests redundancy-cli)
+set_source_files_properties(output_file_test.cpp long_run_test.cpp PROPERTIES
+  SKIP_UNITY_BUILD_INCLUSION ON
+  COMPILE_DEFINITIONS "REDLAB_CLI_BINARY=\"$<TARGET_FILE:redundancy-cli>\"")
 
 function(add_cli_binary_test name expected_exit expected_output arguments)
   add_test(NAME ${name}

@@ -132,7 +132,8 @@ std::uintmax_t projectedTrajectoryCsvBytes(const RedundancyProblem& problem, lon
     typical.taskNames.push_back(task->name());
   const auto allBits = [](std::size_t count) { return count >= 32 ? ~0u : (1u << count) - 1u; };
   typical.setActiveTaskBits(0, allBits(typical.taskNames.size()));
-  typical.setSaturation(0, kTypicalValue, allBits(static_cast<std::size_t>(arm.dof())));
+  // sns meets the task at most steps (s = 1) with no joint held at a bound.
+  typical.setSaturation(0, 1.0, 0u);
 
   std::ostringstream text;
   TrajectoryCsvWriter writer(arm, problem.space, text, saturation);

@@ -48,7 +48,8 @@ class TrajectoryCsvWriter {
 /// The bytes of a CSV of the problem's run with `rows` rows (header included), as
 /// TrajectoryCsvWriter writes it, projected from one row it formats: every number with 12
 /// significant digits between 0.01 and 0.1 (as the joint values, rates and positions of a
-/// metre-sized arm mostly print), every task active and, for sns, every joint saturated. An
+/// metre-sized arm mostly print), every task active and, for sns, the task met (s = 1) with no
+/// joint saturated, as at most of its steps. An
 /// estimate, for a free-space check and a progress message: the shipped scenes write within
 /// a few per cent of it.
 std::uintmax_t projectedTrajectoryCsvBytes(const RedundancyProblem& problem, long long rows);
