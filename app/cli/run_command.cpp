@@ -77,7 +77,7 @@ int reportStoppedRun(std::vector<RunOutcome>& outcomes, int signal, const RunOpt
         "stopped at step " + std::to_string(outcome.result.recordedSteps) + " by the user";
     outcome.report.message = outcome.result.message;
   }
-  const bool keptOldFile = csv && csv->replacesFile();
+  const bool toFile = csv && csv->replacesFile();
   if (csv)
     csv->discard();
   if (options.json)
@@ -85,8 +85,8 @@ int reportStoppedRun(std::vector<RunOutcome>& outcomes, int signal, const RunOpt
   else
     writeRunTextReports(outcomes, report);
   err << kProgram << ": stopped " << where << " by the user (" << signalName(signal) << ")"
-      << (keptOldFile ? "; '" + *options.csv + "' was not written (what was there is kept)"
-                      : std::string())
+      << (toFile ? "; '" + *options.csv + "' was not written (what was there is kept)"
+                 : std::string())
       << '\n';
   return exitCodeForSignal(signal);
 }
@@ -147,9 +147,9 @@ int runRunCommand(const RunOptions& options, std::ostream& out, std::ostream& er
         << " failed; the run stopped at " << outcome.result.message << '\n';
   }
   if (csv && sceneFailed) {
-    const bool keptOldFile = csv->replacesFile();
+    const bool toFile = csv->replacesFile();
     csv->discard();
-    if (keptOldFile)
+    if (toFile)
       err << kProgram << ": '" << *options.csv
           << "' was not written: the run failed (what was there is kept)\n";
   }

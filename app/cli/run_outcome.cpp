@@ -44,15 +44,22 @@ std::vector<RunOutcome> runScenarioAndVariants(Scenario scenario, std::ostream* 
     variantScenarios.push_back(std::move(copy));
   }
   outcomes.push_back(runScenario(std::move(scenario), csv, keepRunning));
-  for (std::size_t i = 0; i < variants.size() && !outcomes.back().result.cancelled; ++i) {
+  bool stopped = outcomes.back().result.cancelled;
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    RunOutcome notRun;
     try {
-      outcomes.push_back(runScenario(std::move(variantScenarios[i]), nullptr, keepRunning));
+      // A variant after a stopped run is listed as not run, so the reports keep their shape.
+      if (stopped)
+        notRun.refused = "not run: the command was stopped before it";
+      outcomes.push_back(stopped
+                             ? std::move(notRun)
+                             : runScenario(std::move(variantScenarios[i]), nullptr, keepRunning));
     } catch (const std::invalid_argument& error) {
-      RunOutcome refused;
-      refused.refused = error.what();
-      outcomes.push_back(std::move(refused));
+      notRun.refused = error.what();
+      outcomes.push_back(std::move(notRun));
     }
     outcomes.back().variant = variants[i].label;
+    stopped = stopped || outcomes.back().result.cancelled;
   }
   return outcomes;
 }

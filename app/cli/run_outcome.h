@@ -42,7 +42,7 @@ RunOutcome runScenario(Scenario scenario, std::ostream* csv = nullptr,
 
 /// The scenario's own run (with the CSV, when given) and then one run per compare variant of
 /// the file (`"compare"`), each streamed as runScenario() does. A run that `keepRunning`
-/// stopped is the last: no variant starts after it.
+/// stopped is the last to run: the variants after it are listed as refused ("not run").
 std::vector<RunOutcome> runScenarioAndVariants(Scenario scenario, std::ostream* csv = nullptr,
                                                const KeepRunning& keepRunning = {});
 

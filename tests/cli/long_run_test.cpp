@@ -193,6 +193,26 @@ TEST(LongRun, AStopRequestEndsTheRunWithTheReportSoFarAndTheOldCsvKept) {
   EXPECT_EQ(fileText(csv), kPreviousCsv);
 }
 
+TEST(LongRun, AStoppedCompareFileListsTheVariantsItDidNotRun) {
+  volatile std::sig_atomic_t stop = 0;
+  SteppingClock clock;
+  clock.actAt = 30;
+  clock.stop = &stop;
+  RunContext context = quickContext(clock, false);
+  context.stopSignal = &stop;
+  RunOptions options;
+  options.scenario = "compare-pinv-dls";
+  options.json = true;
+  const CommandRun run = runWith(options, context);
+  EXPECT_EQ(run.exitCode, 130);
+  const nlohmann::json reports = nlohmann::json::parse(run.out);
+  ASSERT_TRUE(reports.is_array());  // the shape of a compare file's report, stopped or not
+  ASSERT_GE(reports.size(), 2u);
+  EXPECT_NE(reports[0]["message"].get<std::string>().find("by the user"), std::string::npos);
+  for (std::size_t i = 1; i < reports.size(); ++i)
+    EXPECT_EQ(reports[i]["refused"].get<std::string>().rfind("not run", 0), 0u) << reports[i];
+}
+
 // The projection comes from the CSV writer's own row; it is an estimate, so it is held to what
 // real runs write: within 10 % for arms with and without obstacles, paths and sns's columns.
 TEST(LongRun, TheProjectedCsvSizeIsCloseToWhatRunsWrite) {
