@@ -8,7 +8,7 @@
 
 namespace redlab::cli {
 
-RunOutcome runScenario(Scenario scenario, std::ostream* csv) {
+RunOutcome runScenario(Scenario scenario, std::ostream* csv, const KeepRunning& keepRunning) {
   RunOutcome outcome;
   outcome.scenario = std::move(scenario);
   const Scenario& s = outcome.scenario;
@@ -22,14 +22,15 @@ RunOutcome runScenario(Scenario scenario, std::ostream* csv) {
     reporter.add(history, column, index);
     if (writer)
       writer->writeRow(history, column);
-    return true;
+    return !keepRunning || keepRunning();
   };
   outcome.result = runTrajectory(s.problem, s.plan, s.obstacles, recording);
   outcome.report = reporter.finish(outcome.result);
   return outcome;
 }
 
-std::vector<RunOutcome> runScenarioAndVariants(Scenario scenario, std::ostream* csv) {
+std::vector<RunOutcome> runScenarioAndVariants(Scenario scenario, std::ostream* csv,
+                                               const KeepRunning& keepRunning) {
   std::vector<ScenarioVariant> variants = std::move(scenario.variants);
   scenario.variants.clear();
   std::vector<RunOutcome> outcomes;
@@ -42,16 +43,23 @@ std::vector<RunOutcome> runScenarioAndVariants(Scenario scenario, std::ostream* 
     copy.warnings.clear();  // the file's warnings are the scene's report's
     variantScenarios.push_back(std::move(copy));
   }
-  outcomes.push_back(runScenario(std::move(scenario), csv));
+  outcomes.push_back(runScenario(std::move(scenario), csv, keepRunning));
+  bool stopped = outcomes.back().result.cancelled;
   for (std::size_t i = 0; i < variants.size(); ++i) {
+    RunOutcome notRun;
     try {
-      outcomes.push_back(runScenario(std::move(variantScenarios[i])));
+      // A variant after a stopped run is listed as not run, so the reports keep their shape.
+      if (stopped)
+        notRun.refused = "not run: the command was stopped before it";
+      outcomes.push_back(stopped
+                             ? std::move(notRun)
+                             : runScenario(std::move(variantScenarios[i]), nullptr, keepRunning));
     } catch (const std::invalid_argument& error) {
-      RunOutcome refused;
-      refused.refused = error.what();
-      outcomes.push_back(std::move(refused));
+      notRun.refused = error.what();
+      outcomes.push_back(std::move(notRun));
     }
     outcomes.back().variant = variants[i].label;
+    stopped = stopped || outcomes.back().result.cancelled;
   }
   return outcomes;
 }
