@@ -64,6 +64,7 @@ add_library(redlab_core STATIC
   src/text/message_text.cpp
   src/text/number_format.cpp
   src/text/number_parsing.cpp
+  src/text/printable_text.cpp
   src/session/arm_editing.cpp
   src/session/lab_defaults.cpp
   src/session/lab_session.cpp

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <set>
 #include <sstream>
 
 #include "redlab/scenario/scenario.h"
+#include "redlab/text/printable_text.h"
 
 namespace redlab::scenario_detail {
 
@@ -256,21 +256,10 @@ std::string describeType(const Json& value) {
 
 std::string printableKey(const std::string& key) {
   constexpr std::size_t kLongest = 40;
-  std::string out;
   // Only the ends survive the shortening, so the middle of a huge key is not even escaped.
   const std::string shown =
       key.size() > 4 * kLongest ? key.substr(0, kLongest) + key.substr(key.size() - kLongest) : key;
-  for (const char c : shown) {
-    const unsigned char byte = static_cast<unsigned char>(c);
-    if (byte < 0x20 || byte == 0x7f) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return elideMiddle(out, kLongest);
+  return elideMiddle(printableText(shown, ControlCharacters::Escaped), kLongest);
 }
 
 void Field::fail(const std::string& problem) const {

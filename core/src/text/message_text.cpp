@@ -1,7 +1,7 @@
 #include "redlab/text/message_text.h"
+#include "redlab/text/printable_text.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <vector>
 
 namespace redlab {
@@ -10,24 +10,6 @@ namespace {
 // How much of one typed value a message shows: with the words around it, a message about a
 // 5000-digit number stays one short line.
 constexpr std::size_t kLongestQuoted = 40;
-
-std::string escapedControls(std::string_view text, bool breaksAsSpaces) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    const unsigned char byte = static_cast<unsigned char>(c);
-    if (breaksAsSpaces && (c == '\n' || c == '\r')) {
-      out += ' ';
-    } else if (byte < 0x20 || byte == 0x7f) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -55,11 +37,11 @@ std::string elideMiddle(std::string_view text, std::size_t longest) {
 std::string quoteTyped(std::string_view text) {
   if (text.empty())
     return "an empty value";
-  return "'" + elideMiddle(escapedControls(text, false), kLongestQuoted) + "'";
+  return "'" + elideMiddle(printableText(text, ControlCharacters::Escaped), kLongestQuoted) + "'";
 }
 
 std::string singleLine(std::string_view text) {
-  return escapedControls(text, true);
+  return printableText(text, ControlCharacters::LineBreaksAsSpaces);
 }
 
 std::size_t editDistance(std::string_view a, std::string_view b) {

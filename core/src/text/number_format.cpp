@@ -9,9 +9,8 @@
 namespace redlab {
 namespace {
 
-std::string formatNonFinite(double value) {
-  if (std::isinf(value))
-    return value > 0.0 ? "inf" : "-inf";
+// JSON writes such a value as null; text says the same in a word, never "inf" or "nan".
+std::string formatNonFinite(double) {
   return "undefined";
 }
 
@@ -29,7 +28,11 @@ std::string formatFixed(double value, int decimals) {
   if (!std::isfinite(value))
     return formatNonFinite(value);
   std::ostringstream text = classicStream();
-  text << std::fixed << std::setprecision(decimals) << value;
+  if (std::abs(value) >= kLargestFixedMagnitude)
+    text << std::scientific;  // 1.2346e+07; fixed point would print every digit of 1e300
+  else
+    text << std::fixed;
+  text << std::setprecision(decimals) << value;
   std::string printed = text.str();
   // -0.00004 and -0.0 print as "-0.0000"; only digits 0 after the sign means no sign.
   if (printed[0] == '-' && printed.find_first_not_of("-0.") == std::string::npos)

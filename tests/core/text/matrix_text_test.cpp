@@ -15,7 +15,7 @@ namespace {
 TEST(MatrixText, PrintsBracketedColumnsAndBmatrix) {
   EXPECT_EQ(formatEntry(-0.00001), "0.0000");
   EXPECT_EQ(formatEntry(-0.15114), "-0.1511");
-  EXPECT_EQ(formatEntry(std::numeric_limits<double>::infinity()), "inf");
+  EXPECT_EQ(formatEntry(std::numeric_limits<double>::infinity()), "undefined");
 
   Eigen::MatrixXd a(3, 2);
   a << 1.0, -0.96593, 0.0, 12.5, 2.0, 0.25;
@@ -70,7 +70,7 @@ TEST(MatrixText, TerminalVectorsAndListsUseTheBooksDecimals) {
   writeNumberedVector(unitless, "e", "", Eigen::Vector2d(-0.00001, 1.0), {});
   EXPECT_EQ(unitless.str(), "  e1 = 0.0000\n  e2 = 1.0000\n");
   EXPECT_EQ(formatList(Eigen::Vector3d(0.5, -0.00001, std::numeric_limits<double>::infinity())),
-            "0.5000, 0.0000, inf");
+            "0.5000, 0.0000, undefined");
   EXPECT_EQ(formatList(Eigen::VectorXd()), "");
 }
 

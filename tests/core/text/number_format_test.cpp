@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <clocale>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -33,13 +34,30 @@ TEST(NumberFormat, AZeroHasNoSign) {
   EXPECT_EQ(formatFixed(-0.00006), "-0.0001");
 }
 
-TEST(NumberFormat, NonFiniteValuesAreWords) {
+TEST(NumberFormat, NonFiniteValuesAreOneWordAsJsonHasNull) {
+  // A report never prints inf or nan: a rank-deficient condition number is "undefined" in text
+  // as it is null in JSON.
   const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(formatFixed(inf), "inf");
-  EXPECT_EQ(formatFixed(-inf), "-inf");
-  EXPECT_EQ(formatFixed(std::numeric_limits<double>::quiet_NaN()), "undefined");
-  EXPECT_EQ(formatNumber(inf), "inf");
-  EXPECT_EQ(formatNumber(std::numeric_limits<double>::quiet_NaN()), "undefined");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (double value : {inf, -inf, nan}) {
+    EXPECT_EQ(formatFixed(value), "undefined");
+    EXPECT_EQ(formatNumber(value), "undefined");
+    EXPECT_EQ(formatShortest(value), "undefined");
+  }
+}
+
+TEST(NumberFormat, HugeValuesAreScientificSoNoLineRunsAway) {
+  EXPECT_EQ(formatFixed(999999.5), "999999.5000") << "below the bound: fixed point";
+  EXPECT_EQ(formatFixed(kLargestFixedMagnitude), "1.0000e+06");
+  EXPECT_EQ(formatFixed(-12345678.9), "-1.2346e+07");
+  EXPECT_EQ(formatFixed(1e300), "1.0000e+300");
+  EXPECT_EQ(formatFixed(1e300, 2), "1.00e+300");
+  // Every magnitude up to the largest double stays a short word.
+  for (double value = 1.0; std::isfinite(value); value *= 10.0) {
+    EXPECT_LE(formatFixed(value).size(), 12u) << value;
+    EXPECT_LE(formatFixed(-value).size(), 13u) << value;
+  }
+  EXPECT_LE(formatFixed(std::numeric_limits<double>::max()).size(), 12u);
 }
 
 TEST(NumberFormat, ShortFormForMessages) {
@@ -59,7 +77,7 @@ TEST(NumberFormat, ShortestFormReadsBackAsTheSameDouble) {
   EXPECT_EQ(formatShortest(1.0 / 3.0), "0.3333333333333333");
   EXPECT_EQ(formatShortest(0.1 + 0.2), "0.30000000000000004");
   EXPECT_EQ(formatShortest(std::numeric_limits<double>::quiet_NaN()), "undefined");
-  EXPECT_EQ(formatShortest(-std::numeric_limits<double>::infinity()), "-inf");
+  EXPECT_EQ(formatShortest(-std::numeric_limits<double>::infinity()), "undefined");
 }
 
 // A decimal-comma locale made in the test, so that the check runs on every machine whatever

@@ -21,12 +21,13 @@ inline constexpr double kLargestInputMagnitude = 1e12;
 /// exponent). Cuts only between UTF-8 characters.
 std::string elideMiddle(std::string_view text, std::size_t longest);
 
-/// What the user typed, quoted for a message: control characters escaped (\n, \x1b), at most
-/// about 40 characters shown. "'abc'"; an empty text reads "an empty value".
+/// What the user typed, quoted for a message: control characters escaped (\n, \x1b) and bytes
+/// that are not UTF-8 replaced (printable_text.h), at most about 40 characters shown. "'abc'";
+/// an empty text reads "an empty value".
 std::string quoteTyped(std::string_view text);
 
-/// Line breaks replaced by spaces and other control characters escaped, so the text is one
-/// line.
+/// Line breaks replaced by spaces, other control characters escaped and bytes that are not
+/// UTF-8 replaced (printable_text.h), so the text is one printable line.
 std::string singleLine(std::string_view text);
 
 /// Levenshtein distance, for "did you mean" hints; keys are short, so the quadratic cost is
