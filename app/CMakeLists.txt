@@ -7,6 +7,7 @@ add_library(redlab_cli STATIC
   cli/exercises_command.cpp
   cli/extra_task_option.cpp
   cli/json_numbers.cpp
+  cli/json_text.cpp
   cli/json_report.cpp
   cli/lesson_command.cpp
   cli/list_parsing.cpp
@@ -15,6 +16,7 @@ add_library(redlab_cli STATIC
   cli/methods_command.cpp
   cli/number_parsing.cpp
   cli/parameter_flags.cpp
+  cli/printable_output.cpp
   cli/rate_units.cpp
   cli/rates_command.cpp
   cli/rates_outcome.cpp

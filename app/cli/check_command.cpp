@@ -6,6 +6,7 @@
 #include "cli/exit_codes.h"
 #include "cli/input_error.h"
 #include "cli/json_numbers.h"
+#include "cli/json_text.h"
 #include "redlab/lesson/exercise_check.h"
 #include "redlab/methods/method_matrices.h"
 #include "redlab/text/matrix_text.h"
@@ -89,7 +90,7 @@ void writeJson(const CheckOptions& options, const Scenario& scenario,
     report["answer"] =
         answer.value.cols() == 1 ? jsonVector(answer.value.col(0)) : jsonMatrix(answer.value);
   }
-  out << report.dump(2) << '\n';
+  out << jsonText(report);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "cli/methods_command.h"
 #include "cli/number_parsing.h"
 #include "cli/parameter_flags.h"
+#include "cli/printable_output.h"
 #include "cli/rates_command.h"
 #include "cli/rates_options.h"
 #include "cli/rates_outcome.h"
@@ -173,9 +174,7 @@ int reportBadInput(std::ostream& err, const std::string& problem) {
   return kExitBadInput;
 }
 
-}  // namespace
-
-int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int runCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   try {
     CLI::App app{"Redundancy Lab: velocity-level redundancy resolution of planar arms", kProgram};
     app.footer("Run '" + std::string(kProgram) +
@@ -269,6 +268,16 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     err << kProgram << ": internal error\n";
     return kExitInternalError;
   }
+}
+
+}  // namespace
+
+int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  // Titles, paths and lesson texts come from files; whatever they hold, the terminal gets
+  // UTF-8 without control characters. stderr's lines are made one printable line where each is
+  // written (singleLine()).
+  PrintableOutput printable(out);
+  return runCommand(args, printable.stream(), err);
 }
 
 }  // namespace redlab::cli

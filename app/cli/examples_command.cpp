@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/exit_codes.h"
+#include "cli/json_text.h"
 #include "redlab/scenario/scenario.h"
 
 namespace redlab::cli {
@@ -47,7 +48,7 @@ int runExamplesCommand(bool json, std::ostream& out) {
         item["error"] = entry.error;
       list.push_back(std::move(item));
     }
-    out << list.dump(2) << '\n';
+    out << jsonText(list);
     return kExitOk;
   }
   std::size_t width = 0;

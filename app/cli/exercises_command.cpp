@@ -6,6 +6,7 @@
 
 #include "cli/exit_codes.h"
 #include "cli/json_numbers.h"
+#include "cli/json_text.h"
 #include "redlab/lesson/exercise_check.h"
 
 namespace redlab::cli {
@@ -40,7 +41,7 @@ int runExercisesCommand(bool json, std::ostream& out) {
                                  {"scene", row.entry.scenarioName},
                                  {"answer", row.kind},
                                  {"question", row.question}});
-    out << list.dump(2) << '\n';
+    out << jsonText(list);
     return kExitOk;
   }
   std::size_t idWidth = 0;

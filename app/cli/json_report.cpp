@@ -1,6 +1,7 @@
 #include "cli/json_report.h"
 
 #include "cli/json_numbers.h"
+#include "cli/json_text.h"
 #include "cli/method_matrices.h"
 #include "cli/rate_units.h"
 #include "redlab/methods/method_description.h"
@@ -108,7 +109,7 @@ void writeJsonReport(const RatesRequest& request, const RatesOutcome& outcome, s
       matrices[matrix.key] = jsonMatrix(fullMatrix(matrix));
     report["matrices"] = std::move(matrices);
   }
-  out << report.dump(2) << '\n';
+  out << jsonText(report);
 }
 
 }  // namespace redlab::cli

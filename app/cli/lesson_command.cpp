@@ -6,6 +6,7 @@
 #include "cli/exit_codes.h"
 #include "cli/input_error.h"
 #include "cli/json_numbers.h"
+#include "cli/json_text.h"
 #include "cli/rate_units.h"
 #include "cli/scenario_argument.h"
 #include "redlab/lesson/lesson_figures.h"
@@ -233,7 +234,7 @@ int runLessonCommand(const std::string& nameOrPath, bool json, std::ostream& out
   for (const LessonStep& step : scenario.lesson->steps)
     steps.push_back(stepJson(scenario, step));
   report["steps"] = std::move(steps);
-  out << report.dump(2) << '\n';
+  out << jsonText(report);
   return kExitOk;
 }
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/exit_codes.h"
+#include "cli/json_text.h"
 #include "redlab/methods/velocity_resolver.h"
 
 namespace redlab::cli {
@@ -35,7 +36,7 @@ int runMethodsCommand(bool json, std::ostream& out) {
         entry["reference"] = info.reference;
       list.push_back(std::move(entry));
     }
-    out << list.dump(2) << '\n';
+    out << jsonText(list);
     return kExitOk;
   }
   std::size_t keyWidth = 0;

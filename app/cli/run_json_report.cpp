@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cli/json_numbers.h"
+#include "cli/json_text.h"
 #include "redlab/methods/velocity_resolver.h"
 
 namespace redlab::cli {
@@ -119,7 +120,7 @@ OrderedJson runReport(const RunOutcome& outcome) {
 }  // namespace
 
 void writeRunJsonReport(const RunOutcome& outcome, std::ostream& out) {
-  out << runReport(outcome).dump(2) << '\n';
+  out << jsonText(runReport(outcome));
 }
 
 void writeRunJsonReports(const std::vector<RunOutcome>& outcomes, std::ostream& out) {
@@ -139,7 +140,7 @@ void writeRunJsonReports(const std::vector<RunOutcome>& outcomes, std::ostream& 
     report.update(runReport(outcome));
     runs.push_back(std::move(report));
   }
-  out << runs.dump(2) << '\n';
+  out << jsonText(runs);
 }
 
 }  // namespace redlab::cli

@@ -1,5 +1,6 @@
 #include "cli/text_report.h"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -7,6 +8,7 @@
 #include "cli/rate_units.h"
 #include "redlab/methods/method_description.h"
 #include "redlab/text/matrix_text.h"
+#include "redlab/text/message_text.h"
 
 namespace redlab::cli {
 namespace {
@@ -146,9 +148,12 @@ void writeJacobianDiagnosis(const RatesOutcome& outcome, std::ostream& out) {
       writeSolvedDiagnosis(resolution, diagnostic, out);
   if (info.reports(MethodDiagnostic::AugmentedDeterminant))
     out << "det(J_a) = " << formatFixed(resolution.determinant) << '\n';
+  // Rank-deficient J_e has no finite condition number: "undefined", where --json has null.
+  const double conditionNumber = outcome.analysis.conditionNumber;
   out << "J_e: rank " << resolution.rank << ", singular values "
       << formatList(resolution.singularValues) << ", condition number "
-      << formatFixed(outcome.analysis.conditionNumber) << '\n';
+      << formatFixed(conditionNumber)
+      << (std::isfinite(conditionNumber) ? "" : " (J_e is rank-deficient)") << '\n';
 }
 
 }  // namespace
@@ -164,10 +169,10 @@ void writeTextReport(const RatesRequest& request, const RatesOutcome& outcome, s
     writeRates(request, resolution, out);
   writeJacobianDiagnosis(outcome, out);
   for (const std::string& warning : outcome.warnings)
-    err << "redundancy-cli: warning: " << warning << '\n';
+    err << "redundancy-cli: warning: " << singleLine(warning) << '\n';
   if (!resolution.ok())
     err << "redundancy-cli: " << methodInfo(resolution.method).key << " failed at this posture ("
-        << toString(resolution.status) << "): " << resolution.message << '\n';
+        << toString(resolution.status) << "): " << singleLine(resolution.message) << '\n';
 }
 
 }  // namespace redlab::cli
