@@ -40,6 +40,7 @@ add_library(redlab_core STATIC
   src/motion/comparison.cpp
   src/motion/integrator_names.cpp
   src/motion/live_step.cpp
+  src/motion/path_gain_stability.cpp
   src/motion/path_simplification.cpp
   src/motion/run_report.cpp
   src/motion/run_summary.cpp

@@ -13,7 +13,9 @@
 #include "cli/run_text_report.h"
 #include "cli/scenario_argument.h"
 #include "redlab/motion/integrator_names.h"
+#include "redlab/motion/path_gain_stability.h"
 #include "redlab/scenario/scenario.h"
+#include "redlab/text/message_text.h"
 #include "redlab/text/number_format.h"
 
 namespace redlab::cli {
@@ -48,6 +50,9 @@ void applyOverrides(const RunOptions& options, Scenario& scenario) {
                                       formatNumber(scenario.plan.deceleration) +
                                       "; Eq. 2.69 needs alpha <= N");
   }
+  // The file's K_p dt was checked when it was read; a new N or integrator moves it.
+  if (const std::string problem = pathGainProblem(scenario.plan); !problem.empty())
+    throw InputError(options.steps ? "--steps" : "--integrator", problem);
 }
 
 // Opened before the run, so that a path that cannot be written is reported at once rather
@@ -92,9 +97,13 @@ int runRunCommand(const RunOptions& options, std::ostream& out, std::ostream& er
     if (!outcome.refused.empty() || !outcome.result.failed)
       continue;
     anyFailed = true;
+    const std::string who =
+        outcome.variant.empty() ? "the method" : "variant '" + outcome.variant + "'";
+    // A divergence is the plan's, not the method's: "the run diverged at step k: why".
     err << "redundancy-cli: "
-        << (outcome.variant.empty() ? "the method" : "variant '" + outcome.variant + "'")
-        << " failed; the run stopped at " << outcome.result.message << '\n';
+        << (outcome.result.diverged ? (outcome.variant.empty() ? "" : who + ": ") + "the run "
+                                    : who + " failed; the run stopped at ")
+        << singleLine(outcome.result.message) << '\n';
   }
   if (anyFailed)
     return kExitMethodFailed;

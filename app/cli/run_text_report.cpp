@@ -105,7 +105,9 @@ void writeEndPoint(const RunOutcome& outcome, std::ostream& out) {
   out << formatNumber(result.residual) << " m (|x - x^d| over x1, x2; tolerance "
       << formatNumber(s.plan.reachTolerance) << " m)\n";
   writeLabel(out, "Reached");
-  if (result.failed)
+  if (result.diverged)
+    out << "no: the run " << result.message << '\n';
+  else if (result.failed)
     out << "no: the method failed and the run stopped at " << result.message << '\n';
   else if (result.reachedTarget)
     out << "yes\n";
@@ -268,7 +270,10 @@ void writeRunTextReports(const std::vector<RunOutcome>& outcomes, std::ostream& 
     if (outcome.scenario.plan.path.type == PathType::Circle && !report.cycleDrift.empty())
       out << ", drift after cycle " << report.cycleDrift.size() << ": "
           << formatNumber(report.cycleDrift.back());
-    out << (outcome.result.failed ? " (the method failed)" : "") << '\n';
+    out << (outcome.result.diverged ? " (the run diverged)"
+            : outcome.result.failed ? " (the method failed)"
+                                    : "")
+        << '\n';
   }
 }
 

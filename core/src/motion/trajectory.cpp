@@ -1,5 +1,7 @@
 #include "redlab/motion/trajectory.h"
 #include "redlab/methods/method_description.h"
+#include "redlab/motion/path_gain_stability.h"
+#include "redlab/text/number_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +11,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "finite_values.h"
 #include "kinematics/kinematics_detail.h"
 #include "kinematics/segment_distance.h"
 #include "methods/redundancy_problem_detail.h"
@@ -106,6 +107,27 @@ void integrateRungeKutta4(const RedundancyProblem& problem, const Environment& e
     q += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   else
     q += dt * k1;
+}
+
+// Why the posture q_{k+1} ends the run (empty while it is finite and within
+// kDivergedJointMagnitude): the path's unstable gain when that is the cause, else the first
+// joint at fault.
+std::string divergence(const ArmModel& model, const TrajectoryPlan& plan,
+                       const Eigen::VectorXd& q) {
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    const bool finite = std::isfinite(q[i]);
+    if (finite && std::abs(q[i]) <= kDivergedJointMagnitude)
+      continue;
+    if (std::string gain = pathGainProblem(plan); !gain.empty())
+      return gain;
+    const std::string joint = "q" + std::to_string(i + 1);
+    if (!finite)
+      return joint + " is not a finite number";
+    const bool revolute = model.joints[static_cast<std::size_t>(i)].type == JointType::Revolute;
+    return "|" + joint + "| = " + formatNumber(std::abs(q[i])) + (revolute ? " rad" : " m") +
+           " passed the bound " + formatNumber(kDivergedJointMagnitude);
+  }
+  return {};
 }
 
 }  // namespace
@@ -372,13 +394,13 @@ TrajectoryResult runTrajectory(const RedundancyProblem& problem, const Trajector
       integrateRungeKutta4(problem, environment, resolver, stage, planned,
                            tracking ? &*tracking : nullptr, t, dt, r.jointRates, q);
     }
-    if (!detail::allFiniteValues(q)) {
-      // Legal but extreme parameters (huge gains) can make the rates blow up; stop with the
-      // history up to the last finite posture instead of throwing from the kinematics.
+    if (const std::string cause = divergence(model, plan, q); !cause.empty()) {
+      // Legal but extreme parameters (an unstable K_p dt, a singular posture under pinv) can
+      // make the rates blow up; stop with the history up to the last good posture instead of
+      // integrating on into numbers no report can print.
       result.failed = true;
-      std::ostringstream message;
-      message << "step " << k << " (t = " << t << " s): the integration diverged";
-      result.message = message.str();
+      result.diverged = true;
+      result.message = "diverged at step " + std::to_string(k) + ": " + cause;
       stopped = true;
       break;
     }

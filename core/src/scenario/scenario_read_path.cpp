@@ -3,8 +3,10 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "redlab/kinematics/kinematics.h"
+#include "redlab/motion/path_gain_stability.h"
 #include "redlab/motion/trajectory_path.h"
 #include "scenario/scenario_reader_detail.h"
 
@@ -13,6 +15,18 @@ namespace {
 
 // The shortest period: dt = T / N divides Eq. 2.69, so no quotient may overflow.
 constexpr double kShortestPeriod = kMinPlanPeriod;
+
+// Where a path's K_p dt is set: its path_gain when the file gives one, else its intervals or
+// period, else the trajectory section (K_p, N and T all at their defaults).
+Field gainField(const Field& root) {
+  const auto trajectory = root.optionalMember("trajectory");
+  if (!trajectory)
+    return root.member("path");
+  for (const char* key : {"path_gain", "intervals", "period", "integrator"})
+    if (const auto member = trajectory->optionalMember(key))
+      return *member;
+  return *trajectory;
+}
 
 }  // namespace
 
@@ -51,9 +65,9 @@ TrajectoryPath readPath(const Field& field, const ArmModel& arm) {
   return path;
 }
 
-// The checks of a path that need the start x_1 = f(q_1) and the plan's N; sets the plan's
-// target to the path's end point, which the reports show.
-void checkPathStart(const Field& root, Scenario& scenario, WarningList& warnings) {
+// The checks of a path that need the start x_1 = f(q_1), the plan's N and its integrator; sets
+// the plan's target to the path's end point, which the reports show.
+void checkPathStart(const Field& root, Scenario& scenario) {
   TrajectoryPlan& plan = scenario.plan;
   const ArmModel& arm = scenario.problem.model;
   const Field path = root.member("path");
@@ -76,14 +90,10 @@ void checkPathStart(const Field& root, Scenario& scenario, WarningList& warnings
     checkReachable(centre, arm, Eigen::VectorXd(nearest));
   }
   plan.target = reference.end();
-  // Euler multiplies the tracking error by 1 - K_p dt at every step, so from K_p dt = 2 on it
-  // grows instead of decaying.
-  const double gainStep = plan.pathGain * plan.period / plan.intervals;
-  if (gainStep >= 2.0)
-    warnings.add("trajectory.path_gain",
-                 "K_p dt = " + formatNumber(gainStep) +
-                     " is 2 or more: with Euler the path error grows from step to step; raise "
-                     "trajectory.intervals or lower path_gain");
+  // At or past the integrator's stability bound the path error grows at every step and the run
+  // diverges (path_gain_stability.h): refused, at the member that set K_p dt.
+  if (const std::string problem = pathGainProblem(plan); !problem.empty())
+    gainField(root).fail(problem);
 }
 
 void readTrajectory(const Field& field, TrajectoryPlan& plan, WarningList& warnings) {
@@ -161,6 +171,11 @@ std::optional<PathIssue> findScenarioPathIssue(const Scenario& scenario, const T
         return PathIssue{"path.centre", "the circle leaves the reach: " + problem};
     }
   }
+  // A line's plan never used K_p: drawing a path on it must not start an unstable run.
+  TrajectoryPlan plan = scenario.plan;
+  plan.path = path;
+  if (std::string problem = pathGainProblem(plan); !problem.empty())
+    return PathIssue{"trajectory.path_gain", std::move(problem)};
   return std::nullopt;
 }
 

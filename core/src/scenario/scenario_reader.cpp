@@ -107,7 +107,7 @@ Scenario parseScenario(const std::string& text, const std::string& sourceName) {
   if (const auto trajectory = root.optionalMember("trajectory"))
     readTrajectory(*trajectory, plan, warnings);
   if (plan.path.type != PathType::Line)
-    checkPathStart(root, scenario, warnings);
+    checkPathStart(root, scenario);
 
   if (const auto velocity = root.optionalMember("velocity")) {
     velocity->allowOnly({"task_rate", "secondary"});

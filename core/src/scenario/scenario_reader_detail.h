@@ -99,8 +99,9 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> circleExtremes(const Eigen::Vector2d
 
 /// The shape of the path; what depends on the start x_1 is checked by checkPathStart().
 TrajectoryPath readPath(const Field& field, const ArmModel& arm);
-/// The checks of a path that need x_1 = f(q_1) and N; sets the plan's target to its end.
-void checkPathStart(const Field& root, Scenario& scenario, WarningList& warnings);
+/// The checks of a path that need x_1 = f(q_1), N and the integrator (its K_p dt must be
+/// stable, path_gain_stability.h); sets the plan's target to its end.
+void checkPathStart(const Field& root, Scenario& scenario);
 /// The "trajectory" member into `plan`, whose path is already read.
 void readTrajectory(const Field& field, TrajectoryPlan& plan, WarningList& warnings);
 

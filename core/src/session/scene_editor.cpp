@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <string>
+#include <utility>
 
 #include "redlab/kinematics/kinematics.h"
 #include "redlab/methods/method_description.h"
 #include "redlab/methods/task_description.h"
 #include "redlab/methods/velocity_resolver.h"
+#include "redlab/motion/path_gain_stability.h"
 #include "redlab/session/arm_editing.h"
 #include "redlab/session/lab_defaults.h"
 #include "redlab/text/number_format.h"
@@ -371,11 +374,15 @@ struct EditVisitor {
       return fail("N must be a whole number from 1 to " + std::to_string(kMaxPlanIntervals));
     if (!std::isfinite(e.deceleration) || e.deceleration <= 0.0)
       return fail("alpha must be a number > 0");
-    TrajectoryPlan& plan = scenario().plan;
+    TrajectoryPlan plan = scenario().plan;
     plan.period = e.period;
     plan.intervals = e.intervals;
     plan.deceleration = e.deceleration;
     plan.integrator = e.integrator;
+    // A new dt or integrator can take a path's K_p dt past its stability bound, as on reading.
+    if (const std::string problem = pathGainProblem(plan); !problem.empty())
+      return fail(problem);
+    scenario().plan = std::move(plan);
     effects.plan = true;
     return true;
   }

@@ -131,12 +131,10 @@ TEST(ScenarioPath, AlphaIsNotCheckedAlongAPath) {
       scene(kCircle + R"(, "trajectory": {"intervals": 4, "deceleration": 9, "path_gain": 0.1})"),
       "<test>");
   EXPECT_TRUE(s.warnings.empty());
-  // With K_p = 10 the same four steps of 2.5 s would overshoot more every step.
-  const Scenario coarse =
-      parseScenario(scene(kCircle + R"(, "trajectory": {"intervals": 4})"), "<test>");
-  ASSERT_EQ(coarse.warnings.size(), 1u);
-  EXPECT_EQ(coarse.warnings[0].rfind("trajectory.path_gain: K_p dt = 25 ", 0), 0u)
-      << coarse.warnings[0];
+  // With K_p = 10 the same four steps of 2.5 s would overshoot more every step (K_p dt = 25,
+  // past Euler's bound of 2): refused at the member that set dt, K_p being the default.
+  EXPECT_EQ(rejectedField(scene(kCircle + R"(, "trajectory": {"intervals": 4})")),
+            "trajectory.intervals");
   EXPECT_EQ(rejectedField(scene(R"("target": [1, 1], "trajectory": {"intervals": 4,
              "deceleration": 9})")),
             "trajectory.deceleration");

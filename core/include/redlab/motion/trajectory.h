@@ -73,7 +73,10 @@ struct TrajectoryResult {
   double residual{0.0};  ///< |x_{N+1} - goal| over the position components (m)
   /// Where the run was to end: x^d for a line, x_d(T) for another path (its end point).
   Eigen::Vector2d goal{Eigen::Vector2d::Zero()};
-  bool failed{false};     ///< The method failed at some step; the run stopped there.
+  bool failed{false};  ///< The method failed at some step; the run stopped there.
+  /// The run diverged (`failed` is set too): a posture went non-finite or some |q_i| passed
+  /// kDivergedJointMagnitude; `message` reads "diverged at step k: " and the cause.
+  bool diverged{false};
   bool cancelled{false};  ///< TrajectoryRecording::onStep asked the run to stop.
   std::string message{};
 
@@ -85,6 +88,11 @@ struct TrajectoryResult {
   Eigen::VectorXd finalPosture() const { return history.q().col(size() - 1); }
   Eigen::VectorXd finalTaskPosition() const { return history.x().col(size() - 1); }
 };
+
+/// A run stops as diverged once any |q_i| passes this (m or rad), or at the first posture that
+/// is not finite. No planar exercise comes near it, and a run stopped there leaves numbers that
+/// every report prints in a short line, instead of integrating on towards infinity.
+inline constexpr double kDivergedJointMagnitude = 1e6;
 
 /// The memory a kept history may take by default (2 GiB): a run that would need more is
 /// refused before it starts, with N, n and the obstacle count in the message.
@@ -131,7 +139,10 @@ void checkHistoryBudget(const RedundancyProblem& problem, const TrajectoryPlan& 
 /// Runs steps 1-7 of Sec. 2.3 with the problem's method as step 4 among the obstacles of
 /// `environment` (held still for the run) and records every step. A method failure (e.g. a
 /// singular augmented Jacobian) stops the run, keeps the history up to the last good posture
-/// and says so in `message`.
+/// and says so in `message`; so does a divergence (`diverged`, kDivergedJointMagnitude), whose
+/// message names pathGainProblem() when the path's K_p dt is the cause. The front ends refuse
+/// such a gain before a run (path_gain_stability.h); this function does not, so that a plan made
+/// in code still ends with the reason.
 TrajectoryResult runTrajectory(const RedundancyProblem& problem, const TrajectoryPlan& plan,
                                const Environment& environment,
                                const TrajectoryRecording& recording = {});
