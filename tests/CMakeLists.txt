@@ -81,6 +81,8 @@ add_executable(core_tests
   core/text/printable_text_test.cpp
   core/motion/path_gain_stability_test.cpp
   core/session/plan_gain_edits_test.cpp
+  core/kinematics/limit_buffer_test.cpp
+  core/scenario/scenario_buffer_test.cpp
   core/motion/trajectory_saturation_test.cpp
   core/motion/trajectory_path_test.cpp
   core/scenario/scenario_path_test.cpp

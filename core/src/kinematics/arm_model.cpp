@@ -4,7 +4,9 @@
 #include <cctype>
 #include <cmath>
 #include <limits>
-#include <sstream>
+#include <string>
+
+#include "redlab/text/number_format.h"
 
 namespace redlab {
 
@@ -21,29 +23,38 @@ double ArmModel::totalLength() const {
   return sum;
 }
 
+std::string limitsProblem(const JointLimits& limits) {
+  if (std::isnan(limits.lower) || std::isnan(limits.upper))
+    return "limits must be numbers";
+  if (limits.lower == std::numeric_limits<double>::infinity() ||
+      limits.upper == -std::numeric_limits<double>::infinity())
+    return "limits must leave a range of motion";
+  if (limits.lower > limits.upper)
+    return "lower limit is greater than upper limit";
+  if (!std::isfinite(limits.buffer) || limits.buffer < 0.0)
+    return "buffer must be a finite number >= 0";
+  // Each buffer is measured inward from its limit (Eq. 2.74); past half the range the two
+  // overlap and cover all of it, so the limit task is active at every posture.
+  if (limits.twoSided() && limits.buffer > 0.5 * limits.range())
+    return "buffer " + formatNumber(limits.buffer) + " is more than half the range " +
+           formatNumber(limits.range()) + " (at most " + formatNumber(0.5 * limits.range()) +
+           "): the buffers inside the two limits would overlap";
+  return {};
+}
+
 std::string validateArmModel(const ArmModel& model) {
   if (model.joints.empty())
     return "the arm has no joints";
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& joint = model.joints[i];
-    std::ostringstream where;
-    where << "joint " << (i + 1) << ": ";
+    const std::string where = "joint " + std::to_string(i + 1) + ": ";
     if (!std::isfinite(joint.length))
-      return where.str() + "length is not a finite number";
+      return where + "length is not a finite number";
     if (joint.length < 0.0)
-      return where.str() + "length must not be negative";
-    if (joint.limits) {
-      const JointLimits& limits = *joint.limits;
-      if (std::isnan(limits.lower) || std::isnan(limits.upper))
-        return where.str() + "limits must be numbers";
-      if (limits.lower == std::numeric_limits<double>::infinity() ||
-          limits.upper == -std::numeric_limits<double>::infinity())
-        return where.str() + "limits must leave a range of motion";
-      if (limits.lower > limits.upper)
-        return where.str() + "lower limit is greater than upper limit";
-      if (!std::isfinite(limits.buffer) || limits.buffer < 0.0)
-        return where.str() + "buffer must be a finite number >= 0";
-    }
+      return where + "length must not be negative";
+    if (joint.limits)
+      if (const std::string problem = limitsProblem(*joint.limits); !problem.empty())
+        return where + problem;
   }
   return {};
 }

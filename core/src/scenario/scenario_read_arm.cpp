@@ -35,6 +35,9 @@ JointLimits readLimits(const Field& field, WarningList& warnings) {
                                        " taken as its magnitude " + formatNumber(limits.buffer) +
                                        " (a buffer is a width inside each limit)");
     }
+    // The arm model's own rule (a buffer of at most half a two-sided range), at the field.
+    if (const std::string problem = limitsProblem(limits); !problem.empty())
+      buffer->fail(problem);
   }
   return limits;
 }

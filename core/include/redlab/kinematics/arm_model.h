@@ -51,8 +51,13 @@ struct ArmModel {
   double totalLength() const;
 };
 
-/// Checks lengths (finite, non-negative) and limits (not NaN, lower <= upper, lower below
-/// +infinity, upper above -infinity, finite buffer >= 0).
+/// What is wrong with one joint's limits: NaN, lower > upper, lower at +infinity or upper at
+/// -infinity, a buffer that is not a finite number >= 0, or, for two-sided limits, a buffer
+/// of more than half the range (the two buffers would overlap and cover all of it). Empty when
+/// they are fine. The scenario reader, the CLI and the app's arm edits all check through here.
+std::string limitsProblem(const JointLimits& limits);
+
+/// Checks lengths (finite, non-negative) and each joint's limitsProblem().
 /// Returns an empty string when the model is valid, else a sentence naming the joint and the fault.
 std::string validateArmModel(const ArmModel& model);
 
