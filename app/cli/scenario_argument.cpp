@@ -1,9 +1,11 @@
 #include "cli/scenario_argument.h"
 
 #include <filesystem>
+#include <string>
 #include <system_error>
 
 #include "cli/input_error.h"
+#include "redlab/text/message_text.h"
 
 namespace redlab::cli {
 
@@ -49,6 +51,10 @@ Scenario loadScenarioArgument(const std::string& nameOrPath) {
   // An empty word names no file: say so rather than "no such file" of an empty path.
   if (nameOrPath.empty())
     throw InputError("scenario", "got an empty value; give a name from 'examples' or a .json file");
+  // Nor does a word of spaces alone, which the search would print as " : no such scenario".
+  if (nameOrPath.find_first_not_of(" \t") == std::string::npos)
+    throw InputError("scenario", "got " + quoteTyped(nameOrPath) +
+                                     ", only blanks; give a name from 'examples' or a .json file");
   return loadScenarioFile(resolveScenarioPath(nameOrPath));
 }
 

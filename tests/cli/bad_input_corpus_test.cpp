@@ -43,6 +43,14 @@ constexpr const char* kScenarioHead =
     R"({"version": 1, "name": "corpus", "arm": "PRR", "initial_posture": [0, 0.5, 0.5],
         "target": [1.25, 0.25], "method": {"name": "dls"})";
 
+// The PRR arm around a small circle, with `trajectory` members.
+std::string circleScene(const std::string& trajectory) {
+  return R"({"version": 1, "name": "corpus", "arm": "PRR", "initial_posture": [0, 0.5, 0.5],
+      "method": {"name": "dls"}, "path": {"type": "circle", "centre": [0.8, 0.6]},
+      "trajectory": {)" +
+         trajectory + "}}";
+}
+
 // Files the table refers to, made once for the whole suite.
 class CorpusFiles {
  public:
@@ -62,6 +70,16 @@ class CorpusFiles {
                      R"({"version": 1, "name": "corpus", "arm": "PRR",
         "initial_posture": [0, 0.5, 0.5], "target": [1.25, 0.25], "method": {"name": ")" +
                          kLongWord + "\"}}");
+    // K_p dt = K_p T / N: 10000 * 10 / 1000 = 100 with Euler; 2.5 and 2.9 with RK4.
+    directory_.write("gain.json", circleScene(R"("path_gain": 10000)"));
+    directory_.write("gain-rk4.json", circleScene(R"("path_gain": 250, "integrator": "rk4")"));
+    directory_.write("gain-rk4-past.json", circleScene(R"("path_gain": 290, "integrator": "rk4")"));
+    // A buffer of 5 on a range of 0.2 rad: the limit task would be active at every posture.
+    directory_.write("buffer.json", R"({"version": 1, "name": "corpus",
+        "arm": {"joints": [{"type": "P", "length": 0}, {"type": "R", "length": 0.5},
+          {"type": "R", "length": 0.5, "limits": {"lower": -0.1, "upper": 0.1, "buffer": 5}}]},
+        "initial_posture": [0, 0.5, 0.05], "target": [1.25, 0.25], "method": {"name": "config"},
+        "tasks": [{"type": "joint_limits"}]})");
     ::mkfifo(directory_.file("fifo.json").c_str(), 0600);
     std::filesystem::create_symlink("/dev/zero", directory_.file("zero.json"));
     std::filesystem::create_directory(directory_.file("folder.json"));
@@ -175,6 +193,26 @@ std::vector<CorpusCase> corpus() {
       {"HugeTaskWeight",
        goodRates({"--method", "config", "--extra", "orientation", "--wc", "1e20"}),
        {"--wc", "magnitude"}},
+      // A path's K_p dt at or past the integrator's stability bound, from the file or the flags.
+      {"PathGainPastEulersBound",
+       {"run", "{dir}/gain.json"},
+       {"trajectory.path_gain", "K_p\u00b7\u0394t = 100 \u2265 2", "lower path_gain or raise N"}},
+      {"PathGainPastRk4sBound",
+       {"run", "{dir}/gain-rk4-past.json"},
+       {"trajectory.path_gain", "K_p\u00b7\u0394t = 2.9 \u2265 2.78529"}},
+      {"IntegratorMakesTheGainUnstable",
+       {"run", "{dir}/gain-rk4.json", "--integrator", "euler"},
+       {"--integrator", "K_p\u00b7\u0394t = 2.5 \u2265 2"}},
+      {"StepsMakeTheGainUnstable",
+       {"run", "cyclic-repeatability", "--steps", "100"},
+       {"--steps", "K_p\u00b7\u0394t = 2.5 \u2265 2"}},
+      // A limit buffer wider than half its two-sided range.
+      {"BufferOverHalfTheRange",
+       {"run", "{dir}/buffer.json"},
+       {"arm.joints[2].limits.buffer", "more than half the range 0.2"}},
+      {"ScenarioEmpty", {"run", ""}, {"scenario", "an empty value"}, {"no such file"}},
+      {"ScenarioBlank", {"run", "  "}, {"scenario", "'  '", "only blanks"}, {"no such"}},
+      {"LessonScenarioEmpty", {"lesson", ""}, {"scenario", "an empty value"}, {"no such file"}},
       // The classic mistakes, kept in the corpus so that every class is checked the same way.
       {"TooFewJointValues", {"rates", "--q", "0.25,0.2", "--xdot", "0.5,0"}, {"--q", "expected 3"}},
       {"NotANumber", {"rates", "--q", "0.25,abc,1", "--xdot", "0.5,0"}, {"--q", "not a number"}},
