@@ -8,6 +8,7 @@ add_library(redlab_cli STATIC
   cli/extra_task_option.cpp
   cli/fd_output_buffer.cpp
   cli/json_numbers.cpp
+  cli/json_text.cpp
   cli/json_report.cpp
   cli/lesson_command.cpp
   cli/list_parsing.cpp
@@ -17,6 +18,7 @@ add_library(redlab_cli STATIC
   cli/number_parsing.cpp
   cli/output_file.cpp
   cli/parameter_flags.cpp
+  cli/printable_output.cpp
   cli/rate_units.cpp
   cli/rates_command.cpp
   cli/rates_outcome.cpp

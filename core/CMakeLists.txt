@@ -40,6 +40,7 @@ add_library(redlab_core STATIC
   src/motion/comparison.cpp
   src/motion/integrator_names.cpp
   src/motion/live_step.cpp
+  src/motion/path_gain_stability.cpp
   src/motion/path_simplification.cpp
   src/motion/run_report.cpp
   src/motion/run_summary.cpp
@@ -64,6 +65,7 @@ add_library(redlab_core STATIC
   src/text/message_text.cpp
   src/text/number_format.cpp
   src/text/number_parsing.cpp
+  src/text/printable_text.cpp
   src/session/arm_editing.cpp
   src/session/lab_defaults.cpp
   src/session/lab_session.cpp

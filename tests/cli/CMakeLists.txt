@@ -22,6 +22,7 @@ add_executable(cli_tests
   session_agreement_test.cpp
   output_file_test.cpp
   long_run_test.cpp
+  edge_output_test.cpp
 )
 target_link_libraries(cli_tests PRIVATE redlab_cli redlab_test_support nlohmann_json::nlohmann_json
   GTest::gtest_main)
