@@ -199,7 +199,7 @@ void MainWindow::wirePanels() {
   connect(panel, &SolverPanel::criticalPointRuleRequested, this,
           [panel, &d](CriticalPointRule rule) { panel->showResult(d.setCriticalPointRule(rule)); });
   connect(panel, &SolverPanel::recoveryGainRequested, this,
-          [panel, &d](double gain) { panel->showResult(d.setRecoveryGain(gain)); });
+          [panel, &d](SceneTask task, double k) { panel->showResult(d.setRecoveryGain(task, k)); });
   connect(panel, &SolverPanel::costParametersRequested, this,
           [panel, &d](double p, double k) { panel->showResult(d.setCostParameters(p, k)); });
   connect(panel, &SolverPanel::liveOptionsRequested, this,

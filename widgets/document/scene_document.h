@@ -76,7 +76,7 @@ class SceneDocument : public QObject {
   bool taskEnabled(SceneTask task) const { return session_.taskEnabled(task); }
   double taskWeight(SceneTask task) const { return session_.taskWeight(task); }
   CriticalPointRule criticalPointRule() const { return session_.criticalPointRule(); }
-  double recoveryGain() const { return session_.recoveryGain(); }
+  double recoveryGain(SceneTask task) const { return session_.recoveryGain(task); }
   const LiveStepOptions& liveOptions() const { return session_.liveOptions(); }
   const LiveStepResult& lastStep() const { return session_.lastStep(); }
   const CollisionReport& collisions() const { return session_.collisions(); }
@@ -165,7 +165,10 @@ class SceneDocument : public QObject {
   QString setCriticalPointRule(CriticalPointRule rule) {
     return request(edit::SetCriticalPointRule{rule});
   }
-  QString setRecoveryGain(double gain) { return request(edit::SetRecoveryGain{gain}); }
+  /// k_q of the joint-limit task or k_r of the obstacle task.
+  QString setRecoveryGain(SceneTask task, double gain) {
+    return request(edit::SetRecoveryGain{task, gain});
+  }
   QString setCostParameters(double p, double stepGain) {
     return request(edit::SetCostParameters{p, stepGain});
   }

@@ -127,11 +127,13 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
       "Configuration control: the inequality task of Eq. 2.74-2.77.\n"
       "Null-space method: the p-norm cost of Eq. 2.88.");
   w0_ = taskField(TaskType::JointLimits, TaskField::W0, 5.0);
+  limitRecoveryGain_ = taskField(TaskType::JointLimits, TaskField::RecoveryGain, 0.5);
   p_ = makeField("p", between(2.0, kMaxCostNormOrder), 1.0, "",
                  "p of the p-norm cost, Eq. 2.88 (the book uses 6)");
   costGain_ = makeField("k", positive, 0.1, "", "Step gain k of v = -k grad Phi (Eq. 2.21)");
   tasks->addRow(jointLimits_);
   addTaskRow(TaskType::JointLimits, TaskField::W0, w0_);
+  addTaskRow(TaskType::JointLimits, TaskField::RecoveryGain, limitRecoveryGain_);
   tasks->addRow("   p", p_);
   tasks->addRow("   k", costGain_);
   obstacles_ = taskSwitch(TaskType::Obstacles);
@@ -141,10 +143,10 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
   for (const TaskChoice& choice : rule.choices)
     criticalPoint_->addItem(QString::fromUtf8(choice.label), choice.value);
   criticalPoint_->setToolTip(QString::fromUtf8(rule.help));
-  recoveryGain_ = taskField(TaskType::Obstacles, TaskField::RecoveryGain, 0.5);
+  pushOutGain_ = taskField(TaskType::Obstacles, TaskField::RecoveryGain, 0.5);
   tasks->addRow(obstacles_);
   addTaskRow(TaskType::Obstacles, TaskField::Weight, obstacleWeight_);
-  addTaskRow(TaskType::Obstacles, TaskField::RecoveryGain, recoveryGain_);
+  addTaskRow(TaskType::Obstacles, TaskField::RecoveryGain, pushOutGain_);
   addTaskRow(TaskType::Obstacles, TaskField::CriticalPoint, criticalPoint_);
   layout->addWidget(taskGroup);
 
@@ -212,7 +214,11 @@ SolverPanel::SolverPanel(const SceneDocument& document, QWidget* parent)
                [this](double value) { emit costParametersRequested(value, costGain_->value()); });
   connectField(costGain_,
                [this](double value) { emit costParametersRequested(p_->value(), value); });
-  connectField(recoveryGain_, [this](double value) { emit recoveryGainRequested(value); });
+  const auto connectRecoveryGain = [this, connectField](NumberField* field, SceneTask task) {
+    connectField(field, [this, task](double value) { emit recoveryGainRequested(task, value); });
+  };
+  connectRecoveryGain(limitRecoveryGain_, SceneTask::JointLimits);
+  connectRecoveryGain(pushOutGain_, SceneTask::Obstacles);
   connect(criticalPoint_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
     lastEdited_ = nullptr;
     emit criticalPointRuleRequested(
@@ -248,6 +254,18 @@ QLineEdit* SolverPanel::listField(ParameterField field) const {
   for (const ParameterRow& row : parameterRows_)
     if (row.parameter->field == field)
       return row.list;
+  return nullptr;
+}
+
+NumberField* SolverPanel::recoveryGainField(SceneTask task) const {
+  switch (task) {
+    case SceneTask::Orientation:
+      return nullptr;
+    case SceneTask::JointLimits:
+      return limitRecoveryGain_;
+    case SceneTask::Obstacles:
+      return pushOutGain_;
+  }
   return nullptr;
 }
 
@@ -316,10 +334,12 @@ void SolverPanel::refresh() {
   orientationWeight_->setValue(document_.taskWeight(SceneTask::Orientation));
   jointLimits_->setChecked(document_.taskEnabled(SceneTask::JointLimits));
   w0_->setValue(document_.taskWeight(SceneTask::JointLimits));
+  limitRecoveryGain_->setValue(document_.recoveryGain(SceneTask::JointLimits));
   // A method that follows a cost avoids the joint limits by the p-norm cost (Eq. 2.88), the
   // others by the weighted task of Eq. 2.74-2.77.
   const bool followsCost = info.usesSecondaryVector;
   w0_->setEnabled(!followsCost);
+  limitRecoveryGain_->setEnabled(!followsCost);
   p_->setEnabled(followsCost);
   costGain_->setEnabled(followsCost);
   if (const auto& cost = document_.scenario().cost) {
@@ -331,7 +351,7 @@ void SolverPanel::refresh() {
   }
   obstacles_->setChecked(document_.taskEnabled(SceneTask::Obstacles));
   obstacleWeight_->setValue(document_.taskWeight(SceneTask::Obstacles));
-  recoveryGain_->setValue(document_.recoveryGain());
+  pushOutGain_->setValue(document_.recoveryGain(SceneTask::Obstacles));
   criticalPoint_->setCurrentIndex(
       criticalPoint_->findData(static_cast<int>(document_.criticalPointRule())));
   const bool anyTask = !document_.scenario().tasks.empty();

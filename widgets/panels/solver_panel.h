@@ -1,9 +1,9 @@
 #pragma once
 /// \file
 /// The method and its parameters: the method menu, one field per setting a method may read
-/// (lambda, W_e, W_v, ...), the additional tasks with their weights (W_c, W_0, p, k), the
-/// critical-point rule and the live loop's gain. The parameter fields are built from the
-/// method catalogue (settingParameters(), method_description.h): their labels, bounds,
+/// (lambda, W_e, W_v, ...), the additional tasks with their weights and gains (W_c, W_0, k_q,
+/// p, k, k_r), the critical-point rule and the live loop's gain. The parameter fields are built
+/// from the method catalogue (settingParameters(), method_description.h): their labels, bounds,
 /// defaults and tool tips, and which of them a method shows; the task rows take their labels,
 /// units, ranges and tool tips from the task catalogue (task_description.h). The panel shows
 /// the document's values and emits requests. The number fields never clamp: an entry outside
@@ -56,6 +56,8 @@ class SolverPanel : public QWidget {
   /// The field of the list setting kept in `field`, or nullptr when it is not a list.
   QLineEdit* listField(ParameterField field) const;
   QCheckBox* taskBox(SceneTask task) const;
+  /// The recovery gain field of `task` (k_q, k_r), or nullptr when it has none.
+  NumberField* recoveryGainField(SceneTask task) const;
   /// The formula line under the method menu.
   QLabel* equationsLabel() const { return equations_; }
 
@@ -65,7 +67,7 @@ class SolverPanel : public QWidget {
   void taskRequested(redlab::gui::SceneTask task, bool enabled);
   void taskWeightRequested(redlab::gui::SceneTask task, double weight);
   void criticalPointRuleRequested(redlab::CriticalPointRule rule);
-  void recoveryGainRequested(double gain);
+  void recoveryGainRequested(redlab::gui::SceneTask task, double gain);
   void costParametersRequested(double p, double stepGain);
   void liveOptionsRequested(const redlab::LiveStepOptions& options);
 
@@ -99,12 +101,13 @@ class SolverPanel : public QWidget {
   NumberField* orientationWeight_{nullptr};
   QCheckBox* jointLimits_{nullptr};
   NumberField* w0_{nullptr};
+  NumberField* limitRecoveryGain_{nullptr};
   NumberField* p_{nullptr};
   NumberField* costGain_{nullptr};
   QCheckBox* obstacles_{nullptr};
   NumberField* obstacleWeight_{nullptr};
   QComboBox* criticalPoint_{nullptr};
-  NumberField* recoveryGain_{nullptr};
+  NumberField* pushOutGain_{nullptr};
   NumberField* gain_{nullptr};
   NumberField* maxSpeed_{nullptr};
   QLabel* message_{nullptr};

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "redlab/methods/method_description.h"
+#include "redlab/methods/task_description.h"
 #include "redlab/methods/tasks/joint_limit_task.h"
 #include "redlab/methods/tasks/obstacle_task.h"
 #include "redlab/session/lab_session.h"
@@ -53,13 +54,19 @@ std::string LabSession::outsideRangeMessage() const {
       return t.type == ScenarioTask::Type::JointLimits;
     });
     const bool resolvesTasks = methodInfo(settings().method).usesTasks;
+    // The book's task asks for z-dot^d = 0 (Eq. 2.77); the app's k_q is its field to bring a
+    // joint back, so the message names the field where it is set.
+    const TaskParameter& recovery = taskParameter(TaskType::JointLimits, TaskField::RecoveryGain);
+    const std::string kq = recovery.label;
     if (methodInfo(settings().method).usesSecondaryVector && scenario().cost)
       message += "the joint-range cost (Eq. 2.88) draws it back toward the middle";
     else if (task != tasks.end() && task->recoveryGain > 0.0 && resolvesTasks)
-      message +=
-          "the joint-limit task brings it back (k_q = " + formatNumber(task->recoveryGain) + "/s)";
+      message += "the joint-limit task brings it back (" + kq + " = " +
+                 formatNumber(task->recoveryGain) + "/s)";
     else if (task != tasks.end() && resolvesTasks)
-      message += "the joint-limit task only stops it going further (k_q = 0, as in the book)";
+      message += "the joint-limit task only stops it going further (" + kq +
+                 " = 0, as in the book's Eq. 2.77); to bring it back, set " + recovery.rowLabel +
+                 " in the Solver panel";
     else
       message += "nothing brings it back (" + std::string(methodInfo(settings().method).key) +
                  " ignores joint-limit avoidance)";

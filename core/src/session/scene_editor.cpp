@@ -341,11 +341,13 @@ struct EditVisitor {
   }
 
   bool operator()(const edit::SetRecoveryGain& e) {
-    const TaskParameter& pushOut = taskParameter(TaskType::Obstacles, TaskField::RecoveryGain);
-    if (!withinBound(e.gain, pushOut.formBound))
-      return fail("push-out gain " + std::string(pushOut.label) + ": must be a number " +
-                  boundText(pushOut.formBound));
-    if (ScenarioTask* found = findTask(scenario(), ScenarioTask::Type::Obstacles))
+    const TaskDescription& task = taskDescription(taskType(e.task));
+    const TaskParameter* gain = task.parameter(TaskField::RecoveryGain);
+    if (gain == nullptr)
+      return fail(std::string(task.title) + ": has no recovery gain");
+    if (!withinBound(e.gain, gain->formBound))
+      return fail(std::string(gain->rowLabel) + ": must be a number " + boundText(gain->formBound));
+    if (ScenarioTask* found = findTask(scenario(), task.type))
       found->recoveryGain = e.gain;
     return rebuild();
   }
@@ -500,8 +502,10 @@ CriticalPointRule criticalPointRule(const Scenario& scenario) {
   return static_cast<CriticalPointRule>(rule.defaultChoice().value);
 }
 
-double recoveryGain(const Scenario& scenario) {
-  const ScenarioTask* found = findTask(scenario, ScenarioTask::Type::Obstacles);
+double recoveryGain(const Scenario& scenario, SessionTask task) {
+  if (task == SessionTask::Orientation)
+    return 0.0;
+  const ScenarioTask* found = findTask(scenario, taskType(task));
   return found ? found->recoveryGain : kLabRecoveryGain;
 }
 

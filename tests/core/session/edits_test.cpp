@@ -66,7 +66,7 @@ TEST(SessionEdits, RefusedEditsNameTheFieldAndLeaveTheSceneUntouched) {
   EXPECT_FALSE(session.apply(edit::TurnTarget{0.3}).ok()) << "a position task has no phi";
   EXPECT_FALSE(session.apply(edit::SetPosture{Eigen::Vector2d(0.1, 0.2)}).ok());
   EXPECT_FALSE(session.apply(edit::SetTaskWeight{SessionTask::Obstacles, 0.0}).ok());
-  EXPECT_FALSE(session.apply(edit::SetRecoveryGain{-1.0}).ok());
+  EXPECT_FALSE(session.apply(edit::SetRecoveryGain{SessionTask::Obstacles, -1.0}).ok());
   EXPECT_FALSE(session.apply(edit::SetCostParameters{1.0, 1.0}).ok());
   EXPECT_TRUE(sameSnapshot(session.snapshot(), before));
 }
@@ -111,15 +111,15 @@ TEST(SessionEdits, ADerivedCostFollowsTheLimitsAndAFilesCostKeepsItsNumbers) {
 TEST(SessionEdits, TaskParametersLiveInTheScenarioOnly) {
   LabSession session;
   ASSERT_TRUE(session.apply(edit::SetCriticalPointRule{CriticalPointRule::InfiniteLine}).ok());
-  ASSERT_TRUE(session.apply(edit::SetRecoveryGain{0.5}).ok());
+  ASSERT_TRUE(session.apply(edit::SetRecoveryGain{SessionTask::Obstacles, 0.5}).ok());
   EXPECT_EQ(session.criticalPointRule(), CriticalPointRule::InfiniteLine);
-  EXPECT_EQ(session.recoveryGain(), 0.5);
+  EXPECT_EQ(session.recoveryGain(SessionTask::Obstacles), 0.5);
   // A saved and re-read scene has them: there is no other copy to forget.
   const Scenario reread = parseScenario(toJson(session.currentScenario()), "<saved>");
   LabSession other;
   ASSERT_TRUE(other.apply(edit::LoadScene{reread}).ok());
   EXPECT_EQ(other.criticalPointRule(), CriticalPointRule::InfiniteLine);
-  EXPECT_EQ(other.recoveryGain(), 0.5);
+  EXPECT_EQ(other.recoveryGain(SessionTask::Obstacles), 0.5);
   ASSERT_TRUE(session.apply(edit::SetTaskWeight{SessionTask::JointLimits, 20.0}).ok());
   EXPECT_EQ(session.taskWeight(SessionTask::JointLimits), 20.0);
 }

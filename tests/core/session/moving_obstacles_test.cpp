@@ -51,7 +51,8 @@ TEST(SessionMovingObstacles, TheAvoidanceTaskSeesTheObstaclesVelocity) {
         criticalPoint(session.model(), session.trace()[session.trace().size() - 2].q, row,
                       session.obstacles()[0]);
     const double expected = -cp.direction.dot(session.obstacles()[0].velocity) -
-                            session.recoveryGain() * (session.obstacles()[0].radius - cp.distance);
+                            session.recoveryGain(SessionTask::Obstacles) *
+                                (session.obstacles()[0].radius - cp.distance);
     EXPECT_NEAR(block.desiredRate[row], expected, 1e-9);
     seen = true;
   }

@@ -101,7 +101,7 @@ class LabSession {
   /// W_c of orientation/obstacles, W_0 of joint limits (the default while the task is off).
   double taskWeight(SessionTask task) const { return redlab::taskWeight(scenario(), task); }
   CriticalPointRule criticalPointRule() const { return redlab::criticalPointRule(scenario()); }
-  double recoveryGain() const { return redlab::recoveryGain(scenario()); }
+  double recoveryGain(SessionTask task) const { return redlab::recoveryGain(scenario(), task); }
   /// Weight of Eq. 2.74 of each joint at the posture on screen (0 where it has no limits).
   Eigen::VectorXd jointLimitWeights() const;
   /// The scene as it stands, for undo.

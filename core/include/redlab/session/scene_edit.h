@@ -99,8 +99,10 @@ struct SetTaskWeight {
 struct SetCriticalPointRule {
   CriticalPointRule rule{CriticalPointRule::ClampToLink};
 };
+/// The recovery gain of a task that has one: k_q of the joint-limit task (joint_limit_task.h),
 /// k_r of the obstacle task (obstacle_task.h).
 struct SetRecoveryGain {
+  SessionTask task{SessionTask::Obstacles};
   double gain{0.0};
 };
 /// The p of the p-norm joint-range cost (Eq. 2.88) and the step gain k of v = -k grad Phi.

@@ -33,8 +33,10 @@ bool applyEdit(SceneSnapshot& scene, const SceneEdit& edit, EditEffects& effects
 /// gets when switched on, if it is off).
 bool taskEnabled(const Scenario& scenario, SessionTask task);
 double taskWeight(const Scenario& scenario, SessionTask task);
-/// The obstacle task's critical-point rule and push-out gain (the app's defaults when off).
+/// The obstacle task's critical-point rule (the app's default when off).
 CriticalPointRule criticalPointRule(const Scenario& scenario);
-double recoveryGain(const Scenario& scenario);
+/// The recovery gain of `task`, k_q of the joint limits or k_r of the obstacles (the gain a
+/// task gets when switched on, if it is off); 0 for the orientation task, which has none.
+double recoveryGain(const Scenario& scenario, SessionTask task);
 
 }  // namespace redlab
