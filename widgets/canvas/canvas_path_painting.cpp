@@ -53,8 +53,15 @@ void CanvasPainter::drawLinkLengthHandles(const CanvasHandle& hovered) {
   const Eigen::Matrix2Xd points = framePoints(document_.model(), document_.posture());
   const double half = LinkLengthHandle::kShapeSize;
   for (int link = 0; link + 1 < points.cols(); ++link) {
-    const QPointF end = view_.toPixels(points.col(link + 1));
+    const QPointF end = view_.toPixels(LinkLengthHandle::position(document_, view_, link));
     const bool hot = isHovered(hovered, CanvasHandle::Kind::LinkLength, link);
+    // The last link's handle stands off the tip (LinkLengthHandle::kTipClearance): a dotted
+    // line ties it to the link it lengthens.
+    const QPointF linkEnd = view_.toPixels(points.col(link + 1));
+    if (end != linkEnd) {
+      p_.setPen(QPen(style::kBlack, 1.0, Qt::DotLine));
+      p_.drawLine(linkEnd, end);
+    }
     p_.setPen(QPen(style::kBlack, hot ? 2.5 : 1.5));
     p_.setBrush(hot ? QColor(255, 220, 120) : QColor(255, 255, 255));
     p_.drawRect(QRectF(end.x() - half, end.y() - half, 2 * half, 2 * half));

@@ -117,11 +117,28 @@ QString CircleRadiusHandle::describe() const {
 
 // ---- Link lengths -------------------------------------------------------------------------
 
+namespace {
+
+// How far past its link's end the handle of `link` sits (m): only the last link's is moved off.
+double clearance(const ArmModel& model, const ViewTransform& view, int link) {
+  return link == model.dof() - 1 ? view.toWorld(LinkLengthHandle::kTipClearance) : 0.0;
+}
+
+}  // namespace
+
+Eigen::Vector2d LinkLengthHandle::position(const SceneDocument& document, const ViewTransform& view,
+                                           int link) {
+  const ArmModel& model = document.model();
+  const Eigen::VectorXd& q = document.posture();
+  const double angle = linkAngle(model, q, link);
+  return framePoints(model, q).col(link + 1) +
+         clearance(model, view, link) * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+}
+
 double LinkLengthHandle::distance(const QPointF& pixel) const {
   if (link_ >= document().model().dof())
     return std::numeric_limits<double>::infinity();
-  const Eigen::Matrix2Xd points = framePoints(document().model(), document().posture());
-  return pixelsBetween(pixel, view().toPixels(points.col(link_ + 1)));
+  return pixelsBetween(pixel, view().toPixels(position(document(), view(), link_)));
 }
 
 void LinkLengthHandle::dragTo(const QPointF& pixel, CanvasRequests& requests) {
@@ -132,8 +149,9 @@ void LinkLengthHandle::dragTo(const QPointF& pixel, CanvasRequests& requests) {
   const Eigen::Vector2d start = framePoints(model, q).col(link_);
   const double angle = linkAngle(model, q, link_);
   const Eigen::Vector2d along(std::cos(angle), std::sin(angle));
-  // The mouse projected on the link's line; a prismatic link's slide q_i is not its length.
-  double length = (view().toWorld(pixel) - start).dot(along);
+  // The mouse projected on the link's line, less the handle's distance past the link's end; a
+  // prismatic link's slide q_i is not its length.
+  double length = (view().toWorld(pixel) - start).dot(along) - clearance(model, view(), link_);
   if (model.joints[link_].type == JointType::Prismatic)
     length -= q[link_];
   requests.setLinkLength(link_, std::max(0.0, length));

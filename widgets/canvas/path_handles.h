@@ -55,6 +55,17 @@ class LinkLengthHandle final : public DragHandle {
  public:
   /// Half the side of the square drawn at the link's end (pixels).
   static constexpr double kShapeSize = 5.0;
+  /// How far beyond the end-effector the last link's handle sits, along the link (pixels). On
+  /// the tip itself it covered the target, which the arm reaches and a student presses there
+  /// to drag: the press took the link's length instead, and the drag away shortened the link
+  /// to 0. Past the target's reach (TargetHandle::reach()) and its drawn cross, both stay in
+  /// reach, and the handle still reads as the link's end.
+  static constexpr double kTipClearance = 30.0;
+
+  /// Where the handle of `link` is drawn and grabbed (world): the link's far end, and for the
+  /// last link kTipClearance pixels beyond it along the link.
+  static Eigen::Vector2d position(const SceneDocument& document, const ViewTransform& view,
+                                  int link);
 
   LinkLengthHandle(const HandleContext& context, int link) : DragHandle(context), link_(link) {}
   CanvasHandle id() const override { return {CanvasHandle::Kind::LinkLength, link_}; }

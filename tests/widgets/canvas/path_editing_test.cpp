@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "canvas/arm_canvas.h"
+#include "canvas/path_handles.h"
 #include "canvas_drag.h"
 #include "document/scene_document.h"
 #include "document/scene_undo.h"
@@ -198,15 +199,17 @@ TEST_F(WindowTest, WithTheArmTabInFrontALinkEndSetsItsLength) {
   window_.showArmEditor();
   ASSERT_TRUE(canvas.armEditing());
   const int steps = window_.undo().stack().count();
-  // The PRR arm: link 3 ends at the tip; drag it 40 px back along the link.
+  // The PRR arm: link 3 ends at the tip, its handle just past it; drag it 40 px back along the
+  // link.
   const Eigen::VectorXd q = document().posture();
-  const QPointF tip = canvas.view().toPixels(document().endEffector().head<2>());
-  ASSERT_EQ(canvas.handleAt(tip).kind, CanvasHandle::Kind::LinkLength);
-  ASSERT_EQ(canvas.handleAt(tip).index, 2);
+  const QPointF handle =
+      canvas.view().toPixels(LinkLengthHandle::position(document(), canvas.view(), 2));
+  ASSERT_EQ(canvas.handleAt(handle).kind, CanvasHandle::Kind::LinkLength);
+  ASSERT_EQ(canvas.handleAt(handle).index, 2);
   const double angle = q[1] + q[2];
   const QPointF back(-40.0 * std::cos(angle), 40.0 * std::sin(angle));  // y is down on screen
   const double before = document().model().joints[2].length;
-  dragOnWidget(canvas, tip, tip + back);
+  dragOnWidget(canvas, handle, handle + back);
   EXPECT_NEAR(document().model().joints[2].length, before - canvas.view().toWorld(40.0),
               canvas.view().toWorld(1.5));
   EXPECT_EQ(window_.undo().stack().count(), steps + 1);
