@@ -22,10 +22,10 @@ namespace redlab::gui {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-// A new joint: a revolute link of this length with limits that keep it from folding back.
+// A new joint: a revolute link of this length, with the limits a new R joint gets.
 constexpr double kNewLinkLength = 0.3;
-constexpr double kNewJointLimit = 2.0;
-constexpr double kNewJointBuffer = 0.2;
+// The preset box's last item, for an arm that is none of the presets.
+constexpr const char* kCustomArm = "custom";
 // Characters the preset box keeps when the panel is narrow (the arm's name and an ellipsis).
 constexpr int kPresetMinimumCharacters = 6;
 
@@ -75,7 +75,10 @@ ArmEditorPanel::ArmEditorPanel(SceneDocument& document, QWidget* parent)
   presets_->setObjectName("armPresets");
   for (const ArmPreset& preset : armPresets())
     presets_->addItem(QString::fromStdString(preset.title), QString::fromStdString(preset.key));
+  presets_->addItem(kCustomArm, QString());
+  presets_->setToolTip("The scene's arm, or \"custom\" when it is none of the presets");
   auto* usePreset = new QPushButton("Use preset");
+  usePreset_ = usePreset;
   usePreset->setObjectName("usePreset");
   usePreset->setToolTip(
       "Replace this scene's arm by the preset (the scene's target, obstacles "
@@ -129,8 +132,16 @@ ArmEditorPanel::ArmEditorPanel(SceneDocument& document, QWidget* parent)
   message_->setStyleSheet("QLabel { color: #b03000; font-weight: bold; }");
   message_->hide();
   layout->addWidget(message_);
+  note_ = new QLabel;
+  note_->setObjectName("armNote");
+  note_->setWordWrap(true);
+  note_->hide();
+  layout->addWidget(note_);
 
   connect(usePreset, &QPushButton::clicked, this, &ArmEditorPanel::usePreset);
+  // "custom" is no preset to use.
+  connect(presets_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+          [this] { usePreset_->setEnabled(!presets_->currentData().toString().isEmpty()); });
   connect(add_, &QPushButton::clicked, this, &ArmEditorPanel::addJoint);
   connect(remove_, &QPushButton::clicked, this, &ArmEditorPanel::removeJoint);
   connect(up_, &QPushButton::clicked, this, [this] { moveJoint(-1); });
@@ -149,6 +160,22 @@ QString ArmEditorPanel::message() const {
   return message_->isHidden() ? QString() : message_->text();
 }
 
+QString ArmEditorPanel::note() const {
+  return note_->isHidden() ? QString() : note_->text();
+}
+
+void ArmEditorPanel::showNote(const QString& note) {
+  note_->setText(note);
+  note_->setVisible(!note.isEmpty());
+}
+
+void ArmEditorPanel::showPresetOf(const ArmModel& arm) {
+  const ArmPreset* preset = matchingPreset(arm);
+  const int index = preset ? presets_->findData(QString::fromStdString(preset->key))
+                           : presets_->findText(kCustomArm);
+  presets_->setCurrentIndex(index);
+}
+
 void ArmEditorPanel::setRow(int row, const Joint& joint) {
   // The row's widgets and items are made once and then updated: the scene changes while a
   // field elsewhere loses its focus, and replacing cell widgets then pulls the focus chain
@@ -159,9 +186,13 @@ void ArmEditorPanel::setRow(int row, const Joint& joint) {
     type->addItem("R", static_cast<int>(JointType::Revolute));
     type->addItem("P", static_cast<int>(JointType::Prismatic));
     type->setToolTip("R: revolute (rotates by q_i); P: prismatic (slides by q_i)");
-    connect(type, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this] {
-      if (!refreshing_)
-        requestTableArm();
+    connect(type, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this, type] {
+      if (refreshing_)
+        return;
+      // The row the box stands in now (rows are refilled in place, never moved).
+      for (int r = 0; r < table_->rowCount(); ++r)
+        if (table_->cellWidget(r, TypeColumn) == type)
+          changeType(r);
     });
     table_->setCellWidget(row, TypeColumn, type);
   }
@@ -195,6 +226,10 @@ void ArmEditorPanel::refresh() {
   table_->setVerticalHeaderLabels(rows);
   if (selected >= 0 && selected < arm.dof())
     table_->selectRow(selected);
+  // Here, past the test above, only when the arm changed (a load, an undo, an edit): a preset
+  // picked and not yet used stays in the box while the rest of the scene changes.
+  showPresetOf(arm);
+  showNote({});  // it spoke of the arm before; changeType() says what a retype did after this
   shown_ = arm;
   showsArm_ = true;
   refreshing_ = false;
@@ -259,8 +294,24 @@ bool ArmEditorPanel::readTable(ArmModel& arm) {
 
 void ArmEditorPanel::requestTableArm() {
   ArmModel arm;
+  showNote({});
   if (readTable(arm))
     emit armRequested(arm);
+}
+
+void ArmEditorPanel::changeType(int row) {
+  ArmModel arm;
+  showNote({});
+  if (!readTable(arm))
+    return;
+  // The table reads the joint's new type already; the change is from the other of the two.
+  const JointType type = arm.joints[static_cast<std::size_t>(row)].type;
+  arm.joints[static_cast<std::size_t>(row)].type =
+      type == JointType::Revolute ? JointType::Prismatic : JointType::Revolute;
+  const JointTypeChange change = changeJointType(arm, document_.posture(), row, type);
+  emit armRequested(change.arm);
+  if (message().isEmpty())
+    showNote(QString::fromStdString(change.note));
 }
 
 void ArmEditorPanel::showResult(const QString& problem) {
@@ -276,17 +327,19 @@ void ArmEditorPanel::showResult(const QString& problem) {
 
 void ArmEditorPanel::addJoint() {
   ArmModel arm;
+  showNote({});
   if (!readTable(arm))
     return;
   const int row = table_->currentRow();
   const auto at = row >= 0 ? arm.joints.begin() + row + 1 : arm.joints.end();
-  arm.joints.insert(at, Joint{JointType::Revolute, kNewLinkLength,
-                              JointLimits{-kNewJointLimit, kNewJointLimit, kNewJointBuffer}});
+  arm.joints.insert(
+      at, Joint{JointType::Revolute, kNewLinkLength, defaultJointLimits(JointType::Revolute)});
   emit armRequested(arm);
 }
 
 void ArmEditorPanel::removeJoint() {
   ArmModel arm;
+  showNote({});
   if (!readTable(arm))
     return;
   const int row = table_->currentRow() >= 0 ? table_->currentRow() : arm.dof() - 1;
@@ -296,6 +349,7 @@ void ArmEditorPanel::removeJoint() {
 
 void ArmEditorPanel::moveJoint(int offset) {
   ArmModel arm;
+  showNote({});
   if (!readTable(arm))
     return;
   const int row = table_->currentRow();
@@ -309,6 +363,7 @@ void ArmEditorPanel::moveJoint(int offset) {
 }
 
 void ArmEditorPanel::usePreset() {
+  showNote({});
   const QString key = presets_->currentData().toString();
   for (const ArmPreset& preset : armPresets())
     if (QString::fromStdString(preset.key) == key)

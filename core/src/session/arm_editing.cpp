@@ -4,11 +4,13 @@
 #include <cctype>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "redlab/kinematics/kinematics.h"
 #include "redlab/math_constants.h"
 #include "redlab/methods/velocity_resolver.h"
 #include "redlab/session/lab_defaults.h"
+#include "redlab/text/number_format.h"
 
 namespace redlab {
 namespace {
@@ -145,6 +147,27 @@ void fitCost(std::optional<ScenarioCost>& cost, const ArmModel& from, const ArmM
   cost->gain = resized(cost->gain, n, 1.0);
 }
 
+// Link lengths closer than this (m) are the same: a scenario file's 0.5 is the preset's.
+constexpr double kSameLength = 1e-9;
+
+bool sameGeometry(const ArmModel& a, const ArmModel& b) {
+  if (a.dof() != b.dof())
+    return false;
+  for (int i = 0; i < a.dof(); ++i)
+    if (a.joints[i].type != b.joints[i].type ||
+        !(std::abs(a.joints[i].length - b.joints[i].length) <= kSameLength))
+      return false;
+  return true;
+}
+
+const char* typeLetter(JointType type) {
+  return type == JointType::Revolute ? "R" : "P";
+}
+
+const char* unitOf(JointType type) {
+  return type == JointType::Revolute ? "rad" : "m";
+}
+
 std::string lowerCase(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -156,6 +179,46 @@ std::string lowerCase(std::string text) {
 const std::vector<ArmPreset>& armPresets() {
   static const std::vector<ArmPreset> presets = buildPresets();
   return presets;
+}
+
+const ArmPreset* matchingPreset(const ArmModel& arm) {
+  for (const ArmPreset& preset : armPresets())
+    if (sameGeometry(preset.arm, arm))
+      return &preset;
+  return nullptr;
+}
+
+JointLimits defaultJointLimits(JointType type) {
+  if (type == JointType::Prismatic)
+    return JointLimits{-0.5, 0.5, 0.05};
+  return JointLimits{-2.0, 2.0, 0.2};
+}
+
+JointTypeChange changeJointType(const ArmModel& arm, const Eigen::VectorXd& q, int joint,
+                                JointType type) {
+  if (joint < 0 || joint >= arm.dof())
+    throw std::out_of_range("joint " + std::to_string(joint + 1) + ": the arm has " +
+                            std::to_string(arm.dof()) + " joints");
+  if (q.size() != arm.dof())
+    throw std::out_of_range("q has " + std::to_string(q.size()) + " entries for " +
+                            std::to_string(arm.dof()) + " joints");
+  JointTypeChange change{arm, q, {}};
+  if (arm.joints[joint].type == type)
+    return change;
+  Joint& changed = change.arm.joints[joint];
+  changed.type = type;
+  changed.limits = defaultJointLimits(type);
+  change.posture = postureForArm(q, change.arm);
+  const std::string name = "q" + std::to_string(joint + 1);
+  const std::string unit = unitOf(type);
+  change.note = name + " is now " + typeLetter(type) + ": its limits are reset to " +
+                formatNumber(changed.limits->lower) + " to " + formatNumber(changed.limits->upper) +
+                " " + unit + " (buffer " + formatNumber(changed.limits->buffer) + " " + unit +
+                "), the defaults for " + typeLetter(type);
+  if (change.posture[joint] != q[joint])
+    change.note += "; " + name + " = " + formatNumber(q[joint]) + " is clamped to " +
+                   formatNumber(change.posture[joint]) + " " + unit;
+  return change;
 }
 
 Scenario newScenario(const ArmPreset& preset) {
