@@ -58,6 +58,7 @@ add_library(redlab_core STATIC
   src/scenario/scenario_read_lesson.cpp
   src/scenario/lesson.cpp
   src/scenario/scenario_reader.cpp
+  src/scenario/scenario_group.cpp
   src/lesson/lesson_figures.cpp
   src/scenario/scenario_writer.cpp
   src/text/matrix_text.cpp

@@ -78,6 +78,7 @@ add_executable(core_tests
   core/session/start_posture_test.cpp
   core/session/recovery_gain_test.cpp
   core/session/joint_type_change_test.cpp
+  core/scenario/scenario_group_test.cpp
   core/motion/trajectory_recording_test.cpp
   core/motion/run_report_test.cpp
   core/motion/trajectory_saturation_test.cpp

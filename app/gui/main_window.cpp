@@ -231,7 +231,7 @@ void MainWindow::wirePanels() {
           [this, &d](int index) { showRequestResult(d.removeVariant(index)); });
   connect(examples_, &ExampleBrowser::loadRequested, this, &MainWindow::openScenario);
   connect(&d, &SceneDocument::sceneChanged, examples_,
-          [this, &d] { examples_->markLoaded(QString::fromStdString(d.scenario().name)); });
+          [this, &d] { examples_->markLoaded(d.scenario()); });
   connect(examples_, &ExampleBrowser::openFileRequested, files_, &FileActions::chooseAndOpen);
 }
 

@@ -20,7 +20,8 @@ std::vector<ExampleEntry> builtInExamples() {
     try {
       const Scenario scenario = readScenario(path);
       entries.push_back({QFileInfo(file).completeBaseName(), QString::fromStdString(scenario.title),
-                         QString::fromStdString(scenario.description), path});
+                         QString::fromStdString(scenario.description), path,
+                         scenarioGroup(scenario)});
     } catch (const ScenarioError&) {
       // A broken built-in file is caught by the tests; the app lists the rest.
     }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "redlab/scenario/scenario.h"
+#include "redlab/scenario/scenario_group.h"
 
 namespace redlab::gui {
 
@@ -17,6 +18,8 @@ struct ExampleEntry {
   QString title;        ///< One line for the list.
   QString description;  ///< What to watch for.
   QString resource;     ///< ":/scenarios/example-2.9.json"
+  /// Its group in the list, scenarioGroup() of the scenario.
+  ScenarioGroup group{ScenarioGroup::Other};
 };
 
 /// The built-in scenarios in the chapter's order (examples, then problems). Entries that fail

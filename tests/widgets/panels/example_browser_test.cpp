@@ -47,14 +47,22 @@ class ExampleBrowserTest : public ::testing::Test {
 
 TEST_F(ExampleBrowserTest, ListsTheBuiltInExamplesByTitle) {
   const std::vector<ExampleEntry> examples = builtInExamples();
-  // Every shipped scenario is built in (resources/scenarios.qrc).
+  // Every shipped scenario is built in (resources/scenarios.qrc), listed once by its title.
   ASSERT_EQ(examples.size(), samples::kShippedScenarios.size());
-  ASSERT_EQ(browser_.list()->count(), static_cast<int>(samples::kShippedScenarios.size()));
-  for (int row = 0; row < 7; ++row) {
-    EXPECT_EQ(browser_.list()->item(row)->text(), examples[row].title);
-    EXPECT_EQ(browser_.list()->item(row)->toolTip(), examples[row].name);
+  ASSERT_EQ(browser_.entries().size(), examples.size());
+  int entryRows = 0;
+  for (int row = 0; row < browser_.list()->count(); ++row) {
+    const ExampleEntry* entry = browser_.entryAt(row);
+    if (entry == nullptr)
+      continue;
+    ++entryRows;
+    EXPECT_EQ(browser_.list()->item(row)->text(), entry->title);
+    EXPECT_EQ(browser_.list()->item(row)->toolTip(), entry->name);
+    EXPECT_EQ(browser_.rowOf(entry->name), row);
   }
-  EXPECT_EQ(browser_.list()->currentRow(), 0) << "a description is shown from the start";
+  EXPECT_EQ(entryRows, static_cast<int>(examples.size()));
+  const int first = browser_.rowOf(browser_.entries().front().name);
+  EXPECT_EQ(browser_.list()->currentRow(), first) << "a description is shown from the start";
   EXPECT_TRUE(browser_.loadButton()->isEnabled());
 }
 
@@ -62,7 +70,8 @@ TEST_F(ExampleBrowserTest, SelectingAnEntryShowsWhatToWatchFor) {
   const int row = 3;
   clickRow(browser_, row);
   ASSERT_EQ(browser_.list()->currentRow(), row);
-  const ExampleEntry& entry = browser_.entries()[row];
+  ASSERT_NE(browser_.entryAt(row), nullptr);
+  const ExampleEntry& entry = *browser_.entryAt(row);
   const QString shown = browser_.descriptionView()->toPlainText().simplified();
   EXPECT_TRUE(shown.contains(entry.description.simplified())) << shown.toStdString();
   EXPECT_TRUE(shown.contains(entry.title.simplified()));
@@ -76,11 +85,12 @@ TEST_F(ExampleBrowserTest, LoadButtonRequestsTheSelectedResourceWhichLoads) {
   QTest::mouseClick(browser_.loadButton(), Qt::LeftButton);
   ASSERT_EQ(requests.count(), 1);
   const QString resource = requests.at(0).at(0).toString();
-  EXPECT_EQ(resource, browser_.entries()[row].resource);
+  ASSERT_NE(browser_.entryAt(row), nullptr);
+  EXPECT_EQ(resource, browser_.entryAt(row)->resource);
 
   SceneDocument document;
   EXPECT_TRUE(document.loadScenario(readScenario(resource)).isEmpty());
-  EXPECT_EQ(QString::fromStdString(document.scenario().name), browser_.entries()[row].name);
+  EXPECT_EQ(QString::fromStdString(document.scenario().name), browser_.entryAt(row)->name);
   EXPECT_FALSE(document.statusIsError()) << document.statusMessage().toStdString();
 }
 
@@ -88,7 +98,7 @@ TEST_F(ExampleBrowserTest, DoubleClickLoadsOnce) {
   QSignalSpy requests(&browser_, &ExampleBrowser::loadRequested);
   clickRow(browser_, 1, true);
   ASSERT_EQ(requests.count(), 1);
-  EXPECT_EQ(requests.at(0).at(0).toString(), browser_.entries()[1].resource);
+  EXPECT_EQ(requests.at(0).at(0).toString(), browser_.entryAt(1)->resource);
 }
 
 TEST_F(ExampleBrowserTest, OpenFileButtonAsksForAFile) {
@@ -100,11 +110,14 @@ TEST_F(ExampleBrowserTest, OpenFileButtonAsksForAFile) {
 }
 
 // The keyboard loads an entry, and the list marks the one that is loaded.
-int rowOf(const ExampleBrowser& browser, const QString& name) {
-  for (int row = 0; row < static_cast<int>(browser.entries().size()); ++row)
-    if (browser.entries()[row].name == name)
-      return row;
-  return -1;
+
+// A scene as the document would hand it to markLoaded(): a name, a title, a description.
+Scenario sceneNamed(const QString& name) {
+  Scenario scene;
+  scene.name = name.toStdString();
+  scene.title = "Scene " + scene.name;
+  scene.description = "What " + scene.name + " shows";
+  return scene;
 }
 
 TEST_F(ExampleBrowserTest, EnterInTheListLoadsTheSelectedEntry) {
@@ -114,25 +127,28 @@ TEST_F(ExampleBrowserTest, EnterInTheListLoadsTheSelectedEntry) {
   QTest::keyClick(browser_.list(), Qt::Key_Down);
   QTest::keyClick(browser_.list(), Qt::Key_Return);
   ASSERT_EQ(requests.count(), 1);
-  EXPECT_EQ(requests.at(0).at(0).toString(), browser_.entries()[5].resource);
+  EXPECT_EQ(requests.at(0).at(0).toString(), browser_.entryAt(5)->resource);
   QTest::keyClick(browser_.list(), Qt::Key_Enter);  // the keypad's
   EXPECT_EQ(requests.count(), 2);
 }
 
 TEST_F(ExampleBrowserTest, MarksTheLoadedEntryAndOnlyIt) {
-  const int row = rowOf(browser_, "example-2.9");
+  const int row = browser_.rowOf("example-2.9");
   ASSERT_GE(row, 0);
-  browser_.markLoaded("example-2.9");
+  browser_.markLoaded(sceneNamed("example-2.9"));
   EXPECT_EQ(browser_.loadedRow(), row);
   EXPECT_TRUE(browser_.list()->item(row)->font().bold());
-  EXPECT_EQ(browser_.list()->item(row)->text(), browser_.entries()[row].title);
-  browser_.markLoaded("problem-2.7");
-  EXPECT_EQ(browser_.loadedRow(), rowOf(browser_, "problem-2.7"));
+  EXPECT_EQ(browser_.list()->item(row)->text(), browser_.entryAt(row)->title);
+  browser_.markLoaded(sceneNamed("problem-2.7"));
+  EXPECT_EQ(browser_.loadedRow(), browser_.rowOf("problem-2.7"));
   EXPECT_FALSE(browser_.list()->item(row)->font().bold());
-  browser_.markLoaded("my-own-scene");
+  browser_.markLoaded(sceneNamed("my-own-scene"));
   EXPECT_EQ(browser_.loadedRow(), -1);
-  for (int i = 0; i < browser_.list()->count(); ++i)
-    EXPECT_FALSE(browser_.list()->item(i)->font().bold());
+  for (int i = 0; i < browser_.list()->count(); ++i) {
+    if (browser_.entryAt(i) != nullptr) {
+      EXPECT_FALSE(browser_.list()->item(i)->font().bold());
+    }
+  }
 }
 
 TEST_F(ExampleBrowserTest, TheLoadButtonStaysInPlaceAndInView) {
@@ -163,7 +179,7 @@ class ExamplesInTheWindowTest : public test::WindowTest {
 
 TEST_F(ExamplesInTheWindowTest, TheListMarksTheSceneOnScreen) {
   EXPECT_EQ(browser().loadedRow(), -1) << "the start-up scene is none of the examples";
-  const int row = rowOf(browser(), "example-2.9");
+  const int row = browser().rowOf("example-2.9");
   browser().list()->setCurrentRow(row);
   QTest::mouseClick(browser().loadButton(), Qt::LeftButton);
   ASSERT_EQ(document().scenario().name, "example-2.9");
@@ -200,7 +216,7 @@ int showEntry(MainWindow& window, const QString& name) {
       break;
     }
   QApplication::processEvents();
-  const int row = rowOf(browser, name);
+  const int row = browser.rowOf(name);
   browser.list()->scrollToItem(browser.list()->item(row));
   return row;
 }
