@@ -37,6 +37,7 @@ add_executable(widget_tests
   canvas/tip_press_test.cpp
   panels/arm_editor_presets_test.cpp
   panels/example_filter_test.cpp
+  panels/status_soi_test.cpp
 )
 target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets redlab_test_support Qt5::Test
   GTest::gtest)

@@ -102,6 +102,15 @@ void StatusReadout::refresh() {
                  .arg(touching == 1 ? "" : "s");
   else
     parts << QString("clearance %1 mm").arg(formatReadout(1e3 * report.minClearance, 1));
+  // The planned run's own counts beside the frame's, the figures `redundancy-cli run` prints
+  // as "Body contacts" and "Inside the SOI" (run_report.h): a link inside r_o is where the
+  // avoidance acts, not a contact.
+  const std::optional<RunReport>& run = document_.session().runReport();
+  if (trajectory && run && !document_.obstacles().empty())
+    parts << QString("run: contacts %1, inside SOI %2 of %3 steps")
+                 .arg(run->contacts.collidingSteps)
+                 .arg(run->soiSteps)
+                 .arg(document_.trajectory()->recordedSteps);
   const FrameTiming& timing = document_.timing();
   parts << QString("solver %1 µs, Box2D %2 µs, paint %3 ms")
                .arg(formatReadout(timing.solverMicros, 0))

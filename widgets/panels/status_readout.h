@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// The status readout: method, task error, smallest singular value, active tasks, Box2D
-/// clearance and contacts, solver time per frame and frame rate. Refreshed a few times a
+/// clearance and contacts (and for a planned run its steps with a contact and inside a surface
+/// of influence), solver time per frame and frame rate. Refreshed a few times a
 /// second so the numbers stay readable while the loop runs at 60 Hz.
 
 #include <QElapsedTimer>
