@@ -308,7 +308,11 @@ void ArmEditorPanel::changeType(int row) {
   const JointType type = arm.joints[static_cast<std::size_t>(row)].type;
   arm.joints[static_cast<std::size_t>(row)].type =
       type == JointType::Revolute ? JointType::Prismatic : JointType::Revolute;
-  const JointTypeChange change = changeJointType(arm, document_.posture(), row, type);
+  // The scene's posture, sized to the table's joints should they differ from the scene's.
+  Eigen::VectorXd q = document_.posture();
+  if (q.size() != arm.dof())
+    q = postureForArm(q, arm);
+  const JointTypeChange change = changeJointType(arm, q, row, type);
   emit armRequested(change.arm);
   if (message().isEmpty())
     showNote(QString::fromStdString(change.note));
