@@ -76,6 +76,9 @@ add_executable(core_tests
   core/session/run_summary_scale_test.cpp
   core/session/planned_run_test.cpp
   core/session/start_posture_test.cpp
+  core/session/recovery_gain_test.cpp
+  core/session/joint_type_change_test.cpp
+  core/scenario/scenario_group_test.cpp
   core/motion/trajectory_recording_test.cpp
   core/motion/run_report_test.cpp
   core/text/printable_text_test.cpp

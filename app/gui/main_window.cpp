@@ -199,7 +199,7 @@ void MainWindow::wirePanels() {
   connect(panel, &SolverPanel::criticalPointRuleRequested, this,
           [panel, &d](CriticalPointRule rule) { panel->showResult(d.setCriticalPointRule(rule)); });
   connect(panel, &SolverPanel::recoveryGainRequested, this,
-          [panel, &d](double gain) { panel->showResult(d.setRecoveryGain(gain)); });
+          [panel, &d](SceneTask task, double k) { panel->showResult(d.setRecoveryGain(task, k)); });
   connect(panel, &SolverPanel::costParametersRequested, this,
           [panel, &d](double p, double k) { panel->showResult(d.setCostParameters(p, k)); });
   connect(panel, &SolverPanel::liveOptionsRequested, this,
@@ -231,7 +231,7 @@ void MainWindow::wirePanels() {
           [this, &d](int index) { showRequestResult(d.removeVariant(index)); });
   connect(examples_, &ExampleBrowser::loadRequested, this, &MainWindow::openScenario);
   connect(&d, &SceneDocument::sceneChanged, examples_,
-          [this, &d] { examples_->markLoaded(QString::fromStdString(d.scenario().name)); });
+          [this, &d] { examples_->markLoaded(d.scenario()); });
   connect(examples_, &ExampleBrowser::openFileRequested, files_, &FileActions::chooseAndOpen);
 }
 
