@@ -85,14 +85,14 @@ void ConfigurationControlSolver::solve(const Eigen::MatrixXd& jacobian,
     stackedRate_.head(m) = sqrtMainWeights_.cwiseProduct(taskRate);
   }
   int row = m;
-  for (int i = 0; i < extra.rows(); ++i) {
+  extra.forEachRow([&](int i) {
     if (!(extra.weights[i] > 0.0))
-      continue;
+      return;
     const double w = std::sqrt(extra.weights[i]);
     stacked_.row(row) = w * extra.jacobian.row(i);
     stackedRate_[row] = w * extra.desiredRate[i];
     ++row;
-  }
+  });
 
   const bool positiveDamping = minDamping_ > 0.0;
   using Form = ConfigurationControlOptions::Form;

@@ -86,6 +86,13 @@ void computeExtraError(const TaskBlock& extra, const Eigen::VectorXd& jointRates
     case 3:
       return computeSmallExtraError<3>(extra, jointRates, extraError);
     default:
+      if (extra.listsRows) {
+        // An unlisted row is zero, and so is its error: only the listed rows are formed.
+        extraError.setZero(extra.rows());
+        for (int row : extra.listedRows)
+          extraError[row] = extra.jacobian.row(row).dot(jointRates) - extra.desiredRate[row];
+        return;
+      }
       extraError.resize(extra.rows());
       extraError.noalias() = extra.jacobian * jointRates;
       extraError -= extra.desiredRate;
@@ -112,13 +119,13 @@ void selectActiveRows(const TaskBlock& extra, int cols, Eigen::MatrixXd& jacobia
   jacobian.resize(active, cols);
   rate.resize(active);
   int row = 0;
-  for (int i = 0; i < extra.rows(); ++i) {
+  extra.forEachRow([&](int i) {
     if (!(extra.weights[i] > 0.0))
-      continue;
+      return;
     jacobian.row(row) = extra.jacobian.row(i);
     rate[row] = extra.desiredRate[i];
     ++row;
-  }
+  });
 }
 
 bool beginPrioritySolve(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& taskRate,
@@ -149,14 +156,14 @@ int beginTwoRowPrioritySolve(const Eigen::MatrixXd& jacobian, const Eigen::Vecto
   if (jacobian.rows() != 2 || n < 2)
     return -2;
   int row = -1;
-  for (int i = 0; i < extra.rows(); ++i) {
+  bool several = false;
+  extra.forEachRow([&](int i) {
     if (!(extra.weights[i] > 0.0))
-      continue;
-    if (row >= 0)
-      return -2;
+      return;
+    several = several || row >= 0;
     row = i;
-  }
-  return row;
+  });
+  return several ? -2 : row;
 }
 
 void factorForResult(SvdInverse& svd, const Eigen::MatrixXd& matrix, double tolerance,

@@ -17,12 +17,33 @@ struct TaskBlock {
   Eigen::MatrixXd jacobian{};
   Eigen::VectorXd desiredRate{};
   Eigen::VectorXd weights{};
+  /// When set, every row not in `listedRows` is zero in J_c, z-dot^d and W_c, so that the
+  /// stacking and the solvers may skip it: a task with one row per (obstacle, link) pair has
+  /// thousands of rows of which a handful are ever non-zero. Unset, any row may be non-zero.
+  bool listsRows{false};
+  std::vector<int> listedRows{};  ///< Ascending, distinct, within 0 ... rows() - 1.
 
   int rows() const { return static_cast<int>(jacobian.rows()); }
   /// Number of rows with a positive weight.
   int activeRows() const;
-  /// Sets the block to k x n zeros (weights zero), reusing storage when the size matches.
+  /// Sets the block to k x n zeros (weights zero), reusing storage when the size matches. The
+  /// block then lists no rows (listsRows is false).
   void resize(int rows, int cols);
+  /// Starts a listed block of k x n: zeros, with an empty list reserved for every row. A block
+  /// that has this size and lists its rows already only zeroes the rows it listed, so a warm
+  /// block costs what it held rather than k x n and allocates nothing.
+  void clearListedRows(int rows, int cols);
+  /// Calls visit(i) for every row i that may be non-zero, in ascending order.
+  template <typename Visit>
+  void forEachRow(Visit&& visit) const {
+    if (listsRows) {
+      for (int row : listedRows)
+        visit(row);
+    } else {
+      for (int row = 0; row < rows(); ++row)
+        visit(row);
+    }
+  }
 };
 
 /// Stacks the blocks' rows in order into one block (J_c, z-dot^d and W_c of Eq. 2.36 / 2.59).
