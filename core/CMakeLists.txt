@@ -34,6 +34,7 @@ add_library(redlab_core STATIC
   src/methods/tasks/joint_limit_task.cpp
   src/methods/tasks/obstacle_task.cpp
   src/methods/tasks/task_block.cpp
+  src/environment/broad_phase.cpp
   src/environment/collision_check.cpp
   src/environment/environment.cpp
   src/environment/obstacle_motion.cpp

@@ -46,6 +46,8 @@ struct Obstacle {
 /// most the radius.
 void checkObstacles(const std::vector<Obstacle>& obstacles);
 
+class ObstacleBroadPhase;  // broad_phase.h
+
 /// A view of the surroundings handed to AdditionalTask::evaluate(). It refers to obstacles the
 /// caller owns (a scenario's, a session's) and copies nothing, so building one per step costs
 /// no allocation; the obstacles must outlive the view. A default view has no obstacles.
@@ -54,12 +56,19 @@ class Environment {
   Environment() = default;
   /// Implicit, so that a scenario's obstacle list can be passed where an environment is asked.
   Environment(const std::vector<Obstacle>& obstacles) : obstacles_(&obstacles) {}  // NOLINT
+  /// The obstacles with a broad phase that the tasks may update to them and ask which
+  /// obstacles are near a link (broad_phase.h); null: the tasks consider every pair. The index
+  /// is a cache, not part of the surroundings, so a const view may update it.
+  Environment(const std::vector<Obstacle>& obstacles, ObstacleBroadPhase* broadPhase)
+      : obstacles_(&obstacles), broadPhase_(broadPhase) {}
 
   const std::vector<Obstacle>& obstacles() const { return obstacles_ ? *obstacles_ : none(); }
+  ObstacleBroadPhase* broadPhase() const { return broadPhase_; }
 
  private:
   static const std::vector<Obstacle>& none();
   const std::vector<Obstacle>* obstacles_{nullptr};
+  ObstacleBroadPhase* broadPhase_{nullptr};
 };
 
 }  // namespace redlab
