@@ -38,8 +38,10 @@ void resolveRatesWithJacobian(const RedundancyProblem& problem, const Environmen
                               VelocityResolver& resolver, const Eigen::VectorXd& q,
                               const Eigen::VectorXd& taskRate, RateStep& step, int heldJoint) {
   step.blocks.resize(problem.tasks.size());
+  const Environment indexed(environment.obstacles(),
+                            environment.broadPhase() ? environment.broadPhase() : &step.broadPhase);
   for (std::size_t i = 0; i < problem.tasks.size(); ++i)
-    problem.tasks[i]->evaluate(problem.model, q, environment, step.blocks[i]);
+    problem.tasks[i]->evaluate(problem.model, q, indexed, step.blocks[i]);
   stackTaskBlocks(step.blocks, problem.model.dof(), step.extra);
   if (problem.cost && methodInfo(resolver.settings().method).usesSecondaryVector)
     gradientProjectionVector(*problem.cost, q, problem.costGain, step.secondary);

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "redlab/environment/broad_phase.h"
 #include "redlab/environment/environment.h"
 #include "redlab/kinematics/arm_model.h"
 #include "redlab/kinematics/kinematics.h"
@@ -38,6 +39,9 @@ struct RateStep {
   std::vector<TaskBlock> blocks{};
   Eigen::VectorXd secondary{};
   Resolution resolution{};
+  /// The index of the obstacles the tasks ask when the caller's environment brings none, kept
+  /// here so that it is built once per run rather than once per step.
+  ObstacleBroadPhase broadPhase{};
 };
 
 /// Evaluates J_e(q), the additional tasks (among `environment`) and the cost gradient at q and

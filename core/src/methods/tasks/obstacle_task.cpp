@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "kinematics/kinematics_detail.h"
+#include "redlab/environment/broad_phase.h"
 #include "redlab/kinematics/kinematics.h"
 
 namespace redlab {
@@ -138,34 +139,53 @@ void ObstacleAvoidanceTask::evaluate(const ArmModel& model, const Eigen::VectorX
   // than once at construction; a handful of comparisons per obstacle.
   checkObstacles(obstacles);
   const int n = model.dof();
-  const int rows = rowCount(model, environment);
-  if (block.rows() != rows || block.jacobian.cols() != n)
-    block.resize(rows, n);
+  // Only the active pairs' rows are non-zero, and the block lists them: a warm block zeroes
+  // the rows of the last evaluation instead of all obstacles x links of them.
+  block.clearListedRows(rowCount(model, environment), n);
   block.name = name();
-  block.jacobian.setZero();
-  block.desiredRate.setZero();
-  block.weights.setZero();
+  // The broad phase answers for segments, so it serves the clamped rule only. Under the
+  // infinite-line reading of Eq. 2.100-2.101 (docs/errata.md, E7) a link is active wherever
+  // its line, unbounded both ways, passes within r_o of the centre: no box around the link
+  // bounds that, and the one exact test, the line's distance to the centre, is Eq. 2.102
+  // itself. So every pair is a candidate there and the critical point decides, as it does for
+  // the candidates of the clamped rule; an inactive pair still writes nothing.
+  ObstacleBroadPhase* broadPhase =
+      rule_ == CriticalPointRule::ClampToLink ? environment.broadPhase() : nullptr;
+  if (broadPhase)
+    broadPhase->update(obstacles);
   withFrames(model, q, [&](const FramesRef& frames) {
-    for (std::size_t o = 0; o < obstacles.size(); ++o) {
-      const Obstacle& obstacle = obstacles[o];
-      for (int link = 0; link < n; ++link) {
-        if (!obstacle.guards(link))
-          continue;
-        const CriticalPoint cp = criticalPointFromFrames(model, q, frames, link, obstacle, rule_);
-        if (!cp.active)
-          continue;
-        const int row = static_cast<int>(o) * n + link;
-        // A point clamped to the link's far end moves with the link's extension too (at
-        // L < 0 the far end lies behind the joint).
-        const double length = currentLength(model, q, link);
-        const bool atFarEnd = rule_ == CriticalPointRule::ClampToLink && length != 0.0 &&
-                              (length > 0.0 ? cp.alongLink >= length : cp.alongLink <= length);
-        writeAvoidanceRow(model, frames, cp, atFarEnd, block.jacobian, row);  // Eq. 2.109-2.110
-        // z = -d, so a separating rate d-dot = k_r (r_o - d) enters with a minus sign.
-        block.desiredRate[row] = -cp.direction.dot(obstacle.velocity)  // Eq. 2.106
-                                 - recoveryGain_ * (obstacle.radius - cp.distance);
-        block.weights[row] = weight_;
-      }
+    const auto visitPair = [&](int o, int link) {
+      const Obstacle& obstacle = obstacles[static_cast<std::size_t>(o)];
+      if (!obstacle.guards(link))
+        return;
+      const CriticalPoint cp = criticalPointFromFrames(model, q, frames, link, obstacle, rule_);
+      if (!cp.active)
+        return;
+      const int row = o * n + link;
+      // A point clamped to the link's far end moves with the link's extension too (at
+      // L < 0 the far end lies behind the joint).
+      const double length = currentLength(model, q, link);
+      const bool atFarEnd = rule_ == CriticalPointRule::ClampToLink && length != 0.0 &&
+                            (length > 0.0 ? cp.alongLink >= length : cp.alongLink <= length);
+      writeAvoidanceRow(model, frames, cp, atFarEnd, block.jacobian, row);  // Eq. 2.109-2.110
+      // z = -d, so a separating rate d-dot = k_r (r_o - d) enters with a minus sign.
+      block.desiredRate[row] = -cp.direction.dot(obstacle.velocity)  // Eq. 2.106
+                               - recoveryGain_ * (obstacle.radius - cp.distance);
+      block.weights[row] = weight_;
+      block.listedRows.push_back(row);
+    };
+    if (broadPhase) {
+      // d_ci < r_o puts a point of the segment x_i x_{i+1} inside the SOI's disc, so the
+      // segment's box meets the disc's box: no active pair is left out.
+      for (int link = 0; link < n; ++link)
+        for (int o : broadPhase->nearSegment(frames.col(link).head<2>(),
+                                             frames.col(link + 1).head<2>(), 0.0))
+          visitPair(o, link);
+      std::sort(block.listedRows.begin(), block.listedRows.end());  // rows in ascending order
+    } else {
+      for (int o = 0; o < static_cast<int>(obstacles.size()); ++o)
+        for (int link = 0; link < n; ++link)
+          visitPair(o, link);
     }
   });
 }
