@@ -223,6 +223,10 @@ RunCollisionMonitor::RunCollisionMonitor(const ArmModel& model,
   for (b2SimplexCache& cache : caches_)
     cache.count = 0;
   wasOverlapping_.assign(pairs, false);
+  // Reserved once: an instant then fills them without allocating.
+  overlapping_.reserve(pairs);
+  nowOverlapping_.reserve(pairs);
+  measured_.reserve(pairs);
 }
 
 RunCollisionMonitor::~RunCollisionMonitor() = default;
@@ -232,6 +236,11 @@ void RunCollisionMonitor::add(int step, double time, const Eigen::Ref<const Eige
     placed_[o].centre = obstacles_[o].centre + obstacles_[o].velocity * time;
   q_ = q;
   framePoints(model_, q_, points_);  // validates q
+  if (std::isfinite(summary_.minClearance)) {
+    addNear(step, time);
+    return;
+  }
+  // The first instant with pairs measures every one of them: nothing bounds the minimum yet.
   checkPairs(points_, placed_, options_, report_, caches_.data(), summary_.minClearance);
 
   RunCollisionSummary& s = summary_;
@@ -250,8 +259,74 @@ void RunCollisionMonitor::add(int step, double time, const Eigen::Ref<const Eige
     }
     wasOverlapping_[p] = contact.overlapping;
   }
+  overlapping_.clear();
+  for (std::size_t p = 0; p < report_.pairs.size(); ++p)
+    if (wasOverlapping_[p])
+      overlapping_.push_back(static_cast<int>(p));
   if (report_.minClearance < s.minClearance) {
     s.minClearance = report_.minClearance;
+    s.minClearanceStep = step;
+    s.minClearanceTime = time;
+  }
+}
+
+// An instant once the minimum is finite: the pairs that checkPairs() would measure (their
+// bounding boxes within the minimum so far) are those the broad phase names within that reach
+// and whose box gap passes the same test, measured in the same (obstacle-major) order with the
+// same warm starts; every other pair can neither touch nor lower the minimum. So the summary is
+// the one measuring every pair gives.
+void RunCollisionMonitor::addNear(int step, double time) {
+  RunCollisionSummary& s = summary_;
+  const int links = static_cast<int>(points_.cols()) - 1;
+  const double halfThickness = 0.5 * options_.linkThickness;
+  const double skipBeyond = s.minClearance;
+  broadPhase_.update(placed_);
+  measured_.clear();
+  for (int link = 0; link < links; ++link)
+    for (int o : broadPhase_.nearSegment(points_.col(link), points_.col(link + 1),
+                                         halfThickness + skipBeyond + kFloatAllowance))
+      measured_.push_back(o * links + link);
+  std::sort(measured_.begin(), measured_.end());
+
+  bool anyOverlap = false;
+  double minClearance = std::numeric_limits<double>::infinity();
+  nowOverlapping_.clear();
+  for (int p : measured_) {
+    const int o = p / links;
+    const int link = p % links;
+    const Obstacle& obstacle = placed_[static_cast<std::size_t>(o)];
+    const double bodyRadius = obstacleDiscRadius(obstacle, o, options_);
+    if (boundingBoxGap(points_.col(link), points_.col(link + 1), halfThickness, obstacle.centre,
+                       bodyRadius) > skipBeyond + kFloatAllowance)
+      continue;
+    const LinkObstacleContact contact =
+        measurePair(points_.col(link), points_.col(link + 1), obstacle.centre, bodyRadius, options_,
+                    caches_[static_cast<std::size_t>(p)]);
+    minClearance = std::min(minClearance, contact.clearance);
+    if (!contact.overlapping)
+      continue;
+    anyOverlap = true;
+    nowOverlapping_.push_back(p);
+    if (!wasOverlapping_[static_cast<std::size_t>(p)]) {
+      ++s.touchCount;
+      if (s.touches.size() < RunCollisionSummary::kTouchesKept)
+        s.touches.push_back({step, link, o, time});
+    }
+  }
+  for (int p : overlapping_)
+    wasOverlapping_[static_cast<std::size_t>(p)] = false;
+  for (int p : nowOverlapping_)
+    wasOverlapping_[static_cast<std::size_t>(p)] = true;
+  overlapping_.swap(nowOverlapping_);
+
+  if (anyOverlap) {
+    ++s.collidingSteps;
+    if (s.firstCollidingStep < 0)
+      s.firstCollidingStep = step;
+    s.lastCollidingStep = step;
+  }
+  if (minClearance < s.minClearance) {
+    s.minClearance = minClearance;
     s.minClearanceStep = step;
     s.minClearanceTime = time;
   }

@@ -35,6 +35,7 @@
 
 #include <Eigen/Core>
 
+#include "redlab/environment/broad_phase.h"
 #include "redlab/environment/environment.h"
 #include "redlab/kinematics/arm_model.h"
 
@@ -163,6 +164,8 @@ CollisionReport checkCollisions(const ArmModel& model, const Eigen::VectorXd& q,
 /// constant-velocity motion the avoidance task's x-dot_o assumes. Pairs whose bounding boxes lie
 /// further apart than the smallest clearance found so far are not handed to Box2D: they can
 /// neither touch nor lower the minimum, so the summary equals that of measuring every pair.
+/// After the first instant the broad phase (broad_phase.h) names the pairs near enough to be
+/// measured, so an instant costs what is near the arm, not links x obstacles.
 class RunCollisionMonitor {
  public:
   /// Validates the options (see checkCollisionOptions()). Keeps references to `model` and
@@ -187,7 +190,13 @@ class RunCollisionMonitor {
   Eigen::VectorXd q_;
   std::vector<b2SimplexCache> caches_;  ///< Box2D's warm starts, one per pair
   std::vector<bool> wasOverlapping_;    ///< Per pair, at the previous instant
+  std::vector<int> overlapping_;        ///< The pairs set in wasOverlapping_, ascending
+  std::vector<int> nowOverlapping_;     ///< The same for the instant being checked
+  std::vector<int> measured_;           ///< Pairs the broad phase names at this instant
+  ObstacleBroadPhase broadPhase_;       ///< Of placed_
   RunCollisionSummary summary_;
+
+  void addNear(int step, double time);
 };
 
 }  // namespace redlab
