@@ -49,6 +49,9 @@ add_executable(core_tests
   core/motion/live_step_test.cpp
   core/motion/comparison_test.cpp
   core/environment/obstacle_motion_test.cpp
+  core/environment/broad_phase_test.cpp
+  core/environment/broad_phase_scenes_test.cpp
+  core/methods/tasks/task_block_rows_test.cpp
   core/kinematics/self_motion_test.cpp
   core/methods/method_description_test.cpp
   core/methods/method_docs_test.cpp
@@ -112,6 +115,7 @@ add_executable(no_allocation_test
   core/allocation/warm_resolve_test.cpp
   core/allocation/warm_failure_test.cpp
   core/allocation/session_frame_allocation_test.cpp
+  core/allocation/broad_phase_allocation_test.cpp
 )
 target_link_libraries(no_allocation_test PRIVATE redlab_test_support GTest::gtest_main)
 gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60)

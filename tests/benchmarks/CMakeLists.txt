@@ -14,13 +14,14 @@ add_executable(redlab_benchmarks
   trajectory_benchmarks.cpp
   session_benchmarks.cpp
   path_benchmarks.cpp
+  broad_phase_benchmarks.cpp
 )
 # The sample arms, problems and scenes come from tests/support/, shared with the tests (the
 # GoogleTest assertions live apart, in matrix_assertions.h, so the benchmarks need no gtest).
 target_include_directories(redlab_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(redlab_benchmarks PRIVATE redlab::core benchmark::benchmark
                                                 benchmark::benchmark_main)
-# One batch: the timed code lives in the core library, compiled apart, so batching the six
+# One batch: the timed code lives in the core library, compiled apart, so batching the
 # files changes only how often Eigen's and Google Benchmark's headers are parsed.
 redlab_unity(redlab_benchmarks)
 

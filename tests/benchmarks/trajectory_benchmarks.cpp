@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "crowded_arms.h"
 #include "redlab/environment/collision_check.h"
 #include "redlab/kinematics/kinematics.h"
 #include "redlab/methods/tasks/obstacle_task.h"
@@ -19,8 +20,6 @@
 
 namespace redlab::bench {
 namespace {
-
-using samples::kProblemSpace;
 
 // Loading and validating the file is not part of the timed run.
 Scenario shippedScenario(const char* name) {
@@ -95,55 +94,11 @@ void BM_Example29Box2DCheckOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_Example29Box2DCheckOnly)->Unit(benchmark::kMicrosecond);
 
-// An arm of n revolute links, 2 m long in all, curled by 1.2 rad into an arc in the first
-// quadrant, moving its tip up and to the left to (0.8, 1.4) past `obstacleCount` obstacles
-// that guard every link. They have radius 0.1 m and sit 0.08 m outside the straight path of
-// the tip, spread from 10 % to 90 % of it, so the links brush their surfaces of influence and
-// switch the avoidance task on, yet every variant still reaches the target.
-struct GuardedArm {
-  RedundancyProblem problem;
-  TrajectoryPlan plan;
-  std::vector<Obstacle> obstacles;
-};
-
-GuardedArm guardedArm(int links, int obstacleCount) {
-  GuardedArm arm;
-  RedundancyProblem& problem = arm.problem;
-  problem.model.name = std::to_string(links) + "R";
-  for (int i = 0; i < links; ++i)
-    problem.model.joints.push_back({JointType::Revolute, 2.0 / links, {}});
-  problem.settings.method = Method::ConfigurationControl;
-  problem.settings.mainWeights = Eigen::VectorXd::Ones(2);
-  problem.settings.dampingWeights = Eigen::VectorXd::Constant(links, 0.1);
-
-  TrajectoryPlan& plan = arm.plan;
-  plan.initialPosture = Eigen::VectorXd::Constant(links, 1.2 / std::max(links - 1, 1));
-  plan.initialPosture[0] = 0.0;
-  plan.target = Eigen::Vector2d(0.8, 1.4);
-  plan.deceleration = 3.0;
-
-  const Eigen::Vector2d start =
-      forwardKinematics(problem.model, plan.initialPosture, kProblemSpace);
-  const Eigen::Vector2d path = plan.target - start;
-  Eigen::Vector2d outward(path.y(), -path.x());
-  outward.normalize();
-  if (outward.dot(start) < 0.0)
-    outward = -outward;
-  for (int j = 0; j < obstacleCount; ++j) {
-    const double share = obstacleCount > 1 ? static_cast<double>(j) / (obstacleCount - 1) : 0.5;
-    Obstacle obstacle;
-    obstacle.centre = start + (0.1 + 0.8 * share) * path + 0.08 * outward;
-    obstacle.radius = 0.1;
-    arm.obstacles.push_back(obstacle);
-  }
-  if (obstacleCount > 0)
-    problem.tasks.push_back(std::make_shared<ObstacleAvoidanceTask>(1000.0));
-  return arm;
-}
-
+// samples::guardedArm() (crowded_arms.h): n links past `obstacleCount` obstacles that the
+// links brush, switching the avoidance task on.
 void BM_GuardedArmRunAndBox2DCheck(benchmark::State& state) {
-  const GuardedArm arm =
-      guardedArm(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const samples::CrowdedArm arm =
+      samples::guardedArm(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   runAndCheck(state, arm.problem, arm.plan, arm.obstacles);
 }
 // Growth with n at 10 obstacles, then with the obstacle count at n = 20.
