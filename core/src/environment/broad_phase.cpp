@@ -92,6 +92,9 @@ void ObstacleBroadPhase::update(const std::vector<Obstacle>& obstacles) {
     t.radii.clear();
     t.found.clear();
     t.found.reserve(obstacles.size());
+    t.proxies.reserve(obstacles.size());
+    t.centres.reserve(obstacles.size());
+    t.radii.reserve(obstacles.size());
     for (int o = 0; o < count; ++o) {
       const Obstacle& obstacle = obstacles[static_cast<std::size_t>(o)];
       t.proxies.push_back(

@@ -242,6 +242,9 @@ void RunCollisionMonitor::add(int step, double time, const Eigen::Ref<const Eige
   }
   // The first instant with pairs measures every one of them: nothing bounds the minimum yet.
   checkPairs(points_, placed_, options_, report_, caches_.data(), summary_.minClearance);
+  // Built here, where the obstacles have just been checked, so that the later instants only
+  // compare them with the index.
+  broadPhase_.update(placed_);
 
   RunCollisionSummary& s = summary_;
   if (report_.anyOverlap) {

@@ -21,19 +21,25 @@ namespace {
 using allocation::AllocationCount;
 using allocation::countAllocations;
 
-// Every posture of the room's run, the obstacles nudged at each, twice: the first pass sizes
-// the workspaces, the second must reuse them.
+// Every tenth posture of the room's run, the obstacles nudged at each, twice: the first pass
+// sizes the workspaces, the second must reuse them. The task is evaluated and stacked as a run
+// does; DLS then solves, because configuration control sizes its stacked system by the active
+// rows, which change from step to step here, and that is the solver's storage, not the broad
+// phase's.
 TEST(BroadPhaseAllocation, AStepAmongTheRoomsObstaclesAllocatesNothingOnceWarm) {
   const samples::CrowdedArm room = samples::armInRoom(true);
   const TrajectoryResult run = runTrajectory(room.problem, room.plan, room.obstacles);
   ASSERT_FALSE(run.failed) << run.message;
-  std::vector<Obstacle> obstacles = room.obstacles;
-  VelocityResolver resolver(room.problem.settings);
+  std::vector<Obstacle> obstacles;
+  ResolverSettings settings = room.problem.settings;
+  settings.method = Method::DampedLeastSquares;
+  VelocityResolver resolver(settings);
   RateStep step;
   const Eigen::VectorXd taskRate = Eigen::Vector2d(0.1, 0.05);
   Eigen::VectorXd q(room.problem.model.dof());
   int activeRows = 0;
   const auto pass = [&] {
+    obstacles = room.obstacles;  // the same sizes, so no allocation
     for (int k = 0; k < run.size(); k += 10) {
       q = run.history.q().col(k);
       for (Obstacle& obstacle : obstacles)
