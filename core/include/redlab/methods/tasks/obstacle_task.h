@@ -52,7 +52,9 @@ double obstacleClearance(const ArmModel& model, const Eigen::VectorXd& q,
 /// with J_ci = -u_i^T J_xci (Eq. 2.109-2.110), z-dot^d = -u_i^T x-dot_o so that
 /// z-dot = -u^T (J_xc q-dot - x-dot_o) = 0 (Eq. 2.106-2.108), and weight `weight` while the
 /// pair is active (d_ci < r_o), 0 otherwise. For Example 2.9 (one obstacle, only link 2
-/// guarded) the rows of links 1 and 3 stay zero, as in Eq. 2.119.
+/// guarded) the rows of links 1 and 3 stay zero, as in Eq. 2.119. The block lists its active
+/// rows (TaskBlock::listsRows); under ClampToLink, an environment that brings a broad phase
+/// (broad_phase.h) has only the pairs it names measured, which leaves the same rows.
 class ObstacleAvoidanceTask final : public AdditionalTask {
  public:
   /// `recoveryGain` k_r >= 0 (1/s) adds k_r (r_o - d_i) to the desired rate of separation of
