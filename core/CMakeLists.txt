@@ -2,6 +2,7 @@
 # when installed for other projects (cmake/install.cmake says why).
 add_library(redlab_core STATIC
   src/kinematics/arm_model.cpp
+  src/kinematics/arm_reach.cpp
   src/kinematics/jacobian_analysis.cpp
   src/kinematics/kinematics.cpp
   src/kinematics/manipulability.cpp

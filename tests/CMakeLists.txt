@@ -76,6 +76,9 @@ add_executable(core_tests
   core/session/run_summary_scale_test.cpp
   core/session/planned_run_test.cpp
   core/session/start_posture_test.cpp
+  core/session/cycles_and_status_test.cpp
+  core/motion/cycle_rounding_test.cpp
+  core/motion/circle_fit_test.cpp
   core/motion/trajectory_recording_test.cpp
   core/motion/run_report_test.cpp
   core/motion/trajectory_saturation_test.cpp

@@ -13,6 +13,7 @@
 #include "cli/run_text_report.h"
 #include "cli/scenario_argument.h"
 #include "redlab/motion/integrator_names.h"
+#include "redlab/motion/trajectory_path.h"
 #include "redlab/scenario/scenario.h"
 #include "redlab/text/number_format.h"
 
@@ -37,10 +38,11 @@ void applyOverrides(const RunOptions& options, Scenario& scenario) {
                                       std::to_string(*options.steps));
     scenario.plan.intervals = *options.steps;
     const TrajectoryPath& path = scenario.plan.path;
-    if (path.type == PathType::Circle && scenario.plan.intervals % path.cycles != 0)
-      throw InputError("--steps", "N = " + std::to_string(scenario.plan.intervals) +
-                                      " must be a multiple of the circle's cycles K = " +
-                                      std::to_string(path.cycles));
+    if (path.type == PathType::Circle) {
+      const std::string problem = cyclesMultipleProblem(scenario.plan.intervals, path.cycles);
+      if (!problem.empty())
+        throw InputError("--steps", problem);
+    }
     // Along a path alpha is not used.
     if (path.type == PathType::Line && scenario.plan.deceleration > scenario.plan.intervals)
       throw InputError("--steps", "N = " + std::to_string(scenario.plan.intervals) +

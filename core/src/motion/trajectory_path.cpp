@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "redlab/math_constants.h"
 
@@ -29,6 +30,66 @@ const char* pathTypeKey(PathType type) {
 
 const char* circleDirectionKey(CircleDirection direction) {
   return direction == CircleDirection::CounterClockwise ? "ccw" : "cw";
+}
+
+long long roundUpToCycles(long long intervals, int cycles) {
+  if (cycles < 1)
+    return intervals;
+  const long long remainder = intervals % cycles;
+  return remainder == 0 ? intervals : intervals + (cycles - remainder);
+}
+
+std::string cyclesMultipleProblem(long long intervals, int cycles) {
+  if (cycles < 1 || intervals % cycles == 0)
+    return {};
+  // Each cycle must end on a step, so that the drift |q - q_1| is read at the cycle's end.
+  const long long above = roundUpToCycles(intervals, cycles);
+  const long long below = above - cycles;
+  std::string nearest =
+      below > 0 ? wholeNumber(below) + " or " + wholeNumber(above) : wholeNumber(above);
+  return "N = " + wholeNumber(intervals) + " must be a multiple of K = " + wholeNumber(cycles) +
+         ": " + nearest;
+}
+
+std::string cyclesRoundingNote(long long from, long long to, int cycles) {
+  return "N = " + wholeNumber(from) + " rounded up to " + wholeNumber(to) +
+         ", a multiple of K = " + wholeNumber(cycles) + ", so that each cycle ends on a step";
+}
+
+CircleFit fitCircleToReach(const Eigen::Vector2d& start, const Eigen::Vector2d& centre,
+                           double inner, double outer) {
+  CircleFit fit;
+  fit.wantedRadius = (centre - start).norm();
+  fit.radius = fit.wantedRadius;
+  fit.centre = centre;
+  if (!(fit.wantedRadius > 0.0))
+    return fit;
+  // c(rho) = x_1 + rho u. With s = x_1 and b = s.u: |c|^2 = |s|^2 + 2 rho b + rho^2.
+  const Eigen::Vector2d u = (centre - start) / fit.wantedRadius;
+  const double s2 = start.squaredNorm();
+  const double b = start.dot(u);
+  const auto fits = [&](double rho) {
+    const double c = (start + rho * u).norm();
+    const double slack = 1e-12 * (1.0 + std::sqrt(s2));  // rounding, not a margin
+    return c + rho <= outer + slack && std::abs(c - rho) >= inner - slack;
+  };
+  double top = fit.wantedRadius;
+  // |c| + rho = R  <=>  rho = (R^2 - |s|^2) / (2 (R + b)); |c| + rho never falls as rho grows.
+  if (std::isfinite(outer) && outer + b > 0.0)
+    top = std::min(top, std::max(0.0, (outer * outer - s2) / (2.0 * (outer + b))));
+  if (inner > 0.0 && !fits(top)) {
+    // |c| - rho never rises with rho, and rho - |c| stays below the inner radius up to `top`:
+    // only the circles that keep the hole outside fit, up to |c| - rho = inner.
+    const double denominator = 2.0 * (inner - b);
+    if (denominator > 0.0)
+      top = std::min(top, std::max(0.0, (s2 - inner * inner) / denominator));
+  }
+  if (top < fit.wantedRadius) {
+    fit.radius = top;
+    fit.centre = start + top * u;
+    fit.shrunk = true;
+  }
+  return fit;
 }
 
 std::optional<PathIssue> findPathIssue(const TrajectoryPath& path, const Eigen::Vector2d& start,
@@ -61,11 +122,8 @@ std::optional<PathIssue> findPathIssue(const TrajectoryPath& path, const Eigen::
       if (path.cycles < 1)
         return PathIssue{"path.cycles",
                          "must be a whole number >= 1, got " + wholeNumber(path.cycles)};
-      if (intervals % path.cycles != 0)
-        return PathIssue{"trajectory.intervals",
-                         "N = " + wholeNumber(intervals) +
-                             " must be a multiple of the cycles K = " + wholeNumber(path.cycles) +
-                             " (each cycle ends on a step)"};
+      if (std::string problem = cyclesMultipleProblem(intervals, path.cycles); !problem.empty())
+        return PathIssue{"trajectory.intervals", std::move(problem)};
       return std::nullopt;
     }
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "redlab/kinematics/arm_reach.h"
 #include "scenario/scenario_reader_detail.h"
 
 namespace redlab::scenario_detail {
@@ -52,36 +53,6 @@ Joint readJoint(const Field& field, WarningList& warnings) {
   return joint;
 }
 
-// An upper bound on |tip| over all postures: revolute links count their length; a prismatic
-// link counts the largest |l + q| its limits allow, and makes the reach unbounded when a side
-// is unlimited. Revolute limits are not used, so this only rules out targets that no posture
-// can reach.
-double maximumReach(const ArmModel& arm) {
-  double reach = 0.0;
-  for (const Joint& joint : arm.joints) {
-    if (joint.type == JointType::Revolute) {
-      reach += joint.length;
-      continue;
-    }
-    if (!joint.limits || !joint.limits->twoSided())
-      return kInfinity;
-    reach += std::max(std::abs(joint.length + joint.limits->lower),
-                      std::abs(joint.length + joint.limits->upper));
-  }
-  return reach;
-}
-
-// A chain of revolute joints reaches the annulus max(0, 2 l_max - L) <= |x| <= L: the longest
-// link cannot fold back further than the others reach.
-double minimumReach(const ArmModel& arm) {
-  if (arm.revoluteCount() != arm.dof())
-    return 0.0;
-  double longest = 0.0;
-  for (const Joint& joint : arm.joints)
-    longest = std::max(longest, joint.length);
-  return std::max(0.0, 2.0 * longest - arm.totalLength());
-}
-
 }  // namespace
 
 ArmModel readArm(const Field& field, WarningList& warnings) {
@@ -108,12 +79,13 @@ ArmModel readArm(const Field& field, WarningList& warnings) {
 
 std::string reachProblem(const ArmModel& arm, const Eigen::Vector2d& point) {
   const double distance = point.norm();
-  const double farthest = maximumReach(arm);
+  const ReachAnnulus reach = reachAnnulus(arm);
+  const double farthest = reach.outer;
   if (distance > farthest + kReachMargin)
     return "the point is " + formatNumber(distance) +
            " m from the base, beyond the arm's reach of " + formatNumber(farthest) +
            " m (link lengths plus the prismatic joints' limits)";
-  const double nearest = minimumReach(arm);
+  const double nearest = reach.inner;
   if (distance < nearest - kReachMargin)
     return "the point is " + formatNumber(distance) +
            " m from the base, inside the circle of radius " + formatNumber(nearest) +

@@ -74,6 +74,7 @@ EditOutcome LabSession::apply(const SceneEdit& edit) {
       reportUnusableScene(outcome.error);
     return outcome;
   }
+  setStatusNote(effects.note);
   // Whatever was being planned was planned for the scene before this edit.
   const bool wasPlanning = planning();
   invalidatePlanning();
@@ -100,7 +101,7 @@ EditOutcome LabSession::apply(const SceneEdit& edit) {
   if (effects.arm) {
     // Joint gauges, plots, ghosts and the solvers are all sized by the joints.
     sceneReplaced();
-    const std::string arm = "Arm: " + std::to_string(model().dof()) + " joints";
+    const std::string arm = armStatus();
     if (mode() != RunMode::Trajectory)
       setStatus(arm + "; plan a run to try it", false);
     else if (!openWithRun())
@@ -109,12 +110,6 @@ EditOutcome LabSession::apply(const SceneEdit& edit) {
   }
   afterEdit(effects, wasPlanning);
   return outcome;
-}
-
-std::string LabSession::waitsForPlan() const {
-  return "N = " + std::to_string(scenario().plan.intervals) + " is above " +
-         std::to_string(kMaxAutoReplanIntervals) +
-         ", the most planned without a click: press Plan to see the run";
 }
 
 bool LabSession::openWithRun() {
@@ -182,6 +177,9 @@ void LabSession::afterEdit(const EditEffects& effects, bool replanAwaited) {
   const bool keepCursor = mode() == RunMode::Trajectory && trajectory().has_value();
   if (effects.plan) {
     changes_ |= kSceneChanged;
+    if (mode() == RunMode::Trajectory && !replanAwaited &&
+        scenario().plan.intervals > kMaxAutoReplanIntervals)
+      setStatus(waitsForPlan(), false);  // the run on screen is stale and no re-plan comes
     // A shown run waits for Plan (or the run controls' pause) after a plan edit, but a run
     // being planned was asked for: it is planned again, with the new T, N, alpha.
     if (replanAwaited)
@@ -224,6 +222,7 @@ std::string LabSession::restore(const SceneSnapshot& snapshot) {
       planning();
   invalidatePlanning();
   scene_ = std::move(candidate);
+  setStatusNote(std::string());
   if (scene_.mode == RunMode::Trajectory)
     scene_.mode = RunMode::Live;
   if (heldJoint_ >= model().dof())
@@ -233,10 +232,13 @@ std::string LabSession::restore(const SceneSnapshot& snapshot) {
   rebuildGhosts(false);
   refreshDerived();
   changes_ |= kSceneChanged | kModeChanged;
-  if (rerun)
+  if (rerun) {
     runPlan(true);  // re-run: the restored scene's trajectory
-  else
+  } else {
     changes_ |= kFrameChanged;
+    // The status described the scene before ("Arm: 4 joints"): say what is there now.
+    setStatus(armStatus(), false);
+  }
   return {};
 }
 

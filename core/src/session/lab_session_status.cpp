@@ -7,11 +7,13 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "redlab/methods/method_description.h"
 #include "redlab/methods/tasks/joint_limit_task.h"
 #include "redlab/methods/tasks/obstacle_task.h"
+#include "redlab/session/lab_defaults.h"
 #include "redlab/session/lab_session.h"
 #include "redlab/text/number_format.h"
 
@@ -22,6 +24,22 @@ namespace {
 constexpr double kStuckSingularValue = 1e-2;
 
 }  // namespace
+
+std::string LabSession::waitsForPlan(long long intervals) {
+  // Above the limit a keystroke does not start a run of minutes; the click it waits for is named.
+  return "N = " + std::to_string(intervals) + ": press Plan (" + kPlanShortcut + ") to plan";
+}
+
+std::string LabSession::armStatus() const {
+  return "Arm: " + std::to_string(model().dof()) + " joints";
+}
+
+void LabSession::setStatusNote(std::string note) {
+  if (note == statusNote_)
+    return;
+  statusNote_ = std::move(note);
+  changes_ |= kStatusChanged;
+}
 
 std::string LabSession::augmentedRowsHint() const {
   if (!methodInfo(settings().method).needsRedundancyRows)
@@ -75,6 +93,7 @@ std::string LabSession::stuckMessage() const {
   // The links an obstacle holds first, then the joints at a limit, then the drag.
   std::vector<std::string> holds;
   std::vector<std::string> joints;
+  std::vector<ObstacleHold> obstacleHolds;
   auto add = [](std::vector<std::string>& list, std::string hold) {
     if (std::find(list.begin(), list.end(), hold) == list.end())
       list.push_back(std::move(hold));
@@ -88,8 +107,7 @@ std::string LabSession::stuckMessage() const {
         // One row per (obstacle, link) pair, obstacle-major (obstacle_task.h).
         for (int row = 0; row < block.rows(); ++row)
           if (block.weights[row] > 0.0)
-            add(holds,
-                "link " + std::to_string(row % n + 1) + " held by O" + std::to_string(row / n + 1));
+            obstacleHolds.push_back({row % n, row / n});
       } else if (dynamic_cast<const JointLimitTask*>(tasks[t].get())) {
         for (int i = 0; i < block.rows() && i < n; ++i) {
           const std::optional<JointLimits>& limits = model().joints[i].limits;
@@ -105,6 +123,8 @@ std::string LabSession::stuckMessage() const {
       }
     }
   }
+  if (!obstacleHolds.empty())
+    holds.push_back(describeObstacleHolds(std::move(obstacleHolds)));
   if (heldJoint_ >= 0)
     add(joints, "q" + std::to_string(heldJoint_ + 1) + " held by the pose drag");
   holds.insert(holds.end(), joints.begin(), joints.end());

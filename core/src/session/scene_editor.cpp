@@ -4,10 +4,12 @@
 #include <cmath>
 #include <exception>
 
+#include "redlab/kinematics/arm_reach.h"
 #include "redlab/kinematics/kinematics.h"
 #include "redlab/methods/method_description.h"
 #include "redlab/methods/task_description.h"
 #include "redlab/methods/velocity_resolver.h"
+#include "redlab/motion/trajectory_path.h"
 #include "redlab/session/arm_editing.h"
 #include "redlab/session/lab_defaults.h"
 #include "redlab/text/number_format.h"
@@ -372,8 +374,11 @@ struct EditVisitor {
     if (!std::isfinite(e.deceleration) || e.deceleration <= 0.0)
       return fail("alpha must be a number > 0");
     TrajectoryPlan& plan = scenario().plan;
+    int intervals = e.intervals;
+    if (plan.path.type == PathType::Circle && !roundToCycles(plan.path.cycles, intervals))
+      return false;
     plan.period = e.period;
-    plan.intervals = e.intervals;
+    plan.intervals = intervals;
     plan.deceleration = e.deceleration;
     plan.integrator = e.integrator;
     effects.plan = true;
@@ -393,11 +398,64 @@ struct EditVisitor {
     return true;
   }
 
+  // The app rounds an N that K does not divide up to the next multiple (a file and the CLI
+  // refuse it instead), within the file format's bound, and says so in the edit's note.
+  bool roundToCycles(int cycles, int& intervals) {
+    const long long rounded = roundUpToCycles(intervals, cycles);
+    if (rounded == intervals)
+      return true;
+    if (rounded > kMaxPlanIntervals)
+      return fail("trajectory.intervals: " + cyclesMultipleProblem(intervals, cycles));
+    addNote(cyclesRoundingNote(intervals, rounded, cycles));
+    intervals = static_cast<int>(rounded);
+    return true;
+  }
+
+  void addNote(const std::string& note) {
+    effects.note += (effects.note.empty() ? "" : "\n") + note;
+  }
+
   bool operator()(const edit::SetPath& e) {
-    if (!placePath(e.path, scenario().plan.initialPosture))
+    TrajectoryPath path = e.path;
+    const int intervalsBefore = scenario().plan.intervals;
+    if (path.type == PathType::Circle) {
+      if (path.cycles >= 1 && !roundToCycles(path.cycles, scenario().plan.intervals))
+        return false;
+      if (e.fitToReach)
+        fitToReach(path);
+    }
+    if (!placePath(path, scenario().plan.initialPosture)) {
+      scenario().plan.intervals = intervalsBefore;  // this edit is applied in place
+      effects.note.clear();
       return false;
+    }
     effects.path = true;
     return true;
+  }
+
+  // Path > Circle around the target: a circle that leaves the reach becomes the largest through
+  // x_1 that fits, so that the menu gives a circle rather than a refusal.
+  void fitToReach(TrajectoryPath& circle) {
+    const Eigen::Vector2d x1 =
+        forwardKinematics(model(), scenario().plan.initialPosture, TaskSpace::Position).head<2>();
+    const ReachAnnulus reach = reachAnnulus(model());
+    if ((circle.centre - x1).norm() < kMinPathSize) {
+      // The target is x_1 itself (an arm at rest on it): the circle goes round a point a
+      // quarter of the arm's length toward the base instead, and shrinks from there.
+      const Eigen::Vector2d inward = x1.norm() > 0.0 ? Eigen::Vector2d(-x1.normalized())
+                                                     : Eigen::Vector2d(-1.0, 0.0);
+      circle.centre = x1 + 0.25 * model().totalLength() * inward;
+      addNote("Circle: the target is the start x_1, so the circle goes round a point " +
+              formatNumber(0.25 * model().totalLength()) + " m toward the base");
+    }
+    const CircleFit fit = fitCircleToReach(x1, circle.centre, reach.inner, reach.outer);
+    if (!fit.shrunk || !(fit.radius >= kMinPathSize))
+      return;  // fits already, or nothing fits: the check names the problem
+    circle.centre = fit.centre;
+    const std::string inner = reach.inner > 0.0 ? formatNumber(reach.inner) + " m <= " : "";
+    addNote("Circle: radius " + formatNumber(fit.wantedRadius) + " m leaves the reach " + inner +
+            "|x| <= " + formatNumber(reach.outer) + " m; took " + formatNumber(fit.radius) +
+            " m, the largest through x_1 that fits");
   }
 
   bool operator()(const edit::StartFromLivePosture&) {

@@ -147,8 +147,13 @@ TEST(PathEdit, APathTheFileWouldRefuseIsRefusedNamingTheField) {
   circle.centre = Eigen::Vector2d(4.0, 0.0);  // the far side leaves the reach
   EXPECT_EQ(refusal(circle).rfind("path.centre: ", 0), 0u);
   circle.centre = Eigen::Vector2d(0.6, 0.5);
-  circle.cycles = 7;  // N = 1000 is no multiple of 7
-  EXPECT_EQ(refusal(circle).rfind("trajectory.intervals: ", 0), 0u);
+  // N = 1000 is no multiple of K = 7: the app rounds N up (a file refuses it instead).
+  circle.cycles = 7;
+  const SceneSnapshot unrounded = session.snapshot();
+  ASSERT_TRUE(session.apply(edit::SetPath{circle}).ok());
+  EXPECT_EQ(session.scenario().plan.intervals % 7, 0);
+  EXPECT_LT(session.scenario().plan.intervals, before.plan.intervals + 7);
+  ASSERT_TRUE(session.restore(unrounded).empty());
   circle.cycles = 0;
   EXPECT_EQ(refusal(circle).rfind("path.cycles: ", 0), 0u);
   // An orientation task beside the position task is no obstacle to a path.

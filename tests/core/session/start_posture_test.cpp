@@ -217,7 +217,8 @@ TEST(StartPosture, AboveTheAutoReplanLimitOpeningWaitsForPlan) {
   EXPECT_FALSE(session.trajectory().has_value());
   EXPECT_FALSE(session.planning());
   EXPECT_NE(session.status().find("press Plan"), std::string::npos) << session.status();
-  EXPECT_NE(session.status().find(std::to_string(kMaxAutoReplanIntervals)), std::string::npos);
+  EXPECT_NE(session.status().find(LabSession::waitsForPlan(file.plan.intervals)),
+            std::string::npos);
 }
 
 TEST(StartPosture, AboveTheLimitPlanFromTheCurrentPostureSetsTheStartAndWaitsForPlan) {

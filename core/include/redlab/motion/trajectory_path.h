@@ -50,6 +50,34 @@ struct PathIssue {
   std::string problem{};
 };
 
+/// The smallest N >= `intervals` that `cycles` (K >= 1) divides: N rounded up so that each of
+/// the K cycles ends on a step (the app rounds an N so, a file and the CLI refuse it).
+long long roundUpToCycles(long long intervals, int cycles);
+/// Why N = `intervals` cannot run K = `cycles` circles, naming the nearest multiples of K
+/// ("N = 1000 must be a multiple of K = 3: 999 or 1002"); empty when K divides N.
+std::string cyclesMultipleProblem(long long intervals, int cycles);
+
+/// A note for the status line that N was rounded up from `from` to `to` for K cycles.
+std::string cyclesRoundingNote(long long from, long long to, int cycles);
+
+/// A circle through x_1 made to fit an arm's reach: its centre and radius |x_1 - c|.
+struct CircleFit {
+  Eigen::Vector2d centre{Eigen::Vector2d::Zero()};
+  double radius{0.0};
+  double wantedRadius{0.0};  ///< |x_1 - c| of the circle asked for.
+  bool shrunk{false};        ///< The circle asked for left the reach.
+};
+
+/// The largest circle through `start` (x_1) whose centre lies on the ray from x_1 toward
+/// `centre`, of radius at most |x_1 - centre|, that keeps every point within the annulus
+/// inner <= |x| <= outer (reachAnnulus(), arm_reach.h): a point of the circle outside it is one
+/// that no posture reaches, so the run would end stretched short of its path. Its farthest point
+/// from the base is |c| + rho and its nearest | |c| - rho |, which both grow or shrink with rho
+/// monotonically as c moves along the ray, so the bound is found in closed form. A radius below
+/// kMinPathSize means no circle fits there (x_1 on the annulus's edge, facing out).
+CircleFit fitCircleToReach(const Eigen::Vector2d& start, const Eigen::Vector2d& centre,
+                           double inner, double outer);
+
 /// Checks a path (other than a line) against its start x_1 and the plan's N: points and
 /// centre finite, a polyline with at least one point and a length of at least kMinPathSize,
 /// a circle of radius at least kMinPathSize, K >= 1 and N a multiple of K. nullopt when fine.

@@ -26,6 +26,9 @@ inline constexpr double kLabLinkThickness = kDefaultLinkThickness;
 inline constexpr int kMaxLabIntervals = kMaxPlanIntervals;
 /// Compare mode: at most this many variants beside the scene's own method.
 inline constexpr std::size_t kMaxVariants = 4;
+/// The app's shortcut for Run > Plan trajectory, in QKeySequence's portable text: the menu
+/// binds it and the status line names it (LabSession::waitsForPlan()).
+inline constexpr const char* kPlanShortcut = "Ctrl+P";
 /// Seconds of live trace kept for the plots.
 inline constexpr double kTraceSeconds = 10.0;
 

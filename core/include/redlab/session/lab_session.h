@@ -154,6 +154,13 @@ class LabSession {
   /// end to word); empty otherwise.
   const std::vector<RunMessage>& runSummary() const;
   bool statusIsError() const { return statusIsError_; }
+  /// What the last edit changed beyond what it asked (N rounded up to a multiple of K, a circle
+  /// shrunk into the reach), shown above the status line until the next edit or undo; empty
+  /// when nothing.
+  const std::string& statusNote() const { return statusNote_; }
+  /// The status line's word that a run of `intervals` steps, above kMaxAutoReplanIntervals,
+  /// waits for Plan: "N = 200000: press Plan (Ctrl+P) to plan".
+  static std::string waitsForPlan(long long intervals);
   const FrameTiming& timing() const { return timing_; }
   /// Compare mode: the ghost arms of the scenario's variants (empty: compare mode is off).
   const std::vector<GhostArm>& ghosts() const { return compare_.ghosts(); }
@@ -249,8 +256,11 @@ class LabSession {
   /// Returns whether it planned.
   bool openWithRun();
   /// The status line's word that a run of this N waits for Plan.
-  std::string waitsForPlan() const;
+  std::string waitsForPlan() const { return waitsForPlan(scenario().plan.intervals); }
+  /// "Arm: 3 joints": the arm as it now is, after an arm edit and after an undo or redo.
+  std::string armStatus() const;
   void setStatus(std::string message, bool error);
+  void setStatusNote(std::string note);
   /// The status line becomes the summary of the run on screen.
   void showRunSummary();
   /// True when the status line already says `message` (as text, not the run's summary).
@@ -307,6 +317,7 @@ class LabSession {
   CompareArms compare_;
   // The status line.
   std::string status_;
+  std::string statusNote_;
   bool statusIsError_{false};
   bool statusDescribesRun_{false};       ///< The status is the summary of the run on screen.
   bool statusDescribesPlanning_{false};  ///< The status says a job is being planned.

@@ -108,7 +108,8 @@ struct SetCostParameters {
   double p{6.0};
   double stepGain{1.0};
 };
-/// T, N, alpha and the integrator of Sec. 2.3.
+/// T, N, alpha and the integrator of Sec. 2.3. Along a circle an N that its K does not divide
+/// is rounded up to the next multiple of K, as SetPath does.
 struct SetPlan {
   double period{10.0};
   int intervals{1000};
@@ -118,8 +119,13 @@ struct SetPlan {
 /// The path of the planned run: the straight line, a polyline (drawn, or a vertex dragged) or
 /// a circle (its centre dragged). Checked as a file's path would be (findScenarioPathIssue()),
 /// from the start posture, where a run starts; a shown run is run again along it.
+/// For a circle whose K does not divide N, N is rounded up to the next multiple of K (said in
+/// EditEffects::note), where a file would be refused.
 struct SetPath {
   TrajectoryPath path{};
+  /// A circle that leaves the arm's reach is first shrunk to the largest that fits, its centre
+  /// moved toward x_1 (fitCircleToReach()), and the note says so; else it is refused.
+  bool fitToReach{false};
 };
 /// Compare mode: the scene's current method and parameters as one more variant.
 struct AddVariant {

@@ -22,6 +22,9 @@ struct EditEffects {
   bool plan{false};          ///< T, N, alpha or the integrator (a shown run is not re-run).
   bool path{false};          ///< The path of the run (a shown run is run again along it).
   bool start{false};         ///< The start posture of every planned run.
+  /// What the edit changed beyond what it asked, for the status line (N rounded up to a
+  /// multiple of the circle's cycles, a circle shrunk into the reach); empty when nothing.
+  std::string note{};
 };
 
 /// Applies `edit` to `scene`. On failure returns false, sets `error` (naming the field) and

@@ -4,11 +4,26 @@
 /// stood (moved less than a millimetre) for a second while it is more than a millimetre short
 /// of its target, and the status line says so when it comes to rest and once a second after.
 
+#include <string>
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "redlab/motion/live_step.h"
 
 namespace redlab {
+
+/// An obstacle whose avoidance row holds a link of a stuck arm (both 0-based).
+struct ObstacleHold {
+  int link{0};
+  int obstacle{0};
+};
+
+/// The holds as the stuck message words them, each pair once: links in a row held by the same
+/// obstacles share a range ("links 30–32 held by O1 and O2"), more than three obstacles are
+/// counted with the first three named ("held by 14 obstacles: O1, O2, O3, …"), and past three
+/// such groups the rest is counted ("12 more links held"). Empty for no holds.
+std::string describeObstacleHolds(std::vector<ObstacleHold> holds);
 
 /// Whether the live arm stands short of its target, and when to say so again.
 class StuckWatch {
