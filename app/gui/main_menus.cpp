@@ -19,6 +19,7 @@
 #include "help_texts.h"
 #include "main_window.h"
 #include "redlab/session/arm_editing.h"
+#include "redlab/session/lab_defaults.h"
 
 namespace redlab::gui {
 
@@ -102,7 +103,7 @@ void MainMenus::buildRunMenu() {
                  [this] { showResult_(files_.resetToLoadedScene()); });
   run->addAction(
       "Plan trajectory", this, [this, &document] { showResult_(document.planTrajectory()); },
-      QKeySequence(Qt::CTRL + Qt::Key_P));
+      QKeySequence(QString::fromLatin1(kPlanShortcut)));
   // Trajectory mode always plans from the scene's start posture; this is the one way to make
   // it the posture the live loop reached instead (undoable, and kept by Save).
   run->addAction("Plan from the &current posture", this,

@@ -109,9 +109,11 @@ void SceneDocument::dropUnwantedWork() {
 
 QString SceneDocument::statusMessage() const {
   const std::vector<RunMessage>& summary = session_.runSummary();
-  if (!summary.empty())
-    return RunSummaryText::line(summary);
-  return QString::fromStdString(session_.status());
+  const QString status =
+      summary.empty() ? QString::fromStdString(session_.status()) : RunSummaryText::line(summary);
+  // What the last edit changed beyond what it asked stays above, until the next edit.
+  const QString note = QString::fromStdString(session_.statusNote());
+  return note.isEmpty() || status.isEmpty() ? note + status : note + "\n" + status;
 }
 
 QString SceneDocument::setLinkLength(int joint, double length) {
@@ -122,8 +124,8 @@ QString SceneDocument::setLinkLength(int joint, double length) {
   return setArm(arm);
 }
 
-QString SceneDocument::setPath(const TrajectoryPath& path) {
-  const QString refused = request(edit::SetPath{path});
+QString SceneDocument::setPath(const TrajectoryPath& path, bool fitToReach) {
+  const QString refused = request(edit::SetPath{path, fitToReach});
   if (!refused.isEmpty() || mode() == RunMode::Trajectory || path.type == PathType::Line)
     return refused;
   return planTrajectory();

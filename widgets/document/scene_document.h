@@ -150,8 +150,9 @@ class SceneDocument : public QObject {
   /// The fixed length of one link (0-based), the rest of the arm as it is.
   QString setLinkLength(int joint, double length);
   /// The run's path; from live or rates mode the app then plans it, since a path is only
-  /// followed by a planned run.
-  QString setPath(const TrajectoryPath& path);
+  /// followed by a planned run. `fitToReach`: a circle that leaves the reach is shrunk to the
+  /// largest that fits (edit::SetPath), and the status says so.
+  QString setPath(const TrajectoryPath& path, bool fitToReach = false);
   QString setMethod(Method method) { return request(edit::SetMethod{method}); }
   QString setSettings(const ResolverSettings& settings) {
     return request(edit::SetSettings{settings});

@@ -264,13 +264,18 @@ void RunControls::refreshStaleness() {
                               .arg(QString::fromStdString(formatNumber(planOfRun_.period)))
                               .arg(planOfRun_.intervals)
                               .arg(QString::fromStdString(formatNumber(planOfRun_.deceleration)));
+  // Above the limit nothing plans without a click: the button says which click it waits for,
+  // in the words of the status line, whether a stale run is on screen or none at all.
+  const int intervals = document_.scenario().plan.intervals;
+  const bool waits = intervals > kMaxAutoReplanIntervals && (stale || !document_.trajectory());
+  const QString waitsText = QString::fromStdString(LabSession::waitsForPlan(intervals));
   const QString when =
-      document_.scenario().plan.intervals <= kMaxAutoReplanIntervals
+      intervals <= kMaxAutoReplanIntervals
           ? QString("It re-plans %1 ms after an edit in trajectory mode; click to plan now.")
                 .arg(kReplanDelayMs)
-          : QString("Above N = %1 it waits for a click on Plan (a long run takes a while).")
-                .arg(kMaxAutoReplanIntervals);
-  plan_->setToolTip(stale ? planned + when : QString(kPlanTip));
+          : waitsText;
+  plan_->setToolTip(stale ? planned + when : waits ? waitsText : QString(kPlanTip));
+  plan_->setStatusTip(waits ? waitsText : QString());
 }
 
 void RunControls::showResult(const QString& problem) {

@@ -161,7 +161,11 @@ TEST_F(RunControlsTest, ALongRunWaitsForPlanInsteadOfHoldingTheWindow) {
   EXPECT_FALSE(controls().replansByItself());
   QTest::qWait(RunControls::kReplanDelayMs + 200);
   EXPECT_EQ(runs.count(), 0) << "no run of 10^5 + 1 steps started by a keystroke";
-  EXPECT_TRUE(controls().planButton()->toolTip().contains("waits for a click on Plan"));
+  // The button says which click it waits for, in the status line's words.
+  const QString waits =
+      QString::fromStdString(LabSession::waitsForPlan(kMaxAutoReplanIntervals + 1));
+  EXPECT_TRUE(controls().planButton()->toolTip().contains(waits))
+      << controls().planButton()->toolTip().toStdString();
   // Back under the bound, the edit re-plans by itself again.
   type(controls().intervalsField(), "500");
   EXPECT_TRUE(controls().replansByItself());
