@@ -27,6 +27,7 @@ add_library(redlab_widgets STATIC
   canvas/canvas_path_painting.cpp
   canvas/canvas_path_cache.cpp
   canvas/label_placement.cpp
+  canvas/joint_size.cpp
   controls/joint_gauge.cpp
   controls/number_list.cpp
   controls/number_field.cpp

@@ -144,7 +144,7 @@ void MainWindow::buildLayout() {
 
   status_ = new StatusLabel(2);
   // What is under the pointer is shown on the canvas itself (hover_line.h).
-  new HoverLine(*canvas_);
+  new HoverLine(*canvas_, *document_);
   readout_ = new StatusReadout(*document_, *canvas_);
   statusBar()->addWidget(status_, 1);
   statusBar()->addPermanentWidget(readout_, 1);  // both halves wrap when the text is large

@@ -34,6 +34,8 @@ add_executable(widget_tests
   panels/lesson_panel_test.cpp
   app/plan_from_current_test.cpp
   app/path_menu_test.cpp
+  app/hover_line_test.cpp
+  canvas/label_clearance_test.cpp
 )
 target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets redlab_test_support Qt5::Test
   GTest::gtest)

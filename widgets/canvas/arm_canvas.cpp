@@ -275,6 +275,7 @@ void ArmCanvas::paintEvent(QPaintEvent*) {
   if (!bannerText_.isEmpty())
     layers.drawBanner(bannerRect(), bannerText_, bannerOpacity_);
   jointLabels_ = layers.placedLabels();
+  obstacleLabels_ = layers.obstacleLabels();
   lastPaintMillis_ = 1e-6 * static_cast<double>(clock.nsecsElapsed());
 }
 

@@ -113,6 +113,8 @@ class ArmCanvas : public QWidget, private GestureHost {
 
   /// The boxes of the joint-rate (and null-space) labels of the last paint, in pixels.
   const std::vector<QRectF>& jointLabelRects() const { return jointLabels_; }
+  /// The boxes of the obstacles' names ("O1") of the last paint, in pixels.
+  const std::vector<QRectF>& obstacleLabelRects() const { return obstacleLabels_; }
   const ViewTransform& view() const { return view_; }
   /// The handle under a pixel (what a press there would drag).
   CanvasHandle handleAt(const QPointF& pixel) const;
@@ -222,6 +224,7 @@ class ArmCanvas : public QWidget, private GestureHost {
   std::unique_ptr<CanvasSignals> requests_;
   double lastPaintMillis_{0.0};
   std::vector<QRectF> jointLabels_;
+  std::vector<QRectF> obstacleLabels_;
 
   QMenu* legendMenu_{nullptr};
   QAction* legendAction_{nullptr};

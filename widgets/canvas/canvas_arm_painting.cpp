@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "canvas/canvas_painter.h"
+#include "canvas/joint_size.h"
 #include "controls/joint_gauge.h"
 #include "document/scene_document.h"
 #include "redlab/kinematics/kinematics.h"
@@ -120,8 +121,9 @@ void CanvasPainter::drawArm() {
       p_.drawLine(a, b);
     }
   }
-  // Joints: circles for revolute, squares (slider blocks) for prismatic.
-  const double r = sizes_.joint;
+  // Joints: circles for revolute, squares (slider blocks) for prismatic; smaller where the
+  // links on screen are short (joint_size.h).
+  const double r = jointRadius(sizes_.joint, model, q, view_);
   for (int i = 0; i < model.dof(); ++i) {
     const QPointF c = view_.toPixels(points.col(i));
     p_.setPen(QPen(style::kBlack, 2.5));

@@ -12,6 +12,7 @@
 
 #include "canvas/canvas_layout.h"
 #include "canvas/canvas_legend.h"
+#include "canvas/joint_size.h"
 #include "canvas/label_placement.h"
 #include "canvas/workspace_overlay.h"
 #include "document/scene_document.h"
@@ -198,18 +199,43 @@ LabelPlacer& CanvasPainter::labelPlacer() {
   const Eigen::Matrix2Xd points = framePoints(model, document_.posture());
   const double width = std::max(sizes_.link, view_.toPixels(SceneDocument::kLinkThickness));
   constexpr double kSpare = 3.0;
+  const double joint = jointRadius(sizes_.joint, model, document_.posture(), view_);
   for (int i = 0; i < model.dof(); ++i) {
     const bool prismatic = model.joints[i].type == JointType::Prismatic;
     labels_->avoidSegment(view_.toPixels(points.col(i)), view_.toPixels(points.col(i + 1)),
                           0.5 * (prismatic ? width + 6 : width) + kSpare);
     // A prismatic joint is a square of side 2.4 r: the disc around it.
     labels_->avoidDisc(view_.toPixels(points.col(i)),
-                       (prismatic ? 1.7 : 1.0) * sizes_.joint + 1.25 + kSpare);
+                       (prismatic ? 1.7 : 1.0) * joint + 1.25 + kSpare);
   }
-  labels_->avoidDisc(view_.toPixels(points.col(model.dof())), 1.3 * sizes_.joint + 1.25 + kSpare);
+  labels_->avoidDisc(view_.toPixels(points.col(model.dof())), 1.3 * joint + 1.25 + kSpare);
+  // An obstacle's body: a joint-rate label over it would hide what holds the arm.
+  for (const Obstacle& obstacle : document_.obstacles())
+    labels_->avoidDisc(view_.toPixels(obstacle.centre),
+                       view_.toPixels(obstacle.effectiveBodyRadius()) + kSpare);
   if (!legendBox_.isEmpty())
     labels_->avoidRect(legendBox_);
   return *labels_;
+}
+
+LabelPlacer CanvasPainter::markerPlacer() const {
+  LabelPlacer markers(QRectF(QPointF(0, 0), viewport_));
+  constexpr double kSpare = 2.0;
+  // drawTarget(): a ring of 12 px (15 hovered) with ticks 6 px beyond it.
+  if (document_.mode() != RunMode::Rates)
+    markers.avoidDisc(view_.toPixels(document_.target().head<2>()), 15.0 + 6.0 + kSpare);
+  if (document_.mode() == RunMode::Trajectory && document_.trajectory())
+    if (const std::optional<Eigen::Vector2d> desired =
+            document_.session().desiredPositionAtCursor())
+      markers.avoidDisc(view_.toPixels(*desired), 6.0 + kSpare);  // the x_d diamond
+  const ArmModel& model = document_.model();
+  const Eigen::Matrix2Xd points = framePoints(model, document_.posture());
+  const double joint = jointRadius(sizes_.joint, model, document_.posture(), view_);
+  for (int i = 0; i < model.dof(); ++i)
+    markers.avoidDisc(view_.toPixels(points.col(i)),
+                      (model.joints[i].type == JointType::Prismatic ? 1.7 : 1.0) * joint + kSpare);
+  markers.avoidDisc(view_.toPixels(points.col(model.dof())), 1.3 * joint + 1.25 + kSpare);
+  return markers;
 }
 
 }  // namespace redlab::gui

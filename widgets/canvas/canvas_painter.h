@@ -83,6 +83,9 @@ class CanvasPainter {
   /// The boxes of the joint-arrow labels drawn so far (rates and null-space direction), each
   /// clear of the links, the joints, the legend and the other labels.
   const std::vector<QRectF>& placedLabels() const { return placedLabels_; }
+  /// The boxes of the obstacles' names ("O2") drawn so far, each clear of the markers drawn
+  /// over them (markerPlacer()).
+  const std::vector<QRectF>& obstacleLabels() const { return obstacleLabels_; }
 
  private:
   /// The layout of this painter's viewport in its current font.
@@ -98,8 +101,12 @@ class CanvasPainter {
                        double radius);
   void drawLabel(const QPointF& at, const QString& text, const QColor& colour);
   void drawLabelIn(const QRectF& box, const QString& text, const QColor& colour);
-  /// The arm and the legend as places no label may cover (built on first use in a paint).
+  /// The arm, the obstacles' bodies and the legend as places no label may cover (built on
+  /// first use in a paint).
   LabelPlacer& labelPlacer();
+  /// The markers drawn after the obstacles (the target, x_d at the cursor, the joints and the
+  /// end-effector) as places an obstacle's name may not lie under.
+  LabelPlacer markerPlacer() const;
 
   QPainter& p_;
   const ViewTransform& view_;
@@ -110,6 +117,7 @@ class CanvasPainter {
   QRectF legendBox_{};
   std::optional<LabelPlacer> labels_;
   std::vector<QRectF> placedLabels_;
+  std::vector<QRectF> obstacleLabels_;
   std::optional<JacobianAnalysis> jacobian_;
 };
 

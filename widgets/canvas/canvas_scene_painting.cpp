@@ -1,5 +1,6 @@
 // The layers of CanvasPainter that show the scene around the arm: the obstacles with their
 // walls and critical points, the run's path (or the live trace) and the target.
+#include <QFontMetricsF>
 #include <QPainterPath>
 
 #include <algorithm>
@@ -8,8 +9,10 @@
 #include <vector>
 
 #include "canvas/canvas_painter.h"
+#include "canvas/label_placement.h"
 #include "document/scene_document.h"
 #include "redlab/kinematics/kinematics.h"
+#include "redlab/math_constants.h"
 #include "redlab/methods/tasks/obstacle_task.h"
 
 namespace redlab::gui {
@@ -39,6 +42,9 @@ void CanvasPainter::drawObstacles() {
   }
   const CollisionReport& report = document_.collisions();
   const auto& obstacles = document_.obstacles();
+  // The names go where no marker drawn later (the target, the arm's joints) lies over them.
+  LabelPlacer markers = markerPlacer();
+  const QFontMetricsF metrics(p_.font());
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const Obstacle& obstacle = obstacles[i];
     bool touched = false;
@@ -57,9 +63,19 @@ void CanvasPainter::drawObstacles() {
     p_.setBrush(touched ? style::kPurple : style::kObstacleBody);
     p_.setPen(QPen(touched ? style::kVermillion : QColor(90, 90, 90), touched ? 3.0 : 1.5));
     p_.drawEllipse(centre, body, body);
-    p_.setPen(style::kBlack);
-    p_.drawText(QRectF(centre.x() - 30, centre.y() - 10, 60, 20), Qt::AlignCenter,
-                QString("O%1").arg(i + 1));
+    const QString name = QString("O%1").arg(i + 1);
+    const QSizeF size(metrics.horizontalAdvance(name) + 6, metrics.height() + 4);
+    QRectF box(centre - QPointF(0.5 * size.width(), 0.5 * size.height()), size);
+    if (markers.isClear(box)) {
+      markers.avoidRect(box);
+      p_.setPen(style::kBlack);
+      p_.drawText(box, Qt::AlignCenter, name);
+    } else {
+      // Off its centre, on a white box: next to the body rather than under the marker.
+      box = markers.place(centre, size, -0.5 * kPi, 0.0);
+      drawLabelIn(box, name, style::kBlack);
+    }
+    obstacleLabels_.push_back(box);
     if (obstacle.velocity.norm() > 0.0) {
       const Eigen::Vector2d ahead = obstacle.centre + obstacle.velocity;  // one second ahead
       drawArrow(centre, view_.toPixels(ahead), style::kSkyBlue.darker(150), 2.5);
