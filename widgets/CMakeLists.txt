@@ -8,6 +8,7 @@ add_library(redlab_widgets STATIC
   document/scene_document.cpp
   plots/plot_series.cpp
   plots/plot_panel.cpp
+  plots/plot_export.cpp
   plots/plot_style.cpp
   panels/example_browser.cpp
   canvas/arm_canvas.cpp

@@ -36,6 +36,7 @@ add_executable(widget_tests
   app/path_menu_test.cpp
   app/hover_line_test.cpp
   canvas/label_clearance_test.cpp
+  plots/plot_export_test.cpp
 )
 target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets redlab_test_support Qt5::Test
   GTest::gtest)

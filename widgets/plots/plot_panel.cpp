@@ -1,7 +1,5 @@
 #include "plots/plot_panel.h"
 
-#include <QDir>
-#include <QFileInfo>
 #include <QShowEvent>
 #include <QTabWidget>
 #include <QVBoxLayout>
@@ -173,39 +171,6 @@ PlotKind PlotPanel::shownPlot() const {
   // The tabs were added in PlotKind's order, one per plot.
   const int index = tabs_->currentIndex();
   return index >= 0 && index < kPlotCount ? static_cast<PlotKind>(index) : PlotKind::JointPositions;
-}
-
-QString PlotPanel::exportPlot(PlotKind kind, const QString& path) {
-  const int index = static_cast<int>(kind);
-  const QString shownPath = QDir::toNativeSeparators(path);
-  const QString suffix = QFileInfo(path).suffix().toLower();
-  if (suffix != "png" && suffix != "pdf")
-    return tr("Cannot export the plot to %1: the file name must end in .png or .pdf")
-        .arg(shownPath);
-  if (stale_[index])
-    updateData(index);
-  // The slide is wider than the plot on screen: its curves are decimated for the slide's width
-  // (and again for the screen's after the export).
-  if (showsTrajectory())
-    resampleTrajectoryData(index, kExportWidth);
-  updateCursorLines();
-  QCustomPlot* plot = plots_[index];
-  // A slide's shape whatever the panel's (a strip under the canvas on screen): the plot is laid
-  // out at the logical size and drawn kExportScale larger, fonts and lines with it.
-  const int width = static_cast<int>(std::lround(kExportWidth / kExportScale));
-  const int height = static_cast<int>(std::lround(kExportHeight / kExportScale));
-  fitToHeight(plot, height);  // the slide has room for the legend and every tick
-  const bool written = suffix == "png" ? plot->savePng(path, width, height, kExportScale)
-                                       : plot->savePdf(path, width, height);
-  fitToHeight(plot, plot->height());
-  if (showsTrajectory()) {
-    resample_[index] = true;
-    scheduleReplot();
-  }
-  if (!written)
-    return tr("Could not write the plot to %1: check that the folder exists and is writable")
-        .arg(shownPath);
-  return {};
 }
 
 void PlotPanel::refreshNow() {

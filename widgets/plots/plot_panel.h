@@ -65,6 +65,9 @@ class PlotPanel : public QWidget {
   /// 16:9 shape), chosen by the suffix. Returns an empty string on success, else a sentence
   /// that names the path and the problem.
   QString exportPlot(PlotKind kind, const QString& path);
+  /// The line over an exported plot: the scene's title, the method and the time shown
+  /// ("Example 2.6 (PRR) - cc - t = 3.20 s"), so that a slide says what it is.
+  QString exportTitle() const;
   /// The quantity whose tab is in front.
   PlotKind shownPlot() const;
   /// Writes the plot in front, as exportPlot() does (File > Export plot).
