@@ -20,7 +20,7 @@ namespace {
 
 using testing::shippedScenario;
 
-bool contains(const std::string& text, const std::string& part) {
+bool saysPart(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
@@ -37,8 +37,8 @@ TEST(CyclesInTheApp, ANewKRoundsNUpAndSaysSo) {
   EXPECT_EQ(after % 3, 0);
   EXPECT_GT(after, before);
   EXPECT_LT(after - 3, before);
-  EXPECT_TRUE(contains(session.statusNote(), std::to_string(after))) << session.statusNote();
-  EXPECT_TRUE(contains(session.statusNote(), "K = 3")) << session.statusNote();
+  EXPECT_TRUE(saysPart(session.statusNote(), std::to_string(after))) << session.statusNote();
+  EXPECT_TRUE(saysPart(session.statusNote(), "K = 3")) << session.statusNote();
   // The rounded plan runs: each cycle ends on a step.
   ASSERT_TRUE(session.planTrajectory().empty()) << session.status();
   EXPECT_EQ(session.cyclePostures().size(), 3u);
@@ -60,7 +60,7 @@ TEST(CyclesInTheApp, AnNThatKDoesNotDivideIsRoundedUp) {
   ASSERT_TRUE(
       session.apply(edit::SetPlan{plan.period, asked, plan.deceleration, plan.integrator}).ok());
   EXPECT_EQ(session.scenario().plan.intervals, plan.intervals + cycles);
-  EXPECT_TRUE(contains(session.statusNote(), std::to_string(asked))) << session.statusNote();
+  EXPECT_TRUE(saysPart(session.statusNote(), std::to_string(asked))) << session.statusNote();
   // A saved scene reads back: its N is one the file accepts.
   EXPECT_NO_THROW(parseScenario(toJson(session.currentScenario()), "<saved>"));
 }
@@ -91,7 +91,7 @@ TEST(CyclesInTheApp, ACircleThatLeavesTheReachIsShrunkToFitWhenAsked) {
   EXPECT_LE(placed.centre.norm() + radius, reach.outer + 1e-9);
   EXPECT_LT(radius, (start - circle.centre).norm());
   EXPECT_GT(radius, 0.05);
-  EXPECT_TRUE(contains(session.statusNote(), "leaves the reach")) << session.statusNote();
+  EXPECT_TRUE(saysPart(session.statusNote(), "leaves the reach")) << session.statusNote();
   EXPECT_NO_THROW(parseScenario(toJson(session.currentScenario()), "<saved>"));
 }
 
@@ -110,7 +110,7 @@ TEST(CyclesInTheApp, ACircleAroundATargetAtTheStartGoesRoundAPointTowardTheBase)
   EXPECT_GT(radius, 0.01);
   // Toward the base: the centre is nearer the base than x_1.
   EXPECT_LT(placed.centre.norm(), start.norm());
-  EXPECT_TRUE(contains(session.statusNote(), "toward the base")) << session.statusNote();
+  EXPECT_TRUE(saysPart(session.statusNote(), "toward the base")) << session.statusNote();
 }
 
 TEST(StatusLine, AboveTheAutoReplanLimitAPlanEditSaysWhatItWaitsFor) {
@@ -123,7 +123,7 @@ TEST(StatusLine, AboveTheAutoReplanLimitAPlanEditSaysWhatItWaitsFor) {
       session.apply(edit::SetPlan{plan.period, large, plan.deceleration, plan.integrator}).ok());
   EXPECT_TRUE(session.runSummary().empty());
   EXPECT_EQ(session.status(), LabSession::waitsForPlan(large));
-  EXPECT_TRUE(contains(session.status(), "N = " + std::to_string(large) + ": press Plan (" +
+  EXPECT_TRUE(saysPart(session.status(), "N = " + std::to_string(large) + ": press Plan (" +
                                              kPlanShortcut + ") to plan"))
       << session.status();
 }
@@ -135,17 +135,17 @@ TEST(StatusLine, AfterAnUndoTheStatusDescribesTheArmAsItNowIs) {
   ArmModel longer = session.model();
   longer.joints.push_back(Joint{JointType::Revolute, 0.2, std::nullopt});
   ASSERT_TRUE(session.apply(edit::SetArm{longer}).ok());
-  EXPECT_TRUE(contains(session.status(), std::to_string(joints + 1) + " joints"))
+  EXPECT_TRUE(saysPart(session.status(), std::to_string(joints + 1) + " joints"))
       << session.status();
   ASSERT_TRUE(session.restore(before).empty());
   EXPECT_EQ(session.model().dof(), joints);
-  EXPECT_FALSE(contains(session.status(), std::to_string(joints + 1) + " joints"))
+  EXPECT_FALSE(saysPart(session.status(), std::to_string(joints + 1) + " joints"))
       << session.status();
-  EXPECT_TRUE(contains(session.status(), std::to_string(joints) + " joints")) << session.status();
+  EXPECT_TRUE(saysPart(session.status(), std::to_string(joints) + " joints")) << session.status();
 }
 
 // How often `part` occurs in `text`.
-int occurrences(const std::string& text, const std::string& part) {
+int timesSaid(const std::string& text, const std::string& part) {
   int count = 0;
   for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1))
     ++count;
@@ -163,10 +163,10 @@ TEST(StuckMessage, EachPairOnceAndLongListsSummarised) {
     holds.push_back({4, 2});
   }
   const std::string text = describeObstacleHolds(holds);
-  EXPECT_EQ(occurrences(text, "link 5 held by O3"), 1) << text;
-  EXPECT_EQ(occurrences(text, "links 30\u201332 held by 14 obstacles: O1, O2, O3, \u2026"), 1)
+  EXPECT_EQ(timesSaid(text, "link 5 held by O3"), 1) << text;
+  EXPECT_EQ(timesSaid(text, "links 30\u201332 held by 14 obstacles: O1, O2, O3, \u2026"), 1)
       << text;
-  EXPECT_EQ(occurrences(text, "O14"), 0) << text;
+  EXPECT_EQ(timesSaid(text, "O14"), 0) << text;
   EXPECT_LT(text.size(), 120u) << text;
   // Small lists are named in full, with each obstacle once per group.
   const std::string two = describeObstacleHolds({{0, 0}, {0, 1}, {1, 0}, {1, 1}, {3, 2}});
@@ -176,8 +176,8 @@ TEST(StuckMessage, EachPairOnceAndLongListsSummarised) {
   for (int link = 0; link < 32; link += 2)
     scattered.push_back({link, link % 5});
   const std::string many = describeObstacleHolds(scattered);
-  EXPECT_EQ(occurrences(many, " held by O"), 3) << many;
-  EXPECT_TRUE(contains(many, "13 more links held")) << many;
+  EXPECT_EQ(timesSaid(many, " held by O"), 3) << many;
+  EXPECT_TRUE(saysPart(many, "13 more links held")) << many;
   EXPECT_TRUE(describeObstacleHolds({}).empty());
 }
 
