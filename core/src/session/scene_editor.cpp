@@ -442,8 +442,8 @@ struct EditVisitor {
     if ((circle.centre - x1).norm() < kMinPathSize) {
       // The target is x_1 itself (an arm at rest on it): the circle goes round a point a
       // quarter of the arm's length toward the base instead, and shrinks from there.
-      const Eigen::Vector2d inward = x1.norm() > 0.0 ? Eigen::Vector2d(-x1.normalized())
-                                                     : Eigen::Vector2d(-1.0, 0.0);
+      const Eigen::Vector2d inward =
+          x1.norm() > 0.0 ? Eigen::Vector2d(-x1.normalized()) : Eigen::Vector2d(-1.0, 0.0);
       circle.centre = x1 + 0.25 * model().totalLength() * inward;
       addNote("Circle: the target is the start x_1, so the circle goes round a point " +
               formatNumber(0.25 * model().totalLength()) + " m toward the base");
