@@ -82,6 +82,9 @@ add_executable(core_tests
   core/session/recovery_gain_test.cpp
   core/session/joint_type_change_test.cpp
   core/scenario/scenario_group_test.cpp
+  core/session/cycles_and_status_test.cpp
+  core/motion/cycle_rounding_test.cpp
+  core/motion/circle_fit_test.cpp
   core/motion/trajectory_recording_test.cpp
   core/motion/run_report_test.cpp
   core/text/printable_text_test.cpp

@@ -8,6 +8,7 @@ add_library(redlab_widgets STATIC
   document/scene_document.cpp
   plots/plot_series.cpp
   plots/plot_panel.cpp
+  plots/plot_export.cpp
   plots/plot_style.cpp
   panels/example_browser.cpp
   canvas/arm_canvas.cpp
@@ -27,6 +28,7 @@ add_library(redlab_widgets STATIC
   canvas/canvas_path_painting.cpp
   canvas/canvas_path_cache.cpp
   canvas/label_placement.cpp
+  canvas/joint_size.cpp
   controls/joint_gauge.cpp
   controls/number_list.cpp
   controls/number_field.cpp

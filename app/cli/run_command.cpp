@@ -17,6 +17,7 @@
 #include "cli/stop_signals.h"
 #include "redlab/motion/integrator_names.h"
 #include "redlab/motion/path_gain_stability.h"
+#include "redlab/motion/trajectory_path.h"
 #include "redlab/scenario/scenario.h"
 #include "redlab/text/message_text.h"
 #include "redlab/text/number_format.h"
@@ -42,10 +43,11 @@ void applyOverrides(const RunOptions& options, Scenario& scenario) {
                                       std::to_string(*options.steps));
     scenario.plan.intervals = *options.steps;
     const TrajectoryPath& path = scenario.plan.path;
-    if (path.type == PathType::Circle && scenario.plan.intervals % path.cycles != 0)
-      throw InputError("--steps", "N = " + std::to_string(scenario.plan.intervals) +
-                                      " must be a multiple of the circle's cycles K = " +
-                                      std::to_string(path.cycles));
+    if (path.type == PathType::Circle) {
+      const std::string problem = cyclesMultipleProblem(scenario.plan.intervals, path.cycles);
+      if (!problem.empty())
+        throw InputError("--steps", problem);
+    }
     // Along a path alpha is not used.
     if (path.type == PathType::Line && scenario.plan.deceleration > scenario.plan.intervals)
       throw InputError("--steps", "N = " + std::to_string(scenario.plan.intervals) +

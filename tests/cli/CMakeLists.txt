@@ -23,6 +23,7 @@ add_executable(cli_tests
   output_file_test.cpp
   long_run_test.cpp
   edge_output_test.cpp
+  run_cycles_message_test.cpp
 )
 target_link_libraries(cli_tests PRIVATE redlab_cli redlab_test_support nlohmann_json::nlohmann_json
   GTest::gtest_main)

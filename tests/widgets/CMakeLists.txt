@@ -38,6 +38,10 @@ add_executable(widget_tests
   panels/arm_editor_presets_test.cpp
   panels/example_filter_test.cpp
   panels/status_soi_test.cpp
+  app/path_menu_test.cpp
+  app/hover_line_test.cpp
+  canvas/label_clearance_test.cpp
+  plots/plot_export_test.cpp
 )
 target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets redlab_test_support Qt5::Test
   GTest::gtest)
