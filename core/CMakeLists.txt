@@ -49,6 +49,7 @@ add_library(redlab_core STATIC
   src/motion/trajectory_path.cpp
   src/scenario/executable_path.cpp
   src/scenario/scenario.cpp
+  src/scenario/scenario_copy.cpp
   src/scenario/scenario_json.cpp
   src/scenario/scenario_read_arm.cpp
   src/scenario/scenario_read_checks.cpp
@@ -56,6 +57,7 @@ add_library(redlab_core STATIC
   src/scenario/scenario_read_path.cpp
   src/scenario/scenario_read_tasks.cpp
   src/scenario/scenario_read_lesson.cpp
+  src/scenario/scenario_read_live.cpp
   src/scenario/lesson.cpp
   src/scenario/scenario_reader.cpp
   src/lesson/lesson_figures.cpp

@@ -34,7 +34,7 @@ ArmChoice armFromOption(const std::string& name) {
     file = findScenario(name);
   } catch (const ScenarioError& error) {
     // A directory or a device is not an unknown arm: say what it is (and never open it).
-    if (const std::optional<std::string> problem = notARegularFile(name))
+    if (const std::optional<std::string> problem = fileKindProblem(name))
       throw InputError("--arm", quoteTyped(name) + " " + *problem);
     std::string known;
     for (const std::string& preset : presetArmNames())

@@ -20,6 +20,7 @@ add_executable(cli_tests
   lesson_command_test.cpp
   golden_output_test.cpp
   session_agreement_test.cpp
+  run_live_section_test.cpp
 )
 target_link_libraries(cli_tests PRIVATE redlab_cli redlab_test_support nlohmann_json::nlohmann_json
   GTest::gtest_main)

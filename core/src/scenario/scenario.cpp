@@ -13,6 +13,7 @@
 #include <memory>
 #include <set>
 #include <sstream>
+#include <system_error>
 
 #include "redlab/methods/costs.h"
 #include "redlab/methods/tasks/additional_task.h"
@@ -196,7 +197,44 @@ InitialRates resolveInitialRates(const Scenario& scenario, const ResolverSetting
   return rates;
 }
 
+LiveStepOptions liveStepOptions(const ScenarioLive& live, LiveStepOptions base) {
+  base.gain = live.gain;
+  base.maxSpeed = live.maxSpeed;
+  return base;
+}
+
+std::optional<std::string> fileKindProblem(const std::string& path) {
+  if (path.empty())
+    return std::nullopt;
+  std::error_code error;
+  // status() follows symbolic links, so a link to /dev/zero is reported as the device it is,
+  // and a loop of links is an error of its own (ELOOP), not a missing file.
+  const fs::file_status status = fs::status(path, error);
+  if (error == std::errc::too_many_symbolic_link_levels)
+    return "is a loop of symbolic links (too many levels of symbolic links)";
+  if (error || !fs::exists(status) || fs::is_regular_file(status))
+    return std::nullopt;
+  switch (status.type()) {
+    case fs::file_type::directory:
+      return "is a directory, not a scenario file";
+    case fs::file_type::character:
+      return "is not a regular file (a character device); give a scenario .json file";
+    case fs::file_type::block:
+      return "is not a regular file (a block device); give a scenario .json file";
+    case fs::file_type::fifo:
+      return "is not a regular file (a FIFO); give a scenario .json file";
+    case fs::file_type::socket:
+      return "is not a regular file (a socket); give a scenario .json file";
+    default:
+      return "is not a regular file; give a scenario .json file";
+  }
+}
+
 Scenario loadScenarioFile(const std::string& path) {
+  // Asked before anything opens the path: opening a FIFO blocks until a writer comes, and
+  // file_size() of one only says "Operation not supported".
+  if (const std::optional<std::string> problem = fileKindProblem(path))
+    throw ScenarioError(path, "", *problem);
   std::error_code error;
   const std::uintmax_t size = fs::file_size(path, error);
   if (error)

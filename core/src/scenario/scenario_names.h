@@ -182,6 +182,28 @@ std::string keyList(const NameTable<Value>& table) {
   return list;
 }
 
+/// The longest "name" (and lesson exercise "id") a file may give.
+inline constexpr std::size_t kMaxNameLength = 64;
+
+/// The characters of a "name" (and of an exercise "id"): letters, digits, '.', '-' and '_'.
+/// A name is also a file's stem and an id is typed on the command line, so both must be safe
+/// on every system and in every shell.
+inline bool isNameCharacter(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+         c == '-' || c == '_';
+}
+
+/// What the format's rule for "name" says of `name` (1 to kMaxNameLength name characters, not
+/// starting with '.'), or empty when it is a name.
+inline std::string nameProblem(const std::string& name) {
+  if (name.empty() || name.size() > kMaxNameLength)
+    return "must have 1 to " + std::to_string(kMaxNameLength) + " characters";
+  if (!std::all_of(name.begin(), name.end(), isNameCharacter) || name.front() == '.')
+    return "use letters, digits, '.', '-' and '_' only, not starting with '.' (the name is "
+           "also the file name)";
+  return {};
+}
+
 /// The member of "method" read by every method, not a catalogue parameter: the rank tolerance
 /// of the pseudo-inverse (Eq. 2.15-2.17), listed after the two lambdas.
 inline constexpr const char* kRankToleranceField = "rank_tolerance";

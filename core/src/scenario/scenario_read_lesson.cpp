@@ -275,11 +275,7 @@ std::string readExerciseId(const Field& field) {
   const std::string id = field.string();
   if (id.empty() || id.size() > kMaxExerciseIdLength)
     field.fail("must have 1 to " + std::to_string(kMaxExerciseIdLength) + " characters");
-  const bool safe = std::all_of(id.begin(), id.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
-           c == '-' || c == '_';
-  });
-  if (!safe)
+  if (!std::all_of(id.begin(), id.end(), isNameCharacter))
     field.fail("use letters, digits, '.', '-' and '_' only, got " + inQuotes(id));
   return id;
 }

@@ -36,7 +36,6 @@ using scenario_detail::WarningList;
 // Compare mode draws at most four ghost arms, each in its own colour and dash, beside the
 // scene's own; a fifth would look like the first.
 constexpr std::size_t kMaxVariants = 4;
-constexpr std::size_t kMaxNameLength = 64;
 
 int readVersion(const Field& field) {
   const double version = field.number();
@@ -50,19 +49,11 @@ int readVersion(const Field& field) {
 }
 
 // The name doubles as the file's stem (findScenario looks it up), so it must be a safe file
-// name on every system.
+// name on every system (scenario_names.h has the rule, which saving a copy follows too).
 std::string readName(const Field& field) {
   const std::string name = field.string();
-  if (name.empty() || name.size() > kMaxNameLength)
-    field.fail("must have 1 to " + std::to_string(kMaxNameLength) + " characters");
-  const bool safe = std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
-           c == '-' || c == '_';
-  });
-  if (!safe || name.front() == '.')
-    field.fail(
-        "use letters, digits, '.', '-' and '_' only, not starting with '.' (the name is "
-        "also the file name)");
+  if (const std::string problem = scenario_detail::nameProblem(name); !problem.empty())
+    field.fail(problem);
   return name;
 }
 
@@ -75,7 +66,7 @@ Scenario parseScenario(const std::string& text, const std::string& sourceName) {
     root.fail("a scenario is a JSON object, got " + scenario_detail::describeType(document));
   root.allowOnly({"version", "name", "title", "description", "arm", "task_space", "initial_posture",
                   "target", "path", "trajectory", "velocity", "method", "tasks", "cost",
-                  "obstacles", "compare", "lesson"});
+                  "obstacles", "compare", "lesson", "live"});
   const int version = readVersion(root.member("version"));
 
   Scenario scenario;
@@ -156,10 +147,12 @@ Scenario parseScenario(const std::string& text, const std::string& sourceName) {
   rebuildScenarioProblem(scenario);
   checkTasksAgainstMethod(root, scenario, n, m, warnings);
   if (const auto lesson = root.optionalMember("lesson")) {
-    if (version < kLessonFormatVersion)
-      lesson->fail("a lesson needs \"version\": " + std::to_string(kLessonFormatVersion) +
-                   " (this file says " + std::to_string(version) + ")");
+    scenario_detail::requireVersion(*lesson, "a lesson", kLessonFormatVersion, version);
     scenario.lesson = scenario_detail::readLesson(*lesson, scenario, n, m, warnings);
+  }
+  if (const auto live = root.optionalMember("live")) {
+    scenario_detail::requireVersion(*live, "a live section", kLiveFormatVersion, version);
+    scenario.live = scenario_detail::readLive(*live);
   }
   return scenario;
 }

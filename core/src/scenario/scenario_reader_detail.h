@@ -5,7 +5,8 @@
 /// scenario_read_path.cpp (path and trajectory), scenario_read_method.cpp (the method, as the
 /// catalogue describes it), scenario_read_tasks.cpp (tasks, cost and obstacles) and
 /// scenario_read_checks.cpp (the checks across sections) and scenario_read_lesson.cpp (the
-/// lesson, format version 2). Internal to the core.
+/// lesson, format version 2) and scenario_read_live.cpp (the live loop's section, version 2).
+/// Internal to the core.
 
 #include <cstddef>
 #include <limits>
@@ -54,6 +55,14 @@ Value readChoice(const Field& field, const NameTable<Value>& table, const std::s
     return *value;
   field.fail("unknown " + what + " \"" + printableKey(key) + "\"; expected " +
              scenario_detail::keyList(table));
+}
+
+/// Fails at `field` (a section, `what`: "a lesson") when the file's `version` is older than
+/// the `needed` one that added the section.
+inline void requireVersion(const Field& field, const std::string& what, int needed, int version) {
+  if (version < needed)
+    field.fail(what + " needs \"version\": " + std::to_string(needed) + " (this file says " +
+               std::to_string(version) + ")");
 }
 
 /// The number in `key`, or `fallback` when it is absent.
@@ -139,5 +148,10 @@ void checkTasksAgainstMethod(const Field& root, const Scenario& scenario, int n,
 /// only disagrees with the scene is left out of the step with a warning; the rest refuses.
 Lesson readLesson(const Field& field, const Scenario& scenario, int n, int m,
                   WarningList& warnings);
+
+// -- the live loop (scenario_read_live.cpp) -----------------------------------------------
+
+/// The "live" member: K and the speed limit of the live loop, each > 0 (checkLiveStepOptions()).
+ScenarioLive readLive(const Field& field);
 
 }  // namespace redlab::scenario_detail

@@ -1,8 +1,8 @@
-// toJson(): Scenario -> version-1 document (version 2 with a lesson), in the field order of
-// docs/scenario-format.md; the method's and the tasks' members as their catalogues
-// (method_description.h, task_description.h) name and order them. Numbers are written in the
-// shortest form that reads back to the same double, so parseScenario(toJson(s)) reproduces s
-// exactly.
+// toJson(): Scenario -> version-1 document (version 2 with a lesson or a live section other
+// than the defaults), in the field order of docs/scenario-format.md; the method's and the
+// tasks' members as their catalogues (method_description.h, task_description.h) name and order
+// them. Numbers are written in the shortest form that reads back to the same double, so
+// parseScenario(toJson(s)) reproduces s exactly.
 
 #include <algorithm>
 #include <cmath>
@@ -262,10 +262,20 @@ Json lessonJson(const Lesson& lesson) {
   return {{"steps", std::move(steps)}};
 }
 
+// Both members whenever the section is written: a person reading the file sees the loop whole.
+Json liveJson(const ScenarioLive& live) {
+  return {{"gain", live.gain}, {"max_speed", live.maxSpeed}};
+}
+
 Json scenarioJson(const Scenario& scenario) {
-  // A file without a lesson stays version 1, byte for byte as before the lesson existed, and
-  // reads in older builds.
-  const int version = scenario.lesson ? kLessonFormatVersion : 1;
+  // A file without a lesson and with the default live loop stays version 1, byte for byte as
+  // before either section existed, and reads in older builds.
+  const bool liveWritten = !scenario.live.isDefault();
+  int version = 1;
+  if (scenario.lesson)
+    version = std::max(version, kLessonFormatVersion);
+  if (liveWritten)
+    version = std::max(version, kLiveFormatVersion);
   Json document = {{"version", version},
                    {"name", scenario.name},
                    {"title", scenario.title},
@@ -316,6 +326,8 @@ Json scenarioJson(const Scenario& scenario) {
       obstacles.push_back(obstacleJson(obstacle));
     document["obstacles"] = std::move(obstacles);
   }
+  if (liveWritten)
+    document["live"] = liveJson(scenario.live);
   if (scenario.lesson)
     document["lesson"] = lessonJson(*scenario.lesson);
   return document;

@@ -17,6 +17,7 @@
 #include "redlab/methods/redundancy_problem.h"
 #include "redlab/methods/task_description.h"
 #include "redlab/methods/tasks/obstacle_task.h"
+#include "redlab/motion/live_step.h"
 #include "redlab/motion/trajectory.h"
 #include "redlab/scenario/lesson.h"
 
@@ -27,6 +28,9 @@ inline constexpr int kScenarioFormatVersion = 2;
 /// The version that added the "lesson" section. toJson() writes it for a scenario with a
 /// lesson and version 1 otherwise, so a file without one reads in older builds too.
 inline constexpr int kLessonFormatVersion = 2;
+/// The version that added the "live" section; toJson() writes it only for a scenario whose
+/// live section differs from the defaults, by the same rule as the lesson's.
+inline constexpr int kLiveFormatVersion = 2;
 
 /// Limits of the plan and the cost that the file format, the lab session's edits and the
 /// app's fields share, so that what one accepts the others accept too.
@@ -134,6 +138,23 @@ struct ScenarioVariant {
   bool replacesCost{false};
 };
 
+/// The file's "live" section (format version 2): the live loop's gain K of
+/// x-dot = K (x^d - x) and its largest end-effector speed (live_step.h), which the Solver panel
+/// sets. They belong to the scene, since a scene tuned to be watched live is only watched the
+/// same way with them. The defaults are LiveStepOptions' own.
+struct ScenarioLive {
+  double gain{LiveStepOptions{}.gain};          ///< K (1/s), > 0
+  double maxSpeed{LiveStepOptions{}.maxSpeed};  ///< Largest |x-dot| of the position (m/s), > 0
+  /// Whether both are the defaults: toJson() then writes no section.
+  bool isDefault() const {
+    const ScenarioLive defaults;
+    return gain == defaults.gain && maxSpeed == defaults.maxSpeed;
+  }
+};
+
+/// `base` (the frame's dt and the limits a scene does not hold) with the section's K and speed.
+LiveStepOptions liveStepOptions(const ScenarioLive& live, LiveStepOptions base = {});
+
 /// A loaded exercise. `problem`, `plan` and `obstacles` (its environment) are ready for
 /// runTrajectory(). `problem.tasks` and `problem.cost` are built from
 /// `tasks` and `cost`; after editing those, call rebuildScenarioProblem(). The obstacles are
@@ -151,6 +172,8 @@ struct Scenario {
   std::vector<ScenarioVariant> variants{};  ///< The "compare" list (compare mode).
   /// The "lesson" section (format version 2): the steps that walk a class through the scene.
   std::optional<Lesson> lesson{};
+  /// The "live" section (format version 2): how the live loop follows the target.
+  ScenarioLive live{};
   /// Things that were accepted but deserve a look (a negative buffer taken as its magnitude,
   /// a cost the method ignores, ...). Each names the field.
   std::vector<std::string> warnings{};
@@ -168,13 +191,22 @@ Scenario parseScenario(const std::string& text, const std::string& sourceName);
 std::optional<PathIssue> findScenarioPathIssue(const Scenario& scenario, const TrajectoryPath& path,
                                                const Eigen::VectorXd& posture);
 
-/// Reads and parses a file. Throws ScenarioError (also when the file cannot be read).
+/// Why `path` names something that exists but cannot be read as a scenario file: "is a
+/// directory, ...", "is not a regular file (a FIFO); give a scenario .json file" (or a device,
+/// a socket), "is a loop of symbolic links (too many levels ...)" for links that lead back to
+/// themselves; nothing for a regular file or a path where nothing is. Uses stat alone: a FIFO
+/// or a device is never opened, so asking never blocks. The CLI and the app word these cases
+/// with it.
+std::optional<std::string> fileKindProblem(const std::string& path);
+
+/// Reads and parses a file. Throws ScenarioError (also when the file cannot be read, with
+/// fileKindProblem()'s words for what is not a regular file; a FIFO is never opened).
 Scenario loadScenarioFile(const std::string& path);
 
-/// Writes the scenario as a version-1 document, or version 2 when it has a lesson (2-space
-/// indented, fields in the documented order). For every scenario parseScenario() accepts,
-/// parseScenario(toJson(s)) reproduces s (warnings aside: a negative buffer is written as the
-/// magnitude that was used).
+/// Writes the scenario as a version-1 document, or version 2 when it has a lesson or a live
+/// section other than the defaults (2-space indented, fields in the documented order). For
+/// every scenario parseScenario() accepts, parseScenario(toJson(s)) reproduces s (warnings
+/// aside: a negative buffer is written as the magnitude that was used).
 std::string toJson(const Scenario& scenario);
 
 /// Whether two scenarios describe the same exercise: every field the file format holds is
