@@ -45,6 +45,10 @@ add_executable(core_tests
   core/scenario/scenario_lesson_test.cpp
   core/lesson/lesson_figures_test.cpp
   core/scenario/shipped_lessons_test.cpp
+  core/scenario/scenario_live_test.cpp
+  core/scenario/scenario_file_kind_test.cpp
+  core/scenario/scenario_copy_test.cpp
+  core/session/live_loop_edit_test.cpp
   core/environment/collision_check_test.cpp
   core/motion/live_step_test.cpp
   core/motion/comparison_test.cpp

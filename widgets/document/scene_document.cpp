@@ -175,11 +175,15 @@ QString SceneDocument::addObstacle(const Eigen::Vector2d& centre, double radius,
 }
 
 QString SceneDocument::setLiveOptions(const LiveStepOptions& options) {
+  // The session checks all of them first, so a refused value changes nothing; K and the speed
+  // limit then reach the scene as one edit (its undo step), the frame's dt the timer.
   const std::string problem = session_.setLiveOptions(options);
-  if (problem.empty())
-    timer_.setInterval(timerInterval(options));
-  publish();
-  return QString::fromStdString(problem);
+  if (!problem.empty()) {
+    publish();
+    return QString::fromStdString(problem);
+  }
+  timer_.setInterval(timerInterval(options));
+  return request(edit::SetLiveLoop{ScenarioLive{options.gain, options.maxSpeed}});
 }
 
 QString SceneDocument::setMode(RunMode mode) {

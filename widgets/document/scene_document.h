@@ -177,6 +177,8 @@ class SceneDocument : public QObject {
     return request(edit::AddVariant{label.toStdString()});
   }
   QString removeVariant(int index) { return request(edit::RemoveVariant{index}); }
+  /// The live loop's options: K and the speed limit as one edit of the scene (undoable, saved
+  /// in the file's live section), the frame's dt and the other limits as the app's.
   QString setLiveOptions(const LiveStepOptions& options);
 
   // ---- Running ---------------------------------------------------------------------------

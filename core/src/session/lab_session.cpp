@@ -74,6 +74,13 @@ EditOutcome LabSession::apply(const SceneEdit& edit) {
       reportUnusableScene(outcome.error);
     return outcome;
   }
+  if (effects.live) {
+    // Only the live loop follows the target differently: a run on screen, or one being
+    // planned, is still the scene's.
+    liveOptions_ = liveStepOptions(scenario().live, liveOptions_);
+    changes_ |= kSceneChanged;
+    return outcome;
+  }
   // Whatever was being planned was planned for the scene before this edit.
   const bool wasPlanning = planning();
   invalidatePlanning();
@@ -135,6 +142,7 @@ void LabSession::reportUnusableScene(const std::string& problem) {
 
 void LabSession::sceneReplaced() {
   resolver_.setSettings(withDiagnostics(settings()));
+  liveOptions_ = liveStepOptions(scenario().live, liveOptions_);
   heldJoint_ = -1;
   rebuildWalls();
   clearTraces();
@@ -224,6 +232,7 @@ std::string LabSession::restore(const SceneSnapshot& snapshot) {
       planning();
   invalidatePlanning();
   scene_ = std::move(candidate);
+  liveOptions_ = liveStepOptions(scenario().live, liveOptions_);
   if (scene_.mode == RunMode::Trajectory)
     scene_.mode = RunMode::Live;
   if (heldJoint_ >= model().dof())

@@ -23,7 +23,8 @@ std::string LabSession::setLiveOptions(const LiveStepOptions& options) {
   } catch (const std::exception& error) {
     return error.what();
   }
-  liveOptions_ = options;
+  // K and the speed limit stay the scene's: they change by an edit, which undo records.
+  liveOptions_ = liveStepOptions(scenario().live, options);
   changes_ |= kSceneChanged;
   return {};
 }

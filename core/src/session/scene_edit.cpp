@@ -33,6 +33,7 @@ struct EditNamer {
   std::string operator()(const edit::SetPath&) const { return "Change path"; }
   std::string operator()(const edit::AddVariant&) const { return "Add compared method"; }
   std::string operator()(const edit::RemoveVariant&) const { return "Remove compared method"; }
+  std::string operator()(const edit::SetLiveLoop&) const { return "Change live loop"; }
   std::string operator()(const edit::ResetScene&) const { return "Reset scene"; }
   std::string operator()(const edit::StartFromLivePosture&) const {
     return "Plan from the current posture";

@@ -436,6 +436,18 @@ struct EditVisitor {
     return true;
   }
 
+  bool operator()(const edit::SetLiveLoop& e) {
+    // The loop's own check, so that the panel's fields, a file's section and this edit agree.
+    try {
+      checkLiveStepOptions(liveStepOptions(e.live));
+    } catch (const std::exception& problem) {
+      return fail(problem.what());
+    }
+    scenario().live = e.live;
+    effects.live = true;
+    return true;
+  }
+
   bool operator()(const edit::ResetScene&) {
     scene.posture = scenario().plan.initialPosture;
     scene.target = scenario().plan.target;

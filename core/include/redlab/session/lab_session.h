@@ -112,6 +112,7 @@ class LabSession {
   Scenario currentScenario() const;
 
   // ---- What the clock produced -------------------------------------------------------
+  /// The live loop's options: K and the speed limit are the scene's (Scenario::live).
   const LiveStepOptions& liveOptions() const { return liveOptions_; }
   /// The last live step (its resolution holds q-dot, singular values and task errors), or in
   /// rates mode the resolution of x-dot at the shown posture.
@@ -177,7 +178,9 @@ class LabSession {
   /// Says in the status line that a scene the front end could not even read (a file) was not
   /// loaded, as apply() says it of a scenario that cannot be used.
   void reportUnusableScene(const std::string& problem);
-  /// Live-loop parameters (not part of the scene). Returns why not, or empty.
+  /// The live loop's frame dt and the limits that are not part of the scene. K and the speed
+  /// limit are the scene's (edit::SetLiveLoop, the scenario's live section): `options`' own
+  /// are checked but not used. Returns why not, or empty.
   std::string setLiveOptions(const LiveStepOptions& options);
 
   // ---- Holding a joint ---------------------------------------------------------------

@@ -128,6 +128,11 @@ struct AddVariant {
 struct RemoveVariant {
   int index{0};
 };
+/// The live loop's gain K and speed limit: the scenario's live section, which a saved file
+/// keeps. Nothing planned depends on them, so a run on screen or on its way stays.
+struct SetLiveLoop {
+  ScenarioLive live{};
+};
 /// Back to the scenario's initial posture and target (live and rates modes).
 struct ResetScene {};
 /// Run > Plan from the current posture: the scene's start posture (the scenario's
@@ -143,7 +148,7 @@ using SceneEdit = std::variant<
     edit::AddObstacle, edit::RemoveObstacle, edit::SetJointLimits, edit::SetArm, edit::SetMethod,
     edit::SetSettings, edit::SetTaskEnabled, edit::SetTaskWeight, edit::SetCriticalPointRule,
     edit::SetRecoveryGain, edit::SetCostParameters, edit::SetPlan, edit::SetPath, edit::AddVariant,
-    edit::RemoveVariant, edit::ResetScene, edit::StartFromLivePosture>;
+    edit::RemoveVariant, edit::SetLiveLoop, edit::ResetScene, edit::StartFromLivePosture>;
 
 /// The name of the edit for the undo menu ("Move obstacle", "Change method").
 std::string editName(const SceneEdit& edit);

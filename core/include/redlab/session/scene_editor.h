@@ -22,6 +22,7 @@ struct EditEffects {
   bool plan{false};          ///< T, N, alpha or the integrator (a shown run is not re-run).
   bool path{false};          ///< The path of the run (a shown run is run again along it).
   bool start{false};         ///< The start posture of every planned run.
+  bool live{false};          ///< The live loop's K or speed limit (nothing planned uses them).
 };
 
 /// Applies `edit` to `scene`. On failure returns false, sets `error` (naming the field) and
