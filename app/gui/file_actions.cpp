@@ -13,6 +13,7 @@
 #include "document/scene_files.h"
 #include "document/scene_undo.h"
 #include "plots/plot_panel.h"
+#include "redlab/scenario/scenario_copy.h"
 #include "redlab/session/arm_editing.h"
 #include "window_messages.h"
 #include "window_settings.h"
@@ -68,8 +69,19 @@ void FileActions::rebuildRecentMenu() {
 }
 
 QString FileActions::openScenario(const QString& path) {
+  if (!settleUnsavedChanges("opening another scene"))
+    return {};
+  return loadScenario(path);
+}
+
+QString FileActions::loadScenario(const QString& path) {
   const QString problem = document_.loadScenarioFile(path);
   if (problem.isEmpty()) {
+    // A built-in example is kept as it was opened, for the copy that Save writes.
+    if (path.startsWith(':'))
+      example_ = document_.scenario();
+    else
+      example_.reset();
     rememberLoadedScene();
     adoptFile(path);
     emit sceneLoaded();
@@ -78,22 +90,31 @@ QString FileActions::openScenario(const QString& path) {
 }
 
 void FileActions::chooseAndOpen() {
-  const QString path = QFileDialog::getOpenFileName(&window_, "Open scenario", lastDirectory(),
-                                                    "Scenarios (*.json)");
-  if (!path.isEmpty())
-    openScenario(path);
+  // Any name is accepted and the reader says what is wrong with it: the dialog's own check
+  // calls a loop of symbolic links "File not found", where the core says what it is.
+  QFileDialog dialog(&window_, "Open scenario", lastDirectory(), "Scenarios (*.json)");
+  dialog.setAcceptMode(QFileDialog::AcceptOpen);
+  dialog.setFileMode(QFileDialog::AnyFile);
+  if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty())
+    return;
+  openScenario(dialog.selectedFiles().front());
 }
 
 QString FileActions::newScene(const QString& key) {
   for (const ArmPreset& preset : armPresets()) {
     if (QString::fromStdString(preset.key) != key)
       continue;
+    if (!settleUnsavedChanges("starting a new scene"))
+      return {};
     const QString problem = document_.loadScenario(newScenario(preset));
     if (!problem.isEmpty())
       return problem;
+    example_.reset();
     rememberLoadedScene();
-    // Not written anywhere yet: Save asks for a file.
+    // Not written anywhere yet: Save asks for a file. Nothing in it is lost by replacing it
+    // (what it replaced was settled above), so it is clean until it is edited.
     currentFile_.clear();
+    undo_.stack().setClean();
     updateTitle();
     emit sceneLoaded();
     return QString();
@@ -106,7 +127,7 @@ QStringList FileActions::recentFiles() const {
 }
 
 bool FileActions::openRecentFile(const QString& path) {
-  if (!QFileInfo::exists(path)) {
+  if (RecentFiles::isGone(path)) {
     recent_->remove(path);
     rebuildRecentMenu();
     showFileProblem("Open recent",
@@ -114,8 +135,10 @@ bool FileActions::openRecentFile(const QString& path) {
                         .arg(QDir::toNativeSeparators(path)));
     return false;
   }
+  if (!settleUnsavedChanges("opening another scene"))
+    return false;
   // The document reports a file it cannot read in the status line and keeps the scene.
-  return openScenario(path).isEmpty();
+  return loadScenario(path).isEmpty();
 }
 
 void FileActions::adoptFile(const QString& path) {
@@ -151,7 +174,12 @@ void FileActions::chooseAndSave() {
 }
 
 bool FileActions::saveScenarioAs(const QString& path) {
-  QString problem = writeScenarioFile(document_.currentScenario(), path);
+  Scenario scene = document_.currentScenario();
+  // A changed example saved as it is would pass for the example: same name, title and a
+  // 4-joint arm still called "PRR".
+  if (example_)
+    scene = copyOfExample(scene, *example_, QFileInfo(path).completeBaseName().toStdString());
+  QString problem = writeScenarioFile(scene, path);
   if (!problem.isEmpty())
     problem += "\nThe scene is still open; save it elsewhere.";
   if (!reportWrite("Save scene", problem, "Saved", path))
@@ -229,17 +257,17 @@ bool FileActions::hasUnsavedChanges() const {
   return !undo_.stack().isClean();
 }
 
-bool FileActions::settleUnsavedChanges(const Question& question) {
+bool FileActions::settleUnsavedChanges(const QString& before) {
   if (!hasUnsavedChanges())
     return true;
   QMessageBox::StandardButton answer = QMessageBox::Cancel;
-  if (question) {
-    answer = question();
+  if (question_) {
+    answer = question_();
   } else {
     const QString name =
         currentFile_.isEmpty() ? QString("The scene") : QFileInfo(currentFile_).fileName();
     QMessageBox box(QMessageBox::Warning, "Unsaved changes",
-                    name + " has changes that are not saved. Save them before quitting?",
+                    name + " has changes that are not saved. Save them before " + before + "?",
                     QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, &window_);
     box.setObjectName("unsavedChanges");
     box.setDefaultButton(QMessageBox::Save);

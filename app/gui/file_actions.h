@@ -2,7 +2,9 @@
 /// \file
 /// What the File menu does, apart from the menu itself: open, new, save and save as, Open
 /// Recent, the CSV and plot exports, Reset to the example, the window's title, and the
-/// unsaved-changes question before the window closes. It lives in app/, not in widgets/: it is
+/// unsaved-changes question before anything replaces the scene (New, Open, Open Recent, an
+/// example or a lesson from the Examples tab) and before the window closes. It lives in app/,
+/// not in widgets/: it is
 /// the app's policy (dialogs, message boxes over the window, the status line) around the
 /// document's own reading and writing (document/scene_files.h, document/recent_files.h).
 
@@ -13,6 +15,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "redlab/session/session_types.h"
 
@@ -40,21 +43,30 @@ class FileActions : public QObject {
   /// The menu that lists the recent files, rebuilt each time it opens (owned by the menu bar).
   void setRecentMenu(QMenu* menu);
 
-  /// Loads a scenario (resource or file) as the browser and File > Open do.
+  /// Loads a scenario (resource or file) as the browser and File > Open do, once the scene's
+  /// unsaved changes are settled (settleUnsavedChanges()). Returns the document's problem, or
+  /// empty: loaded, or kept because the user cancelled (the scene, its undo history and the
+  /// file name untouched).
   QString openScenario(const QString& path);
-  /// File > Open: a file dialog, then openScenario().
+  /// File > Open: a file dialog that takes any name, then openScenario(), whose reader words
+  /// what is wrong with the name (missing, a FIFO, a loop of links).
   void chooseAndOpen();
-  /// File > New: a new scene on the preset arm `key` (armPresets()), unsaved, as one undo step.
+  /// File > New: a new scene on the preset arm `key` (armPresets()), in no file and clean until
+  /// edited, as one undo step, once the unsaved changes are settled. Returns why not, or empty
+  /// (also after a Cancel).
   QString newScene(const QString& key);
-  /// Opens an entry of File > Open Recent; one whose file is gone is taken off the list with
-  /// a message. Returns whether the scene was loaded.
+  /// Opens an entry of File > Open Recent, once the unsaved changes are settled; one whose file
+  /// is gone is taken off the list with a message. Returns whether the scene was loaded.
   bool openRecentFile(const QString& path);
   QStringList recentFiles() const;
   /// The scene file that Save writes (empty until a file was opened or saved).
   const QString& currentFile() const { return currentFile_; }
 
-  /// Writes the scene to `path` and makes it the current file. On failure a message box names
-  /// the path and the problem, and the scene stays as it is. Returns whether it was written.
+  /// Writes the scene to `path` and makes it the current file. A scene that began as a built-in
+  /// example is written as a copy of its own (copyOfExample(): named after the file, "based
+  /// on" the example, its arm renamed when edited), with the example's lesson. On failure a
+  /// message box names the path and the problem, and the scene stays as it is. Returns whether
+  /// it was written.
   bool saveScenarioAs(const QString& path);
   /// File > Save: the current file, or Save As when there is none.
   void save();
@@ -75,12 +87,16 @@ class FileActions : public QObject {
 
   /// Whether the scene differs from the file it was opened from or last saved to.
   bool hasUnsavedChanges() const;
-  /// What a close with unsaved changes asks: Save, Discard or Cancel.
+  /// What a replace or a close with unsaved changes asks: Save, Discard or Cancel.
   using Question = std::function<QMessageBox::StandardButton()>;
-  /// Before the window closes: asks `question` (or, when empty, a modal QMessageBox named
-  /// "unsavedChanges") and saves when told to. False when the window stays open (Cancel, or
-  /// a Save that did not write the scene).
-  bool settleUnsavedChanges(const Question& question);
+  /// Replaces the modal QMessageBox named "unsavedChanges" that settleUnsavedChanges() shows;
+  /// tests answer with it. An empty one brings the message box back.
+  void setUnsavedChangesQuestion(Question question) { question_ = std::move(question); }
+  /// Before the scene is replaced or the window closes (`before`: "quitting", "opening another
+  /// scene"): when there are unsaved changes, asks Save, Discard or Cancel, and saves when told
+  /// to (Save As when there is no file). False when the scene is to stay (Cancel, or a Save
+  /// that did not write it, a Save As dialog cancelled among them).
+  bool settleUnsavedChanges(const QString& before);
 
  signals:
   /// A scene was opened, made new or reset: the window fits it and plans a comparison.
@@ -88,6 +104,8 @@ class FileActions : public QObject {
 
  private:
   void rebuildRecentMenu();
+  /// openScenario() without the question.
+  QString loadScenario(const QString& path);
   /// The scene now matches the file at `path`, just opened or saved: Save writes there.
   void adoptFile(const QString& path);
   /// The end of a write: a message box naming the problem, or `done` in the status line.
@@ -106,6 +124,10 @@ class FileActions : public QObject {
   QString currentFile_;
   /// The scene as last loaded (its scenario and the state loading gave it), for Reset.
   SceneSnapshot loadedScene_{};
+  /// The built-in example the scene began as (empty for a file or a new scene): Save writes a
+  /// copy of it under a name of its own.
+  std::optional<Scenario> example_{};
+  Question question_;
 };
 
 }  // namespace redlab::gui

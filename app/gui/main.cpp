@@ -39,7 +39,8 @@ void describe(QCommandLineParser& parser, const Options& options) {
 // that name ("example-2.9" has no suffix to strip: its ".9" is part of the name). Empty, with
 // `problem` set, when it is neither.
 QString scenarioPath(const QString& argument, QString& problem) {
-  if (QFileInfo::exists(argument))
+  // A link that leads nowhere but to itself is not "no such file": the reader says what it is.
+  if (QFileInfo::exists(argument) || QFileInfo(argument).isSymLink())
     return argument;
   const QString name = argument.endsWith(".json") ? argument.chopped(5) : argument;
   const QString builtIn = ":/scenarios/" + name + ".json";

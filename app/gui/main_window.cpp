@@ -346,16 +346,16 @@ bool MainWindow::hasUnsavedChanges() const {
   return files_->hasUnsavedChanges();
 }
 void MainWindow::setUnsavedChangesQuestion(UnsavedChangesQuestion question) {
-  unsavedChangesQuestion_ = std::move(question);
+  FileActions::Question ask;
+  if (question)
+    ask = [this, question = std::move(question)] { return question(*this); };
+  files_->setUnsavedChangesQuestion(std::move(ask));
 }
 
 // ---- The window's own events -----------------------------------------------------------
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  FileActions::Question ask;
-  if (unsavedChangesQuestion_)
-    ask = [this] { return unsavedChangesQuestion_(*this); };
-  if (!files_->settleUnsavedChanges(ask)) {
+  if (!files_->settleUnsavedChanges("quitting")) {
     event->ignore();
     return;
   }

@@ -71,9 +71,10 @@ class MainWindow : public QMainWindow {
   QMessageBox* showCommandLineProblem(const QString& problem);
 
   // ---- Files (FileActions does them; see file_actions.h) ----------------------------------
-  /// Loads a scenario (resource or file) as the browser and File > Open do.
+  /// Loads a scenario (resource or file) as the browser and File > Open do, after the
+  /// unsaved-changes question (empty after a Cancel too: the scene stays).
   QString openScenario(const QString& path);
-  /// File > New: a new scene on the preset arm `key` (armPresets()), unsaved, as one undo step.
+  /// File > New: a new scene on the preset arm `key` (armPresets()), in no file, as one undo step.
   QString newScene(const QString& key);
   /// The scene file that Save writes (empty until a file was opened or saved).
   const QString& currentFile() const;
@@ -91,7 +92,8 @@ class MainWindow : public QMainWindow {
   QString resetToLoadedScene();
 
   // ---- Quitting and Help ------------------------------------------------------------------
-  /// What a close with unsaved changes asks: Save, Discard or Cancel. The default shows a
+  /// What a close, File > New, Open, Open Recent or an example (or lesson) from the Examples
+  /// tab asks when the scene has unsaved changes: Save, Discard or Cancel. The default shows a
   /// modal QMessageBox named "unsavedChanges"; tests replace it to answer without a dialog.
   using UnsavedChangesQuestion = std::function<QMessageBox::StandardButton(MainWindow&)>;
   void setUnsavedChangesQuestion(UnsavedChangesQuestion question);
@@ -152,7 +154,6 @@ class MainWindow : public QMainWindow {
   SceneUndo* undo_{nullptr};
   FileActions* files_{nullptr};
   MainMenus* menus_{nullptr};
-  UnsavedChangesQuestion unsavedChangesQuestion_;
 };
 
 }  // namespace redlab::gui

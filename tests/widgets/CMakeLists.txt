@@ -33,6 +33,9 @@ add_executable(widget_tests
   controls/run_summary_text_test.cpp
   panels/lesson_panel_test.cpp
   app/plan_from_current_test.cpp
+  app/replace_question_test.cpp
+  document/example_copy_test.cpp
+  document/file_messages_test.cpp
 )
 target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets redlab_test_support Qt5::Test
   GTest::gtest)

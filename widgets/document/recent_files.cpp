@@ -1,7 +1,10 @@
 #include "document/recent_files.h"
 
+#include <QFile>
 #include <QFileInfo>
 #include <QSettings>
+
+#include "redlab/scenario/scenario.h"
 
 namespace redlab::gui {
 namespace {
@@ -36,10 +39,16 @@ bool RecentFiles::remove(const QString& path) {
   return removed;
 }
 
+bool RecentFiles::isGone(const QString& path) {
+  // QFileInfo::exists() follows links, so it is false for a loop of them too; the core's check
+  // tells such a loop (which stays, and says what it is when opened) from nothing at all.
+  return !QFileInfo::exists(path) && !fileKindProblem(QFile::encodeName(path).toStdString());
+}
+
 QStringList RecentFiles::dropMissing() {
   QStringList missing;
   for (const QString& path : paths_)
-    if (!QFileInfo::exists(path))
+    if (isGone(path))
       missing.append(path);
   for (const QString& path : missing)
     paths_.removeAll(path);

@@ -23,8 +23,11 @@ class RecentFiles {
   void add(const QString& path);
   /// Takes `path` off the list; returns false when it was not listed.
   bool remove(const QString& path);
-  /// Takes off every entry whose file no longer exists and returns those entries.
+  /// Takes off every entry that isGone() and returns those entries.
   QStringList dropMissing();
+  /// Nothing is at `path` any more. A loop of symbolic links, a FIFO or a device is something:
+  /// opening it says what it is instead of "no longer exists".
+  static bool isGone(const QString& path);
 
  private:
   void save() const;

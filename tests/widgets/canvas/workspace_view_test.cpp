@@ -236,7 +236,9 @@ TEST_F(WorkspaceViewTest, OnlyWhatTheMapDependsOnRecomputesIt) {
   EXPECT_TRUE(overlay().computing());
   waitForMap();
   EXPECT_EQ(overlay().installedMaps(), maps + 1);
-  // File > New and opening a scenario are arm edits too.
+  // File > New and opening a scenario are arm edits too. They ask about the edits above first:
+  // the answer here lets those go.
+  window_.setUnsavedChangesQuestion([](MainWindow&) { return QMessageBox::Discard; });
   ASSERT_EQ(window_.newScene("4R"), "");
   EXPECT_TRUE(overlay().computing());
   waitForMap();
