@@ -42,6 +42,9 @@ add_executable(widget_tests
   app/hover_line_test.cpp
   canvas/label_clearance_test.cpp
   plots/plot_export_test.cpp
+  app/replace_question_test.cpp
+  document/example_copy_test.cpp
+  document/file_messages_test.cpp
 )
 target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets redlab_test_support Qt5::Test
   GTest::gtest)
