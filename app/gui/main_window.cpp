@@ -8,7 +8,7 @@
 #include <QTabBar>
 #include <QTabWidget>
 #include <QTimer>
-#include <QVBoxLayout>
+#include <QToolBar>
 
 #include <utility>
 
@@ -58,8 +58,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(document_, &SceneDocument::sceneChanged, canvas_, [this] { canvas_->update(); });
   showDocumentStatus();
   resize(1500, 950);
+  // Before the first show the frame is not known yet: a plausible one is reserved, and the
+  // window fits again once the window manager has framed it.
   fitToScreen(*this);
-  resizeDocks({plotDock_}, {240}, Qt::Vertical);  // balanceDocks() trims it on short screens
+  fitAgainOnceFramed(*this);
+  resizeDocks({plotDock_}, {kPlotHeight}, Qt::Vertical);  // balanceDocks() trims it if short
   buildInsightTabs();
   wireInsightPanels();
   buildLessonTab();
@@ -75,13 +78,18 @@ void MainWindow::buildLayout() {
   canvas_ = new ArmCanvas(*document_);
   runControls_ = new RunControls(*document_);
 
-  auto* centre = new QWidget;
-  auto* layout = new QVBoxLayout(centre);
-  layout->setContentsMargins(0, 0, 0, 0);
-  layout->setSpacing(0);
-  layout->addWidget(runControls_);
-  layout->addWidget(canvas_, 1);
-  setCentralWidget(centre);
+  setCentralWidget(canvas_);
+  // The run controls span the window above the canvas and the side panel: beside the side
+  // panel, their two rows at presentation size left it a third of a 1024 px window (its
+  // texts and tabs cut) and still cut off the run's time.
+  auto* runBar = new QToolBar("Run");
+  runBar->setObjectName("runBar");
+  runBar->setMovable(false);
+  runBar->setFloatable(false);
+  runBar->toggleViewAction()->setVisible(false);  // no way to lose them from a context menu
+  runControls_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+  runBar->addWidget(runControls_);
+  addToolBar(Qt::TopToolBarArea, runBar);
 
   solverPanel_ = new SolverPanel(*document_);
   examples_ = new ExampleBrowser;
@@ -111,8 +119,8 @@ void MainWindow::buildLayout() {
   sideDock->setWidget(side);
   sideDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::RightDockWidgetArea, sideDock);
-  // The side panel runs the window's full height (its tasks scroll otherwise); the plots sit
-  // under the canvas only.
+  // The side panel runs the window's height under the run controls (its tasks scroll
+  // otherwise); the plots sit under the canvas only.
   setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   sideDock_ = sideDock;

@@ -110,8 +110,9 @@ class MainWindow : public QMainWindow {
   void resizeEvent(QResizeEvent* event) override;
 
  private:
-  /// The run controls over the canvas in the middle, the side panel's tabs at the right, the
-  /// plots and the compare table tabbed under the canvas, the status line at the bottom.
+  /// The run controls across the top, the canvas in the middle, the side panel's tabs at the
+  /// right, the plots and the compare table tabbed under the canvas, the status line at the
+  /// bottom.
   void buildLayout();
   /// Adds the "SVD", "Matrices", "Self-motion" and "Arm" tabs to the side panel.
   void buildInsightTabs();

@@ -18,6 +18,8 @@ class ArmCanvas;
 
 /// Restores `window`'s geometry, then (after `fitToScreen`, so that a layout saved on a larger
 /// screen does not open past this one) its docks, the `presentation` action and the legend.
+/// The docks' sizes are those of the screen they were saved on: the window shares them out
+/// again for its own screen once it is shown (balanceDocks() in screen_fit.h).
 void restoreWindowSettings(QMainWindow& window, ArmCanvas& canvas, QAction& presentation,
                            const std::function<void()>& fitToScreen);
 /// Saves what restoreWindowSettings() reads.
