@@ -85,6 +85,7 @@ PlotPanel::PlotPanel(const SceneDocument& document, QWidget* parent)
     plot->setPlottingHint(QCP::phFastPolylines, true);
     styleAxis(plot->xAxis, tr("Time t (s)"), kPlotTickPoints);
     styleAxis(plot->yAxis, QString(), kPlotTickPoints);
+    keepFittedToHeight(plot);
     // The legend sits right of the axes so that it never hides a curve, at the top of a
     // column whose empty element below takes the spare height (else the entries spread out).
     plot->legend->setVisible(true);
@@ -194,10 +195,10 @@ QString PlotPanel::exportPlot(PlotKind kind, const QString& path) {
   // out at the logical size and drawn kExportScale larger, fonts and lines with it.
   const int width = static_cast<int>(std::lround(kExportWidth / kExportScale));
   const int height = static_cast<int>(std::lround(kExportHeight / kExportScale));
-  fitToHeight(plot, height);  // the slide has room for the legend and every tick
+  fitPlotToHeight(plot, height);  // the slide has room for the legend and every tick
   const bool written = suffix == "png" ? plot->savePng(path, width, height, kExportScale)
                                        : plot->savePdf(path, width, height);
-  fitToHeight(plot, plot->height());
+  fitPlotToHeight(plot, plot->height());
   if (showsTrajectory()) {
     resample_[index] = true;
     scheduleReplot();
@@ -219,21 +220,10 @@ void PlotPanel::refreshNow() {
   plots_[tabs_->currentIndex()]->replot();
 }
 
-void PlotPanel::fitToHeight(QCustomPlot* plot, int height) {
-  // A strip of 70 lines under a 700-line projector's canvas (F5) had five overlapping tick
-  // labels and a legend cut off at its second entry: fewer ticks, no time-axis title, and the
-  // legend only where all of it shows.
-  plot->yAxis->ticker()->setTickCount(std::clamp(height / 50, 2, 5));
-  // Under 160 lines the time axis's title would take a third of the height; its unit is the
-  // one every tab shares.
-  plot->xAxis->setLabel(height < 160 ? QString() : tr("Time t (s)"));
-  plot->legend->setVisible(height >= plot->legend->minimumOuterSizeHint().height() + 16);
-}
-
 void PlotPanel::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
-  for (QCustomPlot* plot : plots_)
-    fitToHeight(plot, tabs_->currentWidget()->height());
+  // Each plot fits its titles and legend to its own height when it is laid out
+  // (keepFittedToHeight()): the tabs may not have followed the panel's new size yet.
   scheduleReplot();
 }
 
@@ -291,10 +281,11 @@ void PlotPanel::rebuildGraphs(const Layout& layout) {
     // it touches instead is the drift of that cycle (Klein and Huang).
     addGraph(PlotKind::JointPositions, {PlotQuantity::JointDrift, 0}, tr("|q − q₁| drift"), joints,
              Qt::DashDotLine);
-  plot(PlotKind::JointPositions)->yAxis->setLabel(tr("q (%1)").arg(jointUnits(layout.joints, "")));
+  setAxisTitle(plot(PlotKind::JointPositions)->yAxis,
+               tr("q (%1)").arg(jointUnits(layout.joints, "")));
   addRateBoundGraphs(layout);
-  plot(PlotKind::JointRates)
-      ->yAxis->setLabel(tr("dq/dt (%1)").arg(jointUnits(layout.joints, "/s")));
+  setAxisTitle(plot(PlotKind::JointRates)->yAxis,
+               tr("dq/dt (%1)").arg(jointUnits(layout.joints, "/s")));
 
   const QString coordinates[3] = {"x", "y", "\u03c6"};
   // x-dot and y-dot exist precomposed; phi-dot would need the combining dot (see above).
@@ -313,19 +304,19 @@ void PlotPanel::rebuildGraphs(const Layout& layout) {
       addGraph(PlotKind::Velocity, {PlotQuantity::PlannedVelocity, r},
                QString("%1 planned (%2)").arg(rates[r], r == 2 ? "rad/s" : "m/s"), r, Qt::DashLine);
   }
-  plot(PlotKind::Position)->yAxis->setLabel(orientation ? tr("x (m), φ (rad)") : tr("x (m)"));
-  plot(PlotKind::Velocity)->yAxis->setLabel(orientation ? tr("ẋ (m/s, rad/s)") : tr("ẋ (m/s)"));
+  setAxisTitle(plot(PlotKind::Position)->yAxis, orientation ? tr("x (m), φ (rad)") : tr("x (m)"));
+  setAxisTitle(plot(PlotKind::Velocity)->yAxis, orientation ? tr("ẋ (m/s, rad/s)") : tr("ẋ (m/s)"));
 
   if (layout.trajectory) {
     addGraph(PlotKind::TrackingError, {PlotQuantity::PathDeviation, 0, kMillimetres},
              tr("path deviation (mm)"), 0);
     addGraph(PlotKind::TrackingError, {PlotQuantity::VelocityError, 0, kMillimetres},
              tr("|\u1e8b \u2212 \u1e8b planned| (mm/s)"), 1);
-    plot(PlotKind::TrackingError)->yAxis->setLabel(tr("mm, mm/s"));
+    setAxisTitle(plot(PlotKind::TrackingError)->yAxis, tr("mm, mm/s"));
   } else {
     addGraph(PlotKind::TrackingError, {PlotQuantity::DistanceToTarget, 0, kMillimetres},
              tr("|x\u1d48 \u2212 x| to the target (mm)"), 0);
-    plot(PlotKind::TrackingError)->yAxis->setLabel(tr("error (mm)"));
+    setAxisTitle(plot(PlotKind::TrackingError)->yAxis, tr("error (mm)"));
   }
   addGhostGraphs(layout.ghosts);
   markAllStale();

@@ -79,12 +79,11 @@ class PlotPanel : public QWidget {
 
  protected:
   void showEvent(QShowEvent* event) override;
-  /// Fits the tick count and the legend to the plots' new height (fitToHeight()).
+  /// Replots: the plots fit their ticks, titles and legend to their new height as they are laid
+  /// out (plot_style.h).
   void resizeEvent(QResizeEvent* event) override;
 
  private:
-  /// Fewer y ticks on a short plot, and the legend only when all of it fits `height`.
-  static void fitToHeight(QCustomPlot* plot, int height);
   /// What decides the set of graphs: joint types, task dimension, run mode and the ghosts.
   struct Layout {
     std::vector<JointType> joints{};
