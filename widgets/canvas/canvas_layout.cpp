@@ -42,11 +42,10 @@ QString formatLength(double metres) {
 }
 
 QRectF CanvasLayout::legendRect(const std::vector<LegendEntry>& entries, Qt::Corner corner) const {
-  const QFontMetricsF metrics(font_);
-  double widest = 0;
-  for (const LegendEntry& entry : entries)
-    widest = std::max(widest, metrics.horizontalAdvance(entry.text));
-  const QSizeF size(widest + 46, (metrics.height() + 4) * static_cast<double>(entries.size()) + 10);
+  // Briefer and smaller on a small canvas, none where even that would hide too much of it.
+  const QSizeF size = fitLegend(entries, font_, viewport_).size;
+  if (size.isEmpty())
+    return {};
   const bool left = corner == Qt::TopLeftCorner || corner == Qt::BottomLeftCorner;
   const bool top = corner == Qt::TopLeftCorner || corner == Qt::TopRightCorner;
   const double x = left ? kMargin : viewport_.width() - size.width() - kMargin;
@@ -82,11 +81,17 @@ QRectF CanvasLayout::bannerRect(const QString& text, const std::vector<QRectF>& 
   // The box of `text` wrapped within the span [left, right], centred in it, at the top or the
   // bottom of the viewport.
   const auto boxIn = [&](double left, double right, bool top) {
-    const double maxWidth = std::max(120.0, std::min(0.7 * w, right - left) - 2 * kBannerPadding);
-    const QRectF textBox =
-        metrics.boundingRect(QRectF(0, 0, maxWidth, 1e6), Qt::TextWordWrap | Qt::AlignLeft, text);
-    const double height =
-        std::min(textBox.height(), kBannerMaxLines * metrics.lineSpacing()) + 2 * kBannerPadding;
+    const auto wrapped = [&](double width) {
+      return metrics.boundingRect(QRectF(0, 0, width, 1e6), Qt::TextWordWrap | Qt::AlignLeft, text);
+    };
+    const double span = std::max(120.0, right - left - 2 * kBannerPadding);
+    QRectF textBox = wrapped(std::min(span, 0.7 * w - 2 * kBannerPadding));
+    // A long message on a small canvas (a 1024 px projector in presentation mode) takes the
+    // whole span rather than more lines, and as many lines as the canvas has rather than be cut.
+    if (textBox.height() > kBannerMaxLines * metrics.lineSpacing())
+      textBox = wrapped(span);
+    const double tallest = viewport_.height() - 2 * kMargin - 2 * kBannerPadding;
+    const double height = std::min(textBox.height(), tallest) + 2 * kBannerPadding;
     const double width = textBox.width() + 2 * kBannerPadding;
     const double y = top ? kMargin : viewport_.height() - kMargin - height;
     return QRectF(0.5 * (left + right - width), y, width, height);

@@ -40,7 +40,8 @@ class CanvasLayout {
   static constexpr double kMargin = 10.0;
   /// The height the scale bar keeps free at the bottom left.
   static constexpr double kScaleBarHeight = 56.0;
-  /// The banner's padding around its text, and at most this many lines of text.
+  /// The banner's padding around its text, and the lines of text beyond which it widens to its
+  /// whole span (it then takes the lines it needs, up to the canvas's height).
   static constexpr double kBannerPadding = 10.0;
   static constexpr double kBannerMaxLines = 4.0;
 

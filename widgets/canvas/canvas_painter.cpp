@@ -116,26 +116,35 @@ void CanvasPainter::drawLegend(Qt::Corner corner) {
 }
 
 void CanvasPainter::drawLegendIn(const QRectF& box, const WorkspaceOverlay* workspace) {
-  const std::vector<LegendEntry> entries = legendEntries(document_.mode(), workspace);
-  const QFontMetricsF metrics(p_.font());
-  const double lineHeight = metrics.height() + 4;
+  using M = LegendMetrics;
+  const FittedLegend legend =
+      fitLegend(legendEntries(document_.mode(), workspace), p_.font(), viewport_);
+  if (legend.rows.empty() || box.isEmpty())
+    return;
+  p_.save();
+  p_.setFont(legend.font);
+  const QFontMetricsF metrics(legend.font);
+  const double lineHeight = metrics.height() + M::kRowGap;
   p_.setPen(QPen(QColor(200, 200, 200), 1.0));
   p_.setBrush(QColor(255, 255, 255, 225));
   p_.drawRoundedRect(box, 6, 6);
-  double y = box.top() + 5 + lineHeight / 2;
-  for (const LegendEntry& entry : entries) {
+  double y = box.top() + M::kPadding + lineHeight / 2;
+  for (const LegendEntry& entry : legend.rows) {
     if (entry.swatch.style() == Qt::NoBrush) {
       p_.setPen(QPen(entry.colour, 4.0, entry.style, Qt::FlatCap));
-      p_.drawLine(QPointF(box.left() + 8, y), QPointF(box.left() + 32, y));
+      p_.drawLine(QPointF(box.left() + M::kSampleLeft, y),
+                  QPointF(box.left() + M::kSampleRight, y));
     } else {
       p_.setPen(QPen(QColor(170, 170, 170), 1.0));
       p_.setBrush(entry.swatch);
-      p_.drawRect(QRectF(box.left() + 8, y - 0.3 * lineHeight, 24, 0.6 * lineHeight));
+      p_.drawRect(QRectF(box.left() + M::kSampleLeft, y - 0.3 * lineHeight,
+                         M::kSampleRight - M::kSampleLeft, 0.6 * lineHeight));
     }
     p_.setPen(style::kBlack);
-    p_.drawText(QPointF(box.left() + 38, y + metrics.ascent() / 2 - 2), entry.text);
+    p_.drawText(QPointF(box.left() + M::kTextLeft, y + metrics.ascent() / 2 - 2), entry.text);
     y += lineHeight;
   }
+  p_.restore();
 }
 
 void CanvasPainter::drawBanner(const QRectF& box, const QString& text, double opacity) {
