@@ -15,8 +15,6 @@
 namespace redlab::gui {
 namespace {
 
-constexpr int kCompareColumns = 10;
-
 QString millimetres(double metres) {
   return std::isfinite(metres) ? QString::number(1e3 * metres, 'f', 2) : QString("–");
 }
@@ -32,25 +30,28 @@ ComparePanel::ComparePanel(const SceneDocument& document, QWidget* parent)
       "the Solver tab, then add it here.");
   hint->setWordWrap(true);
   layout->addWidget(hint);
-  table_ = new QTableWidget(0, kCompareColumns);
-  table_->setHorizontalHeaderLabels({"Arm", "Error (mm)", "Max path dev. (mm)", "Max |q̇|",
-                                     "Min clearance (mm)", "Limit viol.", "Contacts", "Solve (ms)",
-                                     "Drift", "Status"});
-  table_->horizontalHeaderItem(3)->setText("Max |dq/dt|");
-  table_->horizontalHeaderItem(1)->setToolTip(
-      "Live: the current distance to the target. Trajectory: |x_{N+1} - x^d|.");
-  table_->horizontalHeaderItem(4)->setToolTip(
-      "Smallest Box2D distance from a link to an obstacle's body (body_radius, by default "
-      "r_o - 0.02 m)");
-  table_->horizontalHeaderItem(5)->setToolTip("Frames or samples with a joint outside its limits");
-  table_->horizontalHeaderItem(6)->setToolTip(
-      "Frames or samples with a link touching an obstacle's body (Box2D). A link inside the "
-      "surface of influence r_o is no contact: that is where avoidance acts.");
-  table_->horizontalHeaderItem(7)->setToolTip(
-      "Live: mean per frame. Trajectory: the whole run of Sec. 2.3.");
-  table_->horizontalHeaderItem(8)->setToolTip(
-      "A closed path (a circle, a polyline back on x_1): |q - q_1| after the last cycle, one "
-      "norm over all joints (rad and m alike), as run --json's cycle_drift");
+  table_ = new QTableWidget(0, kColumnCount);
+  table_->setHorizontalHeaderLabels({"Arm", "Status", "Error (mm)", "Max path dev. (mm)",
+                                     "Max |dq/dt|", "Min clearance (mm)", "Limit viol.", "Contacts",
+                                     "Solve (ms)", "Drift"});
+  table_->horizontalHeaderItem(kErrorColumn)
+      ->setToolTip("Live: the current distance to the target. Trajectory: |x_{N+1} - x^d|.");
+  table_->horizontalHeaderItem(kClearanceColumn)
+      ->setToolTip(
+          "Smallest Box2D distance from a link to an obstacle's body (body_radius, by default "
+          "r_o - 0.02 m)");
+  table_->horizontalHeaderItem(kLimitColumn)
+      ->setToolTip("Frames or samples with a joint outside its limits");
+  table_->horizontalHeaderItem(kContactColumn)
+      ->setToolTip(
+          "Frames or samples with a link touching an obstacle's body (Box2D). A link inside the "
+          "surface of influence r_o is no contact: that is where avoidance acts.");
+  table_->horizontalHeaderItem(kSolveColumn)
+      ->setToolTip("Live: mean per frame. Trajectory: the whole run of Sec. 2.3.");
+  table_->horizontalHeaderItem(kDriftColumn)
+      ->setToolTip(
+          "A closed path (a circle, a polyline back on x_1): |q - q_1| after the last cycle, one "
+          "norm over all joints (rad and m alike), as run --json's cycle_drift");
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->verticalHeader()->setVisible(false);
@@ -94,6 +95,7 @@ void ComparePanel::refresh() {
                         : QString("ok"));
     const QString cells[] = {
         QString::fromStdString(f.label),
+        status,
         millimetres(f.finalError),
         document_.mode() == RunMode::Trajectory ? millimetres(f.largestDeviation) : QString("–"),
         QString::number(f.largestJointRate, 'f', 3),
@@ -101,13 +103,14 @@ void ComparePanel::refresh() {
         QString::number(f.limitViolations),
         QString::number(f.collidingSteps),
         QString::number(f.solveMillis, 'f', 3),
-        f.cycleDrift ? QString::number(*f.cycleDrift, 'g', 4) : QString("–"),
-        status};
-    for (int c = 0; c < kCompareColumns; ++c) {
+        f.cycleDrift ? QString::number(*f.cycleDrift, 'g', 4) : QString("–")};
+    for (int c = 0; c < kColumnCount; ++c) {
       auto* item = new QTableWidgetItem(cells[c]);
-      if (c > 0 && c < kCompareColumns - 1)
+      if (c > kStatusColumn)  // the figures
         item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-      if (c == 0)
+      if (c == kStatusColumn)
+        item->setToolTip(status);
+      if (c == kArmColumn)
         item->setForeground(r == 0 ? style::kBlue : style::ghostColour(r - 1).darker(140));
       table_->setItem(r, c, item);
     }

@@ -20,6 +20,23 @@ class ComparePanel : public QWidget {
  public:
   explicit ComparePanel(const SceneDocument& document, QWidget* parent = nullptr);
 
+  /// The table's columns in order. The status comes beside the arm's name: on a narrow window
+  /// the table scrolls sideways, and the column a comparison is read by must not be the one
+  /// scrolled off.
+  enum Column {
+    kArmColumn,
+    kStatusColumn,
+    kErrorColumn,
+    kDeviationColumn,
+    kRateColumn,
+    kClearanceColumn,
+    kLimitColumn,
+    kContactColumn,
+    kSolveColumn,
+    kDriftColumn,
+    kColumnCount
+  };
+
   QTableWidget* table() const { return table_; }
   QPushButton* addButton() const { return add_; }
   /// Fills the table from the document now (the timer does it a few times a second).

@@ -64,17 +64,21 @@ TEST(CompareScenes, EachBeyondChapterSceneRunsItsGhostsAndFillsTheTable) {
     const bool circle = document.scenario().plan.path.type == PathType::Circle;
     for (int row = 0; row < table.rowCount(); ++row) {
       SCOPED_TRACE("row " + std::to_string(row));
-      EXPECT_FALSE(table.item(row, 0)->text().isEmpty());
+      EXPECT_FALSE(table.item(row, ComparePanel::kArmColumn)->text().isEmpty());
       // Error, path deviation, largest rate, limit violations, contacts, solve time.
-      for (int column : {1, 2, 3, 5, 6, 7})
+      for (int column :
+           {ComparePanel::kErrorColumn, ComparePanel::kDeviationColumn, ComparePanel::kRateColumn,
+            ComparePanel::kLimitColumn, ComparePanel::kContactColumn, ComparePanel::kSolveColumn})
         EXPECT_TRUE(finiteCell(table.item(row, column)))
             << "column " << column << ": " << table.item(row, column)->text().toStdString();
       // The clearance is a number when there is an obstacle to be clear of.
       if (obstacles) {
-        EXPECT_TRUE(finiteCell(table.item(row, 4))) << table.item(row, 4)->text().toStdString();
+        const QTableWidgetItem* clearance = table.item(row, ComparePanel::kClearanceColumn);
+        EXPECT_TRUE(finiteCell(clearance)) << clearance->text().toStdString();
       }
       // The drift after the last cycle, from the run's report, on a circle's runs only.
-      EXPECT_EQ(finiteCell(table.item(row, 8)), circle) << table.item(row, 8)->text().toStdString();
+      const QTableWidgetItem* drift = table.item(row, ComparePanel::kDriftColumn);
+      EXPECT_EQ(finiteCell(drift), circle) << drift->text().toStdString();
     }
   }
 }
