@@ -33,6 +33,8 @@ add_executable(widget_tests
   controls/run_summary_text_test.cpp
   panels/lesson_panel_test.cpp
   app/plan_from_current_test.cpp
+  app/first_start_fit_test.cpp
+  app/restored_layout_test.cpp
 )
 target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets redlab_test_support Qt5::Test
   GTest::gtest)
@@ -53,3 +55,17 @@ add_test(NAME redundancy_lab_bad_option_without_display
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:redundancy-lab> -DARGS=--no-such-option
           -DEXPECTED_EXIT=2 "-DEXPECTED_OUTPUT=^redundancy-lab: [^\n]*no-such-option[^\n]*\n$"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_without_display.cmake)
+
+# The first start under a real window manager (Xvfb and openbox): the window's frame, title bar
+# included, fits the screen; an offscreen window has no frame to measure. Skipped where Xvfb,
+# openbox or the X11 utilities are not installed (scripts/lab test installs them).
+foreach(screen 1280x800:1 1024x700:1 2560x1600:2)
+  string(REPLACE ":" ";" parts ${screen})
+  list(GET parts 0 size)
+  list(GET parts 1 scale)
+  add_test(NAME first_start_frame_fits_${size}_scale${scale}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/first_start_frame.sh $<TARGET_FILE:redundancy-lab>
+            ${size} ${scale})
+  set_tests_properties(first_start_frame_fits_${size}_scale${scale} PROPERTIES
+    SKIP_RETURN_CODE 77 TIMEOUT 30)
+endforeach()

@@ -1,12 +1,15 @@
 // The window at a projector's sizes, in normal and presentation (F5) mode: it keeps the size it
-// is given, the canvas gets at least half of it, the status line stays inside, and at 1280 px
-// every side-panel tab shows without scroll arrows.
+// is given, the canvas gets at least half of it, the status line stays inside, every side-panel
+// tab shows without scroll arrows, and nothing is cut: not the panels' texts and buttons, the
+// plots' axis titles, the compare table's status or a banner on the canvas, and the canvas's
+// legend leaves most of the canvas to the scene.
 #include <gtest/gtest.h>
 
 #include <QAbstractButton>
 #include <QAbstractScrollArea>
 #include <QApplication>
 #include <QHeaderView>
+#include <QLabel>
 #include <QScrollBar>
 #include <QStatusBar>
 #include <QTabBar>
@@ -14,10 +17,20 @@
 #include <QTableWidget>
 #include <QTest>
 
+#include <qcustomplot.h>
+
 #include "canvas/arm_canvas.h"
+#include "canvas/canvas_layout.h"
+#include "canvas/canvas_legend.h"
+#include "canvas/canvas_painter.h"
+#include "canvas/canvas_style.h"
 #include "document/scene_document.h"
 #include "main_window.h"
 #include "panels/arm_editor_panel.h"
+#include "panels/compare_panel.h"
+#include "panels/lesson_panel.h"
+#include "panels/run_controls.h"
+#include "plots/plot_panel.h"
 
 namespace redlab::gui {
 namespace {
@@ -73,12 +86,10 @@ TEST_P(ProjectorLayout, EverythingFitsAndTheCanvasHasHalfTheHeight) {
   ASSERT_NE(side, nullptr);
   const QRect sideInWindow(side->mapTo(&window, QPoint(0, 0)), side->size());
   EXPECT_TRUE(window.rect().contains(sideInWindow));
-  if (screen.width >= 1280) {
-    // No scroll arrows: the bar is as wide as its tabs need.
-    const QTabBar* tabs = side->tabBar();
-    const QRect last = tabs->tabRect(tabs->count() - 1);
-    EXPECT_LE(last.right(), tabs->width()) << "tab bar " << tabs->width() << " px";
-  }
+  // No scroll arrows: the bar is as wide as its tabs need.
+  const QTabBar* tabs = side->tabBar();
+  const QRect last = tabs->tabRect(tabs->count() - 1);
+  EXPECT_LE(last.right(), tabs->width()) << "tab bar " << tabs->width() << " px";
   window.setPresentation(false);  // the application font is shared with the next test
 }
 
@@ -123,6 +134,151 @@ TEST_P(ProjectorLayout, TheArmTabFitsWithoutScrollingSideways) {
     }
   }
   window.setPresentation(false);  // the application font is shared with the next test
+}
+
+// A widget shows whole: as wide as its text asks, inside the window.
+void expectWhole(MainWindow& window, const QWidget* widget, const std::string& what) {
+  ASSERT_NE(widget, nullptr) << what;
+  EXPECT_GE(widget->width(), widget->sizeHint().width()) << what;
+  const QRect inWindow(widget->mapTo(&window, QPoint(0, 0)), widget->size());
+  EXPECT_TRUE(window.rect().contains(inWindow)) << what;
+}
+
+// The Solver tab's method and task rows, the lesson's buttons and the run's time show whole,
+// without the panel scrolling sideways.
+TEST_P(ProjectorLayout, TheSidePanelAndTheRunControlsAreNotCut) {
+  const ProjectorCase screen = GetParam();
+  MainWindow window;
+  ASSERT_NO_FATAL_FAILURE(showOnScreen(window, screen));
+  ASSERT_TRUE(window.openScenario(":/scenarios/compare-pinv-dls.json").isEmpty());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !window.document().planning(); }, 10000));
+  QTabWidget* side = sidePanel(window);
+  ASSERT_NE(side, nullptr);
+  for (int tab = 0; tab < side->count(); ++tab) {
+    if (!side->isTabVisible(tab))
+      continue;
+    side->setCurrentIndex(tab);
+    QTest::qWait(30);
+    const std::string name = side->tabText(tab).toStdString();
+    QWidget* page = side->currentWidget();
+    for (const QAbstractScrollArea* area : page->findChildren<QAbstractScrollArea*>()) {
+      if (qobject_cast<const QTableWidget*>(area))
+        continue;  // the arm's table: TheArmTabFitsWithoutScrollingSideways
+      EXPECT_FALSE(area->horizontalScrollBar()->isVisible()) << name << " scrolls sideways";
+    }
+    if (const auto* scroll = qobject_cast<const QAbstractScrollArea*>(page)) {
+      EXPECT_FALSE(scroll->horizontalScrollBar()->isVisible()) << name << " scrolls sideways";
+    }
+  }
+  side->setCurrentWidget(window.lessonPanel());
+  QTest::qWait(30);
+  expectWhole(window, window.lessonPanel()->restoreButton(), "Back to this step");
+  const QLabel* time = nullptr;
+  for (const QLabel* label : window.runControls()->findChildren<QLabel*>())
+    if (label->text().startsWith("t = "))
+      time = label;
+  expectWhole(window, time, "the run's time");
+  window.setPresentation(false);  // the application font is shared with the next test
+}
+
+// The legend leaves at least 85 % of the canvas to the scene, in every mode.
+TEST_P(ProjectorLayout, TheCanvasLegendCoversAtMostAShareOfTheCanvas) {
+  const ProjectorCase screen = GetParam();
+  MainWindow window;
+  ASSERT_NO_FATAL_FAILURE(showOnScreen(window, screen));
+  QTest::qWait(50);
+  ArmCanvas* canvas = window.canvas();
+  for (RunMode mode : {RunMode::Live, RunMode::Rates}) {
+    ASSERT_TRUE(window.document().setMode(mode).isEmpty());
+    QTest::qWait(20);
+    const QRectF legend = canvas->legendRect();
+    const double share = legend.width() * legend.height() / (canvas->width() * canvas->height());
+    RecordProperty("legend_share", QString::number(share, 'f', 3).toStdString());
+    EXPECT_LE(share, kLegendAreaShare) << "legend " << legend.width() << " x " << legend.height()
+                                       << " on " << canvas->width() << " x " << canvas->height();
+    // Still a legend: these canvases have room for one.
+    EXPECT_FALSE(legend.isEmpty());
+    EXPECT_TRUE(QRectF(canvas->rect()).contains(legend));
+  }
+  window.setPresentation(false);
+}
+
+// Every plot's value-axis title shows whole along its axis (smaller or without units if it
+// must), and the legend shows where the plot has room for it.
+TEST_P(ProjectorLayout, ThePlotsAxisTitlesAreWhole) {
+  const ProjectorCase screen = GetParam();
+  MainWindow window;
+  ASSERT_NO_FATAL_FAILURE(showOnScreen(window, screen));
+  // An arm with prismatic and revolute joints: the longest titles ("q (m, rad)").
+  ASSERT_TRUE(window.newScene("PRR").isEmpty());
+  PlotPanel* plots = window.plotPanel();
+  for (PlotKind kind : {PlotKind::JointPositions, PlotKind::JointRates, PlotKind::Position,
+                        PlotKind::Velocity, PlotKind::TrackingError}) {
+    plots->showPlot(kind);
+    plots->refreshNow();
+    QTest::qWait(120);  // a fit that changed the plot replots it once more
+    const QCustomPlot* plot = plots->plot(kind);
+    const QCPAxis* axis = plot->yAxis;
+    const std::string label = axis->label().toStdString();
+    EXPECT_LE(QFontMetrics(axis->labelFont()).horizontalAdvance(axis->label()),
+              plot->axisRect()->height())
+        << label << " along " << plot->axisRect()->height() << " px";
+    EXPECT_FALSE(axis->label().isEmpty()) << "a plot " << plot->height() << " px high";
+    EXPECT_EQ(plot->legend->visible(),
+              plot->height() >= plot->legend->minimumOuterSizeHint().height() + 16)
+        << label;
+  }
+  window.setPresentation(false);
+}
+
+// The compare table's status shows whole without scrolling, beside the arm's name.
+TEST_P(ProjectorLayout, TheCompareStatusIsReadable) {
+  const ProjectorCase screen = GetParam();
+  MainWindow window;
+  ASSERT_NO_FATAL_FAILURE(showOnScreen(window, screen));
+  ASSERT_TRUE(window.openScenario(":/scenarios/compare-pinv-dls.json").isEmpty());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !window.document().planning(); }, 10000));
+  ComparePanel* compare = window.comparePanel();
+  compare->refresh();
+  QTest::qWait(50);
+  const QTableWidget* table = compare->table();
+  ASSERT_GE(table->rowCount(), 2);
+  const QHeaderView* header = table->horizontalHeader();
+  const int column = ComparePanel::kStatusColumn;
+  EXPECT_GE(header->sectionViewportPosition(column), 0);
+  EXPECT_LE(header->sectionViewportPosition(column) + header->sectionSize(column),
+            table->viewport()->width());
+  const QFontMetrics metrics(table->font());
+  for (int row = 0; row < table->rowCount(); ++row)
+    EXPECT_GE(header->sectionSize(column),
+              metrics.horizontalAdvance(table->item(row, column)->text()))
+        << table->item(row, column)->text().toStdString();
+  window.setPresentation(false);
+}
+
+// A long refusal on the canvas wraps inside the canvas, every line of it shown.
+TEST_P(ProjectorLayout, ABannerWrapsInsideTheCanvas) {
+  const ProjectorCase screen = GetParam();
+  MainWindow window;
+  ASSERT_NO_FATAL_FAILURE(showOnScreen(window, screen));
+  QTest::qWait(50);
+  ArmCanvas* canvas = window.canvas();
+  const QString text =
+      "Refused: obstacle 2: the radius must be between 0.01 m and 1 m, and the obstacle's body "
+      "(body_radius) no larger than its surface of influence r_o; the obstacle was left as it "
+      "was, and the run goes on with the scene unchanged until the radius is corrected";
+  canvas->showBanner(text);
+  const QRectF box = canvas->bannerRect();
+  ASSERT_FALSE(box.isEmpty());
+  EXPECT_TRUE(QRectF(canvas->rect()).contains(box));
+  const double pad = CanvasLayout::kBannerPadding;
+  const QRectF inside = box.adjusted(pad, pad, -pad, -pad);
+  const QFont font = CanvasPainter::canvasFont(canvas->font(), style::sizes(screen.presentation));
+  const QRectF needed = QFontMetricsF(font).boundingRect(QRectF(0, 0, inside.width(), 1e6),
+                                                         Qt::TextWordWrap | Qt::AlignLeft, text);
+  EXPECT_LE(needed.height(), inside.height() + 1) << "the text needs " << needed.height();
+  EXPECT_LE(needed.width(), inside.width() + 1);
+  window.setPresentation(false);
 }
 
 INSTANTIATE_TEST_SUITE_P(Screens, ProjectorLayout,
