@@ -59,15 +59,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   showDocumentStatus();
   resize(1500, 950);
   // Before the first show the frame is not known yet: a plausible one is reserved, and the
-  // window fits again once the window manager has framed it.
+  // window fits again once the window manager has framed it (below).
   fitToScreen(*this);
-  fitAgainOnceFramed(*this);
   resizeDocks({plotDock_}, {kPlotHeight}, Qt::Vertical);  // balanceDocks() trims it if short
   buildInsightTabs();
   wireInsightPanels();
   buildLessonTab();
   // Last: the saved dock layout names docks that the lines above create.
   restoreWindowSettings(*this, *canvas_, *menus_->presentation(), [this] { fitToScreen(*this); });
+  fitAgainOnceFramed(*this);
   // Until a file or an example is opened, Reset to the example brings back the start-up scene.
   files_->rememberLoadedScene();
 }

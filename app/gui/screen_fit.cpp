@@ -5,6 +5,8 @@
 #include <QGuiApplication>
 #include <QMainWindow>
 #include <QScreen>
+#include <QScrollArea>
+#include <QStatusBar>
 #include <QTabBar>
 #include <QTabWidget>
 #include <QTimer>
@@ -42,43 +44,59 @@ QMargins frameOf(const QWidget& window) {
 // Watches a window from its first show until its frame is known, then fits it once more.
 class FrameWatcher : public QObject {
  public:
-  explicit FrameWatcher(QWidget& window) : QObject(&window), window_(window) {
+  explicit FrameWatcher(QWidget& window)
+      : QObject(&window), window_(window), fittedSize_(window.size()) {
     window.installEventFilter(this);
     timer_.setInterval(kFrameCheckMs);
     connect(&timer_, &QTimer::timeout, this, &FrameWatcher::check);
   }
 
   bool eventFilter(QObject* watched, QEvent* event) override {
-    if (watched == &window_ && event->type() == QEvent::Show && !timer_.isActive() &&
-        checks_ == 0) {
-      shownSize_ = window_.size();
+    if (watched != &window_ || event->type() != QEvent::Show || timer_.isActive() || checks_ > 0)
+      return false;
+    // A size set on purpose since the first fit (a test's projector, a script's) stands: the
+    // second fit only corrects the first one's guess at the frame.
+    if (window_.size() != fittedSize_)
+      window_.removeEventFilter(this);
+    else if (framed())
+      refit();  // a platform that knows the frame at once (offscreen): before the first paint
+    else
       timer_.start();
-    }
     return false;
   }
 
  private:
+  bool framed() const {
+    const QWindow* handle = window_.windowHandle();
+    return handle && !handle->frameMargins().isNull();
+  }
+
   void check() {
     ++checks_;
-    const QWindow* handle = window_.windowHandle();
-    const bool framed = handle && !handle->frameMargins().isNull();
-    if (!framed && checks_ < kFrameChecks)
-      return;
+    // Without a frame by the end there is no window manager to draw one (a kiosk): the fit
+    // before the show, with a frame reserved, stands.
+    if (framed())
+      refit();
+    else if (checks_ >= kFrameChecks)
+      stop();
+  }
+
+  void stop() {
     timer_.stop();
     window_.removeEventFilter(this);
-    // Without a frame by now there is no window manager to draw one (offscreen, a kiosk): the
-    // fit before the show, with a frame reserved, stands.
-    if (!framed)
-      return;
-    giveBackTheReserve(handle->frameMargins());
+  }
+
+  void refit() {
+    stop();
+    giveBackTheReserve(window_.windowHandle()->frameMargins());
     fitToScreen(window_);
   }
 
-  // A window as wide or as high as the room the reserved frame left (nobody has resized it
-  // since) takes the room a thinner real frame leaves.
+  // A window as wide or as high as the room the reserved frame left (and not resized since)
+  // takes the room a thinner real frame leaves.
   void giveBackTheReserve(const QMargins& drawn) {
     const QScreen* screen = screenOf(window_);
-    if (!screen || window_.size() != shownSize_ || window_.isMaximized() || window_.isFullScreen())
+    if (!screen || window_.size() != fittedSize_ || window_.isMaximized() || window_.isFullScreen())
       return;
     const QRect available = screen->availableGeometry();
     const QSize reservedRoom = available.marginsRemoved(plausibleFrame(*screen)).size();
@@ -95,7 +113,7 @@ class FrameWatcher : public QObject {
   QWidget& window_;
   QTimer timer_;
   int checks_{0};
-  QSize shownSize_{};
+  QSize fittedSize_;  ///< What the fit before the show made of the window
 };
 
 // The tabs in the application's font if they all show in `width` px that way, else a point
@@ -169,8 +187,16 @@ void balanceDocks(QMainWindow& window, const DockLayout& docks) {
   if (tabs.font().resolve() != 0)
     tabs.setFont(QFont());  // back to the application's font, presentation size or not
   const int tabsWidth = tabs.sizeHint().width() + kTabsFrame;
+  // A page that scrolls (the Solver tab) as wide as its fields need, so that it does not scroll
+  // sideways with a method's name cut, as long as the canvas keeps half the width.
+  int pageWidth = 0;
+  if (const auto* page = qobject_cast<const QScrollArea*>(docks.sidePanel->currentWidget());
+      page && page->widget() && page->viewport()->width() > 0)
+    pageWidth = page->widget()->minimumSizeHint().width() + docks.sideDock->width() -
+                page->viewport()->width();
   const int sideWidth =
-      std::max(docks.sidePanel->minimumWidth(), std::min(tabsWidth, window.width() * 9 / 20));
+      std::max({docks.sidePanel->minimumWidth(), std::min(tabsWidth, window.width() * 9 / 20),
+                std::min(pageWidth, window.width() / 2)});
   fitTabsToWidth(tabs, sideWidth - kTabsFrame);
   if (std::abs(docks.sideDock->width() - sideWidth) > 2)
     window.resizeDocks({docks.sideDock}, {sideWidth}, Qt::Horizontal);
@@ -183,8 +209,12 @@ void balanceDocks(QMainWindow& window, const DockLayout& docks) {
   const int spare = docks.canvas->height() + plotHeight - window.height() / 2;
   const int wanted = std::max({std::min(plotHeight, spare), std::min(kPlotHeight, spare),
                                docks.plotDock->minimumSizeHint().height()});
+  // resizeDocks() sizes the whole bottom area, whose tabs (Plots, Compare) under the dock come
+  // on top of the dock's own height.
+  const int areaTabs =
+      std::max(0, window.statusBar()->y() - docks.plotDock->geometry().bottom() - 1);
   if (std::abs(wanted - plotHeight) > 2)
-    window.resizeDocks({docks.plotDock}, {wanted}, Qt::Vertical);
+    window.resizeDocks({docks.plotDock}, {wanted + areaTabs}, Qt::Vertical);
 }
 
 }  // namespace redlab::gui

@@ -35,8 +35,8 @@ void fitToScreen(QWidget& window);
 
 /// Fits `window` again once a window manager has framed it: the frame is known only after the
 /// window is mapped, so for a few seconds after the first show the window is looked at until
-/// its frame can be measured. A window that gets no frame in that time (no window manager)
-/// keeps the fit made before the show.
+/// its frame can be measured. Call it after the first fit: a window resized between the two
+/// (on purpose) or that gets no frame in that time (no window manager) keeps its size.
 void fitAgainOnceFramed(QWidget& window);
 
 /// The parts of the window balanceDocks() shares the room between.
