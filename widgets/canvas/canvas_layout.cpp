@@ -42,10 +42,8 @@ QString formatLength(double metres) {
 }
 
 QRectF CanvasLayout::legendRect(const std::vector<LegendEntry>& entries, Qt::Corner corner) const {
-  // Briefer and smaller on a small canvas, none where even that would hide too much of it.
+  // Briefer and smaller on a small canvas (canvas_legend.h).
   const QSizeF size = fitLegend(entries, font_, viewport_).size;
-  if (size.isEmpty())
-    return {};
   const bool left = corner == Qt::TopLeftCorner || corner == Qt::BottomLeftCorner;
   const bool top = corner == Qt::TopLeftCorner || corner == Qt::TopRightCorner;
   const double x = left ? kMargin : viewport_.width() - size.width() - kMargin;

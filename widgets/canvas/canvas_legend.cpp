@@ -65,12 +65,15 @@ FittedLegend fitLegend(const std::vector<LegendEntry>& entries, const QFont& fon
     return {entries, font, size};
   // The brief texts first, at the canvas's size; then smaller, a pixel at a time.
   QFont smaller = font;
-  for (int pixels = QFontInfo(font).pixelSize(); pixels >= kSmallestLegendPixels; --pixels) {
+  for (int pixels = QFontInfo(font).pixelSize(); pixels > kSmallestLegendPixels; --pixels) {
     smaller.setPixelSize(pixels);
     if (const QSizeF size = legendSize(brief, smaller); fits(size))
       return {brief, smaller, size};
   }
-  return {{}, font, {}};
+  // A canvas smaller than a projector's: the smallest legend rather than none, which would
+  // leave the colours unexplained.
+  smaller.setPixelSize(std::min(QFontInfo(font).pixelSize(), kSmallestLegendPixels));
+  return {brief, smaller, legendSize(brief, smaller)};
 }
 
 }  // namespace redlab::gui

@@ -46,12 +46,12 @@ struct LegendMetrics {
 
 /// The largest share of the canvas's area the legend may cover.
 inline constexpr double kLegendAreaShare = 0.15;
-/// The smallest text the legend shrinks to (px) before it gives up its place.
+/// The smallest text the legend shrinks to (px).
 inline constexpr int kSmallestLegendPixels = 10;
 
 /// The legend as it is drawn: its rows (with the text they show), the font and the size.
 struct FittedLegend {
-  std::vector<LegendEntry> rows{};  ///< Empty when no legend fits
+  std::vector<LegendEntry> rows{};
   QFont font{};
   QSizeF size{};
 };
@@ -61,7 +61,7 @@ QSizeF legendSize(const std::vector<LegendEntry>& rows, const QFont& font);
 
 /// The legend of `entries` on a canvas of `viewport` px whose text is `font`: as written, else
 /// with the brief texts, else in a smaller font, the first that covers at most
-/// kLegendAreaShare of the canvas; none when not even the smallest does.
+/// kLegendAreaShare of the canvas (the smallest, at kSmallestLegendPixels, where none does).
 FittedLegend fitLegend(const std::vector<LegendEntry>& entries, const QFont& font, QSize viewport);
 
 }  // namespace redlab::gui

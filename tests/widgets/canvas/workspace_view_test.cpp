@@ -93,7 +93,7 @@ TEST_F(WorkspaceViewTest, TheActionShowsTheShadingOnceTheWorkerHasFinished) {
   QApplication::sendEvent(canvas, &move);
   QTest::mouseRelease(canvas, Qt::MiddleButton, {}, QPoint(21, 21));
   const QImage before = window_.canvas()->grab().toImage();
-  const double legendHeight = window_.canvas()->legendRect().height();
+  const QRectF legendBox = window_.canvas()->legendRect();
 
   workspaceAction()->trigger();
   // The request returns at once: the map is computed on the worker thread.
@@ -103,7 +103,10 @@ TEST_F(WorkspaceViewTest, TheActionShowsTheShadingOnceTheWorkerHasFinished) {
   ASSERT_EQ(overlay().installedMaps(), 1);
   ASSERT_TRUE(overlay().map().complete);
   EXPECT_EQ(overlay().map().cells, WorkspaceOverlay::cellsFor(window_.canvas()->size()));
-  EXPECT_GT(window_.canvas()->legendRect().height(), legendHeight) << "a legend row for it";
+  // A legend row for it: the legend is laid out again (taller, or briefer and smaller where
+  // it would cover too much of the canvas).
+  EXPECT_FALSE(overlay().legendRows().empty());
+  EXPECT_NE(window_.canvas()->legendRect(), legendBox);
 
   // The canvas is tinted inside the reach disc and untouched well outside it (away from the
   // legend, which gained a row).
@@ -111,6 +114,8 @@ TEST_F(WorkspaceViewTest, TheActionShowsTheShadingOnceTheWorkerHasFinished) {
   ASSERT_EQ(after.size(), before.size());
   const ViewTransform& view = window_.canvas()->view();
   const QRectF legend = window_.canvas()->legendRect().adjusted(-2, -2, 2, 2);
+  // On a small canvas the taller legend is written smaller: where it was is not compared either.
+  const QRectF legendBefore = legendBox.adjusted(-2, -2, 2, 2);
   const double reach = overlay().map().reach;
   // Pixels of plain background before, in reachable cells: the ones nothing else covers.
   const QRgb background = style::kBackground.rgb();
@@ -118,7 +123,7 @@ TEST_F(WorkspaceViewTest, TheActionShowsTheShadingOnceTheWorkerHasFinished) {
   int reachableInside = 0;
   for (int y = 0; y < after.height(); y += 3) {
     for (int x = 0; x < after.width(); x += 3) {
-      if (legend.contains(QPointF(x, y)))
+      if (legend.contains(QPointF(x, y)) || legendBefore.contains(QPointF(x, y)))
         continue;
       const Eigen::Vector2d world = view.toWorld(QPointF(x, y));
       const bool changed = after.pixel(x, y) != before.pixel(x, y);
