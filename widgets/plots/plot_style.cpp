@@ -15,11 +15,6 @@ constexpr const char* kFullTitle = "redlabFullTitle";
 // The title's point size styleAxis() chose, from which a fit starts.
 constexpr const char* kTitlePoints = "redlabTitlePoints";
 
-QString fullTitle(const QCPAxis* axis) {
-  const QVariant title = axis->property(kFullTitle);
-  return title.isValid() ? title.toString() : axis->label();
-}
-
 int titlePoints(const QCPAxis* axis) {
   const QVariant points = axis->property(kTitlePoints);
   return points.isValid() ? points.toInt() : axis->labelFont().pointSize();
@@ -52,7 +47,7 @@ int pointsToFit(const QCPAxis* axis, const QString& title, int length) {
 
 // The value axis's title along an axis `length` px long: whole, smaller, without units, or none.
 bool fitAlong(QCPAxis* axis, int length) {
-  const QString full = fullTitle(axis);
+  const QString full = axisTitle(axis);
   for (const QString& title : {full, withoutUnits(full)})
     if (const int points = pointsToFit(axis, title, length); points > 0)
       return showTitle(axis, title, points);
@@ -77,6 +72,11 @@ void setAxisTitle(QCPAxis* axis, const QString& title) {
   axis->setLabel(title);
 }
 
+QString axisTitle(const QCPAxis* axis) {
+  const QVariant title = axis->property(kFullTitle);
+  return title.isValid() ? title.toString() : axis->label();
+}
+
 QString withoutUnits(const QString& title) {
   static const QRegularExpression units(QStringLiteral("\\s*\\([^()]*\\)"));
   return QString(title).remove(units).trimmed();
@@ -92,7 +92,7 @@ bool fitPlotToHeight(QCustomPlot* plot, int height) {
     changed = true;
   }
   // The time axis's unit is the one every tab shares: its title is the first to go.
-  const QString time = height < kTimeTitleHeight ? QString() : fullTitle(plot->xAxis);
+  const QString time = height < kTimeTitleHeight ? QString() : axisTitle(plot->xAxis);
   if (plot->xAxis->label() != time) {
     plot->xAxis->setLabel(time);
     changed = true;

@@ -19,6 +19,8 @@ inline constexpr int kSmallestTitlePoints = 9;
 void styleAxis(QCPAxis* axis, const QString& title, int tickPoints);
 /// Sets the axis's title as styleAxis() did, to be fitted along the axis (fitPlotToHeight()).
 void setAxisTitle(QCPAxis* axis, const QString& title);
+/// The title the axis was given (setAxisTitle()), whatever shorter one it shows.
+QString axisTitle(const QCPAxis* axis);
 /// The title without its units: "dq/dt (m/s, rad/s)" is "dq/dt", "x (m), φ (rad)" is "x, φ".
 QString withoutUnits(const QString& title);
 
