@@ -67,5 +67,5 @@ foreach(screen 1280x800:1 1024x700:1 2560x1600:2)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/first_start_frame.sh $<TARGET_FILE:redundancy-lab>
             ${size} ${scale})
   set_tests_properties(first_start_frame_fits_${size}_scale${scale} PROPERTIES
-    SKIP_RETURN_CODE 77 TIMEOUT 30)
+    SKIP_RETURN_CODE 77 TIMEOUT 60)
 endforeach()

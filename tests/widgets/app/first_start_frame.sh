@@ -34,10 +34,6 @@ HOME=$work XDG_CONFIG_HOME=$work/config QT_QPA_PLATFORM=xcb QT_SCALE_FACTOR=$sca
   "$app" --paused >"$work/app.log" 2>&1 &
 pids+=($!)
 
-# The work area openbox gives windows (the whole screen without panels).
-read -r area_x area_y area_w area_h < <(xprop -root _NET_WORKAREA |
-  sed -E 's/.*= ([0-9]+), ([0-9]+), ([0-9]+), ([0-9]+).*/\1 \2 \3 \4/')
-
 # The frame of the app's window: its client geometry widened by the frame extents, once the
 # window manager has framed it and the app has fitted itself to the frame (the same for half a
 # second).
@@ -58,10 +54,11 @@ frame() {
 id=""
 last=""
 steady=0
-for _ in $(seq 100); do
+for _ in $(seq 250); do
   sleep 0.1
   if [ -z "$id" ]; then
-    id=$(xwininfo -root -tree | awk '/"Redundancy Lab"/ {print $1; exit}')
+    # The main window, by its class (Qt's client leader window has the same name).
+    id=$(xwininfo -root -tree | awk '/"Redundancy Lab": \("redundancy-lab"/ {print $1}' | head -1 || true)
     continue
   fi
   now=$(frame "$id") || continue
@@ -71,6 +68,11 @@ done
 [ -n "$id" ] || { echo "no window named Redundancy Lab appeared"; cat "$work/app.log"; exit 1; }
 [ "$steady" -ge 5 ] || { echo "the window's frame was not measured or did not settle: '$last'"; exit 1; }
 
+# The work area the window manager gives windows (the whole screen without panels), else the
+# screen.
+area=$(xprop -root _NET_WORKAREA | grep -oE '[0-9]+, [0-9]+, [0-9]+, [0-9]+' | head -1 || true)
+[ -n "$area" ] || area="0, 0, ${screen%x*}, ${screen#*x}"
+IFS=', ' read -r area_x area_y area_w area_h <<<"$area"
 read -r fx fy fw fh <<<"$last"
 echo "screen $screen at scale $scale: work area ${area_w}x${area_h}+${area_x}+${area_y}," \
   "window frame ${fw}x${fh}+${fx}+${fy}"

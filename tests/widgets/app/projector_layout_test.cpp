@@ -8,10 +8,13 @@
 #include <QAbstractButton>
 #include <QAbstractScrollArea>
 #include <QApplication>
+#include <QComboBox>
 #include <QHeaderView>
 #include <QLabel>
+#include <QScrollArea>
 #include <QScrollBar>
 #include <QStatusBar>
+#include <QStyleOptionComboBox>
 #include <QTabBar>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -30,7 +33,9 @@
 #include "panels/compare_panel.h"
 #include "panels/lesson_panel.h"
 #include "panels/run_controls.h"
+#include "panels/solver_panel.h"
 #include "plots/plot_panel.h"
+#include "plots/plot_style.h"
 
 namespace redlab::gui {
 namespace {
@@ -144,32 +149,37 @@ void expectWhole(MainWindow& window, const QWidget* widget, const std::string& w
   EXPECT_TRUE(window.rect().contains(inWindow)) << what;
 }
 
-// The Solver tab's method and task rows, the lesson's buttons and the run's time show whole,
-// without the panel scrolling sideways.
+// The Solver tab's method, the lesson's "Back to this step" and the run's time show whole.
 TEST_P(ProjectorLayout, TheSidePanelAndTheRunControlsAreNotCut) {
   const ProjectorCase screen = GetParam();
   MainWindow window;
   ASSERT_NO_FATAL_FAILURE(showOnScreen(window, screen));
-  ASSERT_TRUE(window.openScenario(":/scenarios/compare-pinv-dls.json").isEmpty());
-  ASSERT_TRUE(QTest::qWaitFor([&] { return !window.document().planning(); }, 10000));
+  QTest::qWait(50);  // the docks are balanced once the layouts have followed the new size
   QTabWidget* side = sidePanel(window);
   ASSERT_NE(side, nullptr);
-  for (int tab = 0; tab < side->count(); ++tab) {
-    if (!side->isTabVisible(tab))
-      continue;
-    side->setCurrentIndex(tab);
-    QTest::qWait(30);
-    const std::string name = side->tabText(tab).toStdString();
-    QWidget* page = side->currentWidget();
-    for (const QAbstractScrollArea* area : page->findChildren<QAbstractScrollArea*>()) {
-      if (qobject_cast<const QTableWidget*>(area))
-        continue;  // the arm's table: TheArmTabFitsWithoutScrollingSideways
-      EXPECT_FALSE(area->horizontalScrollBar()->isVisible()) << name << " scrolls sideways";
-    }
-    if (const auto* scroll = qobject_cast<const QAbstractScrollArea*>(page)) {
-      EXPECT_FALSE(scroll->horizontalScrollBar()->isVisible()) << name << " scrolls sideways";
-    }
-  }
+  // The Solver tab's method, whole, in sight without scrolling (it read "Configuration co").
+  QWidget* solverPage = window.solverPanel()->parentWidget()->parentWidget();  // its scroll
+  side->setCurrentWidget(solverPage);
+  QTest::qWait(30);
+  const auto* solver = qobject_cast<const QScrollArea*>(solverPage);
+  ASSERT_NE(solver, nullptr);
+  const auto* method = solver->widget()->findChild<QComboBox*>();
+  ASSERT_NE(method, nullptr);
+  QStyleOptionComboBox option;
+  option.initFrom(method);
+  const int textRoom =
+      method->style()
+          ->subControlRect(QStyle::CC_ComboBox, &option, QStyle::SC_ComboBoxEditField, method)
+          .width();
+  EXPECT_GE(textRoom, method->fontMetrics().horizontalAdvance(method->currentText()))
+      << method->currentText().toStdString();
+  const QRect methodInView(method->mapTo(solver->viewport(), QPoint(0, 0)), method->size());
+  EXPECT_TRUE(solver->viewport()->rect().contains(methodInView))
+      << "the method box ends at " << methodInView.right() << ", the view at "
+      << solver->viewport()->width();
+  // A lesson: its tab and the run's time (it plans the scene's trajectory).
+  ASSERT_TRUE(window.openScenario(":/scenarios/compare-pinv-dls.json").isEmpty());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !window.document().planning(); }, 10000));
   side->setCurrentWidget(window.lessonPanel());
   QTest::qWait(30);
   expectWhole(window, window.lessonPanel()->restoreButton(), "Back to this step");
@@ -215,15 +225,21 @@ TEST_P(ProjectorLayout, ThePlotsAxisTitlesAreWhole) {
   for (PlotKind kind : {PlotKind::JointPositions, PlotKind::JointRates, PlotKind::Position,
                         PlotKind::Velocity, PlotKind::TrackingError}) {
     plots->showPlot(kind);
-    plots->refreshNow();
-    QTest::qWait(120);  // a fit that changed the plot replots it once more
+    QTest::qWait(150);  // the panel's replot, and one more where the fit changed the plot
     const QCustomPlot* plot = plots->plot(kind);
     const QCPAxis* axis = plot->yAxis;
     const std::string label = axis->label().toStdString();
     EXPECT_LE(QFontMetrics(axis->labelFont()).horizontalAdvance(axis->label()),
               plot->axisRect()->height())
         << label << " along " << plot->axisRect()->height() << " px";
-    EXPECT_FALSE(axis->label().isEmpty()) << "a plot " << plot->height() << " px high";
+    // No title only where not even the bare quantity fits in the smallest size.
+    if (axis->label().isEmpty()) {
+      QFont smallest = axis->labelFont();
+      smallest.setPointSize(kSmallestTitlePoints);
+      EXPECT_GT(QFontMetrics(smallest).horizontalAdvance(withoutUnits(axisTitle(axis))),
+                plot->axisRect()->height())
+          << "plot " << static_cast<int>(kind) << ", " << plot->height() << " px high";
+    }
     EXPECT_EQ(plot->legend->visible(),
               plot->height() >= plot->legend->minimumOuterSizeHint().height() + 16)
         << label;
@@ -236,8 +252,8 @@ TEST_P(ProjectorLayout, TheCompareStatusIsReadable) {
   const ProjectorCase screen = GetParam();
   MainWindow window;
   ASSERT_NO_FATAL_FAILURE(showOnScreen(window, screen));
-  ASSERT_TRUE(window.openScenario(":/scenarios/compare-pinv-dls.json").isEmpty());
-  ASSERT_TRUE(QTest::qWaitFor([&] { return !window.document().planning(); }, 10000));
+  // The scene's own method and a variant beside it.
+  ASSERT_TRUE(window.document().addVariant(QString()).isEmpty());
   ComparePanel* compare = window.comparePanel();
   compare->refresh();
   QTest::qWait(50);

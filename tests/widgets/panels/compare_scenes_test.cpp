@@ -98,9 +98,9 @@ TEST(CompareScenes, TheCyclicSceneListsEachArmsDriftAfterTheLastCycle) {
   for (int row = 0; row < table.rowCount(); ++row) {
     SCOPED_TRACE("row " + std::to_string(row));
     ASSERT_TRUE(rows[static_cast<std::size_t>(row)].cycleDrift.has_value());
-    EXPECT_TRUE(finiteCell(table.item(row, 8))) << table.item(row, 8)->text().toStdString();
-    EXPECT_NEAR(table.item(row, 8)->text().toDouble(),
-                *rows[static_cast<std::size_t>(row)].cycleDrift,
+    const QTableWidgetItem* drift = table.item(row, ComparePanel::kDriftColumn);
+    EXPECT_TRUE(finiteCell(drift)) << drift->text().toStdString();
+    EXPECT_NEAR(drift->text().toDouble(), *rows[static_cast<std::size_t>(row)].cycleDrift,
                 1e-3 * *rows[static_cast<std::size_t>(row)].cycleDrift);
   }
 }
