@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "plots/plot_panel.h"
+#include "plots/plot_style.h"
 #include "redlab/methods/method_description.h"
 #include "redlab/text/number_format.h"
 
@@ -101,12 +102,12 @@ QString PlotPanel::exportPlot(PlotKind kind, const QString& path) {
   bool written = false;
   {
     const ExportTitle title(*plot, exportTitle(), width);
-    fitToHeight(plot, height);  // the slide has room for the legend and every tick
+    fitPlotToHeight(plot, height);  // the slide has room for the legend and every tick
     written = suffix == "png" ? plot->savePng(path, width, height, kExportScale)
                               : plot->savePdf(path, width, height);
   }
   playhead->setVisible(playheadShown);
-  fitToHeight(plot, plot->height());
+  fitPlotToHeight(plot, plot->height());
   plot->replot(QCustomPlot::rpQueuedReplot);
   if (showsTrajectory()) {
     resample_[index] = true;
