@@ -11,6 +11,7 @@
 #include <QDir>
 #include <QFile>
 #include <QFileDialog>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMessageBox>
 #include <QSettings>
@@ -89,10 +90,24 @@ TEST_F(FileMessagesTest, FileOpenLeavesTheWordingOfALoopToTheReader) {
   const QString loop = linkLoop();
   // The user types the link's name into File > Open's dialog and accepts it.
   bool chosen = false;
+  int tries = 0;
   QTimer chooser;
-  QObject::connect(&chooser, &QTimer::timeout, [&chosen, &loop] {
-    if (auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
-      dialog->selectFile(loop);
+  // The dialog is looked up as the window's child: with no other window active (this test run
+  // alone) the offscreen platform need not make it the active modal widget. After 2 s of
+  // tries it is rejected, so that a dialog that will not take the name fails the test instead
+  // of hanging it.
+  QObject::connect(&chooser, &QTimer::timeout, [this, &chosen, &tries, &loop] {
+    for (QFileDialog* dialog : window_->findChildren<QFileDialog*>()) {
+      if (!dialog->isVisible())
+        continue;
+      if (++tries > 100) {
+        dialog->reject();
+        return;
+      }
+      // Typed, as a user would: selectFile() takes only names the dialog's model lists, and a
+      // loop of links is not listed (it cannot be stat'ed).
+      if (auto* name = dialog->findChild<QLineEdit*>("fileNameEdit"))
+        name->setText(loop);
       static_cast<QDialog*>(dialog)->accept();  // QFileDialog::accept(), public in QDialog
       chosen = true;
     }
