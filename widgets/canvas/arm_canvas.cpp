@@ -1,7 +1,7 @@
 #include "canvas/arm_canvas.h"
 
 #include <QElapsedTimer>
-#include <QKeyEvent>
+#include <QFocusEvent>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QVariantAnimation>
@@ -274,6 +274,18 @@ void ArmCanvas::paintEvent(QPaintEvent*) {
     layers.drawStroke(gestures_.stroke());
   if (!bannerText_.isEmpty())
     layers.drawBanner(bannerRect(), bannerText_, bannerOpacity_);
+  if (hasFocus()) {
+    // Where the keys go (Space, Left, Right, Home, End drive the run from here), in the
+    // style's highlight colour, as thick as the lines around it on a projector.
+    const double ring = style::sizes(presentation_).focusRing;
+    painter.save();
+    painter.resetTransform();
+    painter.setOpacity(1.0);
+    painter.setPen(QPen(palette().color(QPalette::Highlight), ring));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawRect(QRectF(rect()).adjusted(ring / 2, ring / 2, -ring / 2, -ring / 2));
+    painter.restore();
+  }
   jointLabels_ = layers.placedLabels();
   lastPaintMillis_ = 1e-6 * static_cast<double>(clock.nsecsElapsed());
 }
@@ -298,16 +310,16 @@ void ArmCanvas::wheelEvent(QWheelEvent* event) {
   gestures_.wheel(event->angleDelta().y() / 120.0, event->position(), *this);
 }
 
-void ArmCanvas::keyPressEvent(QKeyEvent* event) {
-  if (event->key() == Qt::Key_Escape && gestures_.drawing()) {
-    setDrawingPath(false);
-    return;
-  }
-  if (event->key() == Qt::Key_F) {
-    fitToScene();
-    return;
-  }
-  QWidget::keyPressEvent(event);
+// No keyPressEvent: every key the canvas answers is one of the window's actions (View > Fit
+// for F, the window's Esc for a drawing), so that Help > Keyboard shortcuts lists it.
+void ArmCanvas::focusInEvent(QFocusEvent* event) {
+  QWidget::focusInEvent(event);
+  update();
+}
+
+void ArmCanvas::focusOutEvent(QFocusEvent* event) {
+  QWidget::focusOutEvent(event);
+  update();
 }
 
 void ArmCanvas::resizeEvent(QResizeEvent*) {

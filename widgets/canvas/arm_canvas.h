@@ -13,7 +13,9 @@
 /// the wheel over an obstacle changes its radius, elsewhere it zooms; drag the limit and buffer
 /// handles of a joint; in pose mode drag a link to set the posture; drag empty space to pan;
 /// right-click for a menu (add or remove an obstacle, fit, the legend); drag the legend to
-/// another corner. Keys: F fits the scene clear of the legend, L shows or hides the legend.
+/// another corner. Keys are the window's actions (View > Fit to scene, F, fits the scene clear
+/// of the legend) or the canvas's own (L shows or hides the legend); it handles no key itself.
+/// While it has the focus it draws a ring in the highlight colour.
 ///
 /// A refused edit or a failing method is also shown on the canvas, as a banner at the top that
 /// fades after a few seconds (showBanner()); the status line keeps the full text.
@@ -81,8 +83,8 @@ class ArmCanvas : public QWidget, private GestureHost {
   void setArmEditing(bool on);
   bool armEditing() const { return overlays_.armEditing; }
   /// Path > Draw: the next press-drag-release draws a path (then thinned to at most
-  /// kMaxDrawnPathPoints points and sent as pathRequested()); Esc gives up. Ends by itself
-  /// after the stroke, with drawingPathChanged(false).
+  /// kMaxDrawnPathPoints points and sent as pathRequested()); off gives up (the window's Esc). Ends
+  /// by itself after the stroke, with drawingPathChanged(false).
   void setDrawingPath(bool on);
   bool drawingPath() const { return gestures_.drawing(); }
   /// Shows the whole scene: the arm's reach, the target and the obstacles, clear of the legend.
@@ -159,7 +161,9 @@ class ArmCanvas : public QWidget, private GestureHost {
   void mouseReleaseEvent(QMouseEvent* event) override;
   void mouseDoubleClickEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
-  void keyPressEvent(QKeyEvent* event) override;
+  /// The canvas draws its own focus ring (a plain QWidget gets none from the style): repaint.
+  void focusInEvent(QFocusEvent* event) override;
+  void focusOutEvent(QFocusEvent* event) override;
   void contextMenuEvent(QContextMenuEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
   void leaveEvent(QEvent* event) override;

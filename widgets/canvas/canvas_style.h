@@ -48,6 +48,7 @@ struct Sizes {
   double path{2.5};
   double font{13.0};
   double handle{7.0};
+  double focusRing{2.0};  ///< The canvas's frame while it has the keyboard focus.
 };
 
 inline Sizes sizes(bool presentation) {
@@ -58,6 +59,7 @@ inline Sizes sizes(bool presentation) {
     s.path *= 1.6;
     s.font *= 1.5;
     s.handle *= 1.4;
+    s.focusRing *= 2.0;
   }
   return s;
 }

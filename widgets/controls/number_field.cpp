@@ -186,13 +186,14 @@ void NumberField::stepBy(int steps) {
 bool NumberField::event(QEvent* event) {
   // Up and Down step this field; no window shortcut may take them from it. Page Up and Down
   // are left to the window: a presenter's remote sends them to walk a lesson's steps, and it
-  // must do so wherever the focus is.
+  // must do so wherever the focus is. Esc is the window's too: its one Esc action drops the
+  // entry and gives the keys back to the canvas (keyPressEvent() only sees an Esc that no
+  // action took, in a field outside the main window).
   if (event->type() == QEvent::ShortcutOverride) {
     const auto* key = static_cast<QKeyEvent*>(event);
     switch (key->key()) {
       case Qt::Key_Up:
       case Qt::Key_Down:
-      case Qt::Key_Escape:
         event->accept();
         return true;
       default:

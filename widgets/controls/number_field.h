@@ -8,7 +8,8 @@
 /// entryRejected() says which field it is and what it allows, while the value in effect stays.
 /// Up and Down and the wheel over a focused field step the value and stop at the range's ends,
 /// as a knob stops; Escape brings back the value in effect. Page Up and Down are the window's
-/// (a lesson's next and previous step), not the field's.
+/// (a lesson's next and previous step), not the field's, and so is Esc in the main window,
+/// whose Esc action drops the entry the same way and gives the keys back to the canvas.
 
 #include <QLineEdit>
 #include <QString>

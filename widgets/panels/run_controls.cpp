@@ -4,7 +4,6 @@
 #include <initializer_list>
 
 #include <QBoxLayout>
-#include <QButtonGroup>
 #include <QComboBox>
 #include <QEvent>
 #include <QHBoxLayout>
@@ -70,12 +69,11 @@ RunControls::RunControls(const SceneDocument& document, QWidget* parent)
   rates_->setToolTip(
       "Velocity level (Examples 2.2-2.5): the arm stands still; drag the x-dot "
       "arrow and read the joint rates");
-  auto* modes = new QButtonGroup(this);
-  modes->setExclusive(true);
-  for (QToolButton* button : {live_, trajectory_, rates_}) {
-    modes->addButton(button);
+  // No exclusive QButtonGroup: it takes every unchecked button of the group out of the tab
+  // order (Qt moves within a group by the arrows, which here step the run). The document's
+  // mode checks exactly one of them instead (showMode()).
+  for (QToolButton* button : {live_, trajectory_, rates_})
     layout->addWidget(button);
-  }
   layout->addSpacing(8);
 
   reset_ = makeButton(this, QStyle::SP_MediaSkipBackward, "Reset (Home)");
@@ -162,10 +160,14 @@ RunControls::RunControls(const SceneDocument& document, QWidget* parent)
       emit planRequested();
   });
 
-  connect(live_, &QToolButton::clicked, this, [this] { emit modeRequested(RunMode::Live); });
-  connect(trajectory_, &QToolButton::clicked, this,
-          [this] { emit modeRequested(RunMode::Trajectory); });
-  connect(rates_, &QToolButton::clicked, this, [this] { emit modeRequested(RunMode::Rates); });
+  for (RunMode mode : {RunMode::Live, RunMode::Trajectory, RunMode::Rates}) {
+    // A click toggles the button; the check must say the mode in effect, also when the
+    // request changed nothing (the mode already on) or was refused.
+    connect(modeButton(mode), &QToolButton::clicked, this, [this, mode] {
+      emit modeRequested(mode);
+      showMode();
+    });
+  }
   connect(play_, &QToolButton::clicked, this,
           [this] { emit runningRequested(!document_.running()); });
   connect(reset_, &QToolButton::clicked, this, [this] { emit resetRequested(); });
@@ -200,6 +202,23 @@ RunControls::RunControls(const SceneDocument& document, QWidget* parent)
   refresh();
 }
 
+void RunControls::showMode() {
+  for (RunMode mode : {RunMode::Live, RunMode::Trajectory, RunMode::Rates})
+    modeButton(mode)->setChecked(document_.mode() == mode);
+}
+
+QToolButton* RunControls::modeButton(RunMode mode) const {
+  switch (mode) {
+    case RunMode::Live:
+      return live_;
+    case RunMode::Trajectory:
+      return trajectory_;
+    case RunMode::Rates:
+      return rates_;
+  }
+  return nullptr;
+}
+
 void RunControls::refreshPlanning() {
   const bool planning = document_.planning();
   if (planning == !planningRow_->isHidden())
@@ -223,9 +242,7 @@ void RunControls::refreshProgress() {
 void RunControls::refresh() {
   refreshing_ = true;
   const bool trajectory = document_.mode() == RunMode::Trajectory;
-  live_->setChecked(document_.mode() == RunMode::Live);
-  trajectory_->setChecked(trajectory);
-  rates_->setChecked(document_.mode() == RunMode::Rates);
+  showMode();
   play_->setIcon(
       style()->standardIcon(document_.running() ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
   back_->setEnabled(trajectory && document_.trajectory());

@@ -43,6 +43,8 @@ class RunControls : public QWidget {
   explicit RunControls(const SceneDocument& document, QWidget* parent = nullptr);
 
   QToolButton* playButton() const { return play_; }
+  /// The Live, Trajectory or Rates button (in the tab order; Space presses it).
+  QToolButton* modeButton(RunMode mode) const;
   QPushButton* planButton() const { return plan_; }
   QSlider* timeline() const { return timeline_; }
   NumberField* periodField() const { return period_; }
@@ -92,6 +94,8 @@ class RunControls : public QWidget {
   /// One row if the width allows both groups side by side, else two.
   void arrangeRows();
   void refresh();
+  /// Checks the button of the document's mode, and only it.
+  void showMode();
   void refreshTimeline();
   void refreshStaleness();
   /// Requests the plan with `field`'s new value (the others as in effect).

@@ -73,15 +73,17 @@ TEST_F(NumberFieldTest, RefusesAWordWithTheCoresMessage) {
       << refusals.at(1).at(0).toString().toStdString();
 }
 
-TEST_F(NumberFieldTest, UpAndDownStepButThePageKeysAreLeftToTheWindow) {
+TEST_F(NumberFieldTest, UpAndDownStepButThePageKeysAndEscAreLeftToTheWindow) {
   field_.setValue(1.0);
   field_.setSingleStep(0.5);
   field_.setFocus();
   QSignalSpy edits(&field_, &NumberField::valueEdited);
-  // A window shortcut sees Page Up and Down (a lesson's presenter keys); Up and Down it does not.
+  // A window shortcut sees Page Up and Down (a lesson's presenter keys) and Esc (the window's
+  // one Esc, which drops the entry and gives the keys back); Up and Down it does not.
   for (const auto& [key, claimed] :
        {std::pair{Qt::Key_PageUp, false}, std::pair{Qt::Key_PageDown, false},
-        std::pair{Qt::Key_Up, true}, std::pair{Qt::Key_Down, true}}) {
+        std::pair{Qt::Key_Escape, false}, std::pair{Qt::Key_Up, true},
+        std::pair{Qt::Key_Down, true}}) {
     QKeyEvent probe(QEvent::ShortcutOverride, key, Qt::NoModifier);
     probe.ignore();
     QApplication::sendEvent(&field_, &probe);
@@ -93,6 +95,20 @@ TEST_F(NumberFieldTest, UpAndDownStepButThePageKeysAreLeftToTheWindow) {
   QTest::keyClick(&field_, Qt::Key_Up);
   ASSERT_EQ(edits.count(), 1);
   EXPECT_DOUBLE_EQ(edits.front().front().toDouble(), 1.5);
+}
+
+TEST_F(NumberFieldTest, EscWithNoWindowActionStillDropsTheEntry) {
+  // A field outside the main window (no Esc action there): its own Esc brings back the value.
+  field_.setValue(0.5);
+  field_.setFocus();
+  field_.selectAll();
+  QSignalSpy edits(&field_, &NumberField::valueEdited);
+  QTest::keyClicks(&field_, "3");
+  ASSERT_EQ(field_.text(), "3");
+  QTest::keyClick(&field_, Qt::Key_Escape);
+  EXPECT_EQ(field_.text(), "0.5 rad");
+  EXPECT_EQ(field_.value(), 0.5);
+  EXPECT_EQ(edits.count(), 0);
 }
 
 TEST(NumberListText, ReadsTheCommandLinesListsAndNamesTheBadItem) {
