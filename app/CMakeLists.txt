@@ -38,13 +38,16 @@ if(REDLAB_BUILD_GUI)
   # The desktop app: the main window in a library (the widget tests open it too) and main().
   set(CMAKE_AUTOMOC ON)
   add_library(redlab_app_gui STATIC
+    gui/field_focus.cpp
     gui/file_actions.cpp
     gui/help_texts.cpp
     gui/hover_line.cpp
+    gui/keyboard_map.cpp
     gui/main_menus.cpp
     gui/main_menus_path.cpp
     gui/main_window.cpp
     gui/main_window_lesson.cpp
+    gui/presentation_mode.cpp
     gui/screen_fit.cpp
     gui/window_messages.cpp
     gui/window_settings.cpp

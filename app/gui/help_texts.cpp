@@ -1,5 +1,7 @@
 #include "help_texts.h"
 
+#include "keyboard_map.h"
+
 #ifndef REDLAB_VERSION
 #error "app/CMakeLists.txt defines REDLAB_VERSION from the project's version"
 #endif
@@ -82,11 +84,30 @@ QString howToUseText() {
       "trajectory mode drag the path's dots (a circle's centre cross and far dot).\n"
       "Arm tab: edit the joints; with the tab in front, drag a link's square end to set its "
       "length.\n"
-      "Keys: Space play/pause, Left/Right step, Home reset, F fit, L legend, F5 presentation,\n"
-      "W workspace, S singularities (computed in the background after an arm edit).\n"
+      "Keys: every key is listed in Help > Keyboard shortcuts. Enter in a field applies it and "
+      "Esc drops it; both give the keys back to the canvas.\n"
       "Lesson tab (a scene with a lesson): Page Down and Page Up go to the next and previous "
       "step wherever the focus is, as a presenter's remote sends them; Back to this step "
       "brings the step's scene back after you changed it.");
+}
+
+QString keyboardShortcutsText(const std::vector<KeyBinding>& map) {
+  QString text = "<h3>Keyboard shortcuts</h3>";
+  const QString* place = nullptr;  // the menu whose table is open
+  for (const KeyBinding& binding : map) {
+    if (place == nullptr || binding.place != *place) {
+      if (place != nullptr)
+        text += "</table>";
+      place = &binding.place;
+      text += "<p><b>" + place->toHtmlEscaped() + "</b></p><table cellspacing='2'>";
+    }
+    text += QString("<tr><td style='padding-right:12px'><tt>%1</tt></td><td>%2</td></tr>")
+                .arg(binding.keys.toHtmlEscaped(), binding.action.toHtmlEscaped());
+  }
+  if (place != nullptr)
+    text += "</table>";
+  text += "<p>In a text field the letters, Space, the arrows, Home and End edit the field.</p>";
+  return text;
 }
 
 }  // namespace redlab::gui

@@ -1,8 +1,10 @@
 #pragma once
 /// \file
 /// The window's menus and their actions: File, Edit, Arm, Path, Run, View and Help, with their
-/// texts, object names and shortcuts. Each action hands its request to the document, the
-/// canvas, the file actions or the window; the menus keep no state of their own.
+/// texts, object names and shortcuts, and the window's Esc. Every key the window answers is one
+/// of these actions (or the lesson's Page Down and Page Up), so that Help > Keyboard shortcuts,
+/// read from the actions (keyboard_map.h), lists them all. Each action hands its request to the
+/// document, the canvas, the file actions or the window; the menus keep no state of their own.
 
 #include <QObject>
 #include <QString>
@@ -14,8 +16,10 @@ class QMenu;
 
 namespace redlab::gui {
 
+class FieldFocus;
 class FileActions;
 class MainWindow;
+class PresentationMode;
 
 class MainMenus : public QObject {
   Q_OBJECT
@@ -29,6 +33,10 @@ class MainMenus : public QObject {
 
   /// View > Presentation (F5): checkable; the window's settings save and restore it.
   QAction* presentation() const { return presentation_; }
+  /// What presentation mode does to the window (full screen, fonts) and the geometry to save.
+  const PresentationMode& presentationMode() const { return *presentationMode_; }
+  /// How many Δt Shift+Left and Shift+Right step.
+  static constexpr int kLongStep = 10;
 
  private:
   void buildFileMenu();
@@ -36,13 +44,23 @@ class MainMenus : public QObject {
   /// Path: draw one with the mouse, the straight line, a circle around the target, its cycles.
   void buildPathMenu();
   void buildRunMenu();
+  /// Run > Live, Trajectory, Rates (Ctrl+1, 2, 3), checked with the document's mode.
+  void buildModeActions(QMenu& run);
+  /// Run > Next and Previous method (Ctrl+], Ctrl+[), in the solver panel's order.
+  void buildMethodActions(QMenu& run);
   void buildViewMenu();
   void buildHelpMenu();
+  /// Esc, outside the menus: cancels a drawing, else leaves a field, else leaves presentation.
+  void buildEscape();
+  /// The method `offset` places after the current one in the solver panel's list, cyclically.
+  void stepMethod(int offset);
 
   MainWindow& window_;
   FileActions& files_;
   ShowResult showResult_;
   QAction* presentation_{nullptr};
+  PresentationMode* presentationMode_{nullptr};
+  FieldFocus* fieldFocus_{nullptr};
 };
 
 }  // namespace redlab::gui

@@ -33,6 +33,7 @@ add_executable(widget_tests
   controls/run_summary_text_test.cpp
   panels/lesson_panel_test.cpp
   app/plan_from_current_test.cpp
+  app/keyboard_map_test.cpp
 )
 target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets redlab_test_support Qt5::Test
   GTest::gtest)

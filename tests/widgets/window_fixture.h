@@ -14,6 +14,9 @@ namespace redlab::gui::test {
 class WindowTest : public ::testing::Test {
  protected:
   void SetUp() override {
+    // Outside presentation (full screen, large text), which an earlier test in the same run
+    // may have left in the settings.
+    window_.setPresentation(false);
     window_.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&window_));
     document().setRunning(false);

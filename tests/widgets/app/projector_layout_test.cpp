@@ -39,6 +39,9 @@ class ProjectorLayout : public ::testing::TestWithParam<ProjectorCase> {};
 void showOnScreen(MainWindow& window, const ProjectorCase& screen) {
   window.document().setRunning(false);
   window.setPresentation(screen.presentation);
+  // Presentation fills the screen, which here is the offscreen platform's 800 x 600: the
+  // window takes the projector's size itself, as full screen on that projector would give it.
+  window.setWindowState(Qt::WindowNoState);
   window.resize(screen.width, screen.height);
   window.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));

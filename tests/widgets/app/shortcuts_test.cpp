@@ -8,21 +8,26 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QImage>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolButton>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <memory>
+#include <vector>
 
 #include "canvas/arm_canvas.h"
 #include "controls/number_field.h"
 #include "document/scenario_library.h"
 #include "document/scene_document.h"
 #include "document/scene_undo.h"
+#include "main_menus.h"
 #include "main_window.h"
 #include "panels/run_controls.h"
 #include "panels/solver_panel.h"
@@ -97,6 +102,16 @@ class ShortcutsTest : public ::testing::Test {
     field->setText("1, 1");
     focusOn(field);
     field->setCursorPosition(field->text().size());
+    return field;
+  }
+
+  // The run controls' N field (a number field) with focus, its text selected to be typed over.
+  NumberField* focusIntervalsField() {
+    NumberField* field = window_->runControls()->intervalsField();
+    EXPECT_TRUE(field->isVisible());
+    EXPECT_TRUE(field->isEnabled()) << "N takes entries in trajectory mode";
+    focusOn(field);
+    field->selectAll();
     return field;
   }
 
@@ -211,7 +226,7 @@ TEST_F(ShortcutsTest, FFitsTheSceneAgainAfterAZoomOut) {
 }
 
 TEST_F(ShortcutsTest, F5TogglesPresentationModeAndBack) {
-  QAction* presentation = menuAction("&View", "P&resentation (large lines and text)");
+  QAction* presentation = window_->findChild<QAction*>("view-presentation");
   ASSERT_NE(presentation, nullptr);
   ASSERT_FALSE(presentation->isChecked());
   const QImage normalCanvas = canvas().grab().toImage();
@@ -353,6 +368,223 @@ TEST_F(ShortcutsTest, ASpinBoxKeepsArrowsAndHome) {
   press(Qt::Key_Right);
   EXPECT_EQ(text->cursorPosition(), 1);
   EXPECT_EQ(document().cursor(), 10);
+}
+
+// ---- One keyboard map: modes, methods, long steps, End, Enter and Esc in fields ----------
+
+TEST_F(ShortcutsTest, CtrlOneTwoThreeSwitchTheModeAsTheButtonsDo) {
+  RunControls& controls = *window_->runControls();
+  ASSERT_EQ(document().mode(), RunMode::Live);
+  press(Qt::Key_2, Qt::ControlModifier);
+  EXPECT_EQ(document().mode(), RunMode::Trajectory);
+  EXPECT_TRUE(document().trajectory().has_value()) << "trajectory mode plans the run";
+  EXPECT_TRUE(controls.modeButton(RunMode::Trajectory)->isChecked());
+  EXPECT_TRUE(window_->findChild<QAction*>("run-trajectory")->isChecked());
+  press(Qt::Key_3, Qt::ControlModifier);
+  EXPECT_EQ(document().mode(), RunMode::Rates);
+  EXPECT_TRUE(controls.modeButton(RunMode::Rates)->isChecked());
+  EXPECT_TRUE(window_->findChild<QAction*>("run-rates")->isChecked());
+  press(Qt::Key_1, Qt::ControlModifier);
+  EXPECT_EQ(document().mode(), RunMode::Live);
+  EXPECT_TRUE(window_->findChild<QAction*>("run-live")->isChecked());
+  EXPECT_FALSE(window_->findChild<QAction*>("run-rates")->isChecked());
+  // A mode set elsewhere (the button) shows in the menu too: one truth, the document's.
+  QTest::mouseClick(controls.modeButton(RunMode::Rates), Qt::LeftButton);
+  ASSERT_EQ(document().mode(), RunMode::Rates);
+  EXPECT_TRUE(window_->findChild<QAction*>("run-rates")->isChecked());
+  EXPECT_TRUE(controls.modeButton(RunMode::Live)
+                  ->toolTip()
+                  .contains(QKeySequence(Qt::CTRL + Qt::Key_1).toString(QKeySequence::NativeText)));
+}
+
+TEST_F(ShortcutsTest, CtrlBracketsWalkTheSolverPanelsMethodsInItsOrder) {
+  const QComboBox& methods = *window_->solverPanel()->methodBox();
+  const int count = methods.count();
+  ASSERT_GE(count, 3);
+  const auto shown = [&] {
+    return methods.findData(static_cast<int>(document().settings().method));
+  };
+  const int start = shown();
+  ASSERT_GE(start, 0);
+  press(Qt::Key_BracketRight, Qt::ControlModifier);
+  EXPECT_EQ(shown(), (start + 1) % count);
+  EXPECT_EQ(methods.currentIndex(), shown()) << "the panel shows the method the keys chose";
+  press(Qt::Key_BracketLeft, Qt::ControlModifier);
+  EXPECT_EQ(shown(), start);
+  press(Qt::Key_BracketLeft, Qt::ControlModifier);
+  EXPECT_EQ(shown(), (start + count - 1) % count) << "before the first comes the last";
+  // All the way round, visiting every entry of the panel's list once.
+  std::vector<bool> visited(count, false);
+  for (int k = 0; k < count; ++k) {
+    press(Qt::Key_BracketRight, Qt::ControlModifier);
+    visited[shown()] = true;
+  }
+  EXPECT_EQ(std::count(visited.begin(), visited.end(), true), count);
+  EXPECT_EQ(shown(), (start + count - 1) % count);
+}
+
+TEST_F(ShortcutsTest, ShiftArrowsStepTenAndEndJumpsToTheLastSample) {
+  planAndPlaceCursor(20);
+  const int last = document().trajectory()->size() - 1;
+  ASSERT_GT(last, 20 + MainMenus::kLongStep);
+  press(Qt::Key_Right, Qt::ShiftModifier);
+  EXPECT_EQ(document().cursor(), 20 + MainMenus::kLongStep);
+  press(Qt::Key_Left, Qt::ShiftModifier);
+  press(Qt::Key_Left, Qt::ShiftModifier);
+  EXPECT_EQ(document().cursor(), 20 - MainMenus::kLongStep);
+  press(Qt::Key_Left);
+  EXPECT_EQ(document().cursor(), 20 - MainMenus::kLongStep - 1) << "Left stays one Δt";
+  press(Qt::Key_End);
+  EXPECT_EQ(document().cursor(), last);
+  EXPECT_EQ(document().posture(), document().trajectory()->history.q().col(last).eval());
+  press(Qt::Key_Right, Qt::ShiftModifier);
+  EXPECT_EQ(document().cursor(), last) << "the run's end stops the step";
+  press(Qt::Key_Home);
+  EXPECT_EQ(document().cursor(), 0);
+}
+
+TEST_F(ShortcutsTest, ShiftRightTakesTenLiveStepsAndEndLeavesALiveRunAlone) {
+  SceneDocument twin;
+  twin.setRunning(false);
+  ASSERT_TRUE(document().setTarget(kAwayTarget).isEmpty());
+  ASSERT_TRUE(twin.setTarget(kAwayTarget).isEmpty());
+  for (int k = 0; k < MainMenus::kLongStep; ++k)
+    twin.step();
+  press(Qt::Key_Right, Qt::ShiftModifier);
+  EXPECT_EQ(document().posture(), twin.posture());
+  press(Qt::Key_End);
+  EXPECT_EQ(document().mode(), RunMode::Live);
+  EXPECT_EQ(document().posture(), twin.posture());
+}
+
+TEST_F(ShortcutsTest, EnterInANumberFieldAppliesItAndSpaceThenPlays) {
+  planAndPlaceCursor(0);
+  NumberField* field = focusIntervalsField();
+  const int intervals = document().scenario().plan.intervals;
+  const int typed = intervals / 2;
+  QTest::keyClicks(field, QString::number(typed));
+  press(Qt::Key_Return);
+  QApplication::processEvents();  // the focus goes home after the field applied the entry
+  EXPECT_EQ(document().scenario().plan.intervals, typed);
+  EXPECT_EQ(QApplication::focusWidget(), &canvas());
+  press(Qt::Key_Space);
+  EXPECT_TRUE(document().running()) << "Space plays once the field gave the keys back";
+  EXPECT_EQ(field->text(), QString::number(typed)) << "and types nothing into the field";
+  press(Qt::Key_Space);
+  EXPECT_FALSE(document().running());
+}
+
+TEST_F(ShortcutsTest, EnterInAListFieldAppliesItAndGivesTheKeysBack) {
+  QLineEdit* field = focusWeightsField();
+  field->selectAll();
+  QTest::keyClicks(field, "2, 3");
+  press(Qt::Key_Return);
+  QApplication::processEvents();
+  EXPECT_EQ(document().settings().mainWeights, Eigen::Vector2d(2, 3).eval());
+  EXPECT_EQ(QApplication::focusWidget(), &canvas());
+}
+
+TEST_F(ShortcutsTest, EnterOnARefusedEntryKeepsTheFieldToCorrectIt) {
+  planAndPlaceCursor(0);
+  NumberField* field = focusIntervalsField();
+  const int intervals = document().scenario().plan.intervals;
+  QTest::keyClicks(field, "abc");
+  press(Qt::Key_Return);
+  QApplication::processEvents();
+  EXPECT_TRUE(field->showsRefusedEntry());
+  EXPECT_EQ(QApplication::focusWidget(), field);
+  EXPECT_EQ(document().scenario().plan.intervals, intervals);
+}
+
+TEST_F(ShortcutsTest, EscInANumberFieldDropsTheEntryAndGivesTheKeysBack) {
+  planAndPlaceCursor(0);
+  NumberField* field = focusIntervalsField();
+  const QString shown = field->text();
+  const int intervals = document().scenario().plan.intervals;
+  QTest::keyClicks(field, QString::number(intervals + 7));
+  ASSERT_NE(field->text(), shown);
+  press(Qt::Key_Escape);
+  EXPECT_EQ(field->text(), shown);
+  EXPECT_EQ(document().scenario().plan.intervals, intervals) << "leaving did not apply it";
+  EXPECT_EQ(QApplication::focusWidget(), &canvas());
+  press(Qt::Key_Right);
+  EXPECT_EQ(document().cursor(), 1) << "Right steps the run again";
+}
+
+TEST_F(ShortcutsTest, EscInAListFieldBringsBackTheWeightsInEffect) {
+  const Eigen::VectorXd weights = document().settings().mainWeights;
+  QLineEdit* field = window_->solverPanel()->mainWeightsField();
+  focusOn(field);
+  const QString shown = field->text();
+  field->selectAll();
+  QTest::keyClicks(field, "5, 5");
+  press(Qt::Key_Escape);
+  EXPECT_EQ(field->text(), shown);
+  EXPECT_EQ(document().settings().mainWeights, weights);
+  EXPECT_EQ(QApplication::focusWidget(), &canvas());
+}
+
+TEST_F(ShortcutsTest, EscCancelsADrawingBeforeItLeavesPresentation) {
+  QAction* presentation = window_->findChild<QAction*>("view-presentation");
+  QAction* draw = window_->findChild<QAction*>("path-draw");
+  ASSERT_NE(presentation, nullptr);
+  ASSERT_NE(draw, nullptr);
+  presentation->setChecked(true);
+  draw->trigger();
+  ASSERT_TRUE(canvas().drawingPath());
+  press(Qt::Key_Escape);
+  EXPECT_FALSE(canvas().drawingPath());
+  EXPECT_TRUE(presentation->isChecked()) << "one Esc, one thing undone";
+  // A field next: Esc leaves it, and only the Esc after that leaves presentation.
+  focusOn(window_->solverPanel()->mainWeightsField());
+  press(Qt::Key_Escape);
+  EXPECT_EQ(QApplication::focusWidget(), &canvas());
+  EXPECT_TRUE(presentation->isChecked());
+  press(Qt::Key_Escape);
+  EXPECT_FALSE(presentation->isChecked());
+  press(Qt::Key_Escape);  // nothing left to undo: nothing happens
+  EXPECT_FALSE(presentation->isChecked());
+}
+
+TEST_F(ShortcutsTest, PAndSpaceTypedInANumberFieldNeitherPoseNorPlay) {
+  planAndPlaceCursor(0);
+  QAction* pose = menuAction("&View", "&Pose mode (drag links)");
+  ASSERT_NE(pose, nullptr);
+  NumberField* field = focusIntervalsField();
+  QTest::keyClicks(field, "1p 2");
+  EXPECT_EQ(field->text(), "1p 2");
+  EXPECT_FALSE(pose->isChecked());
+  EXPECT_FALSE(canvas().poseMode());
+  EXPECT_FALSE(document().running());
+  press(Qt::Key_End);
+  EXPECT_EQ(document().cursor(), 0) << "End moves the text cursor, not the run's";
+  press(Qt::Key_Left, Qt::ShiftModifier);
+  EXPECT_EQ(field->selectedText(), "2");
+  EXPECT_EQ(document().cursor(), 0);
+}
+
+TEST_F(ShortcutsTest, TabReachesTheModeButtonsAndSpacePressesTheOneWithFocus) {
+  planAndPlaceCursor(0);
+  RunControls& controls = *window_->runControls();
+  QToolButton* live = controls.modeButton(RunMode::Live);
+  QToolButton* rates = controls.modeButton(RunMode::Rates);
+  std::vector<QWidget*> reached;
+  for (int k = 0; k < 200 && reached.size() < 3; ++k) {
+    press(Qt::Key_Tab);
+    QWidget* focus = QApplication::focusWidget();
+    for (RunMode mode : {RunMode::Live, RunMode::Trajectory, RunMode::Rates})
+      if (focus == controls.modeButton(mode) &&
+          std::find(reached.begin(), reached.end(), focus) == reached.end())
+        reached.push_back(focus);
+  }
+  EXPECT_EQ(reached.size(), 3u) << "Live, Trajectory and Rates are each in the tab order";
+  focusOn(rates);
+  press(Qt::Key_Space);
+  EXPECT_EQ(document().mode(), RunMode::Rates) << "Space on a button presses it";
+  EXPECT_FALSE(document().running());
+  focusOn(live);
+  press(Qt::Key_Space);
+  EXPECT_EQ(document().mode(), RunMode::Live);
 }
 
 }  // namespace
