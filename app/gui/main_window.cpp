@@ -32,6 +32,7 @@
 #include "panels/status_readout.h"
 #include "panels/svd_panel.h"
 #include "plots/plot_panel.h"
+#include "presentation_mode.h"
 #include "screen_fit.h"
 #include "window_messages.h"
 #include "window_settings.h"
@@ -359,7 +360,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     event->ignore();
     return;
   }
-  saveWindowSettings(*this, *canvas_, *menus_->presentation());
+  saveWindowSettings(*this, menus_->presentationMode().normalGeometry(), *canvas_,
+                     *menus_->presentation());
   QMainWindow::closeEvent(event);
 }
 

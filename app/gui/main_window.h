@@ -63,7 +63,8 @@ class MainWindow : public QMainWindow {
   SceneUndo& undo() const { return *undo_; }
   /// Arm > Edit arm: brings the side panel's Arm tab to the front.
   void showArmEditor();
-  /// Presentation mode: larger lines and labels on the canvas, larger fonts in the panels.
+  /// Presentation mode: larger lines and labels on the canvas, larger fonts in the panels, the
+  /// window full screen (presentation_mode.h).
   void setPresentation(bool on);
   /// What the command line asked for and could not get (a scenario that cannot be read, a bad
   /// --at), in a non-blocking warning box named "commandLineProblem" over the window, which
@@ -124,7 +125,8 @@ class MainWindow : public QMainWindow {
   /// A scene was opened, made new or reset: fit it, and open a comparison planned.
   void showLoadedScene();
   /// The "Lesson" side tab (hidden while the scene has no lesson), its requests wired, and
-  /// Page Down and Page Up as its Next and Back wherever the focus is (main_window_lesson.cpp).
+  /// Page Down and Page Up as its Next and Back wherever the focus is, one Δt of a planned run
+  /// without a lesson (main_window_lesson.cpp).
   void buildLessonTab();
   /// Brings a lesson step's view to the front: a plot tab, a side tab, the compare table.
   void showLessonView(LessonView view, const QString& matrix);

@@ -63,24 +63,30 @@ void MainWindow::buildLessonTab() {
           });
 
   // A presenter's remote sends Page Down and Page Up: they walk the lesson whatever has the
-  // focus (the number fields leave them to the window). Off without a lesson, so that the
-  // keys keep their usual meaning elsewhere.
-  auto* next = new QAction(tr("Next lesson step"), this);
+  // focus (the number fields leave them to the window). Without a lesson they step the planned
+  // run by one Δt, as Right and Left do, and leave a live run alone (a remote has no way to
+  // see that the arm follows the target).
+  auto* next = new QAction(tr("Next step (the lesson's, else one Δt of the run)"), this);
   next->setObjectName("lessonNext");
   next->setShortcut(QKeySequence(Qt::Key_PageDown));
-  auto* back = new QAction(tr("Previous lesson step"), this);
+  auto* back = new QAction(tr("Previous step (the lesson's, else one Δt of the run)"), this);
   back->setObjectName("lessonBack");
   back->setShortcut(QKeySequence(Qt::Key_PageUp));
+  const auto presenterStep = [this](int delta) {
+    if (lesson_->hasLesson()) {
+      delta > 0 ? lesson_->next() : lesson_->back();
+      return;
+    }
+    if (document_->mode() == RunMode::Trajectory)
+      document_->stepCursor(delta);
+  };
   for (QAction* action : {next, back}) {
     action->setShortcutContext(Qt::ApplicationShortcut);
-    action->setEnabled(false);
     addAction(action);
   }
-  connect(next, &QAction::triggered, lesson_, &LessonPanel::next);
-  connect(back, &QAction::triggered, lesson_, &LessonPanel::back);
-  connect(lesson_, &LessonPanel::lessonChanged, this, [this, next, back](bool hasLesson) {
-    next->setEnabled(hasLesson);
-    back->setEnabled(hasLesson);
+  connect(next, &QAction::triggered, this, [presenterStep] { presenterStep(+1); });
+  connect(back, &QAction::triggered, this, [presenterStep] { presenterStep(-1); });
+  connect(lesson_, &LessonPanel::lessonChanged, this, [this](bool hasLesson) {
     sidePanel_->setTabVisible(sidePanel_->indexOf(lesson_), hasLesson);
     // One tab more or less: the side panel's width follows its tabs.
     QTimer::singleShot(0, this, &MainWindow::balanceDocks);

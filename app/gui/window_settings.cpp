@@ -34,10 +34,10 @@ void restoreWindowSettings(QMainWindow& window, ArmCanvas& canvas, QAction& pres
     canvas.setLegendCorner(static_cast<Qt::Corner>(corner));
 }
 
-void saveWindowSettings(const QMainWindow& window, const ArmCanvas& canvas,
-                        const QAction& presentation) {
+void saveWindowSettings(const QMainWindow& window, const QByteArray& geometry,
+                        const ArmCanvas& canvas, const QAction& presentation) {
   QSettings settings;
-  settings.setValue(kGeometryKey, window.saveGeometry());
+  settings.setValue(kGeometryKey, geometry);
   settings.setValue(kStateKey, window.saveState());
   settings.setValue(kPresentationKey, presentation.isChecked());
   settings.setValue(kLegendKey, canvas.legendVisible());

@@ -5,6 +5,7 @@
 /// ones users' settings already hold; main.cpp names the organisation and application they are
 /// stored under.
 
+#include <QByteArray>
 #include <QString>
 
 #include <functional>
@@ -20,9 +21,11 @@ class ArmCanvas;
 /// screen does not open past this one) its docks, the `presentation` action and the legend.
 void restoreWindowSettings(QMainWindow& window, ArmCanvas& canvas, QAction& presentation,
                            const std::function<void()>& fitToScreen);
-/// Saves what restoreWindowSettings() reads.
-void saveWindowSettings(const QMainWindow& window, const ArmCanvas& canvas,
-                        const QAction& presentation);
+/// Saves what restoreWindowSettings() reads. `geometry` is the window's as saveGeometry()
+/// writes it outside presentation mode (PresentationMode::normalGeometry()): a window closed
+/// full screen opens again at its own size and place, then goes full screen with presentation.
+void saveWindowSettings(const QMainWindow& window, const QByteArray& geometry,
+                        const ArmCanvas& canvas, const QAction& presentation);
 /// The directory file dialogs start in: the last one used, else the home directory.
 QString lastDirectory();
 /// Remembers the directory of `path` for the next file dialog.

@@ -34,6 +34,7 @@ add_executable(widget_tests
   panels/lesson_panel_test.cpp
   app/plan_from_current_test.cpp
   app/keyboard_map_test.cpp
+  app/presenter_test.cpp
 )
 target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets redlab_test_support Qt5::Test
   GTest::gtest)
