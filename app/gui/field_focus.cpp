@@ -50,6 +50,10 @@ void FieldFocus::watch(QWidget* now) {
     ring_->setObjectName("focusRing");
   }
   ring_->setWidget(inWindow(now) && now != &home_ ? now : nullptr);
+  // Above the neighbours rather than under the widget (Fusion's choice): a tab bar's ring
+  // would hide under the page below it. The mask keeps the widget itself uncovered.
+  if (ring_->widget() != nullptr)
+    ring_->raise();
   auto* field = qobject_cast<QLineEdit*>(now);
   if (field == nullptr || !inWindow(field))
     return;

@@ -94,6 +94,9 @@ void MainWindow::buildLayout() {
   solverScroll->setWidget(solverPanel_);
   solverScroll->setWidgetResizable(true);
   solverScroll->setFrameShape(QFrame::NoFrame);
+  // No tab stop of its own: it fills its page, so no focus mark could show around it, and it
+  // scrolls to the field that Tab reaches anyway.
+  solverScroll->setFocusPolicy(Qt::NoFocus);
   side->addTab(solverScroll, "Solver");
   side->addTab(examples_, "Examples");
   // No fixed minimum: on a 1024 px screen the panel scrolls sideways rather than pushing the

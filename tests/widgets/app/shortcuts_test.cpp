@@ -13,6 +13,7 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
+#include <QScrollArea>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
@@ -578,6 +579,12 @@ TEST_F(ShortcutsTest, TabReachesTheModeButtonsAndSpacePressesTheOneWithFocus) {
         reached.push_back(focus);
   }
   EXPECT_EQ(reached.size(), 3u) << "Live, Trajectory and Rates are each in the tab order";
+  QWidget* scroll = window_->solverPanel();
+  while (scroll != nullptr && qobject_cast<QScrollArea*>(scroll) == nullptr)
+    scroll = scroll->parentWidget();
+  ASSERT_NE(scroll, nullptr) << "the solver panel scrolls";
+  EXPECT_EQ(scroll->focusPolicy(), Qt::NoFocus)
+      << "no tab stop that fills its page, where no ring could show";
   focusOn(rates);
   press(Qt::Key_Space);
   EXPECT_EQ(document().mode(), RunMode::Rates) << "Space on a button presses it";
