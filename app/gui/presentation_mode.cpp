@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QEvent>
 #include <QMainWindow>
 
 #include "canvas/arm_canvas.h"
@@ -41,6 +42,9 @@ void PresentationMode::follow(bool on) {
     window_.setWindowState(normalState_ | Qt::WindowFullScreen);
     return;
   }
+  // The layouts take the normal font first: their minimum size, still the large text's until
+  // the posted layout requests run, would otherwise make the window come back taller.
+  QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
   // The window system gives back the normal geometry it kept while the window was full
   // screen (QWidget::normalGeometry()), and the state it had (maximised or not).
   window_.setWindowState(normalState_);
