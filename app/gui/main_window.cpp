@@ -32,6 +32,7 @@
 #include "panels/status_readout.h"
 #include "panels/svd_panel.h"
 #include "plots/plot_panel.h"
+#include "presentation_mode.h"
 #include "screen_fit.h"
 #include "window_messages.h"
 #include "window_settings.h"
@@ -101,6 +102,9 @@ void MainWindow::buildLayout() {
   solverScroll->setWidget(solverPanel_);
   solverScroll->setWidgetResizable(true);
   solverScroll->setFrameShape(QFrame::NoFrame);
+  // No tab stop of its own: it fills its page, so no focus mark could show around it, and it
+  // scrolls to the field that Tab reaches anyway.
+  solverScroll->setFocusPolicy(Qt::NoFocus);
   side->addTab(solverScroll, "Solver");
   side->addTab(examples_, "Examples");
   // No fixed minimum: on a 1024 px screen the panel scrolls sideways rather than pushing the
@@ -367,7 +371,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     event->ignore();
     return;
   }
-  saveWindowSettings(*this, *canvas_, *menus_->presentation());
+  saveWindowSettings(*this, menus_->presentationMode().normalGeometry(), *canvas_,
+                     *menus_->presentation());
   QMainWindow::closeEvent(event);
 }
 

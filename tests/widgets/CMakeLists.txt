@@ -47,6 +47,8 @@ add_executable(widget_tests
   document/file_messages_test.cpp
   app/first_start_fit_test.cpp
   app/restored_layout_test.cpp
+  app/keyboard_map_test.cpp
+  app/presenter_test.cpp
 )
 target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets redlab_test_support Qt5::Test
   GTest::gtest)
@@ -54,8 +56,9 @@ target_link_libraries(widget_tests PRIVATE redlab_app_gui redlab_widgets redlab_
 target_include_directories(widget_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_precompile_headers(widget_tests PRIVATE ${redlab_test_pch} <QtWidgets>)
 redlab_unity(widget_tests)
+# A widget test that waits for a dialog nobody answers would hang CI: a minute fails it instead.
 gtest_discover_tests(widget_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 60)
 
 # redundancy-lab answers --help and a mistyped option in a terminal without a display (where
 # QApplication would abort) and opens no window for them.
