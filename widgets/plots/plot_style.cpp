@@ -13,10 +13,10 @@ namespace {
 // The title an axis was given, kept beside the one it shows (which may be shorter).
 constexpr const char* kFullTitle = "redlabFullTitle";
 // The title's point size styleAxis() chose, from which a fit starts.
-constexpr const char* kTitlePoints = "redlabTitlePoints";
+constexpr const char* kAxisTitlePointsProperty = "redlabTitlePoints";
 
 int titlePoints(const QCPAxis* axis) {
-  const QVariant points = axis->property(kTitlePoints);
+  const QVariant points = axis->property(kAxisTitlePointsProperty);
   return points.isValid() ? points.toInt() : axis->labelFont().pointSize();
 }
 
@@ -63,7 +63,7 @@ void styleAxis(QCPAxis* axis, const QString& title, int tickPoints) {
   QFont font = axis->labelFont();
   font.setPointSize(tickPoints + 1);
   axis->setLabelFont(font);
-  axis->setProperty(kTitlePoints, tickPoints + 1);
+  axis->setProperty(kAxisTitlePointsProperty, tickPoints + 1);
   setAxisTitle(axis, title);
 }
 
