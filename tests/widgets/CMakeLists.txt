@@ -57,7 +57,9 @@ target_include_directories(widget_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_precompile_headers(widget_tests PRIVATE ${redlab_test_pch} <QtWidgets>)
 redlab_unity(widget_tests)
 # A widget test that waits for a dialog nobody answers would hang CI: a minute fails it instead.
-gtest_discover_tests(widget_tests DISCOVERY_TIMEOUT 60
+# The FirstStart tests measure a window manager's frame: they run under Xvfb and openbox
+# (first_start_frame.sh, below), not offscreen.
+gtest_discover_tests(widget_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-FirstStart.*"
   PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 60)
 
 # redundancy-lab answers --help and a mistyped option in a terminal without a display (where
@@ -84,3 +86,8 @@ foreach(screen 1280x800:1 1024x700:1 2560x1600:2)
   set_tests_properties(first_start_frame_fits_${size}_scale${scale} PROPERTIES
     SKIP_RETURN_CODE 77 TIMEOUT 60)
 endforeach()
+add_test(NAME first_start_widget_tests_under_a_window_manager
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/first_start_frame.sh $<TARGET_FILE:redundancy-lab>
+          1280x800 1 $<TARGET_FILE:widget_tests>)
+set_tests_properties(first_start_widget_tests_under_a_window_manager PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 120)

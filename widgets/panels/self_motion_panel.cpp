@@ -50,7 +50,9 @@ SelfMotionPanel::SelfMotionPanel(const SceneDocument& document, QWidget* parent)
   readout_->setWordWrap(true);
   layout->addWidget(readout_);
   plot_ = new QCustomPlot;
-  plot_->setMinimumHeight(200);
+  // The side panel runs beside the canvas under the run controls: a taller minimum than this
+  // makes the window, in presentation fonts, taller than a 600-line screen can take full screen.
+  plot_->setMinimumHeight(150);
   plot_->xAxis->setLabel("s (joint-space arc length)");
   curve_ = plot_->addGraph();
   curve_->setPen(QPen(style::kBlue, 2.5));

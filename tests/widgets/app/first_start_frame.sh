@@ -3,12 +3,16 @@
 # title bar included, lies inside the screen's work area. An offscreen window has no frame, so
 # this starts the app on Xvfb with openbox and measures the frame the window manager drew.
 #
-# usage: first_start_frame.sh REDUNDANCY_LAB WIDTHxHEIGHT [SCALE]
+# usage: first_start_frame.sh REDUNDANCY_LAB WIDTHxHEIGHT [SCALE [WIDGET_TESTS]]
+# With WIDGET_TESTS, the FirstStart widget tests run in the same framed display instead of the
+# app (offscreen they cannot: that platform's screen is smaller than the window's least size,
+# and draws no frame); one of them skipping fails the run.
 # Exits 77 (ctest's "skipped") when Xvfb, openbox or the X11 utilities are not installed.
 set -euo pipefail
 app=${1:?the redundancy-lab binary}
 screen=${2:?the screen, e.g. 1280x800}
 scale=${3:-1}
+widget_tests=${4:-}
 for tool in Xvfb openbox xwininfo xprop; do
   command -v "$tool" >/dev/null || { echo "skipped: $tool is not installed"; exit 77; }
 done
@@ -28,6 +32,20 @@ HOME=$work openbox >/dev/null 2>&1 &
 pids+=($!)
 for _ in $(seq 50); do xprop -root _NET_SUPPORTING_WM_CHECK 2>/dev/null | grep -q window && break
   sleep 0.1; done
+
+if [ -n "$widget_tests" ]; then
+  HOME=$work XDG_CONFIG_HOME=$work/config QT_QPA_PLATFORM=xcb QT_SCALE_FACTOR=$scale \
+    "$widget_tests" --gtest_filter='FirstStart.*' >"$work/tests.log" 2>&1 || {
+    cat "$work/tests.log"
+    exit 1
+  }
+  grep -E '^\[ +(OK|SKIPPED) +\]' "$work/tests.log"
+  if grep -q '^\[  SKIPPED \]' "$work/tests.log"; then
+    echo "a test skipped under the window manager"
+    exit 1
+  fi
+  exit 0
+fi
 
 # A first start: no settings saved (they live under XDG_CONFIG_HOME).
 HOME=$work XDG_CONFIG_HOME=$work/config QT_QPA_PLATFORM=xcb QT_SCALE_FACTOR=$scale \

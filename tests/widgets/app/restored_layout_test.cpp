@@ -40,6 +40,10 @@ TEST(RestoredLayout, SettingsSavedOnASmallProjectorAreRebalancedOnALargerOne) {
   QSettings().remove("window");
   ASSERT_NO_FATAL_FAILURE(saveAt(QSize(1024, 700)));
   ASSERT_TRUE(QSettings().contains("window/state"));
+  // The docks' layout saved under F5 is the squashed one; restored in presentation the window
+  // would go full screen on the offscreen platform's 800 x 600 screen, smaller than the larger
+  // screen this test stands for, so it is restored into a window of that size instead.
+  QSettings().remove("view/presentation");
 
   MainWindow window;
   window.document().setRunning(false);
