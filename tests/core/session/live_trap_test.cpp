@@ -47,7 +47,14 @@ TEST(SessionLiveTrap, TheCornerDragAndBackEndsOnTheTargetOrSaysWhatHoldsTheArm) 
     dragTarget(session, start, Eigen::Vector2d(2.4, 1.1), speed);
     runFrames(session, 60);
     dragTarget(session, Eigen::Vector2d(2.4, 1.1), start, speed);
-    runFrames(session, 45 * 60);
+    // Up to 45 s for the arm to settle: back on the target, or held at rest with the status
+    // saying so. Waiting on after either changes nothing the checks below read.
+    for (int second = 0; second < 45; ++second) {
+      runFrames(session, 60);
+      if (tipDistance(session, start) < 1e-3 ||
+          (session.statusIsError() && session.lastStep().jointRates.norm() < 1e-2))
+        break;
+    }
     const double error = tipDistance(session, start);
     if (error < 1e-3) {
       EXPECT_FALSE(session.statusIsError()) << session.status();
